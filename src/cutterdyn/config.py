@@ -1,0 +1,308 @@
+"""Load and validate a cutterdyn config, and resolve a scenario to its parameters.
+
+The JSON schema ``schemas/config.schema.yaml`` is the single source of truth for the
+config's shape; :func:`validate_config` adds only the checks a schema cannot express.
+Every problem is reported as one :class:`ConfigError` line naming the key and value.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import jsonschema
+import yaml
+
+from .symbols import PARAMETER_NAMES
+
+__all__ = [
+    "ConfigError",
+    "Scenario",
+    "SCHEMA_PATH",
+    "load_schema",
+    "load_config",
+    "validate_config",
+    "resolve_scenario",
+    "apply_overrides",
+    "parse_assignment",
+]
+
+SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "config.schema.yaml"))
+
+
+class ConfigError(ValueError):
+    """A config value is invalid; the message is one line naming key and value."""
+
+    def __init__(self, key: str, value: Any, problem: str):
+        self.key, self.value, self.problem = key, value, problem
+        shown = "" if value is _MISSING else f" = {value!r}"
+        super().__init__(f"config error: {key}{shown}: {problem}")
+
+
+_MISSING = object()
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A named parameter set with the origin of each value.
+
+    Attributes
+    ----------
+    name : str
+    title : str
+    parameters : dict
+        All of :data:`cutterdyn.symbols.PARAMETER_NAMES`, as floats.
+    provenance : dict
+        ``{name: {"origin": "paper"|"choice"|"fit"|"user", "note": str}}`` for every parameter.
+    """
+
+    name: str
+    title: str
+    parameters: dict[str, float]
+    provenance: dict[str, dict[str, str]]
+
+    def vector(self) -> list[float]:
+        """Parameter values in :data:`PARAMETER_NAMES` order."""
+        return [self.parameters[n] for n in PARAMETER_NAMES]
+
+
+def load_schema() -> dict:
+    """Return the config JSON schema."""
+    return yaml.safe_load(SCHEMA_PATH.read_text())
+
+
+def _dotted(path: Iterable[Any]) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "<config>"
+
+
+def _schema_error(err: jsonschema.ValidationError) -> ConfigError:
+    """Turn a jsonschema error into a one-line ConfigError."""
+    key = _dotted(err.absolute_path)
+    v = err.validator
+    if v == "additionalProperties":
+        allowed = sorted(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - set(allowed))
+        name = extra[0] if extra else "?"
+        hint = difflib.get_close_matches(name, allowed, n=1)
+        tip = f" (did you mean {hint[0]!r}?)" if hint else (f" (allowed: {', '.join(allowed)})" if allowed else "")
+        return ConfigError(f"{key}.{name}" if err.absolute_path else name, _MISSING, f"unknown key{tip}")
+    if v == "required":
+        missing = [r for r in err.validator_value if r not in err.instance]
+        return ConfigError(f"{key}.{missing[0]}" if err.absolute_path else missing[0], _MISSING,
+                           "required key is missing")
+    if v == "type":
+        want = err.validator_value
+        problem = f"must be a {want}, not {type(err.instance).__name__}"
+        if want == "number" and isinstance(err.instance, str) and _looks_numeric(err.instance):
+            problem += " (YAML reads a float such as 4.0e5 as text: write 4.0e+5)"
+        return ConfigError(key, err.instance, problem)
+    if v == "exclusiveMinimum":
+        return ConfigError(key, err.instance, f"must be > {err.validator_value}")
+    if v == "minimum":
+        return ConfigError(key, err.instance, f"must be >= {err.validator_value}")
+    if v == "enum":
+        return ConfigError(key, err.instance, "must be one of " + ", ".join(map(str, err.validator_value)))
+    if v in ("minItems", "maxItems"):
+        return ConfigError(key, err.instance, err.message.replace(repr(err.instance), "value"))
+    if v == "pattern":
+        return ConfigError(key, err.instance, f"must match {err.validator_value}")
+    return ConfigError(key, err.instance, err.message)
+
+
+def _looks_numeric(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _check_schema(config: Mapping) -> None:
+    validator = jsonschema.Draft202012Validator(load_schema())
+    errors = list(validator.iter_errors(config))
+    if not errors:
+        return
+    # Report the deepest error first: it names the offending key, not its parent;
+    # sort deterministically so the same config always reports the same line.
+    def rank(e):
+        return (-len(e.absolute_path), _dotted(e.absolute_path), e.validator)
+
+    leafs = []
+    for e in errors:
+        leafs.extend(e.context or [e])
+    raise _schema_error(sorted(leafs, key=rank)[0])
+
+
+def validate_config(config: Mapping) -> dict:
+    """Validate a config, returning a deep copy with every scenario resolvable.
+
+    Parameters
+    ----------
+    config : mapping
+        The parsed YAML.
+
+    Returns
+    -------
+    dict
+
+    Raises
+    ------
+    ConfigError
+        For the first problem found, in a deterministic order.
+    """
+    if not isinstance(config, Mapping):
+        raise ConfigError("<config>", config, "must be a mapping of keys to values")
+    config = copy.deepcopy(dict(config))
+    _check_schema(config)
+    scenarios = config["scenarios"]
+    for name, sc in scenarios.items():
+        base = sc.get("base")
+        if base is not None and base not in scenarios:
+            raise ConfigError(f"scenarios.{name}.base", base, _unknown_scenario(base, scenarios))
+    for i, name in enumerate(config["run"]["scenarios"]):
+        if name not in scenarios:
+            raise ConfigError(f"run.scenarios[{i}]", name, _unknown_scenario(name, scenarios))
+    cs = config["run"].get("claims_scenario")
+    if cs is not None and cs not in scenarios:
+        raise ConfigError("run.claims_scenario", cs, _unknown_scenario(cs, scenarios))
+    for name in scenarios:
+        resolve_scenario(config, name)  # inheritance cycles and L > H
+    r_range = config.get("stability", {}).get("R_range")
+    if r_range is not None:
+        _check_range("stability.R_range", r_range, positive=True)
+    return config
+
+
+def _check_range(key: str, value: list, positive: bool = False) -> None:
+    lo, hi = value
+    if lo >= hi:
+        raise ConfigError(key, value, f"lower bound {lo} must be below upper bound {hi}")
+    if positive and lo <= 0:
+        raise ConfigError(key, value, f"lower bound {lo} must be > 0")
+
+
+def _unknown_scenario(name: str, scenarios: Mapping) -> str:
+    hint = difflib.get_close_matches(str(name), list(scenarios), n=1)
+    known = ", ".join(sorted(scenarios))
+    return f"unknown scenario" + (f" (did you mean {hint[0]!r}?)" if hint else f" (defined: {known})")
+
+
+def resolve_scenario(config: Mapping, name: str) -> Scenario:
+    """Resolve a scenario, following ``base`` links, to a full parameter set.
+
+    Parameters
+    ----------
+    config : mapping
+        A config (validated or not; the scenario's values are checked here).
+    name : str
+        Scenario name.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    ConfigError
+        For an unknown name, an inheritance cycle, a missing parameter or L <= H.
+    """
+    scenarios = config["scenarios"]
+    if name not in scenarios:
+        raise ConfigError("scenario", name, _unknown_scenario(name, scenarios))
+    chain, cur = [], name
+    while cur is not None:
+        if cur in chain:
+            raise ConfigError(f"scenarios.{name}.base", cur, "inheritance cycle: " + " -> ".join(chain + [cur]))
+        chain.append(cur)
+        cur = scenarios[cur].get("base")
+    params: dict[str, float] = {}
+    prov: dict[str, dict[str, str]] = {}
+    for sc_name in reversed(chain):
+        sc = scenarios[sc_name]
+        for pname, value in (sc.get("parameters") or {}).items():
+            params[pname] = value
+            prov[pname] = dict((sc.get("provenance") or {}).get(pname, {"origin": "user"}))
+            prov[pname].setdefault("note", f"set in scenario {sc_name!r}")
+    for pname in PARAMETER_NAMES:
+        if pname not in params:
+            raise ConfigError(f"scenarios.{name}.parameters.{pname}", _MISSING, "required parameter is missing")
+        if not _is_number(params[pname]):
+            raise ConfigError(f"scenarios.{name}.parameters.{pname}", params[pname], "must be a number")
+    if params["L"] <= params["H"]:
+        raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
+                          f"must be below L = {params['L']!r}: L - H is the dq inductance")
+    title = next((scenarios[s]["title"] for s in chain if "title" in scenarios[s]), name)
+    return Scenario(name=name, title=title,
+                    parameters={n: float(params[n]) for n in PARAMETER_NAMES},
+                    provenance={n: prov[n] for n in PARAMETER_NAMES})
+
+
+def parse_assignment(text: str) -> tuple[str, float]:
+    """Parse ``NAME=VALUE`` from the command line into a parameter override.
+
+    Raises
+    ------
+    ConfigError
+        For an unknown name or a value that is not a number.
+    """
+    if "=" not in text:
+        raise ConfigError("--set", text, "must be NAME=VALUE")
+    name, raw = (s.strip() for s in text.split("=", 1))
+    if name not in PARAMETER_NAMES:
+        hint = difflib.get_close_matches(name, PARAMETER_NAMES, n=1)
+        raise ConfigError(f"--set {name}", _MISSING,
+                          "unknown parameter" + (f" (did you mean {hint[0]!r}?)" if hint else ""))
+    try:
+        value = float(raw)
+    except ValueError:
+        raise ConfigError(f"--set {name}", raw, "must be a number") from None
+    return name, value
+
+
+def apply_overrides(config: Mapping, scenario: str, overrides: Mapping[str, float]) -> dict:
+    """Return a validated copy of ``config`` with parameters of ``scenario`` overridden.
+
+    The overridden values pass through the same schema as the config's own.
+    """
+    cfg = copy.deepcopy(dict(config))
+    if scenario not in cfg.get("scenarios", {}):
+        raise ConfigError("scenario", scenario, _unknown_scenario(scenario, cfg.get("scenarios", {})))
+    sc = cfg["scenarios"][scenario]
+    sc.setdefault("parameters", {}).update(overrides)
+    prov = sc.setdefault("provenance", {})
+    for k in overrides:
+        prov[k] = {"origin": "choice", "note": "set on the command line"}
+    return validate_config(cfg)
+
+
+def load_config(path: str | Path) -> dict:
+    """Read and validate a YAML config file.
+
+    Raises
+    ------
+    ConfigError
+        If the file is missing, is not YAML, or is invalid.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ConfigError("config file", str(path), exc.strerror or "cannot be read") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        raise ConfigError("config file", str(path), f"is not valid YAML{where}") from None
+    return validate_config(data if data is not None else {})

@@ -1,0 +1,63 @@
+"""A record of one derivation step, and its export to LaTeX and sympy's srepr."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import sympy as sp
+
+__all__ = ["DerivationStep", "export_steps", "to_latex"]
+
+
+@dataclass(frozen=True)
+class DerivationStep:
+    """One intermediate result of the derivation.
+
+    Attributes
+    ----------
+    key : str
+        Stable identifier, e.g. ``"lagrangian"`` or ``"lm.theta1.dL_dq"``.
+    title : str
+        One-line human title.
+    expr : sympy.Basic
+        The sympy object (expression, equation or matrix).
+    """
+
+    key: str
+    title: str
+    expr: sp.Basic
+
+
+def to_latex(expr: sp.Basic) -> str:
+    """Return LaTeX for an expression, with time functions printed without ``(t)``."""
+    funcs = {f: sp.Symbol(f.func.__name__) for f in expr.atoms(sp.core.function.AppliedUndef)}
+    derivs = {}
+    for d in expr.atoms(sp.Derivative):
+        base = d.expr
+        if isinstance(base, sp.core.function.AppliedUndef):
+            order = sum(count for _, count in d.variable_count)
+            name = base.func.__name__
+            derivs[d] = sp.Symbol(r"\dot{" + sp.latex(sp.Symbol(name)) + "}" if order == 1
+                                  else r"\ddot{" + sp.latex(sp.Symbol(name)) + "}")
+    cleaned = expr.xreplace(derivs).xreplace(funcs)
+    return sp.latex(cleaned)
+
+
+def export_steps(steps: list[DerivationStep]) -> list[dict[str, Any]]:
+    """Export steps as JSON-ready dicts with LaTeX and a machine-readable srepr.
+
+    Parameters
+    ----------
+    steps : list of DerivationStep
+
+    Returns
+    -------
+    list of dict
+        Keys ``key``, ``title``, ``latex``, ``srepr``; ``sympy.sympify(srepr)``
+        rebuilds the object exactly.
+    """
+    return [
+        {"key": s.key, "title": s.title, "latex": to_latex(s.expr), "srepr": sp.srepr(s.expr)}
+        for s in steps
+    ]

@@ -1,0 +1,151 @@
+"""State models of the drive: the derived and the printed variant of each system.
+
+A :class:`StateModel` is the symbolic right-hand side ``x' = f(x; p)`` with its state
+and parameter names. Models travel between pipeline stages as JSON (sympy ``srepr``),
+so a later stage uses exactly the model the derivation stage wrote.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import sympy as sp
+
+from .symbols import PARAMETER_NAMES, STATE_NAMES, param, state
+
+__all__ = [
+    "VARIANTS",
+    "SYSTEMS",
+    "StateModel",
+    "build_state_model",
+    "derived_state_rhs",
+    "save_model",
+    "load_model",
+]
+
+VARIANTS: tuple[str, ...] = ("derived", "printed")
+SYSTEMS: tuple[str, ...] = ("original", "controlled")
+
+
+@dataclass(frozen=True)
+class StateModel:
+    """A symbolic state model ``x' = f(x; p)``.
+
+    Attributes
+    ----------
+    variant : {"derived", "printed"}
+    system : {"original", "controlled"}
+    rhs : sympy.Matrix
+        Column of right-hand sides, one per state.
+    """
+
+    variant: str
+    system: str
+    rhs: sp.Matrix
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """Names of the states, in order."""
+        return STATE_NAMES[self.system]
+
+    @property
+    def states(self) -> list[sp.Symbol]:
+        """State symbols, in order."""
+        return [state(n) for n in self.state_names]
+
+    @property
+    def parameters(self) -> list[sp.Symbol]:
+        """All parameter symbols, in :data:`cutterdyn.symbols.PARAMETER_NAMES` order."""
+        return [param(n) for n in PARAMETER_NAMES]
+
+    def jacobian(self) -> sp.Matrix:
+        """Exact Jacobian ∂f/∂x."""
+        return self.rhs.jacobian(self.states)
+
+    def lambdify(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
+        """Return ``f(x, p)`` as a numpy function (p in PARAMETER_NAMES order)."""
+        fn = sp.lambdify([self.states, self.parameters], list(self.rhs), modules="numpy", cse=True)
+
+        def f(x: np.ndarray, p: np.ndarray) -> np.ndarray:
+            return np.array(fn(x, p), dtype=float)
+
+        return f
+
+    def to_dict(self) -> dict:
+        """Return a JSON-ready description (exact srepr plus LaTeX)."""
+        return {
+            "variant": self.variant,
+            "system": self.system,
+            "states": list(self.state_names),
+            "parameters": list(PARAMETER_NAMES),
+            "rhs": [sp.srepr(e) for e in self.rhs],
+            "latex": [sp.latex(e) for e in self.rhs],
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "StateModel":
+        """Rebuild a model written by :meth:`to_dict`."""
+        if tuple(data["states"]) != STATE_NAMES[data["system"]]:
+            raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")
+        rhs = sp.Matrix([sp.sympify(s) for s in data["rhs"]])
+        return cls(variant=data["variant"], system=data["system"], rhs=rhs)
+
+
+def derived_state_rhs(original_rhs: sp.Matrix, system: str) -> sp.Matrix:
+    """Return the derived right-hand side of a system from the derived dq model.
+
+    Parameters
+    ----------
+    original_rhs : sympy.Matrix
+        The derived five-state model (I_d, I_q, alpha, omega1, omega2).
+    system : {"original", "controlled"}
+        ``controlled`` applies vector control I_d = 0 and the feedback
+        u_q = Kc*omega1 + Kn*omega1**3 of eq (26), and drops the I_d equation.
+    """
+    if system == "original":
+        return sp.Matrix(original_rhs)
+    if system == "controlled":
+        w1 = state("omega1")
+        subs = {state("I_d"): 0, param("u_q"): param("Kc") * w1 + param("Kn") * w1**3}
+        return sp.Matrix([sp.expand(e.subs(subs)) for e in original_rhs[1:]])
+    raise ValueError(f"system must be one of {SYSTEMS}, got {system!r}")
+
+
+def build_state_model(variant: str, system: str, derived_original_rhs: sp.Matrix | None = None) -> StateModel:
+    """Build a state model of one variant and system.
+
+    Parameters
+    ----------
+    variant : {"derived", "printed"}
+        ``derived``: from the Lagrange–Maxwell derivation; ``printed``: eq (17)/(27).
+    system : {"original", "controlled"}
+    derived_original_rhs : sympy.Matrix, optional
+        The derived dq model, to avoid deriving it again.
+    """
+    if variant not in VARIANTS:
+        raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    if system not in SYSTEMS:
+        raise ValueError(f"system must be one of {SYSTEMS}, got {system!r}")
+    if variant == "printed":
+        from .paper import printed_state_rhs
+
+        return StateModel(variant, system, printed_state_rhs(system))
+    if derived_original_rhs is None:
+        from .derivation import derive_abc_model, derive_dq_model
+
+        derived_original_rhs = derive_dq_model(derive_abc_model()).rhs
+    return StateModel(variant, system, derived_state_rhs(derived_original_rhs, system))
+
+
+def save_model(model: StateModel, path: str | Path) -> None:
+    """Write a model to JSON."""
+    Path(path).write_text(json.dumps(model.to_dict(), indent=1, sort_keys=True) + "\n")
+
+
+def load_model(path: str | Path) -> StateModel:
+    """Read a model written by :func:`save_model`."""
+    return StateModel.from_dict(json.loads(Path(path).read_text()))

@@ -1,0 +1,123 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: cutterdyn configuration
+description: >
+  The single source of truth for what a cutterdyn config may contain. Checks that a
+  schema cannot express (a range's lower bound below its upper bound, L > H, names
+  that must refer to a defined scenario) are made in cutterdyn.config.
+type: object
+additionalProperties: false
+required: [run, scenarios]
+
+$defs:
+  positive:
+    type: number
+    exclusiveMinimum: 0
+  number:
+    type: number
+  range:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 2
+  parameters:
+    type: object
+    additionalProperties: false
+    properties:
+      R: {$ref: "#/$defs/positive", description: "stator phase resistance [ohm]"}
+      L: {$ref: "#/$defs/positive", description: "phase self-inductance [H]"}
+      H: {$ref: "#/$defs/number", description: "phase mutual inductance [H]"}
+      K: {$ref: "#/$defs/positive", description: "shaft torsional stiffness [N m/rad]"}
+      J1: {$ref: "#/$defs/positive", description: "rotor moment of inertia [kg m^2]"}
+      J2: {$ref: "#/$defs/positive", description: "driven-side moment of inertia [kg m^2]"}
+      psi_f: {$ref: "#/$defs/positive", description: "permanent-magnet flux linkage [Wb]"}
+      C: {$ref: "#/$defs/number", description: "shaft viscous damping [N m s/rad]"}
+      kappa: {$ref: "#/$defs/number", description: "constant friction torque [N m]"}
+      gamma: {$ref: "#/$defs/number", description: "linear friction coefficient [N m s/rad]"}
+      chi: {$ref: "#/$defs/number", description: "quadratic friction coefficient [N m s^2/rad^2]"}
+      T_L: {$ref: "#/$defs/number", description: "load torque on theta2 [N m]"}
+      u_d: {$ref: "#/$defs/number", description: "d-axis voltage [V]"}
+      u_q: {$ref: "#/$defs/number", description: "q-axis voltage [V]"}
+      Kc: {$ref: "#/$defs/number", description: "linear speed-feedback gain [V s/rad]"}
+      Kn: {$ref: "#/$defs/number", description: "cubic speed-feedback gain [V s^3/rad^3]"}
+  provenance_entry:
+    type: object
+    additionalProperties: false
+    required: [origin]
+    properties:
+      origin: {enum: [paper, choice, fit]}
+      note: {type: string}
+
+properties:
+  title:
+    type: string
+  run:
+    type: object
+    additionalProperties: false
+    required: [scenarios, variants]
+    properties:
+      scenarios:
+        type: array
+        minItems: 1
+        items: {type: string}
+        description: scenarios every stage is run for
+      variants:
+        type: array
+        minItems: 1
+        items: {enum: [derived, printed]}
+        description: model variants every stage is run for
+      claims_scenario:
+        type: string
+        description: the scenario whose results the claims table judges (default, the first of run.scenarios)
+  scenarios:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        title: {type: string}
+        description: {type: string}
+        base:
+          type: string
+          description: another scenario whose parameters this one starts from
+        parameters: {$ref: "#/$defs/parameters"}
+        provenance:
+          type: object
+          additionalProperties: false
+          properties:
+            R: {$ref: "#/$defs/provenance_entry"}
+            L: {$ref: "#/$defs/provenance_entry"}
+            H: {$ref: "#/$defs/provenance_entry"}
+            K: {$ref: "#/$defs/provenance_entry"}
+            J1: {$ref: "#/$defs/provenance_entry"}
+            J2: {$ref: "#/$defs/provenance_entry"}
+            psi_f: {$ref: "#/$defs/provenance_entry"}
+            C: {$ref: "#/$defs/provenance_entry"}
+            kappa: {$ref: "#/$defs/provenance_entry"}
+            gamma: {$ref: "#/$defs/provenance_entry"}
+            chi: {$ref: "#/$defs/provenance_entry"}
+            T_L: {$ref: "#/$defs/provenance_entry"}
+            u_d: {$ref: "#/$defs/provenance_entry"}
+            u_q: {$ref: "#/$defs/provenance_entry"}
+            Kc: {$ref: "#/$defs/provenance_entry"}
+            Kn: {$ref: "#/$defs/provenance_entry"}
+      # A scenario that starts from no other must give every parameter.
+      if:
+        not: {required: [base]}
+      then:
+        required: [parameters]
+        properties:
+          parameters:
+            required: [R, L, H, K, J1, J2, psi_f, C, kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn]
+  stability:
+    type: object
+    additionalProperties: false
+    properties:
+      R_range:
+        $ref: "#/$defs/range"
+        description: resistance range [ohm] searched for losses of stability
+      Kc:
+        type: array
+        items: {type: number}
+        description: linear feedback gains at which the Hopf point is located

@@ -1,0 +1,80 @@
+"""The symbols shared by the derivation, the paper transcription and the models.
+
+Parameter names are the paper's and are the same in the config, on the command line
+and in every result file. Defining each symbol once keeps the derived and the printed
+equations comparable term by term.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+__all__ = [
+    "PARAMETER_NAMES",
+    "PARAMETERS",
+    "STATE_NAMES",
+    "t",
+    "param",
+    "state",
+    "abc_functions",
+    "SQRT6_2",
+]
+
+#: Parameter names, in the order used in result files.
+PARAMETER_NAMES: tuple[str, ...] = (
+    "R", "L", "H", "K", "J1", "J2", "psi_f", "C",
+    "kappa", "gamma", "chi", "T_L", "u_d", "u_q", "Kc", "Kn",
+)
+
+#: State names of each system: the original five-state model of eq (17) and the
+#: four-state controlled model of eq (27) (I_d = 0 by vector control).
+STATE_NAMES: dict[str, tuple[str, ...]] = {
+    "original": ("I_d", "I_q", "alpha", "omega1", "omega2"),
+    "controlled": ("I_q", "alpha", "omega1", "omega2"),
+}
+
+t = sp.Symbol("t", real=True)
+
+# Physical parameters are real; positivity is a property of a scenario, not of the
+# symbol, so that sign errors in printed equations are not simplified away.
+PARAMETERS: dict[str, sp.Symbol] = {name: sp.Symbol(name, real=True) for name in PARAMETER_NAMES}
+
+_STATES: dict[str, sp.Symbol] = {
+    name: sp.Symbol(name, real=True) for name in STATE_NAMES["original"]
+}
+
+#: sqrt(6)/2, the flux factor of the power-invariant transform.
+SQRT6_2 = sp.sqrt(6) / 2
+
+
+def param(name: str) -> sp.Symbol:
+    """Return the sympy symbol of a named parameter.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`PARAMETER_NAMES`.
+
+    Returns
+    -------
+    sympy.Symbol
+    """
+    return PARAMETERS[name]
+
+
+def state(name: str) -> sp.Symbol:
+    """Return the sympy symbol of a named dq state (``I_d``, ``I_q``, ``alpha``, ...)."""
+    return _STATES[name]
+
+
+def abc_functions() -> dict[str, sp.Function]:
+    """Return the time functions of the three-phase model.
+
+    Returns
+    -------
+    dict
+        ``e_a, e_b, e_c`` (charges), ``theta1, theta2`` (angles) and ``u_a, u_b, u_c``
+        (phase voltages), each a function of :data:`t`.
+    """
+    names = ("e_a", "e_b", "e_c", "theta1", "theta2", "u_a", "u_b", "u_c")
+    return {name: sp.Function(name, real=True)(t) for name in names}

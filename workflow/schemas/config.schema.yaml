@@ -1,0 +1,1 @@
+../../src/cutterdyn/schemas/config.schema.yaml
