@@ -18,7 +18,7 @@ import numpy as np
 import sympy as sp
 
 from . import paper
-from .derivation.pmsm import AbcModel, current_functions
+from .derivation.pmsm import AbcModel
 from .model import StateModel
 from .symbols import abc_functions, t
 
@@ -30,6 +30,7 @@ __all__ = [
     "charpoly_coefficients",
     "audit_printed_equations",
     "write_audit_csv",
+    "read_audit_csv",
 ]
 
 
@@ -186,7 +187,6 @@ def audit_printed_equations(abc: AbcModel, models: dict[tuple[str, str], StateMo
     rng = np.random.default_rng(seed)
     f = abc_functions()
     th1, th2 = f["theta1"], f["theta2"]
-    currents = current_functions()
     derived_eqs = abc.equations  # Lagrange–Maxwell, in order e_a, e_b, e_c, theta1, theta2
     voltage_targets = (f["u_a"], f["u_b"], f["u_c"])
     mech_targets = (th1.diff(t, 2), th2.diff(t, 2))
@@ -220,7 +220,6 @@ def audit_printed_equations(abc: AbcModel, models: dict[tuple[str, str], StateMo
         for n, (pp, pr) in enumerate(zip(p_printed, p_ref), start=1):
             rows.append(compare(f"({eq_poly}) p{n}", pp, pr,
                                 f"sympy's charpoly of the printed ({eq_jac})", rng))
-    del currents
     return rows
 
 
@@ -231,3 +230,9 @@ def write_audit_csv(rows: Sequence[AuditRow], path: str | Path) -> None:
         w.writerow(["equation", "status", "difference", "note"])
         for r in rows:
             w.writerow([r.equation, r.status, r.difference, r.note])
+
+
+def read_audit_csv(path: str | Path) -> list[AuditRow]:
+    """Read rows written by :func:`write_audit_csv`."""
+    with open(path, newline="") as fh:
+        return [AuditRow(r["equation"], r["status"], r["difference"], r["note"]) for r in csv.DictReader(fh)]

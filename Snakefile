@@ -1,0 +1,20 @@
+# cutterdyn: regenerate the whole analysis with `snakemake --cores 2`.
+# Runs from any directory: snakemake -s PATH/TO/Snakefile -d WORKDIR --configfile MY.yaml
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: f"{workflow.basedir}/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/derivation.smk"
+include: "workflow/rules/claims.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        "results/derivation/audit.csv",
+        "results/claims.csv",

@@ -1,0 +1,162 @@
+# The paper's claims: the only place where the paper's reported numbers live.
+# Each claim is judged against a value computed by one pipeline stage.
+#
+# kind:
+#   equation  printed equation(s) judged by the derivation audit; reproduced when every
+#             audit row whose label starts with `audit` agrees
+#   number    |computed - paper_value| <= tolerance (abs), or <= rel * |paper_value|
+#   category  computed outcome is paper_value, or one of `accept`
+#   boolean   computed truth value equals paper_value
+# Default tolerance for a number: half a unit in its last printed digit, i.e. the
+# computed value rounds to the printed one.
+#
+# stage: derivation | stability | nonlinear | simulation | continuation
+
+claims:
+  # --- Section 2: the model -------------------------------------------------------
+  - {id: eq09, source: "eq (9)", kind: equation, audit: "(9)", stage: derivation,
+     quantity: "phase-a voltage equation follows from the Lagrange–Maxwell equations (7)"}
+  - {id: eq10, source: "eq (10)", kind: equation, audit: "(10)", stage: derivation,
+     quantity: "phase-b voltage equation follows from the Lagrange–Maxwell equations (7)"}
+  - {id: eq11, source: "eq (11)", kind: equation, audit: "(11)", stage: derivation,
+     quantity: "phase-c voltage equation follows from the Lagrange–Maxwell equations (7)"}
+  - {id: eq12, source: "eq (12)", kind: equation, audit: "(12)", stage: derivation,
+     quantity: "rotor motion equation follows from the Lagrange–Maxwell equations (7)"}
+  - {id: eq13, source: "eq (13)", kind: equation, audit: "(13)", stage: derivation,
+     quantity: "driven-side motion equation follows from the Lagrange–Maxwell equations (7)"}
+  - {id: eq15, source: "eq (15)", kind: equation, audit: "(15)", stage: derivation,
+     quantity: "three-phase system (15) follows from the Lagrange–Maxwell equations (7)"}
+  - {id: eq17, source: "eq (17)", kind: equation, audit: "(17)", stage: derivation,
+     quantity: "dq model (17) follows from (15) under the transform (16)"}
+  - {id: eq18, source: "eq (18)", kind: equation, audit: "(18)", stage: derivation,
+     quantity: "Jacobian (18) is the linearization of the printed (17) at the origin"}
+  - {id: eq20, source: "eq (20)", kind: equation, audit: "(20)", stage: derivation,
+     quantity: "coefficients (20) are the characteristic polynomial of the printed (18)"}
+  - {id: eq27, source: "eq (27)", kind: equation, audit: "(27)", stage: derivation,
+     quantity: "controlled model (27) follows from the dq model with I_d = 0 and u_q of (26)"}
+  - {id: eq28, source: "eq (28)", kind: equation, audit: "(28)", stage: derivation,
+     quantity: "Jacobian (28) is the linearization of the printed (27) at the origin"}
+  - {id: eq30, source: "eq (30)", kind: equation, audit: "(30)", stage: derivation,
+     quantity: "coefficients (30) are the characteristic polynomial of the printed (28)"}
+
+  # --- Section 3: Hopf bifurcation of the original system ---------------------------
+  - {id: R0, source: "sec. 3, after eq (25)", kind: number, paper_value: 0.09, stage: stability,
+     quantity: "Hopf point R0 of the original system [ohm]"}
+  - {id: hopf22_p_positive, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "p_i(R0) > 0, i = 1..5"}
+  - {id: hopf22_delta_positive, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "Hurwitz determinants Delta_1..Delta_3 (R0) > 0"}
+  - {id: hopf22_delta4_zero, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "Delta_4(R0) = 0 at a pair of purely imaginary eigenvalues"}
+  - {id: hopf22_transversal, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "dDelta_4/dR at R0 is nonzero"}
+  - {id: psi_R0, source: "sec. 3, eq (24)", kind: number, paper_value: -0.8962, stage: nonlinear,
+     quantity: "Psi of eq (24) at R0"}
+  - {id: criticality_R0, source: "sec. 3, after eq (25)", kind: category, paper_value: subcritical,
+     stage: nonlinear, quantity: "type of the Hopf bifurcation at R0 (Psi < 0)"}
+  - {id: fig3, source: "Fig. 3", kind: category, paper_value: decays, stage: simulation,
+     quantity: "original system, R = 0.1, x0 = 0.1: motion is stable"}
+  - {id: fig4, source: "Fig. 4", kind: category, paper_value: decays, stage: simulation,
+     quantity: "original system, R = 0.094, x0 = 0.1: motion is stable"}
+  - {id: fig5, source: "Fig. 5", kind: category, paper_value: limit_cycle, accept: [limit_cycle, diverges],
+     stage: simulation, quantity: "original system, R = 0.094, x0 = 0.7: unstable, large-amplitude oscillation"}
+  - {id: fig6, source: "Fig. 6", kind: category, paper_value: diverges, stage: simulation,
+     quantity: "original system, R = 0.085, x0 = 0.1: diverges"}
+  - {id: below_R0_diverges, source: "sec. 3, after Fig. 5", kind: boolean, paper_value: true, stage: simulation,
+     quantity: "for R < R0 the motion diverges from any initial condition"}
+
+  # --- Section 4: controlled system -------------------------------------------------
+  - {id: equilibrium_unchanged, source: "sec. 4, after eq (27)", kind: boolean, paper_value: true,
+     stage: stability, quantity: "the equilibrium is unchanged by the controller (26)"}
+  - {id: R0_Kc0.5, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.079, stage: stability,
+     quantity: "Hopf point R0* for Kc = 0.5 [ohm]"}
+  - {id: R0_Kc1, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.0679, stage: stability,
+     quantity: "Hopf point R0* for Kc = 1 [ohm]"}
+  - {id: R0_Kc1.5, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.0565, stage: stability,
+     quantity: "Hopf point R0* for Kc = 1.5 [ohm]"}
+  - {id: stable_interval_grows, source: "sec. 4, after eq (32)", kind: boolean, paper_value: true,
+     stage: stability, quantity: "R0*(Kc) decreases as Kc grows (larger stable interval)"}
+  - {id: hopf32_p_positive, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "p'_i(R0*) > 0, i = 1..4, at Kc = 1.5"}
+  - {id: hopf32_delta_positive, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "Delta'_1, Delta'_2 (R0*) > 0 at Kc = 1.5"}
+  - {id: hopf32_delta_zero, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "the critical Hurwitz determinant Delta'_3 (printed Delta'_4) vanishes at R0*, Kc = 1.5"}
+  - {id: hopf32_transversal, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+     quantity: "the derivative of the critical Hurwitz determinant at R0* is nonzero, Kc = 1.5"}
+  - {id: eig_Kc1.5_re12, source: "sec. 4, before eq (33)", kind: number, paper_value: 0.0, tolerance: {abs: 5.0e-5},
+     stage: stability, quantity: "Re lambda_1,2 at R0* = 0.0565, Kc = 1.5"}
+  - {id: eig_Kc1.5_omega0, source: "sec. 4, before eq (33)", kind: number, paper_value: 6.1268, stage: stability,
+     quantity: "Im lambda_1 = omega0 at R0* = 0.0565, Kc = 1.5 [rad/s]"}
+  - {id: eig_Kc1.5_lambda3, source: "sec. 4, before eq (33)", kind: number, paper_value: -26.4589, stage: stability,
+     quantity: "lambda_3 at R0* = 0.0565, Kc = 1.5 [1/s]"}
+  - {id: eig_Kc1.5_lambda4, source: "sec. 4, before eq (33)", kind: number, paper_value: -0.0056, stage: stability,
+     quantity: "lambda_4 at R0* = 0.0565, Kc = 1.5 [1/s]"}
+  - {id: criticality_Kc1.5_Kn0, source: "sec. 4, before eq (33)", kind: category, paper_value: subcritical,
+     stage: nonlinear, quantity: "type of the Hopf bifurcation at R0*, Kc = 1.5, Kn = 0"}
+  - {id: eq35_h1_cubic, source: "eq (35)", kind: number, paper_value: 0.0151, stage: nonlinear,
+     quantity: "h_1: coefficient of k_n (cubic form)^3"}
+  - {id: eq35_h2_cubic, source: "eq (35)", kind: number, paper_value: 0.0183, stage: nonlinear,
+     quantity: "h_2: coefficient of k_n (cubic form)^3"}
+  - {id: eq35_h3_cubic, source: "eq (35)", kind: number, paper_value: 0.9587, stage: nonlinear,
+     quantity: "h_3: coefficient of k_n (cubic form)^3"}
+  - {id: eq35_h4_cubic, source: "eq (35)", kind: number, paper_value: 0.0262, stage: nonlinear,
+     quantity: "h_4: coefficient of k_n (cubic form)^3"}
+  - {id: eq35_h1_friction, source: "eq (35)", kind: number, paper_value: 26.8519, stage: nonlinear,
+     quantity: "h_1: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
+  - {id: eq35_h2_friction, source: "eq (35)", kind: number, paper_value: 6.6261, stage: nonlinear,
+     quantity: "h_2: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
+  - {id: eq35_h3_friction, source: "eq (35)", kind: number, paper_value: 1.15396, stage: nonlinear,
+     quantity: "h_3: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
+  - {id: eq35_h4_friction, source: "eq (35)", kind: number, paper_value: -28.3907, stage: nonlinear,
+     quantity: "h_4: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
+  - {id: eq35_cubic_y1, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
+     quantity: "cubic form (x4 = omega1 row of T): y1 coefficient"}
+  - {id: eq35_cubic_y2, source: "eq (35)", kind: number, paper_value: -0.0043, stage: nonlinear,
+     quantity: "cubic form (x4 = omega1 row of T): y2 coefficient"}
+  - {id: eq35_cubic_y3, source: "eq (35)", kind: number, paper_value: 0.0009, stage: nonlinear,
+     quantity: "cubic form (x4 = omega1 row of T): y3 coefficient"}
+  - {id: eq35_cubic_y4, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
+     quantity: "cubic form (x4 = omega1 row of T): y4 coefficient"}
+  - {id: eq35_quad_y1, source: "eq (35)", kind: number, paper_value: 0.0155, stage: nonlinear,
+     quantity: "quadratic form (x5 = omega2 row of T): y1 coefficient"}
+  - {id: eq35_quad_y2, source: "eq (35)", kind: number, paper_value: 0.0114, stage: nonlinear,
+     quantity: "quadratic form (x5 = omega2 row of T): y2 coefficient"}
+  - {id: eq35_quad_y3, source: "eq (35)", kind: number, paper_value: 0.0, tolerance: {abs: 5.0e-5}, stage: nonlinear,
+     quantity: "quadratic form (x5 = omega2 row of T): y3 coefficient (absent in print)"}
+  - {id: eq35_quad_y4, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
+     quantity: "quadratic form (x5 = omega2 row of T): y4 coefficient"}
+  - {id: delta_r, source: "eqs (59), (60)", kind: number, paper_value: -3.3722, stage: nonlinear,
+     quantity: "delta_r, linear growth rate d(Re lambda)/d eta in the normal form"}
+  - {id: delta_theta, source: "eqs (59), (60)", kind: number, paper_value: 4.0868, stage: nonlinear,
+     quantity: "delta_theta, frequency shift d(Im lambda)/d eta in the normal form"}
+  - {id: nf_omega, source: "eq (59)", kind: number, paper_value: 6.1268, stage: nonlinear,
+     quantity: "frequency omega_c in the normal form [rad/s]"}
+  - {id: nf_a_Kn, source: "eq (59)", kind: number, paper_value: -0.3277, stage: nonlinear,
+     quantity: "cubic coefficient a = a_Kn*Kn + a_0: slope a_Kn"}
+  - {id: nf_a_0, source: "eq (59)", kind: number, paper_value: 0.0029, stage: nonlinear,
+     quantity: "cubic coefficient a = a_Kn*Kn + a_0: constant a_0"}
+  - {id: nf_b_Kn, source: "eq (59)", kind: number, paper_value: 0.2001, stage: nonlinear,
+     quantity: "frequency coefficient b = b_Kn*Kn + b_0: slope b_Kn"}
+  - {id: nf_b_0, source: "eq (59)", kind: number, paper_value: 0.00059, stage: nonlinear,
+     quantity: "frequency coefficient b = b_Kn*Kn + b_0: constant b_0"}
+  - {id: kn_threshold, source: "eqs (61), (62)", kind: number, paper_value: 0.0088, stage: nonlinear,
+     quantity: "Kn above which the Hopf bifurcation at R0*, Kc = 1.5, is supercritical"}
+  - {id: amplitude_formula, source: "eq (63)", kind: boolean, paper_value: true, stage: nonlinear,
+     quantity: "limit-cycle amplitude r = sqrt(-delta_r eta / a) as in eq (63)"}
+  - {id: amplitude_decreases_with_Kn, source: "sec. 4, Figs. 11-12; conclusion (3)", kind: boolean,
+     paper_value: true, stage: nonlinear, quantity: "the limit-cycle amplitude decreases as Kn grows"}
+  - {id: fig7, source: "Fig. 7", kind: category, paper_value: decays, stage: simulation,
+     quantity: "controlled, R = 0.085, Kc = 1.5, Kn = 0, x0 = 0.1: motion is stable"}
+  - {id: fig8, source: "Fig. 8", kind: category, paper_value: decays, stage: simulation,
+     quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0, x0 = 0.1: motion is stable"}
+  - {id: fig9, source: "Fig. 9", kind: category, paper_value: limit_cycle, accept: [limit_cycle, diverges],
+     stage: simulation, quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0, x0 = 0.7: unstable oscillation"}
+  - {id: fig10, source: "Fig. 10", kind: category, paper_value: decays, stage: simulation,
+     quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0.5, x0 = 0.7: motion is stable"}
+  - {id: fig11, source: "Fig. 11", kind: category, paper_value: limit_cycle, stage: simulation,
+     quantity: "controlled, R = 0.05, Kc = 1.5, Kn = 0.5, x0 = 0.1: stable limit cycle"}
+  - {id: fig12, source: "Fig. 12", kind: category, paper_value: limit_cycle, stage: simulation,
+     quantity: "controlled, R = 0.05, Kc = 1.5, Kn = 10, x0 = 0.1: stable limit cycle"}
+  - {id: fig11_12_order, source: "Figs. 11-12", kind: boolean, paper_value: true, stage: simulation,
+     quantity: "limit-cycle amplitude at Kn = 10 (Fig. 12) is smaller than at Kn = 0.5 (Fig. 11)"}

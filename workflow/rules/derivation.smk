@@ -1,0 +1,21 @@
+rule derive:
+    """Lagrange–Maxwell derivation, Park transform, state models and the audit."""
+    input:
+        code=package_sources(
+            "symbols.py", "derivation", "paper.py", "audit.py", "model.py"
+        ),
+    output:
+        steps="results/derivation/steps.json",
+        tex="results/derivation/derivation.tex",
+        audit="results/derivation/audit.csv",
+        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+    params:
+        model_pattern=lambda wildcards: MODEL_PATTERN,
+    log:
+        "logs/derive.log",
+    benchmark:
+        "results/benchmarks/derive.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/derive.py"
