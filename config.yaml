@@ -6,8 +6,8 @@ run:
   # Every stage runs for each of these scenarios and model variants.
   scenarios: [stated]
   variants: [derived, printed]
-  # The claims table judges this scenario's results (default: the first above).
-  claims_scenario: stated
+  # The claims table judges the first scenario's results unless claims_scenario
+  # (one of the scenarios above) says otherwise.
 
 scenarios:
   stated:

@@ -174,8 +174,9 @@ def validate_config(config: Mapping) -> dict:
         if name not in scenarios:
             raise ConfigError(f"run.scenarios[{i}]", name, _unknown_scenario(name, scenarios))
     cs = config["run"].get("claims_scenario")
-    if cs is not None and cs not in scenarios:
-        raise ConfigError("run.claims_scenario", cs, _unknown_scenario(cs, scenarios))
+    if cs is not None and cs not in config["run"]["scenarios"]:
+        raise ConfigError("run.claims_scenario", cs, "must be one of run.scenarios ("
+                          + ", ".join(config["run"]["scenarios"]) + ")")
     for name in scenarios:
         resolve_scenario(config, name)  # inheritance cycles and L > H
     r_range = config.get("stability", {}).get("R_range")

@@ -16,7 +16,8 @@ from ..symbols import abc_functions, param, t
 from .lagrange_maxwell import CoordinateEquation, apply_lagrange_maxwell
 from .steps import DerivationStep
 
-__all__ = ["Energies", "AbcModel", "build_energies", "derive_abc_model", "PHASE_SHIFTS"]
+__all__ = ["Energies", "AbcModel", "build_energies", "derive_abc_model", "abc_state_equations",
+           "current_functions", "charge_to_current", "PHASE_SHIFTS"]
 
 #: Angular offsets of the phases a, b, c.
 PHASE_SHIFTS = (sp.Integer(0), -2 * sp.pi / 3, 2 * sp.pi / 3)
@@ -159,3 +160,31 @@ def derive_abc_model() -> AbcModel:
         steps.append(DerivationStep(f"lm.{label}.equation",
                                     f"Lagrange–Maxwell equation (7) for q = {label}", eq))
     return AbcModel(energies=en, lagrange_maxwell=lm, equations=equations, steps=steps)
+
+
+def abc_state_equations(abc: AbcModel) -> tuple[list[sp.Symbol], sp.Matrix]:
+    """Solve the three-phase model for its highest derivatives: first-order form.
+
+    Returns
+    -------
+    states : list of sympy.Symbol
+        ``i_a, i_b, i_c, theta1, theta2, omega1, omega2``.
+    rhs : sympy.Matrix
+        Their time derivatives; the phase voltages ``u_a, u_b, u_c`` remain as
+        the time functions of :func:`cutterdyn.symbols.abc_functions`.
+    """
+    f = abc_functions()
+    th1, th2 = f["theta1"], f["theta2"]
+    currents = current_functions()
+    highest = [i.diff(t) for i in currents] + [th1.diff(t, 2), th2.diff(t, 2)]
+    sol = sp.solve(abc.equations, highest, dict=True)
+    if len(sol) != 1:
+        raise RuntimeError("the three-phase model is not uniquely solvable for its highest derivatives")
+    names = ("i_a", "i_b", "i_c", "theta1", "theta2", "omega1", "omega2")
+    syms = [sp.Symbol(n, real=True) for n in names]
+    to_sym = {th1.diff(t): syms[5], th2.diff(t): syms[6]}
+    to_sym.update(dict(zip(currents, syms[:3])))
+    to_sym.update({th1: syms[3], th2: syms[4]})
+    rhs = [sol[0][h].subs(to_sym) for h in highest]
+    rhs = sp.Matrix([rhs[0], rhs[1], rhs[2], syms[5], syms[6], rhs[3], rhs[4]])
+    return syms, rhs

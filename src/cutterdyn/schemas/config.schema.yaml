@@ -67,7 +67,7 @@ properties:
         description: model variants every stage is run for
       claims_scenario:
         type: string
-        description: the scenario whose results the claims table judges (default, the first of run.scenarios)
+        description: the scenario (one of run.scenarios) whose results the claims table judges; default, the first
   scenarios:
     type: object
     minProperties: 1

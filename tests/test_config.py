@@ -1,0 +1,140 @@
+"""Config validation: every bad input gets one line naming the key and the value."""
+
+import copy
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from cutterdyn.config import (ConfigError, apply_overrides, load_config, parse_assignment,
+                              resolve_scenario, validate_config)
+from cutterdyn.symbols import PARAMETER_NAMES
+
+ROOT = Path(__file__).resolve().parents[1]
+BASE = yaml.safe_load((ROOT / "config.yaml").read_text())
+
+
+def _param(cfg, name, value):
+    cfg["scenarios"]["stated"]["parameters"][name] = value
+
+
+BAD_CASES = {
+    "negative_resistance": (lambda c: _param(c, "R", -0.1), "scenarios.stated.parameters.R", "-0.1"),
+    "zero_resistance": (lambda c: _param(c, "R", 0), "scenarios.stated.parameters.R", "0"),
+    "zero_inductance": (lambda c: _param(c, "L", 0.0), "scenarios.stated.parameters.L", "0.0"),
+    "negative_inertia": (lambda c: _param(c, "J2", -100), "scenarios.stated.parameters.J2", "-100"),
+    "string_for_number": (lambda c: _param(c, "K", "stiff"), "scenarios.stated.parameters.K", "'stiff'"),
+    "missing_parameter": (lambda c: c["scenarios"]["stated"]["parameters"].pop("psi_f"),
+                          "scenarios.stated.parameters.psi_f", "missing"),
+    "missing_parameter_new_scenario": (
+        lambda c: (c["scenarios"].__setitem__("mine", {"parameters": {
+            k: v for k, v in c["scenarios"]["stated"]["parameters"].items() if k != "J1"}}),
+                   c["run"].__setitem__("scenarios", ["mine"])),
+        "scenarios.mine.parameters.J1", "missing"),
+    "unknown_key": (lambda c: _param(c, "Rs", 0.1), "scenarios.stated.parameters.Rs", "unknown key"),
+    "unknown_top_key": (lambda c: c.__setitem__("stabilty", {}), "stabilty", "did you mean 'stability'"),
+    "unknown_scenario": (lambda c: c["run"].__setitem__("scenarios", ["stat"]), "run.scenarios[0]", "'stat'"),
+    "unknown_base": (lambda c: c["scenarios"].__setitem__("x", {"base": "nope"}), "scenarios.x.base", "'nope'"),
+    "range_reversed": (lambda c: c["stability"].__setitem__("R_range", [0.2, 0.1]), "stability.R_range",
+                       "[0.2, 0.1]"),
+    "inductance_order": (lambda c: _param(c, "H", 0.01), "scenarios.stated.parameters.H", "0.01"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_CASES))
+def test_bad_config_names_key_and_value(case):
+    mutate, key, shown = BAD_CASES[case]
+    cfg = copy.deepcopy(BASE)
+    mutate(cfg)
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg)
+    msg = str(err.value)
+    assert "\n" not in msg
+    assert msg.startswith(f"config error: {key}")
+    assert shown in msg
+
+
+def test_yaml_float_without_exponent_sign_is_explained(tmp_path):
+    text = (ROOT / "config.yaml").read_text().replace("K: 4.0e+5", "K: 4.0e5")
+    (tmp_path / "c.yaml").write_text(text)
+    with pytest.raises(ConfigError, match=r"parameters\.K = '4.0e5'.*write 4.0e\+5"):
+        load_config(tmp_path / "c.yaml")
+
+
+def test_stated_scenario_resolves_every_parameter_with_origin():
+    sc = resolve_scenario(load_config(ROOT / "config.yaml"), "stated")
+    assert set(sc.parameters) == set(PARAMETER_NAMES)
+    assert {p["origin"] for p in sc.provenance.values()} <= {"paper", "choice"}
+    for name in ("L", "H", "K", "J1", "J2", "psi_f"):
+        assert sc.provenance[name]["origin"] == "paper"
+    for name in ("C", "kappa", "gamma", "chi", "T_L"):
+        assert sc.provenance[name]["origin"] == "choice"
+        assert sc.provenance[name]["note"]
+
+
+def test_scenario_inherits_from_base():
+    cfg = copy.deepcopy(BASE)
+    cfg["scenarios"]["mine"] = {"base": "stated", "parameters": {"C": 20.0}}
+    sc = resolve_scenario(validate_config(cfg), "mine")
+    assert sc.parameters["C"] == 20.0
+    assert sc.parameters["K"] == BASE["scenarios"]["stated"]["parameters"]["K"]
+    assert sc.provenance["C"]["origin"] == "user"
+
+
+def test_inheritance_cycle_is_an_error():
+    cfg = copy.deepcopy(BASE)
+    cfg["scenarios"]["a"] = {"base": "b"}
+    cfg["scenarios"]["b"] = {"base": "a"}
+    with pytest.raises(ConfigError, match="inheritance cycle"):
+        validate_config(cfg)
+
+
+def test_claims_scenario_must_be_run():
+    cfg = copy.deepcopy(BASE)
+    cfg["scenarios"]["other"] = {"base": "stated"}
+    cfg["run"]["claims_scenario"] = "other"
+    with pytest.raises(ConfigError, match="run.claims_scenario = 'other'"):
+        validate_config(cfg)
+
+
+def test_overrides_pass_through_the_schema():
+    cfg = apply_overrides(BASE, "stated", dict([parse_assignment("K=3.5e5"), parse_assignment("C = 20")]))
+    sc = resolve_scenario(cfg, "stated")
+    assert (sc.parameters["K"], sc.parameters["C"]) == (3.5e5, 20.0)
+    with pytest.raises(ConfigError, match=r"parameters\.R = -1.0: must be > 0"):
+        apply_overrides(BASE, "stated", dict([parse_assignment("R=-1")]))
+    with pytest.raises(ConfigError, match="--set Rr: unknown parameter .did you mean 'R'"):
+        parse_assignment("Rr=1")
+    with pytest.raises(ConfigError, match="--set K = 'abc': must be a number"):
+        parse_assignment("K=abc")
+
+
+def test_missing_and_malformed_files(tmp_path):
+    with pytest.raises(ConfigError, match="config file = .*nope.yaml"):
+        load_config(tmp_path / "nope.yaml")
+    (tmp_path / "bad.yaml").write_text("run: [\n")
+    with pytest.raises(ConfigError, match="is not valid YAML"):
+        load_config(tmp_path / "bad.yaml")
+
+
+@pytest.mark.parametrize("case", ["negative_resistance", "string_for_number", "missing_parameter_new_scenario",
+                                  "unknown_key", "unknown_scenario", "range_reversed"])
+def test_workflow_reports_bad_config_in_one_line(case, tmp_path):
+    mutate, key, shown = BAD_CASES[case]
+    cfg = copy.deepcopy(BASE)
+    mutate(cfg)
+    # Snakemake merges --configfile into the default config.yaml, so a key missing
+    # from an existing scenario is filled in from the default; a new scenario is not.
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump(cfg))
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path / "wd"),
+         "--configfile", str(tmp_path / "bad.yaml"), "-n", "--cores", "1"],
+        capture_output=True, text=True, timeout=120,
+    )
+    assert proc.returncode != 0
+    lines = [l for l in proc.stderr.splitlines() if l.startswith("config error:")]
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith(f"config error: {key}") and shown in lines[0]
+    assert "Traceback" not in proc.stderr + proc.stdout

@@ -1,0 +1,43 @@
+"""State models: construction, serialization, numerics."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from numpy.testing import assert_allclose
+
+from cutterdyn.model import build_state_model, load_model, save_model
+from cutterdyn.symbols import PARAMETER_NAMES, param, state
+
+
+@pytest.mark.parametrize("variant", ["derived", "printed"])
+@pytest.mark.parametrize("system", ["original", "controlled"])
+def test_model_json_roundtrip_is_exact(derivation, variant, system, tmp_path):
+    m = derivation.models[(variant, system)]
+    save_model(m, tmp_path / "m.json")
+    back = load_model(tmp_path / "m.json")
+    assert back.variant == variant and back.system == system
+    assert sp.simplify(back.rhs - m.rhs) == sp.zeros(len(m.states), 1)
+
+
+def test_controlled_model_is_the_original_under_vector_control(derivation):
+    orig = derivation.models[("derived", "original")]
+    ctrl = derivation.models[("derived", "controlled")]
+    w1 = state("omega1")
+    subs = {state("I_d"): 0, param("u_q"): param("Kc") * w1 + param("Kn") * w1**3}
+    for a, b in zip(ctrl.rhs, orig.rhs[1:]):
+        assert sp.expand(a - b.subs(subs)) == 0
+
+
+def test_lambdified_rhs_matches_sympy(derivation, stated_parameters):
+    m = derivation.models[("derived", "controlled")]
+    p = np.array([stated_parameters[n] for n in PARAMETER_NAMES])
+    x = np.array([0.3, -0.01, 0.5, 0.4])
+    exact = m.rhs.subs(dict(zip(m.states, x))).subs(dict(zip(m.parameters, p)))
+    assert_allclose(m.lambdify()(x, p), np.array(exact, dtype=float).ravel(), rtol=1e-12)
+
+
+def test_unknown_variant_or_system():
+    with pytest.raises(ValueError, match="variant must be one of"):
+        build_state_model("guessed", "original")
+    with pytest.raises(ValueError, match="system must be one of"):
+        build_state_model("printed", "open-loop")
