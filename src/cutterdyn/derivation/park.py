@@ -132,7 +132,10 @@ def derive_dq_model(abc: AbcModel) -> DqModel:
         expr = sp.expand(expr)
         if expr.has(th1):
             raise RuntimeError(f"rotor angle did not cancel from the dq model: {expr}")
-        return expr
+        # Readable form: one factored coefficient per state monomial and input.
+        gens = [I_d, I_q, alpha, w1, w2, u_d, u_q]
+        terms = sp.collect(expr, gens, evaluate=False)
+        return sp.Add(*[sp.factor(c) * m for m, c in terms.items()])
 
     rhs = sp.Matrix([
         reduce(sol[highest[0]]),
