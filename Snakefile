@@ -10,6 +10,8 @@ configfile: f"{workflow.basedir}/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
+include: "workflow/rules/calibration.smk"
+include: "workflow/rules/stability.smk"
 include: "workflow/rules/claims.smk"
 
 
@@ -18,3 +20,5 @@ rule all:
     input:
         "results/derivation/audit.csv",
         "results/claims.csv",
+        expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
+        expand("results/calibration/comparison.csv") if CALIBRATIONS else [],

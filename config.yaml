@@ -4,7 +4,7 @@ title: "Audit of Sheng et al., Hopf bifurcation and nonlinear feedback control o
 
 run:
   # Every stage runs for each of these scenarios and model variants.
-  scenarios: [stated]
+  scenarios: [stated, eig_unstated, eig_mechanical, eig_mechanical_derived, eig_transversality]
   variants: [derived, printed]
   # The claims table judges the first scenario's results unless claims_scenario
   # (one of the scenarios above) says otherwise.
@@ -54,3 +54,44 @@ scenarios:
 stability:
   R_range: [0.01, 0.2]
   Kc: [0.0, 0.5, 1.0, 1.5]
+  n_grid: 400
+  equilibrium_omega_range: [-500.0, 500.0]
+  map: {Kc_range: [0.0, 2.5], n_R: 120, n_Kc: 51}
+
+# Each calibration fits its `free` parameters to its `targets` (claim ids) and is usable
+# as a scenario by name. The first two compare choices of free parameters on the same
+# targets: the eigenvalues the paper reports at R0* = 0.0565, Kc = 1.5; every other
+# stability claim is held out.
+calibrations:
+  eig_unstated:
+    title: "C, gamma fitted to the eigenvalues at R0* (Kc = 1.5); printed model"
+    base: stated
+    variant: printed
+    free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0]}
+    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4]
+    starts: 8
+    seed: 1
+  eig_mechanical:
+    title: "C, gamma, K, J1, J2 fitted to the eigenvalues at R0* (Kc = 1.5); printed model"
+    base: stated
+    variant: printed
+    free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
+    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4]
+    starts: 8
+    seed: 1
+  eig_mechanical_derived:
+    title: "C, gamma, K, J1, J2 fitted to the eigenvalues at R0* (Kc = 1.5); derived model"
+    base: stated
+    variant: derived
+    free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
+    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4]
+    starts: 8
+    seed: 1
+  eig_transversality:
+    title: "C, gamma, K, J1, J2 fitted to the eigenvalues and delta_r, delta_theta at R0* (Kc = 1.5); printed model"
+    base: stated
+    variant: printed
+    free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
+    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4, delta_r, delta_theta]
+    starts: 4
+    seed: 1

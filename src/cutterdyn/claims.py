@@ -38,7 +38,7 @@ __all__ = [
 
 VERDICTS = ("reproduced", "not_reproduced", "not_checkable")
 CLAIMS_COLUMNS = ("claim", "source", "quantity", "paper_value", "computed_value", "tolerance",
-                  "verdict", "variant", "scenario", "stage", "note")
+                  "verdict", "variant", "scenario", "fitted", "stage", "note")
 
 _CLAIMS_PATH = Path(str(resources.files("cutterdyn") / "data" / "claims.yaml"))
 _SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "claims.schema.yaml"))
@@ -59,6 +59,10 @@ class Claim:
         Outcomes accepted for a ``category`` claim (paper_value among them).
     audit : str
         Audit-label prefix for ``equation`` claims.
+    measure : str
+        What a stage computes for the claim (see :mod:`cutterdyn.stability`).
+    at : dict
+        Where: system, gains, R, which eigenvalue. The paper's conditions, not results.
     """
 
     id: str
@@ -70,6 +74,8 @@ class Claim:
     tolerance: dict = field(default_factory=dict)
     accept: tuple[str, ...] = ()
     audit: str = ""
+    measure: str = ""
+    at: dict = field(default_factory=dict)
 
     def abs_tolerance(self) -> float:
         """The absolute tolerance of a number claim."""
@@ -110,6 +116,7 @@ class ClaimResult:
     note: str
     variant: str
     scenario: str
+    fitted: bool = False
 
     def row(self) -> dict[str, str]:
         """The row as column name -> text."""
@@ -117,7 +124,8 @@ class ClaimResult:
         return {
             "claim": c.id, "source": c.source, "quantity": c.quantity, "paper_value": c.paper_text(),
             "computed_value": self.computed, "tolerance": c.tolerance_text(), "verdict": self.verdict,
-            "variant": self.variant, "scenario": self.scenario, "stage": c.stage, "note": self.note,
+            "variant": self.variant, "scenario": self.scenario, "fitted": "true" if self.fitted else "false",
+            "stage": c.stage, "note": self.note,
         }
 
 
@@ -141,7 +149,7 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
             id=item["id"], source=item["source"], quantity=item["quantity"], kind=item["kind"],
             stage=item["stage"], paper_value=item.get("paper_value"),
             tolerance=dict(item.get("tolerance", {})), accept=tuple(item.get("accept", ())),
-            audit=item.get("audit", ""),
+            audit=item.get("audit", ""), measure=item.get("measure", ""), at=dict(item.get("at", {})),
         ))
     return claims
 
@@ -162,7 +170,8 @@ def judge_claim(claim: Claim, value: Mapping[str, Any] | None, audit_rows: Seque
     ----------
     claim : Claim
     value : mapping or None
-        ``{"value": ..., "note": ...}`` from a stage, or None if no stage computed it.
+        ``{"value": ..., "note": ...}`` from a stage, or None if no stage computed it;
+        ``{"absent": true, "note": ...}`` when the stage found the quantity does not exist.
     audit_rows : sequence of AuditRow
         Used by ``equation`` claims.
 
@@ -179,6 +188,9 @@ def judge_claim(claim: Claim, value: Mapping[str, Any] | None, audit_rows: Seque
         if not bad:
             return "agrees", "reproduced", rows[0].note
         return "differs", "not_reproduced", "; ".join(f"{r.equation}: {r.note}" for r in bad)
+    if value is not None and value.get("absent"):
+        # The stage computed that the quantity does not exist (e.g. no Hopf point).
+        return "none", "not_reproduced", value.get("note", "")
     if value is None or value.get("value") is None:
         reason = (value or {}).get("note") or f"not computed: the {claim.stage} stage has not produced this value"
         return "", "not_checkable", reason
@@ -198,20 +210,28 @@ def judge_claim(claim: Claim, value: Mapping[str, Any] | None, audit_rows: Seque
 
 
 def evaluate_claims(claims: Iterable[Claim], values: Mapping[str, Mapping[str, Mapping]],
-                    audit_rows: Sequence[AuditRow], variants: Sequence[str], scenario: str
-                    ) -> list[ClaimResult]:
+                    audit_rows: Sequence[AuditRow], variants: Sequence[str], scenario: str,
+                    fitted: Iterable[str] = ()) -> list[ClaimResult]:
     """Judge every claim for every variant.
 
     Parameters
     ----------
     values : mapping
         ``{variant: {claim_id: {"value": ..., "note": ...}}}``, merged from all stages.
+    fitted : iterable of str
+        Claims the scenario's parameters were fitted to: their verdicts are marked
+        ``fitted`` (a fitted number reproduced is no independent evidence).
     """
+    fitted = set(fitted)
     out = []
     for claim in claims:
         for variant in variants:
             computed, verdict, note = judge_claim(claim, values.get(variant, {}).get(claim.id), audit_rows)
-            out.append(ClaimResult(claim, computed, verdict, note, variant, scenario))
+            is_fit = claim.id in fitted
+            if is_fit:
+                note = f"fitted target of this scenario's calibration; {note}" if note else \
+                    "fitted target of this scenario's calibration"
+            out.append(ClaimResult(claim, computed, verdict, note, variant, scenario, is_fit))
     return out
 
 

@@ -29,6 +29,8 @@ __all__ = [
     "resolve_scenario",
     "apply_overrides",
     "parse_assignment",
+    "scenario_spec",
+    "apply_fit",
 ]
 
 SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "config.schema.yaml"))
@@ -170,19 +172,58 @@ def validate_config(config: Mapping) -> dict:
         base = sc.get("base")
         if base is not None and base not in scenarios:
             raise ConfigError(f"scenarios.{name}.base", base, _unknown_scenario(base, scenarios))
+    calibrations = config.get("calibrations", {})
+    known = {**scenarios, **calibrations}
+    for name in calibrations:
+        if name in scenarios:
+            raise ConfigError(f"calibrations.{name}", _MISSING, "a scenario has the same name")
+    _check_calibrations(config)
     for i, name in enumerate(config["run"]["scenarios"]):
-        if name not in scenarios:
-            raise ConfigError(f"run.scenarios[{i}]", name, _unknown_scenario(name, scenarios))
+        if name not in known:
+            raise ConfigError(f"run.scenarios[{i}]", name, _unknown_scenario(name, known))
     cs = config["run"].get("claims_scenario")
     if cs is not None and cs not in config["run"]["scenarios"]:
         raise ConfigError("run.claims_scenario", cs, "must be one of run.scenarios ("
                           + ", ".join(config["run"]["scenarios"]) + ")")
     for name in scenarios:
         resolve_scenario(config, name)  # inheritance cycles and L > H
-    r_range = config.get("stability", {}).get("R_range")
-    if r_range is not None:
-        _check_range("stability.R_range", r_range, positive=True)
+    stab = config.get("stability", {})
+    if "R_range" in stab:
+        _check_range("stability.R_range", stab["R_range"], positive=True)
+    if "equilibrium_omega_range" in stab:
+        _check_range("stability.equilibrium_omega_range", stab["equilibrium_omega_range"])
+    if "Kc_range" in stab.get("map", {}):
+        _check_range("stability.map.Kc_range", stab["map"]["Kc_range"])
     return config
+
+
+def _check_calibrations(config: Mapping) -> None:
+    """Check what the schema cannot: base scenarios, bounds, and claim ids."""
+    calibrations = config.get("calibrations", {})
+    if not calibrations:
+        return
+    from .claims import load_claims  # claims are package data; loaded only when needed
+
+    claims = {c.id: c for c in load_claims()}
+    for name, cal in calibrations.items():
+        key = f"calibrations.{name}"
+        if cal["base"] not in config["scenarios"]:
+            raise ConfigError(f"{key}.base", cal["base"], _unknown_scenario(cal["base"], config["scenarios"]))
+        for pname, bounds in cal["free"].items():
+            _check_range(f"{key}.free.{pname}", bounds)
+        for field in ("targets", "held_out"):
+            for i, cid in enumerate(cal.get(field, [])):
+                c = claims.get(cid)
+                if c is None:
+                    hint = difflib.get_close_matches(cid, list(claims), n=1)
+                    raise ConfigError(f"{key}.{field}[{i}]", cid, "unknown claim"
+                                      + (f" (did you mean {hint[0]!r}?)" if hint else ""))
+                if c.stage != "stability" or (field == "targets" and c.kind != "number"):
+                    raise ConfigError(f"{key}.{field}[{i}]", cid, "must be a numeric claim of the stability stage"
+                                      if field == "targets" else "must be a claim of the stability stage")
+        overlap = set(cal["targets"]) & set(cal.get("held_out", []))
+        if overlap:
+            raise ConfigError(f"{key}.held_out", sorted(overlap), "a claim cannot be both fitted and held out")
 
 
 def _check_range(key: str, value: list, positive: bool = False) -> None:
@@ -247,6 +288,46 @@ def resolve_scenario(config: Mapping, name: str) -> Scenario:
     return Scenario(name=name, title=title,
                     parameters={n: float(params[n]) for n in PARAMETER_NAMES},
                     provenance={n: prov[n] for n in PARAMETER_NAMES})
+
+
+def scenario_spec(config: Mapping, name: str) -> dict:
+    """Describe a scenario or a calibration for a pipeline rule.
+
+    Returns
+    -------
+    dict
+        ``name``, ``title``, ``parameters``, ``provenance`` (of the scenario, or of a
+        calibration's base) and ``calibration`` (the calibration's name, or None).
+    """
+    cals = config.get("calibrations", {})
+    if name in cals:
+        base = resolve_scenario(config, cals[name]["base"])
+        return {"name": name, "title": cals[name].get("title", name), "parameters": base.parameters,
+                "provenance": base.provenance, "calibration": name}
+    sc = resolve_scenario(config, name)
+    return {"name": name, "title": sc.title, "parameters": sc.parameters, "provenance": sc.provenance,
+            "calibration": None}
+
+
+def apply_fit(spec: Mapping, fit: Mapping | None) -> tuple[dict[str, float], dict[str, dict]]:
+    """Parameters and provenance of a scenario spec, with a calibration's fitted values.
+
+    Raises
+    ------
+    ConfigError
+        If the spec is a calibration and no fit is given, or the fit is of another one.
+    """
+    params, prov = dict(spec["parameters"]), {k: dict(v) for k, v in spec["provenance"].items()}
+    if spec.get("calibration") is None:
+        return params, prov
+    if fit is None or fit.get("name") != spec["calibration"]:
+        raise ConfigError("scenario", spec["name"], "calibration has no matching fit.json")
+    targets = ", ".join(fit["targets"])
+    for k, v in fit["fitted"].items():
+        params[k] = float(v)
+        prov[k] = {"origin": "fit", "note": f"fitted by calibration {spec['calibration']!r} "
+                                            f"({fit['variant']} model) to {targets}"}
+    return params, prov
 
 
 def parse_assignment(text: str) -> tuple[str, float]:

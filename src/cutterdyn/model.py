@@ -8,7 +8,7 @@ so a later stage uses exactly the model the derivation stage wrote.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable
 
@@ -41,11 +41,15 @@ class StateModel:
     system : {"original", "controlled"}
     rhs : sympy.Matrix
         Column of right-hand sides, one per state.
+    charpoly : tuple of sympy.Expr, optional
+        p_1..p_n of det(λI - ∂f/∂x), in the states and parameters; computed once by
+        :meth:`with_charpoly` (the 5x5 one takes seconds) and carried in the JSON.
     """
 
     variant: str
     system: str
     rhs: sp.Matrix
+    charpoly: tuple | None = field(default=None, compare=False)
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -66,6 +70,17 @@ class StateModel:
         """Exact Jacobian ∂f/∂x."""
         return self.rhs.jacobian(self.states)
 
+    def characteristic_coefficients(self) -> tuple:
+        """p_1..p_n of ``det(λI - J) = λ^n + p_1 λ^(n-1) + ... + p_n``, J = ∂f/∂x."""
+        if self.charpoly is not None:
+            return self.charpoly
+        lam = sp.Symbol("lambda")
+        return tuple(self.jacobian().charpoly(lam).all_coeffs()[1:])
+
+    def with_charpoly(self) -> "StateModel":
+        """A copy carrying its characteristic coefficients."""
+        return replace(self, charpoly=self.characteristic_coefficients())
+
     def lambdify(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
         """Return ``f(x, p)`` as a numpy function (p in PARAMETER_NAMES order)."""
         fn = sp.lambdify([self.states, self.parameters], list(self.rhs), modules="numpy", cse=True)
@@ -84,6 +99,7 @@ class StateModel:
             "parameters": list(PARAMETER_NAMES),
             "rhs": [sp.srepr(e) for e in self.rhs],
             "latex": [sp.latex(e) for e in self.rhs],
+            **({"charpoly": [sp.srepr(c) for c in self.charpoly]} if self.charpoly is not None else {}),
         }
 
     @classmethod
@@ -92,7 +108,8 @@ class StateModel:
         if tuple(data["states"]) != STATE_NAMES[data["system"]]:
             raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")
         rhs = sp.Matrix([sp.sympify(s) for s in data["rhs"]])
-        return cls(variant=data["variant"], system=data["system"], rhs=rhs)
+        cp = tuple(sp.sympify(s) for s in data["charpoly"]) if "charpoly" in data else None
+        return cls(variant=data["variant"], system=data["system"], rhs=rhs, charpoly=cp)
 
 
 def derived_state_rhs(original_rhs: sp.Matrix, system: str) -> sp.Matrix:

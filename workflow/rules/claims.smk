@@ -1,14 +1,16 @@
 rule claims:
-    """Judge every claim of the paper against the computed values."""
+    """Judge every claim of the paper against the computed values, per scenario."""
     input:
         audit="results/derivation/audit.csv",
+        values=expand(STAGE_CLAIM_VALUES, scenario=SCENARIOS),
         code=package_sources("claims.py", "audit.py", "data/claims.yaml"),
     output:
         "results/claims.csv",
     params:
         variants=VARIANTS,
-        scenario=claims_scenario(),
-        values=[],
+        scenarios=SCENARIOS,
+        value_patterns=lambda wildcards: STAGE_CLAIM_VALUES,
+        fitted={name: cal["targets"] for name, cal in CALIBRATIONS.items()},
     log:
         "logs/claims.log",
     benchmark:

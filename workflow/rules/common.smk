@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 import cutterdyn
-from cutterdyn.config import ConfigError, validate_config
+from cutterdyn.config import ConfigError, scenario_spec, validate_config
 
 try:
     CONFIG = validate_config(config)
@@ -16,12 +16,21 @@ PACKAGE_DIR = Path(cutterdyn.__file__).parent
 VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
 SYSTEMS = ["original", "controlled"]
+CALIBRATIONS = CONFIG.get("calibrations", {})
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
+# Every stage that judges claims writes one of these per scenario.
+STAGE_CLAIM_VALUES = ["results/stability/{scenario}/claim_values.json"]
 
 
-def claims_scenario():
-    """The scenario the claims table judges."""
-    return CONFIG["run"].get("claims_scenario", SCENARIOS[0])
+wildcard_constraints:
+    scenario="|".join(SCENARIOS),
+    calibration="|".join(CALIBRATIONS) or "no-calibration",
+
+
+def scenario_fit(wildcards):
+    """The fit a calibration scenario's parameters come from (none for a plain scenario)."""
+    name = wildcards.scenario
+    return [f"results/calibration/{name}/fit.json"] if name in CALIBRATIONS else []
 
 
 def package_sources(*names):

@@ -11,6 +11,8 @@
 # computed value rounds to the printed one.
 #
 # stage: derivation | stability | nonlinear | simulation | continuation
+# measure, at: what the stage computes for the claim, and where (system, gains, R,
+#   which eigenvalue); the conditions are the paper's, the value the model's.
 
 claims:
   # --- Section 2: the model -------------------------------------------------------
@@ -40,16 +42,23 @@ claims:
      quantity: "coefficients (30) are the characteristic polynomial of the printed (28)"}
 
   # --- Section 3: Hopf bifurcation of the original system ---------------------------
-  - {id: R0, source: "sec. 3, after eq (25)", kind: number, paper_value: 0.09, stage: stability,
+  - {id: R0, source: "sec. 3, after eq (25)", kind: number, paper_value: 0.09, measure: hopf_point, at: {system: original}, stage: stability,
      quantity: "Hopf point R0 of the original system [ohm]"}
-  - {id: hopf22_p_positive, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf22_p_positive, source: "eq (22)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: original, condition: p_positive}, stage: stability,
      quantity: "p_i(R0) > 0, i = 1..5"}
-  - {id: hopf22_delta_positive, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf22_delta_positive, source: "eq (22)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: original, condition: delta_positive}, stage: stability,
      quantity: "Hurwitz determinants Delta_1..Delta_3 (R0) > 0"}
-  - {id: hopf22_delta4_zero, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf22_delta4_zero, source: "eq (22)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: original, condition: delta_zero}, stage: stability,
      quantity: "Delta_4(R0) = 0 at a pair of purely imaginary eigenvalues"}
-  - {id: hopf22_transversal, source: "eq (22)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf22_transversal, source: "eq (22)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: original, condition: transversal}, stage: stability,
      quantity: "dDelta_4/dR at R0 is nonzero"}
+  - {id: psi_precondition, source: "eqs (23)-(24)", kind: boolean, paper_value: true,
+     measure: hopf_pair_invertible, at: {system: original}, stage: stability,
+     quantity: "at R0 the Jacobian has a simple pure imaginary pair and is invertible (A^-1(0) in eq (24))"}
   - {id: psi_R0, source: "sec. 3, eq (24)", kind: number, paper_value: -0.8962, stage: nonlinear,
      quantity: "Psi of eq (24) at R0"}
   - {id: criticality_R0, source: "sec. 3, after eq (25)", kind: category, paper_value: subcritical,
@@ -67,30 +76,43 @@ claims:
 
   # --- Section 4: controlled system -------------------------------------------------
   - {id: equilibrium_unchanged, source: "sec. 4, after eq (27)", kind: boolean, paper_value: true,
-     stage: stability, quantity: "the equilibrium is unchanged by the controller (26)"}
-  - {id: R0_Kc0.5, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.079, stage: stability,
+     
+     measure: equilibrium_unchanged, at: {Kc: 1.5}, stage: stability, quantity: "the equilibrium is unchanged by the controller (26)"}
+  - {id: R0_Kc0.5, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.079, 
+     measure: hopf_point, at: {system: controlled, Kc: 0.5}, stage: stability,
      quantity: "Hopf point R0* for Kc = 0.5 [ohm]"}
-  - {id: R0_Kc1, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.0679, stage: stability,
+  - {id: R0_Kc1, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.0679, 
+     measure: hopf_point, at: {system: controlled, Kc: 1.0}, stage: stability,
      quantity: "Hopf point R0* for Kc = 1 [ohm]"}
-  - {id: R0_Kc1.5, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.0565, stage: stability,
+  - {id: R0_Kc1.5, source: "sec. 4, after eq (32)", kind: number, paper_value: 0.0565, 
+     measure: hopf_point, at: {system: controlled, Kc: 1.5}, stage: stability,
      quantity: "Hopf point R0* for Kc = 1.5 [ohm]"}
   - {id: stable_interval_grows, source: "sec. 4, after eq (32)", kind: boolean, paper_value: true,
-     stage: stability, quantity: "R0*(Kc) decreases as Kc grows (larger stable interval)"}
-  - {id: hopf32_p_positive, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+     
+     measure: hopf_point_decreasing, at: {system: controlled, Kc_values: [0.5, 1.0, 1.5]}, stage: stability, quantity: "R0*(Kc) decreases as Kc grows (larger stable interval)"}
+  - {id: hopf32_p_positive, source: "eq (32)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: controlled, Kc: 1.5, condition: p_positive}, stage: stability,
      quantity: "p'_i(R0*) > 0, i = 1..4, at Kc = 1.5"}
-  - {id: hopf32_delta_positive, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf32_delta_positive, source: "eq (32)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: controlled, Kc: 1.5, condition: delta_positive}, stage: stability,
      quantity: "Delta'_1, Delta'_2 (R0*) > 0 at Kc = 1.5"}
-  - {id: hopf32_delta_zero, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf32_delta_zero, source: "eq (32)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: controlled, Kc: 1.5, condition: delta_zero}, stage: stability,
      quantity: "the critical Hurwitz determinant Delta'_3 (printed Delta'_4) vanishes at R0*, Kc = 1.5"}
-  - {id: hopf32_transversal, source: "eq (32)", kind: boolean, paper_value: true, stage: stability,
+  - {id: hopf32_transversal, source: "eq (32)", kind: boolean, paper_value: true, 
+     measure: hopf_condition, at: {system: controlled, Kc: 1.5, condition: transversal}, stage: stability,
      quantity: "the derivative of the critical Hurwitz determinant at R0* is nonzero, Kc = 1.5"}
   - {id: eig_Kc1.5_re12, source: "sec. 4, before eq (33)", kind: number, paper_value: 0.0, tolerance: {abs: 5.0e-5},
+     measure: eigenvalue, at: {system: controlled, Kc: 1.5, R: 0.0565, which: pair_re},
      stage: stability, quantity: "Re lambda_1,2 at R0* = 0.0565, Kc = 1.5"}
-  - {id: eig_Kc1.5_omega0, source: "sec. 4, before eq (33)", kind: number, paper_value: 6.1268, stage: stability,
+  - {id: eig_Kc1.5_omega0, source: "sec. 4, before eq (33)", kind: number, paper_value: 6.1268,
+     measure: eigenvalue, at: {system: controlled, Kc: 1.5, R: 0.0565, which: pair_im}, stage: stability,
      quantity: "Im lambda_1 = omega0 at R0* = 0.0565, Kc = 1.5 [rad/s]"}
-  - {id: eig_Kc1.5_lambda3, source: "sec. 4, before eq (33)", kind: number, paper_value: -26.4589, stage: stability,
+  - {id: eig_Kc1.5_lambda3, source: "sec. 4, before eq (33)", kind: number, paper_value: -26.4589,
+     measure: eigenvalue, at: {system: controlled, Kc: 1.5, R: 0.0565, which: other_1}, stage: stability,
      quantity: "lambda_3 at R0* = 0.0565, Kc = 1.5 [1/s]"}
-  - {id: eig_Kc1.5_lambda4, source: "sec. 4, before eq (33)", kind: number, paper_value: -0.0056, stage: stability,
+  - {id: eig_Kc1.5_lambda4, source: "sec. 4, before eq (33)", kind: number, paper_value: -0.0056,
+     measure: eigenvalue, at: {system: controlled, Kc: 1.5, R: 0.0565, which: other_2}, stage: stability,
      quantity: "lambda_4 at R0* = 0.0565, Kc = 1.5 [1/s]"}
   - {id: criticality_Kc1.5_Kn0, source: "sec. 4, before eq (33)", kind: category, paper_value: subcritical,
      stage: nonlinear, quantity: "type of the Hopf bifurcation at R0*, Kc = 1.5, Kn = 0"}
@@ -126,9 +148,11 @@ claims:
      quantity: "quadratic form (x5 = omega2 row of T): y3 coefficient (absent in print)"}
   - {id: eq35_quad_y4, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
      quantity: "quadratic form (x5 = omega2 row of T): y4 coefficient"}
-  - {id: delta_r, source: "eqs (59), (60)", kind: number, paper_value: -3.3722, stage: nonlinear,
+  - {id: delta_r, source: "eqs (59), (60)", kind: number, paper_value: -3.3722,
+     measure: transversality, at: {system: controlled, Kc: 1.5, part: re}, stage: stability,
      quantity: "delta_r, linear growth rate d(Re lambda)/d eta in the normal form"}
-  - {id: delta_theta, source: "eqs (59), (60)", kind: number, paper_value: 4.0868, stage: nonlinear,
+  - {id: delta_theta, source: "eqs (59), (60)", kind: number, paper_value: 4.0868,
+     measure: transversality, at: {system: controlled, Kc: 1.5, part: im}, stage: stability,
      quantity: "delta_theta, frequency shift d(Im lambda)/d eta in the normal form"}
   - {id: nf_omega, source: "eq (59)", kind: number, paper_value: 6.1268, stage: nonlinear,
      quantity: "frequency omega_c in the normal form [rad/s]"}

@@ -45,7 +45,7 @@ def derive_all() -> Derivation:
     """Derive the three-phase and dq models and build every state model."""
     abc = derive_abc_model()
     dq = derive_dq_model(abc)
-    models = {(v, s): build_state_model(v, s, dq.rhs) for v in VARIANTS for s in SYSTEMS}
+    models = {(v, s): build_state_model(v, s, dq.rhs).with_charpoly() for v in VARIANTS for s in SYSTEMS}
     return Derivation(abc=abc, dq=dq, models=models)
 
 

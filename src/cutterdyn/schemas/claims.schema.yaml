@@ -27,7 +27,24 @@ properties:
             rel: {type: number, exclusiveMinimum: 0}
         accept: {type: array, items: {type: string}, minItems: 1}
         audit: {type: string}
+        measure:
+          enum: [hopf_point, hopf_condition, hopf_pair_invertible, hopf_point_decreasing,
+                 equilibrium_unchanged, eigenvalue, transversality]
+        at:
+          type: object
+          additionalProperties: false
+          properties:
+            system: {enum: [original, controlled]}
+            Kc: {type: number}
+            Kn: {type: number}
+            R: {type: number, exclusiveMinimum: 0}
+            Kc_values: {type: array, items: {type: number}, minItems: 2}
+            condition: {enum: [p_positive, delta_positive, delta_zero, transversal]}
+            which: {enum: [pair_re, pair_im, other_1, other_2, other_3]}
+            part: {enum: [re, im]}
       allOf:
+        - if: {properties: {stage: {const: stability}}}
+          then: {required: [measure, at]}
         - if: {properties: {kind: {const: equation}}}
           then: {required: [audit]}
         - if: {properties: {kind: {const: number}}}

@@ -110,6 +110,48 @@ properties:
         properties:
           parameters:
             required: [R, L, H, K, J1, J2, psi_f, C, kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn]
+  calibrations:
+    type: object
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    description: >
+      Fits of free parameters to the paper's reported numbers; each calibration is
+      usable as a scenario by name (its base scenario with the fitted values).
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [base, variant, free, targets]
+      properties:
+        title: {type: string}
+        base: {type: string, description: the scenario supplying every parameter not fitted}
+        variant: {enum: [derived, printed]}
+        free:
+          type: object
+          minProperties: 1
+          additionalProperties: false
+          properties:
+            R: {$ref: "#/$defs/range"}
+            L: {$ref: "#/$defs/range"}
+            H: {$ref: "#/$defs/range"}
+            K: {$ref: "#/$defs/range"}
+            J1: {$ref: "#/$defs/range"}
+            J2: {$ref: "#/$defs/range"}
+            psi_f: {$ref: "#/$defs/range"}
+            C: {$ref: "#/$defs/range"}
+            gamma: {$ref: "#/$defs/range"}
+        targets:
+          type: array
+          minItems: 1
+          items: {type: string}
+          description: ids of the claims fitted (numeric stability claims)
+        held_out:
+          type: array
+          items: {type: string}
+          description: ids of the claims predicted, not fitted (default, every other stability claim)
+        starts: {type: integer, minimum: 1}
+        seed: {type: integer, minimum: 0}
+        admissible_only:
+          type: boolean
+          description: restrict the fit to physically admissible values (C >= 0, gamma <= 0)
   stability:
     type: object
     additionalProperties: false
@@ -120,4 +162,19 @@ properties:
       Kc:
         type: array
         items: {type: number}
+        minItems: 1
         description: linear feedback gains at which the Hopf point is located
+      n_grid:
+        type: integer
+        minimum: 10
+        description: R grid points on which sign changes are bracketed
+      equilibrium_omega_range:
+        $ref: "#/$defs/range"
+        description: speed range [rad/s] searched for equilibria
+      map:
+        type: object
+        additionalProperties: false
+        properties:
+          Kc_range: {$ref: "#/$defs/range"}
+          n_R: {type: integer, minimum: 5}
+          n_Kc: {type: integer, minimum: 2}

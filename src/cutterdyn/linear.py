@@ -1,0 +1,380 @@
+"""Equilibrium, Jacobian, characteristic polynomial, Hurwitz determinants, crossing
+search and transversality, all as functions of the resistance R.
+
+The Jacobian, its derivatives and the characteristic-polynomial coefficients are taken
+exactly from the symbolic model and lambdified once per model (:class:`LinearModel`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import numpy as np
+import scipy.linalg as sla
+import sympy as sp
+from scipy.optimize import brentq, root
+
+from .model import StateModel
+from .symbols import PARAMETER_NAMES, param
+
+__all__ = [
+    "LinearModel",
+    "Crossing",
+    "EquilibriumError",
+    "hurwitz_matrix",
+    "hurwitz_determinants",
+    "find_equilibria",
+    "find_crossings",
+    "classify_eigenvalues",
+    "split_eigenvalues",
+]
+
+_R_INDEX = PARAMETER_NAMES.index("R")
+
+
+class EquilibriumError(RuntimeError):
+    """No equilibrium was found in the searched region."""
+
+
+def hurwitz_matrix(p: Sequence[float]) -> np.ndarray:
+    """Hurwitz matrix of ``λ^n + p1 λ^(n-1) + ... + pn``, eq (21).
+
+    Entry (i, j) (1-based) is ``p_{2i-j}`` with ``p_0 = 1`` and ``p_k = 0`` outside 0..n.
+    """
+    n = len(p)
+    a = np.concatenate([[1.0], np.asarray(p, dtype=float)])
+    H = np.zeros((n, n))
+    for i in range(1, n + 1):
+        for j in range(1, n + 1):
+            k = 2 * i - j
+            if 0 <= k <= n:
+                H[i - 1, j - 1] = a[k]
+    return H
+
+
+def hurwitz_determinants(p: Sequence[float]) -> np.ndarray:
+    """Leading principal minors Δ_1..Δ_n of the Hurwitz matrix."""
+    H = hurwitz_matrix(p)
+    return np.array([np.linalg.det(H[:k, :k]) for k in range(1, len(p) + 1)])
+
+
+def split_eigenvalues(eig: np.ndarray) -> tuple[complex, np.ndarray]:
+    """Split eigenvalues into a critical pair and the others.
+
+    The pair is the complex eigenvalue with the largest positive imaginary part; with
+    none, the real eigenvalue of largest real part. The others (the pair and its
+    conjugate, or the two largest real ones, removed) are sorted by real part, most
+    negative first, the order in which the paper lists λ3, λ4.
+    """
+    eig = np.asarray(eig, dtype=complex)
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    cplx = np.where(eig.imag > 1e-9 * scale)[0]
+    if cplx.size:
+        k = cplx[np.argmax(eig.imag[cplx])]
+        pair = eig[k]
+        conj = np.argmin(np.abs(eig - np.conj(pair)) + (np.arange(eig.size) == k) * 1e300)
+        rest = np.delete(eig, [k, conj])
+    else:
+        order = np.argsort(eig.real)
+        pair = complex(eig[order[-1]].real, 0.0)
+        rest = eig[order[:-2]]
+    return pair, rest[np.argsort(rest.real)]
+
+
+def classify_eigenvalues(eig: np.ndarray, tol: float = 1e-7) -> dict:
+    """Describe the spectrum: number unstable, a pure imaginary pair, a zero eigenvalue."""
+    eig = np.asarray(eig, dtype=complex)
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    return {
+        "n_unstable": int(np.sum(eig.real > tol * scale)),
+        "stable": bool(np.all(eig.real < -tol * scale)),
+    }
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """One crossing of the imaginary axis by the spectrum, at R = R0.
+
+    Attributes
+    ----------
+    kind : {"hopf", "static"}
+    R0, omega0 : float
+    dRe_dR, dIm_dR : float
+        Transversality numbers d Re λ/dR, d Im λ/dR of the critical eigenvalue.
+    loses_stability : bool
+        All other eigenvalues are in the open left half-plane.
+    others : tuple of complex
+        The remaining eigenvalues at R0.
+    p, delta : tuple of float
+        Characteristic-polynomial coefficients and Hurwitz determinants at R0.
+    dDelta_dR : float
+        Derivative of the critical Hurwitz determinant (Δ_{n-1} for Hopf, p_n for static).
+    equilibrium : tuple of float
+    """
+
+    kind: str
+    R0: float
+    omega0: float
+    dRe_dR: float
+    dIm_dR: float
+    loses_stability: bool
+    others: tuple
+    p: tuple
+    delta: tuple
+    dDelta_dR: float
+    equilibrium: tuple
+
+    @property
+    def conditions(self) -> dict[str, bool]:
+        """The conditions of eq (22)/(32): p_i > 0, Δ_1..Δ_{n-2} > 0, the critical
+        determinant zero and its R-derivative nonzero."""
+        n = len(self.p)
+        crit = self.delta[n - 2] if self.kind == "hopf" else self.p[-1]
+        scale = max(1.0, max(abs(d) for d in self.delta[: n - 2] or (1.0,)))
+        return {
+            "p_positive": bool(all(x > 0 for x in self.p)),
+            "delta_positive": bool(all(d > 0 for d in self.delta[: n - 2])),
+            "delta_zero": bool(abs(crit) <= 1e-8 * scale),
+            "transversal": bool(self.dDelta_dR != 0 and np.isfinite(self.dDelta_dR)),
+        }
+
+
+class LinearModel:
+    """Lambdified linear analysis of one state model.
+
+    Parameters
+    ----------
+    model : StateModel
+    """
+
+    def __init__(self, model: StateModel):
+        self.model = model
+        x, p = model.states, model.parameters
+        R = param("R")
+        J = model.jacobian()
+        coeffs = list(model.characteristic_coefficients())
+        self.n = len(x)
+        self._f = sp.lambdify([x, p], list(model.rhs), cse=True)
+        self._J = sp.lambdify([x, p], J, cse=True)
+        self._fR = sp.lambdify([x, p], list(model.rhs.diff(R)), cse=True)
+        self._JR = sp.lambdify([x, p], J.diff(R), cse=True)
+        self._Jx = sp.lambdify([x, p], [J.diff(xi) for xi in x], cse=True)
+        self._charpoly = sp.lambdify([x, p], coeffs)
+
+    # -- evaluation -----------------------------------------------------------------
+    def rhs(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """f(x; p)."""
+        return np.asarray(self._f(x, p), dtype=float)
+
+    def jacobian(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """∂f/∂x at (x; p)."""
+        return np.asarray(self._J(x, p), dtype=float)
+
+    def charpoly(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """p_1..p_n of det(λI - J) at (x; p), from the exact symbolic charpoly."""
+        return np.asarray(self._charpoly(x, p), dtype=float)
+
+    # -- equilibrium ----------------------------------------------------------------
+    def newton(self, x0: np.ndarray, p: np.ndarray) -> np.ndarray | None:
+        """Refine an equilibrium from ``x0``; None if Newton does not converge."""
+        x0 = np.asarray(x0, dtype=float)
+        if self._is_equilibrium(x0, p):
+            return x0  # also where J is singular (static crossings), which Newton dislikes
+        sol = root(lambda x: self.rhs(x, p), x0, jac=lambda x: self.jacobian(x, p),
+                   method="hybr", options={"xtol": 1e-13})
+        return sol.x if self._is_equilibrium(sol.x, p) else None
+
+    def _is_equilibrium(self, x: np.ndarray, p: np.ndarray) -> bool:
+        res = np.max(np.abs(self.rhs(x, p)))
+        scale = 1.0 + np.max(np.abs(self.jacobian(x, p))) * (1.0 + np.max(np.abs(x)))
+        return bool(np.isfinite(res) and res <= 1e-11 * scale)
+
+    def equilibrium_derivative(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """dx_eq/dR = -J^{-1} ∂f/∂R (least squares where J is singular, i.e. at a static
+        crossing, where the branch through a fixed equilibrium has ∂f/∂R = 0)."""
+        J = self.jacobian(x, p)
+        fR = np.asarray(self._fR(x, p), dtype=float)
+        return -np.linalg.lstsq(J, fR, rcond=None)[0]
+
+    def jacobian_derivative(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """Total dJ/dR along the equilibrium branch: ∂J/∂R + Σ ∂J/∂x_k dx_k/dR."""
+        dx = self.equilibrium_derivative(x, p)
+        Jx = [np.asarray(m, dtype=float) for m in self._Jx(x, p)]
+        return np.asarray(self._JR(x, p), dtype=float) + sum(d * m for d, m in zip(dx, Jx))
+
+    def eigenvalue_derivative(self, x: np.ndarray, p: np.ndarray, which: complex) -> complex:
+        """dλ/dR of the eigenvalue nearest ``which``, from left and right eigenvectors."""
+        J = self.jacobian(x, p)
+        w, vl, vr = sla.eig(J, left=True, right=True)
+        k = int(np.argmin(np.abs(w - which)))
+        v, u = vr[:, k], vl[:, k]  # u^H J = λ u^H
+        dJ = self.jacobian_derivative(x, p)
+        return complex(u.conj() @ dJ @ v / (u.conj() @ v))
+
+
+def _with_R(p: np.ndarray, R: float) -> np.ndarray:
+    q = np.array(p, dtype=float)
+    q[_R_INDEX] = R
+    return q
+
+
+def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, float] = (-500.0, 500.0),
+                    n_starts: int = 41, box: float = 1e6) -> list[np.ndarray]:
+    """Find the equilibria of a model in a searched region by multistart Newton.
+
+    Starts lie along the speed axis (omega1 = omega2 = w for w in ``omega_range``; the
+    other states 0), since at any equilibrium omega1 = omega2. Solutions are kept
+    inside the box ``|x_i| <= box`` and ``omega`` in range, and de-duplicated.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Sorted by distance from the origin; empty if none was found.
+    """
+    names = lm.model.state_names
+    iw = [names.index(n) for n in ("omega1", "omega2")]
+    found: list[np.ndarray] = []
+    lo, hi = omega_range
+    for w in np.unique(np.concatenate([[0.0], np.linspace(lo, hi, n_starts)])):
+        x0 = np.zeros(lm.n)
+        x0[iw] = w
+        x = lm.newton(x0, p)
+        if x is None or np.max(np.abs(x)) > box or not (lo - 1e-9 <= x[iw[0]] <= hi + 1e-9):
+            continue
+        if all(np.max(np.abs(x - y)) > 1e-7 * (1 + np.max(np.abs(y))) for y in found):
+            found.append(x)
+    return sorted(found, key=lambda y: float(np.linalg.norm(y)))
+
+
+@dataclass
+class RScan:
+    """The linear analysis sampled over a grid of R (for tables and plots)."""
+
+    R: np.ndarray
+    equilibria: np.ndarray
+    p: np.ndarray
+    delta: np.ndarray
+    eig: np.ndarray
+    n_equilibria: list[int] = field(default_factory=list)
+
+
+def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> RScan:
+    """Follow the equilibrium along R by Newton from the previous point."""
+    xs, ps, ds, es = [], [], [], []
+    x = np.array(x_start, dtype=float)
+    for R in R_values:
+        q = _with_R(p, R)
+        xn = lm.newton(x, q)
+        if xn is None:
+            raise EquilibriumError(f"the equilibrium branch is lost at R = {R:.6g}")
+        x = xn
+        c = lm.charpoly(x, q)
+        xs.append(x)
+        ps.append(c)
+        ds.append(hurwitz_determinants(c))
+        es.append(np.linalg.eigvals(lm.jacobian(x, q)))
+    return RScan(np.asarray(R_values), np.array(xs), np.array(ps), np.array(ds), np.array(es))
+
+
+def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float], n_grid: int = 400,
+                   x_start: np.ndarray | None = None) -> tuple[list[Crossing], RScan]:
+    """Locate every crossing of the imaginary axis by the spectrum in an R range.
+
+    Sign changes of Δ_{n-1}(R) (a pair λ_i + λ_j = 0, by Orlando's formula) and of
+    p_n(R) (a zero eigenvalue) are bracketed on a grid and refined by Brent's method
+    to 1e-12 relative. Each root is confirmed by the eigenvalues: a pure imaginary pair
+    is a Hopf crossing, a zero eigenvalue a static one; a real pair ±a (Δ_{n-1} = 0
+    without a crossing) is dropped.
+
+    Parameters
+    ----------
+    lm : LinearModel
+    p : array
+        Parameters (R is replaced along the scan).
+    R_range : (float, float)
+    n_grid : int
+    x_start : array, optional
+        Equilibrium guess at the lower end; by default the one nearest the origin.
+
+    Returns
+    -------
+    crossings : list of Crossing
+        Ordered by R.
+    scan : RScan
+        The grid data.
+    """
+    lo, hi = R_range
+    R_grid = np.linspace(lo, hi, n_grid)
+    if x_start is None:
+        eqs = find_equilibria(lm, _with_R(p, lo))
+        if not eqs:
+            raise EquilibriumError(f"no equilibrium found at R = {lo:.6g}")
+        x_start = eqs[0]
+    scan = scan_R(lm, p, R_grid, x_start)
+    n = lm.n
+
+    def eq_at(R: float) -> np.ndarray:
+        k = int(np.argmin(np.abs(R_grid - R)))
+        x = lm.newton(scan.equilibria[k], _with_R(p, R))
+        if x is None:
+            raise EquilibriumError(f"the equilibrium branch is lost at R = {R:.6g}")
+        return x
+
+    def delta_crit(R: float) -> float:
+        return float(hurwitz_determinants(lm.charpoly(eq_at(R), _with_R(p, R)))[n - 2])
+
+    def p_last(R: float) -> float:
+        return float(lm.charpoly(eq_at(R), _with_R(p, R))[-1])
+
+    crossings = []
+    for kind, fun, series in (("hopf", delta_crit, scan.delta[:, n - 2]), ("static", p_last, scan.p[:, -1])):
+        s = np.sign(series)
+        for k in np.where(s[:-1] * s[1:] < 0)[0]:
+            R0 = brentq(fun, R_grid[k], R_grid[k + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
+            c = _make_crossing(lm, p, R0, eq_at(R0), kind, fun)
+            if c is not None:
+                crossings.append(c)
+    return sorted(crossings, key=lambda c: c.R0), scan
+
+
+def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: str, fun) -> Crossing | None:
+    q = _with_R(p, R0)
+    J = lm.jacobian(x, q)
+    eig = np.linalg.eigvals(J)
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    if kind == "hopf":
+        pair, others = split_eigenvalues(eig)
+        if pair.imag <= 1e-9 * scale or abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+            return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
+        which = complex(0.0, pair.imag)
+        omega0 = float(pair.imag)
+    else:
+        k = int(np.argmin(np.abs(eig)))
+        which = 0.0
+        others = np.sort_complex(np.delete(eig, k))
+        others = others[np.argsort(others.real)]
+        omega0 = 0.0
+    dl = lm.eigenvalue_derivative(x, q, which)
+    h = 1e-6 * R0
+    dD = (fun(R0 + h) - fun(R0 - h)) / (2 * h)
+    c = lm.charpoly(x, q)
+    return Crossing(
+        kind=kind, R0=float(R0), omega0=omega0, dRe_dR=dl.real, dIm_dR=dl.imag if kind == "hopf" else 0.0,
+        loses_stability=bool(np.all(np.asarray(others).real < -1e-9 * scale)),
+        others=tuple(complex(e) for e in others), p=tuple(float(v) for v in c),
+        delta=tuple(float(v) for v in hurwitz_determinants(c)), dDelta_dR=float(dD),
+        equilibrium=tuple(float(v) for v in x),
+    )
+
+
+def parameter_vector(params: Mapping[str, float], **overrides: float) -> np.ndarray:
+    """Parameters in :data:`PARAMETER_NAMES` order, with overrides."""
+    d = dict(params)
+    d.update(overrides)
+    return np.array([float(d[n]) for n in PARAMETER_NAMES])
+
+
+__all__.append("parameter_vector")
+__all__.append("scan_R")
+__all__.append("RScan")

@@ -1,0 +1,60 @@
+"""Figures, written reproducibly (no timestamps; fixed SVG ids) as PNG and SVG."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+__all__ = ["save_figure", "plot_stability_map"]
+
+plt.rcParams["svg.hashsalt"] = "cutterdyn"
+
+
+def save_figure(fig, paths: Sequence[str | Path]) -> None:
+    """Save a figure to each path (format from the suffix) without run-dependent metadata."""
+    for p in paths:
+        p = Path(p)
+        meta = {"Date": None} if p.suffix == ".svg" else {"Software": None}
+        fig.savefig(p, dpi=120, bbox_inches="tight", metadata=meta)
+    plt.close(fig)
+
+
+def plot_stability_map(R: np.ndarray, Kc: np.ndarray, data: dict, hopf: Sequence[tuple[float, float]],
+                       static: Sequence[tuple[float, float]], title: str, paths: Sequence[str | Path]) -> None:
+    """Stable region over (R, Kc) with the Hopf and static boundaries.
+
+    Parameters
+    ----------
+    R, Kc : arrays
+        Grid axes.
+    data : dict
+        Output of :func:`cutterdyn.stability.stability_map`.
+    hopf, static : sequence of (R0, Kc)
+        Located crossings, drawn as markers.
+    """
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    n_uns = np.asarray(data["n_unstable"])
+    levels = np.arange(-0.5, max(1, np.nanmax(n_uns) if np.isfinite(n_uns).any() else 1) + 1.5)
+    cs = ax.contourf(R, Kc, n_uns, levels=levels, cmap="Greys", alpha=0.55)
+    cb = fig.colorbar(cs, ax=ax, ticks=np.arange(0, levels[-1]))
+    cb.set_label("eigenvalues with Re > 0")
+    for key, style, label in (("delta_crit", "-", r"$\Delta_{n-1}=0$"), ("p_last", "--", r"$p_n=0$")):
+        z = np.asarray(data[key])
+        if np.isfinite(z).any() and np.nanmin(z) < 0 < np.nanmax(z):
+            ax.contour(R, Kc, z, levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
+            ax.plot([], [], "k" + style, label=label)
+    if hopf:
+        ax.plot(*zip(*hopf), "o", color="tab:red", label="Hopf point (loses stability)")
+    if static:
+        ax.plot(*zip(*static), "s", color="tab:blue", label="static crossing")
+    ax.set_xlabel(r"stator resistance $R$ [$\Omega$]")
+    ax.set_ylabel(r"linear feedback gain $K_c$ [V s/rad]")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="best")
+    save_figure(fig, paths)

@@ -1,0 +1,275 @@
+"""The stability stage: crossings for every system and gain, the stability boundary,
+and the values of the paper's stability claims.
+
+A claim's ``measure`` and ``at`` (from the claims data) say what to compute and where;
+:meth:`StabilityAnalysis.measure` computes it. The calibration uses the same method,
+so a fitted target and a judged claim are one computation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from .claims import Claim
+from .linear import (Crossing, EquilibriumError, LinearModel, find_crossings, find_equilibria,
+                     parameter_vector, scan_R, split_eigenvalues)
+
+__all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "stability_map"]
+
+HOPF_COLUMNS = ("variant", "system", "Kc", "R0", "omega0", "dRe_dR", "dIm_dR", "kind", "loses_stability",
+                "boundary", "others", "p_positive", "delta_positive", "delta_zero", "transversal", "dDelta_dR")
+
+
+@dataclass(frozen=True)
+class StabilitySettings:
+    """Numerical settings of the stability stage (from the config's ``stability``)."""
+
+    R_range: tuple[float, float] = (0.01, 0.2)
+    n_grid: int = 400
+    omega_range: tuple[float, float] = (-500.0, 500.0)
+    n_starts: int = 41
+
+    @classmethod
+    def from_config(cls, section: Mapping | None) -> "StabilitySettings":
+        """Build from the config's ``stability`` section (missing keys: defaults)."""
+        s = dict(section or {})
+        kw = {}
+        if "R_range" in s:
+            kw["R_range"] = tuple(s["R_range"])
+        if "n_grid" in s:
+            kw["n_grid"] = int(s["n_grid"])
+        if "equilibrium_omega_range" in s:
+            kw["omega_range"] = tuple(s["equilibrium_omega_range"])
+        return cls(**kw)
+
+
+class StabilityAnalysis:
+    """Linear analysis of one scenario for every variant, system and gain.
+
+    Parameters
+    ----------
+    linear_models : mapping
+        ``{(variant, system): LinearModel}``.
+    params : mapping
+        The scenario's parameters.
+    settings : StabilitySettings
+    """
+
+    def __init__(self, linear_models: Mapping[tuple[str, str], LinearModel], params: Mapping[str, float],
+                 settings: StabilitySettings):
+        self.lms = linear_models
+        self.params = dict(params)
+        self.settings = settings
+        self._cache: dict = {}
+
+    def vector(self, **overrides: float) -> np.ndarray:
+        """The scenario's parameter vector with overrides (e.g. Kc, R)."""
+        return parameter_vector(self.params, **overrides)
+
+    def _gains(self, system: str, Kc: float | None) -> dict:
+        return {"Kc": float(Kc)} if system == "controlled" and Kc is not None else {}
+
+    def crossings(self, variant: str, system: str, Kc: float | None = None) -> list[Crossing]:
+        """All crossings in the configured R range (cached)."""
+        key = ("crossings", variant, system, None if system == "original" else float(Kc or 0.0))
+        if key not in self._cache:
+            p = self.vector(**self._gains(system, Kc))
+            s = self.settings
+            self._cache[key] = find_crossings(self.lms[(variant, system)], p, s.R_range, s.n_grid)[0]
+        return self._cache[key]
+
+    def boundary(self, variant: str, system: str, Kc: float | None = None) -> Crossing | None:
+        """The Hopf point bounding the stable region from below, as in the paper:
+        the largest R0 at which a pair crosses with every other eigenvalue stable and
+        the equilibrium stable for R > R0 (d Re λ/dR < 0)."""
+        cands = [c for c in self.crossings(variant, system, Kc)
+                 if c.kind == "hopf" and c.loses_stability and c.dRe_dR < 0]
+        return max(cands, key=lambda c: c.R0) if cands else None
+
+    def equilibria(self, variant: str, system: str, Kc: float | None = None, R: float | None = None
+                   ) -> list[np.ndarray]:
+        """Equilibria in the searched region at the scenario's R (or ``R``)."""
+        over = self._gains(system, Kc)
+        if R is not None:
+            over["R"] = R
+        s = self.settings
+        return find_equilibria(self.lms[(variant, system)], self.vector(**over), s.omega_range, s.n_starts)
+
+    # -- claims -----------------------------------------------------------------------
+    def _absent(self, variant: str, system: str, Kc) -> dict:
+        found = self.crossings(variant, system, Kc)
+        lo, hi = self.settings.R_range
+        where = f"{system} system" + (f", Kc = {Kc:g}" if system == "controlled" else "")
+        if not found:
+            what = "the spectrum does not cross the imaginary axis"
+        else:
+            what = "crossings: " + "; ".join(
+                f"{c.kind} at R = {c.R0:.6g}" + ("" if c.loses_stability else " (others unstable)")
+                for c in found)
+        return {"absent": True, "note": f"no Hopf point bounding a stable region in R in [{lo:g}, {hi:g}] "
+                                        f"({where}; {what})"}
+
+    def measure(self, claim: Claim, variant: str) -> dict:
+        """Compute the value of one stability claim under one model variant.
+
+        Returns
+        -------
+        dict
+            ``{"value": ..., "note": ...}`` or ``{"absent": True, "note": ...}``.
+        """
+        at = claim.at
+        system = at.get("system", "controlled")
+        Kc = at.get("Kc")
+        m = claim.measure
+        if m in ("hopf_point", "hopf_condition", "hopf_pair_invertible", "transversality"):
+            c = self.boundary(variant, system, Kc)
+            if c is None:
+                return self._absent(variant, system, Kc)
+            if m == "hopf_point":
+                return {"value": c.R0, "note": f"omega0 = {c.omega0:.6g} rad/s, dRe/dR = {c.dRe_dR:.6g}"}
+            if m == "hopf_condition":
+                cond = c.conditions
+                return {"value": cond[at["condition"]],
+                        "note": f"at R0 = {c.R0:.6g}: p = [{', '.join(f'{v:.4g}' for v in c.p)}], "
+                                f"Delta = [{', '.join(f'{v:.4g}' for v in c.delta)}], "
+                                f"dDelta/dR = {c.dDelta_dR:.4g}"}
+            if m == "hopf_pair_invertible":
+                scale = max(1.0, max(abs(v) for v in c.p))
+                ok = abs(c.p[-1]) > 1e-10 * scale and c.omega0 > 0
+                return {"value": ok, "note": f"at R0 = {c.R0:.6g}: det A = p_n = {c.p[-1]:.6g}, "
+                                             f"omega0 = {c.omega0:.6g}"}
+            part = c.dRe_dR if at["part"] == "re" else c.dIm_dR
+            return {"value": part, "note": f"at the model's R0* = {c.R0:.6g}"}
+        if m == "hopf_point_decreasing":
+            R0s = []
+            for k in at["Kc_values"]:
+                c = self.boundary(variant, system, k)
+                if c is None:
+                    return self._absent(variant, system, k)
+                R0s.append(c.R0)
+            dec = bool(np.all(np.diff(R0s) < 0))
+            return {"value": dec, "note": "R0* = " + ", ".join(f"{r:.6g}" for r in R0s)
+                                          + " for Kc = " + ", ".join(f"{k:g}" for k in at["Kc_values"])}
+        if m == "equilibrium_unchanged":
+            orig = self.equilibria(variant, "original")
+            ctrl = self.equilibria(variant, "controlled", Kc)
+            if not orig or not ctrl:
+                return {"absent": True, "note": "no equilibrium found in the searched region"}
+            a = np.asarray(orig[0])
+            b = np.concatenate([[0.0], ctrl[0]])  # I_d = 0 under vector control
+            same = bool(np.allclose(a, b, rtol=1e-9, atol=1e-9))
+            return {"value": same, "note": f"original {np.round(a, 9).tolist()}, controlled (I_d = 0) "
+                                           f"{np.round(b, 9).tolist()}; {len(orig)} and {len(ctrl)} equilibria found"}
+        if m == "eigenvalue":
+            eig = self.eigenvalues(variant, system, Kc, at["R"])
+            if eig is None:
+                return {"absent": True, "note": f"no equilibrium at R = {at['R']:g}"}
+            pair, others = split_eigenvalues(eig)
+            text = "eigenvalues " + ", ".join(f"{e.real:.6g}{e.imag:+.6g}j" for e in eig)
+            w = at["which"]
+            if w == "pair_re":
+                return {"value": float(pair.real), "note": text}
+            if w == "pair_im":
+                return {"value": float(pair.imag), "note": text}
+            k = int(w.split("_")[1]) - 1
+            if k >= len(others):
+                return {"absent": True, "note": text}
+            return {"value": float(others[k].real), "note": text}
+        raise ValueError(f"claim {claim.id}: unknown measure {m!r}")
+
+    def equilibrium(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:
+        """The equilibrium nearest the origin at R (cached).
+
+        Newton from the origin first: it lands on the nearest equilibrium in the
+        ordinary case and costs one step where the origin is itself an equilibrium;
+        where it fails or lands farther out, the multistart search decides.
+        """
+        key = ("equilibrium", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
+        if key not in self._cache:
+            lm = self.lms[(variant, system)]
+            over = self._gains(system, Kc)
+            over["R"] = R
+            x = lm.newton(np.zeros(lm.n), self.vector(**over))
+            if x is None or np.max(np.abs(x)) > 1e-9:
+                eqs = self.equilibria(variant, system, Kc, R)
+                x = eqs[0] if eqs else None
+            self._cache[key] = x
+        return self._cache[key]
+
+    def eigenvalues(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:
+        """Eigenvalues of the Jacobian at the equilibrium nearest the origin, at R (cached)."""
+        key = ("eig", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
+        if key not in self._cache:
+            x = self.equilibrium(variant, system, Kc, R)
+            if x is None:
+                self._cache[key] = None
+            else:
+                lm = self.lms[(variant, system)]
+                over = self._gains(system, Kc)
+                over["R"] = R
+                self._cache[key] = np.linalg.eigvals(lm.jacobian(x, self.vector(**over)))
+        return self._cache[key]
+
+    def claim_values(self, claims: Iterable[Claim], variants: Sequence[str]) -> dict:
+        """``{variant: {claim_id: value}}`` for every stability claim."""
+        out: dict = {}
+        for v in variants:
+            out[v] = {}
+            for c in claims:
+                if c.stage != "stability":
+                    continue
+                try:
+                    out[v][c.id] = self.measure(c, v)
+                except EquilibriumError as exc:
+                    out[v][c.id] = {"absent": True, "note": str(exc)}
+        return out
+
+    def hopf_rows(self, variants: Sequence[str], Kc_values: Sequence[float]) -> list[dict]:
+        """One row per crossing: the original system and the controlled one per Kc."""
+        rows = []
+        for v in variants:
+            for system, gains in [("original", [0.0])] + [("controlled", list(Kc_values))]:
+                for Kc in gains:
+                    b = self.boundary(v, system, Kc)
+                    for c in self.crossings(v, system, Kc):
+                        cond = c.conditions
+                        rows.append({
+                            "variant": v, "system": system, "Kc": Kc, "R0": c.R0, "omega0": c.omega0,
+                            "dRe_dR": c.dRe_dR, "dIm_dR": c.dIm_dR, "kind": c.kind,
+                            "loses_stability": c.loses_stability, "boundary": c is b,
+                            "others": " ".join(f"{e.real:.6g}{e.imag:+.6g}j" for e in c.others),
+                            **cond, "dDelta_dR": c.dDelta_dR,
+                        })
+        return rows
+
+
+def stability_map(lm: LinearModel, params: Mapping[str, float], R_values: np.ndarray, Kc_values: np.ndarray
+                  ) -> dict[str, np.ndarray]:
+    """Sample stability over an (R, Kc) grid of the controlled system.
+
+    Returns
+    -------
+    dict
+        ``n_unstable``, ``max_re``, ``delta_crit`` (Δ_{n-1}), ``p_last`` (p_n), each of
+        shape (len(Kc_values), len(R_values)); the equilibrium is followed along R.
+    """
+    shape = (len(Kc_values), len(R_values))
+    out = {k: np.full(shape, np.nan) for k in ("n_unstable", "max_re", "delta_crit", "p_last")}
+    for i, Kc in enumerate(Kc_values):
+        p = parameter_vector(params, Kc=float(Kc), R=float(R_values[0]))
+        eqs = find_equilibria(lm, p)
+        if not eqs:
+            continue
+        try:
+            scan = scan_R(lm, p, R_values, eqs[0])
+        except EquilibriumError:
+            continue
+        scale = np.maximum(1.0, np.max(np.abs(scan.eig), axis=1))
+        out["n_unstable"][i] = np.sum(scan.eig.real > 1e-9 * scale[:, None], axis=1)
+        out["max_re"][i] = np.max(scan.eig.real, axis=1)
+        out["delta_crit"][i] = scan.delta[:, lm.n - 2]
+        out["p_last"][i] = scan.p[:, -1]
+    return out

@@ -1,0 +1,183 @@
+"""Stage runners: read a stage's inputs, run the science, write its result files.
+
+The Snakemake scripts call one function here each; so does anyone running a stage
+from Python. Result files are deterministic (see :mod:`cutterdyn.io`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from .calibration import CalibrationSpec, calibrate, default_analysis_factory
+from .claims import load_claims, write_claim_values
+from .io import write_csv, write_json
+from .linear import EquilibriumError, LinearModel, scan_R
+from .model import StateModel
+from .plotting import plot_stability_map
+from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
+
+__all__ = ["run_stability", "run_calibration", "compare_calibrations"]
+
+
+def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
+    return {k: LinearModel(m) for k, m in models.items()}
+
+
+def _scan_rows(sa: StabilityAnalysis, variants: Sequence[str], Kc_values: Sequence[float], n: int) -> list[dict]:
+    """Hurwitz determinants and spectrum along R, for the report's curves."""
+    lo, hi = sa.settings.R_range
+    R = np.linspace(lo, hi, n)
+    rows = []
+    for v in variants:
+        for system, gains in (("original", [0.0]), ("controlled", list(Kc_values))):
+            lm = sa.lms[(v, system)]
+            for Kc in gains:
+                x0 = sa.equilibrium(v, system, Kc, lo)
+                if x0 is None:
+                    continue
+                p = sa.vector(**({"Kc": Kc} if system == "controlled" else {}))
+                try:
+                    scan = scan_R(lm, p, R, x0)
+                except EquilibriumError:
+                    continue
+                for k in range(n):
+                    row = {"variant": v, "system": system, "Kc": Kc, "R": float(R[k]),
+                           "max_re": float(np.max(scan.eig[k].real))}
+                    row.update({f"p{i + 1}": float(c) for i, c in enumerate(scan.p[k])})
+                    row.update({f"Delta{i + 1}": float(d) for i, d in enumerate(scan.delta[k])})
+                    rows.append(row)
+    return rows
+
+
+def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
+                  provenance: Mapping[str, dict], variants: Sequence[str], stability: Mapping,
+                  title: str, out: Mapping[str, str]) -> None:
+    """Run the stability stage for one scenario.
+
+    Parameters
+    ----------
+    models : mapping
+        ``{(variant, system): StateModel}``.
+    params, provenance : mapping
+        The scenario's parameters and their origins.
+    variants : sequence of str
+    stability : mapping
+        The config's ``stability`` section.
+    title : str
+        The scenario's title, for figure captions.
+    out : mapping
+        Paths: ``hopf``, ``claims``, ``equilibria``, ``scan``, ``parameters`` and the
+        patterns ``map_csv``, ``map_png``, ``map_svg`` with ``{variant}``.
+    """
+    settings = StabilitySettings.from_config(stability)
+    Kc_values = [float(k) for k in stability.get("Kc", [0.0])]
+    sa = StabilityAnalysis(_linear_models(models), params, settings)
+
+    write_json({"parameters": params, "provenance": provenance, "title": title}, out["parameters"])
+    write_csv(sa.hopf_rows(variants, Kc_values), HOPF_COLUMNS, out["hopf"])
+    write_claim_values(sa.claim_values(load_claims(), variants), out["claims"])
+
+    eq_report = []
+    for v in variants:
+        for system, gains in (("original", [0.0]), ("controlled", Kc_values)):
+            for Kc in gains:
+                eqs = sa.equilibria(v, system, Kc if system == "controlled" else None)
+                lo, hi = settings.omega_range
+                eq_report.append({
+                    "variant": v, "system": system, "Kc": Kc, "R": params["R"], "n_found": len(eqs),
+                    "equilibria": [dict(zip(models[(v, system)].state_names, map(float, e))) for e in eqs],
+                    "analysed": "the one nearest the origin" if eqs else None,
+                    "note": ("no equilibrium" if not eqs else "unique" if len(eqs) == 1 else
+                             f"not unique: {len(eqs)} equilibria") + f" with omega in [{lo:g}, {hi:g}] rad/s",
+                })
+    write_json(eq_report, out["equilibria"])
+
+    scan = _scan_rows(sa, variants, Kc_values, 200)
+    n_max = max(m.rhs.shape[0] for m in models.values())
+    cols = (["variant", "system", "Kc", "R", "max_re"] + [f"p{i}" for i in range(1, n_max + 1)]
+            + [f"Delta{i}" for i in range(1, n_max + 1)])
+    write_csv(scan, cols, out["scan"])
+
+    mp = dict(stability.get("map", {}))
+    kc_lo, kc_hi = mp.get("Kc_range", (0.0, max(Kc_values + [1.0])))
+    R_grid = np.linspace(*settings.R_range, int(mp.get("n_R", 120)))
+    Kc_grid = np.linspace(kc_lo, kc_hi, int(mp.get("n_Kc", 41)))
+    rows = sa.hopf_rows(variants, Kc_values)
+    for v in variants:
+        data = stability_map(sa.lms[(v, "controlled")], params, R_grid, Kc_grid)
+        map_rows = [{"R": float(R_grid[j]), "Kc": float(Kc_grid[i]),
+                     **{k: float(data[k][i, j]) for k in ("n_unstable", "max_re", "delta_crit", "p_last")}}
+                    for i in range(len(Kc_grid)) for j in range(len(R_grid))]
+        write_csv(map_rows, ["R", "Kc", "n_unstable", "max_re", "delta_crit", "p_last"],
+                  out["map_csv"].format(variant=v))
+        mine = [r for r in rows if r["variant"] == v and r["system"] == "controlled"]
+        plot_stability_map(
+            R_grid, Kc_grid, data,
+            hopf=[(r["R0"], r["Kc"]) for r in mine if r["kind"] == "hopf" and r["loses_stability"]],
+            static=[(r["R0"], r["Kc"]) for r in mine if r["kind"] == "static"],
+            title=f"{title} — {v} model, controlled system",
+            paths=[out["map_png"].format(variant=v), out["map_svg"].format(variant=v)])
+
+
+def run_calibration(name: str, spec: Mapping, base: Mapping[str, float],
+                    models: Mapping[tuple[str, str], StateModel], stability: Mapping, out: str) -> dict:
+    """Run one calibration and write its ``fit.json``.
+
+    Parameters
+    ----------
+    name : str
+    spec : mapping
+        The calibration's config entry.
+    base : mapping
+        The base scenario's parameters.
+    models : mapping
+        ``{(variant, system): StateModel}`` (at least the calibration's variant).
+    stability : mapping
+        The config's ``stability`` section (R range and grid for Hopf-point targets).
+    out : str
+        Path of ``fit.json``.
+    """
+    claims = {c.id: c for c in load_claims()}
+    targets = [claims[c] for c in spec["targets"]]
+    if "held_out" in spec:
+        held = [claims[c] for c in spec["held_out"]]
+    else:
+        held = [c for c in claims.values() if c.stage == "stability" and c.id not in spec["targets"]]
+    cs = CalibrationSpec(
+        name=name, variant=spec["variant"], free={k: tuple(v) for k, v in spec["free"].items()},
+        targets=targets, held_out=held, starts=int(spec.get("starts", 8)), seed=int(spec.get("seed", 0)),
+        admissible_only=bool(spec.get("admissible_only", False)),
+    )
+    v = spec["variant"]
+    lms = _linear_models({k: m for k, m in models.items() if k[0] == v})
+    result = calibrate(cs, base, default_analysis_factory(lms, StabilitySettings.from_config(stability)))
+    data = result.to_json()
+    data["title"] = spec.get("title", name)
+    data["base"] = spec["base"]
+    write_json(data, out)
+    return data
+
+
+def compare_calibrations(fits: Sequence[Mapping], out: str | Path) -> None:
+    """One row per calibration: free set, fit quality, admissibility, held-out verdicts."""
+    rows = []
+    for f in fits:
+        held = f["held_out"].values()
+        rows.append({
+            "calibration": f["name"], "variant": f["variant"], "free": " ".join(sorted(f["free"])),
+            "targets": " ".join(sorted(f["targets"])), "cost": f["cost"],
+            "max_abs_residual": f["max_abs_residual"],
+            "targets_within_tolerance": sum(t["within_tolerance"] for t in f["targets"].values()),
+            "n_targets": len(f["targets"]),
+            "held_out_reproduced": sum(h["verdict"] == "reproduced" for h in held),
+            "n_held_out": len(f["held_out"]), "admissible": f["admissible"],
+            "pinned": " ".join(f["conditioning"]["pinned"]),
+            "fitted": " ".join(f"{k}={v:.6g}" for k, v in sorted(f["fitted"].items())),
+        })
+    cols = ["calibration", "variant", "free", "targets", "cost", "max_abs_residual", "targets_within_tolerance",
+            "n_targets", "held_out_reproduced", "n_held_out", "admissible", "pinned", "fitted"]
+    write_csv(rows, cols, out)
+

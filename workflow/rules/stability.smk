@@ -1,0 +1,33 @@
+rule stability:
+    """Equilibria, crossings, Hopf points, transversality and the stability map."""
+    input:
+        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        fit=scenario_fit,
+        code=package_sources(
+            "linear.py", "stability.py", "stages.py", "plotting.py", "io.py", "claims.py",
+            "data/claims.yaml", "model.py", "config.py"
+        ),
+    output:
+        hopf="results/stability/{scenario}/hopf_points.csv",
+        claims="results/stability/{scenario}/claim_values.json",
+        equilibria="results/stability/{scenario}/equilibria.json",
+        scan="results/stability/{scenario}/hurwitz_scan.csv",
+        parameters="results/stability/{scenario}/parameters.json",
+        maps=expand(
+            "results/stability/{{scenario}}/stability_map_{variant}.{ext}",
+            variant=VARIANTS,
+            ext=["csv", "png", "svg"],
+        ),
+    params:
+        scenario=lambda wildcards: scenario_spec(CONFIG, wildcards.scenario),
+        variants=VARIANTS,
+        stability=CONFIG.get("stability", {}),
+        map_pattern=lambda wildcards: f"results/stability/{wildcards.scenario}/stability_map_{{variant}}",
+    log:
+        "logs/stability/{scenario}.log",
+    benchmark:
+        "results/benchmarks/stability/{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/stability.py"

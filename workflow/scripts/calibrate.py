@@ -1,0 +1,11 @@
+"""Snakemake adapter: run one calibration."""
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from cutterdyn.model import load_model
+from cutterdyn.stages import run_calibration
+
+models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
+run_calibration(snakemake.wildcards.calibration, snakemake.params.spec, snakemake.params.base, models,
+                snakemake.params.stability, snakemake.output[0])

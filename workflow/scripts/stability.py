@@ -1,0 +1,28 @@
+"""Snakemake adapter: the stability stage for one scenario."""
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from cutterdyn.config import apply_fit
+from cutterdyn.io import read_json
+from cutterdyn.model import load_model
+from cutterdyn.stages import run_stability
+
+spec = snakemake.params.scenario
+fit = read_json(snakemake.input.fit[0]) if snakemake.input.fit else None
+params, provenance = apply_fit(spec, fit)
+models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
+pattern = snakemake.params.map_pattern
+run_stability(
+    models, params, provenance, snakemake.params.variants, snakemake.params.stability, spec["title"],
+    out={
+        "hopf": snakemake.output.hopf,
+        "claims": snakemake.output.claims,
+        "equilibria": snakemake.output.equilibria,
+        "scan": snakemake.output.scan,
+        "parameters": snakemake.output.parameters,
+        "map_csv": pattern + ".csv",
+        "map_png": pattern + ".png",
+        "map_svg": pattern + ".svg",
+    },
+)
