@@ -138,3 +138,44 @@ def test_workflow_reports_bad_config_in_one_line(case, tmp_path):
     assert len(lines) == 1, proc.stderr
     assert lines[0].startswith(f"config error: {key}") and shown in lines[0]
     assert "Traceback" not in proc.stderr + proc.stdout
+
+
+CAL_CASES = {
+    "unknown_target": (lambda c: c["calibrations"]["eig_mechanical"]["targets"].__setitem__(0, "eig_re12"),
+                       "calibrations.eig_mechanical.targets[0] = 'eig_re12': unknown claim"),
+    "non_numeric_target": (lambda c: c["calibrations"]["eig_mechanical"]["targets"].__setitem__(0, "fig3"),
+                           "calibrations.eig_mechanical.targets[0] = 'fig3': must be a numeric claim"),
+    "bounds_reversed": (lambda c: c["calibrations"]["eig_mechanical"]["free"].__setitem__("C", [10.0, -10.0]),
+                        "calibrations.eig_mechanical.free.C = [10.0, -10.0]: lower bound"),
+    "unknown_free": (lambda c: c["calibrations"]["eig_mechanical"]["free"].__setitem__("kapa", [0.0, 1.0]),
+                     "calibrations.eig_mechanical.free.kapa: unknown key"),
+    "unknown_base": (lambda c: c["calibrations"]["eig_mechanical"].__setitem__("base", "stat"),
+                     "calibrations.eig_mechanical.base = 'stat': unknown scenario"),
+    "overlap": (lambda c: c["calibrations"]["eig_mechanical"].__setitem__("held_out", ["eig_Kc1.5_re12"]),
+                "calibrations.eig_mechanical.held_out = ['eig_Kc1.5_re12']: a claim cannot be both"),
+    "name_clash": (lambda c: c["scenarios"].__setitem__("eig_mechanical", {"base": "stated"}),
+                   "calibrations.eig_mechanical: a scenario has the same name"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CAL_CASES))
+def test_bad_calibration_names_key_and_value(case):
+    mutate, expected = CAL_CASES[case]
+    cfg = copy.deepcopy(BASE)
+    mutate(cfg)
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg)
+    assert str(err.value).startswith("config error: " + expected)
+
+
+def test_calibration_is_a_scenario_with_fitted_values():
+    from cutterdyn.config import apply_fit, scenario_spec
+
+    spec = scenario_spec(validate_config(BASE), "eig_mechanical")
+    assert spec["calibration"] == "eig_mechanical"
+    with pytest.raises(ConfigError, match="no matching fit.json"):
+        apply_fit(spec, None)
+    fit = {"name": "eig_mechanical", "variant": "printed", "fitted": {"K": 6500.0}, "targets": {"x": {}}}
+    params, prov = apply_fit(spec, fit)
+    assert params["K"] == 6500.0 and prov["K"]["origin"] == "fit"
+    assert params["L"] == BASE["scenarios"]["stated"]["parameters"]["L"]

@@ -1,7 +1,7 @@
 # Small config for CI's full pipeline run. Extends the default config.yaml (Snakemake
-# merges --configfile into it); kept small so the whole run takes seconds.
+# merges --configfile into it); kept small so the whole run takes a minute.
 run:
-  scenarios: [stated, ci_variant]
+  scenarios: [stated, ci_variant, eig_mechanical]
   variants: [derived, printed]
 scenarios:
   ci_variant:
@@ -12,3 +12,5 @@ scenarios:
 stability:
   R_range: [0.02, 0.15]
   Kc: [0.0, 1.5]
+  n_grid: 150
+  map: {Kc_range: [0.0, 2.0], n_R: 40, n_Kc: 11}

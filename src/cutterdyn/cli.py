@@ -1,0 +1,115 @@
+"""The ``cutterdyn`` console script.
+
+``cutterdyn hopf`` prints, as JSON, every crossing of the imaginary axis in an R range
+for one scenario, model variant, system and gain. Bad input gets the same one-line
+errors as the config, and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from .config import ConfigError, apply_fit, apply_overrides, load_config, parse_assignment, scenario_spec
+
+__all__ = ["main", "build_parser"]
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", required=True, help="config YAML file")
+    p.add_argument("--scenario", required=True, help="scenario or calibration name")
+    p.add_argument("--variant", required=True, choices=["derived", "printed"])
+    p.add_argument("--system", required=True, choices=["original", "controlled"])
+    p.add_argument("--Kc", type=float, default=0.0, help="linear feedback gain (controlled system)")
+    p.add_argument("--R-range", nargs=2, type=float, required=True, metavar=("LO", "HI"))
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a parameter of the scenario (repeatable)")
+    p.add_argument("--n-grid", type=int, default=400, help="R grid points for bracketing (default 400)")
+    p.add_argument("--results", default="results",
+                   help="results folder holding calibration fits (default ./results)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser (exposed for tests and documentation)."""
+    parser = argparse.ArgumentParser(prog="cutterdyn", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    hopf = sub.add_parser("hopf", help="crossings (Hopf and static) of the equilibrium in an R range")
+    _common(hopf)
+    return parser
+
+
+def _parameters(args: argparse.Namespace) -> dict[str, float]:
+    config = load_config(args.config)
+    overrides = dict(parse_assignment(a) for a in args.set)
+    known = {**config["scenarios"], **config.get("calibrations", {})}
+    if args.scenario not in known:
+        raise ConfigError("--scenario", args.scenario, "unknown scenario (defined: " + ", ".join(sorted(known)) + ")")
+    fit = None
+    if args.scenario in config.get("calibrations", {}):
+        path = Path(args.results) / "calibration" / args.scenario / "fit.json"
+        if not path.exists():
+            raise ConfigError("--scenario", args.scenario,
+                              f"is a calibration and {path} does not exist (run the pipeline first)")
+        fit = json.loads(path.read_text())
+    params, _ = apply_fit(scenario_spec(config, args.scenario), fit)
+    if overrides:
+        # Overrides pass through the config schema: the same errors as in a config file.
+        probe = {"run": {"scenarios": ["cli"], "variants": [args.variant]},
+                 "scenarios": {"cli": {"parameters": params}}}
+        params = {**params, **overrides}
+        try:
+            apply_overrides(probe, "cli", overrides)
+        except ConfigError as exc:
+            key = exc.key.replace("scenarios.cli.parameters.", "--set ")
+            raise ConfigError(key, exc.value, exc.problem) from None
+    lo, hi = args.R_range
+    if not 0 < lo < hi:
+        raise ConfigError("--R-range", [lo, hi], "must satisfy 0 < LO < HI")
+    if args.system == "original" and args.Kc != 0:
+        raise ConfigError("--Kc", args.Kc, "the original system has no feedback (use --system controlled)")
+    if args.n_grid < 10:
+        raise ConfigError("--n-grid", args.n_grid, "must be >= 10")
+    return params
+
+
+def _hopf(args: argparse.Namespace) -> dict:
+    from .linear import LinearModel, find_crossings, parameter_vector
+    from .model import build_state_model
+
+    params = _parameters(args)
+    lm = LinearModel(build_state_model(args.variant, args.system))
+    p = parameter_vector(params, Kc=args.Kc) if args.system == "controlled" else parameter_vector(params)
+    crossings, _ = find_crossings(lm, p, tuple(args.R_range), args.n_grid)
+    return {"crossings": [
+        {"R0": c.R0, "omega0": c.omega0, "kind": c.kind, "dRe_dR": c.dRe_dR, "dIm_dR": c.dIm_dR,
+         "loses_stability": c.loses_stability,
+         "others": [[e.real, e.imag] for e in c.others]}
+        for c in crossings]}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script."""
+    args = build_parser().parse_args(argv)
+    from .linear import EquilibriumError
+
+    try:
+        if args.command == "hopf":
+            out = _hopf(args)
+        else:  # pragma: no cover - argparse rejects unknown commands
+            raise AssertionError(args.command)
+    except ConfigError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    except EquilibriumError as exc:
+        print(f"no result: {exc}", file=sys.stderr)
+        return 1
+    json.dump(out, sys.stdout, indent=1, sort_keys=True)
+    sys.stdout.write("\n")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

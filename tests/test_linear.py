@@ -1,0 +1,138 @@
+"""Linear analysis against systems with known answers, and the two routes agreeing."""
+
+import itertools
+
+import numpy as np
+import pytest
+import sympy as sp
+from numpy.testing import assert_allclose
+
+from cutterdyn.linear import (LinearModel, find_crossings, find_equilibria, hurwitz_determinants,
+                              hurwitz_matrix, parameter_vector, split_eigenvalues)
+from cutterdyn.model import StateModel, load_model
+from cutterdyn.symbols import param, state
+
+RC, RS = 0.07, 0.15  # the analytic Hopf and static points of the test system
+
+
+def analytic_model() -> StateModel:
+    """A four-state system with a Hopf point at R = RC (omega(R) = 1 + 2R) and a
+    static one at R = RS; its other eigenvalues are -1 and R - RS."""
+    R = param("R")
+    x, y, a, iq = state("omega1"), state("omega2"), state("alpha"), state("I_q")
+    mu = RC - R  # stable for R > RC, as in the paper
+    w = 1 + 2 * R
+    rhs = sp.Matrix([
+        (R - RS) * iq,                       # I_q: static crossing at RS
+        -a,                                  # alpha
+        mu * x - w * y - x * (x**2 + y**2),  # omega1
+        w * x + mu * y - y * (x**2 + y**2),  # omega2
+    ])
+    return StateModel("derived", "controlled", rhs)
+
+
+@pytest.fixture(scope="module")
+def analytic():
+    return LinearModel(analytic_model())
+
+
+def _p(**kw):
+    base = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0,
+                chi=0.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+    return parameter_vector(base, **kw)
+
+
+def test_hurwitz_matrix_layout_of_eq21():
+    H = hurwitz_matrix([1.0, 2.0, 3.0, 4.0, 5.0])
+    assert_allclose(H[:3, :3], [[1, 1, 0], [3, 2, 1], [5, 4, 3]])
+    assert_allclose(H[4], [0, 0, 0, 0, 5])
+
+
+def test_orlando_formula():
+    """Δ_{n-1} = (-1)^{n(n-1)/2} Π_{i<j} (λi + λj) for a monic polynomial."""
+    roots = np.array([-1.0, -2.5, -0.3 + 2j, -0.3 - 2j, -4.0])
+    p = np.real(np.poly(roots))[1:]
+    n = len(roots)
+    prod = np.prod([roots[i] + roots[j] for i, j in itertools.combinations(range(n), 2)])
+    assert_allclose(hurwitz_determinants(p)[n - 2], (-1) ** (n * (n - 1) // 2) * prod.real, rtol=1e-10)
+    assert np.all(hurwitz_determinants(p) > 0)  # all roots stable
+
+
+def test_finds_the_analytic_hopf_and_static_points(analytic):
+    crossings, _ = find_crossings(analytic, _p(), (0.01, 0.3), 100)
+    kinds = {c.kind: c for c in crossings}
+    assert set(kinds) == {"hopf", "static"}
+    h = kinds["hopf"]
+    assert_allclose(h.R0, RC, rtol=1e-12)
+    assert_allclose(h.omega0, 1 + 2 * RC, rtol=1e-10)
+    assert_allclose(h.dRe_dR, -1.0, rtol=1e-8)
+    assert_allclose(h.dIm_dR, 2.0, rtol=1e-8)
+    assert h.loses_stability  # the others (-1, RC - RS < 0) are stable
+    s = kinds["static"]
+    assert_allclose(s.R0, RS, rtol=1e-12)
+    assert_allclose(s.dRe_dR, 1.0, rtol=1e-8)
+    assert s.loses_stability  # at RS > RC the pair is stable (Re = RC - RS), so is -1
+
+
+def test_equilibria_known_and_unique(analytic):
+    eqs = find_equilibria(analytic, _p(R=0.2))
+    assert len(eqs) == 1 and np.allclose(eqs[0], 0)
+
+
+def test_equilibria_not_unique_reported():
+    """x' = x (1 - x^2)-type speed equation: three equilibria, all found."""
+    w1, w2 = state("omega1"), state("omega2")
+    rhs = sp.Matrix([-state("I_q"), -state("alpha"), w2 - w1, w1 * (1 - w1**2) - 0 * w2])
+    lm = LinearModel(StateModel("derived", "controlled", rhs))
+    eqs = find_equilibria(lm, _p(), omega_range=(-5, 5))
+    assert_allclose(sorted(e[2] for e in eqs), [-1.0, 0.0, 1.0], atol=1e-10)
+
+
+def test_split_eigenvalues_orders_as_the_paper():
+    pair, others = split_eigenvalues(np.array([-0.0056, 6.1268j, -6.1268j, -26.4589]))
+    assert pair == pytest.approx(6.1268j)
+    assert_allclose(others.real, [-26.4589, -0.0056])
+
+
+@pytest.fixture(scope="module")
+def fitted_printed():
+    """The printed controlled model at parameters where it has a Hopf point near 0.0565."""
+    from pathlib import Path
+
+    from cutterdyn.derivation import derive_all
+
+    d = derive_all()
+    lm = LinearModel(d.models[("printed", "controlled")])
+    p = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+             kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.0)
+    return lm, p
+
+
+def test_transversality_matches_finite_differences(fitted_printed):
+    lm, p = fitted_printed
+    crossings, _ = find_crossings(lm, parameter_vector(p), (0.03, 0.1), 200)
+    hopf = [c for c in crossings if c.kind == "hopf"]
+    assert hopf
+    for c in hopf:
+        h = 1e-7
+        lam = []
+        for R in (c.R0 - h, c.R0 + h):
+            eig = np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=R)))
+            lam.append(eig[np.argmin(np.abs(eig - 1j * c.omega0))])
+        fd = (lam[1] - lam[0]) / (2 * h)
+        assert_allclose([c.dRe_dR, c.dIm_dR], [fd.real, fd.imag], rtol=1e-5)
+
+
+def test_hurwitz_and_eigenvalue_routes_agree(fitted_printed):
+    """At each Hurwitz root the eigenvalues cross: a pure imaginary pair (Hopf) or a
+    zero eigenvalue (static), and the count of unstable eigenvalues changes by 2 or 1."""
+    lm, p = fitted_printed
+    crossings, _ = find_crossings(lm, parameter_vector(p), (0.02, 0.12), 300)
+    assert {c.kind for c in crossings} == {"hopf", "static"}
+    for c in crossings:
+        eig = np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=c.R0)))
+        crit = eig[np.argmin(np.abs(eig - 1j * c.omega0))]
+        assert abs(crit.real) < 1e-8 * np.max(np.abs(eig))
+        counts = [int(np.sum(np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=R))).real > 0))
+                  for R in (c.R0 * (1 - 1e-6), c.R0 * (1 + 1e-6))]
+        assert abs(counts[0] - counts[1]) == (2 if c.kind == "hopf" else 1)
