@@ -12,6 +12,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/stability.smk"
+include: "workflow/rules/nonlinear.smk"
 include: "workflow/rules/claims.smk"
 
 
@@ -21,4 +22,5 @@ rule all:
         "results/derivation/audit.csv",
         "results/claims.csv",
         expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
+        expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
         expand("results/calibration/comparison.csv") if CALIBRATIONS else [],

@@ -95,3 +95,7 @@ calibrations:
     targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4, delta_r, delta_theta]
     starts: 4
     seed: 1
+
+nonlinear:
+  Kn: [0.0, 0.5, 10.0]
+  normal_form: {Kc: 1.5, Kn: 0.5, eta: [-0.0005, -0.001, -0.002, -0.005]}

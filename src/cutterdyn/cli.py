@@ -1,8 +1,9 @@
 """The ``cutterdyn`` console script.
 
 ``cutterdyn hopf`` prints, as JSON, every crossing of the imaginary axis in an R range
-for one scenario, model variant, system and gain. Bad input gets the same one-line
-errors as the config, and exit status 2.
+for one scenario, model variant, system and gain; ``cutterdyn lyapunov`` the first
+Lyapunov coefficient l1, the paper's Psi and the criticality at every Hopf point. Bad
+input gets the same one-line errors as the config, and exit status 2.
 """
 
 from __future__ import annotations
@@ -38,6 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     hopf = sub.add_parser("hopf", help="crossings (Hopf and static) of the equilibrium in an R range")
     _common(hopf)
+    lyap = sub.add_parser("lyapunov", help="first Lyapunov coefficient l1 and the paper's Psi at each Hopf point")
+    _common(lyap)
+    lyap.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
     return parser
 
 
@@ -68,21 +72,49 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
     lo, hi = args.R_range
     if not 0 < lo < hi:
         raise ConfigError("--R-range", [lo, hi], "must satisfy 0 < LO < HI")
-    if args.system == "original" and args.Kc != 0:
-        raise ConfigError("--Kc", args.Kc, "the original system has no feedback (use --system controlled)")
+    for gain in ("Kc", "Kn"):
+        value = getattr(args, gain, 0.0)
+        if args.system == "original" and value != 0:
+            raise ConfigError(f"--{gain}", value, "the original system has no feedback (use --system controlled)")
     if args.n_grid < 10:
         raise ConfigError("--n-grid", args.n_grid, "must be >= 10")
     return params
 
 
-def _hopf(args: argparse.Namespace) -> dict:
+def _crossings(args: argparse.Namespace):
     from .linear import LinearModel, find_crossings, parameter_vector
     from .model import build_state_model
 
     params = _parameters(args)
-    lm = LinearModel(build_state_model(args.variant, args.system))
-    p = parameter_vector(params, Kc=args.Kc) if args.system == "controlled" else parameter_vector(params)
-    crossings, _ = find_crossings(lm, p, tuple(args.R_range), args.n_grid)
+    model = build_state_model(args.variant, args.system)
+    gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
+    p = parameter_vector(params, **gains)
+    crossings, _ = find_crossings(LinearModel(model), p, tuple(args.R_range), args.n_grid)
+    return model, p, crossings
+
+
+def _lyapunov(args: argparse.Namespace) -> dict:
+    import numpy as np
+
+    from .lyapunov import MultilinearForms, criticality, hopf_coefficients
+    from .symbols import PARAMETER_NAMES
+
+    model, p, crossings = _crossings(args)
+    forms = MultilinearForms(model)
+    out = []
+    for c in crossings:
+        if c.kind != "hopf":
+            continue
+        q = np.array(p)
+        q[PARAMETER_NAMES.index("R")] = c.R0
+        hc = hopf_coefficients(forms, np.array(c.equilibrium), q, c.omega0)
+        out.append({"R0": c.R0, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
+                    "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability})
+    return {"hopf": out}
+
+
+def _hopf(args: argparse.Namespace) -> dict:
+    _, _, crossings = _crossings(args)
     return {"crossings": [
         {"R0": c.R0, "omega0": c.omega0, "kind": c.kind, "dRe_dR": c.dRe_dR, "dIm_dR": c.dIm_dR,
          "loses_stability": c.loses_stability,
@@ -98,6 +130,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "hopf":
             out = _hopf(args)
+        elif args.command == "lyapunov":
+            out = _lyapunov(args)
         else:  # pragma: no cover - argparse rejects unknown commands
             raise AssertionError(args.command)
     except ConfigError as exc:

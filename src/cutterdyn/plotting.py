@@ -56,5 +56,6 @@ def plot_stability_map(R: np.ndarray, Kc: np.ndarray, data: dict, hopf: Sequence
     ax.set_xlabel(r"stator resistance $R$ [$\Omega$]")
     ax.set_ylabel(r"linear feedback gain $K_c$ [V s/rad]")
     ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8, loc="best")
+    if ax.get_legend_handles_labels()[1]:
+        ax.legend(fontsize=8, loc="best")
     save_figure(fig, paths)

@@ -19,7 +19,7 @@ from .model import StateModel
 from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
 
-__all__ = ["run_stability", "run_calibration", "compare_calibrations"]
+__all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear"]
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -181,3 +181,25 @@ def compare_calibrations(fits: Sequence[Mapping], out: str | Path) -> None:
             "n_targets", "held_out_reproduced", "n_held_out", "admissible", "pinned", "fitted"]
     write_csv(rows, cols, out)
 
+
+
+def run_nonlinear(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
+                  hopf_rows: Sequence[Mapping], variants: Sequence[str], nonlinear: Mapping,
+                  out: Mapping[str, str]) -> None:
+    """Run the nonlinear stage for one scenario.
+
+    Parameters
+    ----------
+    out : mapping
+        Paths ``lyapunov`` (CSV), ``normal_form``, ``steps`` and ``claims`` (JSON).
+    """
+    from .nonlinear import LYAPUNOV_COLUMNS, NonlinearAnalysis, NonlinearSettings
+
+    na = NonlinearAnalysis(models, params, hopf_rows, NonlinearSettings.from_config(nonlinear))
+    write_csv(na.lyapunov_rows(variants), LYAPUNOV_COLUMNS, out["lyapunov"])
+    nf = {v: na.normal_form_summary(v) for v in variants}
+    write_json({v: (s if s is not None else {"absent": True, "note": "no boundary Hopf point of the "
+                                             "controlled system at the configured Kc"}) for v, s in nf.items()},
+               out["normal_form"])
+    write_json({v: na.steps(v) for v in variants}, out["steps"])
+    write_claim_values(na.claim_values(load_claims(), variants), out["claims"])

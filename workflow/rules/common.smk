@@ -19,7 +19,10 @@ SYSTEMS = ["original", "controlled"]
 CALIBRATIONS = CONFIG.get("calibrations", {})
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
 # Every stage that judges claims writes one of these per scenario.
-STAGE_CLAIM_VALUES = ["results/stability/{scenario}/claim_values.json"]
+STAGE_CLAIM_VALUES = [
+    "results/stability/{scenario}/claim_values.json",
+    "results/nonlinear/{scenario}/claim_values.json",
+]
 
 
 wildcard_constraints:

@@ -12,7 +12,8 @@
 #
 # stage: derivation | stability | nonlinear | simulation | continuation
 # measure, at: what the stage computes for the claim, and where (system, gains, R,
-#   which eigenvalue); the conditions are the paper's, the value the model's.
+#   which eigenvalue, which entry of T); the conditions are the paper's, the value the
+#   model's. The a and b coefficients are evaluated at the scenario's chi.
 
 claims:
   # --- Section 2: the model -------------------------------------------------------
@@ -59,9 +60,11 @@ claims:
   - {id: psi_precondition, source: "eqs (23)-(24)", kind: boolean, paper_value: true,
      measure: hopf_pair_invertible, at: {system: original}, stage: stability,
      quantity: "at R0 the Jacobian has a simple pure imaginary pair and is invertible (A^-1(0) in eq (24))"}
-  - {id: psi_R0, source: "sec. 3, eq (24)", kind: number, paper_value: -0.8962, stage: nonlinear,
+  - {id: psi_R0, source: "sec. 3, eq (24)", kind: number, paper_value: -0.8962, measure: psi, at: {system: original},
+     stage: nonlinear,
      quantity: "Psi of eq (24) at R0"}
   - {id: criticality_R0, source: "sec. 3, after eq (25)", kind: category, paper_value: subcritical,
+     measure: criticality, at: {system: original},
      stage: nonlinear, quantity: "type of the Hopf bifurcation at R0 (Psi < 0)"}
   - {id: fig3, source: "Fig. 3", kind: category, paper_value: decays, stage: simulation,
      quantity: "original system, R = 0.1, x0 = 0.1: motion is stable"}
@@ -115,38 +118,55 @@ claims:
      measure: eigenvalue, at: {system: controlled, Kc: 1.5, R: 0.0565, which: other_2}, stage: stability,
      quantity: "lambda_4 at R0* = 0.0565, Kc = 1.5 [1/s]"}
   - {id: criticality_Kc1.5_Kn0, source: "sec. 4, before eq (33)", kind: category, paper_value: subcritical,
+     measure: criticality, at: {system: controlled, Kc: 1.5, Kn: 0.0},
      stage: nonlinear, quantity: "type of the Hopf bifurcation at R0*, Kc = 1.5, Kn = 0"}
-  - {id: eq35_h1_cubic, source: "eq (35)", kind: number, paper_value: 0.0151, stage: nonlinear,
+  - {id: eq35_h1_cubic, source: "eq (35)", kind: number, paper_value: 0.0151, measure: nf_h_cubic, at: {Kc: 1.5, row: 1},
+     stage: nonlinear,
      quantity: "h_1: coefficient of k_n (cubic form)^3"}
-  - {id: eq35_h2_cubic, source: "eq (35)", kind: number, paper_value: 0.0183, stage: nonlinear,
+  - {id: eq35_h2_cubic, source: "eq (35)", kind: number, paper_value: 0.0183, measure: nf_h_cubic, at: {Kc: 1.5, row: 2},
+     stage: nonlinear,
      quantity: "h_2: coefficient of k_n (cubic form)^3"}
-  - {id: eq35_h3_cubic, source: "eq (35)", kind: number, paper_value: 0.9587, stage: nonlinear,
+  - {id: eq35_h3_cubic, source: "eq (35)", kind: number, paper_value: 0.9587, measure: nf_h_cubic, at: {Kc: 1.5, row: 3},
+     stage: nonlinear,
      quantity: "h_3: coefficient of k_n (cubic form)^3"}
-  - {id: eq35_h4_cubic, source: "eq (35)", kind: number, paper_value: 0.0262, stage: nonlinear,
+  - {id: eq35_h4_cubic, source: "eq (35)", kind: number, paper_value: 0.0262, measure: nf_h_cubic, at: {Kc: 1.5, row: 4},
+     stage: nonlinear,
      quantity: "h_4: coefficient of k_n (cubic form)^3"}
-  - {id: eq35_h1_friction, source: "eq (35)", kind: number, paper_value: 26.8519, stage: nonlinear,
+  - {id: eq35_h1_friction, source: "eq (35)", kind: number, paper_value: 26.8519, measure: nf_h_friction, at: {Kc: 1.5, row: 1},
+     stage: nonlinear,
      quantity: "h_1: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
-  - {id: eq35_h2_friction, source: "eq (35)", kind: number, paper_value: 6.6261, stage: nonlinear,
+  - {id: eq35_h2_friction, source: "eq (35)", kind: number, paper_value: 6.6261, measure: nf_h_friction, at: {Kc: 1.5, row: 2},
+     stage: nonlinear,
      quantity: "h_2: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
-  - {id: eq35_h3_friction, source: "eq (35)", kind: number, paper_value: 1.15396, stage: nonlinear,
+  - {id: eq35_h3_friction, source: "eq (35)", kind: number, paper_value: 1.15396, measure: nf_h_friction, at: {Kc: 1.5, row: 3},
+     stage: nonlinear,
      quantity: "h_3: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
-  - {id: eq35_h4_friction, source: "eq (35)", kind: number, paper_value: -28.3907, stage: nonlinear,
+  - {id: eq35_h4_friction, source: "eq (35)", kind: number, paper_value: -28.3907, measure: nf_h_friction, at: {Kc: 1.5, row: 4},
+     stage: nonlinear,
      quantity: "h_4: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
-  - {id: eq35_cubic_y1, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
+  - {id: eq35_cubic_y1, source: "eq (35)", kind: number, paper_value: -0.0179, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 1},
+     stage: nonlinear,
      quantity: "cubic form (x4 = omega1 row of T): y1 coefficient"}
-  - {id: eq35_cubic_y2, source: "eq (35)", kind: number, paper_value: -0.0043, stage: nonlinear,
+  - {id: eq35_cubic_y2, source: "eq (35)", kind: number, paper_value: -0.0043, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 2},
+     stage: nonlinear,
      quantity: "cubic form (x4 = omega1 row of T): y2 coefficient"}
-  - {id: eq35_cubic_y3, source: "eq (35)", kind: number, paper_value: 0.0009, stage: nonlinear,
+  - {id: eq35_cubic_y3, source: "eq (35)", kind: number, paper_value: 0.0009, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 3},
+     stage: nonlinear,
      quantity: "cubic form (x4 = omega1 row of T): y3 coefficient"}
-  - {id: eq35_cubic_y4, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
+  - {id: eq35_cubic_y4, source: "eq (35)", kind: number, paper_value: -0.0179, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 4},
+     stage: nonlinear,
      quantity: "cubic form (x4 = omega1 row of T): y4 coefficient"}
-  - {id: eq35_quad_y1, source: "eq (35)", kind: number, paper_value: 0.0155, stage: nonlinear,
+  - {id: eq35_quad_y1, source: "eq (35)", kind: number, paper_value: 0.0155, measure: nf_T, at: {Kc: 1.5, state: omega2, column: 1},
+     stage: nonlinear,
      quantity: "quadratic form (x5 = omega2 row of T): y1 coefficient"}
-  - {id: eq35_quad_y2, source: "eq (35)", kind: number, paper_value: 0.0114, stage: nonlinear,
+  - {id: eq35_quad_y2, source: "eq (35)", kind: number, paper_value: 0.0114, measure: nf_T, at: {Kc: 1.5, state: omega2, column: 2},
+     stage: nonlinear,
      quantity: "quadratic form (x5 = omega2 row of T): y2 coefficient"}
-  - {id: eq35_quad_y3, source: "eq (35)", kind: number, paper_value: 0.0, tolerance: {abs: 5.0e-5}, stage: nonlinear,
+  - {id: eq35_quad_y3, source: "eq (35)", kind: number, paper_value: 0.0, tolerance: {abs: 5.0e-5},
+     measure: nf_T, at: {Kc: 1.5, state: omega2, column: 3}, stage: nonlinear,
      quantity: "quadratic form (x5 = omega2 row of T): y3 coefficient (absent in print)"}
-  - {id: eq35_quad_y4, source: "eq (35)", kind: number, paper_value: -0.0179, stage: nonlinear,
+  - {id: eq35_quad_y4, source: "eq (35)", kind: number, paper_value: -0.0179, measure: nf_T, at: {Kc: 1.5, state: omega2, column: 4},
+     stage: nonlinear,
      quantity: "quadratic form (x5 = omega2 row of T): y4 coefficient"}
   - {id: delta_r, source: "eqs (59), (60)", kind: number, paper_value: -3.3722,
      measure: transversality, at: {system: controlled, Kc: 1.5, part: re}, stage: stability,
@@ -154,22 +174,29 @@ claims:
   - {id: delta_theta, source: "eqs (59), (60)", kind: number, paper_value: 4.0868,
      measure: transversality, at: {system: controlled, Kc: 1.5, part: im}, stage: stability,
      quantity: "delta_theta, frequency shift d(Im lambda)/d eta in the normal form"}
-  - {id: nf_omega, source: "eq (59)", kind: number, paper_value: 6.1268, stage: nonlinear,
+  - {id: nf_omega, source: "eq (59)", kind: number, paper_value: 6.1268, measure: nf_omega, at: {Kc: 1.5},
+     stage: nonlinear,
      quantity: "frequency omega_c in the normal form [rad/s]"}
-  - {id: nf_a_Kn, source: "eq (59)", kind: number, paper_value: -0.3277, stage: nonlinear,
+  - {id: nf_a_Kn, source: "eq (59)", kind: number, paper_value: -0.3277, measure: nf_coefficient, at: {Kc: 1.5, coefficient: a, term: Kn},
+     stage: nonlinear,
      quantity: "cubic coefficient a = a_Kn*Kn + a_0: slope a_Kn"}
-  - {id: nf_a_0, source: "eq (59)", kind: number, paper_value: 0.0029, stage: nonlinear,
+  - {id: nf_a_0, source: "eq (59)", kind: number, paper_value: 0.0029, measure: nf_coefficient, at: {Kc: 1.5, coefficient: a, term: constant},
+     stage: nonlinear,
      quantity: "cubic coefficient a = a_Kn*Kn + a_0: constant a_0"}
-  - {id: nf_b_Kn, source: "eq (59)", kind: number, paper_value: 0.2001, stage: nonlinear,
+  - {id: nf_b_Kn, source: "eq (59)", kind: number, paper_value: 0.2001, measure: nf_coefficient, at: {Kc: 1.5, coefficient: b, term: Kn},
+     stage: nonlinear,
      quantity: "frequency coefficient b = b_Kn*Kn + b_0: slope b_Kn"}
-  - {id: nf_b_0, source: "eq (59)", kind: number, paper_value: 0.00059, stage: nonlinear,
+  - {id: nf_b_0, source: "eq (59)", kind: number, paper_value: 0.00059, measure: nf_coefficient, at: {Kc: 1.5, coefficient: b, term: constant},
+     stage: nonlinear,
      quantity: "frequency coefficient b = b_Kn*Kn + b_0: constant b_0"}
-  - {id: kn_threshold, source: "eqs (61), (62)", kind: number, paper_value: 0.0088, stage: nonlinear,
+  - {id: kn_threshold, source: "eqs (61), (62)", kind: number, paper_value: 0.0088, measure: nf_kn_threshold, at: {Kc: 1.5},
+     stage: nonlinear,
      quantity: "Kn above which the Hopf bifurcation at R0*, Kc = 1.5, is supercritical"}
-  - {id: amplitude_formula, source: "eq (63)", kind: boolean, paper_value: true, stage: nonlinear,
-     quantity: "limit-cycle amplitude r = sqrt(-delta_r eta / a) as in eq (63)"}
+  - {id: amplitude_formula, source: "eq (63)", kind: boolean, paper_value: true, stage: simulation,
+     quantity: "the amplitude r = sqrt(-delta_r eta / a) of eq (63) matches direct simulation near R0*"}
   - {id: amplitude_decreases_with_Kn, source: "sec. 4, Figs. 11-12; conclusion (3)", kind: boolean,
-     paper_value: true, stage: nonlinear, quantity: "the limit-cycle amplitude decreases as Kn grows"}
+     paper_value: true, measure: nf_amplitude_trend, at: {Kc: 1.5, R: 0.05, Kn_values: [0.5, 10.0]},
+     stage: nonlinear, quantity: "the limit-cycle amplitude decreases as Kn grows"}
   - {id: fig7, source: "Fig. 7", kind: category, paper_value: decays, stage: simulation,
      quantity: "controlled, R = 0.085, Kc = 1.5, Kn = 0, x0 = 0.1: motion is stable"}
   - {id: fig8, source: "Fig. 8", kind: category, paper_value: decays, stage: simulation,

@@ -29,7 +29,8 @@ properties:
         audit: {type: string}
         measure:
           enum: [hopf_point, hopf_condition, hopf_pair_invertible, hopf_point_decreasing,
-                 equilibrium_unchanged, eigenvalue, transversality]
+                 equilibrium_unchanged, eigenvalue, transversality, psi, criticality, nf_h_cubic,
+                 nf_h_friction, nf_T, nf_omega, nf_coefficient, nf_kn_threshold, nf_amplitude_trend]
         at:
           type: object
           additionalProperties: false
@@ -42,8 +43,14 @@ properties:
             condition: {enum: [p_positive, delta_positive, delta_zero, transversal]}
             which: {enum: [pair_re, pair_im, other_1, other_2, other_3]}
             part: {enum: [re, im]}
+            row: {type: integer, minimum: 1}
+            column: {type: integer, minimum: 1}
+            state: {enum: [I_q, alpha, omega1, omega2]}
+            coefficient: {enum: [a, b]}
+            term: {enum: [Kn, constant]}
+            Kn_values: {type: array, items: {type: number}, minItems: 2}
       allOf:
-        - if: {properties: {stage: {const: stability}}}
+        - if: {properties: {stage: {enum: [stability, nonlinear]}}}
           then: {required: [measure, at]}
         - if: {properties: {kind: {const: equation}}}
           then: {required: [audit]}

@@ -152,6 +152,25 @@ properties:
         admissible_only:
           type: boolean
           description: restrict the fit to physically admissible values (C >= 0, gamma <= 0)
+  nonlinear:
+    type: object
+    additionalProperties: false
+    properties:
+      Kn:
+        type: array
+        items: {type: number}
+        minItems: 1
+        description: cubic feedback gains at which l1 and Psi are computed for the controlled system
+      normal_form:
+        type: object
+        additionalProperties: false
+        properties:
+          Kc: {type: number, description: linear gain whose boundary Hopf point the normal form is taken at}
+          Kn: {type: number, description: cubic gain the coefficients are evaluated at}
+          eta:
+            type: array
+            items: {type: number}
+            description: offsets R - R0* at which the limit-cycle amplitude is predicted
   stability:
     type: object
     additionalProperties: false

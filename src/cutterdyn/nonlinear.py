@@ -1,0 +1,281 @@
+"""The nonlinear stage: l1 and Psi at every Hopf point, the normal form at the
+controlled system's boundary Hopf point, and the values of the nonlinear claims."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+
+from .claims import Claim
+from .linear import LinearModel, find_equilibria, parameter_vector
+from .lyapunov import MultilinearForms, criticality, hopf_coefficients, lyapunov_polynomial
+from .model import StateModel
+from .normal_form import NormalForm, derive_normal_form
+from .symbols import param
+
+__all__ = ["NonlinearSettings", "NonlinearAnalysis", "LYAPUNOV_COLUMNS", "critical_values"]
+
+LYAPUNOV_COLUMNS = ("variant", "system", "Kc", "Kn", "chi", "R0", "omega0", "l1", "psi", "criticality",
+                    "c1_re", "c1_im", "boundary", "l1_expression", "Kn_critical", "chi_critical")
+
+_Kn, _chi = param("Kn"), param("chi")
+
+
+@dataclass(frozen=True)
+class NonlinearSettings:
+    """The config's ``nonlinear`` section."""
+
+    Kn: tuple[float, ...] = (0.0, 0.5, 10.0)
+    nf_Kc: float = 1.5
+    nf_Kn: float = 0.5
+    eta: tuple[float, ...] = (-0.001, -0.002, -0.005)
+
+    @classmethod
+    def from_config(cls, section: Mapping | None) -> "NonlinearSettings":
+        s = dict(section or {})
+        nf = dict(s.get("normal_form", {}))
+        return cls(Kn=tuple(float(k) for k in s.get("Kn", cls.Kn)), nf_Kc=float(nf.get("Kc", cls.nf_Kc)),
+                   nf_Kn=float(nf.get("Kn", cls.nf_Kn)), eta=tuple(float(e) for e in nf.get("eta", cls.eta)))
+
+
+def critical_values(l1_expr: sp.Expr, Kn: float, chi: float) -> tuple[float | None, list[float]]:
+    """Where the criticality flips: Kn at the given chi, and the real chi at the given Kn.
+
+    Verifies the structure: raises if l1 is not affine in Kn and polynomial in chi.
+    """
+    poly = sp.Poly(l1_expr, _Kn, _chi)
+    if poly.degree(_Kn) > 1:
+        raise ValueError(f"l1 is not affine in Kn: {l1_expr}")
+    slope = float(poly.as_expr().diff(_Kn).subs(_chi, chi)) if poly.degree(_Kn) == 1 else 0.0
+    const = float(l1_expr.subs({_Kn: 0, _chi: chi}))
+    kn = -const / slope if slope != 0 else None
+    in_chi = sp.Poly(sp.expand(l1_expr.subs(_Kn, Kn)), _chi)
+    roots = [] if in_chi.degree() < 1 else [float(sp.re(z)) for z in in_chi.nroots() if abs(sp.im(z)) < 1e-12]
+    return kn, sorted(roots)
+
+
+class NonlinearAnalysis:
+    """Nonlinear coefficients of one scenario.
+
+    Parameters
+    ----------
+    models : mapping
+        ``{(variant, system): StateModel}``.
+    params : mapping
+        The scenario's parameters.
+    hopf_rows : sequence of dict
+        The stability stage's ``hopf_points.csv`` rows.
+    settings : NonlinearSettings
+    """
+
+    def __init__(self, models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
+                 hopf_rows: Sequence[Mapping], settings: NonlinearSettings):
+        self.models = models
+        self.params = dict(params)
+        self.rows = [dict(r) for r in hopf_rows]
+        self.settings = settings
+        self._lms: dict = {}
+        self._forms: dict = {}
+        self._nf: dict = {}
+
+    def _lm(self, key) -> LinearModel:
+        if key not in self._lms:
+            self._lms[key] = LinearModel(self.models[key])
+        return self._lms[key]
+
+    def _mf(self, key) -> MultilinearForms:
+        if key not in self._forms:
+            self._forms[key] = MultilinearForms(self.models[key])
+        return self._forms[key]
+
+    def _p(self, system: str, R: float, Kc: float, Kn: float) -> dict:
+        p = dict(self.params, R=R)
+        if system == "controlled":
+            p.update(Kc=Kc, Kn=Kn)
+        return p
+
+    def _equilibrium(self, key, p: dict) -> np.ndarray:
+        lm = self._lm(key)
+        x = lm.newton(np.zeros(lm.n), parameter_vector(p))
+        if x is None:
+            eqs = find_equilibria(lm, parameter_vector(p))
+            if not eqs:
+                raise ValueError(f"no equilibrium at R = {p['R']:.6g}")
+            x = eqs[0]
+        return x
+
+    def boundary(self, variant: str, system: str, Kc: float | None) -> Mapping | None:
+        """The stability stage's boundary Hopf row for (variant, system, Kc)."""
+        for r in self.rows:
+            if (r["variant"] == variant and r["system"] == system and r["kind"] == "hopf"
+                    and str(r["boundary"]).lower() == "true"
+                    and (system == "original" or np.isclose(float(r["Kc"]), float(Kc or 0.0)))):
+                return r
+        return None
+
+    def coefficients(self, variant: str, row: Mapping, Kn: float) -> dict:
+        """l1, Psi, c1 and the l1 polynomial at one Hopf row."""
+        system = row["system"]
+        key = (variant, system)
+        p = self._p(system, float(row["R0"]), float(row["Kc"]), Kn)
+        x0 = self._equilibrium(key, p)
+        hc = hopf_coefficients(self._mf(key), x0, parameter_vector(p), float(row["omega0"]))
+        out = {"variant": variant, "system": system, "Kc": float(row["Kc"]), "Kn": Kn if system == "controlled" else 0.0,
+               "chi": self.params["chi"], "R0": float(row["R0"]), "omega0": hc.omega0, "l1": hc.l1,
+               "psi": hc.psi, "criticality": criticality(hc.l1, abs(hc.c1)), "c1_re": hc.c1.real,
+               "c1_im": hc.c1.imag, "boundary": str(row["boundary"]).lower() == "true"}
+        try:
+            expr = lyapunov_polynomial(self.models[key], x0, p, hc.omega0)
+            kn, chis = critical_values(expr, Kn, self.params["chi"])
+            out.update(l1_expression=sp.sstr(sp.Float(1) * expr, full_prec=False),
+                       Kn_critical=kn if system == "controlled" else None,
+                       chi_critical=" ".join(f"{c:.6g}" for c in chis) or "none")
+        except ValueError as exc:
+            out.update(l1_expression=f"not polynomial: {exc}", Kn_critical=None, chi_critical="")
+        return out
+
+    def lyapunov_rows(self, variants: Sequence[str]) -> list[dict]:
+        """One row per Hopf point of the stability table and Kn."""
+        rows = []
+        for r in self.rows:
+            if r["kind"] != "hopf" or r["variant"] not in variants:
+                continue
+            for Kn in (self.settings.Kn if r["system"] == "controlled" else (0.0,)):
+                rows.append(self.coefficients(r["variant"], r, Kn))
+        return rows
+
+    def normal_form(self, variant: str, Kc: float) -> tuple[NormalForm, Mapping] | None:
+        """The normal form at the controlled system's boundary Hopf point (cached)."""
+        k = (variant, float(Kc))
+        if k not in self._nf:
+            row = self.boundary(variant, "controlled", Kc)
+            if row is None:
+                self._nf[k] = None
+            else:
+                key = (variant, "controlled")
+                p = self._p("controlled", float(row["R0"]), Kc, 0.0)
+                x0 = self._equilibrium(key, p)
+                dA = self._lm(key).jacobian_derivative(x0, parameter_vector(p))
+                self._nf[k] = (derive_normal_form(self.models[key], x0, p, dA, float(row["omega0"])), row)
+        return self._nf[k]
+
+    def normal_form_summary(self, variant: str) -> dict | None:
+        """JSON-ready normal form at the configured Kc, Kn, chi."""
+        s = self.settings
+        res = self.normal_form(variant, s.nf_Kc)
+        if res is None:
+            return None
+        nf, row = res
+        chi = self.params["chi"]
+        at = {_Kn: s.nf_Kn, _chi: chi}
+        a_val, b_val = float(nf.a.subs(at)), float(nf.b.subs(at))
+        a0 = float(nf.a.subs({_Kn: 0, _chi: chi}))
+        aKn = float(nf.a.diff(_Kn))
+        kn_thr = -a0 / aKn if aKn != 0 else None
+        iw1 = self.models[(variant, "controlled")].state_names.index("omega1")
+        q_w1 = nf.state_amplitude(iw1)
+        amps = []
+        for e in s.eta:
+            rr = nf.amplitude(e, s.nf_Kn, chi)
+            amps.append({"eta": e, "R": float(row["R0"]) + e, "r": rr, "amplitude_omega1": rr * q_w1})
+        return {
+            "variant": variant, "Kc": s.nf_Kc, "R0": float(row["R0"]), "omega0": nf.omega0,
+            "delta_r": nf.delta_r, "delta_theta": nf.delta_theta,
+            "a": {"expression": sp.sstr(nf.a), "value": a_val, "Kn": s.nf_Kn, "chi": chi},
+            "b": {"expression": sp.sstr(nf.b), "value": b_val, "Kn": s.nf_Kn, "chi": chi},
+            "b_over_a": b_val / a_val if a_val else None,
+            "kn_threshold": kn_thr,
+            "supercritical_when": (None if kn_thr is None else
+                                   f"Kn > {kn_thr:.6g}" if aKn < 0 else f"Kn < {kn_thr:.6g}"),
+            "amplitude_prediction": amps,
+            "omega1_per_unit_r": q_w1,
+            "T": nf.T.tolist(), "eigenvalues": [[e.real, e.imag] for e in nf.eigenvalues],
+            "block_deviation": nf.block_deviation,
+        }
+
+    # -- claims -----------------------------------------------------------------------
+    def measure(self, claim: Claim, variant: str) -> dict:
+        """Compute one nonlinear claim's value under one variant."""
+        at = claim.at
+        m = claim.measure
+        if m in ("psi", "criticality"):
+            system = at.get("system", "controlled")
+            row = self.boundary(variant, system, at.get("Kc"))
+            if row is None:
+                return {"absent": True, "note": f"no boundary Hopf point in the stability table ({system}"
+                                                + (f", Kc = {at['Kc']:g})" if system == "controlled" else ")")}
+            c = self.coefficients(variant, row, float(at.get("Kn", 0.0)))
+            note = f"at R0 = {c['R0']:.6g}: l1 = {c['l1']:.6g}, Psi = {c['psi']:.6g} (Psi = -2 omega0 l1)"
+            return {"value": c["psi"] if m == "psi" else c["criticality"], "note": note}
+        res = self.normal_form(variant, float(at.get("Kc", self.settings.nf_Kc)))
+        if res is None:
+            return {"absent": True, "note": f"no boundary Hopf point of the controlled system at Kc = {at.get('Kc')}"}
+        nf, row = res
+        chi = self.params["chi"]
+        if m in ("nf_h_cubic", "nf_h_friction", "nf_T"):
+            names = self.models[(variant, "controlled")].state_names
+            Tinv = np.linalg.inv(nf.T)
+            if m == "nf_T":
+                v = nf.T[names.index(at["state"]), at["column"] - 1]
+                note = "T = [u v U1 U2], unit-norm columns with largest component real and positive"
+            elif m == "nf_h_cubic":
+                # k_n (x4)^3 enters dx2/dt as (Kn/(L-H)) x4^3: its h-coefficient is T^-1[i, I_q].
+                v = Tinv[at["row"] - 1, names.index("I_q")]
+                note = "(T^-1)[i, I_q], the coefficient of k_n x4^3 with k_n = Kn/(L-H)"
+            else:
+                v = Tinv[at["row"] - 1, names.index("omega2")] / self.params["J2"]
+                note = "(T^-1)[i, omega2]/J2, the coefficient of (kappa + T_L + chi x5^2)"
+            return {"value": float(v), "note": note + " (the scale and sign of T are conventions)"}
+        if m == "nf_omega":
+            return {"value": nf.omega0, "note": f"at R0* = {float(row['R0']):.6g}"}
+        if m == "nf_coefficient":
+            expr = nf.a if at["coefficient"] == "a" else nf.b
+            v = float(expr.diff(_Kn)) if at["term"] == "Kn" else float(expr.subs({_Kn: 0, _chi: chi}))
+            return {"value": v, "note": f"{at['coefficient']} = {sp.sstr(expr)} at chi = {chi:g} "
+                                        "(paper's coordinates, LAPACK-normalized T)"}
+        if m == "nf_kn_threshold":
+            aKn = float(nf.a.diff(_Kn))
+            a0 = float(nf.a.subs({_Kn: 0, _chi: chi}))
+            if aKn == 0:
+                return {"absent": True, "note": "a does not depend on Kn"}
+            side = "above" if aKn < 0 else "below"
+            return {"value": -a0 / aKn, "note": f"supercritical for Kn {side} it (a = {sp.sstr(nf.a)}, chi = {chi:g})"}
+        if m == "nf_amplitude_trend":
+            e = float(at["R"]) - float(row["R0"])
+            iw1 = self.models[(variant, "controlled")].state_names.index("omega1")
+            amps = [nf.amplitude(e, k, chi) * nf.state_amplitude(iw1) for k in at["Kn_values"]]
+            if not all(np.isfinite(amps)):
+                return {"absent": True, "note": f"no limit cycle predicted at R = {at['R']:g} for every Kn "
+                                                f"(amplitudes {amps})"}
+            dec = bool(np.all(np.diff(amps) < 0))
+            return {"value": dec, "note": "predicted omega1 amplitudes " + ", ".join(f"{a:.4g}" for a in amps)
+                                          + " for Kn = " + ", ".join(f"{k:g}" for k in at["Kn_values"])}
+        raise ValueError(f"claim {claim.id}: unknown measure {m!r}")
+
+    def claim_values(self, claims: Iterable[Claim], variants: Sequence[str]) -> dict:
+        """``{variant: {claim_id: value}}`` for every nonlinear claim."""
+        out: dict = {}
+        for v in variants:
+            out[v] = {}
+            for c in claims:
+                if c.stage == "nonlinear":
+                    try:
+                        out[v][c.id] = self.measure(c, v)
+                    except ValueError as exc:
+                        out[v][c.id] = {"absent": True, "note": str(exc)}
+        return out
+
+    def steps(self, variant: str) -> list[dict]:
+        """Each order's equations of the multiple-scales derivation, as LaTeX."""
+        res = self.normal_form(variant, self.settings.nf_Kc)
+        if res is None:
+            return []
+        return [{"key": k, "latex": sp.latex(_rounded(e, 6))} for k, e in res[0].steps]
+
+
+def _rounded(expr: sp.Basic, digits: int) -> sp.Basic:
+    """The expression with its floats shown to ``digits`` significant digits."""
+    return expr.xreplace({f: sp.Float(f, digits) for f in expr.atoms(sp.Float)})

@@ -1,0 +1,26 @@
+rule nonlinear:
+    """First Lyapunov coefficient, Psi, and the multiple-scales normal form."""
+    input:
+        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        hopf="results/stability/{scenario}/hopf_points.csv",
+        parameters="results/stability/{scenario}/parameters.json",
+        code=package_sources(
+            "nonlinear.py", "lyapunov.py", "normal_form.py", "linear.py", "stages.py", "io.py",
+            "claims.py", "data/claims.yaml", "model.py"
+        ),
+    output:
+        lyapunov="results/nonlinear/{scenario}/lyapunov.csv",
+        normal_form="results/nonlinear/{scenario}/normal_form.json",
+        steps="results/nonlinear/{scenario}/normal_form_steps.json",
+        claims="results/nonlinear/{scenario}/claim_values.json",
+    params:
+        variants=VARIANTS,
+        nonlinear=CONFIG.get("nonlinear", {}),
+    log:
+        "logs/nonlinear/{scenario}.log",
+    benchmark:
+        "results/benchmarks/nonlinear/{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/nonlinear.py"
