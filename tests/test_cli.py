@@ -50,3 +50,18 @@ def test_unknown_scenario_and_missing_fit(capsys, tmp_path):
     assert "unknown scenario" in capsys.readouterr().err
     assert main(args + ["--scenario", "eig_mechanical", "--results", str(tmp_path)]) == 2
     assert "does not exist" in capsys.readouterr().err
+
+
+def test_lyapunov_prints_l1_psi_and_criticality(capsys):
+    args = ["lyapunov", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "derived",
+            "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2",
+            "--set", "C=-69", "--set", "gamma=-259.8"]
+    assert main(args + ["--Kn", "0"]) == 0
+    (h0,) = json.loads(capsys.readouterr().out)["hopf"]
+    assert main(args + ["--Kn", "50"]) == 0
+    (h1,) = json.loads(capsys.readouterr().out)["hopf"]
+    assert h0["R0"] == pytest.approx(h1["R0"])  # Kn leaves the linearization alone
+    for h in (h0, h1):
+        assert h["psi"] == pytest.approx(-2 * h["omega0"] * h["l1"], rel=1e-9)
+        assert h["criticality"] == ("supercritical" if h["l1"] < 0 else "subcritical")
+    assert h1["l1"] != pytest.approx(h0["l1"])
