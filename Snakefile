@@ -13,6 +13,7 @@ include: "workflow/rules/derivation.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/nonlinear.smk"
+include: "workflow/rules/simulation.smk"
 include: "workflow/rules/claims.smk"
 
 
@@ -23,4 +24,5 @@ rule all:
         "results/claims.csv",
         expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
         expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
+        expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
         expand("results/calibration/comparison.csv") if CALIBRATIONS else [],

@@ -99,3 +99,31 @@ calibrations:
 nonlinear:
   Kn: [0.0, 0.5, 10.0]
   normal_form: {Kc: 1.5, Kn: 0.5, eta: [-0.0005, -0.001, -0.002, -0.005]}
+
+# The paper's figure cases. Initial conditions are deviations from the equilibrium
+# (the paper's [0.1 ...] and [0.7 ...] vectors); the paper gives no time spans, so each
+# is long enough for the slowest mode to show its trend (a documented choice).
+simulation:
+  bound: 1000.0
+  t_end: 200.0
+  cases:
+    fig3: {figure: 3, system: original, R: 0.1, x0: 0.1,
+           caption: "R = 0.1 ohm, initial value [0.1 0.1 0.1 0.1 0.1]: stable"}
+    fig4: {figure: 4, system: original, R: 0.094, x0: 0.1,
+           caption: "R = 0.094 ohm, initial value [0.1 0.1 0.1 0.1 0.1]: stable"}
+    fig5: {figure: 5, system: original, R: 0.094, x0: 0.7,
+           caption: "R = 0.094 ohm, initial value [0.7 0.7 0.7 0.7 0.7]: unstable, large limit cycle"}
+    fig6: {figure: 6, system: original, R: 0.085, x0: 0.1,
+           caption: "R = 0.085 ohm, initial value [0.1 0.1 0.1 0.1 0.1]: diverging"}
+    fig7: {figure: 7, system: controlled, R: 0.085, Kc: 1.5, Kn: 0.0, x0: 0.1,
+           caption: "R = 0.085 ohm, Kc = 1.5, Kn = 0, initial value [0.1 0.1 0.1 0.1]: stable"}
+    fig8: {figure: 8, system: controlled, R: 0.0566, Kc: 1.5, Kn: 0.0, x0: 0.1, t_end: 600.0,
+           caption: "R = 0.0566 ohm, Kc = 1.5, Kn = 0, initial value [0.1 0.1 0.1 0.1]: steady state"}
+    fig9: {figure: 9, system: controlled, R: 0.0566, Kc: 1.5, Kn: 0.0, x0: 0.7, t_end: 600.0,
+           caption: "R = 0.0566 ohm, Kc = 1.5, Kn = 0, initial value [0.7 0.7 0.7 0.7]: Hopf bifurcation, oscillation"}
+    fig10: {figure: 10, system: controlled, R: 0.0566, Kc: 1.5, Kn: 0.5, x0: 0.7, t_end: 600.0,
+            caption: "R = 0.0566 ohm, Kc = 1.5, Kn = 0.5, initial value [0.7 0.7 0.7 0.7]: stable"}
+    fig11: {figure: 11, system: controlled, R: 0.05, Kc: 1.5, Kn: 0.5, x0: 0.1,
+            caption: "R = 0.05 ohm, Kc = 1.5, Kn = 0.5, initial value [0.1 0.1 0.1 0.1]: stable limit cycle"}
+    fig12: {figure: 12, system: controlled, R: 0.05, Kc: 1.5, Kn: 10.0, x0: 0.1,
+            caption: "R = 0.05 ohm, Kc = 1.5, Kn = 10, initial value [0.1 0.1 0.1 0.1]: smaller stable limit cycle"}

@@ -187,6 +187,11 @@ def validate_config(config: Mapping) -> dict:
                           + ", ".join(config["run"]["scenarios"]) + ")")
     for name in scenarios:
         resolve_scenario(config, name)  # inheritance cycles and L > H
+    for name, case in config.get("simulation", {}).get("cases", {}).items():
+        x0 = case["x0"]
+        n = 5 if case["system"] == "original" else 4
+        if isinstance(x0, list) and len(x0) != n:
+            raise ConfigError(f"simulation.cases.{name}.x0", x0, f"the {case['system']} system has {n} states")
     stab = config.get("stability", {})
     if "R_range" in stab:
         _check_range("stability.R_range", stab["R_range"], positive=True)

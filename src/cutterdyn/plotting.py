@@ -59,3 +59,33 @@ def plot_stability_map(R: np.ndarray, Kc: np.ndarray, data: dict, hopf: Sequence
     if ax.get_legend_handles_labels()[1]:
         ax.legend(fontsize=8, loc="best")
     save_figure(fig, paths)
+
+
+_UNITS = {"I_d": "A", "I_q": "A", "alpha": "rad", "omega1": "rad/s", "omega2": "rad/s"}
+_LABELS = {"I_d": r"$\Delta I_d$", "I_q": r"$\Delta I_q$", "alpha": r"$\Delta\alpha$",
+           "omega1": r"$\Delta\omega_1$", "omega2": r"$\Delta\omega_2$"}
+
+
+def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: str, outcome: str,
+              paths: Sequence[str | Path]) -> None:
+    """(a) time history of the shaft twist and rotor speed; (b) phase portrait of the
+    elastic shaft (twist against twist rate ω1 - ω2), deviations from the equilibrium."""
+    names = list(state_names)
+    ia, i1, i2 = names.index("alpha"), names.index("omega1"), names.index("omega2")
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.0, 3.4))
+    ax1.plot(t, dx[ia], lw=0.8, label=_LABELS["alpha"] + " [rad]")
+    ax1.plot(t, dx[i1], lw=0.8, label=_LABELS["omega1"] + " [rad/s]", alpha=0.8)
+    ax1.set_xlabel("time $t$ [s]")
+    ax1.set_ylabel("deviation from equilibrium")
+    ax1.set_title("(a) time history", fontsize=9)
+    ax1.legend(fontsize=7)
+    ax2.plot(dx[ia], dx[i1] - dx[i2], lw=0.6)
+    ax2.set_xlabel(r"shaft twist $\Delta\alpha$ [rad]")
+    ax2.set_ylabel(r"twist rate $\Delta(\omega_1-\omega_2)$ [rad/s]")
+    ax2.set_title("(b) phase diagram", fontsize=9)
+    fig.suptitle(f"{title} — outcome: {outcome}", fontsize=9)
+    fig.tight_layout()
+    save_figure(fig, paths)
+
+
+__all__.append("plot_case")

@@ -19,7 +19,7 @@ from .model import StateModel
 from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
 
-__all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear"]
+__all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations"]
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -203,3 +203,42 @@ def run_nonlinear(models: Mapping[tuple[str, str], StateModel], params: Mapping[
                out["normal_form"])
     write_json({v: na.steps(v) for v in variants}, out["steps"])
     write_claim_values(na.claim_values(load_claims(), variants), out["claims"])
+
+
+def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
+                    variants: Sequence[str], simulation: Mapping, normal_forms: Mapping | None,
+                    title: str, out_dir: str | Path) -> None:
+    """Run the simulation stage for one scenario: every figure case under every variant.
+
+    Writes ``<case>.csv`` (trajectories, a ``variant`` column), ``<case>_<variant>.png/svg``,
+    ``summary.csv`` and ``claim_values.json`` in ``out_dir``.
+    """
+    from .cases import SUMMARY_COLUMNS, CaseRunner
+    from .plotting import plot_case
+    from .simulation import Case, SimulationSettings
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    settings = SimulationSettings.from_config(simulation)
+    t_end = float(simulation.get("t_end", 200.0))
+    n_states = {s: m.rhs.shape[0] for (v, s), m in models.items()}
+    cases = {name: Case.from_config(name, c, n_states[c["system"]], t_end)
+             for name, c in simulation.get("cases", {}).items()}
+    runner = CaseRunner(models, params, cases, settings)
+    summary = []
+    for name, case in cases.items():
+        names = models[(variants[0], case.system)].state_names
+        rows = []
+        for v in variants:
+            traj, outcome = runner.run(v, name)
+            rows += [{"variant": v, "t": float(tt), **{s: float(x) for s, x in zip(names, traj.dx[:, k])}}
+                     for k, tt in enumerate(traj.t)]
+            label = f"Fig. {case.figure}" if case.figure else name
+            plot_case(traj.t, traj.dx, names,
+                      f"{label}: {title}, {v} model, R = {case.R:g}"
+                      + (f", Kc = {case.Kc:g}, Kn = {case.Kn:g}" if case.system == "controlled" else ""),
+                      outcome.outcome, [out_dir / f"{name}_{v}.png", out_dir / f"{name}_{v}.svg"])
+            summary.append(runner.summary_row(v, name))
+        write_csv(rows, ["variant", "t", *names], out_dir / f"{name}.csv")
+    write_csv(summary, SUMMARY_COLUMNS, out_dir / "summary.csv")
+    write_claim_values(runner.claim_values(load_claims(), variants, normal_forms), out_dir / "claim_values.json")

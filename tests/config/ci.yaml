@@ -14,3 +14,9 @@ stability:
   Kc: [0.0, 1.5]
   n_grid: 150
   map: {Kc_range: [0.0, 2.0], n_R: 40, n_Kc: 11}
+simulation:
+  t_end: 100.0
+  cases:
+    fig8: {t_end: 150.0}
+    fig9: {t_end: 150.0}
+    fig10: {t_end: 150.0}

@@ -19,9 +19,11 @@ SYSTEMS = ["original", "controlled"]
 CALIBRATIONS = CONFIG.get("calibrations", {})
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
 # Every stage that judges claims writes one of these per scenario.
+CASES = list(CONFIG.get("simulation", {}).get("cases", {}))
 STAGE_CLAIM_VALUES = [
     "results/stability/{scenario}/claim_values.json",
     "results/nonlinear/{scenario}/claim_values.json",
+    "results/simulations/{scenario}/claim_values.json",
 ]
 
 

@@ -66,15 +66,19 @@ claims:
   - {id: criticality_R0, source: "sec. 3, after eq (25)", kind: category, paper_value: subcritical,
      measure: criticality, at: {system: original},
      stage: nonlinear, quantity: "type of the Hopf bifurcation at R0 (Psi < 0)"}
-  - {id: fig3, source: "Fig. 3", kind: category, paper_value: decays, stage: simulation,
+  - {id: fig3, source: "Fig. 3", kind: category, paper_value: decays, measure: case_outcome, at: {case: fig3},
+     stage: simulation,
      quantity: "original system, R = 0.1, x0 = 0.1: motion is stable"}
-  - {id: fig4, source: "Fig. 4", kind: category, paper_value: decays, stage: simulation,
+  - {id: fig4, source: "Fig. 4", kind: category, paper_value: decays, measure: case_outcome, at: {case: fig4},
+     stage: simulation,
      quantity: "original system, R = 0.094, x0 = 0.1: motion is stable"}
   - {id: fig5, source: "Fig. 5", kind: category, paper_value: limit_cycle, accept: [limit_cycle, diverges],
-     stage: simulation, quantity: "original system, R = 0.094, x0 = 0.7: unstable, large-amplitude oscillation"}
-  - {id: fig6, source: "Fig. 6", kind: category, paper_value: diverges, stage: simulation,
+     measure: case_outcome, at: {case: fig5}, stage: simulation, quantity: "original system, R = 0.094, x0 = 0.7: unstable, large-amplitude oscillation"}
+  - {id: fig6, source: "Fig. 6", kind: category, paper_value: diverges, measure: case_outcome, at: {case: fig6},
+     stage: simulation,
      quantity: "original system, R = 0.085, x0 = 0.1: diverges"}
-  - {id: below_R0_diverges, source: "sec. 3, after Fig. 5", kind: boolean, paper_value: true, stage: simulation,
+  - {id: below_R0_diverges, source: "sec. 3, after Fig. 5", kind: boolean, paper_value: true, measure: diverges_from_all, at: {case: fig6, scales: [0.1, 1.0, 7.0, 20.0]},
+     stage: simulation,
      quantity: "for R < R0 the motion diverges from any initial condition"}
 
   # --- Section 4: controlled system -------------------------------------------------
@@ -192,22 +196,29 @@ claims:
   - {id: kn_threshold, source: "eqs (61), (62)", kind: number, paper_value: 0.0088, measure: nf_kn_threshold, at: {Kc: 1.5},
      stage: nonlinear,
      quantity: "Kn above which the Hopf bifurcation at R0*, Kc = 1.5, is supercritical"}
-  - {id: amplitude_formula, source: "eq (63)", kind: boolean, paper_value: true, stage: simulation,
+  - {id: amplitude_formula, source: "eq (63)", kind: boolean, paper_value: true, measure: nf_amplitude_vs_simulation, at: {tolerance: 0.05},
+     stage: simulation,
      quantity: "the amplitude r = sqrt(-delta_r eta / a) of eq (63) matches direct simulation near R0*"}
   - {id: amplitude_decreases_with_Kn, source: "sec. 4, Figs. 11-12; conclusion (3)", kind: boolean,
      paper_value: true, measure: nf_amplitude_trend, at: {Kc: 1.5, R: 0.05, Kn_values: [0.5, 10.0]},
      stage: nonlinear, quantity: "the limit-cycle amplitude decreases as Kn grows"}
-  - {id: fig7, source: "Fig. 7", kind: category, paper_value: decays, stage: simulation,
+  - {id: fig7, source: "Fig. 7", kind: category, paper_value: decays, measure: case_outcome, at: {case: fig7},
+     stage: simulation,
      quantity: "controlled, R = 0.085, Kc = 1.5, Kn = 0, x0 = 0.1: motion is stable"}
-  - {id: fig8, source: "Fig. 8", kind: category, paper_value: decays, stage: simulation,
+  - {id: fig8, source: "Fig. 8", kind: category, paper_value: decays, measure: case_outcome, at: {case: fig8},
+     stage: simulation,
      quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0, x0 = 0.1: motion is stable"}
   - {id: fig9, source: "Fig. 9", kind: category, paper_value: limit_cycle, accept: [limit_cycle, diverges],
-     stage: simulation, quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0, x0 = 0.7: unstable oscillation"}
-  - {id: fig10, source: "Fig. 10", kind: category, paper_value: decays, stage: simulation,
+     measure: case_outcome, at: {case: fig9}, stage: simulation, quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0, x0 = 0.7: unstable oscillation"}
+  - {id: fig10, source: "Fig. 10", kind: category, paper_value: decays, measure: case_outcome, at: {case: fig10},
+     stage: simulation,
      quantity: "controlled, R = 0.0566, Kc = 1.5, Kn = 0.5, x0 = 0.7: motion is stable"}
-  - {id: fig11, source: "Fig. 11", kind: category, paper_value: limit_cycle, stage: simulation,
+  - {id: fig11, source: "Fig. 11", kind: category, paper_value: limit_cycle, measure: case_outcome, at: {case: fig11},
+     stage: simulation,
      quantity: "controlled, R = 0.05, Kc = 1.5, Kn = 0.5, x0 = 0.1: stable limit cycle"}
-  - {id: fig12, source: "Fig. 12", kind: category, paper_value: limit_cycle, stage: simulation,
+  - {id: fig12, source: "Fig. 12", kind: category, paper_value: limit_cycle, measure: case_outcome, at: {case: fig12},
+     stage: simulation,
      quantity: "controlled, R = 0.05, Kc = 1.5, Kn = 10, x0 = 0.1: stable limit cycle"}
-  - {id: fig11_12_order, source: "Figs. 11-12", kind: boolean, paper_value: true, stage: simulation,
+  - {id: fig11_12_order, source: "Figs. 11-12", kind: boolean, paper_value: true, measure: amplitude_order, at: {smaller: fig12, larger: fig11},
+     stage: simulation,
      quantity: "limit-cycle amplitude at Kn = 10 (Fig. 12) is smaller than at Kn = 0.5 (Fig. 11)"}

@@ -30,7 +30,8 @@ properties:
         measure:
           enum: [hopf_point, hopf_condition, hopf_pair_invertible, hopf_point_decreasing,
                  equilibrium_unchanged, eigenvalue, transversality, psi, criticality, nf_h_cubic,
-                 nf_h_friction, nf_T, nf_omega, nf_coefficient, nf_kn_threshold, nf_amplitude_trend]
+                 nf_h_friction, nf_T, nf_omega, nf_coefficient, nf_kn_threshold, nf_amplitude_trend,
+                 case_outcome, amplitude_order, diverges_from_all, nf_amplitude_vs_simulation]
         at:
           type: object
           additionalProperties: false
@@ -49,8 +50,13 @@ properties:
             coefficient: {enum: [a, b]}
             term: {enum: [Kn, constant]}
             Kn_values: {type: array, items: {type: number}, minItems: 2}
+            case: {type: string}
+            smaller: {type: string}
+            larger: {type: string}
+            scales: {type: array, items: {type: number}, minItems: 1}
+            tolerance: {type: number, exclusiveMinimum: 0}
       allOf:
-        - if: {properties: {stage: {enum: [stability, nonlinear]}}}
+        - if: {properties: {stage: {enum: [stability, nonlinear, simulation]}}}
           then: {required: [measure, at]}
         - if: {properties: {kind: {const: equation}}}
           then: {required: [audit]}

@@ -171,6 +171,38 @@ properties:
             type: array
             items: {type: number}
             description: offsets R - R0* at which the limit-cycle amplitude is predicted
+  simulation:
+    type: object
+    additionalProperties: false
+    properties:
+      bound: {$ref: "#/$defs/positive", description: "|x - x_eq| at which a trajectory has diverged"}
+      t_end: {$ref: "#/$defs/positive", description: "default time span [s]"}
+      rtol: {$ref: "#/$defs/positive"}
+      atol: {$ref: "#/$defs/positive"}
+      n_out: {type: integer, minimum: 100}
+      window: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      cycle_tol: {$ref: "#/$defs/positive"}
+      decay_tol: {$ref: "#/$defs/positive"}
+      cases:
+        type: object
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [system, R, x0]
+          properties:
+            figure: {type: integer}
+            system: {enum: [original, controlled]}
+            R: {$ref: "#/$defs/positive"}
+            Kc: {type: number}
+            Kn: {type: number}
+            x0:
+              oneOf:
+                - {type: number}
+                - {type: array, items: {type: number}, minItems: 4, maxItems: 5}
+              description: initial deviation from the equilibrium (a number for every state, or one per state)
+            t_end: {$ref: "#/$defs/positive"}
+            caption: {type: string}
   stability:
     type: object
     additionalProperties: false

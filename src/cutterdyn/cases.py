@@ -1,0 +1,147 @@
+"""Running the figure cases of one scenario, and the values of the simulation claims."""
+
+from __future__ import annotations
+
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from .claims import Claim
+from .linear import LinearModel, find_equilibria, parameter_vector
+from .model import StateModel
+from .simulation import Case, Outcome, SimulationSettings, Trajectory, classify, envelope_rate, simulate
+
+__all__ = ["CaseRunner", "SUMMARY_COLUMNS"]
+
+SUMMARY_COLUMNS = ("case", "figure", "variant", "system", "R", "Kc", "Kn", "outcome", "amplitude_omega1",
+                   "period", "t_diverge", "envelope_rate", "amplitude_I_q", "amplitude_alpha", "amplitude_omega2",
+                   "note")
+
+
+class CaseRunner:
+    """Simulate and classify the figure cases of one scenario (results cached).
+
+    Parameters
+    ----------
+    models : mapping
+        ``{(variant, system): StateModel}``.
+    params : mapping
+        The scenario's parameters.
+    cases : mapping
+        ``{name: Case}``.
+    settings : SimulationSettings
+    """
+
+    def __init__(self, models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
+                 cases: Mapping[str, Case], settings: SimulationSettings):
+        self.models = models
+        self.params = dict(params)
+        self.cases = dict(cases)
+        self.settings = settings
+        self._lms: dict = {}
+        self._runs: dict = {}
+
+    def _lm(self, key) -> LinearModel:
+        if key not in self._lms:
+            self._lms[key] = LinearModel(self.models[key])
+        return self._lms[key]
+
+    def vector(self, case: Case) -> np.ndarray:
+        over = {"R": case.R}
+        if case.system == "controlled":
+            over.update(Kc=case.Kc, Kn=case.Kn)
+        return parameter_vector(self.params, **over)
+
+    def equilibrium(self, variant: str, case: Case) -> np.ndarray:
+        """The equilibrium the case's deviations are taken from (the one nearest the origin)."""
+        lm = self._lm((variant, case.system))
+        p = self.vector(case)
+        x = lm.newton(np.zeros(lm.n), p)
+        if x is None:
+            eqs = find_equilibria(lm, p)
+            if not eqs:
+                raise ValueError(f"case {case.name}: no equilibrium")
+            x = eqs[0]
+        return x
+
+    def run(self, variant: str, name: str, scale: float = 1.0) -> tuple[Trajectory, Outcome]:
+        """Simulate one case (initial deviation scaled by ``scale``) and classify it."""
+        key = (variant, name, scale)
+        if key not in self._runs:
+            case = self.cases[name]
+            lm = self._lm((variant, case.system))
+            p = self.vector(case)
+            traj = simulate(lambda x: lm.rhs(x, p), self.equilibrium(variant, case), np.array(case.x0) * scale,
+                            case.t_end, self.settings)
+            self._runs[key] = (traj, classify(traj, self.models[(variant, case.system)].state_names, self.settings))
+        return self._runs[key]
+
+    def summary_row(self, variant: str, name: str) -> dict:
+        case = self.cases[name]
+        traj, out = self.run(variant, name)
+        row = {"case": name, "figure": case.figure, "variant": variant, "system": case.system, "R": case.R,
+               "Kc": case.Kc, "Kn": case.Kn, "outcome": out.outcome, "period": out.period,
+               "t_diverge": out.t_diverge, "envelope_rate": envelope_rate(traj, self.settings), "note": out.note}
+        for s in ("I_q", "alpha", "omega1", "omega2"):
+            row[f"amplitude_{s}"] = out.amplitude.get(s) if out.outcome == "limit_cycle" else None
+        return row
+
+    # -- claims -----------------------------------------------------------------------
+    def measure(self, claim: Claim, variant: str, normal_form: Mapping | None = None) -> dict:
+        at, m = claim.at, claim.measure
+        if m == "case_outcome":
+            _, out = self.run(variant, at["case"])
+            return {"value": out.outcome, "note": out.note}
+        if m == "amplitude_order":
+            small, large = (self.run(variant, at[k])[1] for k in ("smaller", "larger"))
+            if small.outcome != "limit_cycle" or large.outcome != "limit_cycle":
+                return {"absent": True, "note": f"{at['smaller']}: {small.outcome}, {at['larger']}: {large.outcome} "
+                                                "(both must be limit cycles)"}
+            a, b = small.amplitude["omega1"], large.amplitude["omega1"]
+            return {"value": bool(a < b), "note": f"omega1 amplitudes {at['smaller']} {a:.4g}, {at['larger']} {b:.4g}"}
+        if m == "diverges_from_all":
+            outs = [self.run(variant, at["case"], s)[1].outcome for s in at["scales"]]
+            return {"value": all(o == "diverges" for o in outs),
+                    "note": "initial deviations x " + ", ".join(f"{s:g}: {o}" for s, o in zip(at["scales"], outs))}
+        if m == "nf_amplitude_vs_simulation":
+            return self._amplitude_check(variant, at, normal_form)
+        raise ValueError(f"claim {claim.id}: unknown measure {m!r}")
+
+    def _amplitude_check(self, variant: str, at: Mapping, nf: Mapping | None) -> dict:
+        if not nf or nf.get("absent"):
+            return {"absent": True, "note": "no normal form (no boundary Hopf point of the controlled system)"}
+        preds = [a for a in nf["amplitude_prediction"] if a["r"] is not None]
+        if not preds:
+            return {"absent": True, "note": "the normal form predicts no limit cycle at the configured eta"}
+        pr = min(preds, key=lambda a: abs(a["eta"]))
+        T = np.array(nf["T"])
+        case = Case(name="nf_check", figure=None, system="controlled", R=pr["R"], Kc=nf["Kc"],
+                    Kn=nf["a"]["Kn"], x0=tuple(T[:, 0] * pr["r"]),
+                    t_end=12.0 / max(2 * abs(nf["delta_r"] * pr["eta"]), 1e-6))
+        self.cases["nf_check"] = case
+        traj, out = self.run(variant, "nf_check")
+        if out.outcome != "limit_cycle":
+            return {"value": False, "note": f"simulation at R = {pr['R']:.6g} gives {out.outcome}, "
+                                            f"normal form predicts omega1 amplitude {pr['amplitude_omega1']:.4g}"}
+        sim = out.amplitude["omega1"]
+        err = abs(pr["amplitude_omega1"] - sim) / sim
+        return {"value": bool(err <= at["tolerance"]),
+                "note": f"at eta = {pr['eta']:g}: predicted {pr['amplitude_omega1']:.5g}, simulated {sim:.5g} "
+                        f"(relative error {err:.3g}, tolerance {at['tolerance']:g})"}
+
+    def claim_values(self, claims: Iterable[Claim], variants: Sequence[str],
+                     normal_forms: Mapping[str, Mapping] | None = None) -> dict:
+        out: dict = {}
+        for v in variants:
+            out[v] = {}
+            for c in claims:
+                if c.stage != "simulation":
+                    continue
+                if c.at.get("case") and c.at["case"] not in self.cases:
+                    out[v][c.id] = {"note": f"case {c.at['case']!r} is not configured"}
+                    continue
+                try:
+                    out[v][c.id] = self.measure(c, v, (normal_forms or {}).get(v))
+                except (ValueError, RuntimeError) as exc:
+                    out[v][c.id] = {"absent": True, "note": str(exc)}
+        return out
