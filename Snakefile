@@ -14,6 +14,7 @@ include: "workflow/rules/calibration.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/nonlinear.smk"
 include: "workflow/rules/simulation.smk"
+include: "workflow/rules/continuation.smk"
 include: "workflow/rules/claims.smk"
 
 
@@ -25,4 +26,5 @@ rule all:
         expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
         expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
         expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
+        expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
         expand("results/calibration/comparison.csv") if CALIBRATIONS else [],

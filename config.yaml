@@ -127,3 +127,13 @@ simulation:
             caption: "R = 0.05 ohm, Kc = 1.5, Kn = 0.5, initial value [0.1 0.1 0.1 0.1]: stable limit cycle"}
     fig12: {figure: 12, system: controlled, R: 0.05, Kc: 1.5, Kn: 10.0, x0: 0.1,
             caption: "R = 0.05 ohm, Kc = 1.5, Kn = 10, initial value [0.1 0.1 0.1 0.1]: smaller stable limit cycle"}
+
+# Branches of periodic orbits continued in R from the boundary Hopf point of each.
+continuation:
+  max_steps: 60
+  amplitude_max: 2000.0   # largest state amplitude (I_q, in A) at which a branch stops
+  branches:
+    - {system: original}
+    - {system: controlled, Kc: 1.5, Kn: 0.0}
+    - {system: controlled, Kc: 1.5, Kn: 0.5}
+    - {system: controlled, Kc: 1.5, Kn: 10.0}

@@ -192,6 +192,13 @@ def validate_config(config: Mapping) -> dict:
         n = 5 if case["system"] == "original" else 4
         if isinstance(x0, list) and len(x0) != n:
             raise ConfigError(f"simulation.cases.{name}.x0", x0, f"the {case['system']} system has {n} states")
+    seen = {}
+    for i, b in enumerate(config.get("continuation", {}).get("branches", [])):
+        key = ("0", "0") if b["system"] == "original" else (f"{b.get('Kc', 0):g}", f"{b.get('Kn', 0):g}")
+        if key in seen:
+            raise ConfigError(f"continuation.branches[{i}]", b, f"writes the same file as branches[{seen[key]}] "
+                              "(the original system is Kc = Kn = 0)")
+        seen[key] = i
     stab = config.get("stability", {})
     if "R_range" in stab:
         _check_range("stability.R_range", stab["R_range"], positive=True)

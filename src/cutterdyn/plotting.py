@@ -89,3 +89,45 @@ def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: 
 
 
 __all__.append("plot_case")
+
+
+def plot_bifurcation_diagram(branches: Sequence[dict], title: str, paths: Sequence[str | Path],
+                             normal_form: Sequence[tuple[str, np.ndarray, np.ndarray]] = (),
+                             simulated: Sequence[tuple[str, float, float]] = ()) -> None:
+    """Limit-cycle amplitude against R: stable branches solid, unstable dashed, with the
+    normal-form prediction and amplitudes from direct simulation overlaid.
+
+    Parameters
+    ----------
+    branches : sequence of dict
+        ``{"label", "R", "amplitude", "stable", "folds"}``.
+    normal_form : sequence of (label, R, amplitude)
+    simulated : sequence of (label, R, amplitude)
+    """
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, b in enumerate(branches):
+        c = colors[k % len(colors)]
+        R, A, st = np.asarray(b["R"]), np.asarray(b["amplitude"]), np.asarray(b["stable"], dtype=bool)
+        for mask, ls in ((st, "-"), (~st, "--")):
+            y = np.where(mask, A, np.nan)
+            ax.plot(R, y, ls, color=c, lw=1.4)
+        ax.plot([], [], "-", color=c, label=b["label"] + " (solid stable, dashed unstable)")
+        for i in b.get("folds", []):
+            ax.plot(R[i], A[i], "kv", ms=5)
+    for k, (label, R, A) in enumerate(normal_form):
+        ax.plot(R, A, ":", color="0.3", lw=1.0, label=label)
+    for label, R, A in simulated:
+        ax.plot(R, A, "k*", ms=8)
+        ax.annotate(label, (R, A), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    if simulated:
+        ax.plot([], [], "k*", label="direct simulation")
+    ax.set_xlabel(r"stator resistance $R$ [$\Omega$]")
+    ax.set_ylabel(r"limit-cycle amplitude of $\omega_1$ [rad/s]")
+    ax.set_title(title, fontsize=9)
+    if ax.get_legend_handles_labels()[1]:
+        ax.legend(fontsize=7)
+    save_figure(fig, paths)
+
+
+__all__.append("plot_bifurcation_diagram")

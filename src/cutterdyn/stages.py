@@ -19,7 +19,8 @@ from .model import StateModel
 from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
 
-__all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations"]
+__all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
+           "run_continuation"]
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -242,3 +243,84 @@ def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mappin
         write_csv(rows, ["variant", "t", *names], out_dir / f"{name}.csv")
     write_csv(summary, SUMMARY_COLUMNS, out_dir / "summary.csv")
     write_claim_values(runner.claim_values(load_claims(), variants, normal_forms), out_dir / "claim_values.json")
+
+
+def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
+                     hopf_rows: Sequence[Mapping], variants: Sequence[str], continuation: Mapping,
+                     R_range: tuple[float, float], normal_forms: Mapping, simulations: Sequence[Mapping],
+                     out_dir: str | Path) -> None:
+    """Continue the cycles from every configured branch's boundary Hopf point.
+
+    Writes ``branch_Kc<Kc>_Kn<Kn>.csv`` (rows of every variant), ``folds.json`` and
+    ``diagram_<variant>.png/svg`` in ``out_dir``.
+    """
+    import numpy as np
+
+    from .continuation import BRANCH_COLUMNS, branch_from_hopf
+    from .lyapunov import MultilinearForms
+    from .plotting import plot_bifurcation_diagram
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    max_steps = int(continuation.get("max_steps", 60))
+    amp_max = float(continuation.get("amplitude_max", 100.0))
+    lms, forms, info, diagrams = {}, {}, {}, {v: [] for v in variants}
+    for spec in continuation.get("branches", []):
+        system = spec["system"]
+        Kc, Kn = (float(spec.get("Kc", 0.0)), float(spec.get("Kn", 0.0))) if system == "controlled" else (0.0, 0.0)
+        rows = []
+        for v in variants:
+            key = (v, system)
+            label = f"{v}, {system}" + (f", Kc={Kc:g}, Kn={Kn:g}" if system == "controlled" else "")
+            hop = next((r for r in hopf_rows if r["variant"] == v and r["system"] == system and r["kind"] == "hopf"
+                        and str(r["boundary"]).lower() == "true"
+                        and (system == "original" or np.isclose(float(r["Kc"]), Kc))), None)
+            if hop is None:
+                info[label] = {"note": "no boundary Hopf point: no branch"}
+                continue
+            if key not in lms:
+                lms[key], forms[key] = LinearModel(models[key]), MultilinearForms(models[key])
+            p = dict(params, R=float(hop["R0"]))
+            if system == "controlled":
+                p.update(Kc=Kc, Kn=Kn)
+            from .linear import parameter_vector
+
+            pv = parameter_vector(p)
+            x_eq = lms[key].newton(np.zeros(lms[key].n), pv)
+            branch, seed = branch_from_hopf(lms[key], forms[key], pv, float(hop["R0"]), float(hop["omega0"]), x_eq,
+                                            R_range=R_range, max_steps=max_steps, amplitude_max=amp_max)
+            iw = models[key].state_names.index("omega1")
+            for k, pt in enumerate(branch.points):
+                rows.append({"variant": v, "system": system, "Kc": Kc, "Kn": Kn, "R": pt.R,
+                             "amplitude_omega1": float(pt.amplitude[iw]), "period": pt.T, "stable": pt.stable,
+                             "max_multiplier": pt.max_multiplier, "fold": k in branch.folds})
+            info[label] = {"R0": float(hop["R0"]), "seed": seed, "n_points": len(branch.points),
+                           "stop_reason": branch.stop_reason,
+                           "folds": [{"R": branch.points[i].R, "amplitude_omega1": float(branch.points[i].amplitude[iw])}
+                                     for i in branch.folds]}
+            if branch.points:
+                diagrams[v].append({"label": label, "R": [pt.R for pt in branch.points],
+                                    "amplitude": [float(pt.amplitude[iw]) for pt in branch.points],
+                                    "stable": [pt.stable for pt in branch.points], "folds": branch.folds,
+                                    "Kc": Kc, "Kn": Kn, "system": system})
+        write_csv(rows, BRANCH_COLUMNS, out_dir / f"branch_Kc{Kc:g}_Kn{Kn:g}.csv")
+    write_json(info, out_dir / "folds.json")
+    for v in variants:
+        nf = normal_forms.get(v) or {}
+        overlays = []
+        if not nf.get("absent") and nf:
+            import sympy as sp
+
+            a_expr = sp.sympify(nf["a"]["expression"])
+            for b in diagrams[v]:
+                if b["system"] == "controlled" and np.isclose(b["Kc"], nf["Kc"]):
+                    a = float(a_expr.subs({sp.Symbol("Kn"): b["Kn"], sp.Symbol("chi"): params["chi"]}))
+                    R = np.linspace(min(b["R"] + [nf["R0"]]), max(b["R"] + [nf["R0"]]), 200)
+                    r2 = -nf["delta_r"] * (R - nf["R0"]) / a
+                    amp = np.where(r2 > 0, np.sqrt(np.abs(r2)), np.nan) * nf["omega1_per_unit_r"]
+                    overlays.append((f"normal form, Kn={b['Kn']:g}", R, amp))
+        sims = [(f"{s['case']}", float(s["R"]), float(s["amplitude_omega1"])) for s in simulations
+                if s["variant"] == v and s["outcome"] == "limit_cycle" and s["amplitude_omega1"] not in ("", None)]
+        plot_bifurcation_diagram(diagrams[v], f"limit cycles, {v} model", [out_dir / f"diagram_{v}.png",
+                                                                          out_dir / f"diagram_{v}.svg"],
+                                 normal_form=overlays, simulated=sims)

@@ -20,6 +20,12 @@ CALIBRATIONS = CONFIG.get("calibrations", {})
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
 # Every stage that judges claims writes one of these per scenario.
 CASES = list(CONFIG.get("simulation", {}).get("cases", {}))
+# (Kc, Kn) of each continued branch, formatted as in the file names (the original
+# system has no feedback: Kc = Kn = 0).
+BRANCHES = [
+    (f"{float(b.get('Kc', 0)):g}", f"{float(b.get('Kn', 0)):g}") if b["system"] == "controlled" else ("0", "0")
+    for b in CONFIG.get("continuation", {}).get("branches", [])
+]
 STAGE_CLAIM_VALUES = [
     "results/stability/{scenario}/claim_values.json",
     "results/nonlinear/{scenario}/claim_values.json",

@@ -171,6 +171,22 @@ properties:
             type: array
             items: {type: number}
             description: offsets R - R0* at which the limit-cycle amplitude is predicted
+  continuation:
+    type: object
+    additionalProperties: false
+    properties:
+      max_steps: {type: integer, minimum: 1}
+      amplitude_max: {$ref: "#/$defs/positive", description: largest state amplitude at which a branch stops}
+      branches:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [system]
+          properties:
+            system: {enum: [original, controlled]}
+            Kc: {type: number}
+            Kn: {type: number}
   simulation:
     type: object
     additionalProperties: false
