@@ -15,6 +15,7 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/nonlinear.smk"
 include: "workflow/rules/simulation.smk"
 include: "workflow/rules/continuation.smk"
+include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/claims.smk"
 
 
@@ -27,4 +28,5 @@ rule all:
         expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
         expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
         expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
+        expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
         expand("results/calibration/comparison.csv") if CALIBRATIONS else [],

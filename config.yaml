@@ -106,6 +106,8 @@ nonlinear:
 simulation:
   bound: 1000.0
   t_end: 200.0
+  # chi is never stated: every figure case is rerun over this grid (batched, compiled RK4).
+  chi_sweep: {range: [-100.0, 100.0], n: 41, h: 0.002}
   cases:
     fig3: {figure: 3, system: original, R: 0.1, x0: 0.1,
            caption: "R = 0.1 ohm, initial value [0.1 0.1 0.1 0.1 0.1]: stable"}

@@ -199,6 +199,8 @@ def validate_config(config: Mapping) -> dict:
             raise ConfigError(f"continuation.branches[{i}]", b, f"writes the same file as branches[{seen[key]}] "
                               "(the original system is Kc = Kn = 0)")
         seen[key] = i
+    if "range" in config.get("simulation", {}).get("chi_sweep", {}):
+        _check_range("simulation.chi_sweep.range", config["simulation"]["chi_sweep"]["range"])
     stab = config.get("stability", {})
     if "R_range" in stab:
         _check_range("stability.R_range", stab["R_range"], positive=True)

@@ -131,3 +131,20 @@ def plot_bifurcation_diagram(branches: Sequence[dict], title: str, paths: Sequen
 
 
 __all__.append("plot_bifurcation_diagram")
+
+
+def plot_chi_sweep(chi: np.ndarray, claims: Sequence[str], holds: np.ndarray, title: str,
+                   paths: Sequence[str | Path]) -> None:
+    """Which figure claims hold at which chi (black: holds), with the chi where all do."""
+    fig, ax = plt.subplots(figsize=(7.0, 0.35 * len(claims) + 1.6))
+    H = np.asarray(holds, dtype=float)
+    ax.imshow(H, aspect="auto", cmap="Greys", vmin=0, vmax=1, interpolation="nearest",
+              extent=(chi[0], chi[-1], len(claims) - 0.5, -0.5))
+    ax.set_yticks(range(len(claims)), claims, fontsize=8)
+    ax.set_xlabel(r"quadratic friction coefficient $\chi$ [N m s$^2$/rad$^2$]")
+    all_hold = np.all(H > 0.5, axis=0)
+    ax.set_title(title + (": all hold at some chi" if all_hold.any() else ": no chi makes all hold"), fontsize=9)
+    save_figure(fig, paths)
+
+
+__all__.append("plot_chi_sweep")

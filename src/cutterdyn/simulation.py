@@ -13,7 +13,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 from scipy.integrate import solve_ivp
 
-__all__ = ["SimulationSettings", "Trajectory", "Outcome", "simulate", "classify", "OUTCOMES"]
+__all__ = ["SimulationSettings", "Trajectory", "Outcome", "simulate", "classify", "classify_statistics", "OUTCOMES"]
 
 OUTCOMES = ("decays", "limit_cycle", "diverges", "other")
 
@@ -103,45 +103,52 @@ def _period(t: np.ndarray, y: np.ndarray) -> float | None:
     return float(np.mean(np.diff(tc)))
 
 
-def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings) -> Outcome:
-    """Classify a trajectory: ``decays``, ``limit_cycle``, ``diverges`` or ``other``.
+def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: float, amp1: float, amp2: float,
+                        amp_w1: float, period: float | None, settings: SimulationSettings) -> tuple[str, str]:
+    """The classification rule, on window statistics (shared by every integrator).
 
-    The last two windows (each ``settings.window`` of the span) are compared: the
-    deviation has decayed when it ends below ``decay_tol`` of its start or is still
-    shrinking; a cycle when the oscillation amplitude is steady to ``cycle_tol``;
-    anything else (growing without reaching the bound, settling away from the
-    equilibrium) is ``other``, with a note saying which.
+    ``r1``, ``r2``: largest deviation in the last-but-one and last window; ``amp1``,
+    ``amp2``: largest half peak-to-peak oscillation there; ``amp_w1``: that of omega1
+    in the last window; ``period`` from omega1's crossings (None if too few).
+    The deviation has decayed when it ends below ``decay_tol`` of its start or is still
+    shrinking; a cycle when the oscillation is steady to ``cycle_tol``; anything else
+    (growing without reaching the bound, settling away from the equilibrium) is
+    ``other``, with a note saying which.
     """
+    if t_diverge is not None and np.isfinite(t_diverge):
+        return "diverges", f"|x - x_eq| passed the bound {settings.bound:g} at t = {t_diverge:.4g}"
+    size0 = size0 or 1.0
+    if r2 <= settings.decay_tol * size0:
+        return "decays", f"deviation fell to {r2 / size0:.3g} of its start"
+    steady = abs(amp2 - amp1) <= settings.cycle_tol * max(amp1, 1e-300)
+    oscillating = period is not None and np.isfinite(period) and amp_w1 > 1e-6 * size0
+    if steady and oscillating:
+        return "limit_cycle", f"amplitude steady to {abs(amp2 / amp1 - 1):.2g} between the last two windows"
+    if r2 < r1 * (1 - settings.cycle_tol):
+        return "decays", f"still decaying at the end (last/previous window {r2 / r1:.3g})"
+    if not oscillating and amp2 <= 1e-3 * r2:
+        return "other", "settles away from the equilibrium"
+    return "other", f"growing without reaching the bound (last/previous window {r2 / r1:.3g})"
+
+
+def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings) -> Outcome:
+    """Classify a trajectory: ``decays``, ``limit_cycle``, ``diverges`` or ``other``
+    (see :func:`classify_statistics` for the rule)."""
     if traj.t_diverge is not None:
-        return Outcome("diverges", t_diverge=traj.t_diverge,
-                       note=f"|x - x_eq| passed the bound {settings.bound:g} at t = {traj.t_diverge:.4g}")
+        outcome, note = classify_statistics(traj.t_diverge, 0, 0, 0, 0, 0, 0, None, settings)
+        return Outcome(outcome, t_diverge=traj.t_diverge, note=note)
     t, dx = traj.t, traj.dx
     n = t.size
     w = max(10, int(settings.window * n))
     w1, w2 = slice(n - 2 * w, n - w), slice(n - w, n)
-    size0 = float(np.max(np.abs(dx[:, 0]))) or 1.0
-    r1 = float(np.max(np.abs(dx[:, w1])))
-    r2 = float(np.max(np.abs(dx[:, w2])))
     amp = {name: float(0.5 * (dx[i, w2].max() - dx[i, w2].min())) for i, name in enumerate(state_names)}
-    amp1 = np.array([0.5 * (dx[i, w1].max() - dx[i, w1].min()) for i in range(dx.shape[0])])
-    amp2 = np.array([amp[nm] for nm in state_names])
+    amp1 = max(0.5 * (dx[i, w1].max() - dx[i, w1].min()) for i in range(dx.shape[0]))
     iw = list(state_names).index("omega1")
     period = _period(t[w2], dx[iw, w2])
-    if r2 <= settings.decay_tol * size0:
-        return Outcome("decays", amplitude=amp, note=f"deviation fell to {r2 / size0:.3g} of its start")
-    key = int(np.argmax(amp2 / (np.abs(amp2).max() or 1.0)))
-    steady = abs(amp2[key] - amp1[key]) <= settings.cycle_tol * max(amp1[key], 1e-300)
-    oscillating = period is not None and amp2[iw] > 1e-6 * size0
-    if steady and oscillating:
-        return Outcome("limit_cycle", amplitude=amp, period=period,
-                       note=f"amplitude steady to {abs(amp2[key] / amp1[key] - 1):.2g} between the last two windows")
-    if r2 < r1 * (1 - settings.cycle_tol):
-        return Outcome("decays", amplitude=amp, period=period,
-                       note=f"still decaying at the end (last/previous window {r2 / r1:.3g})")
-    if not oscillating and amp2.max() <= 1e-3 * r2:
-        return Outcome("other", amplitude=amp, note="settles away from the equilibrium")
-    return Outcome("other", amplitude=amp, period=period,
-                   note=f"growing without reaching the bound (last/previous window {r2 / r1:.3g})")
+    outcome, note = classify_statistics(None, float(np.max(np.abs(dx[:, 0]))), float(np.max(np.abs(dx[:, w1]))),
+                                        float(np.max(np.abs(dx[:, w2]))), float(amp1), max(amp.values()),
+                                        amp["omega1"], period, settings)
+    return Outcome(outcome, amplitude=amp, period=period, note=note)
 
 
 def envelope_rate(traj: Trajectory, settings: SimulationSettings) -> float | None:

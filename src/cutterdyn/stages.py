@@ -20,7 +20,7 @@ from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
 
 __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
-           "run_continuation"]
+           "run_continuation", "run_chi_sweep"]
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -324,3 +324,29 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
         plot_bifurcation_diagram(diagrams[v], f"limit cycles, {v} model", [out_dir / f"diagram_{v}.png",
                                                                           out_dir / f"diagram_{v}.svg"],
                                  normal_form=overlays, simulated=sims)
+
+
+def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], variant: str,
+                  simulation: Mapping, out: Mapping[str, str]) -> None:
+    """The chi sweep of one scenario and variant: ``csv``, ``json``, ``png``, ``svg`` paths."""
+    import numpy as np
+
+    from .plotting import plot_chi_sweep
+    from .simulation import Case, SimulationSettings
+    from .sweeps import SWEEP_COLUMNS, chi_sweep
+
+    settings = SimulationSettings.from_config(simulation)
+    t_end = float(simulation.get("t_end", 200.0))
+    n_states = {s: m.rhs.shape[0] for (v, s), m in models.items()}
+    cases = {name: Case.from_config(name, c, n_states[c["system"]], t_end)
+             for name, c in simulation.get("cases", {}).items()}
+    sw = dict(simulation.get("chi_sweep", {}))
+    lo, hi = sw.get("range", (-100.0, 100.0))
+    chi = np.linspace(lo, hi, int(sw.get("n", 41)))
+    claims = [c for c in load_claims() if c.stage == "simulation"]
+    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, float(sw.get("h", 0.002)))
+    write_csv(rows, SWEEP_COLUMNS, out["csv"])
+    write_json(summary, out["json"])
+    ids = list(summary["claims"])
+    holds = np.array([[r["holds"] for r in rows if r["claim"] == cid] for cid in ids])
+    plot_chi_sweep(chi, ids, holds, f"figure claims against chi, {variant} model", [out["png"], out["svg"]])

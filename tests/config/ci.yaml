@@ -20,3 +20,4 @@ simulation:
     fig8: {t_end: 150.0}
     fig9: {t_end: 150.0}
     fig10: {t_end: 150.0}
+  chi_sweep: {range: [-50.0, 50.0], n: 5}

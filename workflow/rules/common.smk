@@ -36,6 +36,7 @@ STAGE_CLAIM_VALUES = [
 wildcard_constraints:
     scenario="|".join(SCENARIOS),
     calibration="|".join(CALIBRATIONS) or "no-calibration",
+    variant="derived|printed",
 
 
 def scenario_fit(wildcards):

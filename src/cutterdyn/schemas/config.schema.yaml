@@ -199,6 +199,13 @@ properties:
       window: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       cycle_tol: {$ref: "#/$defs/positive"}
       decay_tol: {$ref: "#/$defs/positive"}
+      chi_sweep:
+        type: object
+        additionalProperties: false
+        properties:
+          range: {$ref: "#/$defs/range"}
+          n: {type: integer, minimum: 2}
+          h: {$ref: "#/$defs/positive", description: "fixed RK4 step [s] of the batched integrator"}
       cases:
         type: object
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}

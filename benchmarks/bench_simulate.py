@@ -1,0 +1,102 @@
+"""Benchmark: batched compiled integration vs scipy's solve_ivp, at matched accuracy.
+
+1,000 trajectories of the controlled model (printed variant, the eig_mechanical
+calibration's parameters, Kc = 1.5, Kn = 0.5) from random initial deviations and a
+range of R. The accuracy of each method is its final-state error against a DOP853
+reference at rtol 1e-12 on a subset; solve_ivp's tolerance is the loosest whose error
+is no larger than the batch integrator's. solve_ivp's throughput is measured on a
+subset and is per trajectory (it is serial). Prints trajectories per second and the ratio.
+
+    python benchmarks/bench_simulate.py [--n 1000] [--t-end 50] [--scipy-n 20]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from cutterdyn.batch import compile_rhs, integrate_batch
+from cutterdyn.derivation import derive_all
+from cutterdyn.linear import parameter_vector
+
+PARAMS = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+              kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.5)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, default=1000)
+    ap.add_argument("--t-end", type=float, default=50.0)
+    ap.add_argument("--h", type=float, default=0.002)
+    ap.add_argument("--scipy-n", type=int, default=20)
+    args = ap.parse_args()
+    model = derive_all().models[("printed", "controlled")]
+    rng = np.random.default_rng(0)
+    N = args.n
+    X0 = rng.uniform(-0.7, 0.7, (N, 4))
+    P = np.tile(parameter_vector(PARAMS), (N, 1))
+    P[:, 0] = rng.uniform(0.045, 0.07, N)
+    Xeq = np.zeros((N, 4))  # the origin is the equilibrium here
+
+    t0 = time.perf_counter()
+    rhs_nb = compile_rhs(model)
+    integrate_batch(rhs_nb, X0[:2], P[:2], Xeq[:2], 0.01, args.h, 1e3, 0.25, 2)  # JIT compile
+    t_compile = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    integrate_batch(rhs_nb, X0, P, Xeq, args.t_end, args.h, 1e3, 0.25, 2)
+    t_batch = time.perf_counter() - t0
+
+    # Plain Python right-hand side (lambdified sympy), as a user would write it.
+    import sympy as sp
+
+    f_py = sp.lambdify([model.states, model.parameters], list(model.rhs))
+
+    def py_rhs(p):
+        return lambda t, x: f_py(x, p)
+
+    # Accuracy: final state against a tight reference on a subset.
+    sub = range(5)
+    ref = [solve_ivp(py_rhs(P[k]), (0, args.t_end), X0[k], method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
+           for k in sub]
+
+    def rk4_final(k):
+        n_steps = int(np.ceil(args.t_end / args.h))
+        x, p, h = X0[k].copy(), P[k], args.h
+        out = np.zeros((4, 4))
+        for _ in range(n_steps):
+            rhs_nb(x, p, out[0]); rhs_nb(x + 0.5 * h * out[0], p, out[1])
+            rhs_nb(x + 0.5 * h * out[1], p, out[2]); rhs_nb(x + h * out[2], p, out[3])
+            x = x + h / 6 * (out[0] + 2 * out[1] + 2 * out[2] + out[3])
+        return x
+
+    err_batch = max(np.max(np.abs(rk4_final(k) - r)) / np.max(np.abs(r)) for k, r in zip(sub, ref))
+    chosen = None
+    for rtol in (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10):
+        err = max(np.max(np.abs(solve_ivp(py_rhs(P[k]), (0, args.t_end), X0[k], method="RK45", rtol=rtol,
+                                          atol=rtol * 1e-3).y[:, -1] - r)) / np.max(np.abs(r))
+                  for k, r in zip(sub, ref))
+        if err <= err_batch:
+            chosen, err_scipy = rtol, err
+            break
+    if chosen is None:
+        chosen, err_scipy = 1e-10, err
+    t0 = time.perf_counter()
+    for k in range(args.scipy_n):
+        solve_ivp(py_rhs(P[k]), (0, args.t_end), X0[k], method="RK45", rtol=chosen, atol=chosen * 1e-3)
+    t_scipy = (time.perf_counter() - t0) / args.scipy_n
+
+    rate_batch = N / t_batch
+    rate_scipy = 1.0 / t_scipy
+    print(f"trajectories: {N} x {args.t_end:g} s, controlled model (printed), R in [0.045, 0.07]")
+    print(f"batch RK4 (numba, {args.h:g} s step, parallel): {rate_batch:.1f} trajectories/s "
+          f"(compile {t_compile:.2f} s, not counted); relative final-state error {err_batch:.2e}")
+    print(f"solve_ivp RK45 (plain Python rhs, rtol {chosen:g}): {rate_scipy:.2f} trajectories/s "
+          f"(from {args.scipy_n} trajectories); relative final-state error {err_scipy:.2e}")
+    print(f"ratio: {rate_batch / rate_scipy:.0f}x (target >= 30x)")
+
+
+if __name__ == "__main__":
+    main()

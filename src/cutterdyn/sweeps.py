@@ -1,0 +1,109 @@
+"""Sweeps over the unstated friction coefficient chi: where does each figure claim hold?
+
+Every figure case is integrated at every chi of a grid with the batched compiled
+integrator, classified by the same rule as the single simulations, and judged
+against the paper's figure claims. Reported: for each claim the chi intervals where it
+holds, and whether one chi makes all of them hold together.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from .batch import compile_rhs, integrate_batch
+from .claims import Claim
+from .linear import LinearModel, find_equilibria, parameter_vector
+from .model import StateModel
+from .simulation import Case, SimulationSettings, classify_statistics
+
+__all__ = ["chi_sweep", "holding_intervals", "SWEEP_COLUMNS"]
+
+SWEEP_COLUMNS = ("claim", "variant", "chi", "outcome", "amplitude_omega1", "holds", "note")
+
+
+def holding_intervals(chi: np.ndarray, holds: np.ndarray) -> list[list[float]]:
+    """Maximal runs of grid points where a claim holds, as [first, last] chi."""
+    out, start = [], None
+    for k, h in enumerate(holds):
+        if h and start is None:
+            start = k
+        if (not h or k == len(holds) - 1) and start is not None:
+            end = k if h else k - 1
+            out.append([float(chi[start]), float(chi[end])])
+            start = None
+    return out
+
+
+def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], cases: Mapping[str, Case],
+              claims: Sequence[Claim], variant: str, chi_values: Sequence[float], settings: SimulationSettings,
+              h: float) -> tuple[list[dict], dict]:
+    """Run every case at every chi and judge the figure claims.
+
+    Returns
+    -------
+    rows : list of dict
+        One per (claim, chi).
+    summary : dict
+        ``{claim: {"holds_for_chi": [[lo, hi], ...]}}``, ``all_hold_chi`` and ``one_chi_for_all``.
+    """
+    chi_values = np.asarray(chi_values, dtype=float)
+    results: dict[str, list[tuple[str, float, str]]] = {}
+    compiled, lms = {}, {}
+    for name, case in cases.items():
+        key = (variant, case.system)
+        if key not in compiled:
+            compiled[key] = compile_rhs(models[key])
+            lms[key] = LinearModel(models[key])
+        lm = lms[key]
+        over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
+        P = np.array([parameter_vector(params, chi=float(c), **over) for c in chi_values])
+        Xeq = []
+        for p in P:
+            x = lm.newton(np.zeros(lm.n), p)
+            if x is None:
+                eqs = find_equilibria(lm, p)
+                x = eqs[0] if eqs else np.full(lm.n, np.nan)
+            Xeq.append(x)
+        Xeq = np.array(Xeq)
+        X0 = Xeq + np.asarray(case.x0)
+        iw = models[key].state_names.index("omega1")
+        st = integrate_batch(compiled[key], X0, P, Xeq, case.t_end, h, settings.bound, settings.window, iw)
+        res = []
+        for k in range(len(chi_values)):
+            if not np.all(np.isfinite(Xeq[k])):
+                res.append(("other", float("nan"), "no equilibrium"))
+                continue
+            period = st.period[k] if np.isfinite(st.period[k]) else None
+            outcome, note = classify_statistics(st.t_diverge[k], st.size0[k], st.r1[k], st.r2[k], st.amp1[k],
+                                                st.amp2[k], st.amp_w1[k], period, settings)
+            res.append((outcome, float(st.amp_w1[k]) if outcome == "limit_cycle" else float("nan"), note))
+        results[name] = res
+
+    rows, summary = [], {}
+    holds_all = np.ones(len(chi_values), dtype=bool)
+    for c in claims:
+        if c.measure == "case_outcome" and c.at["case"] in results:
+            accepted = c.accept or (c.paper_value,)
+            res = results[c.at["case"]]
+            holds = np.array([o in accepted for o, _, _ in res])
+            notes = [n for _, _, n in res]
+            outs = [(o, a) for o, a, _ in res]
+        elif c.measure == "amplitude_order" and c.at["smaller"] in results and c.at["larger"] in results:
+            s, l = results[c.at["smaller"]], results[c.at["larger"]]
+            holds = np.array([so == lo_ == "limit_cycle" and sa < la for (so, sa, _), (lo_, la, _) in zip(s, l)])
+            notes = [f"{c.at['smaller']} {so} {sa:.4g}, {c.at['larger']} {lo_} {la:.4g}"
+                     for (so, sa, _), (lo_, la, _) in zip(s, l)]
+            outs = [("ordered" if h_ else "not ordered", float("nan")) for h_ in holds]
+        else:
+            continue
+        holds_all &= holds
+        summary[c.id] = {"holds_for_chi": holding_intervals(chi_values, holds), "n_holds": int(holds.sum())}
+        for k, chi in enumerate(chi_values):
+            rows.append({"claim": c.id, "variant": variant, "chi": float(chi), "outcome": outs[k][0],
+                         "amplitude_omega1": outs[k][1], "holds": bool(holds[k]), "note": notes[k]})
+    summary = {"claims": summary, "all_hold_chi": [float(x) for x in chi_values[holds_all]],
+               "one_chi_for_all": bool(holds_all.any()), "chi_grid": [float(x) for x in chi_values],
+               "variant": variant}
+    return rows, summary

@@ -1,0 +1,74 @@
+"""Batched compiled integration against scipy, and the chi sweep's bookkeeping."""
+
+import numpy as np
+import sympy as sp
+from numpy.testing import assert_allclose
+from scipy.integrate import solve_ivp
+
+from cutterdyn.batch import compile_rhs, integrate_batch
+from cutterdyn.linear import parameter_vector
+from cutterdyn.model import StateModel
+from cutterdyn.simulation import SimulationSettings, classify_statistics
+from cutterdyn.sweeps import holding_intervals
+from cutterdyn.symbols import param, state
+
+BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
+            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+
+
+def hopf_model():
+    x, y = state("omega1"), state("omega2")
+    mu = param("R") - 0.07
+    r2 = x**2 + y**2
+    rhs = sp.Matrix([-state("I_q"), -2 * state("alpha"), mu * x - 2 * y - x * r2, 2 * x + mu * y - y * r2])
+    return StateModel("derived", "controlled", rhs)
+
+
+def test_compiled_rhs_equals_the_symbolic_model(derivation):
+    m = derivation.models[("printed", "controlled")]
+    f = compile_rhs(m)
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        x, p = rng.normal(size=4), rng.uniform(0.5, 2.0, size=16)
+        out = np.empty(4)
+        f(x, p, out)
+        exact = np.array(m.rhs.subs(dict(zip(m.states, x))).subs(dict(zip(m.parameters, p))), dtype=float).ravel()
+        assert_allclose(out, exact, rtol=1e-12)
+
+
+def test_batch_statistics_match_the_analytic_cycle_and_scipy():
+    m = hopf_model()
+    f = compile_rhs(m)
+    Rs = np.array([0.05, 0.09, 0.16])
+    P = np.array([parameter_vector(BASE, R=R) for R in Rs])
+    X0 = np.tile([0.1, 0.1, 0.1, 0.1], (3, 1))
+    st = integrate_batch(f, X0, P, np.zeros((3, 4)), 150.0, 0.002, 1e3, 0.25, 2)
+    settings = SimulationSettings()
+    outcomes = [classify_statistics(st.t_diverge[k], st.size0[k], st.r1[k], st.r2[k], st.amp1[k], st.amp2[k],
+                                    st.amp_w1[k], st.period[k], settings)[0] for k in range(3)]
+    assert outcomes == ["decays", "limit_cycle", "limit_cycle"]
+    assert_allclose(st.amp_w1[1:], np.sqrt(Rs[1:] - 0.07), rtol=2e-3)  # sampled at the step
+    assert_allclose(st.period[1:], np.pi, rtol=1e-4)
+    # The largest deviation in the last window, against scipy at tight tolerance.
+    def f_py(t, x):
+        g = 0.02 - (x[2] ** 2 + x[3] ** 2)
+        return np.array([-x[0], -2 * x[1], g * x[2] - 2 * x[3], 2 * x[2] + g * x[3]])
+
+    sol = solve_ivp(f_py, (0, 150.0), X0[1], method="DOP853", rtol=1e-12, atol=1e-14, dense_output=True)
+    window = sol.sol(np.linspace(112.5, 150.0, 20001))
+    assert_allclose(st.r2[1], np.max(np.abs(window)), rtol=1e-4)
+
+
+def test_batch_divergence_stops_at_the_bound():
+    x = state("omega1")
+    rhs = sp.Matrix([-state("I_q"), -state("alpha"), x, -state("omega2")])
+    f = compile_rhs(StateModel("derived", "controlled", rhs))
+    st = integrate_batch(f, np.array([[0, 0, 0.1, 0]]), parameter_vector(BASE)[None, :], np.zeros((1, 4)),
+                         1e4, 0.001, 50.0, 0.25, 2)
+    assert_allclose(st.t_diverge[0], np.log(500.0), atol=2e-3)
+
+
+def test_holding_intervals():
+    chi = np.array([-2.0, -1.0, 0.0, 1.0, 2.0, 3.0])
+    assert holding_intervals(chi, np.array([1, 1, 0, 1, 0, 1], bool)) == [[-2.0, -1.0], [1.0, 1.0], [3.0, 3.0]]
+    assert holding_intervals(chi, np.zeros(6, bool)) == []

@@ -1,0 +1,24 @@
+rule chi_sweep:
+    """Every figure case over a grid of chi (batched, compiled): where each figure claim holds."""
+    input:
+        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        parameters="results/stability/{scenario}/parameters.json",
+        code=package_sources(
+            "sweeps.py", "batch.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
+            "claims.py", "data/claims.yaml", "model.py"
+        ),
+    output:
+        csv="results/sweeps/{scenario}/chi_{variant}.csv",
+        json="results/sweeps/{scenario}/chi_{variant}.json",
+        png="results/sweeps/{scenario}/chi_{variant}.png",
+        svg="results/sweeps/{scenario}/chi_{variant}.svg",
+    params:
+        simulation=CONFIG.get("simulation", {}),
+    log:
+        "logs/sweeps/{scenario}_chi_{variant}.log",
+    benchmark:
+        "results/benchmarks/sweeps/{scenario}_chi_{variant}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/chi_sweep.py"
