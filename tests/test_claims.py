@@ -62,7 +62,7 @@ def test_paper_claims_are_complete_and_valid():
 
 
 def test_duplicate_claim_ids_are_rejected(tmp_path):
-    item = {"id": "a", "source": "s", "quantity": "q", "kind": "boolean", "stage": "simulation",
+    item = {"id": "a", "source": "s", "quantity": "q", "kind": "boolean", "stage": "continuation",
             "paper_value": True}
     (tmp_path / "c.yaml").write_text(json.dumps({"claims": [item, item]}))
     with pytest.raises(ValueError, match="duplicate id 'a'"):
