@@ -29,4 +29,5 @@ rule all:
         expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
         expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
         expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
+        expand("results/basins/{scenario}/basin_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
         expand("results/calibration/comparison.csv") if CALIBRATIONS else [],

@@ -5,7 +5,8 @@ statistics the outcome classification needs.
 Fixed-step classical Runge–Kutta (RK4): the step is chosen for the model's fastest
 eigenvalue, and its accuracy is measured against a tight ``solve_ivp`` reference in
 ``benchmarks/bench_simulate.py``. A trajectory stops when its deviation passes the
-bound, as in :func:`cutterdyn.simulation.simulate`.
+bound, as in :func:`cutterdyn.simulation.simulate`, and when it has decayed to 1e-12 of
+its initial deviation (then classified ``decays``).
 """
 
 from __future__ import annotations
@@ -112,6 +113,12 @@ def _integrate(rhs, X0, P, Xeq, t_end, h, bound, window, iw, out):
                     hi1[i] = max(hi1[i], d)
             if not (dev < bound):
                 t_div = (s + 1) * h
+                break
+            if dev < 1e-12 * size0:
+                # Decayed beyond doubt; going on would only reach subnormal floats, which
+                # are slow on most processors.
+                r1 = dev
+                r2 = dev
                 break
             if s >= s2:
                 r2 = max(r2, dev)

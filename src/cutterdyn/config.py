@@ -192,6 +192,9 @@ def validate_config(config: Mapping) -> dict:
         n = 5 if case["system"] == "original" else 4
         if isinstance(x0, list) and len(x0) != n:
             raise ConfigError(f"simulation.cases.{name}.x0", x0, f"the {case['system']} system has {n} states")
+    bcase = config.get("basins", {}).get("case")
+    if bcase is not None and bcase not in config.get("simulation", {}).get("cases", {}):
+        raise ConfigError("basins.case", bcase, "is not one of simulation.cases")
     seen = {}
     for i, b in enumerate(config.get("continuation", {}).get("branches", [])):
         key = ("0", "0") if b["system"] == "original" else (f"{b.get('Kc', 0):g}", f"{b.get('Kn', 0):g}")

@@ -148,3 +148,32 @@ def plot_chi_sweep(chi: np.ndarray, claims: Sequence[str], holds: np.ndarray, ti
 
 
 __all__.append("plot_chi_sweep")
+
+
+def plot_basins(a: np.ndarray, b: np.ndarray, outcomes: np.ndarray, cycles: Sequence[dict], marks: dict,
+                title: str, paths: Sequence[str | Path]) -> None:
+    """Outcome of each initial condition on the slice, with cycles and marked points."""
+    from matplotlib.colors import ListedColormap
+
+    cats = ["decays", "limit_cycle", "diverges", "other"]
+    code = np.vectorize(lambda o: cats.index(o))(outcomes)
+    fig, ax = plt.subplots(figsize=(6.0, 4.8))
+    cmap = ListedColormap(["#ffffff", "#9ecae1", "#525252", "#fdae6b"])
+    ax.pcolormesh(a, b, code, cmap=cmap, vmin=-0.5, vmax=3.5, shading="nearest")
+    for k, c in enumerate(cats):
+        ax.plot([], [], "s", color=cmap(k), mec="k", label=c)
+    for c in cycles:
+        ax.plot(c["a"], c["b"], "-" if c["stable"] else "--", color="tab:red", lw=1.5)
+        ax.plot([], [], "-" if c["stable"] else "--", color="tab:red",
+                label="stable cycle" if c["stable"] else "unstable cycle (continuation)")
+    for label, (x, y) in marks.items():
+        ax.plot(x, y, "k*", ms=10)
+        ax.annotate(label, (x, y), fontsize=8, xytext=(4, 4), textcoords="offset points")
+    ax.set_xlabel(r"$a$: along $(1,\dots,1)/\sqrt{n}$ (the paper's initial conditions)")
+    ax.set_ylabel(r"$b$: along the least stable eigenvector")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="upper right")
+    save_figure(fig, paths)
+
+
+__all__.append("plot_basins")

@@ -20,7 +20,7 @@ from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
 
 __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
-           "run_continuation", "run_chi_sweep"]
+           "run_continuation", "run_chi_sweep", "run_basins"]
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -293,7 +293,8 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             for k, pt in enumerate(branch.points):
                 rows.append({"variant": v, "system": system, "Kc": Kc, "Kn": Kn, "R": pt.R,
                              "amplitude_omega1": float(pt.amplitude[iw]), "period": pt.T, "stable": pt.stable,
-                             "max_multiplier": pt.max_multiplier, "fold": k in branch.folds})
+                             "max_multiplier": pt.max_multiplier, "fold": k in branch.folds,
+                             **{f"x0_{s}": float(val) for s, val in zip(models[key].state_names, pt.x0)}})
             info[label] = {"R0": float(hop["R0"]), "seed": seed, "n_points": len(branch.points),
                            "stop_reason": branch.stop_reason,
                            "folds": [{"R": branch.points[i].R, "amplitude_omega1": float(branch.points[i].amplitude[iw])}
@@ -303,7 +304,8 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
                                     "amplitude": [float(pt.amplitude[iw]) for pt in branch.points],
                                     "stable": [pt.stable for pt in branch.points], "folds": branch.folds,
                                     "Kc": Kc, "Kn": Kn, "system": system})
-        write_csv(rows, BRANCH_COLUMNS, out_dir / f"branch_Kc{Kc:g}_Kn{Kn:g}.csv")
+        x0_cols = [f"x0_{s}" for s in models[(variants[0], system)].state_names]
+        write_csv(rows, list(BRANCH_COLUMNS) + x0_cols, out_dir / f"branch_Kc{Kc:g}_Kn{Kn:g}.csv")
     write_json(info, out_dir / "folds.json")
     for v in variants:
         nf = normal_forms.get(v) or {}
@@ -350,3 +352,77 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     ids = list(summary["claims"])
     holds = np.array([[r["holds"] for r in rows if r["claim"] == cid] for cid in ids])
     plot_chi_sweep(chi, ids, holds, f"figure claims against chi, {variant} model", [out["png"], out["svg"]])
+
+
+def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], variant: str,
+               simulation: Mapping, basins: Mapping, branch_rows: Sequence[Mapping], out: Mapping[str, str]) -> None:
+    """Basins of the bistable case on a 2-D slice: ``csv``, ``json``, ``png``, ``svg`` paths.
+
+    The slice passes through the equilibrium along d1 = (1, ..., 1)/sqrt(n) (the paper's
+    initial conditions lie on it) and d2, the real part of the least stable eigenvector
+    orthogonalized to d1. Cycles from the continuation at the case's R are overlaid,
+    projected onto the slice.
+    """
+    import numpy as np
+
+    from .batch import compile_rhs, integrate_batch
+    from .continuation import OrbitPoint, ShootingProblem, orbit_at
+    from .linear import parameter_vector
+    from .plotting import plot_basins
+    from .simulation import Case, SimulationSettings, classify_statistics
+
+    settings = SimulationSettings.from_config(simulation)
+    name = basins.get("case", "fig5")
+    cfg_case = simulation["cases"][name]
+    m = models[(variant, cfg_case["system"])]
+    case = Case.from_config(name, cfg_case, m.rhs.shape[0], float(simulation.get("t_end", 200.0)))
+    over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
+    p = parameter_vector(params, **over)
+    lm = LinearModel(m)
+    x_eq = lm.newton(np.zeros(lm.n), p)
+    n = lm.n
+    d1 = np.ones(n) / np.sqrt(n)
+    w, V = np.linalg.eig(lm.jacobian(x_eq, p))
+    v = np.real(V[:, int(np.argmax(w.real))])
+    d2 = v - (v @ d1) * d1
+    d2 /= np.linalg.norm(d2)
+    ext = float(basins.get("extent", 1.0)) * np.sqrt(n)
+    k = int(basins.get("n", 41))
+    a = np.linspace(-ext, ext, k)
+    b = np.linspace(-ext, ext, k)
+    A, B = np.meshgrid(a, b)
+    X0 = x_eq + A.reshape(-1, 1) * d1 + B.reshape(-1, 1) * d2
+    N = X0.shape[0]
+    iw = m.state_names.index("omega1")
+    st = integrate_batch(compile_rhs(m), X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
+                         float(basins.get("h", 0.002)), settings.bound, settings.window, iw)
+    outcomes = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
+                                    st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, settings)[0]
+                for j in range(N)]
+    rows = [{"a": float(A.ravel()[j]), "b": float(B.ravel()[j]), "outcome": outcomes[j]} for j in range(N)]
+    write_csv(rows, ["a", "b", "outcome"], out["csv"])
+
+    # Cycles at the case's R, from the continued branch of the case's system and gains.
+    cycles = []
+    mine = [r for r in branch_rows if r["variant"] == variant]
+    if mine:
+        Rs = np.array([float(r["R"]) for r in mine])
+        for j in range(len(Rs) - 1):
+            if (Rs[j] - case.R) * (Rs[j + 1] - case.R) <= 0:
+                r = mine[j]
+                start = OrbitPoint(x0=np.array([float(r[f"x0_{s}"]) for s in m.state_names]), T=float(r["period"]),
+                                   R=float(r["R"]), multipliers=np.array([]), amplitude=np.ones(n))
+                try:
+                    orb = orbit_at(ShootingProblem.from_linear_model(lm, p), start, case.R)
+                except RuntimeError:
+                    continue
+                _, _, _, sol = ShootingProblem.from_linear_model(lm, p).flow(orb.x0, orb.T, case.R, dense=True)
+                X = sol.sol(np.linspace(0, orb.T, 300))[:n].T - x_eq
+                cycles.append({"stable": orb.stable, "a": (X @ d1).tolist(), "b": (X @ d2).tolist()})
+    paper = {f"x0 = {s:g}": [s * np.sqrt(n), 0.0] for s in basins.get("paper_ic", [0.1, 0.7])}
+    counts = {o: outcomes.count(o) for o in sorted(set(outcomes))}
+    write_json({"case": name, "variant": variant, "R": case.R, "slice": {"d1": d1, "d2": d2}, "counts": counts,
+                "cycles_overlaid": len(cycles), "cycle_stability": [c["stable"] for c in cycles],
+                "paper_initial_conditions": paper}, out["json"])
+    plot_basins(a, b, np.array(outcomes).reshape(k, k), cycles, paper,
+                f"{name}: basins on a slice, {variant} model, R = {case.R:g}", [out["png"], out["svg"]])

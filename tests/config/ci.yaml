@@ -21,3 +21,4 @@ simulation:
     fig9: {t_end: 150.0}
     fig10: {t_end: 150.0}
   chi_sweep: {range: [-50.0, 50.0], n: 5}
+basins: {n: 7}

@@ -53,3 +53,13 @@ def package_sources(*names):
         p = PACKAGE_DIR / name
         paths += sorted(str(f) for f in p.rglob("*.py")) if p.is_dir() else [str(p)]
     return paths
+
+
+def basin_branch(wildcards):
+    """The continued branch whose cycles the basin map overlays (the basin case's system and gains)."""
+    case = CONFIG["simulation"]["cases"][CONFIG.get("basins", {}).get("case", "fig5")]
+    if case["system"] == "original":
+        kc, kn = "0", "0"
+    else:
+        kc, kn = f"{float(case.get('Kc', 0)):g}", f"{float(case.get('Kn', 0)):g}"
+    return f"results/continuation/{wildcards.scenario}/branch_Kc{kc}_Kn{kn}.csv"

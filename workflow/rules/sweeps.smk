@@ -22,3 +22,31 @@ rule chi_sweep:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/chi_sweep.py"
+
+
+rule basins:
+    """Which initial conditions decay at the bistable case, on a 2-D slice (batched)."""
+    input:
+        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        parameters="results/stability/{scenario}/parameters.json",
+        branch=basin_branch,
+        code=package_sources(
+            "batch.py", "simulation.py", "continuation.py", "linear.py", "plotting.py", "stages.py", "io.py",
+            "model.py"
+        ),
+    output:
+        csv="results/basins/{scenario}/basin_{variant}.csv",
+        json="results/basins/{scenario}/basin_{variant}.json",
+        png="results/basins/{scenario}/basin_{variant}.png",
+        svg="results/basins/{scenario}/basin_{variant}.svg",
+    params:
+        simulation=CONFIG.get("simulation", {}),
+        basins=CONFIG.get("basins", {}),
+    log:
+        "logs/basins/{scenario}_{variant}.log",
+    benchmark:
+        "results/benchmarks/basins/{scenario}_{variant}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/basins.py"

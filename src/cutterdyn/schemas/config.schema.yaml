@@ -171,6 +171,18 @@ properties:
             type: array
             items: {type: number}
             description: offsets R - R0* at which the limit-cycle amplitude is predicted
+  basins:
+    type: object
+    additionalProperties: false
+    properties:
+      case: {type: string, description: "the figure case whose initial conditions are varied (default fig5)"}
+      n: {type: integer, minimum: 3, description: grid points per axis}
+      extent: {$ref: "#/$defs/positive", description: "half-width of the slice, per unit of sqrt(n) along each axis"}
+      h: {$ref: "#/$defs/positive", description: "fixed RK4 step [s]"}
+      paper_ic:
+        type: array
+        items: {type: number}
+        description: the paper's initial deviations (all states equal), marked on the map
   continuation:
     type: object
     additionalProperties: false
