@@ -7,7 +7,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from .claims import Claim
-from .linear import LinearModel, find_equilibria, parameter_vector
+from .linear import LinearModel, nearest_equilibrium, parameter_vector
 from .model import StateModel
 from .simulation import Case, Outcome, SimulationSettings, Trajectory, classify, envelope_rate, simulate
 
@@ -54,14 +54,9 @@ class CaseRunner:
 
     def equilibrium(self, variant: str, case: Case) -> np.ndarray:
         """The equilibrium the case's deviations are taken from (the one nearest the origin)."""
-        lm = self._lm((variant, case.system))
-        p = self.vector(case)
-        x = lm.newton(np.zeros(lm.n), p)
+        x = nearest_equilibrium(self._lm((variant, case.system)), self.vector(case))
         if x is None:
-            eqs = find_equilibria(lm, p)
-            if not eqs:
-                raise ValueError(f"case {case.name}: no equilibrium")
-            x = eqs[0]
+            raise ValueError(f"case {case.name}: no equilibrium")
         return x
 
     def run(self, variant: str, name: str, scale: float = 1.0) -> tuple[Trajectory, Outcome]:

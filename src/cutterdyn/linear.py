@@ -247,6 +247,21 @@ def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, fl
     return sorted(found, key=lambda y: float(np.linalg.norm(y)))
 
 
+def nearest_equilibrium(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, float] = (-500.0, 500.0),
+                        n_starts: int = 41) -> np.ndarray | None:
+    """The equilibrium nearest the origin, or None if there is none in the searched region.
+
+    Newton from the origin first: it lands on the nearest equilibrium in the ordinary
+    case and costs one step where the origin is itself one; where it fails or lands
+    farther out, the multistart search of :func:`find_equilibria` decides.
+    """
+    x = lm.newton(np.zeros(lm.n), p)
+    if x is not None and np.max(np.abs(x)) <= 1e-9:
+        return x
+    eqs = find_equilibria(lm, p, omega_range, n_starts)
+    return eqs[0] if eqs else None
+
+
 @dataclass
 class RScan:
     """The linear analysis sampled over a grid of R (for tables and plots)."""
@@ -376,5 +391,6 @@ def parameter_vector(params: Mapping[str, float], **overrides: float) -> np.ndar
 
 
 __all__.append("parameter_vector")
+__all__.append("nearest_equilibrium")
 __all__.append("scan_R")
 __all__.append("RScan")

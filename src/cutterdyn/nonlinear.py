@@ -10,7 +10,7 @@ import numpy as np
 import sympy as sp
 
 from .claims import Claim
-from .linear import LinearModel, find_equilibria, parameter_vector
+from .linear import LinearModel, nearest_equilibrium, parameter_vector
 from .lyapunov import MultilinearForms, criticality, hopf_coefficients, lyapunov_polynomial
 from .model import StateModel
 from .normal_form import NormalForm, derive_normal_form
@@ -98,13 +98,9 @@ class NonlinearAnalysis:
         return p
 
     def _equilibrium(self, key, p: dict) -> np.ndarray:
-        lm = self._lm(key)
-        x = lm.newton(np.zeros(lm.n), parameter_vector(p))
+        x = nearest_equilibrium(self._lm(key), parameter_vector(p))
         if x is None:
-            eqs = find_equilibria(lm, parameter_vector(p))
-            if not eqs:
-                raise ValueError(f"no equilibrium at R = {p['R']:.6g}")
-            x = eqs[0]
+            raise ValueError(f"no equilibrium at R = {p['R']:.6g}")
         return x
 
     def boundary(self, variant: str, system: str, Kc: float | None) -> Mapping | None:

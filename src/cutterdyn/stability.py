@@ -15,7 +15,7 @@ import numpy as np
 
 from .claims import Claim
 from .linear import (Crossing, EquilibriumError, LinearModel, find_crossings, find_equilibria,
-                     parameter_vector, scan_R, split_eigenvalues)
+                     nearest_equilibrium, parameter_vector, scan_R, split_eigenvalues)
 
 __all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "stability_map"]
 
@@ -181,22 +181,14 @@ class StabilityAnalysis:
         raise ValueError(f"claim {claim.id}: unknown measure {m!r}")
 
     def equilibrium(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:
-        """The equilibrium nearest the origin at R (cached).
-
-        Newton from the origin first: it lands on the nearest equilibrium in the
-        ordinary case and costs one step where the origin is itself an equilibrium;
-        where it fails or lands farther out, the multistart search decides.
-        """
+        """The equilibrium nearest the origin at R (cached)."""
         key = ("equilibrium", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
         if key not in self._cache:
-            lm = self.lms[(variant, system)]
             over = self._gains(system, Kc)
             over["R"] = R
-            x = lm.newton(np.zeros(lm.n), self.vector(**over))
-            if x is None or np.max(np.abs(x)) > 1e-9:
-                eqs = self.equilibria(variant, system, Kc, R)
-                x = eqs[0] if eqs else None
-            self._cache[key] = x
+            s = self.settings
+            self._cache[key] = nearest_equilibrium(self.lms[(variant, system)], self.vector(**over),
+                                                   s.omega_range, s.n_starts)
         return self._cache[key]
 
     def eigenvalues(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:

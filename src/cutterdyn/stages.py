@@ -14,7 +14,7 @@ import numpy as np
 from .calibration import CalibrationSpec, calibrate, default_analysis_factory
 from .claims import load_claims, write_claim_values
 from .io import write_csv, write_json
-from .linear import EquilibriumError, LinearModel, scan_R
+from .linear import EquilibriumError, LinearModel, nearest_equilibrium, scan_R
 from .model import StateModel
 from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
@@ -286,7 +286,10 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             from .linear import parameter_vector
 
             pv = parameter_vector(p)
-            x_eq = lms[key].newton(np.zeros(lms[key].n), pv)
+            x_eq = nearest_equilibrium(lms[key], pv)
+            if x_eq is None:
+                info[label] = {"note": f"no equilibrium at the Hopf point R0 = {float(hop['R0']):.6g}"}
+                continue
             branch, seed = branch_from_hopf(lms[key], forms[key], pv, float(hop["R0"]), float(hop["omega0"]), x_eq,
                                             R_range=R_range, max_steps=max_steps, amplitude_max=amp_max)
             iw = models[key].state_names.index("omega1")
@@ -379,7 +382,9 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
     p = parameter_vector(params, **over)
     lm = LinearModel(m)
-    x_eq = lm.newton(np.zeros(lm.n), p)
+    x_eq = nearest_equilibrium(lm, p)
+    if x_eq is None:
+        raise ValueError(f"basins: no equilibrium for case {name}")
     n = lm.n
     d1 = np.ones(n) / np.sqrt(n)
     w, V = np.linalg.eig(lm.jacobian(x_eq, p))

@@ -14,7 +14,7 @@ import numpy as np
 
 from .batch import compile_rhs, integrate_batch
 from .claims import Claim
-from .linear import LinearModel, find_equilibria, parameter_vector
+from .linear import LinearModel, nearest_equilibrium, parameter_vector
 from .model import StateModel
 from .simulation import Case, SimulationSettings, classify_statistics
 
@@ -61,11 +61,8 @@ def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
         P = np.array([parameter_vector(params, chi=float(c), **over) for c in chi_values])
         Xeq = []
         for p in P:
-            x = lm.newton(np.zeros(lm.n), p)
-            if x is None:
-                eqs = find_equilibria(lm, p)
-                x = eqs[0] if eqs else np.full(lm.n, np.nan)
-            Xeq.append(x)
+            x = nearest_equilibrium(lm, p)
+            Xeq.append(x if x is not None else np.full(lm.n, np.nan))
         Xeq = np.array(Xeq)
         X0 = Xeq + np.asarray(case.x0)
         iw = models[key].state_names.index("omega1")
