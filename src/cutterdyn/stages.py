@@ -6,6 +6,7 @@ from Python. Result files are deterministic (see :mod:`cutterdyn.io`).
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -349,7 +350,8 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     lo, hi = sw.get("range", (-100.0, 100.0))
     chi = np.linspace(lo, hi, int(sw.get("n", 41)))
     claims = [c for c in load_claims() if c.stage == "simulation"]
-    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, float(sw.get("h", 0.002)))
+    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, float(sw.get("h", 0.002)),
+                              progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     write_csv(rows, SWEEP_COLUMNS, out["csv"])
     write_json(summary, out["json"])
     ids = list(summary["claims"])
@@ -399,6 +401,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     X0 = x_eq + A.reshape(-1, 1) * d1 + B.reshape(-1, 1) * d2
     N = X0.shape[0]
     iw = m.state_names.index("omega1")
+    print(f"basins {variant}: integrating {N} initial conditions over {case.t_end:g} s", file=sys.stderr, flush=True)
     st = integrate_batch(compile_rhs(m), X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
                          float(basins.get("h", 0.002)), settings.bound, settings.window, iw)
     outcomes = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],

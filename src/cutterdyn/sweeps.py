@@ -38,8 +38,13 @@ def holding_intervals(chi: np.ndarray, holds: np.ndarray) -> list[list[float]]:
 
 def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], cases: Mapping[str, Case],
               claims: Sequence[Claim], variant: str, chi_values: Sequence[float], settings: SimulationSettings,
-              h: float) -> tuple[list[dict], dict]:
+              h: float, progress=None) -> tuple[list[dict], dict]:
     """Run every case at every chi and judge the figure claims.
+
+    Parameters
+    ----------
+    progress : callable, optional
+        Called with a one-line message after each case (the pipeline logs it).
 
     Returns
     -------
@@ -77,6 +82,9 @@ def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
                                                 st.amp2[k], st.amp_w1[k], period, settings)
             res.append((outcome, float(st.amp_w1[k]) if outcome == "limit_cycle" else float("nan"), note))
         results[name] = res
+        if progress is not None:
+            progress(f"chi sweep {variant}: case {name} done ({len(results)}/{len(cases)}, "
+                     f"{len(chi_values)} values of chi)")
 
     rows, summary = [], {}
     holds_all = np.ones(len(chi_values), dtype=bool)
