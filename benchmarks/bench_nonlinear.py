@@ -55,7 +55,7 @@ def main() -> None:
         nf = read_json(d / "nf.json")
     print(f"scenario {args.scenario}: {n_hopf} Hopf points, variants {', '.join(variants)}")
     print(f"normal form computed for: {', '.join(v for v in variants if not nf[v].get('absent'))}")
-    print(f"nonlinear stage wall time [s]: " + ", ".join(f"{t:.2f}" for t in times)
+    print("nonlinear stage wall time [s]: " + ", ".join(f"{t:.2f}" for t in times)
           + f" (best {min(times):.2f}, target < 30)")
 
 

@@ -1,7 +1,6 @@
 """Limit-cycle continuation against analytic cycles, a known fold, and simulation."""
 
 import numpy as np
-import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp

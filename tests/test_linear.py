@@ -9,7 +9,7 @@ from numpy.testing import assert_allclose
 
 from cutterdyn.linear import (LinearModel, find_crossings, find_equilibria, hurwitz_determinants,
                               hurwitz_matrix, parameter_vector, split_eigenvalues)
-from cutterdyn.model import StateModel, load_model
+from cutterdyn.model import StateModel
 from cutterdyn.symbols import param, state
 
 RC, RS = 0.07, 0.15  # the analytic Hopf and static points of the test system
@@ -97,7 +97,6 @@ def test_split_eigenvalues_orders_as_the_paper():
 @pytest.fixture(scope="module")
 def fitted_printed():
     """The printed controlled model at parameters where it has a Hopf point near 0.0565."""
-    from pathlib import Path
 
     from cutterdyn.derivation import derive_all
 

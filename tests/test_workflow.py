@@ -1,6 +1,5 @@
 """The workflow itself: lint-clean, and the SLURM profile builds the DAG without a code change."""
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path

@@ -254,7 +254,7 @@ def _check_range(key: str, value: list, positive: bool = False) -> None:
 def _unknown_scenario(name: str, scenarios: Mapping) -> str:
     hint = difflib.get_close_matches(str(name), list(scenarios), n=1)
     known = ", ".join(sorted(scenarios))
-    return f"unknown scenario" + (f" (did you mean {hint[0]!r}?)" if hint else f" (defined: {known})")
+    return "unknown scenario" + (f" (did you mean {hint[0]!r}?)" if hint else f" (defined: {known})")
 
 
 def resolve_scenario(config: Mapping, name: str) -> Scenario:
