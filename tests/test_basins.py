@@ -1,0 +1,40 @@
+"""The basin map on an analytic bistable system, with the unstable cycle overlaid."""
+
+import json
+
+import numpy as np
+import sympy as sp
+
+from cutterdyn.continuation import branch_from_hopf
+from cutterdyn.linear import LinearModel, parameter_vector
+from cutterdyn.lyapunov import MultilinearForms
+from cutterdyn.model import StateModel
+from cutterdyn.stages import run_basins
+from cutterdyn.symbols import param, state
+
+BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
+            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+
+
+def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(tmp_path):
+    """mu = 10 (R - 0.1), r' = mu r + r^3 - r^5: at R = 0.09 (mu = -0.1) the origin is stable,
+    an unstable cycle at r^2 = (1 - sqrt(0.6))/2 separates it from a stable one at (1 + sqrt(0.6))/2."""
+    x, y = state("omega1"), state("omega2")
+    r2 = x**2 + y**2
+    g = 10 * (param("R") - 0.1) + r2 - r2**2
+    rhs = sp.Matrix([-state("I_q"), -2 * state("alpha"), g * x - 2 * y, 2 * x + g * y])
+    model = StateModel("derived", "controlled", rhs)
+    lm = LinearModel(model)
+    branch, _ = branch_from_hopf(lm, MultilinearForms(model), parameter_vector(BASE), 0.1, 2.0, np.zeros(4),
+                                 R_range=(0.0, 0.2), max_steps=200, amplitude_max=10.0, seed_amplitude=0.1)
+    rows = [{"variant": "derived", "R": p.R, "period": p.T,
+             **{f"x0_{s}": v for s, v in zip(model.state_names, p.x0)}} for p in branch.points]
+    simulation = {"t_end": 60.0, "cases": {"bi": {"system": "controlled", "R": 0.09, "x0": 0.1}}}
+    out = {k: str(tmp_path / f"b.{k}") for k in ("csv", "json", "png", "svg")}
+    run_basins({("derived", "controlled"): model}, BASE, "derived", simulation,
+               {"case": "bi", "n": 15, "extent": 0.8, "h": 0.005}, rows, out)
+    info = json.loads((tmp_path / "b.json").read_text())
+    assert info["counts"].get("decays", 0) > 0 and info["counts"].get("limit_cycle", 0) > 0
+    # Both cycles at R = 0.09 are found on the branch and overlaid; the small one unstable.
+    assert info["cycles_overlaid"] == 2
+    assert sorted(info["cycle_stability"]) == [False, True]
