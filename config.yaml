@@ -4,7 +4,7 @@ title: "Audit of Sheng et al., Hopf bifurcation and nonlinear feedback control o
 
 run:
   # Every stage runs for each of these scenarios and model variants.
-  scenarios: [stated, eig_unstated, eig_mechanical, eig_mechanical_derived, eig_transversality]
+  scenarios: [stated, eig_unstated, eig_mechanical, eig_mechanical_derived, eig_transversality, eig_T35]
   variants: [derived, printed]
   # The claims table judges the first scenario's results unless claims_scenario
   # (one of the scenarios above) says otherwise.
@@ -94,6 +94,16 @@ calibrations:
     free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
     targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4, delta_r, delta_theta]
     starts: 4
+    seed: 1
+  eig_T35:
+    title: "C, gamma, K, J1, J2 fitted to the eigenvalues and the transformation matrix T of eq (35) at R0* (Kc = 1.5); printed model"
+    base: stated
+    variant: printed
+    free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
+    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4,
+              eq35_cubic_y1, eq35_cubic_y2, eq35_cubic_y3, eq35_cubic_y4,
+              eq35_quad_y1, eq35_quad_y2, eq35_quad_y3, eq35_quad_y4]
+    starts: 8
     seed: 1
 
 nonlinear:

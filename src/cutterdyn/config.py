@@ -238,6 +238,8 @@ def _check_calibrations(config: Mapping) -> None:
                 if c.stage != "stability" or (field == "targets" and c.kind != "number"):
                     raise ConfigError(f"{key}.{field}[{i}]", cid, "must be a numeric claim of the stability stage"
                                       if field == "targets" else "must be a claim of the stability stage")
+                # (the stability stage computes everything a calibration can fit: the
+                # linearization, its eigenvalues and eigenvectors, Hopf points)
         overlap = set(cal["targets"]) & set(cal.get("held_out", []))
         if overlap:
             raise ConfigError(f"{key}.held_out", sorted(overlap), "a claim cannot be both fitted and held out")

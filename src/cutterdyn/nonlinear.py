@@ -211,13 +211,10 @@ class NonlinearAnalysis:
             return {"absent": True, "note": f"no boundary Hopf point of the controlled system at Kc = {at.get('Kc')}"}
         nf, row = res
         chi = self.params["chi"]
-        if m in ("nf_h_cubic", "nf_h_friction", "nf_T"):
+        if m in ("nf_h_cubic", "nf_h_friction"):
             names = self.models[(variant, "controlled")].state_names
             Tinv = np.linalg.inv(nf.T)
-            if m == "nf_T":
-                v = nf.T[names.index(at["state"]), at["column"] - 1]
-                note = "T = [u v U1 U2], unit-norm columns with largest component real and positive"
-            elif m == "nf_h_cubic":
+            if m == "nf_h_cubic":
                 # k_n (x4)^3 enters dx2/dt as (Kn/(L-H)) x4^3: its h-coefficient is T^-1[i, I_q].
                 v = Tinv[at["row"] - 1, names.index("I_q")]
                 note = "(T^-1)[i, I_q], the coefficient of k_n x4^3 with k_n = Kn/(L-H)"

@@ -178,6 +178,26 @@ class StabilityAnalysis:
             if k >= len(others):
                 return {"absent": True, "note": text}
             return {"value": float(others[k].real), "note": text}
+        if m == "transformation_entry":
+            from .normal_form import transformation_matrix
+
+            x = self.equilibrium(variant, system, Kc, at["R"])
+            eig = self.eigenvalues(variant, system, Kc, at["R"])
+            if x is None or eig is None:
+                return {"absent": True, "note": f"no equilibrium at R = {at['R']:g}"}
+            pair, _ = split_eigenvalues(eig)
+            if pair.imag <= 0:
+                return {"absent": True, "note": f"no complex pair at R = {at['R']:g}: no T of eq (33)"}
+            over = self._gains(system, Kc)
+            over["R"] = at["R"]
+            try:
+                T, _ = transformation_matrix(self.lms[(variant, system)].jacobian(x, self.vector(**over)), pair.imag)
+            except ValueError as exc:
+                return {"absent": True, "note": str(exc)}
+            names = self.lms[(variant, system)].model.state_names
+            return {"value": float(T[names.index(at["state"]), at["column"] - 1]),
+                    "note": f"T = [u v U1 U2] at R = {at['R']:g}: unit-norm columns, largest component real and "
+                            "positive (the scale and sign of T are conventions)"}
         raise ValueError(f"claim {claim.id}: unknown measure {m!r}")
 
     def equilibrium(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:

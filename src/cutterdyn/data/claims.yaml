@@ -148,29 +148,29 @@ claims:
   - {id: eq35_h4_friction, source: "eq (35)", kind: number, paper_value: -28.3907, measure: nf_h_friction, at: {Kc: 1.5, row: 4},
      stage: nonlinear,
      quantity: "h_4: coefficient of (kappa + T_L + chi (quadratic form)^2)"}
-  - {id: eq35_cubic_y1, source: "eq (35)", kind: number, paper_value: -0.0179, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 1},
-     stage: nonlinear,
+  - {id: eq35_cubic_y1, source: "eq (35)", kind: number, paper_value: -0.0179, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega1, column: 1},
+     stage: stability,
      quantity: "cubic form (x4 = omega1 row of T): y1 coefficient"}
-  - {id: eq35_cubic_y2, source: "eq (35)", kind: number, paper_value: -0.0043, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 2},
-     stage: nonlinear,
+  - {id: eq35_cubic_y2, source: "eq (35)", kind: number, paper_value: -0.0043, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega1, column: 2},
+     stage: stability,
      quantity: "cubic form (x4 = omega1 row of T): y2 coefficient"}
-  - {id: eq35_cubic_y3, source: "eq (35)", kind: number, paper_value: 0.0009, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 3},
-     stage: nonlinear,
+  - {id: eq35_cubic_y3, source: "eq (35)", kind: number, paper_value: 0.0009, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega1, column: 3},
+     stage: stability,
      quantity: "cubic form (x4 = omega1 row of T): y3 coefficient"}
-  - {id: eq35_cubic_y4, source: "eq (35)", kind: number, paper_value: -0.0179, measure: nf_T, at: {Kc: 1.5, state: omega1, column: 4},
-     stage: nonlinear,
+  - {id: eq35_cubic_y4, source: "eq (35)", kind: number, paper_value: -0.0179, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega1, column: 4},
+     stage: stability,
      quantity: "cubic form (x4 = omega1 row of T): y4 coefficient"}
-  - {id: eq35_quad_y1, source: "eq (35)", kind: number, paper_value: 0.0155, measure: nf_T, at: {Kc: 1.5, state: omega2, column: 1},
-     stage: nonlinear,
+  - {id: eq35_quad_y1, source: "eq (35)", kind: number, paper_value: 0.0155, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega2, column: 1},
+     stage: stability,
      quantity: "quadratic form (x5 = omega2 row of T): y1 coefficient"}
-  - {id: eq35_quad_y2, source: "eq (35)", kind: number, paper_value: 0.0114, measure: nf_T, at: {Kc: 1.5, state: omega2, column: 2},
-     stage: nonlinear,
+  - {id: eq35_quad_y2, source: "eq (35)", kind: number, paper_value: 0.0114, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega2, column: 2},
+     stage: stability,
      quantity: "quadratic form (x5 = omega2 row of T): y2 coefficient"}
   - {id: eq35_quad_y3, source: "eq (35)", kind: number, paper_value: 0.0, tolerance: {abs: 5.0e-5},
-     measure: nf_T, at: {Kc: 1.5, state: omega2, column: 3}, stage: nonlinear,
+     measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega2, column: 3}, stage: stability,
      quantity: "quadratic form (x5 = omega2 row of T): y3 coefficient (absent in print)"}
-  - {id: eq35_quad_y4, source: "eq (35)", kind: number, paper_value: -0.0179, measure: nf_T, at: {Kc: 1.5, state: omega2, column: 4},
-     stage: nonlinear,
+  - {id: eq35_quad_y4, source: "eq (35)", kind: number, paper_value: -0.0179, measure: transformation_entry, at: {system: controlled, Kc: 1.5, R: 0.0565, state: omega2, column: 4},
+     stage: stability,
      quantity: "quadratic form (x5 = omega2 row of T): y4 coefficient"}
   - {id: delta_r, source: "eqs (59), (60)", kind: number, paper_value: -3.3722,
      measure: transversality, at: {system: controlled, Kc: 1.5, part: re}, stage: stability,

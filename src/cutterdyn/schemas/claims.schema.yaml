@@ -30,7 +30,7 @@ properties:
         measure:
           enum: [hopf_point, hopf_condition, hopf_pair_invertible, hopf_point_decreasing,
                  equilibrium_unchanged, eigenvalue, transversality, psi, criticality, nf_h_cubic,
-                 nf_h_friction, nf_T, nf_omega, nf_coefficient, nf_kn_threshold, nf_amplitude_trend,
+                 nf_h_friction, transformation_entry, nf_omega, nf_coefficient, nf_kn_threshold, nf_amplitude_trend,
                  case_outcome, amplitude_order, diverges_from_all, nf_amplitude_vs_simulation]
         at:
           type: object
