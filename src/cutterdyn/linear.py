@@ -7,7 +7,7 @@ exactly from the symbolic model and lambdified once per model (:class:`LinearMod
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -26,7 +26,6 @@ __all__ = [
     "hurwitz_determinants",
     "find_equilibria",
     "find_crossings",
-    "classify_eigenvalues",
     "split_eigenvalues",
 ]
 
@@ -80,16 +79,6 @@ def split_eigenvalues(eig: np.ndarray) -> tuple[complex, np.ndarray]:
         pair = complex(eig[order[-1]].real, 0.0)
         rest = eig[order[:-2]]
     return pair, rest[np.argsort(rest.real)]
-
-
-def classify_eigenvalues(eig: np.ndarray, tol: float = 1e-7) -> dict:
-    """Describe the spectrum: number unstable, a pure imaginary pair, a zero eigenvalue."""
-    eig = np.asarray(eig, dtype=complex)
-    scale = max(1.0, float(np.max(np.abs(eig))))
-    return {
-        "n_unstable": int(np.sum(eig.real > tol * scale)),
-        "stable": bool(np.all(eig.real < -tol * scale)),
-    }
 
 
 @dataclass(frozen=True)
@@ -271,7 +260,6 @@ class RScan:
     p: np.ndarray
     delta: np.ndarray
     eig: np.ndarray
-    n_equilibria: list[int] = field(default_factory=list)
 
 
 def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> RScan:

@@ -14,6 +14,7 @@ from .linear import LinearModel, nearest_equilibrium, parameter_vector
 from .lyapunov import MultilinearForms, criticality, hopf_coefficients, lyapunov_polynomial
 from .model import StateModel
 from .normal_form import NormalForm, derive_normal_form
+from .stability import boundary_row
 from .symbols import param
 
 __all__ = ["NonlinearSettings", "NonlinearAnalysis", "LYAPUNOV_COLUMNS", "critical_values"]
@@ -105,12 +106,7 @@ class NonlinearAnalysis:
 
     def boundary(self, variant: str, system: str, Kc: float | None) -> Mapping | None:
         """The stability stage's boundary Hopf row for (variant, system, Kc)."""
-        for r in self.rows:
-            if (r["variant"] == variant and r["system"] == system and r["kind"] == "hopf"
-                    and str(r["boundary"]).lower() == "true"
-                    and (system == "original" or np.isclose(float(r["Kc"]), float(Kc or 0.0)))):
-                return r
-        return None
+        return boundary_row(self.rows, variant, system, Kc)
 
     def coefficients(self, variant: str, row: Mapping, Kn: float) -> dict:
         """l1, Psi, c1 and the l1 polynomial at one Hopf row."""

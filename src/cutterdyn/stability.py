@@ -17,7 +17,7 @@ from .claims import Claim
 from .linear import (Crossing, EquilibriumError, LinearModel, find_crossings, find_equilibria,
                      nearest_equilibrium, parameter_vector, scan_R, split_eigenvalues)
 
-__all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "stability_map"]
+__all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "stability_map", "boundary_row"]
 
 HOPF_COLUMNS = ("variant", "system", "Kc", "R0", "omega0", "dRe_dR", "dIm_dR", "kind", "loses_stability",
                 "boundary", "others", "p_positive", "delta_positive", "delta_zero", "transversal", "dDelta_dR")
@@ -256,6 +256,16 @@ class StabilityAnalysis:
                             **cond, "dDelta_dR": c.dDelta_dR,
                         })
         return rows
+
+
+def boundary_row(rows: Sequence[Mapping], variant: str, system: str, Kc: float | None) -> Mapping | None:
+    """The boundary Hopf point of (variant, system, Kc) in ``hopf_points.csv`` rows, or None."""
+    for r in rows:
+        if (r["variant"] == variant and r["system"] == system and r["kind"] == "hopf"
+                and str(r["boundary"]).lower() == "true"
+                and (system == "original" or np.isclose(float(r["Kc"]), float(Kc or 0.0)))):
+            return r
+    return None
 
 
 def stability_map(lm: LinearModel, params: Mapping[str, float], R_values: np.ndarray, Kc_values: np.ndarray

@@ -18,7 +18,7 @@ from .io import write_csv, write_json
 from .linear import EquilibriumError, LinearModel, nearest_equilibrium, scan_R
 from .model import StateModel
 from .plotting import plot_stability_map
-from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
+from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
 
 __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
            "run_continuation", "run_chi_sweep", "run_basins"]
@@ -79,7 +79,8 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     sa = StabilityAnalysis(_linear_models(models), params, settings)
 
     write_json({"parameters": params, "provenance": provenance, "title": title}, out["parameters"])
-    write_csv(sa.hopf_rows(variants, Kc_values), HOPF_COLUMNS, out["hopf"])
+    rows = sa.hopf_rows(variants, Kc_values)
+    write_csv(rows, HOPF_COLUMNS, out["hopf"])
     write_claim_values(sa.claim_values(load_claims(), variants), out["claims"])
 
     eq_report = []
@@ -107,7 +108,6 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     kc_lo, kc_hi = mp.get("Kc_range", (0.0, max(Kc_values + [1.0])))
     R_grid = np.linspace(*settings.R_range, int(mp.get("n_R", 120)))
     Kc_grid = np.linspace(kc_lo, kc_hi, int(mp.get("n_Kc", 41)))
-    rows = sa.hopf_rows(variants, Kc_values)
     for v in variants:
         data = stability_map(sa.lms[(v, "controlled")], params, R_grid, Kc_grid)
         map_rows = [{"R": float(R_grid[j]), "Kc": float(Kc_grid[i]),
@@ -273,9 +273,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
         for v in variants:
             key = (v, system)
             label = f"{v}, {system}" + (f", Kc={Kc:g}, Kn={Kn:g}" if system == "controlled" else "")
-            hop = next((r for r in hopf_rows if r["variant"] == v and r["system"] == system and r["kind"] == "hopf"
-                        and str(r["boundary"]).lower() == "true"
-                        and (system == "original" or np.isclose(float(r["Kc"]), Kc))), None)
+            hop = boundary_row(hopf_rows, v, system, Kc)
             if hop is None:
                 info[label] = {"note": "no boundary Hopf point: no branch"}
                 continue
