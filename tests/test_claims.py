@@ -10,7 +10,7 @@ from cutterdyn.claims import (Claim, evaluate_claims, judge_claim, load_claims, 
 
 
 def _num(value, **tol):
-    return Claim(id="x", source="s", quantity="q", kind="number", stage="stability",
+    return Claim(id="x", section=3, source="s", quantity="q", kind="number", stage="stability",
                  paper_value=value, tolerance=tol)
 
 
@@ -33,17 +33,17 @@ def test_number_verdicts():
 
 
 def test_category_and_boolean_verdicts():
-    cat = Claim("f", "s", "q", "category", "simulation", paper_value="limit_cycle",
+    cat = Claim("f", 4, "s", "q", "category", "simulation", paper_value="limit_cycle",
                 accept=("limit_cycle", "diverges"))
     assert judge_claim(cat, {"value": "diverges"})[1] == "reproduced"
     assert judge_claim(cat, {"value": "decays"})[1] == "not_reproduced"
-    b = Claim("b", "s", "q", "boolean", "stability", paper_value=True)
+    b = Claim("b", 3, "s", "q", "boolean", "stability", paper_value=True)
     assert judge_claim(b, {"value": False})[1] == "not_reproduced"
     assert judge_claim(b, {"value": True})[1] == "reproduced"
 
 
 def test_equation_verdict_from_audit_rows():
-    c = Claim("eq17", "s", "q", "equation", "derivation", audit="(17)")
+    c = Claim("eq17", 2, "s", "q", "equation", "derivation", audit="(17)")
     rows = [AuditRow("(17) dI_d/dt", "agrees", "0", "ok"), AuditRow("(17) domega1/dt", "differs", "x", "sign")]
     assert judge_claim(c, None, rows)[:2] == ("differs", "not_reproduced")
     assert judge_claim(c, None, rows[:1])[:2] == ("agrees", "reproduced")
@@ -62,7 +62,7 @@ def test_paper_claims_are_complete_and_valid():
 
 
 def test_duplicate_claim_ids_are_rejected(tmp_path):
-    item = {"id": "a", "source": "s", "quantity": "q", "kind": "boolean", "stage": "continuation",
+    item = {"id": "a", "section": 3, "source": "s", "quantity": "q", "kind": "boolean", "stage": "continuation",
             "paper_value": True}
     (tmp_path / "c.yaml").write_text(json.dumps({"claims": [item, item]}))
     with pytest.raises(ValueError, match="duplicate id 'a'"):
@@ -79,7 +79,7 @@ def test_every_claim_gets_a_row_per_variant(tmp_path):
     assert r0["derived"].verdict == "reproduced" and r0["printed"].verdict == "not_checkable"
     write_claims_csv(results, tmp_path / "claims.csv")
     header = (tmp_path / "claims.csv").read_text().splitlines()[0]
-    assert header.startswith("claim,source,quantity,paper_value,computed_value,tolerance,verdict")
+    assert header.startswith("claim,section,source,quantity,paper_value,computed_value,tolerance,verdict")
 
 
 def test_a_claim_computed_by_two_stages_is_an_error(tmp_path):

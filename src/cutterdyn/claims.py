@@ -9,7 +9,6 @@ are judged from the derivation audit. A claim no stage has computed is
 
 from __future__ import annotations
 
-import csv
 import json
 import math
 from dataclasses import dataclass, field
@@ -22,6 +21,7 @@ import jsonschema
 import yaml
 
 from .audit import AuditRow
+from .io import write_csv, write_text
 
 __all__ = [
     "VERDICTS",
@@ -37,7 +37,7 @@ __all__ = [
 ]
 
 VERDICTS = ("reproduced", "not_reproduced", "not_checkable")
-CLAIMS_COLUMNS = ("claim", "source", "quantity", "paper_value", "computed_value", "tolerance",
+CLAIMS_COLUMNS = ("claim", "section", "source", "quantity", "paper_value", "computed_value", "tolerance",
                   "verdict", "variant", "scenario", "fitted", "stage", "note")
 
 _CLAIMS_PATH = Path(str(resources.files("cutterdyn") / "data" / "claims.yaml"))
@@ -51,6 +51,8 @@ class Claim:
     Attributes
     ----------
     id, source, quantity, kind, stage : str
+    section : int
+        Section of the paper the claim is made in (2 model, 3 original system, 4 control).
     paper_value : float, str, bool or None
         None for ``equation`` claims (the paper claims its equation follows).
     tolerance : dict
@@ -66,6 +68,7 @@ class Claim:
     """
 
     id: str
+    section: int
     source: str
     quantity: str
     kind: str
@@ -122,7 +125,7 @@ class ClaimResult:
         """The row as column name -> text."""
         c = self.claim
         return {
-            "claim": c.id, "source": c.source, "quantity": c.quantity, "paper_value": c.paper_text(),
+            "claim": c.id, "section": str(c.section), "source": c.source, "quantity": c.quantity, "paper_value": c.paper_text(),
             "computed_value": self.computed, "tolerance": c.tolerance_text(), "verdict": self.verdict,
             "variant": self.variant, "scenario": self.scenario, "fitted": "true" if self.fitted else "false",
             "stage": c.stage, "note": self.note,
@@ -146,7 +149,7 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
             raise ValueError(f"claims: duplicate id {item['id']!r}")
         seen.add(item["id"])
         claims.append(Claim(
-            id=item["id"], source=item["source"], quantity=item["quantity"], kind=item["kind"],
+            id=item["id"], section=int(item["section"]), source=item["source"], quantity=item["quantity"], kind=item["kind"],
             stage=item["stage"], paper_value=item.get("paper_value"),
             tolerance=dict(item.get("tolerance", {})), accept=tuple(item.get("accept", ())),
             audit=item.get("audit", ""), measure=item.get("measure", ""), at=dict(item.get("at", {})),
@@ -250,13 +253,9 @@ def read_claim_values(paths: Iterable[str | Path]) -> dict[str, dict[str, dict]]
 
 def write_claim_values(values: Mapping[str, Mapping[str, Mapping]], path: str | Path) -> None:
     """Write a stage's claim values (sorted keys, for byte-identical reruns)."""
-    Path(path).write_text(json.dumps(values, indent=1, sort_keys=True, allow_nan=True) + "\n")
+    write_text(json.dumps(values, indent=1, sort_keys=True, allow_nan=True) + "\n", path)
 
 
 def write_claims_csv(results: Sequence[ClaimResult], path: str | Path) -> None:
     """Write ``claims.csv``."""
-    with open(path, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=CLAIMS_COLUMNS, lineterminator="\n")
-        w.writeheader()
-        for r in results:
-            w.writerow(r.row())
+    write_csv([r.row() for r in results], CLAIMS_COLUMNS, path)

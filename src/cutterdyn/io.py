@@ -12,7 +12,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["to_plain", "write_json", "read_json", "write_csv"]
+__all__ = ["to_plain", "write_json", "read_json", "write_csv", "read_csv", "write_text", "write_bytes"]
 
 
 def to_plain(obj: Any) -> Any:
@@ -35,17 +35,23 @@ def to_plain(obj: Any) -> Any:
     return obj
 
 
-def _atomic_write(path: str | Path, text: str) -> None:
-    # Write to a temporary name and rename: no reader ever sees a half-written file.
+def write_bytes(data: bytes, path: str | Path) -> None:
+    """Write bytes atomically: to a temporary name, then renamed, so no reader sees half a file."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
+    tmp.write_bytes(data)
     os.replace(tmp, path)
+
+
+def write_text(text: str, path: str | Path) -> None:
+    """Write UTF-8 text atomically (see :func:`write_bytes`)."""
+    write_bytes(text.encode("utf-8"), path)
+
 
 
 def write_json(obj: Any, path: str | Path) -> None:
     """Write JSON with sorted keys and a trailing newline."""
-    _atomic_write(path, json.dumps(to_plain(obj), indent=1, sort_keys=True) + "\n")
+    write_text(json.dumps(to_plain(obj), indent=1, sort_keys=True) + "\n", path)
 
 
 def read_json(path: str | Path) -> Any:
@@ -61,6 +67,12 @@ def _cell(v: Any) -> str:
     return "" if v is None else str(v)
 
 
+def read_csv(path: str | Path) -> list[dict[str, str]]:
+    """Rows of a CSV file as dicts of text."""
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
 def write_csv(rows: Iterable[Mapping[str, Any]], columns: Sequence[str], path: str | Path) -> None:
     """Write rows (dicts) as CSV with the given columns; floats in shortest round-trip form."""
     import io
@@ -70,4 +82,4 @@ def write_csv(rows: Iterable[Mapping[str, Any]], columns: Sequence[str], path: s
     w.writerow(columns)
     for r in rows:
         w.writerow([_cell(r.get(c)) for c in columns])
-    _atomic_write(path, buf.getvalue())
+    write_text(buf.getvalue(), path)

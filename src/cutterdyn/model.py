@@ -15,6 +15,7 @@ from typing import Callable
 import numpy as np
 import sympy as sp
 
+from .io import write_text
 from .symbols import PARAMETER_NAMES, STATE_NAMES, param, state
 
 __all__ = [
@@ -160,7 +161,7 @@ def build_state_model(variant: str, system: str, derived_original_rhs: sp.Matrix
 
 def save_model(model: StateModel, path: str | Path) -> None:
     """Write a model to JSON."""
-    Path(path).write_text(json.dumps(model.to_dict(), indent=1, sort_keys=True) + "\n")
+    write_text(json.dumps(model.to_dict(), indent=1, sort_keys=True) + "\n", path)
 
 
 def load_model(path: str | Path) -> StateModel:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Sequence
 
@@ -18,10 +19,15 @@ plt.rcParams["svg.hashsalt"] = "cutterdyn"
 
 def save_figure(fig, paths: Sequence[str | Path]) -> None:
     """Save a figure to each path (format from the suffix) without run-dependent metadata."""
+    # Laid out once here; bbox_inches="tight" would draw the figure again for every file.
+    fig.tight_layout()
     for p in paths:
         p = Path(p)
         meta = {"Date": None} if p.suffix == ".svg" else {"Software": None}
-        fig.savefig(p, dpi=120, bbox_inches="tight", metadata=meta)
+        # Saved under a temporary name and renamed, so an interrupted run leaves no half figure.
+        tmp = p.with_name(p.name + ".tmp" + p.suffix)
+        fig.savefig(tmp, dpi=120, metadata=meta)
+        os.replace(tmp, p)
     plt.close(fig)
 
 
@@ -84,7 +90,6 @@ def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: 
     ax2.set_ylabel(r"twist rate $\Delta(\omega_1-\omega_2)$ [rad/s]")
     ax2.set_title("(b) phase diagram", fontsize=9)
     fig.suptitle(f"{title} — outcome: {outcome}", fontsize=9)
-    fig.tight_layout()
     save_figure(fig, paths)
 
 

@@ -6,6 +6,7 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..io import write_text
 from ..model import SYSTEMS, VARIANTS, StateModel, build_state_model
 from .park import DqModel, derive_dq_model
 from .pmsm import AbcModel, derive_abc_model
@@ -51,7 +52,7 @@ def derive_all() -> Derivation:
 
 def write_steps_json(steps: list[DerivationStep], path: str | Path) -> None:
     """Write the steps (LaTeX and exact srepr) as JSON."""
-    Path(path).write_text(json.dumps(export_steps(steps), indent=1, sort_keys=True) + "\n")
+    write_text(json.dumps(export_steps(steps), indent=1, sort_keys=True) + "\n", path)
 
 
 def write_steps_tex(steps: list[DerivationStep], path: str | Path) -> None:
@@ -62,4 +63,4 @@ def write_steps_tex(steps: list[DerivationStep], path: str | Path) -> None:
         title = s["title"].replace("_", r"\_")
         lines += [rf"\paragraph{{{title}}}", r"\begin{equation*}", s["latex"], r"\end{equation*}"]
     lines.append(r"\end{document}")
-    Path(path).write_text("\n".join(lines) + "\n")
+    write_text("\n".join(lines) + "\n", path)

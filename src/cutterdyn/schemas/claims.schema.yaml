@@ -9,9 +9,10 @@ properties:
     items:
       type: object
       additionalProperties: false
-      required: [id, source, quantity, kind, stage]
+      required: [id, section, source, quantity, kind, stage]
       properties:
         id: {type: string, pattern: "^[A-Za-z0-9_.]+$"}
+        section: {enum: [2, 3, 4], description: "section of the paper the claim is made in"}
         source: {type: string}
         quantity: {type: string}
         kind: {enum: [equation, number, category, boolean]}
