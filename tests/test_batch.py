@@ -4,11 +4,12 @@ import numpy as np
 import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
+from scipy.interpolate import interp1d
 
-from cutterdyn.batch import compile_rhs, integrate_batch
-from cutterdyn.linear import parameter_vector
+from cutterdyn.batch import compile_rhs, integrate_batch, integrate_trajectory, stable_step
+from cutterdyn.linear import LinearModel, nearest_equilibrium, parameter_vector
 from cutterdyn.model import StateModel
-from cutterdyn.simulation import SimulationSettings, classify_statistics
+from cutterdyn.simulation import SimulationSettings, classify_statistics, simulate
 from cutterdyn.sweeps import holding_intervals
 from cutterdyn.symbols import param, state
 
@@ -72,3 +73,18 @@ def test_holding_intervals():
     chi = np.array([-2.0, -1.0, 0.0, 1.0, 2.0, 3.0])
     assert holding_intervals(chi, np.array([1, 1, 0, 1, 0, 1], bool)) == [[-2.0, -1.0], [1.0, 1.0], [3.0, 3.0]]
     assert holding_intervals(chi, np.zeros(6, bool)) == []
+
+
+def test_figure_case_trajectory_matches_scipy_on_the_printed_model(derivation):
+    # The figure cases run on the compiled RK4 integrator; solve_ivp (DOP853, tight
+    # tolerances) is the independent reference, on the paper's Fig 9 setting.
+    m = derivation.models[("printed", "controlled")]
+    params = dict(BASE, R=0.0566, Kc=1.5, Kn=0.0, C=-9.87, gamma=-262.0, K=3975.0, J1=198.5, J2=198.8, chi=10.0)
+    p = parameter_vector(params)
+    lm = LinearModel(m)
+    x_eq = nearest_equilibrium(lm, p)
+    h = stable_step(lm.jacobian(x_eq, p), 0.002)
+    rk4 = integrate_trajectory(compile_rhs(m), x_eq + 0.7, p, x_eq, 60.0, h, 1e3, 3000)
+    ref = simulate(lambda x: lm.rhs(x, p), x_eq, np.full(4, 0.7), 60.0, SimulationSettings(rtol=1e-11, atol=1e-12))
+    ref_at = interp1d(ref.t, ref.dx, kind="cubic")(rk4.t[rk4.t <= ref.t[-1]])
+    assert_allclose(rk4.dx[:, : ref_at.shape[1]], ref_at, atol=1e-6 * np.max(np.abs(ref.dx)))

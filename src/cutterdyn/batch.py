@@ -11,36 +11,64 @@ its initial deviation (then classified ``decays``).
 
 from __future__ import annotations
 
-import math
+import hashlib
+import importlib.util
+import os
+import sys
+from importlib import resources
+from pathlib import Path
 from typing import Callable
 
-import numba
 import numpy as np
 import sympy as sp
 
+from .io import write_text
 from .model import StateModel
+from .simulation import Trajectory
 
-__all__ = ["compile_rhs", "integrate_batch", "BatchStats"]
+_KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
+
+__all__ = ["compile_rhs", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
+
+
+def _cache_dir() -> Path:
+    d = Path(os.environ.get("CUTTERDYN_CACHE", Path.home() / ".cache" / "cutterdyn")) / "kernels"
+    d.mkdir(parents=True, exist_ok=True)
+    return d
 
 
 def compile_rhs(model: StateModel) -> Callable:
     """Generate ``rhs(x, p, out)`` from the symbolic model and compile it with numba.
 
     The expressions go through common-subexpression elimination and sympy's Python
-    code printer; the source is kept on the function as ``__source__`` for audit.
+    code printer. The generated source and the integration kernels
+    (``_kernel_template.py``) are written to one module in the cache folder
+    (``$CUTTERDYN_CACHE``, default ``~/.cache/cutterdyn``), named by the hash of its
+    text, so numba's disk cache serves every later process. The source is kept on the
+    function as ``__source__`` for audit; the kernels as ``.integrate`` and ``.trajectory``.
     """
     x, p = model.states, model.parameters
     subs, exprs = sp.cse(list(model.rhs), symbols=sp.numbered_symbols("c_"))
-    lines = ["def rhs(x, p, out):"]
+    lines = ["@numba.njit(cache=True)", "def rhs(x, p, out):"]
     lines += [f"    {s} = x[{i}]" for i, s in enumerate(x)]
     lines += [f"    {s} = p[{i}]" for i, s in enumerate(p)]
     lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
     lines += [f"    out[{i}] = {sp.pycode(e)}" for i, e in enumerate(exprs)]
     src = "\n".join(lines) + "\n"
-    ns: dict = {"math": math}
-    exec(compile(src, f"<cutterdyn rhs {model.variant} {model.system}>", "exec"), ns)
-    fn = numba.njit(cache=False, fastmath=False)(ns["rhs"])
+    text = _KERNELS.replace("\n\n\n", "\n\n\n" + src + "\n\n", 1)
+    digest = hashlib.sha256(text.encode()).hexdigest()[:20]
+    path = _cache_dir() / f"model_{digest}.py"
+    if not path.exists():
+        write_text(text, path)
+    spec = importlib.util.spec_from_file_location(f"cutterdyn_kernels_{digest}", path)
+    module = importlib.util.module_from_spec(spec)
+    # Registered before running it: numba's cache looks the module up by name.
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    fn = module.rhs
     fn.__source__ = src
+    fn.integrate = module.integrate
+    fn.trajectory = module.trajectory
     return fn
 
 
@@ -58,98 +86,6 @@ class BatchStats:
 
 
 _FIELDS = ("t_diverge", "size0", "r1", "r2", "amp1", "amp2", "amp_w1", "period", "n_cross")
-
-
-@numba.njit(parallel=True, cache=False)
-def _integrate(rhs, X0, P, Xeq, t_end, h, bound, window, iw, out):
-    N, n = X0.shape
-    n_steps = int(math.ceil(t_end / h))
-    w_steps = max(10, int(window * n_steps))
-    s1, s2 = n_steps - 2 * w_steps, n_steps - w_steps
-    for k in numba.prange(N):
-        x = X0[k].copy()
-        p = P[k]
-        xe = Xeq[k]
-        k1 = np.empty(n)
-        k2 = np.empty(n)
-        k3 = np.empty(n)
-        k4 = np.empty(n)
-        tmp = np.empty(n)
-        lo1 = np.full(n, np.inf)
-        hi1 = np.full(n, -np.inf)
-        lo2 = np.full(n, np.inf)
-        hi2 = np.full(n, -np.inf)
-        r1 = 0.0
-        r2 = 0.0
-        t_div = np.nan
-        size0 = 0.0
-        for i in range(n):
-            size0 = max(size0, abs(x[i] - xe[i]))
-        prev = x[iw] - xe[iw]
-        n_cross = 0
-        t_first = np.nan
-        t_last = np.nan
-        for s in range(n_steps):
-            rhs(x, p, k1)
-            for i in range(n):
-                tmp[i] = x[i] + 0.5 * h * k1[i]
-            rhs(tmp, p, k2)
-            for i in range(n):
-                tmp[i] = x[i] + 0.5 * h * k2[i]
-            rhs(tmp, p, k3)
-            for i in range(n):
-                tmp[i] = x[i] + h * k3[i]
-            rhs(tmp, p, k4)
-            dev = 0.0
-            for i in range(n):
-                x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-                d = x[i] - xe[i]
-                dev = max(dev, abs(d))
-                if s >= s2:
-                    lo2[i] = min(lo2[i], d)
-                    hi2[i] = max(hi2[i], d)
-                elif s >= s1:
-                    lo1[i] = min(lo1[i], d)
-                    hi1[i] = max(hi1[i], d)
-            if not (dev < bound):
-                t_div = (s + 1) * h
-                break
-            if dev < 1e-12 * size0:
-                # Decayed beyond doubt; going on would only reach subnormal floats, which
-                # are slow on most processors.
-                r1 = dev
-                r2 = dev
-                break
-            if s >= s2:
-                r2 = max(r2, dev)
-            elif s >= s1:
-                r1 = max(r1, dev)
-            # Upward crossings of omega1's deviation in the last window give the period
-            # (the mean is near zero there for a cycle about the equilibrium).
-            cur = x[iw] - xe[iw]
-            if s >= s2 and prev < 0.0 <= cur:
-                tc = s * h + h * (-prev) / (cur - prev)
-                if n_cross == 0:
-                    t_first = tc
-                t_last = tc
-                n_cross += 1
-            prev = cur
-        amp1 = 0.0
-        amp2 = 0.0
-        for i in range(n):
-            if hi1[i] > lo1[i]:
-                amp1 = max(amp1, 0.5 * (hi1[i] - lo1[i]))
-            if hi2[i] > lo2[i]:
-                amp2 = max(amp2, 0.5 * (hi2[i] - lo2[i]))
-        out[k, 0] = t_div
-        out[k, 1] = size0
-        out[k, 2] = r1
-        out[k, 3] = r2
-        out[k, 4] = amp1
-        out[k, 5] = amp2
-        out[k, 6] = 0.5 * (hi2[iw] - lo2[iw]) if hi2[iw] > lo2[iw] else 0.0
-        out[k, 7] = (t_last - t_first) / (n_cross - 1) if n_cross >= 3 else np.nan
-        out[k, 8] = n_cross
 
 
 def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarray, t_end: float, h: float,
@@ -177,5 +113,44 @@ def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarra
     P = np.ascontiguousarray(P, dtype=np.float64)
     Xeq = np.ascontiguousarray(Xeq, dtype=np.float64)
     out = np.empty((X0.shape[0], len(_FIELDS)))
-    _integrate(rhs, X0, P, Xeq, float(t_end), float(h), float(bound), float(window), int(i_omega1), out)
+    rhs.integrate(X0, P, Xeq, float(t_end), float(h), float(bound), float(window), int(i_omega1), out)
     return BatchStats(out, _FIELDS)
+
+
+def stable_step(jacobian: np.ndarray, h: float) -> float:
+    """The RK4 step to use near an equilibrium: ``h``, or less where the fastest
+    eigenvalue would make it inaccurate (``h |lambda|_max <= 0.5``, well inside RK4's
+    stability limit of about 2.8)."""
+    rho = float(np.max(np.abs(np.linalg.eigvals(jacobian)))) if jacobian.size else 0.0
+    return min(float(h), 0.5 / rho) if rho > 0 else float(h)
+
+
+def integrate_trajectory(rhs: Callable, x0: np.ndarray, p: np.ndarray, x_eq: np.ndarray, t_end: float,
+                         h: float, bound: float, n_out: int) -> Trajectory:
+    """Integrate one trajectory (RK4, fixed step ``h``) and sample it about ``n_out`` times.
+
+    Parameters
+    ----------
+    rhs : compiled function from :func:`compile_rhs`
+    x0, x_eq : arrays (n,)
+        Initial state and the equilibrium the deviations are taken from.
+    p : array (n_params,)
+    t_end, h, bound : float
+        Span, step, and the deviation at which the trajectory has diverged (it stops).
+    n_out : int
+        Approximate number of samples.
+    """
+    args = (np.asarray(x0, float), np.asarray(p, float), np.asarray(x_eq, float))
+    span = float(t_end)
+    while True:
+        n_steps = int(np.ceil(span / h))
+        every = max(1, n_steps // n_out)
+        out = np.empty((n_steps // every + 1, len(x0)))
+        rows, t_div = rhs.trajectory(*args, span, float(h), float(bound), int(every), out)
+        # A trajectory that diverged early is integrated again up to its divergence, so
+        # that it too is sampled about n_out times (same steps, so the same states).
+        if np.isnan(t_div) or rows >= n_out // 2 or every == 1:
+            break
+        span = float(t_div) + float(h)  # one step past it, so it diverges again
+    t = np.arange(rows) * every * h
+    return Trajectory(t=t, dx=out[:rows].T.copy(), t_diverge=None if np.isnan(t_div) else float(t_div))

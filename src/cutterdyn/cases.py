@@ -6,10 +6,11 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
+from .batch import compile_rhs, integrate_trajectory, stable_step
 from .claims import Claim
 from .linear import LinearModel, nearest_equilibrium, parameter_vector
 from .model import StateModel
-from .simulation import Case, Outcome, SimulationSettings, Trajectory, classify, envelope_rate, simulate
+from .simulation import Case, Outcome, SimulationSettings, Trajectory, classify, envelope_rate
 
 __all__ = ["CaseRunner", "SUMMARY_COLUMNS"]
 
@@ -39,6 +40,7 @@ class CaseRunner:
         self.cases = dict(cases)
         self.settings = settings
         self._lms: dict = {}
+        self._compiled: dict = {}
         self._runs: dict = {}
 
     def _lm(self, key) -> LinearModel:
@@ -64,10 +66,13 @@ class CaseRunner:
         key = (variant, name, scale)
         if key not in self._runs:
             case = self.cases[name]
-            lm = self._lm((variant, case.system))
-            p = self.vector(case)
-            traj = simulate(lambda x: lm.rhs(x, p), self.equilibrium(variant, case), np.array(case.x0) * scale,
-                            case.t_end, self.settings)
+            key_m = (variant, case.system)
+            if key_m not in self._compiled:
+                self._compiled[key_m] = compile_rhs(self.models[key_m])
+            p, x_eq = self.vector(case), self.equilibrium(variant, case)
+            h = stable_step(self._lm(key_m).jacobian(x_eq, p), self.settings.h)
+            traj = integrate_trajectory(self._compiled[key_m], x_eq + np.array(case.x0) * scale, p, x_eq,
+                                        case.t_end, h, self.settings.bound, self.settings.n_out)
             self._runs[key] = (traj, classify(traj, self.models[(variant, case.system)].state_names, self.settings))
         return self._runs[key]
 

@@ -23,6 +23,7 @@ class SimulationSettings:
     """Integration and classification settings (the config's ``simulation`` section)."""
 
     bound: float = 1.0e3          # |x - x_eq|_inf at which a trajectory has diverged
+    h: float = 0.002              # RK4 step of the compiled integrator (cutterdyn.batch)
     rtol: float = 1e-8
     atol: float = 1e-10
     n_out: int = 4000             # output samples per trajectory
@@ -34,7 +35,7 @@ class SimulationSettings:
     @classmethod
     def from_config(cls, section: Mapping | None) -> "SimulationSettings":
         s = dict(section or {})
-        keys = {"bound", "rtol", "atol", "n_out", "window", "cycle_tol", "decay_tol"}
+        keys = {"bound", "h", "rtol", "atol", "n_out", "window", "cycle_tol", "decay_tol"}
         return cls(**{k: (int(v) if k == "n_out" else float(v)) for k, v in s.items() if k in keys})
 
 

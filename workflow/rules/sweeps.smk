@@ -4,7 +4,7 @@ rule chi_sweep:
         models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
         parameters="results/stability/{scenario}/parameters.json",
         code=package_sources(
-            "sweeps.py", "batch.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
+            "sweeps.py", "batch.py", "_kernel_template.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
             "claims.py", "data/claims.yaml", "model.py"
         ),
     output:
@@ -13,7 +13,7 @@ rule chi_sweep:
         png="results/sweeps/{scenario}/chi_{variant}.png",
         svg="results/sweeps/{scenario}/chi_{variant}.svg",
     params:
-        simulation=CONFIG.get("simulation", {}),
+        simulation=SIMULATION,
     log:
         "logs/sweeps/{scenario}_chi_{variant}.log",
     benchmark:
@@ -31,7 +31,7 @@ rule basins:
         parameters="results/stability/{scenario}/parameters.json",
         branch=basin_branch,
         code=package_sources(
-            "batch.py", "simulation.py", "continuation.py", "linear.py", "plotting.py", "stages.py", "io.py",
+            "batch.py", "_kernel_template.py", "simulation.py", "continuation.py", "linear.py", "plotting.py", "stages.py", "io.py",
             "model.py"
         ),
     output:
@@ -40,7 +40,7 @@ rule basins:
         png="results/basins/{scenario}/basin_{variant}.png",
         svg="results/basins/{scenario}/basin_{variant}.svg",
     params:
-        simulation=CONFIG.get("simulation", {}),
+        simulation=SIMULATION,
         basins=CONFIG.get("basins", {}),
     log:
         "logs/basins/{scenario}_{variant}.log",
