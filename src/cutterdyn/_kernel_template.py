@@ -12,6 +12,22 @@ import numba
 import numpy as np
 
 
+@numba.njit(cache=True)
+def rk4_stages(x, p, h, k1, k2, k3, k4, tmp):
+    """The four stages of a classical RK4 step from ``x`` (``x`` itself is not changed)."""
+    n = x.shape[0]
+    rhs(x, p, k1)
+    for i in range(n):
+        tmp[i] = x[i] + 0.5 * h * k1[i]
+    rhs(tmp, p, k2)
+    for i in range(n):
+        tmp[i] = x[i] + 0.5 * h * k2[i]
+    rhs(tmp, p, k3)
+    for i in range(n):
+        tmp[i] = x[i] + h * k3[i]
+    rhs(tmp, p, k4)
+
+
 @numba.njit(parallel=True, cache=True)
 def integrate(X0, P, Xeq, t_end, h, bound, window, iw, out):
     N, n = X0.shape
@@ -42,16 +58,7 @@ def integrate(X0, P, Xeq, t_end, h, bound, window, iw, out):
         t_first = np.nan
         t_last = np.nan
         for s in range(n_steps):
-            rhs(x, p, k1)
-            for i in range(n):
-                tmp[i] = x[i] + 0.5 * h * k1[i]
-            rhs(tmp, p, k2)
-            for i in range(n):
-                tmp[i] = x[i] + 0.5 * h * k2[i]
-            rhs(tmp, p, k3)
-            for i in range(n):
-                tmp[i] = x[i] + h * k3[i]
-            rhs(tmp, p, k4)
+            rk4_stages(x, p, h, k1, k2, k3, k4, tmp)
             dev = 0.0
             for i in range(n):
                 x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
@@ -123,16 +130,7 @@ def trajectory(x0, p, xeq, t_end, h, bound, every, out):
         out[0, i] = x[i] - xeq[i]
     rows = 1
     for s in range(n_steps):
-        rhs(x, p, k1)
-        for i in range(n):
-            tmp[i] = x[i] + 0.5 * h * k1[i]
-        rhs(tmp, p, k2)
-        for i in range(n):
-            tmp[i] = x[i] + 0.5 * h * k2[i]
-        rhs(tmp, p, k3)
-        for i in range(n):
-            tmp[i] = x[i] + h * k3[i]
-        rhs(tmp, p, k4)
+        rk4_stages(x, p, h, k1, k2, k3, k4, tmp)
         dev = 0.0
         for i in range(n):
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
