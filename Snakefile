@@ -8,6 +8,9 @@ min_version("9.0")
 configfile: f"{workflow.basedir}/config.yaml"
 
 
+report: "report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/calibration.smk"
@@ -17,6 +20,7 @@ include: "workflow/rules/simulation.smk"
 include: "workflow/rules/continuation.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
@@ -24,10 +28,13 @@ rule all:
     input:
         "results/derivation/audit.csv",
         "results/claims.csv",
+        "results/report/report.html",
+        "results/report/report.pdf",
         expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
+        expand("results/stability/{scenario}/critical_temperatures.csv", scenario=SCENARIOS),
         expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
         expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
         expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
         expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
         expand("results/basins/{scenario}/basin_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
-        expand("results/calibration/comparison.csv") if CALIBRATIONS else [],
+        "results/calibration/comparison.csv" if RUN_CALIBRATIONS else [],

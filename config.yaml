@@ -3,11 +3,16 @@
 title: "Audit of Sheng et al., Hopf bifurcation and nonlinear feedback control of a PMSM semidirect-drive coal-cutter transmission"
 
 run:
-  # Every stage runs for each of these scenarios and model variants.
-  scenarios: [stated, eig_unstated, eig_mechanical, eig_mechanical_derived, eig_transversality, eig_T35]
+  # Every stage runs for each of these scenarios and model variants. Every calibration
+  # is fitted under both variants and compared (run.calibrations restricts that); the
+  # failed fits (eig_unstated, eig_transversality) are not analysed further by default.
+  scenarios: [stated, eig_mechanical, eig_T35, eig_T35_admissible]
   variants: [derived, printed]
-  # The claims table judges the first scenario's results unless claims_scenario
-  # (one of the scenarios above) says otherwise.
+  # The report's detailed sections (claims table, figures) show this scenario; every
+  # scenario is judged in claims.csv and in the report's summary and verdict matrix.
+  # eig_T35 is the calibration under which the paper's linear results are consistent
+  # (its fitted claims are marked as such); `stated` is the paper's parameters as given.
+  claims_scenario: eig_T35
 
 scenarios:
   stated:
@@ -51,6 +56,12 @@ scenarios:
       Kc: {origin: paper, note: "0 for the original system; the paper uses 0, 0.5, 1, 1.5"}
       Kn: {origin: paper, note: "0 for the original system; the paper uses 0.5 and 10"}
 
+# Winding temperature: every stability boundary in R is also reported as a critical
+# temperature by the copper law R(T) = R_ref (1 + alpha_Cu (T - T_ref)). The paper gives no
+# reference point; the choice here takes the smallest resistance it simulates (0.05 ohm,
+# Figs 11-12) as the winding at 20 deg C. alpha_Cu is copper's at 20 deg C.
+temperature: {R_ref: 0.05, T_ref: 20.0, alpha_Cu: 0.00393}
+
 stability:
   R_range: [0.01, 0.2]
   Kc: [0.0, 0.5, 1.0, 1.5]
@@ -58,10 +69,11 @@ stability:
   equilibrium_omega_range: [-500.0, 500.0]
   map: {Kc_range: [0.0, 2.5], n_R: 120, n_Kc: 51}
 
-# Each calibration fits its `free` parameters to its `targets` (claim ids) and is usable
-# as a scenario by name. The first two compare choices of free parameters on the same
-# targets: the eigenvalues the paper reports at R0* = 0.0565, Kc = 1.5; every other
-# stability claim is held out.
+# Each calibration fits its `free` parameters to its `targets` (claim ids), anew under
+# each model variant, and is usable as a scenario by name (with the fit under its
+# `variant`). The first two compare choices of free parameters on the same targets: the
+# eigenvalues the paper reports at R0* = 0.0565, Kc = 1.5; every other stability claim
+# is held out.
 calibrations:
   eig_unstated:
     title: "C, gamma fitted to the eigenvalues at R0* (Kc = 1.5); printed model"
@@ -79,14 +91,6 @@ calibrations:
     targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4]
     starts: 8
     seed: 1
-  eig_mechanical_derived:
-    title: "C, gamma, K, J1, J2 fitted to the eigenvalues at R0* (Kc = 1.5); derived model"
-    base: stated
-    variant: derived
-    free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
-    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4]
-    starts: 8
-    seed: 1
   eig_transversality:
     title: "C, gamma, K, J1, J2 fitted to the eigenvalues and delta_r, delta_theta at R0* (Kc = 1.5); printed model"
     base: stated
@@ -100,6 +104,18 @@ calibrations:
     base: stated
     variant: printed
     free: {C: [-2000.0, 2000.0], gamma: [-5000.0, 5000.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
+    targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4,
+              eq35_cubic_y1, eq35_cubic_y2, eq35_cubic_y3, eq35_cubic_y4,
+              eq35_quad_y1, eq35_quad_y2, eq35_quad_y3, eq35_quad_y4]
+    starts: 8
+    seed: 1
+
+  eig_T35_admissible:
+    title: "As eig_T35, restricted to a physically admissible drive (C >= 0, gamma <= 0); derived model"
+    base: stated
+    variant: derived
+    admissible_only: true
+    free: {C: [0.0, 2000.0], gamma: [-5000.0, 0.0], K: [100.0, 1.0e+6], J1: [1.0, 1000.0], J2: [1.0, 1000.0]}
     targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4,
               eq35_cubic_y1, eq35_cubic_y2, eq35_cubic_y3, eq35_cubic_y4,
               eq35_quad_y1, eq35_quad_y2, eq35_quad_y3, eq35_quad_y4]

@@ -1,10 +1,31 @@
-"""Shared fixtures: the derivation is computed once per test session."""
+"""Shared fixtures: the derivation, and one small pipeline run, computed once per session."""
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+PIPELINE_CONFIG = ROOT / "tests" / "config" / "report.yaml"
+
+
+def snakemake(workdir: Path, *args: str, **popen) -> subprocess.CompletedProcess | subprocess.Popen:
+    """Run the workflow on the small test config in ``workdir`` (Popen if ``popen`` is given)."""
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
+           "--configfile", str(PIPELINE_CONFIG), "--cores", "2", *args]
+    if popen:
+        return subprocess.Popen(cmd, **popen)
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+
+
+@pytest.fixture(scope="session")
+def pipeline_run(tmp_path_factory) -> Path:
+    """One small pipeline run (every stage, one scenario, both variants) with its report."""
+    d = tmp_path_factory.mktemp("pipeline_run")
+    proc = snakemake(d)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    return d
 
 
 @pytest.fixture(scope="session")

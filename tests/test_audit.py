@@ -5,7 +5,7 @@ import pytest
 import sympy as sp
 
 from cutterdyn import paper
-from cutterdyn.audit import (audit_printed_equations, charpoly_coefficients, compare,
+from cutterdyn.audit import (audit_printed_equations, charpoly_coefficients, compare, compare_variants,
                              describe_difference, read_audit_csv, write_audit_csv)
 from cutterdyn.model import StateModel
 from cutterdyn.symbols import param, state
@@ -99,3 +99,20 @@ def test_audit_csv_roundtrip(rows, tmp_path):
     back = read_audit_csv(tmp_path / "a.csv")
     assert back == list(rows.values())
     assert (tmp_path / "a.csv").read_text().splitlines()[0] == "equation,status,difference,note"
+
+
+@pytest.mark.parametrize("system, label", [("original", "(17)"), ("controlled", "(27)")])
+def test_variants_differ_exactly_where_the_audit_says(derivation, rows, system, label):
+    # The two variants' right-hand sides, compared symbolically, differ in exactly the
+    # rows the audit of the printed state equations marks, by exactly its difference.
+    derived, printed = derivation.models[("derived", system)], derivation.models[("printed", system)]
+    diffs = {d["state"]: d["difference"] for d in compare_variants(derived, printed)}
+    audited = {r.equation.split(" d")[1].split("/dt")[0]: r for r in rows.values() if r.equation.startswith(label + " d")}
+    assert set(audited) == set(derived.state_names)
+    assert set(diffs) == {s for s, r in audited.items() if r.status == "differs"}
+    names = {str(s): s for s in (*derived.states, *derived.parameters)}
+    for s, d in diffs.items():
+        assert sp.simplify(d - sp.sympify(audited[s].difference, locals=names)) == 0
+    # Here: the torque term of the rotor equation, sign flipped, and nothing else.
+    assert set(diffs) == {"omega1"}
+    assert sp.simplify(diffs["omega1"] + sp.sqrt(6) * state("I_q") * param("psi_f") / param("J1")) == 0

@@ -17,6 +17,7 @@ from typing import Sequence
 import numpy as np
 import sympy as sp
 
+from .io import write_csv
 from . import paper
 from .derivation.pmsm import AbcModel
 from .model import StateModel
@@ -29,6 +30,7 @@ __all__ = [
     "compare",
     "charpoly_coefficients",
     "audit_printed_equations",
+    "compare_variants",
     "write_audit_csv",
     "read_audit_csv",
 ]
@@ -225,14 +227,30 @@ def audit_printed_equations(abc: AbcModel, models: dict[tuple[str, str], StateMo
 
 def write_audit_csv(rows: Sequence[AuditRow], path: str | Path) -> None:
     """Write audit rows with columns ``equation,status,difference,note``."""
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh, lineterminator="\n")
-        w.writerow(["equation", "status", "difference", "note"])
-        for r in rows:
-            w.writerow([r.equation, r.status, r.difference, r.note])
+    write_csv([vars(r) for r in rows], ["equation", "status", "difference", "note"], path)
 
 
 def read_audit_csv(path: str | Path) -> list[AuditRow]:
     """Read rows written by :func:`write_audit_csv`."""
     with open(path, newline="") as fh:
         return [AuditRow(r["equation"], r["status"], r["difference"], r["note"]) for r in csv.DictReader(fh)]
+
+
+def compare_variants(derived: StateModel, printed: StateModel) -> list[dict]:
+    """Where two model variants of one system differ, row by row of the state equations.
+
+    Returns
+    -------
+    list of dict
+        For each state whose right-hand side differs: ``state``, the two right-hand
+        sides and ``difference`` (printed minus derived, simplified), as sympy expressions.
+    """
+    if derived.system != printed.system:
+        raise ValueError(f"cannot compare a {derived.system} model with a {printed.system} model")
+    out = []
+    for name, a, b in zip(derived.state_names, derived.rhs, printed.rhs):
+        # simplify, not expand: the printed rows put 1/(L - H) where derived has -1/(H - L).
+        d = sp.simplify(b - a)
+        if d != 0:
+            out.append({"state": name, "derived": a, "printed": b, "difference": d})
+    return out

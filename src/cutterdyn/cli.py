@@ -53,7 +53,8 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
         raise ConfigError("--scenario", args.scenario, "unknown scenario (defined: " + ", ".join(sorted(known)) + ")")
     fit = None
     if args.scenario in config.get("calibrations", {}):
-        path = Path(args.results) / "calibration" / args.scenario / "fit.json"
+        primary = config["calibrations"][args.scenario]["variant"]
+        path = Path(args.results) / "calibration" / args.scenario / primary / "fit.json"
         if not path.exists():
             raise ConfigError("--scenario", args.scenario,
                               f"is a calibration and {path} does not exist (run the pipeline first)")

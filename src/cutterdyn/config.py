@@ -31,6 +31,7 @@ __all__ = [
     "parse_assignment",
     "scenario_spec",
     "apply_fit",
+    "run_calibrations",
 ]
 
 SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "config.schema.yaml"))
@@ -181,6 +182,15 @@ def validate_config(config: Mapping) -> dict:
     for i, name in enumerate(config["run"]["scenarios"]):
         if name not in known:
             raise ConfigError(f"run.scenarios[{i}]", name, _unknown_scenario(name, known))
+    run_cals = config["run"].get("calibrations")
+    if run_cals is not None:
+        for i, name in enumerate(run_cals):
+            if name not in calibrations:
+                raise ConfigError(f"run.calibrations[{i}]", name, "unknown calibration"
+                                  + (f" (defined: {', '.join(sorted(calibrations))})" if calibrations else ""))
+        for name in config["run"]["scenarios"]:
+            if name in calibrations and name not in run_cals:
+                raise ConfigError("run.calibrations", run_cals, f"must list {name!r}, which run.scenarios runs")
     cs = config["run"].get("claims_scenario")
     if cs is not None and cs not in config["run"]["scenarios"]:
         raise ConfigError("run.claims_scenario", cs, "must be one of run.scenarios ("
@@ -326,6 +336,12 @@ def scenario_spec(config: Mapping, name: str) -> dict:
     sc = resolve_scenario(config, name)
     return {"name": name, "title": sc.title, "parameters": sc.parameters, "provenance": sc.provenance,
             "calibration": None}
+
+
+def run_calibrations(config: Mapping) -> list[str]:
+    """The calibrations a run fits and compares: ``run.calibrations``, by default all."""
+    cals = config.get("calibrations", {})
+    return list(config["run"].get("calibrations", list(cals)))
 
 
 def apply_fit(spec: Mapping, fit: Mapping | None) -> tuple[dict[str, float], dict[str, dict]]:

@@ -3,6 +3,8 @@
 run:
   scenarios: [stated, ci_variant, eig_mechanical]
   variants: [derived, printed]
+  claims_scenario: eig_mechanical
+  calibrations: [eig_mechanical]
 scenarios:
   ci_variant:
     base: stated

@@ -7,17 +7,18 @@ rule calibrate:
             "data/claims.yaml", "model.py"
         ),
     output:
-        "results/calibration/{calibration}/fit.json",
+        FIT_PATTERN,
     params:
-        spec=lambda wildcards: CALIBRATIONS[wildcards.calibration],
+        # The same targets and bounds under each variant.
+        spec=lambda wildcards: {**CALIBRATIONS[wildcards.calibration], "variant": wildcards.variant},
         base=lambda wildcards: scenario_spec(CONFIG, CALIBRATIONS[wildcards.calibration]["base"])[
             "parameters"
         ],
         stability=CONFIG.get("stability", {}),
     log:
-        "logs/calibration/{calibration}.log",
+        "logs/calibration/{calibration}_{variant}.log",
     benchmark:
-        "results/benchmarks/calibration/{calibration}.tsv"
+        "results/benchmarks/calibration/{calibration}_{variant}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -27,12 +28,14 @@ rule calibrate:
 rule calibration_comparison:
     """Every calibration side by side."""
     input:
-        fits=expand("results/calibration/{calibration}/fit.json", calibration=CALIBRATIONS),
+        fits=expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
         code=package_sources("stages.py", "io.py"),
     output:
         "results/calibration/comparison.csv",
     log:
         "logs/calibration/comparison.log",
+    benchmark:
+        "results/benchmarks/calibration/comparison.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:

@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 import cutterdyn
-from cutterdyn.config import ConfigError, scenario_spec, validate_config
+from cutterdyn.config import ConfigError, run_calibrations, scenario_spec, validate_config
 
 try:
     CONFIG = validate_config(config)
@@ -17,9 +17,21 @@ VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
 SYSTEMS = ["original", "controlled"]
 CALIBRATIONS = CONFIG.get("calibrations", {})
+# Calibrations fitted and compared, each under both model variants; a calibration's
+# scenario takes the fit under its configured variant.
+RUN_CALIBRATIONS = run_calibrations(CONFIG)
+FIT_VARIANTS = ["derived", "printed"]
+FIT_PATTERN = "results/calibration/{calibration}/{variant}/fit.json"
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
 # Every stage that judges claims writes one of these per scenario.
 CASES = list(CONFIG.get("simulation", {}).get("cases", {}))
+# The simulation settings the computing rules see: the figure captions are left out, as
+# only the report shows them (so editing a caption reruns the report alone).
+SIMULATION = {
+    **CONFIG.get("simulation", {}),
+    "cases": {name: {k: v for k, v in case.items() if k != "caption"}
+              for name, case in CONFIG.get("simulation", {}).get("cases", {}).items()},
+}
 # (Kc, Kn) of each continued branch, formatted as in the file names (the original
 # system has no feedback: Kc = Kn = 0).
 BRANCHES = [
@@ -42,7 +54,9 @@ wildcard_constraints:
 def scenario_fit(wildcards):
     """The fit a calibration scenario's parameters come from (none for a plain scenario)."""
     name = wildcards.scenario
-    return [f"results/calibration/{name}/fit.json"] if name in CALIBRATIONS else []
+    if name not in CALIBRATIONS:
+        return []
+    return [FIT_PATTERN.format(calibration=name, variant=CALIBRATIONS[name]["variant"])]
 
 
 def package_sources(*names):
@@ -63,3 +77,38 @@ def basin_branch(wildcards):
     else:
         kc, kn = f"{float(case.get('Kc', 0)):g}", f"{float(case.get('Kn', 0)):g}"
     return f"results/continuation/{wildcards.scenario}/branch_Kc{kc}_Kn{kn}.csv"
+
+
+def benchmark_files():
+    """The benchmark file of every job of the run (for the report's provenance section)."""
+    files = [rules.derive.benchmark, rules.claims.benchmark]
+    if RUN_CALIBRATIONS:
+        files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS)
+        files.append(rules.calibration_comparison.benchmark)
+    for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
+        files += expand(rule_.benchmark, scenario=SCENARIOS)
+    for rule_ in (rules.chi_sweep, rules.basins):
+        files += expand(rule_.benchmark, scenario=SCENARIOS, variant=VARIANTS)
+    return [str(f) for f in files]
+
+
+def report_inputs(wildcards):
+    """Every result the report reads: all scenarios' claims, parameters, stability and
+    continuation (the erratum shows each), the focus scenario's other stage outputs, every
+    fit, and the benchmark of each job for the provenance section."""
+    focus = CONFIG["run"].get("claims_scenario", SCENARIOS[0])
+    return {
+        "claims": "results/claims.csv",
+        "derivation": rules.derive.output,
+        "parameters": expand(rules.stability.output.parameters, scenario=SCENARIOS),
+        "fits": expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
+        "comparison": rules.calibration_comparison.output if RUN_CALIBRATIONS else [],
+        "stability": expand(rules.stability.output, scenario=SCENARIOS),
+        "temperatures": expand(rules.critical_temperatures.output, scenario=SCENARIOS),
+        "nonlinear": expand(rules.nonlinear.output, scenario=focus),
+        "simulations": expand(rules.simulate.output, scenario=focus),
+        "continuation": expand(rules.continuation.output, scenario=SCENARIOS),
+        "sweeps": expand(rules.chi_sweep.output, scenario=focus, variant=VARIANTS),
+        "basins": expand(rules.basins.output, scenario=focus, variant=VARIANTS),
+        "benchmarks": benchmark_files(),
+    }

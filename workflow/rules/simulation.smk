@@ -20,7 +20,7 @@ rule simulate:
         ),
     params:
         variants=VARIANTS,
-        simulation=CONFIG.get("simulation", {}),
+        simulation=SIMULATION,
         title=lambda wildcards: f"scenario {wildcards.scenario}",
         out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
     log:

@@ -31,3 +31,22 @@ rule stability:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/stability.py"
+
+
+rule critical_temperatures:
+    """Every stability boundary of a scenario as a critical winding temperature (copper law)."""
+    input:
+        hopf="results/stability/{scenario}/hopf_points.csv",
+        code=package_sources("temperature.py", "io.py"),
+    output:
+        "results/stability/{scenario}/critical_temperatures.csv",
+    params:
+        temperature=CONFIG["temperature"],
+    log:
+        "logs/temperature/{scenario}.log",
+    benchmark:
+        "results/benchmarks/temperature/{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/critical_temperatures.py"

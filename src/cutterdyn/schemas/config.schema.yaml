@@ -65,6 +65,13 @@ properties:
         minItems: 1
         items: {enum: [derived, printed]}
         description: model variants every stage is run for
+      calibrations:
+        type: array
+        items: {type: string}
+        uniqueItems: true
+        description: >
+          calibrations fitted (under both variants) and compared; default, every configured
+          one. A calibration run as a scenario must be listed.
       claims_scenario:
         type: string
         description: the scenario (one of run.scenarios) whose results the claims table judges; default, the first
@@ -123,7 +130,11 @@ properties:
       properties:
         title: {type: string}
         base: {type: string, description: the scenario supplying every parameter not fitted}
-        variant: {enum: [derived, printed]}
+        variant:
+          enum: [derived, printed]
+          description: >
+            the variant whose fit gives the scenario of this name its parameters; every
+            calibration is fitted anew under both variants, with the same targets
         free:
           type: object
           minProperties: 1
@@ -205,8 +216,9 @@ properties:
     properties:
       bound: {$ref: "#/$defs/positive", description: "|x - x_eq| at which a trajectory has diverged"}
       t_end: {$ref: "#/$defs/positive", description: "default time span [s]"}
-      rtol: {$ref: "#/$defs/positive"}
-      atol: {$ref: "#/$defs/positive"}
+      h: {$ref: "#/$defs/positive", description: "RK4 step of the figure cases [s] (reduced for a fast equilibrium)"}
+      rtol: {$ref: "#/$defs/positive", description: "solve_ivp reference tolerance (tests, benchmarks)"}
+      atol: {$ref: "#/$defs/positive", description: "solve_ivp reference tolerance (tests, benchmarks)"}
       n_out: {type: integer, minimum: 100}
       window: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       cycle_tol: {$ref: "#/$defs/positive"}
@@ -238,6 +250,15 @@ properties:
               description: initial deviation from the equilibrium (a number for every state, or one per state)
             t_end: {$ref: "#/$defs/positive"}
             caption: {type: string}
+  temperature:
+    type: object
+    additionalProperties: false
+    required: [R_ref]
+    description: copper law R(T) = R_ref (1 + alpha_Cu (T - T_ref)) mapping each stability boundary to a winding temperature
+    properties:
+      R_ref: {$ref: "#/$defs/positive", description: "stator resistance [ohm] at T_ref"}
+      T_ref: {type: number, minimum: -273.15, description: "reference temperature [deg C]"}
+      alpha_Cu: {$ref: "#/$defs/positive", description: "temperature coefficient of resistance [1/K]"}
   stability:
     type: object
     additionalProperties: false

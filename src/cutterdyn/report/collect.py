@@ -1,0 +1,217 @@
+"""Collect the pipeline's result files into the data the report template renders.
+
+Everything here is read from ``results/``; nothing is computed anew and no number is
+typed in. The one focus scenario gets the detailed sections; every scenario appears
+in the summary and in the verdict matrix.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter, defaultdict
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import sympy as sp
+
+from ..claims import VERDICTS
+from ..config import run_calibrations
+from ..io import read_csv
+from .equations import render_equation
+from .erratum import collect_erratum
+from .files import figure
+from .findings import summarize_findings
+
+__all__ = ["collect_report", "STAGE_SECTIONS", "PAPER_SECTIONS"]
+
+# The report section that computes each stage's claims (anchors in the template).
+FIT_VARIANTS = ("derived", "printed")
+STAGE_SECTIONS = {
+    "derivation": "derivation", "stability": "stability", "nonlinear": "nonlinear",
+    "simulation": "simulations", "continuation": "continuation",
+}
+PAPER_SECTIONS = {
+    "2": "Sec. 2, electromechanical coupling model",
+    "3": "Sec. 3, Hopf bifurcation of the original system",
+    "4": "Sec. 4, nonlinear feedback control",
+}
+
+
+def _read_json(path: Path) -> Any:
+    return json.loads(path.read_text())
+
+
+def _equation_rows(items: Sequence[Mapping[str, str]]) -> list[dict]:
+    return [{"key": it["key"], "title": it.get("title", it["key"]), "latex": it["latex"],
+             "svg": render_equation(it["latex"])} for it in items]
+
+
+def _model_equations(path: Path) -> list[dict]:
+    """The state equations of a stored model, rendered (d state/dt = rhs)."""
+    m = _read_json(path)
+    out = []
+    for name, rhs_latex in zip(m["states"], m["latex"]):
+        lhs = r"\dot{%s}" % sp.latex(sp.Symbol(name))
+        out.append({"key": name, "title": name, "latex": f"{lhs} = {rhs_latex}",
+                    "svg": render_equation(f"{lhs} = {rhs_latex}")})
+    return out
+
+
+def _verdict_counts(rows: Sequence[Mapping[str, str]]) -> dict[str, int]:
+    c = Counter(r["verdict"] for r in rows)
+    return {v: c.get(v, 0) for v in VERDICTS} | {"total": len(rows)}
+
+
+def _claims_section(claims: list[dict], scenarios: Sequence[str], variants: Sequence[str],
+                    focus: str) -> dict:
+    focus_rows = [dict(r, anchor=STAGE_SECTIONS.get(r["stage"], "claims"))
+                  for r in claims if r["scenario"] == focus]
+    by_section = []
+    for sec, title in PAPER_SECTIONS.items():
+        by_section.append({"section": sec, "title": title, "counts": {
+            v: _verdict_counts([r for r in focus_rows if r["section"] == sec and r["variant"] == v])
+            for v in variants}})
+    overall = [{"scenario": s, "variant": v,
+                "counts": _verdict_counts([r for r in claims if r["scenario"] == s and r["variant"] == v]),
+                "fitted": sum(r["fitted"] == "true" for r in claims if r["scenario"] == s and r["variant"] == v)}
+               for s in scenarios for v in variants]
+    matrix: dict[str, dict] = defaultdict(dict)
+    order: list[str] = []
+    for r in claims:
+        if r["claim"] not in matrix:
+            order.append(r["claim"])
+        matrix[r["claim"]][f"{r['scenario']}/{r['variant']}"] = r["verdict"]
+    return {"rows": focus_rows, "by_section": by_section, "overall": overall,
+            "matrix": [{"claim": c, "cells": matrix[c]} for c in order]}
+
+
+def _parameters(results: Path, scenarios: Sequence[str]) -> dict:
+    per = {s: _read_json(results / "stability" / s / "parameters.json") for s in scenarios}
+    names = sorted({n for p in per.values() for n in p["parameters"]})
+    rows = [{"name": n, "cells": {s: {"value": per[s]["parameters"].get(n),
+                                      "origin": per[s]["provenance"].get(n, {}).get("origin", ""),
+                                      "note": per[s]["provenance"].get(n, {}).get("note", "")}
+                                  for s in scenarios}} for n in names]
+    return {"rows": rows}
+
+
+def _calibrations(results: Path, calibrations: Mapping[str, Mapping]) -> list[dict]:
+    """Every fitted calibration under each variant (fit.json and its comparison row)."""
+    if not calibrations:
+        return []
+    comparison = {(r["calibration"], r["variant"]): r
+                  for r in read_csv(results / "calibration" / "comparison.csv")}
+    out = []
+    for name, spec in calibrations.items():
+        for variant in FIT_VARIANTS:
+            fit = _read_json(results / "calibration" / name / variant / "fit.json")
+            out.append({"name": name, "variant": variant, "title": spec.get("title", name), "fit": fit,
+                        "primary": variant == spec["variant"], "summary": comparison[(name, variant)]})
+    return out
+
+
+def _stability(results: Path, focus: str, variants: Sequence[str]) -> dict:
+    d = results / "stability" / focus
+    return {
+        "hopf": read_csv(d / "hopf_points.csv"),
+        "equilibria": _read_json(d / "equilibria.json"),
+        "maps": {v: figure(d / f"stability_map_{v}.png", f"stability map, {v} model") for v in variants},
+    }
+
+
+def _nonlinear(results: Path, focus: str, variants: Sequence[str]) -> dict:
+    d = results / "nonlinear" / focus
+    steps = _read_json(d / "normal_form_steps.json")
+    return {
+        "lyapunov": read_csv(d / "lyapunov.csv"),
+        "normal_form": _read_json(d / "normal_form.json"),
+        "steps": {v: _equation_rows(steps.get(v, [])) for v in variants},
+    }
+
+
+def _simulations(results: Path, focus: str, variants: Sequence[str], cases: Mapping[str, Mapping]) -> dict:
+    d = results / "simulations" / focus
+    summary = read_csv(d / "summary.csv")
+    rows = []
+    for name, case in cases.items():
+        rows.append({
+            "name": name, "figure": case.get("figure"), "caption": case.get("caption", ""),
+            "outcomes": {r["variant"]: r for r in summary if r["case"] == name},
+            "figures": {v: figure(d / f"{name}_{v}.png", f"{name}, {v} model") for v in variants},
+        })
+    sweeps = {}
+    for v in variants:
+        p = results / "sweeps" / focus / f"chi_{v}.json"
+        sweeps[v] = {"data": _read_json(p), "figure": figure(p.with_suffix(".png"), f"chi sweep, {v} model")}
+    return {"cases": rows, "sweeps": sweeps}
+
+
+def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
+    d = results / "continuation" / focus
+    basins = {}
+    for v in variants:
+        p = results / "basins" / focus / f"basin_{v}.json"
+        basins[v] = {"data": _read_json(p), "figure": figure(p.with_suffix(".png"), f"basins, {v} model")}
+    return {
+        "folds": _read_json(d / "folds.json"),
+        "diagrams": {v: figure(d / f"diagram_{v}.png", f"bifurcation diagram, {v} model") for v in variants},
+        "basins": basins,
+    }
+
+
+def _derivation(results: Path) -> dict:
+    d = results / "derivation"
+    return {
+        "steps": _equation_rows(_read_json(d / "steps.json")),
+        "audit": read_csv(d / "audit.csv"),
+    }
+
+
+def collect_report(results: str | Path, config: Mapping, provenance: Mapping | None = None) -> dict:
+    """Read every result the report shows.
+
+    Parameters
+    ----------
+    results : path
+        The ``results/`` folder of a finished run.
+    config : mapping
+        The validated config (scenarios, variants, calibrations, figure captions).
+    provenance : mapping, optional
+        The provenance section (see :mod:`cutterdyn.report.provenance`).
+
+    Returns
+    -------
+    dict
+        The template's context.
+    """
+    results = Path(results)
+    run = config["run"]
+    scenarios, variants = list(run["scenarios"]), list(run["variants"])
+    focus = run.get("claims_scenario", scenarios[0])
+    claims = read_csv(results / "claims.csv")
+    calibrations = config.get("calibrations", {})
+    data = {
+        "title": config.get("title", "cutterdyn report"),
+        "focus": focus,
+        "focus_title": config["scenarios"].get(focus, calibrations.get(focus, {})).get("title", focus),
+        "scenarios": [{"name": s, "title": config["scenarios"].get(s, calibrations.get(s, {})).get("title", s),
+                       "calibration": s in calibrations} for s in scenarios],
+        "variants": variants,
+        "claims": _claims_section(claims, scenarios, variants, focus),
+        "parameters": _parameters(results, scenarios),
+        "calibrations": _calibrations(results, {k: calibrations[k] for k in run_calibrations(config)}),
+        "derivation": _derivation(results),
+        "models": {f"{v}_{s}": _model_equations(results / "derivation" / f"model_{v}_{s}.json")
+                   for v in ("derived", "printed") for s in ("original", "controlled")},
+        "stability": _stability(results, focus, variants),
+        "temperature": {"law": dict(config["temperature"]),
+                        "rows": {s: read_csv(results / "stability" / s / "critical_temperatures.csv")
+                                 for s in scenarios}},
+        "nonlinear": _nonlinear(results, focus, variants),
+        "simulations": _simulations(results, focus, variants, config.get("simulation", {}).get("cases", {})),
+        "continuation": _continuation(results, focus, variants),
+        "provenance": dict(provenance or {}),
+    }
+    data["erratum"] = collect_erratum(results, data, claims)
+    data["findings"] = summarize_findings(data)
+    return data

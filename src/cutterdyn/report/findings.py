@@ -1,0 +1,148 @@
+"""The report's main findings: plain sentences generated from the collected results."""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+__all__ = ["summarize_findings", "format_number"]
+
+
+def format_number(x, digits: int = 4) -> str:
+    """Format a number to ``digits`` significant figures (text passes through)."""
+    if x is None or x == "":
+        return "–"
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return str(x)
+    return f"{v:.{digits}g}"
+
+
+def _plural(n: int, word: str) -> str:
+    return f"{n} {word}" + ("" if n == 1 else "s")
+
+
+def _claim_findings(data: Mapping) -> list[str]:
+    out = []
+    focus = data["focus"]
+    for o in data["claims"]["overall"]:
+        if o["scenario"] != focus:
+            continue
+        c = o["counts"]
+        fitted = f", {o['fitted']} of them calibration targets" if o["fitted"] else ""
+        out.append(f"Scenario '{focus}', {o['variant']} model: {c['reproduced']} of {c['total']} claims "
+                   f"reproduced, {c['not_reproduced']} not reproduced, {c['not_checkable']} not checkable"
+                   f"{fitted}.")
+    return out
+
+
+def _audit_findings(data: Mapping) -> list[str]:
+    rows = data["derivation"]["audit"]
+    differs = [r for r in rows if r["status"] != "agrees"]
+    if not differs:
+        return [f"All {len(rows)} audited printed equations agree with the derivation."]
+    out = [f"{len(differs)} of {len(rows)} audited printed equations differ from the Lagrange–Maxwell "
+           f"derivation: " + ", ".join(r["equation"] for r in differs) + "."]
+    out += [f"{r['equation']}: {r['note']}." for r in differs]
+    return out
+
+
+def _hopf_findings(data: Mapping) -> list[str]:
+    rows = [r for r in data["claims"]["rows"] if r["claim"] == "R0"]
+    out = []
+    for r in rows:
+        verdict = r["verdict"].replace("_", " ")
+        out.append(f"Hopf point R0 of the original system ({r['variant']} model): computed "
+                   f"{r['computed_value'] or 'none'}, paper {r['paper_value']}: {verdict}.")
+    return out
+
+
+def _calibration_findings(data: Mapping) -> list[str]:
+    out = []
+    for cal in data["calibrations"]:
+        if not cal["primary"]:
+            continue
+        held = list(cal["fit"].get("held_out", {}).values())
+        held_ok = sum(h["verdict"] == "reproduced" for h in held)
+        out.append(f"Scenario '{cal['name']}' takes the fit under the {cal['variant']} model: {held_ok} of "
+                   f"{len(held)} held-out stability claims reproduced.")
+    return out
+
+
+def _nonlinear_findings(data: Mapping) -> list[str]:
+    out = []
+    for r in data["nonlinear"]["lyapunov"]:
+        if r["boundary"] != "true":
+            continue
+        system = "original system" if r["system"] == "original" else f"controlled system (Kc = {r['Kc']}, Kn = {r['Kn']})"
+        out.append(f"{r['variant'].capitalize()} model, {system}: the Hopf point at R = "
+                   f"{format_number(r['R0'], 5)} is {r['criticality']} (l1 = {format_number(r['l1'], 3)}, "
+                   f"Psi = {format_number(r['psi'], 3)}).")
+    for v, nf in data["nonlinear"]["normal_form"].items():
+        if nf.get("absent"):
+            out.append(f"{v.capitalize()} model: no normal form ({nf.get('note', '')}).")
+        elif nf.get("kn_threshold") is not None:
+            out.append(f"{v.capitalize()} model: the controlled Hopf point is supercritical when "
+                       f"{nf.get('supercritical_when', '')} (Kn threshold {format_number(nf['kn_threshold'], 4)}).")
+    return out
+
+
+def _sweep_findings(data: Mapping) -> list[str]:
+    out = []
+    for v, sw in data["simulations"]["sweeps"].items():
+        d = sw["data"]
+        grid = d["chi_grid"]
+        span = f"chi in [{format_number(min(grid))}, {format_number(max(grid))}]"
+        if d["all_hold_chi"]:
+            out.append(f"{v.capitalize()} model: every figure claim holds at chi = "
+                       + ", ".join(format_number(c) for c in d["all_hold_chi"]) + f" ({span}).")
+        else:
+            out.append(f"{v.capitalize()} model: no chi on the grid {span} makes every figure claim hold.")
+    return out
+
+
+def _continuation_findings(data: Mapping) -> list[str]:
+    out = []
+    for name, b in sorted(data["continuation"]["folds"].items()):
+        if "folds" not in b:
+            continue
+        folds = ", ".join(format_number(f["R"], 5) for f in b["folds"]) or "none"
+        out.append(f"Branch '{name}' from R0 = {format_number(b['R0'], 5)}: {_plural(b.get('n_points', 0), 'point')}, "
+                   f"folds at R = {folds}; stopped: {b.get('stop_reason', '')}.")
+    return out
+
+
+def _erratum_findings(data: Mapping) -> list[str]:
+    e = data["erratum"]
+    out = []
+    rows = sorted({(d["equation"], d["state"]) for d in e["differences"]})
+    if rows:
+        out.append("The derived and printed models differ only in " + ", ".join(
+            f"the {s} equation of {eq}" for eq, s in rows) + "; every difference in results between the "
+            "variants follows from that.")
+    for c in e["consequences"]["scenarios"]:
+        if c["printed_only"]:
+            out.append(f"Scenario '{c['scenario']}': {_plural(len(c['printed_only']), 'claim')} hold only under the "
+                       f"paper's printed model, not under the derived one: " + ", ".join(c["printed_only"]) + ".")
+    for r in e["reachability"]:
+        kind = "admissible " if r["admissible_only"] else ""
+        state = "every target reached" if r["reached"] else f"{r['within']} of {r['n']} targets reached"
+        out.append(f"Calibration '{r['name']}' ({kind}fit, {r['variant']} model): {state}, worst residual "
+                   f"{format_number(r['worst_residual'], 3)} tolerances; the fitted set is "
+                   f"{'admissible' if r['admissible'] else 'not admissible'}.")
+    return out
+
+
+def summarize_findings(data: Mapping) -> list[dict]:
+    """Plain-sentence findings, grouped by the report section they come from."""
+    groups = [
+        ("Claims", "claims", _claim_findings(data)),
+        ("Derivation", "derivation", _audit_findings(data)),
+        ("Linear stability", "stability", _hopf_findings(data)),
+        ("Calibration", "parameters", _calibration_findings(data)),
+        ("Nonlinear analysis", "nonlinear", _nonlinear_findings(data)),
+        ("Simulations", "simulations", _sweep_findings(data)),
+        ("Continuation", "continuation", _continuation_findings(data)),
+        ("Erratum", "erratum", _erratum_findings(data)),
+    ]
+    return [{"title": t, "anchor": a, "sentences": s} for t, a, s in groups if s]

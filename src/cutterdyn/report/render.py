@@ -1,0 +1,61 @@
+"""Render the report's jinja2 templates to HTML, and the same HTML to PDF with WeasyPrint."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping
+
+import jinja2
+from markupsafe import Markup
+
+from ..io import write_bytes, write_text
+from .findings import format_number
+
+__all__ = ["render_html", "render_pdf", "write_report", "TEMPLATE"]
+
+TEMPLATE = "report.html.j2"
+_VERDICT_MARK = {"reproduced": "✓", "not_reproduced": "✗", "not_checkable": "?"}
+
+
+def _verdict(v: str) -> Markup:
+    # Colour for the eye, a mark and words for black-and-white print.
+    label = v.replace("_", " ")
+    return Markup('<span class="verdict v-{0}">{1} {2}</span>').format(v, _VERDICT_MARK.get(v, "·"), label)
+
+
+def _environment(template_dir: str | Path) -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(template_dir)),
+        # Every config string (a scenario title with markup in it) appears as text.
+        autoescape=True,
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
+    env.filters["num"] = format_number
+    env.filters["verdict"] = _verdict
+    # Equation SVGs are produced by ziamath from our own LaTeX (the LaTeX itself is
+    # escaped inside <title>), so they are trusted markup.
+    env.filters["svg"] = Markup
+    return env
+
+
+def render_html(data: Mapping, template_dir: str | Path) -> str:
+    """Render the report's HTML from the collected data (see :func:`collect_report`)."""
+    return _environment(template_dir).get_template(TEMPLATE).render(**data)
+
+
+def render_pdf(html: str, base_url: str | Path) -> bytes:
+    """Typeset the report's HTML as PDF (print stylesheet of the same template)."""
+    import weasyprint  # imported here: it loads pango, which only this step needs
+
+    return weasyprint.HTML(string=html, base_url=str(base_url)).write_pdf()
+
+
+def write_report(data: Mapping, template_dir: str | Path, html_path: str | Path,
+                 pdf_path: str | Path | None = None) -> None:
+    """Render and write ``report.html`` and, if asked, ``report.pdf`` (each atomically)."""
+    html = render_html(data, template_dir)
+    write_text(html, html_path)
+    if pdf_path is not None:
+        write_bytes(render_pdf(html, template_dir), pdf_path)

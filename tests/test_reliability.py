@@ -1,0 +1,71 @@
+"""The pipeline survives interruption and reruns exactly: a run killed part way and
+rerun gives the same result files, byte for byte, as an uninterrupted one."""
+
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+from conftest import snakemake
+
+# Timings differ run to run by nature; the report carries the render time (provenance).
+_VOLATILE = ("results/benchmarks/", "results/report/")
+
+
+def _result_files(root: Path) -> dict[str, bytes]:
+    out = {}
+    for p in sorted((root / "results").rglob("*")):
+        rel = p.relative_to(root).as_posix()
+        if p.is_file() and p.suffix in (".csv", ".json", ".tex") and not rel.startswith(_VOLATILE):
+            out[rel] = p.read_bytes()
+    return out
+
+
+def test_interrupted_run_reruns_to_identical_results(pipeline_run, tmp_path):
+    reference = _result_files(pipeline_run)
+    assert len(reference) > 30
+    # Kill the whole run (Snakemake and its jobs) at a random point, as a user's kill would.
+    delay = random.Random(int(time.time())).uniform(8.0, 30.0)
+    proc = snakemake(tmp_path, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(delay)
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+    proc.wait(timeout=120)
+    # No rule may leave a half-written output behind for a later rule to trust: every
+    # result file that exists now is either complete (identical to the reference) or
+    # will be redone by the rerun (Snakemake's incomplete-job tracking).
+    rerun = snakemake(tmp_path)
+    assert rerun.returncode == 0, f"rerun after a kill at {delay:.1f} s failed:\n{rerun.stderr[-3000:]}"
+    again = _result_files(tmp_path)
+    assert sorted(again) == sorted(reference)
+    differ = [k for k in reference if again[k] != reference[k]]
+    assert differ == [], f"killed at {delay:.1f} s; differ from an uninterrupted run: {differ}"
+
+
+def test_no_change_rerun_does_nothing_quickly(pipeline_run):
+    t = time.perf_counter()
+    proc = snakemake(pipeline_run)
+    elapsed = time.perf_counter() - t
+    assert proc.returncode == 0
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+    # Not a timing test (that is benchmarks/); a no-op taking a minute would mean a rule reran.
+    assert elapsed < 60, elapsed
+
+
+def test_code_change_reruns_the_rules_that_use_it(pipeline_run):
+    # Changing a package source a rule lists as input reruns that rule and what depends
+    # on it, and nothing else (Snakemake compares contents, so the edit must be real).
+    src = Path(__file__).resolve().parents[1] / "src" / "cutterdyn" / "temperature.py"
+    original = src.read_bytes()
+    try:
+        src.write_bytes(original + b"\n# a change\n")
+        proc = snakemake(pipeline_run, "-n")
+    finally:
+        src.write_bytes(original)
+    jobs = set(line.split()[1].rstrip(":") for line in (proc.stdout + proc.stderr).splitlines()
+               if line.startswith(("rule ", "localrule ")))
+    assert jobs - {"all"} == {"critical_temperatures", "report"}, jobs

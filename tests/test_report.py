@@ -1,0 +1,125 @@
+"""The report: rendered from a real (small) pipeline run, read back as a browser and a PDF
+reader would, and re-rendered after a config change."""
+
+from __future__ import annotations
+
+import csv
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+from conftest import PIPELINE_CONFIG, snakemake
+from cutterdyn.report.equations import EquationError, render_equation
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.fixture(scope="module")
+def run_dir(pipeline_run) -> Path:
+    return pipeline_run
+
+
+def _claim_rows(run_dir: Path) -> list[dict]:
+    with open(run_dir / "results" / "claims.csv", newline="") as fh:
+        return [r for r in csv.DictReader(fh) if r["scenario"] == "stated"]
+
+
+def test_equation_svg_carries_escaped_source():
+    svg = render_equation(r"\frac{a}{b} < c")
+    assert svg.startswith("<svg") and 'class="eq"' in svg
+    assert "<title>\\frac{a}{b} &lt; c</title>" in svg
+    assert "<path" in svg
+
+
+def test_bad_latex_is_an_equation_error():
+    with pytest.raises(EquationError, match="cannot typeset"):
+        render_equation(r"\frac{a}{")
+
+
+def test_html_lists_every_claim_with_its_verdict(run_dir):
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    for r in _claim_rows(run_dir):
+        row = re.search(rf'<tr[^>]*id="claim-{re.escape(r["claim"])}-{r["variant"]}">(.*?)</tr>', html, re.S)
+        assert row, f"claim {r['claim']} ({r['variant']}) missing from the HTML claims table"
+        assert f"v-{r['verdict']}" in row.group(1)
+        assert r["verdict"].replace("_", " ") in row.group(1)
+
+
+def test_config_markup_is_escaped(run_dir):
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    assert "Report test &lt;b&gt;not bold&lt;/b&gt; &amp; co" in html
+    assert "<b>not bold</b>" not in html
+
+
+def test_html_is_self_contained(run_dir):
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    # No script, stylesheet or image is fetched from anywhere: images are data: URIs.
+    assert not re.search(r'(src|href)="(https?:)?//', html)
+    assert re.findall(r'<img src="([^"]*)"', html) and all(
+        s.startswith("data:image/png;base64,") for s in re.findall(r'<img src="([^"]*)"', html))
+
+
+def test_pdf_text_contains_the_claims_rows(run_dir):
+    pypdf = pytest.importorskip("pypdf")
+    reader = pypdf.PdfReader(run_dir / "results" / "report" / "report.pdf")
+    text = "".join(page.extract_text() for page in reader.pages)
+    flat = re.sub(r"\s+", "", text)
+    assert len(reader.pages) > 5
+    for r in _claim_rows(run_dir):
+        assert r["claim"] in flat, f"claim {r['claim']} missing from the PDF text"
+    for heading in ("Summary", "Claims", "Parameters", "Derivationaudit", "Linearstability",
+                    "Nonlinearanalysis", "Simulations", "Continuation", "Provenance"):
+        assert heading in flat
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+def test_html_renders_in_headless_chromium_without_console_errors(run_dir, tmp_path):
+    sync_api = pytest.importorskip("playwright.sync_api")
+    page_file = run_dir / "results" / "report" / "report.html"
+    broken = tmp_path / "broken.html"
+    broken.write_text('<html><body><img src="missing.png"><script>undefined_fn()</script></body></html>')
+
+    def load(path: Path) -> tuple[list[str], list[str], Path]:
+        errors, requests = [], []
+        shot = tmp_path / f"{path.stem}.png"
+        with sync_api.sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=[
+                "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--no-first-run"])
+            page = browser.new_page(viewport={"width": 1280, "height": 900})
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.on("requestfailed", lambda r: errors.append(f"failed: {r.url}"))
+            page.on("request", lambda r: requests.append(r.url))
+            page.goto(path.as_uri(), wait_until="load")
+            page.screenshot(path=str(shot), full_page=False)
+            browser.close()
+        return errors, requests, shot
+
+    # The check can fail: a page with a missing image and a script error is caught.
+    errors, _, _ = load(broken)
+    assert errors
+    errors, requests, shot = load(page_file)
+    assert errors == []
+    assert all(u.startswith(("file:", "data:")) for u in requests), requests
+    assert shot.stat().st_size > 10_000
+
+
+def test_changing_a_caption_reruns_only_the_report(run_dir, tmp_path):
+    # On a copy of the run, so that the shared run stays as the default config made it.
+    run_dir = shutil.copytree(run_dir, tmp_path / "run", symlinks=True)
+    # A no-change rerun does nothing.
+    proc = snakemake(run_dir, "-n")
+    assert proc.returncode == 0 and "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout[-3000:]
+    override = tmp_path / "caption.yaml"
+    override.write_text('simulation:\n  cases:\n    fig3: {caption: "A changed caption for Fig 3"}\n')
+    dry = snakemake(run_dir, "--configfile", str(PIPELINE_CONFIG), str(override), "-n")
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    jobs = set(re.findall(r"^rule (\w+):", dry.stdout + dry.stderr, re.M))
+    # Only the report shows captions: nothing else reruns.
+    assert jobs - {"all"} == {"report"}, jobs
+    run = snakemake(run_dir, "--configfile", str(PIPELINE_CONFIG), str(override))
+    assert run.returncode == 0, run.stderr[-3000:]
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    assert "A changed caption for Fig 3" in html
