@@ -59,8 +59,9 @@ def _hopf_findings(data: Mapping) -> list[str]:
 
 def _calibration_findings(data: Mapping) -> list[str]:
     out = []
+    run = {sc["name"] for sc in data["scenarios"]}
     for cal in data["calibrations"]:
-        if not cal["primary"]:
+        if not cal["primary"] or cal["name"] not in run:
             continue
         held = list(cal["fit"].get("held_out", {}).values())
         held_ok = sum(h["verdict"] == "reproduced" for h in held)
@@ -125,9 +126,9 @@ def _erratum_findings(data: Mapping) -> list[str]:
             out.append(f"Scenario '{c['scenario']}': {_plural(len(c['printed_only']), 'claim')} hold only under the "
                        f"paper's printed model, not under the derived one: " + ", ".join(c["printed_only"]) + ".")
     for r in e["reachability"]:
-        kind = "admissible " if r["admissible_only"] else ""
+        kind = ", restricted to admissible values," if r["admissible_only"] else ""
         state = "every target reached" if r["reached"] else f"{r['within']} of {r['n']} targets reached"
-        out.append(f"Calibration '{r['name']}' ({kind}fit, {r['variant']} model): {state}, worst residual "
+        out.append(f"Calibration '{r['name']}' fitted under the {r['variant']} model{kind}: {state}, worst residual "
                    f"{format_number(r['worst_residual'], 3)} tolerances; the fitted set is "
                    f"{'admissible' if r['admissible'] else 'not admissible'}.")
     return out
