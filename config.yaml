@@ -168,4 +168,4 @@ continuation:
 
 # The paper's bistable case (Fig. 4 vs Fig. 5: R = 0.094, initial deviation 0.1 vs 0.7):
 # which initial conditions decay, on a slice through the equilibrium.
-basins: {case: fig5, n: 41, extent: 1.0, h: 0.002, paper_ic: [0.1, 0.7]}
+basins: {case: fig5, n: 31, extent: 1.0, h: 0.002, paper_ic: [0.1, 0.7]}
