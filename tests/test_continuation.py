@@ -5,6 +5,7 @@ import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
+from cutterdyn.batch import compile_variational
 from cutterdyn.continuation import ShootingProblem, branch_from_hopf, continue_orbits, orbit_at
 from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
 from cutterdyn.lyapunov import MultilinearForms
@@ -84,3 +85,21 @@ def test_continue_orbits_stops_on_the_R_range():
     br = continue_orbits(pr, np.array([0, 0, 0.3, 0]), np.pi, 0.16, ds=0.05, max_steps=200, R_range=(0.0, 0.2),
                          amplitude_max=10.0)
     assert br.stop_reason == "left the R range" and br.points[-1].R > 0.2
+
+
+def test_compiled_variational_equations_match_the_python_ones(derivation):
+    # The compiled [f, J Phi, J s + df/dR] against the same built from the lambdified model.
+    m = derivation.models[("printed", "original")]
+    lm = LinearModel(m)
+    var = compile_variational(m)
+    rng = np.random.default_rng(3)
+    n = lm.n
+    for _ in range(4):
+        x, p = rng.normal(size=n), rng.uniform(0.5, 2.0, size=len(m.parameters))
+        Phi, s = rng.normal(size=(n, n)), rng.normal(size=n)
+        y = np.concatenate([x, Phi.ravel(), s])
+        out = np.empty_like(y)
+        var(y, p, out)
+        J = lm.jacobian(x, p)
+        expected = np.concatenate([lm.rhs(x, p), (J @ Phi).ravel(), J @ s + np.asarray(lm._fR(x, p), float)])
+        assert_allclose(out, expected, rtol=1e-12, atol=1e-12)

@@ -24,17 +24,72 @@ import sympy as sp
 
 from .io import write_text
 from .model import StateModel
+from .symbols import param
 from .simulation import Trajectory
 
 _KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
 
-__all__ = ["compile_rhs", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
+__all__ = ["compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
 
 
 def _cache_dir() -> Path:
     d = Path(os.environ.get("CUTTERDYN_CACHE", Path.home() / ".cache" / "cutterdyn")) / "kernels"
     d.mkdir(parents=True, exist_ok=True)
     return d
+
+
+def _load_cached_module(text: str):
+    """Import generated kernel source from the cache folder (written once, named by its hash)."""
+    digest = hashlib.sha256(text.encode()).hexdigest()[:20]
+    path = _cache_dir() / f"model_{digest}.py"
+    if not path.exists():
+        write_text(text, path)
+    spec = importlib.util.spec_from_file_location(f"cutterdyn_kernels_{digest}", path)
+    module = importlib.util.module_from_spec(spec)
+    # Registered before running it: numba's cache looks the module up by name.
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def _assignments(model: StateModel) -> list[str]:
+    return ([f"    {s} = x[{i}]" for i, s in enumerate(model.states)]
+            + [f"    {s} = p[{i}]" for i, s in enumerate(model.parameters)])
+
+
+def compile_variational(model: StateModel) -> Callable:
+    """Compile the variational equations of ``x' = f(x; p)`` along a trajectory, for shooting.
+
+    Returns ``variational(y, p, out)`` with ``y = [x, Phi (n x n, row-major), s]``:
+    ``out = [f, J Phi, J s + df/dR]``, the monodromy and the sensitivity to R. One
+    compiled call replaces three lambdified ones and the matrix algebra in Python.
+    """
+    n = len(model.states)
+    J = model.jacobian()
+    fR = model.rhs.diff(param("R"))
+    exprs = list(model.rhs) + [J[i, j] for i in range(n) for j in range(n)] + list(fR)
+    subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c_"))
+    lines = ["import math", "", "import numba", "import numpy as np", "", "",
+             "@numba.njit(cache=True)", "def variational(y, p, out):", "    x = y"]
+    lines += _assignments(model)
+    lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
+    lines += [f"    out[{i}] = {sp.pycode(reduced[i])}" for i in range(n)]
+    lines.append(f"    J = np.empty(({n}, {n}))")
+    lines += [f"    J[{k // n}, {k % n}] = {sp.pycode(reduced[n + k])}" for k in range(n * n)]
+    lines += [f"    fR{i} = {sp.pycode(reduced[n + n * n + i])}" for i in range(n)]
+    lines += [f"    fR = np.array([{', '.join(f'fR{i}' for i in range(n))}])",
+              f"    for i in range({n}):",
+              "        acc = fR[i]",
+              f"        for k in range({n}):",
+              f"            acc += J[i, k] * y[{n} + {n * n} + k]",
+              f"        out[{n} + {n * n} + i] = acc",
+              f"        for j in range({n}):",
+              "            a = 0.0",
+              f"            for k in range({n}):",
+              f"                a += J[i, k] * y[{n} + k * {n} + j]",
+              f"            out[{n} + i * {n} + j] = a"]
+    text = "\n".join(lines) + "\n"
+    return _load_cached_module(text).variational
 
 
 def compile_rhs(model: StateModel) -> Callable:
@@ -47,24 +102,14 @@ def compile_rhs(model: StateModel) -> Callable:
     text, so numba's disk cache serves every later process. The source is kept on the
     function as ``__source__`` for audit; the kernels as ``.integrate`` and ``.trajectory``.
     """
-    x, p = model.states, model.parameters
     subs, exprs = sp.cse(list(model.rhs), symbols=sp.numbered_symbols("c_"))
     lines = ["@numba.njit(cache=True)", "def rhs(x, p, out):"]
-    lines += [f"    {s} = x[{i}]" for i, s in enumerate(x)]
-    lines += [f"    {s} = p[{i}]" for i, s in enumerate(p)]
+    lines += _assignments(model)
     lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
     lines += [f"    out[{i}] = {sp.pycode(e)}" for i, e in enumerate(exprs)]
     src = "\n".join(lines) + "\n"
     text = _KERNELS.replace("\n\n\n", "\n\n\n" + src + "\n\n", 1)
-    digest = hashlib.sha256(text.encode()).hexdigest()[:20]
-    path = _cache_dir() / f"model_{digest}.py"
-    if not path.exists():
-        write_text(text, path)
-    spec = importlib.util.spec_from_file_location(f"cutterdyn_kernels_{digest}", path)
-    module = importlib.util.module_from_spec(spec)
-    # Registered before running it: numba's cache looks the module up by name.
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
+    module = _load_cached_module(text)
     fn = module.rhs
     fn.__source__ = src
     fn.integrate = module.integrate

@@ -23,6 +23,7 @@ from typing import Callable
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from .batch import compile_variational
 from .linear import LinearModel
 from .symbols import PARAMETER_NAMES
 
@@ -81,15 +82,18 @@ class ShootingProblem:
     """
 
     def __init__(self, rhs: Callable, jac: Callable, dfdR: Callable, p: np.ndarray, rtol: float = 1e-11,
-                 atol: float = 1e-13, bound: float = 1e6):
+                 atol: float = 1e-13, bound: float = 1e6, variational: Callable | None = None):
         self.f, self.J, self.fR = rhs, jac, dfdR
+        self.variational = variational
         self.p = np.array(p, dtype=float)
         self.rtol, self.atol = rtol, atol
         self.bound = bound  # a trial orbit leaving |x - x0| < bound fails at once, never hangs
 
     @classmethod
     def from_linear_model(cls, lm: LinearModel, p: np.ndarray, **kw) -> "ShootingProblem":
-        return cls(lm.rhs, lm.jacobian, lambda x, q: np.asarray(lm._fR(x, q), dtype=float), p, **kw)
+        """The shooting problem of a model, with its variational equations compiled."""
+        return cls(lm.rhs, lm.jacobian, lambda x, q: np.asarray(lm._fR(x, q), dtype=float), p,
+                   variational=compile_variational(lm.model), **kw)
 
     def _p(self, R: float) -> np.ndarray:
         q = self.p.copy()
@@ -101,12 +105,20 @@ class ShootingProblem:
         n = x0.size
         q = self._p(R)
 
-        def rhs(t, y):
-            x = y[:n]
-            Phi = y[n:n + n * n].reshape(n, n)
-            s = y[n + n * n:]
-            J = self.J(x, q)
-            return np.concatenate([self.f(x, q), (J @ Phi).ravel(), J @ s + self.fR(x, q)])
+        if self.variational is not None:
+            var = self.variational
+
+            def rhs(t, y):
+                out = np.empty_like(y)
+                var(y, q, out)
+                return out
+        else:
+            def rhs(t, y):
+                x = y[:n]
+                Phi = y[n:n + n * n].reshape(n, n)
+                s = y[n + n * n:]
+                J = self.J(x, q)
+                return np.concatenate([self.f(x, q), (J @ Phi).ravel(), J @ s + self.fR(x, q)])
 
         y0 = np.concatenate([x0, np.eye(n).ravel(), np.zeros(n)])
 

@@ -3,8 +3,8 @@
 import sys
 from pathlib import Path
 
-import cutterdyn
 from cutterdyn.config import ConfigError, run_calibrations, scenario_spec, validate_config
+from cutterdyn.sources import module_sources
 
 try:
     CONFIG = validate_config(config)
@@ -12,7 +12,6 @@ except ConfigError as _err:
     sys.stderr.write(f"{_err}\n")
     sys.exit(1)
 
-PACKAGE_DIR = Path(cutterdyn.__file__).parent
 VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
 SYSTEMS = ["original", "controlled"]
@@ -60,13 +59,10 @@ def scenario_fit(wildcards):
 
 
 def package_sources(*names):
-    """Absolute paths of the package sources a rule depends on (files or folders),
-    so that changing the science code reruns exactly the rules that use it."""
-    paths = []
-    for name in names:
-        p = PACKAGE_DIR / name
-        paths += sorted(str(f) for f in p.rglob("*.py")) if p.is_dir() else [str(p)]
-    return paths
+    """Absolute paths of the package sources a rule depends on (the named modules, what
+    they import and the data they read), so that changing the science code reruns exactly
+    the rules that use it."""
+    return module_sources(*names)
 
 
 def basin_branch(wildcards):
