@@ -10,6 +10,8 @@ import subprocess
 import time
 from pathlib import Path
 
+import pytest
+
 from conftest import snakemake
 
 # Timings differ run to run by nature; the report carries the render time (provenance).
@@ -25,20 +27,28 @@ def _result_files(root: Path) -> dict[str, bytes]:
     return out
 
 
-def test_interrupted_run_reruns_to_identical_results(pipeline_run, tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_interrupted_run_reruns_to_identical_results(pipeline_run, tmp_path, sig):
     reference = _result_files(pipeline_run)
     assert len(reference) > 30
-    # Kill the whole run (Snakemake and its jobs) at a random point, as a user's kill would.
+    # Kill the whole run (Snakemake and its jobs) at a random point: as `kill` does
+    # (SIGTERM, Snakemake stops its jobs and cleans up), and as a lost machine does (SIGKILL).
     delay = random.Random(int(time.time())).uniform(8.0, 30.0)
     proc = snakemake(tmp_path, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(delay)
     if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGTERM)
+        os.killpg(proc.pid, sig)
     proc.wait(timeout=120)
+    rerun_args = []
+    if sig == signal.SIGKILL:
+        # A hard kill leaves Snakemake's lock and its record of the jobs it was running:
+        # the documented recovery is --unlock, then a run that redoes those jobs.
+        assert snakemake(tmp_path, "--unlock").returncode == 0
+        rerun_args = ["--rerun-incomplete"]
     # No rule may leave a half-written output behind for a later rule to trust: every
     # result file that exists now is either complete (identical to the reference) or
-    # will be redone by the rerun (Snakemake's incomplete-job tracking).
-    rerun = snakemake(tmp_path)
+    # redone by the rerun (Snakemake's incomplete-job tracking).
+    rerun = snakemake(tmp_path, *rerun_args)
     assert rerun.returncode == 0, f"rerun after a kill at {delay:.1f} s failed:\n{rerun.stderr[-3000:]}"
     again = _result_files(tmp_path)
     assert sorted(again) == sorted(reference)

@@ -39,6 +39,17 @@ def _model_differences(results: Path) -> list[dict]:
     return out
 
 
+def _change(derived: str, printed: str) -> str:
+    """How much a number claim's value moves from the printed to the derived model."""
+    try:
+        a, b = float(derived), float(printed)
+    except ValueError:
+        return ""
+    if b == 0:
+        return f"{a - b:+.3g}"
+    return f"{a - b:+.3g} ({(a - b) / abs(b):+.1%})"
+
+
 def _consequences(claims: Sequence[Mapping[str, str]], scenarios: Sequence[str]) -> dict:
     """Claims whose verdict or value differs between the variants, per scenario."""
     by_key = {(r["scenario"], r["claim"], r["variant"]): r for r in claims}
@@ -54,6 +65,7 @@ def _consequences(claims: Sequence[Mapping[str, str]], scenarios: Sequence[str])
                      "derived only" if d["verdict"] == "reproduced" and p["verdict"] != "reproduced" else
                      "both" if d["verdict"] == "reproduced" else "neither")
             rows.append({"claim": cid, "quantity": p["quantity"], "stage": p["stage"], "paper": p["paper_value"],
+                         "change": _change(d["computed_value"], p["computed_value"]),
                          "derived": d["computed_value"], "derived_verdict": d["verdict"],
                          "printed": p["computed_value"], "printed_verdict": p["verdict"],
                          "holds": holds, "fitted": p["fitted"] == "true" or d["fitted"] == "true"})
