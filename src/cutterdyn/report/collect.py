@@ -17,6 +17,7 @@ import sympy as sp
 from ..claims import VERDICTS
 from ..config import run_calibrations
 from ..io import read_csv
+from ..temperature import OPERATING_RANGE
 from .equations import render_equation
 from .erratum import collect_erratum
 from .files import figure
@@ -204,7 +205,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "models": {f"{v}_{s}": _model_equations(results / "derivation" / f"model_{v}_{s}.json")
                    for v in ("derived", "printed") for s in ("original", "controlled")},
         "stability": _stability(results, focus, variants),
-        "temperature": {"law": dict(config["temperature"]),
+        "temperature": {"law": dict(config["temperature"]), "operating_range": OPERATING_RANGE,
                         "rows": {s: read_csv(results / "stability" / s / "critical_temperatures.csv")
                                  for s in scenarios}},
         "nonlinear": _nonlinear(results, focus, variants),
