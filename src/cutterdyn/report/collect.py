@@ -7,18 +7,15 @@ in the summary and in the verdict matrix.
 
 from __future__ import annotations
 
-import json
 from collections import Counter, defaultdict
 from pathlib import Path
-from typing import Any, Mapping, Sequence
-
-import sympy as sp
+from typing import Mapping, Sequence
 
 from ..claims import VERDICTS
 from ..config import run_calibrations
-from ..io import read_csv
+from ..io import read_csv, read_json
 from ..temperature import OPERATING_RANGE
-from .equations import render_equation
+from .equations import render_equation, state_equation
 from .erratum import collect_erratum
 from .files import figure
 from .findings import summarize_findings
@@ -38,10 +35,6 @@ PAPER_SECTIONS = {
 }
 
 
-def _read_json(path: Path) -> Any:
-    return json.loads(path.read_text())
-
-
 def _equation_rows(items: Sequence[Mapping[str, str]]) -> list[dict]:
     return [{"key": it["key"], "title": it.get("title", it["key"]), "latex": it["latex"],
              "svg": render_equation(it["latex"])} for it in items]
@@ -49,12 +42,11 @@ def _equation_rows(items: Sequence[Mapping[str, str]]) -> list[dict]:
 
 def _model_equations(path: Path) -> list[dict]:
     """The state equations of a stored model, rendered (d state/dt = rhs)."""
-    m = _read_json(path)
+    m = read_json(path)
     out = []
     for name, rhs_latex in zip(m["states"], m["latex"]):
-        lhs = r"\dot{%s}" % sp.latex(sp.Symbol(name))
-        out.append({"key": name, "title": name, "latex": f"{lhs} = {rhs_latex}",
-                    "svg": render_equation(f"{lhs} = {rhs_latex}")})
+        latex = state_equation(name, rhs_latex)
+        out.append({"key": name, "title": name, "latex": latex, "svg": render_equation(latex)})
     return out
 
 
@@ -87,7 +79,7 @@ def _claims_section(claims: list[dict], scenarios: Sequence[str], variants: Sequ
 
 
 def _parameters(results: Path, scenarios: Sequence[str]) -> dict:
-    per = {s: _read_json(results / "stability" / s / "parameters.json") for s in scenarios}
+    per = {s: read_json(results / "stability" / s / "parameters.json") for s in scenarios}
     names = sorted({n for p in per.values() for n in p["parameters"]})
     rows = [{"name": n, "cells": {s: {"value": per[s]["parameters"].get(n),
                                       "origin": per[s]["provenance"].get(n, {}).get("origin", ""),
@@ -105,7 +97,7 @@ def _calibrations(results: Path, calibrations: Mapping[str, Mapping]) -> list[di
     out = []
     for name, spec in calibrations.items():
         for variant in FIT_VARIANTS:
-            fit = _read_json(results / "calibration" / name / variant / "fit.json")
+            fit = read_json(results / "calibration" / name / variant / "fit.json")
             out.append({"name": name, "variant": variant, "title": spec.get("title", name), "fit": fit,
                         "primary": variant == spec["variant"], "summary": comparison[(name, variant)]})
     return out
@@ -115,17 +107,17 @@ def _stability(results: Path, focus: str, variants: Sequence[str]) -> dict:
     d = results / "stability" / focus
     return {
         "hopf": read_csv(d / "hopf_points.csv"),
-        "equilibria": _read_json(d / "equilibria.json"),
+        "equilibria": read_json(d / "equilibria.json"),
         "maps": {v: figure(d / f"stability_map_{v}.png", f"stability map, {v} model") for v in variants},
     }
 
 
 def _nonlinear(results: Path, focus: str, variants: Sequence[str]) -> dict:
     d = results / "nonlinear" / focus
-    steps = _read_json(d / "normal_form_steps.json")
+    steps = read_json(d / "normal_form_steps.json")
     return {
         "lyapunov": read_csv(d / "lyapunov.csv"),
-        "normal_form": _read_json(d / "normal_form.json"),
+        "normal_form": read_json(d / "normal_form.json"),
         "steps": {v: _equation_rows(steps.get(v, [])) for v in variants},
     }
 
@@ -143,7 +135,7 @@ def _simulations(results: Path, focus: str, variants: Sequence[str], cases: Mapp
     sweeps = {}
     for v in variants:
         p = results / "sweeps" / focus / f"chi_{v}.json"
-        sweeps[v] = {"data": _read_json(p), "figure": figure(p.with_suffix(".png"), f"chi sweep, {v} model")}
+        sweeps[v] = {"data": read_json(p), "figure": figure(p.with_suffix(".png"), f"chi sweep, {v} model")}
     return {"cases": rows, "sweeps": sweeps}
 
 
@@ -152,9 +144,9 @@ def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
     basins = {}
     for v in variants:
         p = results / "basins" / focus / f"basin_{v}.json"
-        basins[v] = {"data": _read_json(p), "figure": figure(p.with_suffix(".png"), f"basins, {v} model")}
+        basins[v] = {"data": read_json(p), "figure": figure(p.with_suffix(".png"), f"basins, {v} model")}
     return {
-        "folds": _read_json(d / "folds.json"),
+        "folds": read_json(d / "folds.json"),
         "diagrams": {v: figure(d / f"diagram_{v}.png", f"bifurcation diagram, {v} model") for v in variants},
         "basins": basins,
     }
@@ -163,7 +155,7 @@ def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
 def _derivation(results: Path) -> dict:
     d = results / "derivation"
     return {
-        "steps": _equation_rows(_read_json(d / "steps.json")),
+        "steps": _equation_rows(read_json(d / "steps.json")),
         "audit": read_csv(d / "audit.csv"),
     }
 

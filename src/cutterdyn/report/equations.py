@@ -10,11 +10,18 @@ from functools import lru_cache
 
 import ziamath
 
-__all__ = ["render_equation", "EquationError"]
+__all__ = ["render_equation", "state_equation", "EquationError"]
 
 # Plain SVG 1.1 paths (no <symbol>/<use>): many equations inline in one page must not
 # share glyph ids, and WeasyPrint renders plain paths most faithfully.
 ziamath.config.svg2 = False
+
+
+def state_equation(state: str, rhs_latex: str) -> str:
+    """LaTeX of a state equation, ``\\dot{x} = rhs``, with the state named as sympy prints it."""
+    import sympy as sp  # only for the state's LaTeX name
+
+    return r"\dot{%s} = %s" % (sp.latex(sp.Symbol(state)), rhs_latex)
 
 
 class EquationError(ValueError):

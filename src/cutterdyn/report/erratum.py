@@ -14,7 +14,7 @@ import sympy as sp
 
 from ..audit import compare_variants
 from ..model import load_model
-from .equations import render_equation
+from .equations import render_equation, state_equation
 from .files import figure
 
 __all__ = ["collect_erratum"]
@@ -28,11 +28,10 @@ def _model_differences(results: Path) -> list[dict]:
         d = load_model(results / "derivation" / f"model_derived_{system}.json")
         p = load_model(results / "derivation" / f"model_printed_{system}.json")
         for row in compare_variants(d, p):
-            lhs = r"\dot{%s}" % sp.latex(sp.Symbol(row["state"]))
             out.append({
                 "system": system, "equation": label, "state": row["state"],
-                "derived_svg": render_equation(f"{lhs} = {sp.latex(row['derived'])}"),
-                "printed_svg": render_equation(f"{lhs} = {sp.latex(row['printed'])}"),
+                "derived_svg": render_equation(state_equation(row["state"], sp.latex(row["derived"]))),
+                "printed_svg": render_equation(state_equation(row["state"], sp.latex(row["printed"]))),
                 "difference_svg": render_equation(sp.latex(row["difference"])),
                 "difference": str(row["difference"]),
             })
