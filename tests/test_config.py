@@ -40,6 +40,12 @@ BAD_CASES = {
     "range_reversed": (lambda c: c["stability"].__setitem__("R_range", [0.2, 0.1]), "stability.R_range",
                        "[0.2, 0.1]"),
     "inductance_order": (lambda c: _param(c, "H", 0.01), "scenarios.stated.parameters.H", "0.01"),
+    "negative_reference_resistance": (lambda c: c["temperature"].__setitem__("R_ref", -0.05),
+                                      "temperature.R_ref", "-0.05"),
+    "temperature_below_absolute_zero": (lambda c: c["temperature"].__setitem__("T_ref", -300),
+                                        "temperature.T_ref", "-300"),
+    "missing_reference_resistance": (lambda c: c["temperature"].pop("R_ref"), "temperature.R_ref", "missing"),
+    "unknown_simulation_step": (lambda c: c["simulation"].__setitem__("h", 0), "simulation.h", "0"),
 }
 
 
@@ -155,6 +161,10 @@ CAL_CASES = {
                 "calibrations.eig_mechanical.held_out = ['eig_Kc1.5_re12']: a claim cannot be both"),
     "name_clash": (lambda c: c["scenarios"].__setitem__("eig_mechanical", {"base": "stated"}),
                    "calibrations.eig_mechanical: a scenario has the same name"),
+    "unknown_run_calibration": (lambda c: c["run"].__setitem__("calibrations", ["eig_T53"]),
+                                "run.calibrations[0] = 'eig_T53': unknown calibration"),
+    "run_scenario_not_fitted": (lambda c: c["run"].__setitem__("calibrations", ["eig_mechanical"]),
+                                "run.calibrations = ['eig_mechanical']: must list 'eig_T35'"),
 }
 
 
