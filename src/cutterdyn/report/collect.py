@@ -112,6 +112,19 @@ def _stability(results: Path, focus: str, variants: Sequence[str]) -> dict:
     }
 
 
+def _max_re_ranges(results: Path, scenarios: Sequence[str], variants: Sequence[str]) -> dict:
+    """Per scenario and variant, the range of the largest real part of the eigenvalues over the
+    Hurwitz scan (every system and Kc): below zero throughout means stable throughout."""
+    out = {}
+    for s in scenarios:
+        rows = read_csv(results / "stability" / s / "hurwitz_scan.csv")
+        out[s] = {}
+        for v in variants:
+            vals = [float(r["max_re"]) for r in rows if r["variant"] == v]
+            out[s][v] = (min(vals), max(vals)) if vals else None
+    return out
+
+
 def _nonlinear(results: Path, focus: str, variants: Sequence[str]) -> dict:
     d = results / "nonlinear" / focus
     steps = read_json(d / "normal_form_steps.json")
@@ -197,6 +210,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "models": {f"{v}_{s}": _model_equations(results / "derivation" / f"model_{v}_{s}.json")
                    for v in ("derived", "printed") for s in ("original", "controlled")},
         "stability": _stability(results, focus, variants),
+        "max_re": _max_re_ranges(results, scenarios, variants),
         "temperature": {"law": dict(config["temperature"]), "operating_range": OPERATING_RANGE,
                         "rows": {s: read_csv(results / "stability" / s / "critical_temperatures.csv")
                                  for s in scenarios}},

@@ -121,6 +121,21 @@ def _erratum_findings(data: Mapping) -> list[str]:
         out.append("The derived and printed models differ only in " + ", ".join(
             f"the {s} equation of {eq}" for eq, s in rows) + "; every difference in results between the "
             "variants follows from that.")
+    for v in data["variants"]:
+        quiet = [sc for sc, rows in data["temperature"]["rows"].items() if not any(r["variant"] == v for r in rows)]
+        if quiet:
+            stable = [sc for sc in quiet if data["max_re"][sc][v] and data["max_re"][sc][v][1] < 0]
+            unstable = [sc for sc in quiet if data["max_re"][sc][v] and data["max_re"][sc][v][0] > 0]
+            text = (f"{v.capitalize()} model: no crossing of the imaginary axis in the searched range of R in "
+                    f"scenario(s) {', '.join(quiet)}, for the original system or at any configured Kc")
+            if stable:
+                worst = max(data["max_re"][sc][v][1] for sc in stable)
+                text += (f"; in {', '.join(stable)} the equilibrium is stable throughout (largest real part "
+                         f"of an eigenvalue at most {format_number(worst, 3)} 1/s), so there is no Hopf "
+                         f"bifurcation for the controller to shift")
+            if unstable:
+                text += f"; in {', '.join(unstable)} it is unstable throughout"
+            out.append(text + ".")
     for c in e["consequences"]["scenarios"]:
         if c["printed_only"]:
             out.append(f"Scenario '{c['scenario']}': {_plural(len(c['printed_only']), 'claim')} hold only under the "
