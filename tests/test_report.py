@@ -123,3 +123,24 @@ def test_changing_a_caption_reruns_only_the_report(run_dir, tmp_path):
     assert run.returncode == 0, run.stderr[-3000:]
     html = (run_dir / "results" / "report" / "report.html").read_text()
     assert "A changed caption for Fig 3" in html
+
+
+def test_erratum_findings_say_stable_or_unstable_from_the_scan():
+    from cutterdyn.report.findings import _erratum_findings
+
+    data = {
+        "variants": ["derived", "printed"],
+        "erratum": {"differences": [{"equation": "(17)", "state": "omega1"}],
+                    "consequences": {"scenarios": [{"scenario": "a", "printed_only": ["R0"], "derived_only": []}]},
+                    "reachability": []},
+        "temperature": {"rows": {"a": [{"variant": "printed"}], "b": []}},
+        "max_re": {"a": {"derived": (-2.0, -0.5), "printed": (-1.0, 1.0)},
+                   "b": {"derived": (-2.0, -0.1), "printed": (0.2, 3.0)}},
+    }
+    text = " ".join(_erratum_findings(data))
+    assert "differ only in the omega1 equation of (17)" in text
+    assert "Derived model: no crossing" in text and "in a, b the equilibrium is stable throughout" in text
+    assert "at most -0.1 1/s" in text
+    assert "Printed model: no crossing of the imaginary axis in the searched range of R in scenario(s) b" in text
+    assert "in b it is unstable throughout" in text
+    assert "1 claim hold only under the paper's printed model" in text
