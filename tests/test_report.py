@@ -143,4 +143,4 @@ def test_erratum_findings_say_stable_or_unstable_from_the_scan():
     assert "at most -0.1 1/s" in text
     assert "Printed model: no crossing of the imaginary axis in the searched range of R in scenario(s) b" in text
     assert "in b it is unstable throughout" in text
-    assert "1 claim hold only under the paper's printed model" in text
+    assert "1 claim holds only under the paper's printed model" in text

@@ -138,7 +138,9 @@ def _erratum_findings(data: Mapping) -> list[str]:
             out.append(text + ".")
     for c in e["consequences"]["scenarios"]:
         if c["printed_only"]:
-            out.append(f"Scenario '{c['scenario']}': {_plural(len(c['printed_only']), 'claim')} hold only under the "
+            n = len(c["printed_only"])
+            verb = "holds" if n == 1 else "hold"
+            out.append(f"Scenario '{c['scenario']}': {_plural(n, 'claim')} {verb} only under the "
                        f"paper's printed model, not under the derived one: " + ", ".join(c["printed_only"]) + ".")
     for r in e["reachability"]:
         kind = ", restricted to admissible values," if r["admissible_only"] else ""
