@@ -9,12 +9,13 @@ Prints the wall time of both, and each job's time from Snakemake's benchmark fil
 from __future__ import annotations
 
 import argparse
-import csv
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from cutterdyn.report.provenance import rule_durations
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -36,11 +37,8 @@ def main() -> None:
     extra = ["--configfile", args.configfile] if args.configfile else []
     full = run(workdir, args.cores, extra)
     noop = run(workdir, args.cores, extra)
-    rows = []
-    for p in sorted((workdir / "results" / "benchmarks").rglob("*.tsv")):
-        with open(p, newline="") as fh:
-            last = list(csv.DictReader(fh, delimiter="\t"))[-1]
-        rows.append((p.relative_to(workdir / "results" / "benchmarks").with_suffix("").as_posix(), float(last["s"])))
+    root = workdir / "results" / "benchmarks"
+    rows = [(r["job"], float(r["seconds"])) for r in rule_durations(root.rglob("*.tsv"), root)]
     print(f"workdir: {workdir}")
     print(f"full pipeline, {args.cores} cores, from empty: {full:.1f} s")
     print(f"no-change rerun: {noop:.1f} s")

@@ -6,9 +6,9 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from .batch import compile_rhs, integrate_trajectory, stable_step
+from .batch import integrate_trajectory, stable_step
 from .claims import Claim
-from .linear import LinearModel, nearest_equilibrium, parameter_vector
+from .linear import nearest_equilibrium, parameter_vector
 from .model import StateModel
 from .simulation import Case, Outcome, SimulationSettings, Trajectory, classify, envelope_rate
 
@@ -39,14 +39,7 @@ class CaseRunner:
         self.params = dict(params)
         self.cases = dict(cases)
         self.settings = settings
-        self._lms: dict = {}
-        self._compiled: dict = {}
         self._runs: dict = {}
-
-    def _lm(self, key) -> LinearModel:
-        if key not in self._lms:
-            self._lms[key] = LinearModel(self.models[key])
-        return self._lms[key]
 
     def vector(self, case: Case) -> np.ndarray:
         over = {"R": case.R}
@@ -56,7 +49,7 @@ class CaseRunner:
 
     def equilibrium(self, variant: str, case: Case) -> np.ndarray:
         """The equilibrium the case's deviations are taken from (the one nearest the origin)."""
-        x = nearest_equilibrium(self._lm((variant, case.system)), self.vector(case))
+        x = nearest_equilibrium(self.models[(variant, case.system)].linear, self.vector(case))
         if x is None:
             raise ValueError(f"case {case.name}: no equilibrium")
         return x
@@ -66,12 +59,10 @@ class CaseRunner:
         key = (variant, name, scale)
         if key not in self._runs:
             case = self.cases[name]
-            key_m = (variant, case.system)
-            if key_m not in self._compiled:
-                self._compiled[key_m] = compile_rhs(self.models[key_m])
+            model = self.models[(variant, case.system)]
             p, x_eq = self.vector(case), self.equilibrium(variant, case)
-            h = stable_step(self._lm(key_m).jacobian(x_eq, p), self.settings.h)
-            traj = integrate_trajectory(self._compiled[key_m], x_eq + np.array(case.x0) * scale, p, x_eq,
+            h = stable_step(model.linear.jacobian(x_eq, p), self.settings.h)
+            traj = integrate_trajectory(model.compiled, x_eq + np.array(case.x0) * scale, p, x_eq,
                                         case.t_end, h, self.settings.bound, self.settings.n_out)
             self._runs[key] = (traj, classify(traj, self.models[(variant, case.system)].state_names, self.settings))
         return self._runs[key]

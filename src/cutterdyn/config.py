@@ -32,6 +32,7 @@ __all__ = [
     "scenario_spec",
     "apply_fit",
     "run_calibrations",
+    "claims_scenario",
 ]
 
 SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "config.schema.yaml"))
@@ -336,6 +337,11 @@ def scenario_spec(config: Mapping, name: str) -> dict:
     sc = resolve_scenario(config, name)
     return {"name": name, "title": sc.title, "parameters": sc.parameters, "provenance": sc.provenance,
             "calibration": None}
+
+
+def claims_scenario(config: Mapping) -> str:
+    """The scenario of the report's detailed sections: ``run.claims_scenario``, by default the first run."""
+    return config["run"].get("claims_scenario", config["run"]["scenarios"][0])
 
 
 def run_calibrations(config: Mapping) -> list[str]:

@@ -23,7 +23,6 @@ from typing import Callable
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .batch import compile_variational
 from .linear import LinearModel
 from .symbols import PARAMETER_NAMES
 
@@ -93,7 +92,7 @@ class ShootingProblem:
     def from_linear_model(cls, lm: LinearModel, p: np.ndarray, **kw) -> "ShootingProblem":
         """The shooting problem of a model, with its variational equations compiled."""
         return cls(lm.rhs, lm.jacobian, lambda x, q: np.asarray(lm._fR(x, q), dtype=float), p,
-                   variational=compile_variational(lm.model), **kw)
+                   variational=lm.model.variational, **kw)
 
     def _p(self, R: float) -> np.ndarray:
         q = self.p.copy()

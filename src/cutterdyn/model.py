@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Callable
 
@@ -81,6 +82,36 @@ class StateModel:
     def with_charpoly(self) -> "StateModel":
         """A copy carrying its characteristic coefficients."""
         return replace(self, charpoly=self.characteristic_coefficients())
+
+    # Numeric forms of the model, each built once per model object, whoever asks first.
+    # (cached_property writes the instance __dict__ directly, so it works on a frozen dataclass.)
+    @cached_property
+    def linear(self):
+        """The model's :class:`cutterdyn.linear.LinearModel` (lambdified f, J, derivatives)."""
+        from .linear import LinearModel
+
+        return LinearModel(self)
+
+    @cached_property
+    def forms(self):
+        """The model's :class:`cutterdyn.lyapunov.MultilinearForms` (exact B and C)."""
+        from .lyapunov import MultilinearForms
+
+        return MultilinearForms(self)
+
+    @cached_property
+    def compiled(self):
+        """The model's numba-compiled right-hand side and kernels (:func:`cutterdyn.batch.compile_rhs`)."""
+        from .batch import compile_rhs
+
+        return compile_rhs(self)
+
+    @cached_property
+    def variational(self):
+        """The model's compiled variational equations (:func:`cutterdyn.batch.compile_variational`)."""
+        from .batch import compile_variational
+
+        return compile_variational(self)
 
     def lambdify(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
         """Return ``f(x, p)`` as a numpy function (p in PARAMETER_NAMES order)."""

@@ -10,8 +10,8 @@ import numpy as np
 import sympy as sp
 
 from .claims import Claim
-from .linear import LinearModel, nearest_equilibrium, parameter_vector
-from .lyapunov import MultilinearForms, criticality, hopf_coefficients, lyapunov_polynomial
+from .linear import nearest_equilibrium, parameter_vector
+from .lyapunov import criticality, hopf_coefficients, lyapunov_polynomial
 from .model import StateModel
 from .normal_form import NormalForm, derive_normal_form
 from .stability import boundary_row
@@ -78,19 +78,7 @@ class NonlinearAnalysis:
         self.params = dict(params)
         self.rows = [dict(r) for r in hopf_rows]
         self.settings = settings
-        self._lms: dict = {}
-        self._forms: dict = {}
         self._nf: dict = {}
-
-    def _lm(self, key) -> LinearModel:
-        if key not in self._lms:
-            self._lms[key] = LinearModel(self.models[key])
-        return self._lms[key]
-
-    def _mf(self, key) -> MultilinearForms:
-        if key not in self._forms:
-            self._forms[key] = MultilinearForms(self.models[key])
-        return self._forms[key]
 
     def _p(self, system: str, R: float, Kc: float, Kn: float) -> dict:
         p = dict(self.params, R=R)
@@ -99,7 +87,7 @@ class NonlinearAnalysis:
         return p
 
     def _equilibrium(self, key, p: dict) -> np.ndarray:
-        x = nearest_equilibrium(self._lm(key), parameter_vector(p))
+        x = nearest_equilibrium(self.models[key].linear, parameter_vector(p))
         if x is None:
             raise ValueError(f"no equilibrium at R = {p['R']:.6g}")
         return x
@@ -114,7 +102,7 @@ class NonlinearAnalysis:
         key = (variant, system)
         p = self._p(system, float(row["R0"]), float(row["Kc"]), Kn)
         x0 = self._equilibrium(key, p)
-        hc = hopf_coefficients(self._mf(key), x0, parameter_vector(p), float(row["omega0"]))
+        hc = hopf_coefficients(self.models[key].forms, x0, parameter_vector(p), float(row["omega0"]))
         out = {"variant": variant, "system": system, "Kc": float(row["Kc"]), "Kn": Kn if system == "controlled" else 0.0,
                "chi": self.params["chi"], "R0": float(row["R0"]), "omega0": hc.omega0, "l1": hc.l1,
                "psi": hc.psi, "criticality": criticality(hc.l1, abs(hc.c1)), "c1_re": hc.c1.real,
@@ -150,7 +138,7 @@ class NonlinearAnalysis:
                 key = (variant, "controlled")
                 p = self._p("controlled", float(row["R0"]), Kc, 0.0)
                 x0 = self._equilibrium(key, p)
-                dA = self._lm(key).jacobian_derivative(x0, parameter_vector(p))
+                dA = self.models[key].linear.jacobian_derivative(x0, parameter_vector(p))
                 self._nf[k] = (derive_normal_form(self.models[key], x0, p, dA, float(row["omega0"])), row)
         return self._nf[k]
 

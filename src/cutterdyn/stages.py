@@ -15,7 +15,7 @@ import numpy as np
 from .calibration import CalibrationSpec, calibrate, default_analysis_factory
 from .claims import load_claims, write_claim_values
 from .io import write_csv, write_json
-from .linear import EquilibriumError, LinearModel, nearest_equilibrium, scan_R
+from .linear import EquilibriumError, LinearModel, nearest_equilibrium, parameter_vector, scan_R
 from .model import StateModel
 from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
@@ -25,7 +25,7 @@ __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonl
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
-    return {k: LinearModel(m) for k, m in models.items()}
+    return {k: m.linear for k, m in models.items()}
 
 
 def _scan_rows(sa: StabilityAnalysis, variants: Sequence[str], Kc_values: Sequence[float], n: int) -> list[dict]:
@@ -258,14 +258,13 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
     import numpy as np
 
     from .continuation import BRANCH_COLUMNS, branch_from_hopf
-    from .lyapunov import MultilinearForms
     from .plotting import plot_bifurcation_diagram
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     max_steps = int(continuation.get("max_steps", 60))
     amp_max = float(continuation.get("amplitude_max", 100.0))
-    lms, forms, info, diagrams = {}, {}, {}, {v: [] for v in variants}
+    info, diagrams = {}, {v: [] for v in variants}
     for spec in continuation.get("branches", []):
         system = spec["system"]
         Kc, Kn = (float(spec.get("Kc", 0.0)), float(spec.get("Kn", 0.0))) if system == "controlled" else (0.0, 0.0)
@@ -277,19 +276,15 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             if hop is None:
                 info[label] = {"note": "no boundary Hopf point: no branch"}
                 continue
-            if key not in lms:
-                lms[key], forms[key] = LinearModel(models[key]), MultilinearForms(models[key])
             p = dict(params, R=float(hop["R0"]))
             if system == "controlled":
                 p.update(Kc=Kc, Kn=Kn)
-            from .linear import parameter_vector
-
             pv = parameter_vector(p)
-            x_eq = nearest_equilibrium(lms[key], pv)
+            x_eq = nearest_equilibrium(models[key].linear, pv)
             if x_eq is None:
                 info[label] = {"note": f"no equilibrium at the Hopf point R0 = {float(hop['R0']):.6g}"}
                 continue
-            branch, seed = branch_from_hopf(lms[key], forms[key], pv, float(hop["R0"]), float(hop["omega0"]), x_eq,
+            branch, seed = branch_from_hopf(models[key].linear, models[key].forms, pv, float(hop["R0"]), float(hop["omega0"]), x_eq,
                                             R_range=R_range, max_steps=max_steps, amplitude_max=amp_max)
             iw = models[key].state_names.index("omega1")
             for k, pt in enumerate(branch.points):
@@ -368,9 +363,8 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     """
     import numpy as np
 
-    from .batch import compile_rhs, integrate_batch
+    from .batch import integrate_batch
     from .continuation import OrbitPoint, ShootingProblem, orbit_at
-    from .linear import parameter_vector
     from .plotting import plot_basins
     from .simulation import Case, SimulationSettings, classify_statistics
 
@@ -381,7 +375,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     case = Case.from_config(name, cfg_case, m.rhs.shape[0], float(simulation.get("t_end", 200.0)))
     over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
     p = parameter_vector(params, **over)
-    lm = LinearModel(m)
+    lm = m.linear
     x_eq = nearest_equilibrium(lm, p)
     if x_eq is None:
         raise ValueError(f"basins: no equilibrium for case {name}")
@@ -400,7 +394,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     N = X0.shape[0]
     iw = m.state_names.index("omega1")
     print(f"basins {variant}: integrating {N} initial conditions over {case.t_end:g} s", file=sys.stderr, flush=True)
-    st = integrate_batch(compile_rhs(m), X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
+    st = integrate_batch(m.compiled, X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
                          float(basins.get("h", 0.002)), settings.bound, settings.window, iw)
     outcomes = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
                                     st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, settings)[0]

@@ -1,7 +1,7 @@
 rule calibrate:
     """Fit a calibration's free parameters to its target claims."""
     input:
-        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        models=MODEL_FILES,
         code=package_sources(
             "calibration.py", "linear.py", "stability.py", "stages.py", "io.py", "claims.py",
             "data/claims.yaml", "model.py"

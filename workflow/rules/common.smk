@@ -3,7 +3,8 @@
 import sys
 from pathlib import Path
 
-from cutterdyn.config import ConfigError, run_calibrations, scenario_spec, validate_config
+from cutterdyn.config import ConfigError, claims_scenario, run_calibrations, scenario_spec, validate_config
+from cutterdyn.model import SYSTEMS, VARIANTS as MODEL_VARIANTS
 from cutterdyn.sources import module_sources
 
 try:
@@ -14,14 +15,15 @@ except ConfigError as _err:
 
 VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
-SYSTEMS = ["original", "controlled"]
 CALIBRATIONS = CONFIG.get("calibrations", {})
 # Calibrations fitted and compared, each under both model variants; a calibration's
 # scenario takes the fit under its configured variant.
 RUN_CALIBRATIONS = run_calibrations(CONFIG)
-FIT_VARIANTS = ["derived", "printed"]
+FIT_VARIANTS = list(MODEL_VARIANTS)
 FIT_PATTERN = "results/calibration/{calibration}/{variant}/fit.json"
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
+# Every stage reads the models of both variants (the derivation writes them all).
+MODEL_FILES = expand(MODEL_PATTERN, variant=MODEL_VARIANTS, system=SYSTEMS)
 # Every stage that judges claims writes one of these per scenario.
 CASES = list(CONFIG.get("simulation", {}).get("cases", {}))
 # The simulation settings the computing rules see: the figure captions are left out, as
@@ -47,7 +49,7 @@ STAGE_CLAIM_VALUES = [
 wildcard_constraints:
     scenario="|".join(SCENARIOS),
     calibration="|".join(CALIBRATIONS) or "no-calibration",
-    variant="derived|printed",
+    variant="|".join(MODEL_VARIANTS),
 
 
 def scenario_fit(wildcards):
@@ -92,7 +94,7 @@ def report_inputs(wildcards):
     """Every result the report reads: all scenarios' claims, parameters, stability and
     continuation (the erratum shows each), the focus scenario's other stage outputs, every
     fit, and the benchmark of each job for the provenance section."""
-    focus = CONFIG["run"].get("claims_scenario", SCENARIOS[0])
+    focus = claims_scenario(CONFIG)
     return {
         "claims": "results/claims.csv",
         "derivation": rules.derive.output,

@@ -1,7 +1,7 @@
 rule continuation:
     """Branches of limit cycles continued in R from the Hopf points, and bifurcation diagrams."""
     input:
-        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        models=MODEL_FILES,
         hopf="results/stability/{scenario}/hopf_points.csv",
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",

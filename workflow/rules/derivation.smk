@@ -8,7 +8,7 @@ rule derive:
         steps="results/derivation/steps.json",
         tex="results/derivation/derivation.tex",
         audit="results/derivation/audit.csv",
-        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        models=MODEL_FILES,
     params:
         model_pattern=lambda wildcards: MODEL_PATTERN,
     log:

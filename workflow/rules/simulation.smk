@@ -1,7 +1,7 @@
 rule simulate:
     """Every figure case under every variant: trajectories, figures, classified outcomes."""
     input:
-        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        models=MODEL_FILES,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
         code=package_sources(

@@ -1,7 +1,7 @@
 rule stability:
     """Equilibria, crossings, Hopf points, transversality and the stability map."""
     input:
-        models=expand(MODEL_PATTERN, variant=["derived", "printed"], system=SYSTEMS),
+        models=MODEL_FILES,
         fit=scenario_fit,
         code=package_sources(
             "linear.py", "stability.py", "stages.py", "plotting.py", "io.py", "claims.py",

@@ -12,8 +12,9 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from ..claims import VERDICTS
-from ..config import run_calibrations
+from ..config import claims_scenario, run_calibrations
 from ..io import read_csv, read_json
+from ..model import VARIANTS
 from ..temperature import OPERATING_RANGE
 from .equations import render_equation, state_equation
 from .erratum import collect_erratum
@@ -23,7 +24,6 @@ from .findings import summarize_findings
 __all__ = ["collect_report", "STAGE_SECTIONS", "PAPER_SECTIONS"]
 
 # The report section that computes each stage's claims (anchors in the template).
-FIT_VARIANTS = ("derived", "printed")
 STAGE_SECTIONS = {
     "derivation": "derivation", "stability": "stability", "nonlinear": "nonlinear",
     "simulation": "simulations", "continuation": "continuation",
@@ -96,7 +96,7 @@ def _calibrations(results: Path, calibrations: Mapping[str, Mapping]) -> list[di
                   for r in read_csv(results / "calibration" / "comparison.csv")}
     out = []
     for name, spec in calibrations.items():
-        for variant in FIT_VARIANTS:
+        for variant in VARIANTS:
             fit = read_json(results / "calibration" / name / variant / "fit.json")
             out.append({"name": name, "variant": variant, "title": spec.get("title", name), "fit": fit,
                         "primary": variant == spec["variant"], "summary": comparison[(name, variant)]})
@@ -193,7 +193,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
     results = Path(results)
     run = config["run"]
     scenarios, variants = list(run["scenarios"]), list(run["variants"])
-    focus = run.get("claims_scenario", scenarios[0])
+    focus = claims_scenario(config)
     claims = read_csv(results / "claims.csv")
     calibrations = config.get("calibrations", {})
     data = {

@@ -20,7 +20,11 @@ _VERDICT_MARK = {"reproduced": "✓", "not_reproduced": "✗", "not_checkable": 
 def _verdict(v: str) -> Markup:
     # Colour for the eye, a mark and words for black-and-white print.
     label = v.replace("_", " ")
-    return Markup('<span class="verdict v-{0}">{1} {2}</span>').format(v, _VERDICT_MARK.get(v, "·"), label)
+    return Markup('<span class="verdict v-{0}">{1} {2}</span>').format(v, _verdict_mark(v), label)
+
+
+def _verdict_mark(v: str) -> str:
+    return _VERDICT_MARK.get(v, "·")
 
 
 def _environment(template_dir: str | Path) -> jinja2.Environment:
@@ -34,6 +38,7 @@ def _environment(template_dir: str | Path) -> jinja2.Environment:
     )
     env.filters["num"] = format_number
     env.filters["verdict"] = _verdict
+    env.filters["verdict_mark"] = _verdict_mark
     # Equation SVGs are produced by ziamath from our own LaTeX (the LaTeX itself is
     # escaped inside <title>), so they are trusted markup.
     env.filters["svg"] = Markup
