@@ -156,9 +156,10 @@ simulation:
     fig12: {figure: 12, system: controlled, R: 0.05, Kc: 1.5, Kn: 10.0, x0: 0.1,
             caption: "R = 0.05 ohm, Kc = 1.5, Kn = 10, initial value [0.1 0.1 0.1 0.1]: smaller stable limit cycle"}
 
-# Branches of periodic orbits continued in R from the boundary Hopf point of each.
+# The whole picture in R for each system and gains: every equilibrium branch, and the
+# cycle branch from every Hopf point on them (cross-checked by AUTO-07p when installed).
 continuation:
-  max_steps: 60
+  max_steps: 400         # a safety limit: a branch that reaches it is reported incomplete
   amplitude_max: 2000.0   # largest state amplitude (I_q, in A) at which a branch stops
   branches:
     - {system: original}

@@ -23,13 +23,14 @@ import numpy as np
 import sympy as sp
 
 from .io import write_text
-from .model import StateModel
+from .model import StateModel, per_model
 from .symbols import param
 from .simulation import Trajectory
 
 _KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
+_SHOOTING = (resources.files("cutterdyn") / "_shooting_template.py").read_text()
 
-__all__ = ["compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
+__all__ = ["compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
 
 
 def _cache_dir() -> Path:
@@ -62,7 +63,9 @@ def compile_variational(model: StateModel) -> Callable:
 
     Returns ``variational(y, p, out)`` with ``y = [x, Phi (n x n, row-major), s]``:
     ``out = [f, J Phi, J s + df/dR]``, the monodromy and the sensitivity to R. One
-    compiled call replaces three lambdified ones and the matrix algebra in Python.
+    compiled call replaces three lambdified ones and the matrix algebra in Python. Its
+    ``.shoot`` is the compiled Dormand–Prince integrator of ``_shooting_template.py``
+    over those equations.
     """
     n = len(model.states)
     J = model.jacobian()
@@ -88,8 +91,12 @@ def compile_variational(model: StateModel) -> Callable:
               f"            for k in range({n}):",
               f"                a += J[i, k] * y[{n} + k * {n} + j]",
               f"            out[{n} + i * {n} + j] = a"]
-    text = "\n".join(lines) + "\n"
-    return _load_cached_module(text).variational
+    src = "\n".join(lines) + "\n"
+    text = _SHOOTING.replace("\n\n\n", "\n\n\n" + src + "\n\n", 1)
+    module = _load_cached_module(text)
+    fn = module.variational
+    fn.shoot = module.shoot
+    return fn
 
 
 def compile_rhs(model: StateModel) -> Callable:
@@ -115,6 +122,11 @@ def compile_rhs(model: StateModel) -> Callable:
     fn.integrate = module.integrate
     fn.trajectory = module.trajectory
     return fn
+
+
+#: Each model's compiled right-hand side and variational equations, built once per model object.
+compiled_rhs = per_model(compile_rhs)
+compiled_variational = per_model(compile_variational)
 
 
 class BatchStats:

@@ -6,9 +6,9 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from .batch import integrate_trajectory, stable_step
+from .batch import compiled_rhs, integrate_trajectory, stable_step
 from .claims import Claim
-from .linear import nearest_equilibrium, parameter_vector
+from .linear import linear_model, nearest_equilibrium, parameter_vector
 from .model import StateModel
 from .simulation import Case, Outcome, SimulationSettings, Trajectory, classify, envelope_rate
 
@@ -49,7 +49,7 @@ class CaseRunner:
 
     def equilibrium(self, variant: str, case: Case) -> np.ndarray:
         """The equilibrium the case's deviations are taken from (the one nearest the origin)."""
-        x = nearest_equilibrium(self.models[(variant, case.system)].linear, self.vector(case))
+        x = nearest_equilibrium(linear_model(self.models[(variant, case.system)]), self.vector(case))
         if x is None:
             raise ValueError(f"case {case.name}: no equilibrium")
         return x
@@ -61,8 +61,8 @@ class CaseRunner:
             case = self.cases[name]
             model = self.models[(variant, case.system)]
             p, x_eq = self.vector(case), self.equilibrium(variant, case)
-            h = stable_step(model.linear.jacobian(x_eq, p), self.settings.h)
-            traj = integrate_trajectory(model.compiled, x_eq + np.array(case.x0) * scale, p, x_eq,
+            h = stable_step(linear_model(model).jacobian(x_eq, p), self.settings.h)
+            traj = integrate_trajectory(compiled_rhs(model), x_eq + np.array(case.x0) * scale, p, x_eq,
                                         case.t_end, h, self.settings.bound, self.settings.n_out)
             self._runs[key] = (traj, classify(traj, self.models[(variant, case.system)].state_names, self.settings))
         return self._runs[key]

@@ -15,7 +15,7 @@ import scipy.linalg as sla
 import sympy as sp
 from scipy.optimize import brentq, root
 
-from .model import StateModel
+from .model import StateModel, per_model
 from .symbols import PARAMETER_NAMES, param
 
 __all__ = [
@@ -27,6 +27,7 @@ __all__ = [
     "find_equilibria",
     "find_crossings",
     "split_eigenvalues",
+    "linear_model",
 ]
 
 _R_INDEX = PARAMETER_NAMES.index("R")
@@ -200,6 +201,10 @@ class LinearModel:
         v, u = vr[:, k], vl[:, k]  # u^H J = λ u^H
         dJ = self.jacobian_derivative(x, p)
         return complex(u.conj() @ dJ @ v / (u.conj() @ v))
+
+
+#: The :class:`LinearModel` of a model, built once per model object.
+linear_model = per_model(LinearModel)
 
 
 def _with_R(p: np.ndarray, R: float) -> np.ndarray:

@@ -27,9 +27,9 @@ import numpy as np
 import scipy.linalg as sla
 import sympy as sp
 
-from .model import StateModel
+from .model import StateModel, per_model
 
-__all__ = ["MultilinearForms", "HopfCoefficients", "critical_vectors", "first_lyapunov", "paper_psi",
+__all__ = ["MultilinearForms", "multilinear_forms", "HopfCoefficients", "critical_vectors", "first_lyapunov", "paper_psi",
            "criticality"]
 
 
@@ -57,6 +57,10 @@ class MultilinearForms:
         """(A, H2, H3) as arrays at the point."""
         return (np.asarray(self._J(x, p), dtype=float), np.asarray(self._H2(x, p), dtype=float),
                 np.asarray(self._H3(x, p), dtype=float))
+
+
+#: The :class:`MultilinearForms` of a model, built once per model object.
+multilinear_forms = per_model(MultilinearForms)
 
 
 def _B(H2, a, b):

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field, replace
-from functools import cached_property
 from pathlib import Path
 from typing import Callable
 
@@ -27,6 +26,7 @@ __all__ = [
     "derived_state_rhs",
     "save_model",
     "load_model",
+    "per_model",
 ]
 
 VARIANTS: tuple[str, ...] = ("derived", "printed")
@@ -82,36 +82,6 @@ class StateModel:
     def with_charpoly(self) -> "StateModel":
         """A copy carrying its characteristic coefficients."""
         return replace(self, charpoly=self.characteristic_coefficients())
-
-    # Numeric forms of the model, each built once per model object, whoever asks first.
-    # (cached_property writes the instance __dict__ directly, so it works on a frozen dataclass.)
-    @cached_property
-    def linear(self):
-        """The model's :class:`cutterdyn.linear.LinearModel` (lambdified f, J, derivatives)."""
-        from .linear import LinearModel
-
-        return LinearModel(self)
-
-    @cached_property
-    def forms(self):
-        """The model's :class:`cutterdyn.lyapunov.MultilinearForms` (exact B and C)."""
-        from .lyapunov import MultilinearForms
-
-        return MultilinearForms(self)
-
-    @cached_property
-    def compiled(self):
-        """The model's numba-compiled right-hand side and kernels (:func:`cutterdyn.batch.compile_rhs`)."""
-        from .batch import compile_rhs
-
-        return compile_rhs(self)
-
-    @cached_property
-    def variational(self):
-        """The model's compiled variational equations (:func:`cutterdyn.batch.compile_variational`)."""
-        from .batch import compile_variational
-
-        return compile_variational(self)
 
     def lambdify(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
         """Return ``f(x, p)`` as a numpy function (p in PARAMETER_NAMES order)."""
@@ -198,3 +168,21 @@ def save_model(model: StateModel, path: str | Path) -> None:
 def load_model(path: str | Path) -> StateModel:
     """Read a model written by :func:`save_model`."""
     return StateModel.from_dict(json.loads(Path(path).read_text()))
+
+
+def per_model(factory: Callable[[StateModel], object]) -> Callable[[StateModel], object]:
+    """Memoize a numeric form of a model per model object (built once, whoever asks first).
+
+    The analysis modules build their numeric forms (lambdified Jacobians, compiled kernels)
+    with this, so the model holds only the equations and imports none of them.
+    """
+    cache: dict[int, tuple[StateModel, object]] = {}
+
+    def get(model: StateModel):
+        hit = cache.get(id(model))
+        if hit is None or hit[0] is not model:  # the model is kept, so its id is never reused
+            hit = cache[id(model)] = (model, factory(model))
+        return hit[1]
+
+    get.__doc__ = f"The memoized ``{getattr(factory, '__name__', 'form')}`` of a model."
+    return get

@@ -10,8 +10,8 @@ import numpy as np
 import sympy as sp
 
 from .claims import Claim
-from .linear import nearest_equilibrium, parameter_vector
-from .lyapunov import criticality, hopf_coefficients, lyapunov_polynomial
+from .linear import linear_model, nearest_equilibrium, parameter_vector
+from .lyapunov import criticality, hopf_coefficients, lyapunov_polynomial, multilinear_forms
 from .model import StateModel
 from .normal_form import NormalForm, derive_normal_form
 from .stability import boundary_row
@@ -87,7 +87,7 @@ class NonlinearAnalysis:
         return p
 
     def _equilibrium(self, key, p: dict) -> np.ndarray:
-        x = nearest_equilibrium(self.models[key].linear, parameter_vector(p))
+        x = nearest_equilibrium(linear_model(self.models[key]), parameter_vector(p))
         if x is None:
             raise ValueError(f"no equilibrium at R = {p['R']:.6g}")
         return x
@@ -102,7 +102,7 @@ class NonlinearAnalysis:
         key = (variant, system)
         p = self._p(system, float(row["R0"]), float(row["Kc"]), Kn)
         x0 = self._equilibrium(key, p)
-        hc = hopf_coefficients(self.models[key].forms, x0, parameter_vector(p), float(row["omega0"]))
+        hc = hopf_coefficients(multilinear_forms(self.models[key]), x0, parameter_vector(p), float(row["omega0"]))
         out = {"variant": variant, "system": system, "Kc": float(row["Kc"]), "Kn": Kn if system == "controlled" else 0.0,
                "chi": self.params["chi"], "R0": float(row["R0"]), "omega0": hc.omega0, "l1": hc.l1,
                "psi": hc.psi, "criticality": criticality(hc.l1, abs(hc.c1)), "c1_re": hc.c1.real,
@@ -138,7 +138,7 @@ class NonlinearAnalysis:
                 key = (variant, "controlled")
                 p = self._p("controlled", float(row["R0"]), Kc, 0.0)
                 x0 = self._equilibrium(key, p)
-                dA = self.models[key].linear.jacobian_derivative(x0, parameter_vector(p))
+                dA = linear_model(self.models[key]).jacobian_derivative(x0, parameter_vector(p))
                 self._nf[k] = (derive_normal_form(self.models[key], x0, p, dA, float(row["omega0"])), row)
         return self._nf[k]
 

@@ -17,10 +17,11 @@ __all__ = ["save_figure", "plot_stability_map"]
 plt.rcParams["svg.hashsalt"] = "cutterdyn"
 
 
-def save_figure(fig, paths: Sequence[str | Path]) -> None:
-    """Save a figure to each path (format from the suffix) without run-dependent metadata."""
+def save_figure(fig, paths: Sequence[str | Path], rect: tuple | None = None) -> None:
+    """Save a figure to each path (format from the suffix) without run-dependent metadata;
+    ``rect`` is the area the layout fills (room for a figure legend below it)."""
     # Laid out once here; bbox_inches="tight" would draw the figure again for every file.
-    fig.tight_layout()
+    fig.tight_layout(**({"rect": rect} if rect else {}))
     for p in paths:
         p = Path(p)
         meta = {"Date": None} if p.suffix == ".svg" else {"Software": None}
@@ -96,43 +97,64 @@ def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: 
 __all__.append("plot_case")
 
 
-def plot_bifurcation_diagram(branches: Sequence[dict], title: str, paths: Sequence[str | Path],
-                             normal_form: Sequence[tuple[str, np.ndarray, np.ndarray]] = (),
-                             simulated: Sequence[tuple[str, float, float]] = ()) -> None:
-    """Limit-cycle amplitude against R: stable branches solid, unstable dashed, with the
-    normal-form prediction and amplitudes from direct simulation overlaid.
+def plot_bifurcation_diagram(panels: Sequence[dict], title: str, paths: Sequence[str | Path]) -> None:
+    """The whole one-parameter picture, one panel per system and gains: amplitude of ω1
+    against R, equilibria at amplitude 0, cycles solid where stable and dashed where not,
+    special points marked and labelled. A panel (or a figure) with nothing to draw says so.
 
     Parameters
     ----------
-    branches : sequence of dict
-        ``{"label", "R", "amplitude", "stable", "folds"}``.
-    normal_form : sequence of (label, R, amplitude)
-    simulated : sequence of (label, R, amplitude)
+    panels : sequence of dict
+        ``{"label", "branches": [{"kind", "R", "amplitude", "stable"}], "special": [{"type", "R",
+        "amplitude"}], "normal_form": [(label, R, amplitude)], "simulated": [(label, R, amplitude)]}``.
     """
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for k, b in enumerate(branches):
-        c = colors[k % len(colors)]
-        R, A, st = np.asarray(b["R"]), np.asarray(b["amplitude"]), np.asarray(b["stable"], dtype=bool)
-        for mask, ls in ((st, "-"), (~st, "--")):
-            y = np.where(mask, A, np.nan)
-            ax.plot(R, y, ls, color=c, lw=1.4)
-        ax.plot([], [], "-", color=c, label=b["label"] + " (solid stable, dashed unstable)")
-        for i in b.get("folds", []):
-            ax.plot(R[i], A[i], "kv", ms=5)
-    for k, (label, R, A) in enumerate(normal_form):
-        ax.plot(R, A, ":", color="0.3", lw=1.0, label=label)
-    for label, R, A in simulated:
-        ax.plot(R, A, "k*", ms=8)
-        ax.annotate(label, (R, A), fontsize=7, xytext=(3, 3), textcoords="offset points")
-    if simulated:
-        ax.plot([], [], "k*", label="direct simulation")
-    ax.set_xlabel(r"stator resistance $R$ [$\Omega$]")
-    ax.set_ylabel(r"limit-cycle amplitude of $\omega_1$ [rad/s]")
-    ax.set_title(title, fontsize=9)
-    if ax.get_legend_handles_labels()[1]:
-        ax.legend(fontsize=7)
-    save_figure(fig, paths)
+    n = max(1, len(panels))
+    cols = 2 if n > 1 else 1
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(6.6, 2.9 * rows), squeeze=False)
+    for ax in axes.ravel()[n:]:
+        ax.axis("off")
+    if not panels:
+        ax = axes[0, 0]
+        ax.axis("off")
+        ax.text(0.5, 0.5, "nothing to draw: no Hopf point and no equilibrium branch", ha="center", va="center",
+                fontsize=9, transform=ax.transAxes)
+    marks = {"HB": ("s", "tab:red"), "LP": ("D", "tab:purple"), "BP": ("^", "tab:brown"), "LPC": ("v", "k"),
+             "PD": ("P", "tab:orange"), "NS": ("*", "tab:cyan"), "BPC": ("X", "tab:pink")}
+    for ax, panel in zip(axes.ravel(), panels):
+        drawn = False
+        for b in panel["branches"]:
+            R, A, st = np.asarray(b["R"]), np.asarray(b["amplitude"]), np.asarray(b["stable"], dtype=bool)
+            color = "tab:green" if b["kind"] == "equilibrium" else "tab:blue"
+            for mask, ls in ((st, "-"), (~st, "--")):
+                ax.plot(R, np.where(mask, A, np.nan), ls, color=color, lw=1.2)
+            drawn = drawn or R.size > 0
+        for sp in panel["special"]:
+            if sp["type"] in marks:
+                m, c = marks[sp["type"]]
+                ax.plot(sp["R"], sp["amplitude"], m, color=c, ms=5, mec="k", mew=0.4)
+                ax.annotate(sp["type"], (sp["R"], sp["amplitude"]), fontsize=7, xytext=(3, 3),
+                            textcoords="offset points")
+        for label, R, A in panel.get("normal_form", []):
+            ax.plot(R, A, ":", color="0.3", lw=1.0)
+        for label, R, A in panel.get("simulated", []):
+            ax.plot(R, A, "k*", ms=7)
+        if not drawn:
+            ax.text(0.5, 0.5, "no branch in the R range", ha="center", va="center", fontsize=8,
+                    transform=ax.transAxes)
+        ax.set_title(panel["label"], fontsize=8)
+        ax.set_xlabel(r"$R$ [$\Omega$]", fontsize=8)
+        ax.set_ylabel(r"amplitude of $\omega_1$ [rad/s]", fontsize=8)
+        ax.tick_params(labelsize=7)
+    handles = [plt.Line2D([], [], color="tab:green", ls="-", label="equilibrium, stable"),
+               plt.Line2D([], [], color="tab:green", ls="--", label="equilibrium, unstable"),
+               plt.Line2D([], [], color="tab:blue", ls="-", label="cycle, stable"),
+               plt.Line2D([], [], color="tab:blue", ls="--", label="cycle, unstable"),
+               plt.Line2D([], [], color="k", marker="*", ls="", label="direct simulation"),
+               plt.Line2D([], [], color="0.3", ls=":", label="normal form")]
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=7, frameon=False)
+    fig.suptitle(title, fontsize=9)
+    save_figure(fig, paths, rect=(0, 0.07, 1, 0.96))
 
 
 __all__.append("plot_bifurcation_diagram")

@@ -17,7 +17,7 @@ PACKAGE_DIR = Path(__file__).resolve().parent
 
 # Files a module reads at run time (not imports).
 PACKAGE_DATA = {
-    "batch.py": ["_kernel_template.py"],
+    "batch.py": ["_kernel_template.py", "_shooting_template.py"],
     "claims.py": ["data/claims.yaml", "schemas/claims.schema.yaml"],
     "config.py": ["schemas/config.schema.yaml"],
 }

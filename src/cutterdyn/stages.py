@@ -15,7 +15,8 @@ import numpy as np
 from .calibration import CalibrationSpec, calibrate, default_analysis_factory
 from .claims import load_claims, write_claim_values
 from .io import write_csv, write_json
-from .linear import EquilibriumError, LinearModel, nearest_equilibrium, parameter_vector, scan_R
+from .linear import EquilibriumError, LinearModel, linear_model, nearest_equilibrium, parameter_vector, scan_R
+from .lyapunov import multilinear_forms
 from .model import StateModel
 from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
@@ -25,7 +26,7 @@ __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonl
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
-    return {k: m.linear for k, m in models.items()}
+    return {k: linear_model(m) for k, m in models.items()}
 
 
 def _scan_rows(sa: StabilityAnalysis, variants: Sequence[str], Kc_values: Sequence[float], n: int) -> list[dict]:
@@ -247,82 +248,87 @@ def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mappin
 
 
 def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
-                     hopf_rows: Sequence[Mapping], variants: Sequence[str], continuation: Mapping,
-                     R_range: tuple[float, float], normal_forms: Mapping, simulations: Sequence[Mapping],
-                     out_dir: str | Path) -> None:
-    """Continue the cycles from every configured branch's boundary Hopf point.
+                     variants: Sequence[str], continuation: Mapping, R_range: tuple[float, float],
+                     normal_forms: Mapping, simulations: Sequence[Mapping], out_dir: str | Path,
+                     auto_runner=None) -> None:
+    """The whole one-parameter bifurcation picture for every configured system and gains.
 
-    Writes ``branch_Kc<Kc>_Kn<Kn>.csv`` (rows of every variant), ``folds.json`` and
-    ``diagram_<variant>.png/svg`` in ``out_dir``.
+    Writes, in ``out_dir``: ``branch_Kc<Kc>_Kn<Kn>.csv`` (every equilibrium and cycle
+    branch of every variant), ``special_points.csv``, ``folds.json`` (each cycle branch's
+    start, end and folds), ``crosscheck.csv`` (against AUTO-07p when ``auto_runner`` is
+    given and AUTO is installed; ``not_run`` rows otherwise) and ``diagram_<variant>.png/svg``.
     """
     import numpy as np
 
-    from .continuation import BRANCH_COLUMNS, branch_from_hopf
+    from .bifurcation import BRANCH_COLUMNS, SPECIAL_POINT_COLUMNS, CycleSettings, bifurcation_picture
+    from .bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
     from .plotting import plot_bifurcation_diagram
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    max_steps = int(continuation.get("max_steps", 60))
-    amp_max = float(continuation.get("amplitude_max", 100.0))
-    info, diagrams = {}, {v: [] for v in variants}
+    settings = CycleSettings.from_config(continuation)
+    info, panels, special_rows, check_rows = {}, {v: [] for v in variants}, [], []
     for spec in continuation.get("branches", []):
         system = spec["system"]
         Kc, Kn = (float(spec.get("Kc", 0.0)), float(spec.get("Kn", 0.0))) if system == "controlled" else (0.0, 0.0)
         rows = []
         for v in variants:
-            key = (v, system)
+            m = models[(v, system)]
+            context = {"variant": v, "system": system, "Kc": Kc, "Kn": Kn}
             label = f"{v}, {system}" + (f", Kc={Kc:g}, Kn={Kn:g}" if system == "controlled" else "")
-            hop = boundary_row(hopf_rows, v, system, Kc)
-            if hop is None:
-                info[label] = {"note": "no boundary Hopf point: no branch"}
-                continue
-            p = dict(params, R=float(hop["R0"]))
+            p = dict(params)
             if system == "controlled":
                 p.update(Kc=Kc, Kn=Kn)
             pv = parameter_vector(p)
-            x_eq = nearest_equilibrium(models[key].linear, pv)
-            if x_eq is None:
-                info[label] = {"note": f"no equilibrium at the Hopf point R0 = {float(hop['R0']):.6g}"}
-                continue
-            branch, seed = branch_from_hopf(models[key].linear, models[key].forms, pv, float(hop["R0"]), float(hop["omega0"]), x_eq,
-                                            R_range=R_range, max_steps=max_steps, amplitude_max=amp_max)
-            iw = models[key].state_names.index("omega1")
-            for k, pt in enumerate(branch.points):
-                rows.append({"variant": v, "system": system, "Kc": Kc, "Kn": Kn, "R": pt.R,
-                             "amplitude_omega1": float(pt.amplitude[iw]), "period": pt.T, "stable": pt.stable,
-                             "max_multiplier": pt.max_multiplier, "fold": k in branch.folds,
-                             **{f"x0_{s}": float(val) for s, val in zip(models[key].state_names, pt.x0)}})
-            info[label] = {"R0": float(hop["R0"]), "seed": seed, "n_points": len(branch.points),
-                           "stop_reason": branch.stop_reason,
-                           "folds": [{"R": branch.points[i].R, "amplitude_omega1": float(branch.points[i].amplitude[iw])}
-                                     for i in branch.folds]}
-            if branch.points:
-                diagrams[v].append({"label": label, "R": [pt.R for pt in branch.points],
-                                    "amplitude": [float(pt.amplitude[iw]) for pt in branch.points],
-                                    "stable": [pt.stable for pt in branch.points], "folds": branch.folds,
-                                    "Kc": Kc, "Kn": Kn, "system": system})
-        x0_cols = [f"x0_{s}" for s in models[(variants[0], system)].state_names]
+            pic = bifurcation_picture(linear_model(m), multilinear_forms(m), pv, R_range, settings)
+            print(f"{label}: {len(pic.equilibria)} equilibrium and {len(pic.cycles)} cycle branches",
+                  file=sys.stderr, flush=True)
+            rows += pic.branch_rows(**context)
+            special_rows += [sp.row(**context, engine="cutterdyn") for sp in pic.special_points]
+            info[label] = {b.id: {"from_hopf": pic.origins[b.id], "end": b.end, "complete": b.complete,
+                                  "n_points": len(b.points),
+                                  "folds": [{"R": sp.R, "amplitude_omega1": sp.amplitude_omega1}
+                                            for sp in b.special if sp.type == "LPC"]} for b in pic.cycles}
+            check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner)
+            iw = m.state_names.index("omega1")
+            panel = {"label": label,
+                     "branches": [{"kind": "equilibrium", "R": b.R, "amplitude": [0.0] * len(b.R),
+                                   "stable": [nu == 0 for nu in b.n_unstable]} for b in pic.equilibria]
+                     + [{"kind": "cycle", "R": [pt.R for pt in b.points],
+                         "amplitude": [float(pt.amplitude[iw]) for pt in b.points],
+                         "stable": [pt.stable for pt in b.points]} for b in pic.cycles],
+                     "special": [{"type": sp.type, "R": sp.R, "amplitude": sp.amplitude_omega1}
+                                 for sp in pic.special_points]}
+            panel["simulated"] = [(s_["case"], float(s_["R"]), float(s_["amplitude_omega1"])) for s_ in simulations
+                                  if s_["variant"] == v and s_["outcome"] == "limit_cycle"
+                                  and s_.get("system") in (None, system)
+                                  and s_["amplitude_omega1"] not in ("", None)
+                                  and np.isclose(float(s_.get("Kc") or 0.0), Kc) and np.isclose(float(s_.get("Kn") or 0.0), Kn)]
+            panel["normal_form"] = _normal_form_overlay(normal_forms.get(v) or {}, params, system, Kc, Kn, R_range)
+            panels[v].append(panel)
+        x0_cols = [f"x0_{s_}" for s_ in models[(variants[0], system)].state_names]
         write_csv(rows, list(BRANCH_COLUMNS) + x0_cols, out_dir / f"branch_Kc{Kc:g}_Kn{Kn:g}.csv")
+    write_csv(special_rows, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
+    write_csv(check_rows, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(info, out_dir / "folds.json")
     for v in variants:
-        nf = normal_forms.get(v) or {}
-        overlays = []
-        if not nf.get("absent") and nf:
-            import sympy as sp
+        plot_bifurcation_diagram(panels[v], f"bifurcation diagram in R, {v} model",
+                                 [out_dir / f"diagram_{v}.png", out_dir / f"diagram_{v}.svg"])
 
-            a_expr = sp.sympify(nf["a"]["expression"])
-            for b in diagrams[v]:
-                if b["system"] == "controlled" and np.isclose(b["Kc"], nf["Kc"]):
-                    a = float(a_expr.subs({sp.Symbol("Kn"): b["Kn"], sp.Symbol("chi"): params["chi"]}))
-                    R = np.linspace(min(b["R"] + [nf["R0"]]), max(b["R"] + [nf["R0"]]), 200)
-                    r2 = -nf["delta_r"] * (R - nf["R0"]) / a
-                    amp = np.where(r2 > 0, np.sqrt(np.abs(r2)), np.nan) * nf["omega1_per_unit_r"]
-                    overlays.append((f"normal form, Kn={b['Kn']:g}", R, amp))
-        sims = [(f"{s['case']}", float(s["R"]), float(s["amplitude_omega1"])) for s in simulations
-                if s["variant"] == v and s["outcome"] == "limit_cycle" and s["amplitude_omega1"] not in ("", None)]
-        plot_bifurcation_diagram(diagrams[v], f"limit cycles, {v} model", [out_dir / f"diagram_{v}.png",
-                                                                          out_dir / f"diagram_{v}.svg"],
-                                 normal_form=overlays, simulated=sims)
+
+def _normal_form_overlay(nf: Mapping, params: Mapping, system: str, Kc: float, Kn: float,
+                         R_range: tuple[float, float]) -> list:
+    """The normal form's cycle amplitude near R0*, for the controlled system at its Kc."""
+    import numpy as np
+    import sympy as sp
+
+    if not nf or nf.get("absent") or system != "controlled" or not np.isclose(Kc, nf["Kc"]):
+        return []
+    a = float(sp.sympify(nf["a"]["expression"]).subs({sp.Symbol("Kn"): Kn, sp.Symbol("chi"): params["chi"]}))
+    R = np.linspace(max(R_range[0], 0.9 * nf["R0"]), min(R_range[1], 1.1 * nf["R0"]), 200)
+    r2 = -nf["delta_r"] * (R - nf["R0"]) / a
+    amp = np.where(r2 > 0, np.sqrt(np.abs(r2)), np.nan) * nf["omega1_per_unit_r"]
+    return [(f"normal form, Kn={Kn:g}", R, amp)]
 
 
 def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], variant: str,
@@ -363,8 +369,8 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     """
     import numpy as np
 
-    from .batch import integrate_batch
-    from .continuation import OrbitPoint, ShootingProblem, orbit_at
+    from .batch import compiled_rhs, integrate_batch
+    from .bifurcation import OrbitPoint, ShootingProblem, orbit_at
     from .plotting import plot_basins
     from .simulation import Case, SimulationSettings, classify_statistics
 
@@ -375,7 +381,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     case = Case.from_config(name, cfg_case, m.rhs.shape[0], float(simulation.get("t_end", 200.0)))
     over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
     p = parameter_vector(params, **over)
-    lm = m.linear
+    lm = linear_model(m)
     x_eq = nearest_equilibrium(lm, p)
     if x_eq is None:
         raise ValueError(f"basins: no equilibrium for case {name}")
@@ -394,7 +400,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     N = X0.shape[0]
     iw = m.state_names.index("omega1")
     print(f"basins {variant}: integrating {N} initial conditions over {case.t_end:g} s", file=sys.stderr, flush=True)
-    st = integrate_batch(m.compiled, X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
+    st = integrate_batch(compiled_rhs(m), X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
                          float(basins.get("h", 0.002)), settings.bound, settings.window, iw)
     outcomes = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
                                     st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, settings)[0]
@@ -404,21 +410,20 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
 
     # Cycles at the case's R, from the continued branch of the case's system and gains.
     cycles = []
-    mine = [r for r in branch_rows if r["variant"] == variant]
-    if mine:
-        Rs = np.array([float(r["R"]) for r in mine])
-        for j in range(len(Rs) - 1):
-            if (Rs[j] - case.R) * (Rs[j + 1] - case.R) <= 0:
-                r = mine[j]
-                start = OrbitPoint(x0=np.array([float(r[f"x0_{s}"]) for s in m.state_names]), T=float(r["period"]),
-                                   R=float(r["R"]), multipliers=np.array([]), amplitude=np.ones(n))
-                try:
-                    orb = orbit_at(ShootingProblem.from_linear_model(lm, p), start, case.R)
-                except RuntimeError:
-                    continue
-                _, _, _, sol = ShootingProblem.from_linear_model(lm, p).flow(orb.x0, orb.T, case.R, dense=True)
-                X = sol.sol(np.linspace(0, orb.T, 300))[:n].T - x_eq
-                cycles.append({"stable": orb.stable, "a": (X @ d1).tolist(), "b": (X @ d2).tolist()})
+    mine = [r for r in branch_rows if r["variant"] == variant and r.get("kind", "cycle") == "cycle"]
+    problem = ShootingProblem(lm, p)
+    for j in range(len(mine) - 1):
+        r0, r1 = mine[j], mine[j + 1]
+        if r0["branch"] != r1["branch"] or (float(r0["R"]) - case.R) * (float(r1["R"]) - case.R) > 0:
+            continue
+        start = OrbitPoint(x0=np.array([float(r0[f"x0_{s}"]) for s in m.state_names]), T=float(r0["period"]),
+                           R=float(r0["R"]), multipliers=np.array([]), amplitude=np.ones(n))
+        try:
+            orb = orbit_at(problem, start, case.R)
+        except RuntimeError:
+            continue
+        X = problem.samples(orb.x0, orb.T, case.R, 300) - x_eq
+        cycles.append({"stable": orb.stable, "a": (X @ d1).tolist(), "b": (X @ d2).tolist()})
     paper = {f"x0 = {s:g}": [s * np.sqrt(n), 0.0] for s in basins.get("paper_ic", [0.1, 0.7])}
     counts = {o: outcomes.count(o) for o in sorted(set(outcomes))}
     write_json({"case": name, "variant": variant, "R": case.R, "slice": {"d1": d1, "d2": d2}, "counts": counts,

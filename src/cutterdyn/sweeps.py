@@ -12,9 +12,9 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .batch import integrate_batch
+from .batch import compiled_rhs, integrate_batch
 from .claims import Claim
-from .linear import nearest_equilibrium, parameter_vector
+from .linear import linear_model, nearest_equilibrium, parameter_vector
 from .model import StateModel
 from .simulation import Case, SimulationSettings, classify_statistics
 
@@ -57,7 +57,7 @@ def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
     results: dict[str, list[tuple[str, float, str]]] = {}
     for name, case in cases.items():
         key = (variant, case.system)
-        lm = models[key].linear
+        lm = linear_model(models[key])
         over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
         P = np.array([parameter_vector(params, chi=float(c), **over) for c in chi_values])
         Xeq = []
@@ -67,7 +67,7 @@ def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
         Xeq = np.array(Xeq)
         X0 = Xeq + np.asarray(case.x0)
         iw = models[key].state_names.index("omega1")
-        st = integrate_batch(models[key].compiled, X0, P, Xeq, case.t_end, h, settings.bound, settings.window, iw)
+        st = integrate_batch(compiled_rhs(models[key]), X0, P, Xeq, case.t_end, h, settings.bound, settings.window, iw)
         res = []
         for k in range(len(chi_values)):
             if not np.all(np.isfinite(Xeq[k])):

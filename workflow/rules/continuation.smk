@@ -1,14 +1,11 @@
 rule continuation:
-    """Branches of limit cycles continued in R from the Hopf points, and bifurcation diagrams."""
+    """Every equilibrium and cycle branch in R, special points located, cross-checked by AUTO-07p."""
     input:
         models=MODEL_FILES,
-        hopf="results/stability/{scenario}/hopf_points.csv",
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
         simulations="results/simulations/{scenario}/summary.csv",
-        code=package_sources(
-            "continuation.py", "lyapunov.py", "linear.py", "plotting.py", "stages.py", "io.py", "model.py"
-        ),
+        code=package_sources("bifurcation", "plotting.py", "stages.py", "io.py", "model.py"),
     output:
         branches=expand(
             "results/continuation/{{scenario}}/branch_Kc{Kc}_Kn{Kn}.csv",
@@ -17,6 +14,8 @@ rule continuation:
             Kn=[b[1] for b in BRANCHES],
         ),
         folds="results/continuation/{scenario}/folds.json",
+        special_points="results/continuation/{scenario}/special_points.csv",
+        crosscheck="results/continuation/{scenario}/crosscheck.csv",
         diagrams=expand(
             "results/continuation/{{scenario}}/diagram_{variant}.{ext}",
             variant=VARIANTS,

@@ -31,7 +31,7 @@ rule basins:
         parameters="results/stability/{scenario}/parameters.json",
         branch=basin_branch,
         code=package_sources(
-            "batch.py", "_kernel_template.py", "simulation.py", "continuation.py", "linear.py", "plotting.py", "stages.py", "io.py",
+            "batch.py", "_kernel_template.py", "simulation.py", "bifurcation", "linear.py", "plotting.py", "stages.py", "io.py",
             "model.py"
         ),
     output:

@@ -160,6 +160,8 @@ def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
         basins[v] = {"data": read_json(p), "figure": figure(p.with_suffix(".png"), f"basins, {v} model")}
     return {
         "folds": read_json(d / "folds.json"),
+        "special_points": read_csv(d / "special_points.csv"),
+        "crosscheck": read_csv(d / "crosscheck.csv"),
         "diagrams": {v: figure(d / f"diagram_{v}.png", f"bifurcation diagram, {v} model") for v in variants},
         "basins": basins,
     }

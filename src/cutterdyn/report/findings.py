@@ -104,12 +104,11 @@ def _sweep_findings(data: Mapping) -> list[str]:
 
 def _continuation_findings(data: Mapping) -> list[str]:
     out = []
-    for name, b in sorted(data["continuation"]["folds"].items()):
-        if "folds" not in b:
-            continue
-        folds = ", ".join(format_number(f["R"], 5) for f in b["folds"]) or "none"
-        out.append(f"Branch '{name}' from R0 = {format_number(b['R0'], 5)}: {_plural(b.get('n_points', 0), 'point')}, "
-                   f"folds at R = {folds}; stopped: {b.get('stop_reason', '')}.")
+    for name, branches in sorted(data["continuation"]["folds"].items()):
+        for bid, b in sorted(branches.items()):
+            folds = ", ".join(format_number(f["R"], 5) for f in b["folds"]) or "none"
+            out.append(f"{name}: cycle branch {bid} from the Hopf point at R = {format_number(b['from_hopf']['R'], 5)}"
+                       f" ({_plural(b['n_points'], 'point')}), folds at R = {folds}; ends: {b['end']}.")
     return out
 
 

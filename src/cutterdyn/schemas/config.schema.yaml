@@ -198,8 +198,10 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      max_steps: {type: integer, minimum: 1}
+      max_steps: {type: integer, minimum: 1, maximum: 100000, description: "safety limit of points per cycle branch; reaching it ends the branch as incomplete"}
       amplitude_max: {$ref: "#/$defs/positive", description: largest state amplitude at which a branch stops}
+      ds_max: {$ref: "#/$defs/positive", description: "largest cycle step, in scaled arclength"}
+      period_max_factor: {$ref: "#/$defs/positive", description: "period bound in multiples of the Hopf period (homoclinic approach)"}
       branches:
         type: array
         items:

@@ -1,0 +1,256 @@
+"""AUTO-07p as a second engine: the same branches by collocation, driven through its Fortran core.
+
+Debian's ``auto-07p`` 0.9.2 ships the compiled core (``/usr/lib/auto-07p/lib/*.o``); its
+Python layer fails under numpy 2, so this module does what that layer would:
+
+1. writes the equations file from the sympy model (right-hand side, exact Jacobian and
+   R-derivative, by sympy's Fortran printer);
+2. writes the constants file ``fort.2`` (AUTO's ``key= value`` form);
+3. compiles it with gfortran and links it against the package's objects;
+4. runs it: equilibria first (``IPS= 1``), then the cycles from each Hopf label
+   (``IPS= 2``, restarting from ``fort.3``);
+5. parses ``fort.7`` (one row per point; AUTO's manual, "Output files").
+
+Parameters: ``PAR(1)`` is R; the others sit at ``PAR(30 + i)`` in
+:data:`cutterdyn.symbols.PARAMETER_NAMES` order (``PAR(11)`` is AUTO's period), and
+``PAR(20)``/``PAR(21)`` receive the maximum and minimum of ω1 over the solution (PVLS).
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+from ..model import StateModel
+from ..symbols import PARAMETER_NAMES, param
+
+__all__ = ["AUTO_LIB", "auto_available", "AutoPoint", "AutoBranch", "AutoRunner", "parse_fort7", "AUTO_TYPES"]
+
+AUTO_LIB = Path(os.environ.get("CUTTERDYN_AUTO_LIB", "/usr/lib/auto-07p/lib"))
+
+#: AUTO's type codes in fort.7 (its manual), by our special-point names.
+AUTO_TYPES = {1: "BP", 2: "LP", 3: "HB", 5: "LPC", 6: "BPC", 7: "PD", 8: "NS", 9: "END", -4: "UZ", 4: "UZ"}
+_LINK_OBJECTS = ("main.o", "ae.o", "auto_constants.o", "blas.o", "bvp.o", "compat.o", "equilibrium.o", "floquet.o",
+                 "homcont.o", "interfaces.o", "io.o", "lapack.o", "maps.o", "mesh.o", "mpi.o", "optimization.o",
+                 "parabolic.o", "periodic.o", "solvebv.o", "support.o", "timeint.o", "toolboxae.o", "toolboxbv.o")
+
+
+def auto_available() -> str:
+    """Empty when AUTO-07p and gfortran can be used; else the reason they cannot."""
+    if shutil.which("gfortran") is None:
+        return "gfortran is not installed (Debian package gfortran)"
+    missing = [o for o in _LINK_OBJECTS if not (AUTO_LIB / o).exists()]
+    if missing:
+        return f"AUTO-07p is not installed (Debian package auto-07p): {AUTO_LIB}/{missing[0]} is missing"
+    return ""
+
+
+@dataclass
+class AutoPoint:
+    """One row of fort.7: its numbers by the column names of the header above it."""
+
+    branch: int
+    point: int
+    type: int
+    label: int
+    values: dict
+    stable: bool
+
+    @property
+    def R(self) -> float:
+        return self.values["PAR(1)"]
+
+    @property
+    def amplitude_omega1(self) -> float:
+        """Half the peak-to-peak of ω1 (PVLS's PAR(20) - PAR(21)); 0 on an equilibrium."""
+        return 0.5 * (self.values["PAR(20)"] - self.values["PAR(21)"])
+
+    @property
+    def period(self) -> float:
+        return self.values.get("PERIOD", float("nan"))
+
+
+@dataclass
+class AutoBranch:
+    """The rows of one AUTO run."""
+
+    points: list[AutoPoint] = field(default_factory=list)
+
+    def special(self) -> list[AutoPoint]:
+        return [p for p in self.points if p.type in AUTO_TYPES]
+
+
+def parse_fort7(text: str) -> AutoBranch:
+    """Parse fort.7: each data row (BR != 0) as BR, PT, TY, LAB and its numbers, named by the
+    last header row (``0 PT TY LAB PAR(1) L2-NORM ...``; AUTO prints only the first few
+    state columns, so the names are read, not assumed). A negative PT marks a stable solution."""
+    out = AutoBranch()
+    names: list[str] = []
+    for line in text.splitlines():
+        f = line.split()
+        if not f:
+            continue
+        if f[0] == "0":
+            if len(f) > 4 and f[1:4] == ["PT", "TY", "LAB"]:
+                # Column names may hold one space ("MAX U(1)"): split on runs of 2+ spaces.
+                import re
+
+                names = re.split(r"\s{2,}", line.split("LAB", 1)[1].strip())
+            continue
+        try:
+            br, pt, ty, lab = (int(v) for v in f[:4])
+            vals = [float(v.replace("D", "E")) for v in f[4:]]
+        except ValueError as e:
+            raise ValueError(f"fort.7: unreadable row {line!r}") from e
+        if not names or len(vals) != len(names):
+            raise ValueError(f"fort.7: row with {len(vals)} numbers under a header of {len(names)}: {line!r}")
+        out.points.append(AutoPoint(br, abs(pt), ty, lab, dict(zip(names, vals)), pt < 0))
+    return out
+
+
+def _par_index(name: str) -> int:
+    return 1 if name == "R" else 30 + PARAMETER_NAMES.index(name)
+
+
+def equations_file(model: StateModel, p: np.ndarray, x0: np.ndarray) -> str:
+    """The AUTO equations file (Fortran 90) of a model, with its exact Jacobian and dF/dR."""
+    n = len(model.states)
+    xs = {s: sp.Symbol(f"x_{i + 1}") for i, s in enumerate(model.states)}
+    ps = {param(k): sp.Symbol(f"p_{_par_index(k)}") for k in PARAMETER_NAMES}
+    rhs = [e.xreplace({**xs, **ps}) for e in model.rhs]
+    X = [xs[s] for s in model.states]
+
+    def fc(expr, target):
+        return sp.fcode(expr, assign_to=target, standard=95, source_format="free", strict=False)
+
+    names = [str(v) for v in X] + sorted({str(v) for v in ps.values()})
+    decl = ", ".join(names[:8]) + "".join(f"\n  DOUBLE PRECISION :: {', '.join(names[k:k + 8])}"
+                                          for k in range(8, len(names), 8))
+    body = [f"  x_{i + 1} = U({i + 1})" for i in range(n)]
+    body += [f"  p_{_par_index(k)} = PAR({_par_index(k)})" for k in PARAMETER_NAMES]
+    body += [fc(e, f"F({i + 1})") for i, e in enumerate(rhs)]
+    body.append("  IF (IJAC == 0) RETURN")
+    body += [fc(rhs[i].diff(X[j]), f"DFDU({i + 1},{j + 1})") for i in range(n) for j in range(n)]
+    body.append("  IF (IJAC == 1) RETURN")
+    R = ps[param("R")]
+    body += [fc(rhs[i].diff(R), f"DFDP({i + 1},1)") for i in range(n)]
+    iw = model.state_names.index("omega1") + 1
+    start = [f"  U({i + 1}) = {_fnum(v)}" for i, v in enumerate(x0)]
+    start += [f"  PAR({_par_index(k)}) = {_fnum(p[PARAMETER_NAMES.index(k)])}" for k in PARAMETER_NAMES]
+    return f"""! Generated by cutterdyn.bifurcation.auto from the sympy model ({model.variant}, {model.system}).
+SUBROUTINE FUNC(NDIM,U,ICP,PAR,IJAC,F,DFDU,DFDP)
+  IMPLICIT NONE
+  INTEGER, INTENT(IN) :: NDIM, ICP(*), IJAC
+  DOUBLE PRECISION, INTENT(IN) :: U(NDIM), PAR(*)
+  DOUBLE PRECISION, INTENT(OUT) :: F(NDIM)
+  DOUBLE PRECISION, INTENT(INOUT) :: DFDU(NDIM,NDIM), DFDP(NDIM,*)
+  DOUBLE PRECISION :: {decl}
+{chr(10).join(body)}
+END SUBROUTINE FUNC
+
+SUBROUTINE STPNT(NDIM,U,PAR,T)
+  IMPLICIT NONE
+  INTEGER, INTENT(IN) :: NDIM
+  DOUBLE PRECISION, INTENT(INOUT) :: U(NDIM), PAR(*)
+  DOUBLE PRECISION, INTENT(IN) :: T
+{chr(10).join(start)}
+END SUBROUTINE STPNT
+
+SUBROUTINE PVLS(NDIM,U,PAR)
+  IMPLICIT NONE
+  INTEGER, INTENT(IN) :: NDIM
+  DOUBLE PRECISION, INTENT(IN) :: U(NDIM)
+  DOUBLE PRECISION, INTENT(INOUT) :: PAR(*)
+  DOUBLE PRECISION, EXTERNAL :: GETP
+  PAR(20) = GETP('MAX', {iw}, U)
+  PAR(21) = GETP('MIN', {iw}, U)
+END SUBROUTINE PVLS
+
+SUBROUTINE BCND
+END SUBROUTINE BCND
+
+SUBROUTINE ICND
+END SUBROUTINE ICND
+
+SUBROUTINE FOPT
+END SUBROUTINE FOPT
+"""
+
+
+def _fnum(v: float) -> str:
+    return f"{float(v):.17e}".replace("e", "d")
+
+
+def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: int, ds: float, dsmax: float) -> str:
+    """fort.2 in AUTO's ``key= value`` form."""
+    icp = [1, 20, 21] if ips == 1 else [1, 11, 20, 21]
+    lo, hi = R_range
+    return (f"NDIM= {ndim}, IPS= {ips}, IRS= {irs}, ILP= 1, ICP= {icp}, NTST= 100, NCOL= 4, IAD= 3, ISP= 2, "
+            f"ISW= 1, IPLT= 0, NBC= 0, NINT= 0, NMX= {nmx}, RL0= {lo!r}, RL1= {hi!r}, A0= 0.0, A1= 1.0e+6, "
+            f"NPR= 100000, MXBF= 0, IID= 0, ITMX= 8, ITNW= 7, NWTN= 3, JAC= 1, EPSL= 1e-08, EPSU= 1e-08, "
+            f"EPSS= 1e-06, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
+            f"THL= {{11: 0.0, 20: 0.0, 21: 0.0}}, UZSTOP= {{1: [{lo!r}, {hi!r}]}}\n")
+
+
+class AutoRunner:
+    """Compile a model's equations once, then run equilibrium and cycle continuations in R.
+
+    Parameters
+    ----------
+    workdir : path, optional
+        Where the equations, executable and fort.* files go (default: a fresh temporary folder).
+    timeout : float
+        Seconds one AUTO run may take.
+    """
+
+    def __init__(self, workdir: str | Path | None = None, timeout: float = 120.0):
+        self.reason = auto_available()
+        self.workdir = Path(workdir) if workdir else None
+        self.timeout = timeout
+
+    def _folder(self) -> Path:
+        d = Path(tempfile.mkdtemp(prefix="cutterdyn-auto-", dir=self.workdir))
+        return d
+
+    def picture(self, model: StateModel, p: np.ndarray, x0: np.ndarray, R_range: tuple[float, float],
+                max_points: int = 2000) -> tuple[AutoBranch, dict[float, AutoBranch]]:
+        """The equilibrium branch through ``x0`` (at ``R_range[0]``) and the cycle branch from
+        each of its Hopf points: (equilibria, {R of the Hopf point: cycles})."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            n = len(model.states)
+            (d / "eqs.f90").write_text(equations_file(model, p, x0))
+            self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
+            self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
+            (d / "fort.2").write_text(constants(n, 1, 0, R_range, max_points, 1e-3, 0.005))
+            self._run(["./eqs.exe"], d)
+            eq = parse_fort7((d / "fort.7").read_text())
+            shutil.copy(d / "fort.8", d / "fort.3")
+            cycles = {}
+            for hb in [q for q in eq.points if q.type == 3]:
+                (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, max_points, 1e-3, 0.1))
+                try:
+                    self._run(["./eqs.exe"], d)
+                except RuntimeError:
+                    continue
+                cycles[hb.R] = parse_fort7((d / "fort.7").read_text())
+            return eq, cycles
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+    def _run(self, cmd: list[str], cwd: Path) -> None:
+        try:
+            r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout)
+        except subprocess.TimeoutExpired as e:
+            raise RuntimeError(f"{cmd[0]} timed out after {self.timeout:g} s") from e
+        if r.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd[:2])} failed: {(r.stderr or r.stdout).strip()[-400:]}")

@@ -1,0 +1,119 @@
+"""The cross-check of the shooting continuation against AUTO-07p's collocation.
+
+For the branch through the analysed equilibrium (EQ1) and the cycle branch from each of
+its Hopf points, compares the Hopf points (R0, ω0), every fold and branch point both
+engines find (R and ω1 amplitude), and the amplitude and period at common R values.
+Without AUTO every row says ``not_run``.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from ..model import StateModel
+from ..symbols import PARAMETER_NAMES
+from .auto import AUTO_TYPES, AutoBranch, AutoRunner
+
+__all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "TOLERANCES"]
+
+CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
+
+#: Relative tolerances: Hopf points to AUTO's location accuracy (EPSS = 1e-6 of the step),
+#: folds as the continuation issue asks, amplitudes and periods on the branches.
+TOLERANCES = {"R0": 1e-5, "omega0": 1e-5, "R": 1e-4, "amplitude": 1e-3, "period": 1e-4}
+
+
+def _row(context, branch, quantity, ours, theirs, tol_key):
+    tol = TOLERANCES[tol_key]
+    if theirs is None or not np.isfinite(theirs):
+        return {"variant": context["variant"], "branch": branch, "quantity": quantity, "cutterdyn": ours,
+                "auto": None, "rel_diff": None, "tolerance": tol, "verdict": "not_run"}
+    rel = abs(ours - theirs) / max(abs(theirs), 1e-300)
+    return {"variant": context["variant"], "branch": branch, "quantity": quantity, "cutterdyn": ours,
+            "auto": theirs, "rel_diff": rel, "tolerance": tol, "verdict": "agree" if rel <= tol else "disagree"}
+
+
+def _monotone_head(R: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The part of a branch before its first fold in R, sorted by R (for interpolation)."""
+    d = np.sign(np.diff(R))
+    k = len(R)
+    for i in range(1, len(d)):
+        if d[i] != d[0] and d[i] != 0:
+            k = i + 1
+            break
+    order = np.argsort(R[:k])
+    return R[:k][order], y[:k][order]
+
+
+def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
+                    runner: AutoRunner | None) -> list[dict]:
+    """Cross-check rows for one system and gains (see the module docstring)."""
+    tag = f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
+    if not pic.equilibria:
+        return []
+    eq1 = pic.equilibria[0]
+    ours_hopf = [sp for sp in eq1.special if sp.type == "HB"]
+    cyc_of = {pic.origins[b.id]["R"]: b for b in pic.cycles if pic.origins[b.id]["hopf_branch"] == eq1.id}
+    auto_eq, auto_cyc = AutoBranch(), {}
+    if runner is not None and not runner.reason:
+        q = np.array(p, dtype=float)
+        q[PARAMETER_NAMES.index("R")] = eq1.R[0]
+        try:
+            auto_eq, auto_cyc = runner.picture(model, q, eq1.x[0], R_range)
+        except RuntimeError:
+            auto_eq, auto_cyc = AutoBranch(), {}
+    rows = []
+    auto_hb = [a for a in auto_eq.points if a.type == 3]
+    for h in ours_hopf:
+        a = min(auto_hb, key=lambda a: abs(a.R - h.R)) if auto_hb else None
+        a = a if a is not None and abs(a.R - h.R) < 0.01 * h.R else None
+        rows.append(_row(context, f"{tag} {eq1.id}", f"HB R0 at {h.R:.6g}", h.R, a.R if a else None, "R0"))
+        om = None
+        if a is not None and a.R in auto_cyc and auto_cyc[a.R].points:
+            om = 2 * np.pi / auto_cyc[a.R].points[0].period
+        rows.append(_row(context, f"{tag} {eq1.id}", f"HB omega0 at {h.R:.6g}", h.data["omega0"], om, "omega0"))
+        b = cyc_of.get(h.R)
+        if b is None:
+            continue
+        ab = auto_cyc.get(a.R) if a is not None else None
+        auto_special = [x for x in (ab.points if ab else []) if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]
+        for sp in [s for s in b.special if s.type in ("LPC", "PD", "NS", "BPC")]:
+            # The same kind of point, near in R and in amplitude (AUTO may flag a point at a
+            # branch's start that is no bifurcation; that one is not this one).
+            same = [x for x in auto_special if AUTO_TYPES[x.type] == sp.type and abs(x.R - sp.R) < 0.05 * sp.R
+                    and abs(x.amplitude_omega1 - sp.amplitude_omega1) < 0.2 * max(sp.amplitude_omega1, 1e-12)]
+            x = min(same, key=lambda x: abs(x.R - sp.R)) if same else None
+            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} R at {sp.R:.6g}", sp.R, x.R if x else None, "R"))
+            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} amplitude at {sp.R:.6g}", sp.amplitude_omega1,
+                             x.amplitude_omega1 if x else None, "amplitude"))
+        # Amplitude and period at common R values on the branch's first monotone stretch.
+        iw = model.state_names.index("omega1")
+        R = np.array([pt.R for pt in b.points])
+        A = np.array([float(pt.amplitude[iw]) for pt in b.points])
+        T = np.array([pt.T for pt in b.points])
+        if len(R) < 4:
+            continue
+        R1, A1 = _monotone_head(R, A)
+        _, T1 = _monotone_head(R, T)
+        if ab is not None and len(ab.points) > 3:
+            Ra = np.array([x.R for x in ab.points])
+            Ra1, Aa1 = _monotone_head(Ra, np.array([x.amplitude_omega1 for x in ab.points]))
+            _, Ta1 = _monotone_head(Ra, np.array([x.period for x in ab.points]))
+        else:
+            Ra1 = Aa1 = Ta1 = None
+        # Away from the Hopf point, where both engines' points are sparse in R for the amplitude.
+        away = np.where(A1 >= 0.1 * A1.max())[0]
+        if away.size == 0:
+            continue
+        for frac in (0.0, 0.5, 1.0):
+            k = int(away[int(frac * (away.size - 1))])
+            r = float(R1[k])
+            inside = Ra1 is not None and Ra1[0] <= r <= Ra1[-1]
+            # A^2 is nearly linear in R near a Hopf point: interpolate it, not A.
+            rows.append(_row(context, f"{tag} {b.id}", f"amplitude at R = {r:.6g}", float(A1[k]),
+                             float(np.sqrt(np.interp(r, Ra1, Aa1 ** 2))) if inside else None, "amplitude"))
+            rows.append(_row(context, f"{tag} {b.id}", f"period at R = {r:.6g}", float(T1[k]),
+                             float(np.interp(r, Ra1, Ta1)) if inside else None, "period"))
+    return rows

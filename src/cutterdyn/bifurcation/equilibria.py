@@ -1,0 +1,364 @@
+"""Every equilibrium branch in R, with its Hopf, fold and branch points located.
+
+Pseudo-arclength continuation of ``f(x; R) = 0`` in ``u = (x, R)``, scaled so that one
+unit of arclength is a relative change of the state and a fixed fraction of the R range.
+Between two accepted points three test functions are watched:
+
+- LP: the R component of the oriented tangent;
+- BP: ``det [f_u; t^T]``, which changes sign where two branches cross (it does not at a
+  fold, where the tangent turns smoothly);
+- HB: the Hurwitz determinant Δ_{n-1} (zero where two eigenvalues sum to zero), kept as
+  a Hopf point only where the eigenvalues show a pure imaginary pair.
+
+Each sign change is located by :func:`cutterdyn.bifurcation.points.locate_zero`. At a
+branch point the other branch is followed from the two-dimensional null space of
+``f_u`` (branch switching), in both directions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from ..linear import LinearModel, find_equilibria, hurwitz_determinants, split_eigenvalues
+from ..lyapunov import MultilinearForms, criticality, hopf_coefficients
+from ..symbols import PARAMETER_NAMES
+from .points import SpecialPoint, locate_zero
+
+__all__ = ["EquilibriumBranch", "EquilibriumSettings", "continue_equilibrium", "equilibrium_picture"]
+
+_IR = PARAMETER_NAMES.index("R")
+
+
+@dataclass(frozen=True)
+class EquilibriumSettings:
+    """Numerical settings of the equilibrium continuation."""
+
+    ds: float = 0.01          # first step, in scaled arclength
+    ds_max: float = 0.02      # 1/ds_max points at least across the R range
+    max_steps: int = 3000     # a safety limit: reaching it ends the branch as incomplete
+    newton_tol: float = 1e-12
+    omega_range: tuple[float, float] = (-500.0, 500.0)
+    box: float = 1e6
+
+
+@dataclass
+class EquilibriumBranch:
+    """One branch of equilibria.
+
+    Attributes
+    ----------
+    id : str
+    R, x, n_unstable, max_re : lists, one entry per point
+    special : list of SpecialPoint
+        Its HB, LP and BP points, located, and its END.
+    origin : str
+        Where it was started (a seed equilibrium, or a branch point of another branch).
+    """
+
+    id: str
+    R: list = field(default_factory=list)
+    x: list = field(default_factory=list)
+    n_unstable: list = field(default_factory=list)
+    max_re: list = field(default_factory=list)
+    special: list = field(default_factory=list)
+    origin: str = ""
+
+    @property
+    def end(self) -> str:
+        ends = [sp.note for sp in self.special if sp.type == "END"]
+        return "; ".join(ends)
+
+    def contains(self, x: np.ndarray, R: float, tol: float = 1e-4) -> bool:
+        """Whether the point (x, R) lies on this branch (linear interpolation between points)."""
+        for k in range(len(self.R) - 1):
+            r0, r1 = self.R[k], self.R[k + 1]
+            if min(r0, r1) - 1e-12 <= R <= max(r0, r1) + 1e-12:
+                w = 0.0 if r1 == r0 else (R - r0) / (r1 - r0)
+                xi = (1 - w) * self.x[k] + w * self.x[k + 1]
+                if np.max(np.abs(xi - x) / (1.0 + np.abs(x))) < tol:
+                    return True
+        return any(abs(r - R) < 1e-12 and np.max(np.abs(xx - x) / (1.0 + np.abs(x))) < tol
+                   for r, xx in zip(self.R, self.x))
+
+
+class _Curve:
+    """f(x; R) = 0 of one model at fixed other parameters, in scaled variables."""
+
+    def __init__(self, lm: LinearModel, p: np.ndarray, R_scale: float, settings: EquilibriumSettings):
+        self.lm, self.p, self.s = lm, np.array(p, dtype=float), settings
+        self.n = lm.n
+        self.R_scale = R_scale
+
+    def q(self, R: float) -> np.ndarray:
+        q = self.p.copy()
+        q[_IR] = R
+        return q
+
+    def scale(self, u: np.ndarray) -> np.ndarray:
+        return np.concatenate([1.0 + np.abs(u[:-1]), [self.R_scale]])
+
+    def D(self, u: np.ndarray) -> np.ndarray:
+        q = self.q(u[-1])
+        return np.hstack([self.lm.jacobian(u[:-1], q), np.asarray(self.lm._fR(u[:-1], q), float).reshape(-1, 1)])
+
+    def tangent(self, u: np.ndarray, sc: np.ndarray, orient: np.ndarray | None) -> np.ndarray:
+        t = np.linalg.svd(self.D(u) * sc)[2][-1]
+        if orient is not None and t @ orient < 0:
+            t = -t
+        return t / np.linalg.norm(t)
+
+    def correct(self, u: np.ndarray, t: np.ndarray, sc: np.ndarray, s: float) -> np.ndarray | None:
+        """The branch point at arclength ``s`` from ``u`` along the predictor ``t``."""
+        v = u + s * t * sc
+        for _ in range(20):
+            F = self.lm.rhs(v[:-1], self.q(v[-1]))
+            G = np.concatenate([F, [t @ ((v - u) / sc) - s]])
+            A = np.vstack([self.D(v) * sc, t])
+            # Least squares: exactly at a branch point the bordered matrix is singular.
+            dv = sc * np.linalg.lstsq(A, -G, rcond=None)[0]
+            v = v + dv
+            if np.max(np.abs(dv / sc)) < self.s.newton_tol:
+                return v if np.all(np.isfinite(v)) else None
+        F = self.lm.rhs(v[:-1], self.q(v[-1]))
+        return v if np.max(np.abs(F)) < 1e-8 * (1 + np.max(np.abs(self.D(v)))) else None
+
+    def correct_between(self, u: np.ndarray, v: np.ndarray, sc: np.ndarray, theta: float) -> np.ndarray | None:
+        """The branch point between two close points ``u``, ``v`` whose component of largest
+        scaled change is ``theta`` of the way from u to v. Fixing that component (never R
+        at a fold, and on a branch through a crossing, a value the other branch does not
+        take) keeps the corrector on this branch where an arclength hyperplane, in which R
+        counts little, could meet the other one."""
+        k = int(np.argmax(np.abs(v - u) / sc))
+        free = [i for i in range(u.size) if i != k]
+        w = u + theta * (v - u)
+        for _ in range(30):
+            F = self.lm.rhs(w[:-1], self.q(w[-1]))
+            dw = np.linalg.lstsq(self.D(w)[:, free], -F, rcond=None)[0]
+            w[free] += dw
+            if np.max(np.abs(dw / sc[free])) < self.s.newton_tol:
+                return w if np.all(np.isfinite(w)) else None
+        return None
+
+    def tests(self, u: np.ndarray, t: np.ndarray, sc: np.ndarray) -> dict[str, float]:
+        x, q = u[:-1], self.q(u[-1])
+        D = self.D(u) * sc
+        return {"LP": float(t[-1]),
+                "BP": float(np.linalg.det(np.vstack([D, t]))),
+                "HB": float(hurwitz_determinants(self.lm.charpoly(x, q))[self.n - 2]) if self.n >= 2 else 1.0}
+
+    def stability(self, u: np.ndarray) -> tuple[int, float, np.ndarray]:
+        eig = np.linalg.eigvals(self.lm.jacobian(u[:-1], self.q(u[-1])))
+        scale = max(1.0, float(np.max(np.abs(eig))))
+        return int(np.sum(eig.real > 1e-10 * scale)), float(np.max(eig.real)), eig
+
+
+def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings) -> str:
+    if not R_range[0] <= u[-1] <= R_range[1]:
+        return "left the R range"
+    if not s.omega_range[0] <= u[iw] <= s.omega_range[1]:
+        return "left the searched speed range"
+    if np.max(np.abs(u[:-1])) > s.box:
+        return "left the searched state box"
+    return ""
+
+
+def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: EquilibriumBranch, *,
+                         R_range: tuple[float, float], iw: int, forms: MultilinearForms | None,
+                         known_bp: list) -> list[tuple[np.ndarray, np.ndarray, str]]:
+    """Follow one direction of an equilibrium branch from ``u0`` along ``t0``; append to ``branch``.
+
+    Returns the branch points found on it that are not yet in ``known_bp``, as
+    (u, switching direction, note) for the caller to follow.
+    """
+    s = curve.s
+    u, t = u0.copy(), t0.copy()
+    sc = curve.scale(u)
+    t = curve.tangent(u, sc, t)
+    tests = curve.tests(u, t, sc)
+    step = s.ds
+    new_bps = []
+
+    def record(v):
+        n_u, mre, _ = curve.stability(v)
+        branch.R.append(float(v[-1]))
+        branch.x.append(v[:-1].copy())
+        branch.n_unstable.append(n_u)
+        branch.max_re.append(mre)
+
+    record(u)
+    for _ in range(s.max_steps):
+        v = curve.correct(u, t, sc, step)
+        if v is None:
+            step /= 2
+            if step < 1e-8:
+                branch.special.append(SpecialPoint("END", branch.id, float(u[-1]), x=u[:-1].copy(),
+                                                   note="incomplete: step size underflow"))
+                return new_bps
+            continue
+        t_new = curve.tangent(v, sc, t)
+        if t_new @ t < np.cos(0.3) and step > 1e-6:
+            step /= 2  # the tangent turned too far in one step: retry smaller
+            continue
+        tests_new = curve.tests(v, t_new, sc)
+        for kind in ("LP", "BP", "HB"):
+            a, b = tests[kind], tests_new[kind]
+            if not (np.isfinite(a) and np.isfinite(b)) or a * b >= 0:
+                continue
+
+            def at(theta, kind=kind):
+                w = curve.correct_between(u, v, sc, theta)
+                # Near a branch point the corrector can land on the other branch: such a
+                # point is no point of this step, and the root finder bisects instead.
+                if w is None or not _within(w, u, v, t, t_new, sc):
+                    return np.nan
+                return curve.tests(w, curve.tangent(w, sc, t), sc)[kind]
+
+            theta = locate_zero(at, 1.0, a, b, s_tol=1e-13)
+            w = curve.correct_between(u, v, sc, theta)
+            if w is None or not _within(w, u, v, t, t_new, sc):
+                continue
+            pt = _classify(curve, w, kind, branch.id, forms)
+            if pt is None:
+                continue
+            if kind == "BP":
+                if any(abs(w[-1] - r) <= 1e-7 * abs(r) and np.max(np.abs(w[:-1] - xb) / (1 + np.abs(xb))) < 1e-5
+                       for r, xb in known_bp):
+                    continue  # where this branch was born, or a crossing already followed
+                known_bp.append((w[-1], w[:-1].copy()))
+                d = _switch_direction(curve, w, curve.tangent(w, sc, t), sc)
+                if d is not None:
+                    new_bps.append((w, d, f"BP of {branch.id} at R = {w[-1]:.10g}"))
+            branch.special.append(pt)
+        u, t, sc, tests = v, t_new, curve.scale(v), tests_new
+        record(u)
+        why = _out_of_bounds(u, R_range, iw, s)
+        if why:
+            branch.special.append(SpecialPoint("END", branch.id, float(u[-1]), x=u[:-1].copy(), note=why))
+            return new_bps
+        step = min(step * 1.5, s.ds_max)
+    branch.special.append(SpecialPoint("END", branch.id, float(u[-1]), x=u[:-1].copy(),
+                                       note=f"incomplete: max_steps = {s.max_steps} reached"))
+    return new_bps
+
+
+def _within(w: np.ndarray, u: np.ndarray, v: np.ndarray, tu: np.ndarray, tv: np.ndarray, sc: np.ndarray) -> bool:
+    """Whether ``w`` lies in the box spanned by the step from ``u`` to ``v`` (tangents ``tu``,
+    ``tv``), widened in each component by half its extent plus the bulge a curved step can
+    have there (a fold of R inside the step), but no more."""
+    ext = np.abs(v - u)
+    L = float(np.linalg.norm((v - u) / sc))
+    pad = 0.5 * ext + 0.25 * L * (np.abs(tu) + np.abs(tv)) * sc + 1e-12 * (1.0 + np.abs(u))
+    return bool(np.all(w >= np.minimum(u, v) - pad) and np.all(w <= np.maximum(u, v) + pad))
+
+
+def _classify(curve: _Curve, w: np.ndarray, kind: str, bid: str, forms: MultilinearForms | None) -> SpecialPoint | None:
+    x, R = w[:-1].copy(), float(w[-1])
+    if kind == "LP":
+        return SpecialPoint("LP", bid, R, x=x, note="fold of equilibria")
+    if kind == "BP":
+        return SpecialPoint("BP", bid, R, x=x, note="branch point: a real eigenvalue crosses zero")
+    n_u, _, eig = curve.stability(w)
+    pair, _ = split_eigenvalues(eig)
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    if pair.imag <= 1e-9 * scale or abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+        return None  # Δ_{n-1} = 0 from a real pair ±a (a neutral saddle): no Hopf point
+    omega0 = float(pair.imag)
+    data = {"omega0": omega0, "n_unstable_other": int(np.sum(np.delete(eig.real, np.argsort(np.abs(eig.real))[:2])
+                                                              > 1e-10 * scale))}
+    note = f"omega0 = {omega0:.10g}"
+    if forms is not None:
+        hc = hopf_coefficients(forms, x, curve.q(R), omega0)
+        data.update(l1=hc.l1, psi=hc.psi)
+        note += f"; l1 = {hc.l1:.6g} ({criticality(hc.l1)})"
+    return SpecialPoint("HB", bid, R, period=2 * np.pi / omega0, x=x, note=note, data=data)
+
+
+def _switch_direction(curve: _Curve, w: np.ndarray, t: np.ndarray, sc: np.ndarray) -> np.ndarray | None:
+    """The direction of the other branch through a branch point: the null vector of the
+    scaled ``f_u`` orthogonal to the current tangent."""
+    V = np.linalg.svd(curve.D(w) * sc)[2][-2:]
+    best = None
+    for phi in V:
+        d = phi - (phi @ t) * t
+        if best is None or np.linalg.norm(d) > np.linalg.norm(best):
+            best = d
+    if best is None or np.linalg.norm(best) < 1e-6:
+        return None
+    return best / np.linalg.norm(best)
+
+
+def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
+                        forms: MultilinearForms | None = None,
+                        settings: EquilibriumSettings = EquilibriumSettings(),
+                        seeds: Sequence[np.ndarray] | None = None) -> list[EquilibriumBranch]:
+    """Every equilibrium branch over an R range: those through the equilibria found at
+    either end of the range, and every branch born at a branch point of another.
+
+    Parameters
+    ----------
+    lm : LinearModel
+    p : array
+        Parameters (R is replaced).
+    R_range : (float, float)
+    forms : MultilinearForms, optional
+        When given, each Hopf point carries l1 and Ψ.
+    settings : EquilibriumSettings
+    seeds : sequence of arrays, optional
+        Equilibria at R_range[0] to start from (default: every one :func:`find_equilibria` finds
+        at both ends of the range).
+
+    Returns
+    -------
+    list of EquilibriumBranch
+        Ids ``EQ1``, ``EQ2``, ... in the order found; each branch's points ordered along it.
+    """
+    lo, hi = R_range
+    curve = _Curve(lm, p, R_scale=hi - lo, settings=settings)
+    iw = lm.model.state_names.index("omega1")
+    starts = []
+    if seeds is not None:
+        starts = [(np.asarray(x, float), lo) for x in seeds]
+    else:
+        for R in (lo, hi):
+            starts += [(x, R) for x in find_equilibria(lm, curve.q(R), settings.omega_range, box=settings.box)]
+    branches: list[EquilibriumBranch] = []
+    known_bp: list = []
+    queue: list = []  # (u, direction, origin)
+    for x, R in starts:
+        queue.append((np.concatenate([x, [R]]), None, f"equilibrium found at R = {R:.10g}"))
+    while queue:
+        u, d, origin = queue.pop(0)
+        n_on = sum(b.contains(u[:-1], u[-1]) for b in branches)
+        if n_on >= (1 if d is None else 2):
+            continue  # a seed on a known branch, or a crossing whose other branch is known
+        b = EquilibriumBranch(id=f"EQ{len(branches) + 1}", origin=origin)
+        sc = curve.scale(u)
+        t = d if d is not None else curve.tangent(u, sc, None)
+        if d is None:
+            # From an end of the range, head into it.
+            if (u[-1] <= lo and t[-1] < 0) or (u[-1] >= hi and t[-1] > 0):
+                t = -t
+        halves = []
+        for sign in ((1.0,) if d is None else (1.0, -1.0)):
+            h = EquilibriumBranch(id=b.id)
+            new = continue_equilibrium(curve, u, sign * t, h, R_range=R_range, iw=iw, forms=forms, known_bp=known_bp)
+            halves.append(h)
+            queue += [(w, dd, o) for w, dd, o in new]
+        if len(halves) == 2:
+            back, fwd = halves
+            b.R = back.R[::-1] + fwd.R[1:]
+            b.x = back.x[::-1] + fwd.x[1:]
+            b.n_unstable = back.n_unstable[::-1] + fwd.n_unstable[1:]
+            b.max_re = back.max_re[::-1] + fwd.max_re[1:]
+            b.special = back.special + fwd.special
+        else:
+            h = halves[0]
+            b.R, b.x, b.n_unstable, b.max_re, b.special = h.R, h.x, h.n_unstable, h.max_re, h.special
+        ks = (len(b.R) // 4, len(b.R) // 2, 3 * len(b.R) // 4)
+        if d is not None and any(all(o.contains(b.x[k], b.R[k], tol=1e-3) for k in ks) for o in branches):
+            continue  # the switch landed back on a known branch
+        branches.append(b)
+    return branches

@@ -1,0 +1,106 @@
+"""The whole one-parameter picture of one system at fixed gains: every equilibrium
+branch, and the cycle branch born at every Hopf point on any of them.
+
+A cycle branch that ends by shrinking onto another Hopf point is the branch that point
+would start: that point is then not continued again, so each family appears once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..linear import LinearModel
+from ..lyapunov import MultilinearForms
+from ..symbols import PARAMETER_NAMES
+from .cycles import CycleBranch, CycleSettings, branch_from_hopf
+from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
+from .points import SpecialPoint
+
+__all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS"]
+
+BRANCH_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable",
+                  "max_multiplier", "n_unstable")
+
+
+@dataclass
+class Picture:
+    """Equilibrium and cycle branches of one system at fixed gains."""
+
+    equilibria: list[EquilibriumBranch] = field(default_factory=list)
+    cycles: list[CycleBranch] = field(default_factory=list)
+    origins: dict = field(default_factory=dict)     # cycle branch id -> the Hopf point it starts at
+    state_names: tuple = ()
+
+    @property
+    def special_points(self) -> list[SpecialPoint]:
+        """Every located point and every branch end, equilibria first, each ordered along its branch."""
+        return [sp for b in self.equilibria for sp in b.special] + [sp for b in self.cycles for sp in b.special]
+
+    def branch_rows(self, **context) -> list[dict]:
+        """Rows of the branch file: equilibria (amplitude 0) and cycles, with each cycle's start."""
+        iw = self.state_names.index("omega1")
+        rows = []
+        for b in self.equilibria:
+            for R, x, nu in zip(b.R, b.x, b.n_unstable):
+                rows.append({**context, "branch": b.id, "kind": "equilibrium", "R": R, "amplitude_omega1": 0.0,
+                             "period": None, "stable": nu == 0, "max_multiplier": None, "n_unstable": nu,
+                             **{f"x0_{s}": float(v) for s, v in zip(self.state_names, x)}})
+        for b in self.cycles:
+            for pt in b.points:
+                rows.append({**context, "branch": b.id, "kind": "cycle", "R": pt.R,
+                             "amplitude_omega1": float(pt.amplitude[iw]), "period": pt.T, "stable": pt.stable,
+                             "max_multiplier": pt.max_multiplier,
+                             "n_unstable": int(np.sum(np.abs(pt.multipliers) > 1.0)),
+                             **{f"x0_{s}": float(v) for s, v in zip(self.state_names, pt.x0)}})
+        return rows
+
+
+def _arrival(br: CycleBranch, hopf: list[SpecialPoint]) -> SpecialPoint | None:
+    """The Hopf point a branch ended on, if it ended by shrinking onto one."""
+    if not br.end.startswith("the cycle shrinks") or not br.points:
+        return None
+    last = br.points[-1]
+    near = [h for h in hopf if abs(h.R - last.R) < 0.02 * abs(h.R) and abs(h.period - last.T) < 0.02 * h.period]
+    return min(near, key=lambda h: abs(h.R - last.R) + np.max(np.abs(h.x - last.x0)) * 1e-9) if near else None
+
+
+def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, R_range: tuple[float, float],
+                        cycle_settings: CycleSettings = CycleSettings(),
+                        equilibrium_settings: EquilibriumSettings = EquilibriumSettings()) -> Picture:
+    """Equilibrium branches over ``R_range`` and the cycles from every Hopf point on them.
+
+    Hopf points are continued boundary-first: those on the first branch (the one through
+    the analysed equilibrium) from the largest R down, then the others.
+    """
+    eqs = equilibrium_picture(lm, p, R_range, forms, equilibrium_settings)
+    pic = Picture(equilibria=eqs, state_names=lm.model.state_names)
+    hopf = [sp for b in eqs for sp in b.special if sp.type == "HB"]
+    order = sorted(hopf, key=lambda h: (h.branch != eqs[0].id if eqs else True, -h.R))
+    covered: dict[int, str] = {}
+    for h in order:
+        if id(h) in covered:
+            continue
+        bid = f"PO{len(pic.cycles) + 1}"
+        q = np.array(p, dtype=float)
+        q[PARAMETER_NAMES.index("R")] = h.R
+        br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
+                                    settings=cycle_settings, branch_id=bid)
+        arrived = _arrival(br, [x for x in hopf if x is not h])
+        if arrived is not None and id(arrived) in covered:
+            # This family was followed already, from the point it arrives at: keep that one.
+            pic.origins[covered[id(arrived)]].setdefault("also_reaches", []).append({"hopf_branch": h.branch, "R": h.R})
+            covered[id(h)] = covered[id(arrived)]
+            continue
+        pic.cycles.append(br)
+        pic.origins[bid] = {"hopf_branch": h.branch, "R": h.R, "omega0": h.data["omega0"], "seed": seed}
+        covered[id(h)] = bid
+        if arrived is not None:
+            covered[id(arrived)] = bid
+            br.end = f"arrival at the Hopf point of {arrived.branch} at R = {arrived.R:.10g}"
+            pic.origins[bid]["ends_at"] = {"hopf_branch": arrived.branch, "R": arrived.R}
+        elif br.end.startswith("the cycle shrinks"):
+            br.end, br.complete = "incomplete: the cycle shrank away from every Hopf point", False
+        br.special[-1].note = br.end
+    return pic

@@ -1,0 +1,185 @@
+"""The bifurcation picture against analytic branches, a known fold, simulation and AUTO-07p."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from numpy.testing import assert_allclose
+from scipy.integrate import solve_ivp
+
+from cutterdyn.batch import compile_variational
+from cutterdyn.bifurcation import (CycleSettings, ShootingProblem, bifurcation_picture, branch_from_hopf,
+                                   equilibrium_picture, orbit_at)
+from cutterdyn.bifurcation.auto import AutoRunner, auto_available, parse_fort7
+from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
+from cutterdyn.lyapunov import MultilinearForms
+from cutterdyn.model import StateModel
+from cutterdyn.symbols import param, state
+
+DATA = Path(__file__).parent / "data"
+BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
+            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+
+
+def oscillator(mu, cubic, quintic, w=2.0):
+    """r' = mu r + cubic r^3 + quintic r^5, theta' = w in (omega1, omega2); two stable states."""
+    x, y = state("omega1"), state("omega2")
+    r2 = x**2 + y**2
+    g = mu + cubic * r2 + quintic * r2**2
+    rhs = sp.Matrix([-state("I_q"), -2 * state("alpha"), g * x - w * y, w * x + g * y])
+    return LinearModel(StateModel("derived", "controlled", rhs))
+
+
+def test_supercritical_cycles_period_amplitude_and_multipliers():
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(BASE), 0.07, 2.0, np.zeros(4),
+                          R_range=(0.0, 0.4), settings=CycleSettings(), seed_amplitude=0.05)[0]
+    assert len(br.points) > 10 and br.end == "left the R range" and br.complete
+    assert not [s for s in br.special if s.type != "END"]
+    for pt in br.points:
+        mu = pt.R - 0.07
+        assert_allclose(pt.amplitude[2], np.sqrt(mu), rtol=1e-6)
+        assert_allclose(pt.T, np.pi, rtol=1e-7)
+        assert pt.stable
+        # The trivial multiplier is removed: the other three are known exactly.
+        assert_allclose(sorted(np.abs(pt.multipliers)),
+                        sorted([np.exp(-2 * np.pi), np.exp(-np.pi), np.exp(-2 * mu * np.pi)]), rtol=1e-6)
+
+
+def test_fold_of_cycles_located_exactly():
+    """mu = 10 (R - 0.1): subcritical at R = 0.1, fold at mu = -1/4 (R = 0.075), r^2 = 1/2."""
+    lm = oscillator(10 * (param("R") - 0.1), 1, -1)
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(BASE), 0.1, 2.0, np.zeros(4),
+                          R_range=(0.0, 0.2), settings=CycleSettings(), seed_amplitude=0.1)[0]
+    (lpc,) = [s for s in br.special if s.type == "LPC"]
+    assert_allclose(lpc.R, 0.075, atol=1e-8)
+    assert_allclose(lpc.amplitude_omega1, np.sqrt(0.5), rtol=1e-5)
+    assert not br.points[1].stable and br.points[-1].stable
+    for pt in br.points:  # every point lies on the analytic branch
+        mu = 10 * (pt.R - 0.1)
+        r2 = pt.amplitude[2] ** 2
+        assert_allclose(mu + r2 - r2**2, 0.0, atol=1e-5)  # amplitude from the Hermite extrema: ~1e-6 relative
+
+
+def test_equilibrium_branches_branch_point_and_hopf_point():
+    """omega1' = (R - 0.1) omega1 - omega1^2 (+ a rotation that makes R = 0.3 a Hopf point of the
+    nontrivial branch): a transcritical branch point at R = 0.1 and two branches."""
+    w1, w2, Iq, al = state("omega1"), state("omega2"), state("I_q"), state("alpha")
+    R = param("R")
+    rhs = sp.Matrix([-Iq, -al, (R - 0.1) * w1 - w1**2, w1 - w2])
+    lm = LinearModel(StateModel("derived", "controlled", rhs))
+    brs = equilibrium_picture(lm, parameter_vector(BASE), (0.0, 0.3))
+    assert len(brs) == 2
+    (bp,) = [s for b in brs for s in b.special if s.type == "BP"]
+    assert_allclose(bp.R, 0.1, atol=1e-10)
+    other = brs[1]
+    for Rk, x in zip(other.R, other.x):  # the nontrivial branch omega1 = R - 0.1
+        assert_allclose(x[2], Rk - 0.1, atol=1e-10)
+    # Stability is exchanged at the crossing.
+    triv = brs[0]
+    assert all(nu == 0 for Rk, nu in zip(triv.R, triv.n_unstable) if Rk < 0.099)
+    assert all(nu == 1 for Rk, nu in zip(triv.R, triv.n_unstable) if Rk > 0.101)
+
+
+def test_hopf_point_on_equilibrium_branch_located_exactly():
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    (b,) = equilibrium_picture(lm, parameter_vector(BASE), (0.0, 0.2), MultilinearForms(lm.model))
+    (hb,) = [s for s in b.special if s.type == "HB"]
+    assert_allclose(hb.R, 0.07, atol=1e-12)
+    assert_allclose(hb.data["omega0"], 2.0, rtol=1e-12)
+    assert hb.data["l1"] < 0
+
+
+def test_stable_branch_matches_direct_simulation(derivation):
+    """The printed controlled model, Kn = 0.5: the continued orbit at R = 0.05 has the
+    amplitude a long simulation settles to, within 1 %."""
+    m = derivation.models[("printed", "controlled")]
+    lm = LinearModel(m)
+    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+             gamma=-266.288, chi=10.0, Kc=1.5, Kn=0.5)
+    (h,) = [c for c in find_crossings(lm, parameter_vector(P), (0.03, 0.1), 200)[0] if c.kind == "hopf"]
+    p = parameter_vector(P, R=h.R0)
+    br, _ = branch_from_hopf(lm, MultilinearForms(m), p, h.R0, h.omega0, np.zeros(4), R_range=(0.04, 0.1),
+                             settings=CycleSettings())
+    start = min(br.points, key=lambda pt: abs(pt.R - 0.05))
+    orbit = orbit_at(ShootingProblem(lm, p), start, 0.05)
+    q = parameter_vector(P, R=0.05)
+    sol = solve_ivp(lambda t, x: lm.rhs(x, q), (0, 150), [0.1] * 4, method="DOP853", rtol=1e-9, atol=1e-11,
+                    dense_output=True)
+    w1 = sol.sol(np.linspace(120, 150, 30000))[2]
+    assert_allclose(orbit.amplitude[2], 0.5 * (w1.max() - w1.min()), rtol=0.01)
+    assert orbit.stable
+
+
+def test_compiled_variational_equations_match_the_python_ones(derivation):
+    m = derivation.models[("printed", "original")]
+    lm = LinearModel(m)
+    var = compile_variational(m)
+    rng = np.random.default_rng(3)
+    n = lm.n
+    for _ in range(4):
+        x, p = rng.normal(size=n), rng.uniform(0.5, 2.0, size=len(m.parameters))
+        Phi, s = rng.normal(size=(n, n)), rng.normal(size=n)
+        y = np.concatenate([x, Phi.ravel(), s])
+        out = np.empty_like(y)
+        var(y, p, out)
+        J = lm.jacobian(x, p)
+        expected = np.concatenate([lm.rhs(x, p), (J @ Phi).ravel(), J @ s + np.asarray(lm._fR(x, p), float)])
+        assert_allclose(out, expected, rtol=1e-12, atol=1e-12)
+
+
+def test_compiled_shooting_matches_solve_ivp(derivation):
+    """The compiled Dormand-Prince flow of the variational system against scipy's DOP853."""
+    m = derivation.models[("printed", "controlled")]
+    lm = LinearModel(m)
+    P = parameter_vector(dict(BASE, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+                              gamma=-266.288, chi=10.0, Kc=1.5, Kn=0.5, R=0.05))
+    pr = ShootingProblem(lm, P)
+    x0 = np.array([0.5, 1e-4, 0.1, 0.1])
+    xT, Phi, s, _ = pr.flow(x0, 1.02, 0.05)
+    var = compile_variational(m)
+
+    def rhs(t, y):
+        out = np.empty_like(y)
+        var(y, P, out)
+        return out
+
+    y0 = np.concatenate([x0, np.eye(4).ravel(), np.zeros(4)])
+    ref = solve_ivp(rhs, (0, 1.02), y0, method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
+    assert_allclose(np.concatenate([xT, Phi.ravel(), s]), ref, rtol=1e-7, atol=1e-9)
+
+
+def test_auto_fort7_parser_on_stored_output():
+    """fort.7 of AUTO-07p on the printed controlled model (eig_T35 parameters, Kc = 1.5, Kn = 0.5)."""
+    eq = parse_fort7((DATA / "auto_fort7_equilibria.txt").read_text())
+    types = [(p.type, round(p.R, 6)) for p in eq.points if p.type in (1, 3)]
+    assert types == [(3, 0.012527), (1, 0.056029), (3, 0.0565)]
+    assert all(p.amplitude_omega1 == 0.0 for p in eq.points)
+    cyc = parse_fort7((DATA / "auto_fort7_cycles.txt").read_text())
+    assert "PERIOD" in cyc.points[0].values and "MAX U(1)" in cyc.points[0].values
+    # The first cycle sits at the Hopf point: its period is 2 pi / omega0 there.
+    assert_allclose(cyc.points[0].R, 0.05649999172, rtol=1e-9)
+    assert_allclose(2 * np.pi / cyc.points[0].period, 6.1267999, rtol=1e-6)
+    amp = [p.amplitude_omega1 for p in cyc.points]
+    assert amp[0] == 0.0 and all(b >= a for a, b in zip(amp, amp[1:]))
+    with pytest.raises(ValueError, match="fort.7"):
+        parse_fort7((DATA / "auto_fort7_cycles.txt").read_text() + "   1    41   0    0  0.1  0.2\n")
+
+
+@pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+def test_fold_of_cycles_agrees_with_auto(derivation):
+    """The fold of cycles on Kn = 0.5 by shooting and by AUTO's collocation, to 1e-4 in R and 1e-3 in amplitude."""
+    m = derivation.models[("printed", "controlled")]
+    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+             psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
+    p = parameter_vector(P)
+    lm = LinearModel(m)
+    pic = bifurcation_picture(lm, MultilinearForms(m), p, (0.01, 0.3))
+    ours = [s for s in pic.cycles[0].special if s.type == "LPC"]
+    eq, cyc = AutoRunner().picture(m, parameter_vector(P, R=0.01), np.zeros(4), (0.01, 0.3))
+    hb = max((q for q in eq.points if q.type == 3), key=lambda q: q.R)
+    theirs = [q for q in cyc[hb.R].points if q.type == 5]
+    assert ours and theirs
+    assert_allclose(ours[0].R, theirs[0].R, rtol=1e-4)
+    assert_allclose(ours[0].amplitude_omega1, theirs[0].amplitude_omega1, rtol=1e-3)
