@@ -5,7 +5,7 @@ import json
 import numpy as np
 import sympy as sp
 
-from cutterdyn.continuation import branch_from_hopf
+from cutterdyn.bifurcation import CycleSettings, branch_from_hopf
 from cutterdyn.linear import LinearModel, parameter_vector
 from cutterdyn.lyapunov import MultilinearForms
 from cutterdyn.model import StateModel
@@ -26,8 +26,8 @@ def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(tmp_path):
     model = StateModel("derived", "controlled", rhs)
     lm = LinearModel(model)
     branch, _ = branch_from_hopf(lm, MultilinearForms(model), parameter_vector(BASE), 0.1, 2.0, np.zeros(4),
-                                 R_range=(0.0, 0.2), max_steps=200, amplitude_max=10.0, seed_amplitude=0.1)
-    rows = [{"variant": "derived", "R": p.R, "period": p.T,
+                                 R_range=(0.0, 0.2), settings=CycleSettings(amplitude_max=10.0), seed_amplitude=0.1)
+    rows = [{"variant": "derived", "branch": "PO1", "kind": "cycle", "R": p.R, "period": p.T,
              **{f"x0_{s}": v for s, v in zip(model.state_names, p.x0)}} for p in branch.points]
     simulation = {"t_end": 60.0, "cases": {"bi": {"system": "controlled", "R": 0.09, "x0": 0.1}}}
     out = {k: str(tmp_path / f"b.{k}") for k in ("csv", "json", "png", "svg")}

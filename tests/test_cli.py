@@ -65,3 +65,41 @@ def test_lyapunov_prints_l1_psi_and_criticality(capsys):
         assert h["psi"] == pytest.approx(-2 * h["omega0"] * h["l1"], rel=1e-9)
         assert h["criticality"] == ("supercritical" if h["l1"] < 0 else "subcritical")
     assert h1["l1"] != pytest.approx(h0["l1"])
+
+
+EIG_T35 = ["--set", "K=3975.291472887015", "--set", "J1=198.47518558082447", "--set", "J2=198.75574364782648",
+           "--set", "C=-9.872109240793861", "--set", "gamma=-261.99045013603154"]
+CONTINUE = ["continue", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
+            "--system", "controlled", "--Kc", "1.5", "--Kn", "0.5", "--R-range", "0.01", "0.3"] + EIG_T35
+
+
+def test_continue_prints_special_points_and_branches(capsys):
+    assert main(CONTINUE) == 0
+    out = json.loads(capsys.readouterr().out)
+    types = sorted({p["type"] for p in out["special_points"]})
+    assert {"HB", "BP", "LPC"} <= set(types)
+    assert all(set(p) == {"type", "R", "amplitude_omega1", "period", "branch"} for p in out["special_points"])
+    cyc = [b for b in out["branches"] if b["branch"].startswith("PO")]
+    assert cyc and all(set(b) == {"branch", "from", "end", "n_points"} for b in out["branches"])
+    # The cycles of the boundary Hopf point end on the nontrivial equilibria's Hopf point.
+    assert any(b["end"].startswith("arrival at the Hopf point") for b in cyc)
+
+
+def test_continue_engines_agree_on_the_fold(capsys):
+    from cutterdyn.bifurcation.auto import auto_available
+
+    if auto_available():
+        pytest.skip(auto_available())
+    main(CONTINUE)
+    ours = [p for p in json.loads(capsys.readouterr().out)["special_points"] if p["type"] == "LPC"]
+    assert main(CONTINUE + ["--engine", "auto"]) == 0
+    theirs = [p for p in json.loads(capsys.readouterr().out)["special_points"] if p["type"] == "LPC"]
+    first = min(ours, key=lambda p: -p["R"])
+    match = min(theirs, key=lambda p: abs(p["R"] - first["R"]))
+    assert match["R"] == pytest.approx(first["R"], rel=1e-4)
+    assert match["amplitude_omega1"] == pytest.approx(first["amplitude_omega1"], rel=1e-3)
+
+
+def test_continue_rejects_a_gain_on_the_original_system(capsys):
+    rc = main(CONTINUE[:7] + ["--system", "original", "--Kn", "1", "--R-range", "0.01", "0.3"])
+    assert rc == 2 and "--Kn" in capsys.readouterr().err

@@ -12,10 +12,11 @@ def names(*modules):
 
 
 def test_imports_are_followed_transitively_with_the_data_they_read():
-    deps = names("continuation.py")
-    # continuation -> batch -> simulation, io, model, symbols; batch reads its kernel template.
-    assert {"continuation.py", "batch.py", "_kernel_template.py", "simulation.py", "io.py", "model.py",
-            "symbols.py", "linear.py", "lyapunov.py"} <= deps
+    deps = names("bifurcation/cycles.py")
+    # cycles -> batch -> simulation, io, model, symbols; batch reads its kernel templates.
+    assert {"bifurcation/cycles.py", "bifurcation/points.py", "batch.py", "_kernel_template.py",
+            "_shooting_template.py", "simulation.py", "io.py", "model.py", "symbols.py", "linear.py",
+            "lyapunov.py"} <= deps
     assert "claims.py" not in deps and "plotting.py" not in deps
 
 

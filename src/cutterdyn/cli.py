@@ -2,8 +2,10 @@
 
 ``cutterdyn hopf`` prints, as JSON, every crossing of the imaginary axis in an R range
 for one scenario, model variant, system and gain; ``cutterdyn lyapunov`` the first
-Lyapunov coefficient l1, the paper's Psi and the criticality at every Hopf point. Bad
-input gets the same one-line errors as the config, and exit status 2.
+Lyapunov coefficient l1, the paper's Psi and the criticality at every Hopf point;
+``cutterdyn continue`` the whole bifurcation picture in R (special points and branches),
+by the shooting continuation or by AUTO-07p. Bad input gets the same one-line errors as
+the config, and exit status 2.
 """
 
 from __future__ import annotations
@@ -42,6 +44,11 @@ def build_parser() -> argparse.ArgumentParser:
     lyap = sub.add_parser("lyapunov", help="first Lyapunov coefficient l1 and the paper's Psi at each Hopf point")
     _common(lyap)
     lyap.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
+    cont = sub.add_parser("continue", help="every equilibrium and cycle branch in the R range, special points located")
+    _common(cont)
+    cont.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
+    cont.add_argument("--engine", choices=["cutterdyn", "auto"], default="cutterdyn",
+                      help="shooting continuation (default) or AUTO-07p's collocation")
     return parser
 
 
@@ -114,6 +121,57 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     return {"hopf": out}
 
 
+def _continue(args: argparse.Namespace) -> dict:
+    """The special points and branches of ``cutterdyn continue``."""
+    import numpy as np
+
+    from .bifurcation import bifurcation_picture, equilibrium_picture
+    from .bifurcation.auto import AUTO_TYPES, AutoRunner
+    from .linear import EquilibriumError, LinearModel, parameter_vector
+    from .lyapunov import MultilinearForms
+    from .model import build_state_model
+    from .symbols import PARAMETER_NAMES
+
+    params = _parameters(args)
+    model = build_state_model(args.variant, args.system)
+    gains = {"Kc": args.Kc, "Kn": args.Kn} if args.system == "controlled" else {}
+    p = parameter_vector(params, **gains)
+    lm, forms, R_range = LinearModel(model), MultilinearForms(model), tuple(args.R_range)
+    if args.engine == "cutterdyn":
+        pic = bifurcation_picture(lm, forms, p, R_range)
+        points = [{"type": sp.type, "R": sp.R, "amplitude_omega1": sp.amplitude_omega1, "period": sp.period,
+                   "branch": sp.branch} for sp in pic.special_points if sp.type != "END"]
+        branches = [{"branch": b.id, "from": None, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
+        branches += [{"branch": b.id, "from": pic.origins[b.id]["R"], "end": b.end, "n_points": len(b.points)}
+                     for b in pic.cycles]
+        return {"special_points": points, "branches": branches}
+    runner = AutoRunner()
+    if runner.reason:
+        raise EquilibriumError(f"--engine auto: {runner.reason}")
+    eqs = equilibrium_picture(lm, p, R_range, forms)
+    if not eqs:
+        raise EquilibriumError(f"no equilibrium found in R = [{R_range[0]:g}, {R_range[1]:g}]")
+    q = np.array(p)
+    q[PARAMETER_NAMES.index("R")] = eqs[0].R[0]
+    eq, cycles = runner.picture(model, q, eqs[0].x[0], R_range)
+    points = [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1, "period": a.period,
+               "branch": "EQ1"} for a in eq.points if a.type in (1, 2, 3)]
+    branches = [{"branch": "EQ1", "from": None, "end": "AUTO: " + _auto_end(eq), "n_points": len(eq.points)}]
+    for k, (R0, br) in enumerate(sorted(cycles.items()), start=1):
+        points += [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1,
+                    "period": a.period, "branch": f"PO{k}"} for a in br.points if a.type in (5, 6, 7, 8)]
+        branches.append({"branch": f"PO{k}", "from": R0, "end": "AUTO: " + _auto_end(br), "n_points": len(br.points)})
+    return {"special_points": points, "branches": branches}
+
+
+def _auto_end(branch) -> str:
+    last = branch.points[-1] if branch.points else None
+    if last is None:
+        return "no points"
+    return {-4: "user stop (the R range)", 4: "user stop (the R range)", 9: "end of the branch (NMX or a bound)"}.get(
+        last.type, f"type {last.type}")
+
+
 def _hopf(args: argparse.Namespace) -> dict:
     _, _, crossings = _crossings(args)
     return {"crossings": [
@@ -133,12 +191,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             out = _hopf(args)
         elif args.command == "lyapunov":
             out = _lyapunov(args)
+        elif args.command == "continue":
+            out = _continue(args)
         else:  # pragma: no cover - argparse rejects unknown commands
             raise AssertionError(args.command)
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
-    except EquilibriumError as exc:
+    except (EquilibriumError, RuntimeError) as exc:
         print(f"no result: {exc}", file=sys.stderr)
         return 1
     json.dump(out, sys.stdout, indent=1, sort_keys=True)

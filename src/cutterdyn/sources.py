@@ -50,7 +50,7 @@ def module_sources(*names: str) -> list[str]:
     Parameters
     ----------
     *names : str
-        Paths relative to the package folder (``"continuation.py"``, ``"report"``).
+        Paths relative to the package folder (``"bifurcation/cycles.py"``, ``"report"``).
     """
     todo: list[Path] = []
     for name in names:

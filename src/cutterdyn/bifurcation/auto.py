@@ -220,7 +220,7 @@ class AutoRunner:
         return d
 
     def picture(self, model: StateModel, p: np.ndarray, x0: np.ndarray, R_range: tuple[float, float],
-                max_points: int = 2000) -> tuple[AutoBranch, dict[float, AutoBranch]]:
+                max_points: int = 800) -> tuple[AutoBranch, dict[float, AutoBranch]]:
         """The equilibrium branch through ``x0`` (at ``R_range[0]``) and the cycle branch from
         each of its Hopf points: (equilibria, {R of the Hopf point: cycles})."""
         if self.reason:
@@ -237,7 +237,7 @@ class AutoRunner:
             shutil.copy(d / "fort.8", d / "fort.3")
             cycles = {}
             for hb in [q for q in eq.points if q.type == 3]:
-                (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, max_points, 1e-3, 0.1))
+                (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, max_points, 1e-3, 2.0))
                 try:
                     self._run(["./eqs.exe"], d)
                 except RuntimeError:
