@@ -25,7 +25,6 @@ from cutterdyn.derivation import derive_all
 from cutterdyn.linear import linear_model, parameter_vector
 from cutterdyn.lyapunov import multilinear_forms
 from cutterdyn.stages import run_calibration, run_continuation
-from cutterdyn.symbols import PARAMETER_NAMES
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -65,7 +64,7 @@ def main() -> None:
 
             equilibrium_picture(lm, p, R_range, forms)
             t_cyc = t_all - (time.perf_counter() - t0)
-            n = sum(len(c.points) for c in pic.cycles)
+            n = sum(len(c.points) for c in pic.cycles)  # cycle points; the equilibria take milliseconds
             label = f"{system} " + " ".join(f"{k}={v:g}" for k, v in gains.items())
             print(f"{label:32s} {'cutterdyn':10s} {len(pic.cycles):8d} {n:7d} {1e3 * t_cyc / max(n, 1):9.2f}")
             totals["cutterdyn"][0] += t_cyc
@@ -73,13 +72,14 @@ def main() -> None:
             if runner.reason:
                 print(f"{'':32s} {'auto':10s} skipped: {runner.reason}")
                 continue
-            q = np.array(p)
-            q[PARAMETER_NAMES.index("R")] = pic.equilibria[0].R[0]
+            starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in pic.equilibria
+                      if b.origin.startswith("equilibrium found")]
             t0 = time.perf_counter()
-            eq, cycles = runner.picture(m, q, pic.equilibria[0].x[0], R_range)
+            auto = runner.picture(m, p, starts, R_range,
+                                  state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in pic.equilibria], axis=0))
             t_auto = time.perf_counter() - t0
-            na = sum(len(c.points) for c in cycles.values())
-            print(f"{'':32s} {'auto':10s} {len(cycles):8d} {na:7d} {1e3 * t_auto / max(na, 1):9.2f}"
+            na = sum(len(c.points) for c in auto.cycles.values()) + sum(len(b.points) for b in auto.equilibria)
+            print(f"{'':32s} {'auto':10s} {len(auto.cycles):8d} {na:7d} {1e3 * t_auto / max(na, 1):9.2f}"
                   "  (incl. compiling the equations file)")
             totals["auto"][0] += t_auto
             totals["auto"][1] += na

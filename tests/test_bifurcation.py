@@ -177,9 +177,20 @@ def test_fold_of_cycles_agrees_with_auto(derivation):
     lm = LinearModel(m)
     pic = bifurcation_picture(lm, MultilinearForms(m), p, (0.01, 0.3))
     ours = [s for s in pic.cycles[0].special if s.type == "LPC"]
-    eq, cyc = AutoRunner().picture(m, parameter_vector(P, R=0.01), np.zeros(4), (0.01, 0.3))
-    hb = max((q for q in eq.points if q.type == 3), key=lambda q: q.R)
-    theirs = [q for q in cyc[hb.R].points if q.type == 5]
+    auto = AutoRunner().picture(m, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
+    hb = max((q for q in auto.equilibria[0].points if q.type == 3), key=lambda q: q.R)
+    theirs = [q for q in auto.cycles[hb.R].points if q.type == 5]
     assert ours and theirs
     assert_allclose(ours[0].R, theirs[0].R, rtol=1e-4)
     assert_allclose(ours[0].amplitude_omega1, theirs[0].amplitude_omega1, rtol=1e-3)
+
+
+def test_bistable_interval_ends_at_the_fold_and_the_hopf_point():
+    """r' = mu r + r^3 - r^5, mu = 10 (R - 0.1): the origin is stable for R < 0.1 and the large
+    stable cycle exists from the fold at R = 0.075: bistable exactly on [0.075, 0.1]."""
+    from cutterdyn.bifurcation import bistable_intervals
+
+    lm = oscillator(10 * (param("R") - 0.1), 1, -1)
+    pic = bifurcation_picture(lm, MultilinearForms(lm.model), parameter_vector(BASE), (0.0, 0.2))
+    (iv,) = bistable_intervals(pic)
+    assert_allclose(iv, (0.075, 0.1), atol=1e-8)

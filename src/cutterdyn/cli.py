@@ -130,7 +130,6 @@ def _continue(args: argparse.Namespace) -> dict:
     from .linear import EquilibriumError, LinearModel, parameter_vector
     from .lyapunov import MultilinearForms
     from .model import build_state_model
-    from .symbols import PARAMETER_NAMES
 
     params = _parameters(args)
     model = build_state_model(args.variant, args.system)
@@ -151,13 +150,16 @@ def _continue(args: argparse.Namespace) -> dict:
     eqs = equilibrium_picture(lm, p, R_range, forms)
     if not eqs:
         raise EquilibriumError(f"no equilibrium found in R = [{R_range[0]:g}, {R_range[1]:g}]")
-    q = np.array(p)
-    q[PARAMETER_NAMES.index("R")] = eqs[0].R[0]
-    eq, cycles = runner.picture(model, q, eqs[0].x[0], R_range)
-    points = [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1, "period": a.period,
-               "branch": "EQ1"} for a in eq.points if a.type in (1, 2, 3)]
-    branches = [{"branch": "EQ1", "from": None, "end": "AUTO: " + _auto_end(eq), "n_points": len(eq.points)}]
-    for k, (R0, br) in enumerate(sorted(cycles.items()), start=1):
+    starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in eqs
+              if b.origin.startswith("equilibrium found")]
+    auto = runner.picture(model, p, starts, R_range,
+                              state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in eqs], axis=0))
+    points, branches = [], []
+    for k, eq in enumerate(auto.equilibria, start=1):
+        points += [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1, "period": a.period,
+                    "branch": f"EQ{k}"} for a in eq.points if a.type in (1, 2, 3) and (k == 1 or a.point > 1)]
+        branches.append({"branch": f"EQ{k}", "from": None, "end": "AUTO: " + _auto_end(eq), "n_points": len(eq.points)})
+    for k, (R0, br) in enumerate(sorted(auto.cycles.items()), start=1):
         points += [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1,
                     "period": a.period, "branch": f"PO{k}"} for a in br.points if a.type in (5, 6, 7, 8)]
         branches.append({"branch": f"PO{k}", "from": R0, "end": "AUTO: " + _auto_end(br), "n_points": len(br.points)})

@@ -129,12 +129,12 @@ def plot_bifurcation_diagram(panels: Sequence[dict], title: str, paths: Sequence
             for mask, ls in ((st, "-"), (~st, "--")):
                 ax.plot(R, np.where(mask, A, np.nan), ls, color=color, lw=1.2)
             drawn = drawn or R.size > 0
-        for sp in panel["special"]:
-            if sp["type"] in marks:
-                m, c = marks[sp["type"]]
-                ax.plot(sp["R"], sp["amplitude"], m, color=c, ms=5, mec="k", mew=0.4)
-                ax.annotate(sp["type"], (sp["R"], sp["amplitude"]), fontsize=7, xytext=(3, 3),
-                            textcoords="offset points")
+        offsets = [(3, 3), (3, -9), (-15, 3), (-15, -9)]  # close points' labels apart
+        for k, sp in enumerate(sp_ for sp_ in panel["special"] if sp_["type"] in marks):
+            m, c = marks[sp["type"]]
+            ax.plot(sp["R"], sp["amplitude"], m, color=c, ms=5, mec="k", mew=0.4)
+            ax.annotate(sp["type"], (sp["R"], sp["amplitude"]), fontsize=7, xytext=offsets[k % len(offsets)],
+                        textcoords="offset points")
         for label, R, A in panel.get("normal_form", []):
             ax.plot(R, A, ":", color="0.3", lw=1.0)
         for label, R, A in panel.get("simulated", []):

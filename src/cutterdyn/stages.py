@@ -254,13 +254,15 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
     """The whole one-parameter bifurcation picture for every configured system and gains.
 
     Writes, in ``out_dir``: ``branch_Kc<Kc>_Kn<Kn>.csv`` (every equilibrium and cycle
-    branch of every variant), ``special_points.csv``, ``folds.json`` (each cycle branch's
-    start, end and folds), ``crosscheck.csv`` (against AUTO-07p when ``auto_runner`` is
+    branch of every variant), ``special_points.csv``, ``folds.json`` (per system and gains:
+    each cycle branch's start, end and folds, and the bistable R intervals, where a stable
+    equilibrium and a stable cycle coexist), ``crosscheck.csv`` (against AUTO-07p when ``auto_runner`` is
     given and AUTO is installed; ``not_run`` rows otherwise) and ``diagram_<variant>.png/svg``.
     """
     import numpy as np
 
-    from .bifurcation import BRANCH_COLUMNS, SPECIAL_POINT_COLUMNS, CycleSettings, bifurcation_picture
+    from .bifurcation import (BRANCH_COLUMNS, SPECIAL_POINT_COLUMNS, CycleSettings, bifurcation_picture,
+                              bistable_intervals)
     from .bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
     from .plotting import plot_bifurcation_diagram
 
@@ -285,10 +287,12 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
                   file=sys.stderr, flush=True)
             rows += pic.branch_rows(**context)
             special_rows += [sp.row(**context, engine="cutterdyn") for sp in pic.special_points]
-            info[label] = {b.id: {"from_hopf": pic.origins[b.id], "end": b.end, "complete": b.complete,
-                                  "n_points": len(b.points),
-                                  "folds": [{"R": sp.R, "amplitude_omega1": sp.amplitude_omega1}
-                                            for sp in b.special if sp.type == "LPC"]} for b in pic.cycles}
+            info[label] = {"cycles": {b.id: {"from_hopf": pic.origins[b.id], "end": b.end, "complete": b.complete,
+                                             "n_points": len(b.points),
+                                             "folds": [{"R": sp.R, "amplitude_omega1": sp.amplitude_omega1}
+                                                       for sp in b.special if sp.type == "LPC"]} for b in pic.cycles},
+                           "bistable_R": [list(iv) for iv in bistable_intervals(pic)],
+                           "variant": v, "system": system, "Kc": Kc, "Kn": Kn}
             check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner)
             iw = m.state_names.index("omega1")
             panel = {"label": label,

@@ -6,9 +6,9 @@ from .points import CYCLE_TYPES, EQUILIBRIUM_TYPES, SPECIAL_POINT_COLUMNS, Speci
 from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
 from .cycles import (CycleBranch, CycleSettings, OrbitPoint, ShootingProblem, branch_from_hopf, continue_cycles,
                      orbit_at)
-from .picture import BRANCH_COLUMNS, Picture, bifurcation_picture
+from .picture import BRANCH_COLUMNS, Picture, bifurcation_picture, bistable_intervals
 
 __all__ = ["CYCLE_TYPES", "EQUILIBRIUM_TYPES", "SPECIAL_POINT_COLUMNS", "SpecialPoint", "locate_zero",
            "EquilibriumBranch", "EquilibriumSettings", "equilibrium_picture", "CycleBranch", "CycleSettings",
            "OrbitPoint", "ShootingProblem", "branch_from_hopf", "continue_cycles", "orbit_at", "BRANCH_COLUMNS",
-           "Picture", "bifurcation_picture"]
+           "Picture", "bifurcation_picture", "bistable_intervals"]

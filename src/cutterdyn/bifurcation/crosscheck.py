@@ -1,8 +1,9 @@
 """The cross-check of the shooting continuation against AUTO-07p's collocation.
 
-For the branch through the analysed equilibrium (EQ1) and the cycle branch from each of
-its Hopf points, compares the Hopf points (R0, ω0), every fold and branch point both
-engines find (R and ω1 amplitude), and the amplitude and period at common R values.
+For every equilibrium branch (AUTO follows the one through the analysed equilibrium and
+switches at its branch points) and every cycle branch, compares the Hopf points (R0, ω0),
+every fold and branch point (R, and ω1 amplitude on cycles), and the amplitude and period
+at common R values.
 Without AUTO every row says ``not_run``.
 """
 
@@ -13,8 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from ..model import StateModel
-from ..symbols import PARAMETER_NAMES
-from .auto import AUTO_TYPES, AutoBranch, AutoRunner
+from .auto import AUTO_TYPES, AutoPicture, AutoRunner
 
 __all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "TOLERANCES"]
 
@@ -47,39 +47,55 @@ def _monotone_head(R: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return R[:k][order], y[:k][order]
 
 
+def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
+    """The point nearest in R within ``rel``; with ``x``, only an equilibrium at the same state
+    (in the components AUTO prints), so that two branches' Hopf points close in R are not confused."""
+    if x is not None:
+        points = [a for a in points
+                  if all(abs(v - x[i]) <= 1e-3 * (1.0 + abs(x[i])) for i, v in a.state().items() if i < x.size)]
+    best = min(points, key=lambda a: abs(a.R - R)) if points else None
+    return best if best is not None and abs(best.R - R) <= rel * abs(R) else None
+
+
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
                     runner: AutoRunner | None) -> list[dict]:
     """Cross-check rows for one system and gains (see the module docstring)."""
     tag = f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
     if not pic.equilibria:
         return []
-    eq1 = pic.equilibria[0]
-    ours_hopf = [sp for sp in eq1.special if sp.type == "HB"]
-    cyc_of = {pic.origins[b.id]["R"]: b for b in pic.cycles if pic.origins[b.id]["hopf_branch"] == eq1.id}
-    auto_eq, auto_cyc = AutoBranch(), {}
+    auto = AutoPicture()
     if runner is not None and not runner.reason:
-        q = np.array(p, dtype=float)
-        q[PARAMETER_NAMES.index("R")] = eq1.R[0]
+        # AUTO starts where each of our branches was started from a found equilibrium (the
+        # others it reaches by switching at branch points, as we do).
+        starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in pic.equilibria
+                  if b.origin.startswith("equilibrium found")]
         try:
-            auto_eq, auto_cyc = runner.picture(model, q, eq1.x[0], R_range)
+            auto = runner.picture(model, p, starts, R_range,
+                              state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in pic.equilibria], axis=0))
         except RuntimeError:
-            auto_eq, auto_cyc = AutoBranch(), {}
+            auto = AutoPicture()
     rows = []
-    auto_hb = [a for a in auto_eq.points if a.type == 3]
-    for h in ours_hopf:
-        a = min(auto_hb, key=lambda a: abs(a.R - h.R)) if auto_hb else None
-        a = a if a is not None and abs(a.R - h.R) < 0.01 * h.R else None
-        rows.append(_row(context, f"{tag} {eq1.id}", f"HB R0 at {h.R:.6g}", h.R, a.R if a else None, "R0"))
-        om = None
-        if a is not None and a.R in auto_cyc and auto_cyc[a.R].points:
-            om = 2 * np.pi / auto_cyc[a.R].points[0].period
-        rows.append(_row(context, f"{tag} {eq1.id}", f"HB omega0 at {h.R:.6g}", h.data["omega0"], om, "omega0"))
-        b = cyc_of.get(h.R)
-        if b is None:
-            continue
-        ab = auto_cyc.get(a.R) if a is not None else None
+    # Equilibria: every Hopf, fold and branch point, against the same kind on any AUTO branch.
+    for b in pic.equilibria:
+        for sp in b.special:
+            code = {"HB": 3, "LP": 2, "BP": 1}.get(sp.type)
+            if code is None:
+                continue
+            a = _nearest(auto.points(code), sp.R, 0.005, sp.x)
+            key = "R0" if sp.type == "HB" else "R"
+            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} R at {sp.R:.6g}", sp.R, a.R if a else None, key))
+            if sp.type == "HB":
+                ac = auto.cycles_from(a.R) if a is not None else None
+                om = 2 * np.pi / ac.points[0].period if ac is not None and ac.points else None
+                rows.append(_row(context, f"{tag} {b.id}", f"HB omega0 at {sp.R:.6g}", sp.data["omega0"], om,
+                                 "omega0"))
+    # Cycles: each branch against AUTO's from the same Hopf point.
+    iw = model.state_names.index("omega1")
+    for b in pic.cycles:
+        R0 = pic.origins[b.id]["R"]
+        ab = auto.cycles_from(R0, 1e-4)
         auto_special = [x for x in (ab.points if ab else []) if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]
-        for sp in [s for s in b.special if s.type in ("LPC", "PD", "NS", "BPC")]:
+        for sp in [s_ for s_ in b.special if s_.type in ("LPC", "PD", "NS", "BPC")]:
             # The same kind of point, near in R and in amplitude (AUTO may flag a point at a
             # branch's start that is no bifurcation; that one is not this one).
             same = [x for x in auto_special if AUTO_TYPES[x.type] == sp.type and abs(x.R - sp.R) < 0.05 * sp.R
@@ -89,7 +105,6 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
             rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} amplitude at {sp.R:.6g}", sp.amplitude_omega1,
                              x.amplitude_omega1 if x else None, "amplitude"))
         # Amplitude and period at common R values on the branch's first monotone stretch.
-        iw = model.state_names.index("omega1")
         R = np.array([pt.R for pt in b.points])
         A = np.array([float(pt.amplitude[iw]) for pt in b.points])
         T = np.array([pt.T for pt in b.points])

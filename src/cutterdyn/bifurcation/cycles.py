@@ -90,6 +90,7 @@ class OrbitPoint:
     multipliers: np.ndarray      # the nontrivial ones
     amplitude: np.ndarray        # half peak-to-peak of each state
     tangent: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    special: bool = False        # a located special point, inserted between two steps
 
     @property
     def stable(self) -> bool:
@@ -316,12 +317,19 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
             continue
         tests0, tests1 = pt0.tests(), pt.tests()
         lpc_here = tests0["LPC"] * tests1["LPC"] < 0
+        found = []
         for kind in ("LPC", "PD", "NS", "BPC"):
             if tests0[kind] * tests1[kind] >= 0 or (kind == "BPC" and lpc_here):
                 continue
-            sp = _locate(st, u, t, sc, step, ref, kind, tests0[kind], tests1[kind], branch_id, i_omega1)
-            if sp is not None:
-                br.special.append(sp)
+            hit = _locate(st, u, t, sc, step, ref, kind, tests0[kind], tests1[kind], branch_id, i_omega1)
+            if hit is not None:
+                found.append(hit)
+        # Located points join the branch in their place along the step, so that stability
+        # intervals end exactly at them.
+        for sp, opt, _ in sorted(found, key=lambda h: h[2]):
+            br.special.append(sp)
+            opt.special = True
+            br.points.append(opt)
         br.points.append(pt)
         u, t = v, pt.tangent
         if not R_range[0] <= pt.R <= R_range[1]:
@@ -349,8 +357,9 @@ def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
     br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude_omega1 >= 0.01 * peak]
 
 
-def _locate(st: _Stepper, u, t, sc, step, ref, kind, psi0, psi1, bid, iw) -> SpecialPoint | None:
-    """Locate a sign change of ``kind``'s test function inside the step from ``u``."""
+def _locate(st: _Stepper, u, t, sc, step, ref, kind, psi0, psi1, bid, iw):
+    """Locate a sign change of ``kind``'s test function inside the step from ``u``:
+    (the special point, its orbit, its arclength from ``u``), or None."""
     cache = {}
 
     def at(ds):
@@ -380,7 +389,7 @@ def _locate(st: _Stepper, u, t, sc, step, ref, kind, psi0, psi1, bid, iw) -> Spe
         note = "branch point of cycles: a second multiplier at +1"
     else:
         note = "fold of cycles"
-    return SpecialPoint(kind, bid, pt.R, float(pt.amplitude[iw]), pt.T, x=pt.x0.copy(), note=note, data=data)
+    return SpecialPoint(kind, bid, pt.R, float(pt.amplitude[iw]), pt.T, x=pt.x0.copy(), note=note, data=data), pt, ds
 
 
 def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: float, x_eq: np.ndarray, *,

@@ -22,7 +22,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ..linear import LinearModel, find_equilibria, hurwitz_determinants, split_eigenvalues
+from ..linear import LinearModel, find_equilibria, hurwitz_determinants
 from ..lyapunov import MultilinearForms, criticality, hopf_coefficients
 from ..symbols import PARAMETER_NAMES
 from .points import SpecialPoint, locate_zero
@@ -63,6 +63,7 @@ class EquilibriumBranch:
     x: list = field(default_factory=list)
     n_unstable: list = field(default_factory=list)
     max_re: list = field(default_factory=list)
+    at_special: list = field(default_factory=list)   # the point is a located special point
     special: list = field(default_factory=list)
     origin: str = ""
 
@@ -181,12 +182,13 @@ def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: 
     step = s.ds
     new_bps = []
 
-    def record(v):
+    def record(v, special=False):
         n_u, mre, _ = curve.stability(v)
         branch.R.append(float(v[-1]))
         branch.x.append(v[:-1].copy())
         branch.n_unstable.append(n_u)
         branch.max_re.append(mre)
+        branch.at_special.append(special)
 
     record(u)
     for _ in range(s.max_steps):
@@ -203,6 +205,7 @@ def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: 
             step /= 2  # the tangent turned too far in one step: retry smaller
             continue
         tests_new = curve.tests(v, t_new, sc)
+        located = []
         for kind in ("LP", "BP", "HB"):
             a, b = tests[kind], tests_new[kind]
             if not (np.isfinite(a) and np.isfinite(b)) or a * b >= 0:
@@ -232,6 +235,9 @@ def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: 
                 if d is not None:
                     new_bps.append((w, d, f"BP of {branch.id} at R = {w[-1]:.10g}"))
             branch.special.append(pt)
+            located.append((theta, w))
+        for _, w in sorted(located, key=lambda h: h[0]):
+            record(w, special=True)  # in its place along the step: stability changes exactly there
         u, t, sc, tests = v, t_new, curve.scale(v), tests_new
         record(u)
         why = _out_of_bounds(u, R_range, iw, s)
@@ -261,10 +267,13 @@ def _classify(curve: _Curve, w: np.ndarray, kind: str, bid: str, forms: Multilin
     if kind == "BP":
         return SpecialPoint("BP", bid, R, x=x, note="branch point: a real eigenvalue crosses zero")
     n_u, _, eig = curve.stability(w)
-    pair, _ = split_eigenvalues(eig)
     scale = max(1.0, float(np.max(np.abs(eig))))
-    if pair.imag <= 1e-9 * scale or abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+    upper = eig[eig.imag > 1e-9 * scale]
+    if upper.size == 0:
         return None  # Δ_{n-1} = 0 from a real pair ±a (a neutral saddle): no Hopf point
+    pair = upper[int(np.argmin(np.abs(upper.real)))]  # the critical pair, not the fastest one
+    if abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+        return None
     omega0 = float(pair.imag)
     data = {"omega0": omega0, "n_unstable_other": int(np.sum(np.delete(eig.real, np.argsort(np.abs(eig.real))[:2])
                                                               > 1e-10 * scale))}
@@ -353,10 +362,12 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
             b.x = back.x[::-1] + fwd.x[1:]
             b.n_unstable = back.n_unstable[::-1] + fwd.n_unstable[1:]
             b.max_re = back.max_re[::-1] + fwd.max_re[1:]
+            b.at_special = back.at_special[::-1] + fwd.at_special[1:]
             b.special = back.special + fwd.special
         else:
             h = halves[0]
-            b.R, b.x, b.n_unstable, b.max_re, b.special = h.R, h.x, h.n_unstable, h.max_re, h.special
+            b.R, b.x, b.n_unstable, b.max_re, b.at_special, b.special = (h.R, h.x, h.n_unstable, h.max_re,
+                                                                         h.at_special, h.special)
         ks = (len(b.R) // 4, len(b.R) // 2, 3 * len(b.R) // 4)
         if d is not None and any(all(o.contains(b.x[k], b.R[k], tol=1e-3) for k in ks) for o in branches):
             continue  # the switch landed back on a known branch

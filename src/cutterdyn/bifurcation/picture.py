@@ -18,7 +18,7 @@ from .cycles import CycleBranch, CycleSettings, branch_from_hopf
 from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
 from .points import SpecialPoint
 
-__all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS"]
+__all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals"]
 
 BRANCH_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable",
                   "max_multiplier", "n_unstable")
@@ -55,6 +55,43 @@ class Picture:
                              "n_unstable": int(np.sum(np.abs(pt.multipliers) > 1.0)),
                              **{f"x0_{s}": float(v) for s, v in zip(self.state_names, pt.x0)}})
         return rows
+
+
+def _stable_spans(R: list, stable: list, special: list) -> list[tuple[float, float]]:
+    """R intervals between consecutive stable points; a located special point (where the
+    stability changes) counts as stable next to a stable point."""
+    ok = [a or b for a, b in zip(stable, special)]
+    return [(min(R[k], R[k + 1]), max(R[k], R[k + 1])) for k in range(len(R) - 1)
+            if ok[k] and ok[k + 1] and (stable[k] or stable[k + 1])]
+
+
+def _union(spans: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    out: list[list[float]] = []
+    for lo, hi in sorted(spans):
+        if out and lo <= out[-1][1]:
+            out[-1][1] = max(out[-1][1], hi)
+        else:
+            out.append([lo, hi])
+    return [(a, b) for a, b in out]
+
+
+def bistable_intervals(pic: "Picture") -> list[tuple[float, float]]:
+    """The R intervals where a stable equilibrium and a stable cycle exist at once.
+
+    Where stability changes at a located special point (a fold of cycles, a Hopf point),
+    that point is on the branch, so the interval ends exactly there; elsewhere (a branch
+    leaving the R range) at the last point.
+    """
+    eq = _union([s for b in pic.equilibria for s in _stable_spans(b.R, [nu == 0 for nu in b.n_unstable], b.at_special)])
+    cy = _union([s for b in pic.cycles for s in _stable_spans([p.R for p in b.points], [p.stable for p in b.points],
+                                                               [p.special for p in b.points])])
+    out = []
+    for a0, a1 in eq:
+        for b0, b1 in cy:
+            lo, hi = max(a0, b0), min(a1, b1)
+            if hi > lo:
+                out.append((lo, hi))
+    return out
 
 
 def _arrival(br: CycleBranch, hopf: list[SpecialPoint]) -> SpecialPoint | None:

@@ -104,11 +104,14 @@ def _sweep_findings(data: Mapping) -> list[str]:
 
 def _continuation_findings(data: Mapping) -> list[str]:
     out = []
-    for name, branches in sorted(data["continuation"]["folds"].items()):
-        for bid, b in sorted(branches.items()):
+    for name, d in sorted(data["continuation"]["folds"].items()):
+        for bid, b in sorted(d["cycles"].items()):
             folds = ", ".join(format_number(f["R"], 5) for f in b["folds"]) or "none"
             out.append(f"{name}: cycle branch {bid} from the Hopf point at R = {format_number(b['from_hopf']['R'], 5)}"
                        f" ({_plural(b['n_points'], 'point')}), folds at R = {folds}; ends: {b['end']}.")
+        spans = " and ".join(f"[{format_number(lo, 5)}, {format_number(hi, 5)}]" for lo, hi in d["bistable_R"])
+        out.append(f"{name}: " + (f"bistable (a stable equilibrium and a stable cycle at once) for R in {spans}."
+                                  if spans else "no R in the range with a stable equilibrium and a stable cycle at once."))
     return out
 
 
