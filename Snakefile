@@ -18,6 +18,7 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/nonlinear.smk"
 include: "workflow/rules/simulation.smk"
 include: "workflow/rules/continuation.smk"
+include: "workflow/rules/chart.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
@@ -35,6 +36,7 @@ rule all:
         expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
         expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
         expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
+        expand("results/charts/{scenario}/chart.json", scenario=SCENARIOS),
         expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
         expand("results/basins/{scenario}/basin_{variant}.json", scenario=SCENARIOS, variant=VARIANTS),
         "results/calibration/comparison.csv" if RUN_CALIBRATIONS else [],

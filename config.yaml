@@ -167,6 +167,12 @@ continuation:
     - {system: controlled, Kc: 1.5, Kn: 0.5}
     - {system: controlled, Kc: 1.5, Kn: 10.0}
 
+# The controller design chart in (R, Kn) at each Kc (and in winding temperature): the Hopf
+# line and its Bautin point, the fold-of-cycles curve (dense continuation in R at every Kn
+# of the grid, which also holds the configured Kn values), the regions, and a check of
+# every region at check_n_Kn of the Kn values by direct simulation.
+chart: {Kc: [1.5], Kn_range: [0.0, 12.0], n_Kn: 17, check_n_Kn: 5, t_end: 600.0}
+
 # The paper's bistable case (Fig. 4 vs Fig. 5: R = 0.094, initial deviation 0.1 vs 0.7):
 # which initial conditions decay, on a slice through the equilibrium.
 basins: {case: fig5, n: 31, extent: 1.0, h: 0.002, paper_ic: [0.1, 0.7]}

@@ -103,3 +103,16 @@ def test_continue_engines_agree_on_the_fold(capsys):
 def test_continue_rejects_a_gain_on_the_original_system(capsys):
     rc = main(CONTINUE[:7] + ["--system", "original", "--Kn", "1", "--R-range", "0.01", "0.3"])
     assert rc == 2 and "--Kn" in capsys.readouterr().err
+
+
+def test_chart_prints_bautin_points_and_the_fold_curve(capsys):
+    args = ["chart", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
+            "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2", "--Kn-range", "0", "2",
+            "--n-Kn", "5"] + EIG_T35
+    assert main(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    (b,) = out["bautin"]
+    assert set(b) == {"Kc", "R", "Kn", "omega0", "l2"} and 0 < b["Kn"] < 2 and b["l2"] < 0
+    kn = [f["Kn"] for f in out["lpc_curve"]]
+    assert kn == sorted(kn) and all(f["R"] > b["R"] for f in out["lpc_curve"])
+    assert main(args[:-2] + ["--n-Kn", "1"]) == 2 and "--n-Kn" in capsys.readouterr().err

@@ -4,7 +4,8 @@
 for one scenario, model variant, system and gain; ``cutterdyn lyapunov`` the first
 Lyapunov coefficient l1, the paper's Psi and the criticality at every Hopf point;
 ``cutterdyn continue`` the whole bifurcation picture in R (special points and branches),
-by the shooting continuation or by AUTO-07p. Bad input gets the same one-line errors as
+by the shooting continuation or by AUTO-07p; ``cutterdyn chart`` the Bautin points and the
+fold-of-cycles curve of the controller design chart. Bad input gets the same one-line errors as
 the config, and exit status 2.
 """
 
@@ -49,6 +50,13 @@ def build_parser() -> argparse.ArgumentParser:
     cont.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
     cont.add_argument("--engine", choices=["cutterdyn", "auto"], default="cutterdyn",
                       help="shooting continuation (default) or AUTO-07p's collocation")
+    chart = sub.add_parser("chart", help="the controller design chart in (R, Kn): Bautin points and the fold-of-cycles curve")
+    _common(chart)
+    chart.add_argument("--Kn", type=float, default=0.0, help="unused by the chart (accepted as by continue)")
+    chart.add_argument("--engine", choices=["cutterdyn"], default="cutterdyn", help="the chart's engine")
+    chart.add_argument("--Kn-range", nargs=2, type=float, default=[0.0, 12.0], metavar=("LO", "HI"),
+                       help="the Kn window of the chart (default 0 12)")
+    chart.add_argument("--n-Kn", type=int, default=17, help="Kn grid points of the fold-of-cycles curve (default 17)")
     return parser
 
 
@@ -174,6 +182,30 @@ def _auto_end(branch) -> str:
         last.type, f"type {last.type}")
 
 
+def _chart(args: argparse.Namespace) -> dict:
+    """The Bautin points and the fold-of-cycles curve of ``cutterdyn chart``."""
+    from .bifurcation.chart import ChartSettings, design_chart
+    from .bifurcation.codim2 import HigherForms
+    from .linear import LinearModel, parameter_vector
+    from .lyapunov import MultilinearForms
+    from .model import build_state_model
+
+    if args.system != "controlled":
+        raise ConfigError("--system", args.system, "the design chart is of the controlled system (its Kn)")
+    lo, hi = args.Kn_range
+    if not lo < hi:
+        raise ConfigError("--Kn-range", [lo, hi], "must satisfy LO < HI")
+    if not 2 <= args.n_Kn <= 400:
+        raise ConfigError("--n-Kn", args.n_Kn, "must be in 2..400")
+    params = _parameters(args)
+    model = build_state_model(args.variant, "controlled")
+    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model),
+                      parameter_vector(params), args.Kc, tuple(args.R_range),
+                      ChartSettings(Kn_range=(lo, hi), n_Kn=args.n_Kn, check_n_Kn=0))
+    return {"bautin": [{k: b[k] for k in ("Kc", "R", "Kn", "omega0", "l2")} for b in ch.bautin],
+            "lpc_curve": [{k: f[k] for k in ("Kn", "R", "amplitude_omega1", "period")} for f in ch.lpc]}
+
+
 def _hopf(args: argparse.Namespace) -> dict:
     _, _, crossings = _crossings(args)
     return {"crossings": [
@@ -195,6 +227,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             out = _lyapunov(args)
         elif args.command == "continue":
             out = _continue(args)
+        elif args.command == "chart":
+            out = _chart(args)
         else:  # pragma: no cover - argparse rejects unknown commands
             raise AssertionError(args.command)
     except ConfigError as exc:

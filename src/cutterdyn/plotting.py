@@ -204,3 +204,76 @@ def plot_basins(a: np.ndarray, b: np.ndarray, outcomes: np.ndarray, cycles: Sequ
 
 
 __all__.append("plot_basins")
+
+
+_REGION_COLORS = {"stable": "#c7e9c0", "bistable": "#fd8d3c", "soft": "#9ecae1", "unstable": "#bdbdbd"}
+
+
+def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x=None, xlabel: str | None = None,
+                      marks: Sequence[tuple[str, float, float]] = ()) -> None:
+    """The controller design chart: regions over (R, Kn), or over (winding temperature, Kn)
+    with ``to_x`` mapping R to the temperature, in the whole window and zoomed on R0*.
+
+    Parameters
+    ----------
+    chart : dict
+        ``regions`` (rows with Kn, R_from, R_to, label), ``Kn_grid``, ``R0``, ``other_lines``
+        [(type, R)], ``lpc`` (rows with Kn, R), ``bautin`` (rows with Kn, R), ``R_window``.
+    marks : sequence of (label, R, Kn)
+        The paper's cases.
+    """
+    to_x = to_x or (lambda r: r)
+    fig, axes = plt.subplots(1, 2, figsize=(6.8, 3.4))
+    if chart.get("R0") is None:
+        for ax in axes:
+            ax.axis("off")
+        axes[0].text(0.5, 0.5, "no Hopf point of the operating equilibrium in the R window: no chart",
+                     ha="center", va="center", fontsize=9, transform=axes[0].transAxes)
+        save_figure(fig, paths)
+        return
+    Kn = np.asarray(chart["Kn_grid"], dtype=float)
+    edges = np.concatenate([[Kn[0]], 0.5 * (Kn[1:] + Kn[:-1]), [Kn[-1]]]) if Kn.size > 1 else np.array([Kn[0], Kn[0] + 1])
+    R0 = chart["R0"]
+    lo, hi = chart["R_window"]
+    near = [v for _, v in chart["other_lines"] if abs(v - R0) < 0.05 * R0] + [f["R"] for f in chart["lpc"]]
+    zlo, zhi = min([R0] + near) - 0.004 * R0, max([R0] + near) + 0.004 * R0
+    for ax, (a, b) in zip(axes, ((lo, hi), (zlo, zhi))):
+        for r in chart["regions"]:
+            j = int(np.argmin(np.abs(Kn - r["Kn"])))
+            x0, x1 = to_x(max(r["R_from"], a)), to_x(min(r["R_to"], b))
+            if x1 > x0:
+                ax.fill_between([x0, x1], edges[j], edges[j + 1], color=_REGION_COLORS[r["label"]], lw=0)
+        ax.axvline(to_x(R0), color="tab:red", lw=1.2)
+        for kind, v in chart["other_lines"]:
+            if a <= v <= b:
+                ax.axvline(to_x(v), color="tab:brown" if kind == "BP" else "tab:red", lw=1.0, ls="--")
+        if chart["lpc"]:
+            ax.plot([to_x(f["R"]) for f in chart["lpc"]], [f["Kn"] for f in chart["lpc"]], "k-", lw=1.2)
+        for bt in chart["bautin"]:
+            ax.plot(to_x(bt["R"]), bt["Kn"], "o", color="k", ms=5)
+        for label, R, k in marks:
+            if a <= R <= b:
+                ax.plot(to_x(R), k, "k*", ms=7)
+                ax.annotate(label, (to_x(R), k), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set_xlim(to_x(a), to_x(b))
+        ax.set_ylim(edges[0], edges[-1])
+        ax.set_xlabel(xlabel or r"$R$ [$\Omega$]", fontsize=8)
+        ax.set_ylabel(r"$K_n$", fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes[1].set_title(r"zoom on $R_0^*$", fontsize=8)
+    handles = [plt.Rectangle((0, 0), 1, 1, color=c, label=lab) for lab, c in
+               (("equilibrium stable, alone", _REGION_COLORS["stable"]),
+                ("bistable: stable equilibrium and stable cycle", _REGION_COLORS["bistable"]),
+                ("soft oscillation: stable cycle only", _REGION_COLORS["soft"]),
+                ("unstable", _REGION_COLORS["unstable"]))]
+    handles += [plt.Line2D([], [], color="tab:red", label="Hopf"), plt.Line2D([], [], color="tab:brown", ls="--",
+                                                                              label="static crossing (BP)"),
+                plt.Line2D([], [], color="k", label="fold of cycles (LPC)"),
+                plt.Line2D([], [], color="k", marker="o", ls="", label="Bautin point"),
+                plt.Line2D([], [], color="k", marker="*", ls="", label="paper's case")]
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=6.5, frameon=False)
+    fig.suptitle(title, fontsize=9)
+    save_figure(fig, paths, rect=(0, 0.2, 1, 0.94))
+
+
+__all__.append("plot_design_chart")

@@ -22,7 +22,7 @@ from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
 
 __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
-           "run_continuation", "run_chi_sweep", "run_basins"]
+           "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -435,3 +435,104 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
                 "paper_initial_conditions": paper}, out["json"])
     plot_basins(a, b, np.array(outcomes).reshape(k, k), cycles, paper,
                 f"{name}: basins on a slice, {variant} model, R = {case.R:g}", [out["png"], out["svg"]])
+
+
+def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], variants: Sequence[str],
+              chart: Mapping, R_range: tuple[float, float], Kc_range: tuple[float, float],
+              continuation: Mapping, nonlinear: Mapping, temperature: Mapping, simulation: Mapping,
+              out_dir: str | Path, auto_runner=None) -> None:
+    """The controller design chart of one scenario, for every variant (the controlled system).
+
+    Writes, in ``out_dir``: ``hopf_curve_<variant>.csv`` (Kc, R, omega0, l1: the Hopf curve
+    of the operating equilibrium continued in (R, Kc), l1 at Kn = 0), ``bautin_<variant>.json``,
+    ``lpc_curve_<variant>.csv``, ``regions_<variant>.csv``, ``chart_<variant>.png/svg`` (R, Kn),
+    ``chart_T_<variant>.png/svg`` (winding temperature, Kn), ``chart.json`` (the findings per
+    variant and Kc) and ``crosscheck.csv`` (against AUTO-07p's two-parameter continuations).
+    """
+    import numpy as np
+
+    from .bifurcation.chart import REGION_COLUMNS, ChartSettings, design_chart
+    from .bifurcation.codim2 import continue_hopf_curve, higher_forms
+    from .bifurcation.crosscheck import CROSSCHECK_COLUMNS, chart_crosscheck_rows
+    from .plotting import plot_design_chart
+    from .simulation import SimulationSettings
+    from .temperature import CopperLaw
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    settings = ChartSettings.from_config(chart)
+    law = CopperLaw.from_config(temperature)
+    sim = SimulationSettings.from_config(simulation)
+    Kc_values = [float(k) for k in chart.get("Kc", [1.5])]
+    summary, checks = {}, []
+    for v in variants:
+        m = models[(v, "controlled")]
+        lm, forms, higher = linear_model(m), multilinear_forms(m), higher_forms(m)
+        hopf_rows, bautin, lpc_rows, region_rows, per_Kc = [], [], [], [], {}
+        for Kc in Kc_values:
+            marks = sorted({float(b.get("Kn", 0.0)) for b in continuation.get("branches", [])
+                            if b["system"] == "controlled" and np.isclose(float(b.get("Kc", 0.0)), Kc)}
+                           | {float(k) for k in nonlinear.get("Kn", [])})
+            ch = design_chart(m, lm, forms, higher, parameter_vector(params), Kc, R_range, settings,
+                              Kn_marks=marks, simulation=sim)
+            print(f"{v}, Kc = {Kc:g}: R0* = {ch.R0}, {len(ch.bautin)} Bautin point(s), {len(ch.lpc)} folds on the "
+                  f"curve, checks {ch.check_counts()}", file=sys.stderr, flush=True)
+            bautin += ch.bautin
+            lpc_rows += ch.lpc
+            region_rows += ch.regions
+            if ch.R0 is not None and not hopf_rows:
+                # The Hopf curve in (R, Kc) through this Kc's Hopf point; l1 along it at Kn = 0.
+                q = parameter_vector(params, R=ch.R0, Kc=Kc, Kn=0.0)
+                curve = continue_hopf_curve(m, lm, forms, q, "Kc", _operating_point(lm, q),
+                                            ch.omega0, R_range, tuple(Kc_range), higher=higher)
+                hopf_rows = [{"Kc": k, "R": r, "omega0": w, "l1": l} for r, k, w, l in
+                             zip(curve.R, curve.other, curve.omega0, curve.l1)]
+                bautin += [{"Kc": b.gains["Kc"], "R": b.R, "Kn": 0.0, "omega0": b.omega0, "l2": b.l2}
+                           for b in curve.bautin]
+                checks += chart_crosscheck_rows(m, q, curve, ch, R_range, tuple(Kc_range), settings.Kn_range,
+                                                {"variant": v}, auto_runner)
+            per_Kc[f"{Kc:g}"] = _chart_findings(ch, marks, law)
+            cases = [(f"Fig. {c.get('figure', name)}", float(c["R"]), float(c.get("Kn", 0.0)))
+                     for name, c in simulation.get("cases", {}).items()
+                     if c["system"] == "controlled" and np.isclose(float(c.get("Kc", 0.0)), Kc)]
+            data = {"regions": ch.regions, "Kn_grid": ch.Kn_grid.tolist(), "R0": ch.R0,
+                    "other_lines": ch.other_lines, "lpc": ch.lpc, "bautin": ch.bautin, "R_window": list(R_range)}
+            tag = "" if len(Kc_values) == 1 else f"_Kc{Kc:g}"
+            plot_design_chart(data, f"controller design chart, {v} model, Kc = {Kc:g}",
+                              [out_dir / f"chart{tag}_{v}.png", out_dir / f"chart{tag}_{v}.svg"], marks=cases)
+            plot_design_chart(data, f"controller design chart in winding temperature, {v} model, Kc = {Kc:g}",
+                              [out_dir / f"chart_T{tag}_{v}.png", out_dir / f"chart_T{tag}_{v}.svg"],
+                              to_x=law.temperature, xlabel="winding temperature [°C] (copper law)", marks=cases)
+        write_csv(hopf_rows, ["Kc", "R", "omega0", "l1"], out_dir / f"hopf_curve_{v}.csv")
+        write_json(bautin, out_dir / f"bautin_{v}.json")
+        write_csv(lpc_rows, ["Kc", "Kn", "R", "amplitude_omega1", "period"], out_dir / f"lpc_curve_{v}.csv")
+        write_csv(region_rows, REGION_COLUMNS, out_dir / f"regions_{v}.csv")
+        summary[v] = per_Kc
+    write_json(summary, out_dir / "chart.json")
+    write_csv(checks, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
+
+
+def _operating_point(lm: LinearModel, q) -> "np.ndarray":
+    x = nearest_equilibrium(lm, q)
+    if x is None:
+        raise EquilibriumError("no operating equilibrium at the chart's Hopf point")
+    return x
+
+
+def _chart_findings(ch, marks: Sequence[float], law) -> dict:
+    """What the chart says at one Kc: the soft-onset Kn, the widest bistable interval in R and in
+    temperature at each configured Kn, whether each removes the bistability, the check counts."""
+    import numpy as np
+
+    out = {"R0": ch.R0, "omega0": ch.omega0, "bautin": ch.bautin, "check_counts": ch.check_counts(),
+           "soft_onset": None, "at_Kn": {}}
+    for b in ch.bautin:
+        out["soft_onset"] = {"Kn": b["Kn"], "side": b["soft_side"]}  # where l1 < 0: supercritical
+    for k in marks:
+        rows = [r for r in ch.regions if np.isclose(r["Kn"], k) and r["label"] == "bistable"]
+        widest = max(rows, key=lambda r: r["R_to"] - r["R_from"], default=None)
+        out["at_Kn"][f"{k:g}"] = {
+            "bistable_R": [widest["R_from"], widest["R_to"]] if widest else None,
+            "bistable_T": [law.temperature(widest["R_from"]), law.temperature(widest["R_to"])] if widest else None,
+            "bistable": widest is not None}
+    return out

@@ -22,3 +22,4 @@ simulation:
 continuation:
   max_steps: 8
 basins: {n: 5}
+chart: {n_Kn: 3, check_n_Kn: 1, t_end: 50.0}

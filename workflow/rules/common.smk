@@ -35,6 +35,9 @@ SIMULATION = {
 }
 # (Kc, Kn) of each continued branch, formatted as in the file names (the original
 # system has no feedback: Kc = Kn = 0).
+_CHART_KC = [float(k) for k in CONFIG.get("chart", {}).get("Kc", [1.5])]
+CHART_FIGURES = (["chart", "chart_T"] if len(_CHART_KC) == 1
+                 else [f"{n}_Kc{k:g}" for k in _CHART_KC for n in ("chart", "chart_T")])
 BRANCHES = [
     (f"{float(b.get('Kc', 0)):g}", f"{float(b.get('Kn', 0)):g}") if b["system"] == "controlled" else ("0", "0")
     for b in CONFIG.get("continuation", {}).get("branches", [])
@@ -106,6 +109,7 @@ def report_inputs(wildcards):
         "nonlinear": expand(rules.nonlinear.output, scenario=focus),
         "simulations": expand(rules.simulate.output, scenario=focus),
         "continuation": expand(rules.continuation.output, scenario=SCENARIOS),
+        "charts": expand(rules.chart.output, scenario=focus),
         "sweeps": expand(rules.chi_sweep.output, scenario=focus, variant=VARIANTS),
         "basins": expand(rules.basins.output, scenario=focus, variant=VARIANTS),
         "benchmarks": benchmark_files(),

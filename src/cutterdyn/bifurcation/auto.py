@@ -199,16 +199,21 @@ def _fnum(v: float) -> str:
 
 
 def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: int, ds: float, dsmax: float,
-              isw: int = 1, thu: dict[int, float] | None = None) -> str:
+              isw: int = 1, thu: dict[int, float] | None = None, second: tuple[int, float, float] | None = None) -> str:
     """fort.2 in AUTO's ``key= value`` form (``isw= -1``: switch branches at a branch point;
-    ``thu``: weights of the states in the arclength, by 1-based index)."""
+    ``isw= 2`` with ``second`` = (PAR index, lo, hi): continue the special point in R and that
+    parameter; ``thu``: weights of the states in the arclength, by 1-based index)."""
     icp = [1, 20, 21] if ips == 1 else [1, 11, 20, 21]
     lo, hi = R_range
+    stops = {1: [lo, hi]}
+    if second is not None:
+        icp = [1, second[0]] + ([11] if ips == 2 else []) + [20, 21]
+        stops[second[0]] = [second[1], second[2]]
     return (f"NDIM= {ndim}, IPS= {ips}, IRS= {irs}, ILP= 1, ICP= {icp}, NTST= 100, NCOL= 4, IAD= 3, ISP= 2, "
             f"ISW= {isw}, IPLT= 0, NBC= 0, NINT= 0, NMX= {nmx}, RL0= {lo!r}, RL1= {hi!r}, A0= 0.0, A1= 1.0e+6, "
             f"NPR= 100000, MXBF= 0, IID= 0, ITMX= 8, ITNW= 7, NWTN= 3, JAC= 1, EPSL= 1e-08, EPSU= 1e-08, "
             f"EPSS= 1e-06, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
-            f"THL= {{11: 0.0, 20: 0.0, 21: 0.0}}, THU= {thu or {}}, UZSTOP= {{1: [{lo!r}, {hi!r}]}}\n")
+            f"THL= {{11: 0.0, 20: 0.0, 21: 0.0}}, THU= {thu or {}}, UZSTOP= {stops}\n")
 
 
 @dataclass
@@ -305,6 +310,44 @@ class AutoRunner:
                     if r is not None:
                         pic.cycles[hb.R] = r[0]
             return pic
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+    def hopf_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
+                   other_range: tuple[float, float], R_range: tuple[float, float],
+                   max_points: int = 400) -> list[tuple[float, float]]:
+        """AUTO's two-parameter continuation of the Hopf point nearest R0 in (R, ``other``), both
+        directions: the (R, other) pairs of the curve."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            n = len(model.states)
+            (d / "eqs.f90").write_text(equations_file(model, p))
+            self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
+            self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
+            x0, Rs = start
+            (d / "start.dat").write_text(f"{float(Rs)!r}\n" + " ".join(repr(float(v)) for v in x0) + "\n")
+            (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
+            self._run(["./eqs.exe"], d)
+            eq = parse_fort7((d / "fort.7").read_text())
+            hbs = [q for q in eq.points if q.type == 3]
+            if not hbs:
+                raise RuntimeError("AUTO-07p found no Hopf point to continue")
+            hb = min(hbs, key=lambda q: abs(q.R - R0))
+            shutil.copy(d / "fort.8", d / "start.8")
+            k = _par_index(other)
+            out = []
+            for ds in (1e-3, -1e-3):
+                shutil.copy(d / "start.8", d / "fort.3")
+                (d / "fort.2").write_text(constants(n, 1, hb.label, R_range, max_points, ds, 0.01, isw=2,
+                                                    second=(k, other_range[0], other_range[1])))
+                try:
+                    self._run(["./eqs.exe"], d)
+                except RuntimeError:
+                    continue
+                out += [(q.R, q.values[f"PAR({k})"]) for q in parse_fort7((d / "fort.7").read_text()).points]
+            return out
         finally:
             shutil.rmtree(d, ignore_errors=True)
 

@@ -16,7 +16,7 @@ import numpy as np
 from ..model import StateModel
 from .auto import AUTO_TYPES, AutoPicture, AutoRunner
 
-__all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "TOLERANCES"]
+__all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
 
 CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
 
@@ -131,4 +131,36 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                              float(np.sqrt(np.interp(r, Ra1, Aa1 ** 2))) if inside else None, "amplitude"))
             rows.append(_row(context, f"{tag} {b.id}", f"period at R = {r:.6g}", float(T1[k]),
                              float(np.interp(r, Ra1, Ta1)) if inside else None, "period"))
+    return rows
+
+
+def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_range: tuple[float, float],
+                          Kc_range: tuple[float, float], Kn_range: tuple[float, float], context: Mapping,
+                          runner: AutoRunner | None) -> list[dict]:
+    """The design chart against AUTO-07p: the Hopf curve in (R, Kc) by AUTO's two-parameter Hopf
+    continuation, compared in R at common Kc; the Bautin point's Kn by the (R, Kn) Hopf
+    continuation, which at the operating equilibrium stays at R0* (a check that Kn does not
+    enter the linearization)."""
+    tag = f"controlled Kc={chart.Kc:g}"
+    pts = []
+    if runner is not None and not runner.reason and chart.R0 is not None:
+        x0 = curve.x[0]
+        try:
+            pts = runner.hopf_curve(model, np.array(p, dtype=float), (np.zeros_like(x0) if not np.any(x0) else x0,
+                                    R_range[0]), chart.R0, "Kc", Kc_range, R_range)
+        except RuntimeError:
+            pts = []
+    rows = []
+    if not curve.R:
+        return rows
+    # Our curve's own points (exact), AUTO's dense curve interpolated at their Kc.
+    for frac in (0.1, 0.3, 0.5, 0.7, 0.9):
+        i = int(frac * (len(curve.R) - 1))
+        k, r = float(curve.other[i]), float(curve.R[i])
+        theirs = None
+        if len(pts) > 3:
+            A = np.array(sorted(pts, key=lambda t: t[1]))
+            if A[0, 1] <= k <= A[-1, 1]:
+                theirs = float(np.interp(k, A[:, 1], A[:, 0]))
+        rows.append(_row(context, f"{tag} Hopf curve", f"R on the Hopf curve at Kc = {k:.6g}", r, theirs, "R0"))
     return rows

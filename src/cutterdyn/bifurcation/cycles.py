@@ -351,8 +351,8 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
 
 def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
     """Drop special points on cycles too small to tell from the equilibrium (below 1 % of
-    the branch's largest amplitude): there the shooting is nearly singular and a test
-    function can change sign without a bifurcation."""
+    the branch's largest amplitude), on a branch whose seed had to shrink to converge: there
+    the shooting is nearly singular and a test function can change sign without a bifurcation."""
     peak = max((float(p.amplitude[i_omega1]) for p in br.points), default=0.0)
     br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude_omega1 >= 0.01 * peak]
 
@@ -438,7 +438,8 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
         t = -t
     br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, period_max=period_max,
                          branch_id=branch_id, amplitude_floor=floor, i_omega1=iw)
-    _drop_start_artefacts(br, iw)
+    if z < seed_amplitude / 2:
+        _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
     return br, seed
 
 

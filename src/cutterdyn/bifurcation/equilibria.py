@@ -62,6 +62,7 @@ class EquilibriumBranch:
     R: list = field(default_factory=list)
     x: list = field(default_factory=list)
     n_unstable: list = field(default_factory=list)
+    n_real_unstable: list = field(default_factory=list)  # of them, real eigenvalues (a static instability)
     max_re: list = field(default_factory=list)
     at_special: list = field(default_factory=list)   # the point is a located special point
     special: list = field(default_factory=list)
@@ -155,6 +156,11 @@ class _Curve:
         scale = max(1.0, float(np.max(np.abs(eig))))
         return int(np.sum(eig.real > 1e-10 * scale)), float(np.max(eig.real)), eig
 
+    @staticmethod
+    def real_unstable(eig: np.ndarray) -> int:
+        scale = max(1.0, float(np.max(np.abs(eig))))
+        return int(np.sum((eig.real > 1e-10 * scale) & (np.abs(eig.imag) <= 1e-9 * scale)))
+
 
 def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings) -> str:
     if not R_range[0] <= u[-1] <= R_range[1]:
@@ -183,10 +189,11 @@ def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: 
     new_bps = []
 
     def record(v, special=False):
-        n_u, mre, _ = curve.stability(v)
+        n_u, mre, eig = curve.stability(v)
         branch.R.append(float(v[-1]))
         branch.x.append(v[:-1].copy())
         branch.n_unstable.append(n_u)
+        branch.n_real_unstable.append(curve.real_unstable(eig))
         branch.max_re.append(mre)
         branch.at_special.append(special)
 
@@ -236,7 +243,14 @@ def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: 
                     new_bps.append((w, d, f"BP of {branch.id} at R = {w[-1]:.10g}"))
             branch.special.append(pt)
             located.append((theta, w))
-        for _, w in sorted(located, key=lambda h: h[0]):
+        located.sort(key=lambda h: h[0])
+        for k, (th, w) in enumerate(located):
+            if k:
+                # An ordinary point between two located ones, so that the state between them
+                # (e.g. unstable only through its oscillatory modes) is on record.
+                mid = curve.correct_between(u, v, sc, 0.5 * (located[k - 1][0] + th))
+                if mid is not None:
+                    record(mid)
             record(w, special=True)  # in its place along the step: stability changes exactly there
         u, t, sc, tests = v, t_new, curve.scale(v), tests_new
         record(u)
@@ -361,6 +375,7 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
             b.R = back.R[::-1] + fwd.R[1:]
             b.x = back.x[::-1] + fwd.x[1:]
             b.n_unstable = back.n_unstable[::-1] + fwd.n_unstable[1:]
+            b.n_real_unstable = back.n_real_unstable[::-1] + fwd.n_real_unstable[1:]
             b.max_re = back.max_re[::-1] + fwd.max_re[1:]
             b.at_special = back.at_special[::-1] + fwd.at_special[1:]
             b.special = back.special + fwd.special
@@ -368,6 +383,7 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
             h = halves[0]
             b.R, b.x, b.n_unstable, b.max_re, b.at_special, b.special = (h.R, h.x, h.n_unstable, h.max_re,
                                                                          h.at_special, h.special)
+            b.n_real_unstable = h.n_real_unstable
         ks = (len(b.R) // 4, len(b.R) // 2, 3 * len(b.R) // 4)
         if d is not None and any(all(o.contains(b.x[k], b.R[k], tol=1e-3) for k in ks) for o in branches):
             continue  # the switch landed back on a known branch

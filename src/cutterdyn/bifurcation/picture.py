@@ -18,7 +18,8 @@ from .cycles import CycleBranch, CycleSettings, branch_from_hopf
 from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
 from .points import SpecialPoint
 
-__all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals"]
+__all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals", "flag_spans", "union_spans",
+           "cycle_spans"]
 
 BRANCH_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable",
                   "max_multiplier", "n_unstable")
@@ -57,15 +58,26 @@ class Picture:
         return rows
 
 
-def _stable_spans(R: list, stable: list, special: list) -> list[tuple[float, float]]:
-    """R intervals between consecutive stable points; a located special point (where the
-    stability changes) counts as stable next to a stable point."""
-    ok = [a or b for a, b in zip(stable, special)]
+def flag_spans(R: list, flag: list, special: list) -> list[tuple[float, float]]:
+    """R intervals between consecutive points that have ``flag`` (e.g. stable); a located
+    special point (where the property changes, so its own flag is moot) counts as flagged
+    next to an ordinary flagged point."""
+    ok = [a or b for a, b in zip(flag, special)]
+    plain = [a and not b for a, b in zip(flag, special)]
     return [(min(R[k], R[k + 1]), max(R[k], R[k + 1])) for k in range(len(R) - 1)
-            if ok[k] and ok[k + 1] and (stable[k] or stable[k + 1])]
+            if ok[k] and ok[k + 1] and (plain[k] or plain[k + 1])]
 
 
-def _union(spans: list[tuple[float, float]]) -> list[tuple[float, float]]:
+def cycle_spans(branch: CycleBranch, R_hopf: float) -> list[tuple[float, float]]:
+    """R intervals of stable cycles on a branch, from the Hopf point it is born at (where the
+    family starts with amplitude zero) to its last stable point."""
+    R = [R_hopf] + [p.R for p in branch.points]
+    stable = [False] + [p.stable for p in branch.points]
+    special = [True] + [p.special for p in branch.points]
+    return flag_spans(R, stable, special)
+
+
+def union_spans(spans: list[tuple[float, float]]) -> list[tuple[float, float]]:
     out: list[list[float]] = []
     for lo, hi in sorted(spans):
         if out and lo <= out[-1][1]:
@@ -82,9 +94,8 @@ def bistable_intervals(pic: "Picture") -> list[tuple[float, float]]:
     that point is on the branch, so the interval ends exactly there; elsewhere (a branch
     leaving the R range) at the last point.
     """
-    eq = _union([s for b in pic.equilibria for s in _stable_spans(b.R, [nu == 0 for nu in b.n_unstable], b.at_special)])
-    cy = _union([s for b in pic.cycles for s in _stable_spans([p.R for p in b.points], [p.stable for p in b.points],
-                                                               [p.special for p in b.points])])
+    eq = union_spans([s for b in pic.equilibria for s in flag_spans(b.R, [nu == 0 for nu in b.n_unstable], b.at_special)])
+    cy = union_spans([s for b in pic.cycles for s in cycle_spans(b, pic.origins[b.id]["R"])])
     out = []
     for a0, a1 in eq:
         for b0, b1 in cy:

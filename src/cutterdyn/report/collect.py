@@ -167,6 +167,15 @@ def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
     }
 
 
+def _charts(results: Path, focus: str, variants: Sequence[str]) -> dict:
+    d = results / "charts" / focus
+    figs = {}
+    for v in variants:
+        figs[v] = [figure(p, f"controller design chart, {v} model") for p in sorted(d.glob(f"chart*_{v}.png"))]
+    return {"summary": read_json(d / "chart.json"), "crosscheck": read_csv(d / "crosscheck.csv"), "figures": figs,
+            "bautin": {v: read_json(d / f"bautin_{v}.json") for v in variants}}
+
+
 def _derivation(results: Path) -> dict:
     d = results / "derivation"
     return {
@@ -219,6 +228,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "nonlinear": _nonlinear(results, focus, variants),
         "simulations": _simulations(results, focus, variants, config.get("simulation", {}).get("cases", {})),
         "continuation": _continuation(results, focus, variants),
+        "charts": _charts(results, focus, variants),
         "provenance": dict(provenance or {}),
     }
     data["erratum"] = collect_erratum(results, data, claims)

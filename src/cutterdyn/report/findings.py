@@ -153,6 +153,38 @@ def _erratum_findings(data: Mapping) -> list[str]:
     return out
 
 
+def _chart_findings(data: Mapping) -> list[str]:
+    """The controller-design findings: soft onset, bistable intervals at the configured Kn."""
+    out = []
+    for v, per_Kc in sorted(data["charts"]["summary"].items()):
+        for Kc, c in sorted(per_Kc.items()):
+            if c["R0"] is None:
+                out.append(f"{v.capitalize()} model, Kc = {Kc}: the operating equilibrium has no Hopf point in the R "
+                           "window, so there is no design chart.")
+                continue
+            if c["soft_onset"]:
+                so = c["soft_onset"]
+                cmp = ">" if so["side"] == "above" else "<"
+                b = c["bautin"][0]
+                out.append(f"{v.capitalize()} model, Kc = {Kc}: the onset at R0* = {format_number(c['R0'], 5)} is soft "
+                           f"(supercritical) for Kn {cmp} {format_number(so['Kn'], 5)}, the Bautin point "
+                           f"(l2 = {format_number(b['l2'], 3)}).")
+            else:
+                out.append(f"{v.capitalize()} model, Kc = {Kc}: no Bautin point in the Kn window; the criticality at "
+                           f"R0* = {format_number(c['R0'], 5)} does not change there.")
+            for k, a in sorted(c["at_Kn"].items(), key=lambda kv: float(kv[0])):
+                if a["bistable"]:
+                    (r0, r1), (t0, t1) = a["bistable_R"], a["bistable_T"]
+                    out.append(f"  At Kn = {k}: bistable for R in [{format_number(r0, 6)}, {format_number(r1, 6)}] "
+                               f"ohm, i.e. winding temperatures [{format_number(t0, 4)}, {format_number(t1, 4)}] °C.")
+                else:
+                    out.append(f"  At Kn = {k}: no R with a stable operating point and a stable cycle at once.")
+            counts = ", ".join(f"{n['agree']}/{n['checked']} {lab}" for lab, n in sorted(c["check_counts"].items()))
+            if counts:
+                out.append(f"  Region labels confirmed by direct simulation: {counts}.")
+    return out
+
+
 def summarize_findings(data: Mapping) -> list[dict]:
     """Plain-sentence findings, grouped by the report section they come from."""
     groups = [
@@ -163,6 +195,7 @@ def summarize_findings(data: Mapping) -> list[dict]:
         ("Nonlinear analysis", "nonlinear", _nonlinear_findings(data)),
         ("Simulations", "simulations", _sweep_findings(data)),
         ("Continuation", "continuation", _continuation_findings(data)),
+        ("Controller design", "design", _chart_findings(data)),
         ("Erratum", "erratum", _erratum_findings(data)),
     ]
     return [{"title": t, "anchor": a, "sentences": s} for t, a, s in groups if s]

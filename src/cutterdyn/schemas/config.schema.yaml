@@ -194,6 +194,28 @@ properties:
         type: array
         items: {type: number}
         description: the paper's initial deviations (all states equal), marked on the map
+  chart:
+    type: object
+    additionalProperties: false
+    description: the controller design chart in (R, Kn)
+    properties:
+      Kc: {type: array, minItems: 1, items: {type: number}, description: the Kc of each chart}
+      Kn_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+      n_Kn: {type: integer, minimum: 2, maximum: 400}
+      n_R: {type: integer, minimum: 2, maximum: 10000}
+      check_n_Kn: {type: integer, minimum: 0, maximum: 100, description: "Kn values at which every region is checked by simulation"}
+      t_end: {$ref: "#/$defs/positive", description: "span of each check simulation [s]"}
+  chart:
+    type: object
+    additionalProperties: false
+    description: the controller design chart in (R, Kn)
+    properties:
+      Kc: {type: array, minItems: 1, items: {type: number}, description: the Kc of each chart}
+      Kn_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
+      n_Kn: {type: integer, minimum: 2, maximum: 400}
+      n_R: {type: integer, minimum: 2, maximum: 10000}
+      check_n_Kn: {type: integer, minimum: 0, maximum: 100, description: "Kn values at which every region is checked by simulation"}
+      t_end: {$ref: "#/$defs/positive", description: "span of each check simulation [s]"}
   continuation:
     type: object
     additionalProperties: false

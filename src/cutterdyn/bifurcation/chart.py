@@ -1,0 +1,306 @@
+"""The controller design chart in (R, Kn): where the drive is safe, oscillates softly, or is bistable.
+
+For one system and Kc:
+
+- the Hopf line R = R0*(Kc) of the operating equilibrium (Kn does not enter its
+  linearization) and the Bautin point on it, by continuing the Hopf point in (R, Kn)
+  (:func:`cutterdyn.bifurcation.codim2.continue_hopf_curve`), with l2 there;
+- the fold-of-cycles (LPC) curve, by *dense one-parameter continuation*: at every Kn of
+  a grid (which holds the configured Kn values, so the curve passes through the folds of
+  their one-parameter branches), the cycle branches from the operating equilibrium's Hopf
+  points are continued in R and their folds located (:mod:`cutterdyn.bifurcation.cycles`);
+  the curve emanating from the Bautin point is followed from it by continuity in
+  (R, amplitude);
+- the regions, from the same branches: at each (R, Kn), whether the operating equilibrium
+  is stable and whether a stable cycle exists: ``stable`` (equilibrium stable and alone),
+  ``bistable`` (stable equilibrium and a stable cycle), ``soft`` (a stable cycle only),
+  ``unstable`` (neither);
+- a check of the labels by direct simulation (the batch integrator) at sample points, from
+  a small deviation and from a large one (on the stable cycle where there is one).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from ..batch import compiled_rhs, integrate_batch, stable_step
+from ..linear import LinearModel
+from ..lyapunov import MultilinearForms
+from ..model import StateModel
+from ..simulation import SimulationSettings, classify_statistics
+from ..symbols import PARAMETER_NAMES
+from .codim2 import HigherForms, continue_hopf_curve
+from .cycles import CycleSettings, ShootingProblem, branch_from_hopf, orbit_at
+from .equilibria import EquilibriumSettings, equilibrium_picture
+from .picture import cycle_spans, flag_spans
+
+__all__ = ["ChartSettings", "DesignChart", "design_chart", "REGION_LABELS", "REGION_COLUMNS"]
+
+REGION_LABELS = ("stable", "bistable", "soft", "unstable")
+REGION_COLUMNS = ("Kc", "Kn", "R_from", "R_to", "label", "equilibrium_stable", "stable_cycle", "R_sample",
+                  "small_start", "large_start", "agrees")
+_IR, _IKC, _IKN = (PARAMETER_NAMES.index(k) for k in ("R", "Kc", "Kn"))
+
+
+@dataclass(frozen=True)
+class ChartSettings:
+    """The config's ``chart`` section."""
+
+    Kn_range: tuple[float, float] = (0.0, 12.0)
+    n_Kn: int = 17
+    n_R: int = 80
+    check_n_Kn: int = 5                   # Kn values at which every region's interval is simulated
+    t_end: float = 600.0
+
+    @classmethod
+    def from_config(cls, section: Mapping | None) -> "ChartSettings":
+        s = dict(section or {})
+        kw = {}
+        if "Kn_range" in s:
+            kw["Kn_range"] = tuple(float(v) for v in s["Kn_range"])
+        for k in ("n_Kn", "n_R"):
+            if k in s:
+                kw[k] = int(s[k])
+        if "check_n_Kn" in s:
+            kw["check_n_Kn"] = int(s["check_n_Kn"])
+        if "t_end" in s:
+            kw["t_end"] = float(s["t_end"])
+        return cls(**kw)
+
+
+@dataclass
+class DesignChart:
+    """Everything the chart of one system, variant and Kc holds."""
+
+    Kc: float
+    R0: float | None = None                   # the boundary Hopf point R0*(Kc)
+    omega0: float | None = None
+    other_lines: list = field(default_factory=list)   # (type, R) of the other HB and the BP lines
+    bautin: list = field(default_factory=list)        # dicts Kc, R, Kn, omega0, l2
+    lpc: list = field(default_factory=list)           # the fold curve from the Bautin point
+    other_folds: list = field(default_factory=list)   # every other fold found on the grid
+    regions: list = field(default_factory=list)       # rows of REGION_COLUMNS
+    Kn_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    R_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def check_counts(self) -> dict:
+        """Per label: sample points checked and how many the simulations confirm."""
+        out = {}
+        for r in self.regions:
+            if r["R_sample"] is not None:
+                c = out.setdefault(r["label"], {"checked": 0, "agree": 0})
+                c["checked"] += 1
+                c["agree"] += int(r["agrees"])
+        return out
+
+
+def _inside(r: float, spans) -> bool:
+    return any(lo <= r <= hi for lo, hi in spans)
+
+
+def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, higher: HigherForms,
+                 p: np.ndarray, Kc: float, R_range: tuple[float, float], settings: ChartSettings,
+                 Kn_marks: Sequence[float] = (), cycle_settings: CycleSettings = CycleSettings(),
+                 simulation: SimulationSettings = SimulationSettings()) -> DesignChart:
+    """The design chart of one system at one Kc (see the module docstring).
+
+    Parameters
+    ----------
+    Kn_marks : sequence of float
+        Kn values the grid must hold (the configured branches'), so the fold curve passes
+        through their one-parameter folds.
+    """
+    chart = DesignChart(Kc=Kc)
+    q = np.array(p, dtype=float)
+    q[_IKC], q[_IKN] = Kc, 0.0
+    eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
+    if not eqs:
+        return chart
+    eq1 = eqs[0]
+    hopf = sorted([s for s in eq1.special if s.type == "HB"], key=lambda s: -s.R)
+    if not hopf:
+        return chart
+    h0 = hopf[0]
+    chart.R0, chart.omega0 = h0.R, h0.data["omega0"]
+    chart.other_lines = [("HB", s.R) for s in hopf[1:]] + [("BP", s.R) for s in eq1.special if s.type == "BP"]
+    lo, hi = settings.Kn_range
+    # The Bautin point: the Hopf point continued in (R, Kn) (a vertical line at the operating
+    # equilibrium), l1 along it, its zero located.
+    q0 = q.copy()
+    q0[_IR] = h0.R
+    curve = continue_hopf_curve(model, lm, forms, q0, "Kn", h0.x, h0.data["omega0"], R_range,
+                                (lo - 1.0, hi + 1.0), higher=higher)
+    Kn_c, l1_c = np.array(curve.other), np.array(curve.l1)
+    chart.bautin = [{"Kc": Kc, "R": b.R, "Kn": b.gains["Kn"], "omega0": b.omega0, "l2": b.l2,
+                     # l1 < 0 (a soft, supercritical onset) on this side of the Bautin point:
+                     "soft_side": "above" if np.mean(l1_c[Kn_c > b.gains["Kn"]]) < 0 else "below"}
+                    for b in curve.bautin if lo - 1.0 <= b.gains["Kn"] <= hi + 1.0]
+    grid = set(np.linspace(lo, hi, settings.n_Kn).tolist()) | {float(k) for k in Kn_marks if lo <= k <= hi}
+    grid |= {b["Kn"] + d for b in chart.bautin for d in (-0.05, -0.02, -0.005) if lo <= b["Kn"] + d <= hi}
+    chart.Kn_grid = np.array(sorted(grid))
+    chart.R_grid = np.linspace(R_range[0], R_range[1], settings.n_R)
+    folds_at: dict[float, list] = {}
+    per_Kn = {}
+    iw = model.state_names.index("omega1")
+    trivial = not np.any([np.any(x != 0) for x in eq1.x])
+    for Kn in chart.Kn_grid:
+        qk = q.copy()
+        qk[_IKN] = Kn
+        # At an operating point away from the origin Kn enters the linearization: follow it anew.
+        eqk = eq1 if trivial else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
+        eq_stable = flag_spans(eqk.R, [nu == 0 for nu in eqk.n_unstable], eqk.at_special)
+        eq_osc = []
+        cyc_stable, starts, folds = [], [], []
+        for h in hopf:
+            qh = qk.copy()
+            qh[_IR] = h.R
+            br, _ = branch_from_hopf(lm, forms, qh, h.R, h.data["omega0"], h.x, R_range=R_range,
+                                     settings=cycle_settings, seed_amplitude=_seed(forms, h, qh, chart.bautin))
+            cyc_stable += cycle_spans(br, h.R)
+            starts.append(br)
+            folds += [{"Kc": Kc, "Kn": float(Kn), "R": s.R, "amplitude_omega1": s.amplitude_omega1,
+                       "period": s.period} for s in br.special if s.type == "LPC"]
+        folds_at[float(Kn)] = folds
+        per_Kn[float(Kn)] = (eq_stable, eq_osc, cyc_stable, starts, qk)
+    chart.lpc, chart.other_folds = _track_bautin_folds(folds_at, chart.bautin, h0.R)
+    _regions(chart, per_Kn, lm, model, settings, simulation, iw)
+    return chart
+
+
+def _seed(forms: MultilinearForms, h, q: np.ndarray, bautin: list) -> float:
+    """The seed cycle's amplitude (2|w|, <q, q> = 1): a third of the fold's near a Bautin point,
+    where the fold sits at |w|^2 = -Re(c1) / (2 l2), so that the branch starts before it."""
+    if not bautin:
+        return 1.0
+    from ..lyapunov import first_lyapunov
+
+    c1 = first_lyapunov(*forms.at(h.x, q), h.data["omega0"])
+    l2 = bautin[0]["l2"]
+    if c1.real > 0 > l2:
+        return float(min(1.0, (2.0 / 3.0) * np.sqrt(c1.real / (-2.0 * l2))))
+    return 1.0
+
+
+def _track_bautin_folds(folds_at: dict, bautin: list, R0: float) -> tuple[list, list]:
+    """The folds that continue the fold curve from the Bautin point, by continuity from (R0*, 0)."""
+    chosen: list = []
+    if not bautin:
+        return chosen, [f for fs in folds_at.values() for f in fs]
+    Kn_b = bautin[0]["Kn"]
+    # The fold curve leaves the Bautin point on one side of Kn*: the side where folds exist near R0*.
+    sides = {}
+    for sign in (-1.0, 1.0):
+        ks = sorted((k for k in folds_at if sign * (k - Kn_b) > 0), key=lambda k: abs(k - Kn_b))
+        prev = {"R": R0, "amplitude_omega1": 0.0}
+        path = []
+        for k in ks:
+            cand = folds_at[k]
+            if not cand:
+                break
+            f = min(cand, key=lambda f: abs(f["R"] - prev["R"]) / max(R0, 1e-12)
+                    + abs(f["amplitude_omega1"] - prev["amplitude_omega1"]) / max(1.0, prev["amplitude_omega1"]))
+            if path and (abs(f["R"] - prev["R"]) > 0.2 * R0):
+                break
+            if not path and abs(f["R"] - R0) > 0.05 * R0:
+                break  # the nearest Kn has no fold near R0*: not this side
+            path.append(f)
+            prev = f
+        sides[sign] = path
+    chosen = max(sides.values(), key=len)
+    chosen = sorted(chosen, key=lambda f: f["Kn"])
+    ids = {id(f) for f in chosen}
+    others = [f for fs in folds_at.values() for f in fs if id(f) not in ids]
+    return chosen, others
+
+
+def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateModel, settings: ChartSettings,
+             simulation: SimulationSettings, iw: int) -> None:
+    """Label R intervals at each Kn of the grid, exactly between the branches' stability changes
+    (a thin bistable sliver between a branch point and a fold is kept, not lost between grid
+    points); check one sample point per interval at a subset of the Kn values."""
+    Kns = sorted(per_Kn)
+    lo, hi = float(chart.R_grid[0]), float(chart.R_grid[-1])
+    ck_K = set(np.round(np.linspace(0, len(Kns) - 1, settings.check_n_Kn)).astype(int).tolist())
+    todo = []
+    for j, Kn in enumerate(Kns):
+        eq_stable, eq_osc, cyc_stable, starts, qk = per_Kn[Kn]
+        cuts = sorted({lo, hi} | {min(max(v, lo), hi) for span in eq_stable + eq_osc + cyc_stable for v in span})
+        rows = []
+        for a, b in zip(cuts[:-1], cuts[1:]):
+            if b - a <= 1e-12 * hi:
+                continue
+            mid = 0.5 * (a + b)
+            e, c = _inside(mid, eq_stable), _inside(mid, cyc_stable)
+            label = "bistable" if e and c else "stable" if e else "soft" if c else "unstable"
+            if rows and rows[-1]["label"] == label:
+                rows[-1]["R_to"] = b
+                continue
+            rows.append({"Kc": chart.Kc, "Kn": Kn, "R_from": a, "R_to": b, "label": label, "equilibrium_stable": e,
+                         "stable_cycle": c, "R_sample": None, "small_start": None, "large_start": None,
+                         "agrees": None})
+        chart.regions += rows
+        if j in ck_K:
+            for r in rows:
+                r["R_sample"] = 0.5 * (r["R_from"] + r["R_to"])
+                todo.append((r, starts, qk))
+    if todo:
+        _check(todo, lm, model, settings, simulation, iw)
+
+
+def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, simulation: SimulationSettings,
+           iw: int) -> None:
+    """Simulate each sample point from a small deviation and from a large one (on a stable cycle
+    of the continuation where there is one, else the paper's 0.7 in every state)."""
+    n = lm.n
+    X0, P, Xeq, meta = [], [], [], []
+    h = simulation.h
+    for row, starts, qk in todo:
+        qp = qk.copy()
+        qp[_IR] = row["R_sample"]
+        x_eq = np.zeros(n)
+        J = lm.jacobian(x_eq, qp)
+        h = min(h, stable_step(J, simulation.h))
+        big = x_eq + 0.7
+        for br in starts:
+            pts = [pt for pt in br.points if pt.stable]
+            near = [pt for pt in pts if abs(pt.R - row["R_sample"]) <= 0.02 * row["R_sample"]]
+            if near:
+                pt = min(near, key=lambda pt: abs(pt.R - row["R_sample"]))
+                try:
+                    big = orbit_at(ShootingProblem(lm, qp), pt, row["R_sample"]).x0
+                except RuntimeError:
+                    pass
+                break
+        for x0 in (x_eq + 1e-4, big):  # inside the smallest unstable cycle near a Bautin point
+            X0.append(x0)
+            P.append(qp)
+            Xeq.append(x_eq)
+        meta.append(row)
+    st = integrate_batch(compiled_rhs(model), np.array(X0), np.array(P), np.array(Xeq), settings.t_end, h,
+                         simulation.bound, simulation.window, iw)
+    out = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
+                               st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, simulation)[0]
+           for j in range(len(X0))]
+    for k, row in enumerate(meta):
+        small, large = out[2 * k], out[2 * k + 1]
+        row.update(small_start=small, large_start=large)
+        # Near the boundaries the equilibrium decays too slowly to finish in any span: a small
+        # start that stays an order of magnitude below the large cycle has not left it.
+        a_small, a_large = float(st.amp_w1[2 * k]), float(st.amp_w1[2 * k + 1])
+        stays = small == "decays" or (np.isfinite(a_small) and a_small < 0.1 * max(a_large, 1e-3)
+                                      and not np.isfinite(st.t_diverge[2 * k]))
+        label = row["label"]
+        if label == "stable":
+            ok = stays and large == "decays"
+        elif label == "bistable":
+            ok = stays and large == "limit_cycle"
+        elif label == "soft":
+            # The equilibrium does not hold and a cycle attracts (near the Hopf line the growth
+            # from a small start is too slow to reach it in any span; the start on it does).
+            ok = small != "decays" and "limit_cycle" in (small, large)
+        else:
+            ok = small not in ("decays", "limit_cycle")
+        row["agrees"] = bool(ok)

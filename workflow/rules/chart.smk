@@ -1,0 +1,37 @@
+rule chart:
+    """The controller design chart: Hopf, Bautin and fold-of-cycles curves, regions in (R, Kn) and in temperature."""
+    input:
+        models=MODEL_FILES,
+        parameters="results/stability/{scenario}/parameters.json",
+        code=package_sources("bifurcation", "plotting.py", "stages.py", "io.py", "model.py", "temperature.py"),
+    output:
+        hopf=expand("results/charts/{{scenario}}/hopf_curve_{variant}.csv", variant=VARIANTS),
+        bautin=expand("results/charts/{{scenario}}/bautin_{variant}.json", variant=VARIANTS),
+        lpc=expand("results/charts/{{scenario}}/lpc_curve_{variant}.csv", variant=VARIANTS),
+        regions=expand("results/charts/{{scenario}}/regions_{variant}.csv", variant=VARIANTS),
+        summary="results/charts/{scenario}/chart.json",
+        crosscheck="results/charts/{scenario}/crosscheck.csv",
+        figures=expand(
+            "results/charts/{{scenario}}/{name}_{variant}.{ext}",
+            name=CHART_FIGURES,
+            variant=VARIANTS,
+            ext=["png", "svg"],
+        ),
+    params:
+        variants=VARIANTS,
+        chart=CONFIG.get("chart", {}),
+        R_range=CONFIG.get("stability", {}).get("R_range", [0.01, 0.2]),
+        Kc_range=CONFIG.get("stability", {}).get("map", {}).get("Kc_range", [0.0, 2.5]),
+        continuation=CONFIG.get("continuation", {}),
+        nonlinear=CONFIG.get("nonlinear", {}),
+        temperature=CONFIG.get("temperature", {}),
+        simulation=SIMULATION,
+        out_dir=lambda wildcards: f"results/charts/{wildcards.scenario}",
+    log:
+        "logs/charts/{scenario}.log",
+    benchmark:
+        "results/benchmarks/charts/{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/chart.py"
