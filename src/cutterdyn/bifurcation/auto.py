@@ -351,6 +351,50 @@ class AutoRunner:
         finally:
             shutil.rmtree(d, ignore_errors=True)
 
+    def fold_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
+                   other_range: tuple[float, float], R_range: tuple[float, float], near_R: float,
+                   max_points: int = 300) -> list[tuple[float, float, float]]:
+        """AUTO's two-parameter continuation of the fold of cycles nearest ``near_R`` on the cycle
+        branch from the Hopf point nearest R0, in (R, ``other``): (R, other, period) of the curve."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            n = len(model.states)
+            (d / "eqs.f90").write_text(equations_file(model, p))
+            self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
+            self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
+            x0, Rs = start
+            (d / "start.dat").write_text(f"{float(Rs)!r}\n" + " ".join(repr(float(v)) for v in x0) + "\n")
+            (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
+            self._run(["./eqs.exe"], d)
+            hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
+            if not hbs:
+                raise RuntimeError("AUTO-07p found no Hopf point")
+            hb = min(hbs, key=lambda q: abs(q.R - R0))
+            shutil.copy(d / "fort.8", d / "fort.3")
+            (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0))
+            self._run(["./eqs.exe"], d)
+            lpcs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 5]
+            if not lpcs:
+                raise RuntimeError("AUTO-07p found no fold of cycles on the branch")
+            lpc = min(lpcs, key=lambda q: abs(q.R - near_R))
+            shutil.copy(d / "fort.8", d / "start.8")
+            k = _par_index(other)
+            out = []
+            for ds in (1e-3, -1e-3):
+                shutil.copy(d / "start.8", d / "fort.3")
+                (d / "fort.2").write_text(constants(n, 2, lpc.label, R_range, max_points, ds, 0.05, isw=2,
+                                                    second=(k, other_range[0], other_range[1])))
+                try:
+                    self._run(["./eqs.exe"], d)
+                except RuntimeError:
+                    continue
+                out += [(q.R, q.values[f"PAR({k})"], q.period) for q in parse_fort7((d / "fort.7").read_text()).points]
+            return out
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
     def _run(self, cmd: list[str], cwd: Path) -> None:
         try:
             r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout)

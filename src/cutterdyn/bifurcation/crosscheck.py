@@ -14,6 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from ..model import StateModel
+from ..symbols import PARAMETER_NAMES
 from .auto import AUTO_TYPES, AutoPicture, AutoRunner
 
 __all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
@@ -163,4 +164,24 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             if A[0, 1] <= k <= A[-1, 1]:
                 theirs = float(np.interp(k, A[:, 1], A[:, 0]))
         rows.append(_row(context, f"{tag} Hopf curve", f"R on the Hopf curve at Kc = {k:.6g}", r, theirs, "R0"))
+    # The fold-of-cycles curve: AUTO continues the fold found on its own branch at one Kn of ours
+    # in (R, Kn); compared in R at each of our folds' Kn inside its curve.
+    if chart.lpc:
+        folds = []
+        if runner is not None and not runner.reason:
+            f0 = chart.lpc[0]
+            q = np.array(p, dtype=float)
+            q[PARAMETER_NAMES.index("Kc")], q[PARAMETER_NAMES.index("Kn")] = chart.Kc, f0["Kn"]
+            try:
+                folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, "Kn",
+                                          Kn_range, R_range, f0["R"])
+            except RuntimeError:
+                folds = []
+        A = np.array(sorted(folds, key=lambda t: t[1])) if len(folds) > 3 else None
+        for f in chart.lpc:
+            theirs = None
+            if A is not None and A[0, 1] <= f["Kn"] <= A[-1, 1]:
+                theirs = float(np.interp(f["Kn"], A[:, 1], A[:, 0]))
+            rows.append(_row(context, f"{tag} fold-of-cycles curve", f"R of the fold at Kn = {f['Kn']:.6g}", f["R"],
+                             theirs, "R"))
     return rows
