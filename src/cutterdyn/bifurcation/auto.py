@@ -264,10 +264,7 @@ class AutoRunner:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n = len(model.states)
-            (d / "eqs.f90").write_text(equations_file(model, p))
-            self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
-            self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
+            n = self._compile(model, p, d)
             pic = AutoPicture()
             counter = iter(range(10**6))
 
@@ -288,7 +285,7 @@ class AutoRunner:
                 thu = {i + 1: float(1.0 / max(1.0, abs(v)) ** 2) for i, v in enumerate(state_scale)}
             runs = []
             for x0, R0, direction in starts:
-                (d / "start.dat").write_text(f"{float(R0)!r}\n" + " ".join(repr(float(v)) for v in x0) + "\n")
+                self._start(d, (x0, R0))
                 first = run(constants(n, 1, 0, R_range, max_points, 1e-3 * (1 if direction >= 0 else -1), 0.005,
                                       thu=thu), None)
                 if first is None:
@@ -322,12 +319,8 @@ class AutoRunner:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n = len(model.states)
-            (d / "eqs.f90").write_text(equations_file(model, p))
-            self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
-            self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
-            x0, Rs = start
-            (d / "start.dat").write_text(f"{float(Rs)!r}\n" + " ".join(repr(float(v)) for v in x0) + "\n")
+            n = self._compile(model, p, d)
+            self._start(d, start)
             (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
             self._run(["./eqs.exe"], d)
             eq = parse_fort7((d / "fort.7").read_text())
@@ -360,12 +353,8 @@ class AutoRunner:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n = len(model.states)
-            (d / "eqs.f90").write_text(equations_file(model, p))
-            self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
-            self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
-            x0, Rs = start
-            (d / "start.dat").write_text(f"{float(Rs)!r}\n" + " ".join(repr(float(v)) for v in x0) + "\n")
+            n = self._compile(model, p, d)
+            self._start(d, start)
             (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
             self._run(["./eqs.exe"], d)
             hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
@@ -394,6 +383,19 @@ class AutoRunner:
             return out
         finally:
             shutil.rmtree(d, ignore_errors=True)
+
+    def _compile(self, model: StateModel, p: np.ndarray, d: Path) -> int:
+        """Write the equations file into ``d``, compile and link it; the state dimension."""
+        (d / "eqs.f90").write_text(equations_file(model, p))
+        self._run(["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"], d)
+        self._run(["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS], d)
+        return len(model.states)
+
+    @staticmethod
+    def _start(d: Path, start: tuple[np.ndarray, float]) -> None:
+        """The starting equilibrium and its R, for STPNT."""
+        x0, R0 = start
+        (d / "start.dat").write_text(f"{float(R0)!r}\n" + " ".join(repr(float(v)) for v in x0) + "\n")
 
     def _run(self, cmd: list[str], cwd: Path) -> None:
         try:
