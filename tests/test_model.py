@@ -5,7 +5,8 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.model import build_state_model, load_model, save_model
+from cutterdyn.derivation import build_state_model
+from cutterdyn.model import load_model, save_model
 from cutterdyn.symbols import PARAMETER_NAMES, param, state
 
 

@@ -78,4 +78,4 @@ def test_code_change_reruns_the_rules_that_use_it(pipeline_run):
         src.write_bytes(original)
     jobs = set(line.split()[1].rstrip(":") for line in (proc.stdout + proc.stderr).splitlines()
                if line.startswith(("rule ", "localrule ")))
-    assert jobs - {"all"} == {"critical_temperatures", "report"}, jobs
+    assert jobs - {"all"} == {"critical_temperatures", "chart", "report"}, jobs  # the chart is in temperature too

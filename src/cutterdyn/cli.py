@@ -99,7 +99,7 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
 
 def _crossings(args: argparse.Namespace):
     from .linear import LinearModel, find_crossings, parameter_vector
-    from .model import build_state_model
+    from .derivation import build_state_model
 
     params = _parameters(args)
     model = build_state_model(args.variant, args.system)
@@ -137,7 +137,7 @@ def _continue(args: argparse.Namespace) -> dict:
     from .bifurcation.auto import AUTO_TYPES, AutoRunner
     from .linear import EquilibriumError, LinearModel, parameter_vector
     from .lyapunov import MultilinearForms
-    from .model import build_state_model
+    from .derivation import build_state_model
 
     params = _parameters(args)
     model = build_state_model(args.variant, args.system)
@@ -188,7 +188,7 @@ def _chart(args: argparse.Namespace) -> dict:
     from .bifurcation.codim2 import HigherForms
     from .linear import LinearModel, parameter_vector
     from .lyapunov import MultilinearForms
-    from .model import build_state_model
+    from .derivation import build_state_model
 
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its Kn)")

@@ -22,7 +22,6 @@ __all__ = [
     "VARIANTS",
     "SYSTEMS",
     "StateModel",
-    "build_state_model",
     "derived_state_rhs",
     "save_model",
     "load_model",
@@ -132,32 +131,6 @@ def derived_state_rhs(original_rhs: sp.Matrix, system: str) -> sp.Matrix:
         subs = {state("I_d"): 0, param("u_q"): param("Kc") * w1 + param("Kn") * w1**3}
         return sp.Matrix([sp.expand(e.subs(subs)) for e in original_rhs[1:]])
     raise ValueError(f"system must be one of {SYSTEMS}, got {system!r}")
-
-
-def build_state_model(variant: str, system: str, derived_original_rhs: sp.Matrix | None = None) -> StateModel:
-    """Build a state model of one variant and system.
-
-    Parameters
-    ----------
-    variant : {"derived", "printed"}
-        ``derived``: from the Lagrange–Maxwell derivation; ``printed``: eq (17)/(27).
-    system : {"original", "controlled"}
-    derived_original_rhs : sympy.Matrix, optional
-        The derived dq model, to avoid deriving it again.
-    """
-    if variant not in VARIANTS:
-        raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
-    if system not in SYSTEMS:
-        raise ValueError(f"system must be one of {SYSTEMS}, got {system!r}")
-    if variant == "printed":
-        from .paper import printed_state_rhs
-
-        return StateModel(variant, system, printed_state_rhs(system))
-    if derived_original_rhs is None:
-        from .derivation import derive_abc_model, derive_dq_model
-
-        derived_original_rhs = derive_dq_model(derive_abc_model()).rhs
-    return StateModel(variant, system, derived_state_rhs(derived_original_rhs, system))
 
 
 def save_model(model: StateModel, path: str | Path) -> None:

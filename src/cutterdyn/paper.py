@@ -19,8 +19,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .derivation.pmsm import current_functions
-from .symbols import SQRT6_2, STATE_NAMES, abc_functions, param, state, t
+from .symbols import SQRT6_2, STATE_NAMES, abc_functions, current_functions, param, state, t
 
 __all__ = [
     "M_TYPO",

@@ -17,6 +17,7 @@ __all__ = [
     "param",
     "state",
     "abc_functions",
+    "current_functions",
     "SQRT6_2",
 ]
 
@@ -78,3 +79,9 @@ def abc_functions() -> dict[str, sp.Function]:
     """
     names = ("e_a", "e_b", "e_c", "theta1", "theta2", "u_a", "u_b", "u_c")
     return {name: sp.Function(name, real=True)(t) for name in names}
+
+
+def current_functions() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """Return the phase currents i_a(t), i_b(t), i_c(t) as time functions (shared by the
+    derivation and the paper's transcription, which must not depend on each other)."""
+    return tuple(sp.Function(n, real=True)(t) for n in ("i_a", "i_b", "i_c"))

@@ -18,7 +18,7 @@ from .lagrange_maxwell import CoordinateEquation, apply_lagrange_maxwell
 from .park import park_matrix, derive_dq_model
 from .pmsm import build_energies, derive_abc_model
 from .steps import DerivationStep, export_steps
-from .results import Derivation, derive_all, write_steps_json, write_steps_tex
+from .results import Derivation, build_state_model, derive_all, write_steps_json, write_steps_tex
 
 __all__ = [
     "CoordinateEquation",
@@ -31,6 +31,7 @@ __all__ = [
     "export_steps",
     "Derivation",
     "derive_all",
+    "build_state_model",
     "write_steps_json",
     "write_steps_tex",
 ]

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..symbols import abc_functions, param, t
+from ..symbols import abc_functions, current_functions, param, t
 from .lagrange_maxwell import CoordinateEquation, apply_lagrange_maxwell
 from .steps import DerivationStep
 
@@ -82,11 +82,6 @@ def build_energies() -> Energies:
         coordinates=(e[0], e[1], e[2], th1, th2),
         forces=forces,
     )
-
-
-def current_functions() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
-    """Return the phase currents i_a(t), i_b(t), i_c(t) as time functions."""
-    return tuple(sp.Function(n, real=True)(t) for n in ("i_a", "i_b", "i_c"))
 
 
 @dataclass

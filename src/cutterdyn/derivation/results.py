@@ -7,12 +7,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..io import write_text
-from ..model import SYSTEMS, VARIANTS, StateModel, build_state_model
+from ..model import SYSTEMS, VARIANTS, StateModel, derived_state_rhs
+from ..paper import printed_state_rhs
 from .park import DqModel, derive_dq_model
 from .pmsm import AbcModel, derive_abc_model
 from .steps import DerivationStep, export_steps
 
-__all__ = ["Derivation", "derive_all", "write_steps_json", "write_steps_tex"]
+__all__ = ["Derivation", "derive_all", "build_state_model", "write_steps_json", "write_steps_tex"]
 
 
 @dataclass
@@ -40,6 +41,28 @@ class Derivation:
                                     "Controlled model: I_d = 0, u_q = Kc*omega1 + Kn*omega1^3, eq (26)",
                                     ctrl.rhs))
         return steps
+
+
+def build_state_model(variant: str, system: str, derived_original_rhs: sp.Matrix | None = None) -> StateModel:
+    """Build a state model of one variant and system.
+
+    Parameters
+    ----------
+    variant : {"derived", "printed"}
+        ``derived``: from the Lagrange–Maxwell derivation; ``printed``: eq (17)/(27).
+    system : {"original", "controlled"}
+    derived_original_rhs : sympy.Matrix, optional
+        The derived dq model, to avoid deriving it again.
+    """
+    if variant not in VARIANTS:
+        raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    if system not in SYSTEMS:
+        raise ValueError(f"system must be one of {SYSTEMS}, got {system!r}")
+    if variant == "printed":
+        return StateModel(variant, system, printed_state_rhs(system))
+    if derived_original_rhs is None:
+        derived_original_rhs = derive_dq_model(derive_abc_model()).rhs
+    return StateModel(variant, system, derived_state_rhs(derived_original_rhs, system))
 
 
 def derive_all() -> Derivation:
