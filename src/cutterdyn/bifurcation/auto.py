@@ -346,7 +346,7 @@ class AutoRunner:
 
     def fold_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
                    other_range: tuple[float, float], R_range: tuple[float, float], near_R: float,
-                   max_points: int = 300) -> list[tuple[float, float, float]]:
+                   max_points: int = 120) -> list[tuple[float, float, float]]:
         """AUTO's two-parameter continuation of the fold of cycles nearest ``near_R`` on the cycle
         branch from the Hopf point nearest R0, in (R, ``other``): (R, other, period) of the curve."""
         if self.reason:
@@ -368,13 +368,19 @@ class AutoRunner:
             if not lpcs:
                 raise RuntimeError("AUTO-07p found no fold of cycles on the branch")
             lpc = min(lpcs, key=lambda q: abs(q.R - near_R))
-            shutil.copy(d / "fort.8", d / "start.8")
             k = _par_index(other)
-            out = []
+            second = (k, other_range[0], other_range[1])
+            # AUTO first generates the starting data of the fold's extended system and stops at
+            # an EP label ("Generating starting data"); the continuation restarts from that label.
+            shutil.copy(d / "fort.8", d / "fort.3")
+            (d / "fort.2").write_text(constants(n, 2, lpc.label, R_range, 5, 1e-3, 0.05, isw=2, second=second))
+            self._run(["./eqs.exe"], d)
+            ep = parse_fort7((d / "fort.7").read_text()).points[-1]
+            shutil.copy(d / "fort.8", d / "start.8")
+            out = [(ep.R, ep.values[f"PAR({k})"], ep.period)]
             for ds in (1e-3, -1e-3):
                 shutil.copy(d / "start.8", d / "fort.3")
-                (d / "fort.2").write_text(constants(n, 2, lpc.label, R_range, max_points, ds, 0.05, isw=2,
-                                                    second=(k, other_range[0], other_range[1])))
+                (d / "fort.2").write_text(constants(n, 2, ep.label, R_range, max_points, ds, 0.5, isw=2, second=second))
                 try:
                     self._run(["./eqs.exe"], d)
                 except RuntimeError:
