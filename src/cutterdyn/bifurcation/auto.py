@@ -319,15 +319,7 @@ class AutoRunner:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n = self._compile(model, p, d)
-            self._start(d, start)
-            (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
-            self._run(["./eqs.exe"], d)
-            eq = parse_fort7((d / "fort.7").read_text())
-            hbs = [q for q in eq.points if q.type == 3]
-            if not hbs:
-                raise RuntimeError("AUTO-07p found no Hopf point to continue")
-            hb = min(hbs, key=lambda q: abs(q.R - R0))
+            n, hb = self._hopf_label(model, p, d, start, R0, R_range)
             shutil.copy(d / "fort.8", d / "start.8")
             k = _par_index(other)
             out = []
@@ -353,14 +345,7 @@ class AutoRunner:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n = self._compile(model, p, d)
-            self._start(d, start)
-            (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
-            self._run(["./eqs.exe"], d)
-            hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
-            if not hbs:
-                raise RuntimeError("AUTO-07p found no Hopf point")
-            hb = min(hbs, key=lambda q: abs(q.R - R0))
+            n, hb = self._hopf_label(model, p, d, start, R0, R_range)
             shutil.copy(d / "fort.8", d / "fort.3")
             (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0))
             self._run(["./eqs.exe"], d)
@@ -389,6 +374,19 @@ class AutoRunner:
             return out
         finally:
             shutil.rmtree(d, ignore_errors=True)
+
+    def _hopf_label(self, model: StateModel, p: np.ndarray, d: Path, start: tuple[np.ndarray, float], R0: float,
+                    R_range: tuple[float, float]) -> tuple[int, AutoPoint]:
+        """Compile, follow the equilibria from ``start`` and return (n, the Hopf point nearest R0);
+        its solution is in ``d/fort.8``."""
+        n = self._compile(model, p, d)
+        self._start(d, start)
+        (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
+        self._run(["./eqs.exe"], d)
+        hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
+        if not hbs:
+            raise RuntimeError("AUTO-07p found no Hopf point to continue")
+        return n, min(hbs, key=lambda q: abs(q.R - R0))
 
     def _compile(self, model: StateModel, p: np.ndarray, d: Path) -> int:
         """Write the equations file into ``d``, compile and link it; the state dimension."""
