@@ -116,3 +116,28 @@ def test_chart_prints_bautin_points_and_the_fold_curve(capsys):
     kn = [f["Kn"] for f in out["lpc_curve"]]
     assert kn == sorted(kn) and all(f["R"] > b["R"] for f in out["lpc_curve"])
     assert main(args[:-2] + ["--n-Kn", "1"]) == 2 and "--n-Kn" in capsys.readouterr().err
+
+
+
+@pytest.mark.parametrize("extra, flag", [(["--Kc", "nan"], "--Kc"), (["--set", "K=inf"], "--set K"),
+                                         (["--n-grid", "100000000"], "--n-grid")])
+def test_non_finite_and_unbounded_values_exit_2_naming_them(capsys, extra, flag):
+    rc = main(BASE + ["--system", "controlled", "--R-range", "0.01", "0.2"] + extra)
+    err = capsys.readouterr().err
+    assert rc == 2 and err.startswith(f"config error: {flag}") and len(err.strip().splitlines()) == 1
+
+
+def test_r_range_beyond_the_physical_window_exits_2(capsys):
+    assert main(BASE + ["--system", "controlled", "--R-range", "0.01", "1e300"]) == 2
+    assert "--R-range" in capsys.readouterr().err
+
+
+def test_a_range_over_decades_still_finds_the_crossing(capsys):
+    args = BASE + ["--system", "original", "--set", "C=-69", "--set", "gamma=-259.8"]
+    main(args + ["--R-range", "0.01", "0.2"])
+    narrow = json.loads(capsys.readouterr().out)["crossings"]
+    main(args + ["--R-range", "1e-6", "99"])
+    wide = json.loads(capsys.readouterr().out)["crossings"]
+    assert [c["kind"] for c in narrow] == [c["kind"] for c in wide if 0.01 < c["R0"] < 0.2]
+    for a, b in zip(narrow, [c for c in wide if 0.01 < c["R0"] < 0.2]):
+        assert b["R0"] == pytest.approx(a["R0"], rel=1e-10)

@@ -21,6 +21,20 @@ def _param(cfg, name, value):
 
 
 BAD_CASES = {
+    "nan_parameter": (lambda c: _param(c, "K", float("nan")), "scenarios.stated.parameters.K", "must be a finite"),
+    "inf_span": (lambda c: c["simulation"].__setitem__("t_end", float("inf")), "simulation.t_end", "finite"),
+    "nan_initial_condition": (lambda c: c["simulation"]["cases"]["fig3"].__setitem__("x0", float("nan")),
+                              "simulation.cases.fig3.x0", "finite"),
+    "nan_range": (lambda c: c["simulation"]["chi_sweep"].__setitem__("range", [float("nan"), 1.0]),
+                  "simulation.chi_sweep.range[0]", "finite"),
+    "nan_gain": (lambda c: c["stability"].__setitem__("Kc", [0.0, float("inf")]), "stability.Kc[1]", "finite"),
+    "huge_sweep": (lambda c: c["simulation"]["chi_sweep"].__setitem__("n", 10**9), "simulation.chi_sweep.n",
+                   "must be <= 10000"),
+    "huge_span": (lambda c: c["simulation"].__setitem__("t_end", 1e9), "simulation.t_end", "must be <= 100000"),
+    "unphysical_R_window": (lambda c: c["stability"].__setitem__("R_range", [0.01, 1e300]), "stability.R_range",
+                            "<= 100 ohm"),
+    "negative_mutual_inductance": (lambda c: _param(c, "H", -0.01), "scenarios.stated.parameters.H",
+                                   "positive definite"),
     "negative_resistance": (lambda c: _param(c, "R", -0.1), "scenarios.stated.parameters.R", "-0.1"),
     "zero_resistance": (lambda c: _param(c, "R", 0), "scenarios.stated.parameters.R", "0"),
     "zero_inductance": (lambda c: _param(c, "L", 0.0), "scenarios.stated.parameters.L", "0.0"),
@@ -126,7 +140,8 @@ def test_missing_and_malformed_files(tmp_path):
 
 
 @pytest.mark.parametrize("case", ["negative_resistance", "string_for_number", "missing_parameter_new_scenario",
-                                  "unknown_key", "unknown_scenario", "range_reversed"])
+                                  "unknown_key", "unknown_scenario", "range_reversed", "nan_parameter",
+                                  "huge_sweep"])
 def test_workflow_reports_bad_config_in_one_line(case, tmp_path):
     mutate, key, shown = BAD_CASES[case]
     cfg = copy.deepcopy(BASE)
@@ -189,3 +204,25 @@ def test_calibration_is_a_scenario_with_fitted_values():
     params, prov = apply_fit(spec, fit)
     assert params["K"] == 6500.0 and prov["K"]["origin"] == "fit"
     assert params["L"] == BASE["scenarios"]["stated"]["parameters"]["L"]
+
+
+def test_a_duplicate_key_is_an_error_naming_it_and_its_line(tmp_path):
+    text = (ROOT / "config.yaml").read_text().replace("  n_grid: 400\n", "  n_grid: 400\n  n_grid: 40\n")
+    (tmp_path / "dup.yaml").write_text(text)
+    with pytest.raises(ConfigError, match=r"n_grid: duplicate key at line \d+ \(first at line \d+\)"):
+        load_config(tmp_path / "dup.yaml")
+    # The same through Snakemake, for an overlay passed with --configfile.
+    (tmp_path / "overlay.yaml").write_text("stability:\n  n_grid: 100\n  n_grid: 200\n")
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path / "wd"),
+         "--configfile", str(tmp_path / "overlay.yaml"), "-n", "--cores", "1"],
+        capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0
+    (line,) = [l for l in proc.stderr.splitlines() if l.startswith("config error:")]
+    assert "overlay.yaml" in line and "n_grid: duplicate key at line 3 (first at line 2)" in line
+    assert "Traceback" not in proc.stderr
+
+
+def test_a_non_finite_override_names_it():
+    with pytest.raises(ConfigError, match="--set K = 'nan': must be a finite number"):
+        parse_assignment("K=nan")

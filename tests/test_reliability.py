@@ -27,24 +27,22 @@ def _result_files(root: Path) -> dict[str, bytes]:
     return out
 
 
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], ids=["SIGINT", "SIGTERM", "SIGKILL"])
 def test_interrupted_run_reruns_to_identical_results(pipeline_run, tmp_path, sig):
     reference = _result_files(pipeline_run)
     assert len(reference) > 30
-    # Kill the whole run (Snakemake and its jobs) at a random point: as `kill` does
-    # (SIGTERM, Snakemake stops its jobs and cleans up), and as a lost machine does (SIGKILL).
+    # Stop the whole run (Snakemake and its jobs) at a random point: as Ctrl-C does (SIGINT),
+    # as `kill` does (SIGTERM), and as a lost machine does (SIGKILL).
     delay = random.Random(int(time.time())).uniform(8.0, 30.0)
     proc = snakemake(tmp_path, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(delay)
     if proc.poll() is None:
         os.killpg(proc.pid, sig)
     proc.wait(timeout=120)
-    rerun_args = []
-    if sig == signal.SIGKILL:
-        # A hard kill leaves Snakemake's lock and its record of the jobs it was running:
-        # the documented recovery is --unlock, then a run that redoes those jobs.
-        assert snakemake(tmp_path, "--unlock").returncode == 0
-        rerun_args = ["--rerun-incomplete"]
+    # The README's one recovery command, whatever the signal: --unlock (a hard kill leaves the
+    # lock), then a run that redoes the jobs left incomplete.
+    assert snakemake(tmp_path, "--unlock").returncode == 0
+    rerun_args = ["--rerun-incomplete"]
     # No rule may leave a half-written output behind for a later rule to trust: every
     # result file that exists now is either complete (identical to the reference) or
     # redone by the rerun (Snakemake's incomplete-job tracking).

@@ -30,19 +30,50 @@ from .simulation import Trajectory
 _KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
 _SHOOTING = (resources.files("cutterdyn") / "_shooting_template.py").read_text()
 
-__all__ = ["compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
+__all__ = ["cache_dir", "compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
 
 
-def _cache_dir() -> Path:
-    d = Path(os.environ.get("CUTTERDYN_CACHE", Path.home() / ".cache" / "cutterdyn")) / "kernels"
-    d.mkdir(parents=True, exist_ok=True)
-    return d
+_FALLBACK: list[Path] = []  # the private folder used once the cache proved unusable
+
+
+def cache_dir() -> Path:
+    """The kernel cache folder: ``$CUTTERDYN_CACHE``, else ``$XDG_CACHE_HOME/cutterdyn/kernels``,
+    else ``~/.cache/cutterdyn/kernels``.
+
+    One that cannot be used (an empty ``CUTTERDYN_CACHE``, a file, read-only) gets a one-line
+    warning, and the kernels are compiled into a private temporary folder instead, without a
+    disk cache between jobs: never into the working directory.
+    """
+    if _FALLBACK:
+        return _FALLBACK[0]
+    env = os.environ.get("CUTTERDYN_CACHE")
+    if env is not None:
+        d = Path(env) if env.strip() else None
+        why = "CUTTERDYN_CACHE is empty"
+    else:
+        xdg = os.environ.get("XDG_CACHE_HOME", "").strip()
+        d = (Path(xdg) if xdg else Path.home() / ".cache") / "cutterdyn" / "kernels"
+        why = ""
+    if d is not None:
+        try:
+            d.mkdir(parents=True, exist_ok=True)
+            probe = d / f".probe-{os.getpid()}"
+            probe.write_text("")
+            probe.unlink()
+            return d
+        except OSError as exc:
+            why = f"{d} cannot be used ({exc.strerror or exc})"
+    import tempfile
+
+    print(f"warning: kernel cache: {why}; compiling without a disk cache", file=sys.stderr)
+    _FALLBACK.append(Path(tempfile.mkdtemp(prefix="cutterdyn-kernels-")))
+    return _FALLBACK[0]
 
 
 def _load_cached_module(text: str):
     """Import generated kernel source from the cache folder (written once, named by its hash)."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:20]
-    path = _cache_dir() / f"model_{digest}.py"
+    path = cache_dir() / f"model_{digest}.py"
     if not path.exists():
         write_text(text, path)
     spec = importlib.util.spec_from_file_location(f"cutterdyn_kernels_{digest}", path)
@@ -105,7 +136,7 @@ def compile_rhs(model: StateModel) -> Callable:
     The expressions go through common-subexpression elimination and sympy's Python
     code printer. The generated source and the integration kernels
     (``_kernel_template.py``) are written to one module in the cache folder
-    (``$CUTTERDYN_CACHE``, default ``~/.cache/cutterdyn``), named by the hash of its
+    (:func:`cache_dir`), named by the hash of its
     text, so numba's disk cache serves every later process. The source is kept on the
     function as ``__source__`` for audit; the kernels as ``.integrate`` and ``.trajectory``.
     """

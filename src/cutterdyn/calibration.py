@@ -203,8 +203,10 @@ def calibrate(spec: CalibrationSpec, base: Mapping[str, float],
             v = sa.measure(c, spec.variant)
         except (EquilibriumError, np.linalg.LinAlgError) as exc:
             v = {"absent": True, "note": str(exc)}
-        computed, verdict, note = judge_claim(c, v)
-        held[c.id] = {"paper": c.paper_value, "model": computed, "verdict": verdict, "note": note}
+        _, verdict, note = judge_claim(c, v)
+        # The full-precision value (a machine-readable result); rounding is the report's job.
+        held[c.id] = {"paper": c.paper_value, "model": None if v.get("absent") else v.get("value"),
+                      "verdict": verdict, "note": note}
 
     checks = admissibility(params)
     return CalibrationResult(

@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Sequence
 
-from .config import ConfigError, apply_fit, apply_overrides, load_config, parse_assignment, scenario_spec
+from .config import R_WINDOW, ConfigError, apply_fit, apply_overrides, load_config, parse_assignment, scenario_spec
 
 __all__ = ["main", "build_parser"]
 
@@ -85,15 +86,21 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
         except ConfigError as exc:
             key = exc.key.replace("scenarios.cli.parameters.", "--set ")
             raise ConfigError(key, exc.value, exc.problem) from None
+    for flag, value in (("--Kc", args.Kc), ("--Kn", getattr(args, "Kn", 0.0)), ("--R-range", args.R_range),
+                        ("--Kn-range", getattr(args, "Kn_range", [0.0]))):
+        if not all(math.isfinite(v) for v in (value if isinstance(value, list) else [value])):
+            raise ConfigError(flag, value, "must be a finite number")
     lo, hi = args.R_range
     if not 0 < lo < hi:
         raise ConfigError("--R-range", [lo, hi], "must satisfy 0 < LO < HI")
+    if hi > R_WINDOW[1]:
+        raise ConfigError("--R-range", [lo, hi], f"HI must be <= {R_WINDOW[1]:g} ohm (a stator resistance)")
     for gain in ("Kc", "Kn"):
         value = getattr(args, gain, 0.0)
         if args.system == "original" and value != 0:
             raise ConfigError(f"--{gain}", value, "the original system has no feedback (use --system controlled)")
-    if args.n_grid < 10:
-        raise ConfigError("--n-grid", args.n_grid, "must be >= 10")
+    if not 10 <= args.n_grid <= 100000:
+        raise ConfigError("--n-grid", args.n_grid, "must be in 10..100000")
     return params
 
 

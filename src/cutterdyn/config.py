@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import difflib
+import math
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -33,7 +34,13 @@ __all__ = [
     "apply_fit",
     "run_calibrations",
     "claims_scenario",
+    "load_yaml",
+    "check_finite",
+    "R_WINDOW",
 ]
+
+#: The physical window of a stator resistance [ohm]: every R range must lie inside it.
+R_WINDOW = (0.0, 100.0)
 
 SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "config.schema.yaml"))
 
@@ -111,6 +118,8 @@ def _schema_error(err: jsonschema.ValidationError) -> ConfigError:
         return ConfigError(key, err.instance, f"must be > {err.validator_value}")
     if v == "minimum":
         return ConfigError(key, err.instance, f"must be >= {err.validator_value}")
+    if v == "maximum":
+        return ConfigError(key, err.instance, f"must be <= {err.validator_value:g}")
     if v == "enum":
         return ConfigError(key, err.instance, "must be one of " + ", ".join(map(str, err.validator_value)))
     if v in ("minItems", "maxItems"):
@@ -130,6 +139,55 @@ def _looks_numeric(text: str) -> bool:
 
 def _is_number(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def check_finite(value: Any, key: str = "<config>") -> None:
+    """Reject NaN and infinity anywhere in a config (YAML's .nan and .inf are floats, and a
+    JSON schema's number bounds do not catch them)."""
+    if isinstance(value, Mapping):
+        for k, v in value.items():
+            check_finite(v, f"{key}.{k}" if key != "<config>" else str(k))
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            check_finite(v, f"{key}[{i}]")
+    elif isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(key, value, "must be a finite number")
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """YAML's safe loader that refuses a key given twice in one mapping."""
+
+
+def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    seen = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        if key in seen:
+            raise ConfigError(f"{key}", _MISSING, f"duplicate key at line {key_node.start_mark.line + 1} "
+                              f"(first at line {seen[key]}): YAML would silently keep the last value")
+        seen[key] = key_node.start_mark.line + 1
+    return loader.construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def load_yaml(path: str | Path) -> Any:
+    """Parse a YAML config file strictly: a missing file, invalid YAML or a duplicate key is a
+    one-line :class:`ConfigError` naming the file (and the key and its line)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ConfigError("config file", str(path), exc.strerror or "cannot be read") from None
+    try:
+        return yaml.load(text, Loader=_StrictLoader)
+    except ConfigError as exc:
+        raise ConfigError(f"config file {path}: {exc.key}", _MISSING, exc.problem) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        raise ConfigError("config file", str(path), f"is not valid YAML{where}") from None
 
 
 def _check_schema(config: Mapping) -> None:
@@ -168,6 +226,7 @@ def validate_config(config: Mapping) -> dict:
     if not isinstance(config, Mapping):
         raise ConfigError("<config>", config, "must be a mapping of keys to values")
     config = copy.deepcopy(dict(config))
+    check_finite(config)
     _check_schema(config)
     scenarios = config["scenarios"]
     for name, sc in scenarios.items():
@@ -218,6 +277,9 @@ def validate_config(config: Mapping) -> dict:
     stab = config.get("stability", {})
     if "R_range" in stab:
         _check_range("stability.R_range", stab["R_range"], positive=True)
+        if stab["R_range"][1] > R_WINDOW[1]:
+            raise ConfigError("stability.R_range", stab["R_range"],
+                              f"upper bound must be <= {R_WINDOW[1]:g} ohm (a stator resistance)")
     if "equilibrium_omega_range" in stab:
         _check_range("stability.equilibrium_omega_range", stab["equilibrium_omega_range"])
     if "Kc_range" in stab.get("map", {}):
@@ -314,6 +376,11 @@ def resolve_scenario(config: Mapping, name: str) -> Scenario:
     if params["L"] <= params["H"]:
         raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
                           f"must be below L = {params['L']!r}: L - H is the dq inductance")
+    if params["H"] <= -params["L"] / 2:
+        # The phase inductance matrix [[L, H, H], ...] has eigenvalues L - H (twice) and L + 2H:
+        # the magnetic energy is positive only for -L/2 < H < L.
+        raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
+                          f"must be above -L/2 = {-params['L'] / 2!r}: the inductance matrix must be positive definite")
     title = next((scenarios[s]["title"] for s in chain if "title" in scenarios[s]), name)
     return Scenario(name=name, title=title,
                     parameters={n: float(params[n]) for n in PARAMETER_NAMES},
@@ -390,6 +457,8 @@ def parse_assignment(text: str) -> tuple[str, float]:
         value = float(raw)
     except ValueError:
         raise ConfigError(f"--set {name}", raw, "must be a number") from None
+    if not math.isfinite(value):
+        raise ConfigError(f"--set {name}", raw, "must be a finite number")
     return name, value
 
 
@@ -410,22 +479,12 @@ def apply_overrides(config: Mapping, scenario: str, overrides: Mapping[str, floa
 
 
 def load_config(path: str | Path) -> dict:
-    """Read and validate a YAML config file.
+    """Read (strictly, see :func:`load_yaml`) and validate a YAML config file.
 
     Raises
     ------
     ConfigError
-        If the file is missing, is not YAML, or is invalid.
+        If the file is missing, is not YAML, holds a duplicate key, or is invalid.
     """
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ConfigError("config file", str(path), exc.strerror or "cannot be read") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark else ""
-        raise ConfigError("config file", str(path), f"is not valid YAML{where}") from None
+    data = load_yaml(path)
     return validate_config(data if data is not None else {})

@@ -4,6 +4,7 @@ so two runs compare byte for byte."""
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import math
 import os
@@ -12,7 +13,8 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["to_plain", "write_json", "read_json", "write_csv", "read_csv", "write_text", "write_bytes"]
+__all__ = ["to_plain", "write_json", "read_json", "write_csv", "read_csv", "write_text", "write_bytes",
+           "record_checksum", "verify_checksums", "verify_tree", "checksum_path"]
 
 
 def to_plain(obj: Any) -> Any:
@@ -35,11 +37,50 @@ def to_plain(obj: Any) -> Any:
     return obj
 
 
+def checksum_path(path: str | Path) -> Path:
+    """Where the checksum of a result file is recorded: a hidden sidecar beside it."""
+    path = Path(path)
+    return path.with_name(f".{path.name}.sha256")
+
+
+def record_checksum(path: str | Path, data: bytes | None = None) -> None:
+    """Record the SHA-256 of a result file its producer has just written."""
+    path = Path(path)
+    digest = hashlib.sha256(path.read_bytes() if data is None else data).hexdigest()
+    side = checksum_path(path)
+    tmp = side.with_name(side.name + ".tmp")
+    tmp.write_text(digest + "\n")
+    os.replace(tmp, side)
+
+
+def verify_checksums(paths: Iterable[str | Path]) -> None:
+    """Compare each file with the checksum its producer recorded; a file changed since (even
+    with its modification time kept) is an error naming it. Files without a record pass."""
+    from .intermediates import IntermediateError
+
+    for p in map(Path, paths):
+        side = checksum_path(p)
+        if not side.exists() or not p.is_file():
+            continue
+        if hashlib.sha256(p.read_bytes()).hexdigest() != side.read_text().strip():
+            raise IntermediateError(p, "was changed after its stage wrote it (its checksum differs); "
+                                       "delete it to have it recomputed")
+
+
+def verify_tree(root: str | Path) -> None:
+    """:func:`verify_checksums` for every result file under ``root`` that has a record."""
+    root = Path(root)
+    if root.is_dir():
+        verify_checksums(side.with_name(side.name[1:-len(".sha256")]) for side in sorted(root.rglob(".*.sha256")))
+
+
 def write_bytes(data: bytes, path: str | Path) -> None:
-    """Write bytes atomically: to a temporary name, then renamed, so no reader sees half a file."""
+    """Write bytes atomically: to a temporary name, then renamed, so no reader sees half a file;
+    the checksum is recorded first, so that a file and its record never disagree unnoticed."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_bytes(data)
+    record_checksum(path, data)
     os.replace(tmp, path)
 
 
@@ -55,8 +96,15 @@ def write_json(obj: Any, path: str | Path) -> None:
 
 
 def read_json(path: str | Path) -> Any:
-    """Read a JSON file."""
-    return json.loads(Path(path).read_text())
+    """Read a JSON file; an empty or truncated one is an error naming it."""
+    from .intermediates import IntermediateError
+
+    text = Path(path).read_text()
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise IntermediateError(path, "is empty" if not text.strip() else
+                                f"is not valid JSON at line {exc.lineno} (truncated?)") from None
 
 
 def _cell(v: Any) -> str:

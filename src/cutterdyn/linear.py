@@ -88,7 +88,9 @@ class Crossing:
 
     Attributes
     ----------
-    kind : {"hopf", "static"}
+    kind : {"hopf", "static", "unresolved"}
+        ``unresolved``: a bracketed sign change whose root could not be located (R0 is the
+        bracket's midpoint, the other numbers are nan).
     R0, omega0 : float
     dRe_dR, dIm_dR : float
         Transversality numbers d Re λ/dR, d Im λ/dR of the critical eigenvalue.
@@ -313,7 +315,9 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
         The grid data.
     """
     lo, hi = R_range
-    R_grid = np.linspace(lo, hi, n_grid)
+    # Over several decades a linear grid would put all its points in the top one, missing
+    # every crossing below it: bracket on a log-spaced grid there.
+    R_grid = np.geomspace(lo, hi, n_grid) if hi > 1e3 * lo else np.linspace(lo, hi, n_grid)
     if x_start is None:
         eqs = find_equilibria(lm, _with_R(p, lo))
         if not eqs:
@@ -339,11 +343,24 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     for kind, fun, series in (("hopf", delta_crit, scan.delta[:, n - 2]), ("static", p_last, scan.p[:, -1])):
         s = np.sign(series)
         for k in np.where(s[:-1] * s[1:] < 0)[0]:
-            R0 = brentq(fun, R_grid[k], R_grid[k + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
-            c = _make_crossing(lm, p, R0, eq_at(R0), kind, fun)
+            try:
+                R0 = brentq(fun, R_grid[k], R_grid[k + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
+                c = _make_crossing(lm, p, R0, eq_at(R0), kind, fun)
+            except (RuntimeError, ValueError, EquilibriumError):
+                # Reported, never raised: the sign change is real, its root is not located.
+                crossings.append(_unresolved(R_grid[k], R_grid[k + 1], scan.equilibria[k], n))
+                continue
             if c is not None:
                 crossings.append(c)
     return sorted(crossings, key=lambda c: c.R0), scan
+
+
+def _unresolved(a: float, b: float, x: np.ndarray, n: int) -> Crossing:
+    """A sign change whose root the finder could not locate: kind ``unresolved``, at the midpoint."""
+    nan = float("nan")
+    return Crossing(kind="unresolved", R0=float(0.5 * (a + b)), omega0=nan, dRe_dR=nan, dIm_dR=nan,
+                    loses_stability=False, others=(), p=(nan,) * n, delta=(nan,) * n, dDelta_dR=nan,
+                    equilibrium=tuple(float(v) for v in x))
 
 
 def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: str, fun) -> Crossing | None:

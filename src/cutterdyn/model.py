@@ -139,8 +139,14 @@ def save_model(model: StateModel, path: str | Path) -> None:
 
 
 def load_model(path: str | Path) -> StateModel:
-    """Read a model written by :func:`save_model`."""
-    return StateModel.from_dict(json.loads(Path(path).read_text()))
+    """Read a model written by :func:`save_model` (checked: a damaged file is one line naming it)."""
+    from .intermediates import IntermediateError, read_document
+
+    data = read_document(path, "model")
+    try:
+        return StateModel.from_dict(data)
+    except (ValueError, TypeError, SyntaxError, sp.SympifyError) as exc:
+        raise IntermediateError(path, f"is not a state model ({exc})") from None
 
 
 def per_model(factory: Callable[[StateModel], object]) -> Callable[[StateModel], object]:

@@ -12,6 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .io import record_checksum  # noqa: E402
+
 __all__ = ["save_figure", "plot_stability_map"]
 
 plt.rcParams["svg.hashsalt"] = "cutterdyn"
@@ -28,6 +30,7 @@ def save_figure(fig, paths: Sequence[str | Path], rect: tuple | None = None) -> 
         # Saved under a temporary name and renamed, so an interrupted run leaves no half figure.
         tmp = p.with_name(p.name + ".tmp" + p.suffix)
         fig.savefig(tmp, dpi=120, metadata=meta)
+        record_checksum(p, tmp.read_bytes())
         os.replace(tmp, p)
     plt.close(fig)
 

@@ -3,13 +3,24 @@
 import sys
 from pathlib import Path
 
-from cutterdyn.config import ConfigError, claims_scenario, run_calibrations, scenario_spec, validate_config
+from cutterdyn.config import ConfigError, claims_scenario, load_yaml, run_calibrations, scenario_spec, validate_config
+from cutterdyn.intermediates import IntermediateError
+from cutterdyn.io import verify_tree
 from cutterdyn.model import SYSTEMS, VARIANTS as MODEL_VARIANTS
 from cutterdyn.sources import module_sources
 
 try:
+    # Snakemake has merged the files already, keeping the last of a duplicated key: read each
+    # again strictly, so that a duplicate is an error naming the key and its line.
+    for _file in workflow.configfiles:
+        load_yaml(_file)
     CONFIG = validate_config(config)
-except ConfigError as _err:
+    # Every result file as its stage wrote it: one changed behind Snakemake's back (which an
+    # unchanged modification time hides from it) stops the run here, naming the file. Only in
+    # the main process: a job's own process (on a cluster) may meet a file mid-write.
+    if workflow.is_main_process:
+        verify_tree("results")
+except (ConfigError, IntermediateError) as _err:
     sys.stderr.write(f"{_err}\n")
     sys.exit(1)
 

@@ -5,7 +5,9 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.model import load_model
 from cutterdyn.stages import run_calibration
+from cutterdyn.adapters import one_line_errors
 
-models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
-run_calibration(snakemake.wildcards.calibration, snakemake.params.spec, snakemake.params.base, models,
-                snakemake.params.stability, snakemake.output[0])
+with one_line_errors():
+    models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
+    run_calibration(snakemake.wildcards.calibration, snakemake.params.spec, snakemake.params.base, models,
+                    snakemake.params.stability, snakemake.output[0])

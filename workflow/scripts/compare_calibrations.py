@@ -3,7 +3,9 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.io import read_json
+from cutterdyn.adapters import one_line_errors
+from cutterdyn.intermediates import read_document
 from cutterdyn.stages import compare_calibrations
 
-compare_calibrations([read_json(p) for p in snakemake.input.fits], snakemake.output[0])
+with one_line_errors():
+    compare_calibrations([read_document(p, "fit") for p in snakemake.input.fits], snakemake.output[0])

@@ -4,15 +4,18 @@ import sys
 sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.bifurcation.auto import AutoRunner
-from cutterdyn.io import read_csv, read_json
+from cutterdyn.adapters import one_line_errors
+from cutterdyn.intermediates import read_document, read_table
 from cutterdyn.model import load_model
 from cutterdyn.stages import run_continuation
 
-runner = AutoRunner()
-if runner.reason:
-    print(f"AUTO-07p cross-check skipped: {runner.reason}", file=sys.stderr)
-models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
-run_continuation(models, read_json(snakemake.input.parameters)["parameters"], snakemake.params.variants,
-                 snakemake.params.continuation, tuple(snakemake.params.R_range),
-                 read_json(snakemake.input.normal_form), read_csv(snakemake.input.simulations),
-                 snakemake.params.out_dir, auto_runner=runner)
+with one_line_errors():
+    runner = AutoRunner()
+    if runner.reason:
+        print(f"AUTO-07p cross-check skipped: {runner.reason}", file=sys.stderr)
+    models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
+    run_continuation(models, read_document(snakemake.input.parameters, "parameters")["parameters"], snakemake.params.variants,
+                     snakemake.params.continuation, tuple(snakemake.params.R_range),
+                     read_document(snakemake.input.normal_form, "normal_form"),
+                     read_table(snakemake.input.simulations, "simulation_summary"),
+                     snakemake.params.out_dir, auto_runner=runner)

@@ -3,9 +3,12 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.io import read_csv, write_csv
+from cutterdyn.adapters import one_line_errors
+from cutterdyn.intermediates import read_table
+from cutterdyn.io import write_csv
 from cutterdyn.temperature import TEMPERATURE_COLUMNS, CopperLaw, critical_temperatures
 
-law = CopperLaw.from_config(snakemake.params.temperature)
-rows = critical_temperatures(read_csv(snakemake.input.hopf), law)
-write_csv(rows, TEMPERATURE_COLUMNS, snakemake.output[0])
+with one_line_errors():
+    law = CopperLaw.from_config(snakemake.params.temperature)
+    rows = critical_temperatures(read_table(snakemake.input.hopf, "hopf_points"), law)
+    write_csv(rows, TEMPERATURE_COLUMNS, snakemake.output[0])

@@ -5,9 +5,11 @@ from pathlib import Path
 sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.report import collect_provenance, collect_report, write_report
+from cutterdyn.adapters import one_line_errors
 
-templates = Path(snakemake.input.templates[0]).parent  # <project>/report
-provenance = collect_provenance(snakemake.params.config, templates.parent, snakemake.input.benchmarks,
-                                "results/benchmarks")
-data = collect_report("results", snakemake.params.config, provenance)
-write_report(data, templates, snakemake.output.html, snakemake.output.pdf)
+with one_line_errors():
+    templates = Path(snakemake.input.templates[0]).parent  # <project>/report
+    provenance = collect_provenance(snakemake.params.config, templates.parent, snakemake.input.benchmarks,
+                                    "results/benchmarks")
+    data = collect_report("results", snakemake.params.config, provenance)
+    write_report(data, templates, snakemake.output.html, snakemake.output.pdf)

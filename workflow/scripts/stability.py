@@ -4,25 +4,27 @@ import sys
 sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.config import apply_fit
-from cutterdyn.io import read_json
+from cutterdyn.adapters import one_line_errors
+from cutterdyn.intermediates import read_document
 from cutterdyn.model import load_model
 from cutterdyn.stages import run_stability
 
-spec = snakemake.params.scenario
-fit = read_json(snakemake.input.fit[0]) if snakemake.input.fit else None
-params, provenance = apply_fit(spec, fit)
-models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
-pattern = snakemake.params.map_pattern
-run_stability(
-    models, params, provenance, snakemake.params.variants, snakemake.params.stability, spec["title"],
-    out={
-        "hopf": snakemake.output.hopf,
-        "claims": snakemake.output.claims,
-        "equilibria": snakemake.output.equilibria,
-        "scan": snakemake.output.scan,
-        "parameters": snakemake.output.parameters,
-        "map_csv": pattern + ".csv",
-        "map_png": pattern + ".png",
-        "map_svg": pattern + ".svg",
-    },
-)
+with one_line_errors():
+    spec = snakemake.params.scenario
+    fit = read_document(snakemake.input.fit[0], "fit") if snakemake.input.fit else None
+    params, provenance = apply_fit(spec, fit)
+    models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
+    pattern = snakemake.params.map_pattern
+    run_stability(
+        models, params, provenance, snakemake.params.variants, snakemake.params.stability, spec["title"],
+        out={
+            "hopf": snakemake.output.hopf,
+            "claims": snakemake.output.claims,
+            "equilibria": snakemake.output.equilibria,
+            "scan": snakemake.output.scan,
+            "parameters": snakemake.output.parameters,
+            "map_csv": pattern + ".csv",
+            "map_png": pattern + ".png",
+            "map_svg": pattern + ".svg",
+        },
+    )

@@ -11,6 +11,8 @@ def format_number(x, digits: int = 4) -> str:
     """Format a number to ``digits`` significant figures (text passes through)."""
     if x is None or x == "":
         return "–"
+    if isinstance(x, bool):
+        return "true" if x else "false"
     try:
         v = float(x)
     except (TypeError, ValueError):

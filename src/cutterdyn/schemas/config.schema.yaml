@@ -14,6 +14,11 @@ $defs:
     exclusiveMinimum: 0
   number:
     type: number
+  span:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 100000
+    description: a time span [s], at most 1e5 s
   range:
     type: array
     items: {type: number}
@@ -158,7 +163,7 @@ properties:
           type: array
           items: {type: string}
           description: ids of the claims predicted, not fitted (default, every other stability claim)
-        starts: {type: integer, minimum: 1}
+        starts: {type: integer, minimum: 1, maximum: 1000}
         seed: {type: integer, minimum: 0}
         admissible_only:
           type: boolean
@@ -187,7 +192,7 @@ properties:
     additionalProperties: false
     properties:
       case: {type: string, description: "the figure case whose initial conditions are varied (default fig5)"}
-      n: {type: integer, minimum: 3, description: grid points per axis}
+      n: {type: integer, minimum: 3, maximum: 1000, description: grid points per axis}
       extent: {$ref: "#/$defs/positive", description: "half-width of the slice, per unit of sqrt(n) along each axis"}
       h: {$ref: "#/$defs/positive", description: "fixed RK4 step [s]"}
       paper_ic:
@@ -204,7 +209,7 @@ properties:
       n_Kn: {type: integer, minimum: 2, maximum: 400}
       n_R: {type: integer, minimum: 2, maximum: 10000}
       check_n_Kn: {type: integer, minimum: 0, maximum: 100, description: "Kn values at which every region is checked by simulation"}
-      t_end: {$ref: "#/$defs/positive", description: "span of each check simulation [s]"}
+      t_end: {$ref: "#/$defs/span", description: "span of each check simulation [s]"}
   chart:
     type: object
     additionalProperties: false
@@ -215,7 +220,7 @@ properties:
       n_Kn: {type: integer, minimum: 2, maximum: 400}
       n_R: {type: integer, minimum: 2, maximum: 10000}
       check_n_Kn: {type: integer, minimum: 0, maximum: 100, description: "Kn values at which every region is checked by simulation"}
-      t_end: {$ref: "#/$defs/positive", description: "span of each check simulation [s]"}
+      t_end: {$ref: "#/$defs/span", description: "span of each check simulation [s]"}
   continuation:
     type: object
     additionalProperties: false
@@ -239,11 +244,11 @@ properties:
     additionalProperties: false
     properties:
       bound: {$ref: "#/$defs/positive", description: "|x - x_eq| at which a trajectory has diverged"}
-      t_end: {$ref: "#/$defs/positive", description: "default time span [s]"}
+      t_end: {$ref: "#/$defs/span", description: "default time span [s]"}
       h: {$ref: "#/$defs/positive", description: "RK4 step of the figure cases [s] (reduced for a fast equilibrium)"}
       rtol: {$ref: "#/$defs/positive", description: "solve_ivp reference tolerance (tests, benchmarks)"}
       atol: {$ref: "#/$defs/positive", description: "solve_ivp reference tolerance (tests, benchmarks)"}
-      n_out: {type: integer, minimum: 100}
+      n_out: {type: integer, minimum: 100, maximum: 1000000}
       window: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       cycle_tol: {$ref: "#/$defs/positive"}
       decay_tol: {$ref: "#/$defs/positive"}
@@ -252,7 +257,7 @@ properties:
         additionalProperties: false
         properties:
           range: {$ref: "#/$defs/range"}
-          n: {type: integer, minimum: 2}
+          n: {type: integer, minimum: 2, maximum: 10000}
           h: {$ref: "#/$defs/positive", description: "fixed RK4 step [s] of the batched integrator"}
       cases:
         type: object
@@ -272,7 +277,7 @@ properties:
                 - {type: number}
                 - {type: array, items: {type: number}, minItems: 4, maxItems: 5}
               description: initial deviation from the equilibrium (a number for every state, or one per state)
-            t_end: {$ref: "#/$defs/positive"}
+            t_end: {$ref: "#/$defs/span"}
             caption: {type: string}
   temperature:
     type: object
@@ -298,6 +303,7 @@ properties:
       n_grid:
         type: integer
         minimum: 10
+        maximum: 100000
         description: R grid points on which sign changes are bracketed
       equilibrium_omega_range:
         $ref: "#/$defs/range"
@@ -307,5 +313,5 @@ properties:
         additionalProperties: false
         properties:
           Kc_range: {$ref: "#/$defs/range"}
-          n_R: {type: integer, minimum: 5}
-          n_Kc: {type: integer, minimum: 2}
+          n_R: {type: integer, minimum: 5, maximum: 2000}
+          n_Kc: {type: integer, minimum: 2, maximum: 2000}

@@ -1,0 +1,23 @@
+"""What every Snakemake adapter script shares: bad input ends it with one line, not a traceback."""
+
+from __future__ import annotations
+
+import sys
+from contextlib import contextmanager
+from typing import Iterator
+
+from .config import ConfigError
+from .intermediates import IntermediateError
+
+__all__ = ["one_line_errors"]
+
+
+@contextmanager
+def one_line_errors() -> Iterator[None]:
+    """Run a stage adapter so that a damaged input file or a bad value ends it with its one
+    line on stderr (the rule's log) and exit status 1, never a traceback."""
+    try:
+        yield
+    except (IntermediateError, ConfigError) as exc:
+        print(str(exc), file=sys.stderr, flush=True)
+        sys.exit(1)

@@ -1,0 +1,107 @@
+"""Damaged intermediate files, changed results and an unusable kernel cache: one clear line each."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cutterdyn.intermediates import IntermediateError, read_document, read_table
+from cutterdyn.io import read_json, verify_tree, write_csv, write_json
+
+HOPF = ("variant", "system", "Kc", "R0", "omega0", "kind", "boundary")
+
+
+def _hopf(path: Path) -> Path:
+    write_csv([{"variant": "printed", "system": "controlled", "Kc": 1.5, "R0": 0.0565, "omega0": 6.12,
+                "kind": "hopf", "boundary": True}], HOPF, path)
+    return path
+
+
+def test_a_good_table_and_a_legitimately_empty_one(tmp_path):
+    assert read_table(_hopf(tmp_path / "h.csv"), "hopf_points")[0]["kind"] == "hopf"
+    write_csv([], HOPF, tmp_path / "none.csv")  # a stage that found nothing writes the header
+    assert read_table(tmp_path / "none.csv", "hopf_points") == []
+
+
+@pytest.mark.parametrize("damage, message", [
+    (lambda t: "", "is empty"),
+    (lambda t: t[: len(t) // 2], "cells or fewer|not a finite|is empty"),
+    (lambda t: "\x00garbage;;;\n1,2\n", "lacks the column"),
+    (lambda t: t.replace("0.0565", "nan"), "column R0 = 'nan' is not a finite number"),
+    (lambda t: t.replace("0.0565", ""), "column R0 = '' is not a finite number"),
+])
+def test_each_kind_of_damage_to_a_table_names_the_file(tmp_path, damage, message):
+    p = _hopf(tmp_path / "hopf_points.csv")
+    p.write_text(damage(p.read_text()))
+    with pytest.raises(IntermediateError, match=message) as exc:
+        read_table(p, "hopf_points")
+    assert str(p) in str(exc.value) and "\n" not in str(exc.value)
+
+
+@pytest.mark.parametrize("damage, message", [
+    (lambda t: "", "is empty"),
+    (lambda t: t[: len(t) // 2], "not valid JSON at line"),
+    (lambda t: "[1, 2]", "must hold a JSON object"),
+    (lambda t: t.replace('"K": 4.0', '"K": NaN'), "parameters.K = nan is not a finite number"),
+])
+def test_each_kind_of_damage_to_a_document_names_the_file(tmp_path, damage, message):
+    from cutterdyn.symbols import PARAMETER_NAMES
+
+    p = tmp_path / "parameters.json"
+    write_json({"parameters": {n: 4.0 if n == "K" else 1.0 for n in PARAMETER_NAMES}, "provenance": {},
+                "title": "t"}, p)
+    p.write_text(damage(p.read_text()))
+    with pytest.raises(IntermediateError, match=message) as exc:
+        read_document(p, "parameters")
+    assert str(p) in str(exc.value)
+
+
+def test_the_generic_json_reader_names_a_truncated_file(tmp_path):
+    write_json({"a": [1, 2, 3]}, tmp_path / "fit.json")
+    (tmp_path / "fit.json").write_text((tmp_path / "fit.json").read_text()[:5])
+    with pytest.raises(IntermediateError, match="fit.json: is not valid JSON"):
+        read_json(tmp_path / "fit.json")
+
+
+def test_a_file_changed_behind_snakemakes_back_is_found(tmp_path):
+    results = tmp_path / "results" / "stability"
+    results.mkdir(parents=True)
+    p = _hopf(results / "hopf_points.csv")
+    verify_tree(tmp_path / "results")  # as written: passes
+    st = p.stat()
+    p.write_text(p.read_text().replace("6.12", "6.13"))
+    os.utime(p, ns=(st.st_atime_ns, st.st_mtime_ns))  # the modification time kept
+    with pytest.raises(IntermediateError, match="hopf_points.csv: was changed after its stage wrote it"):
+        verify_tree(tmp_path / "results")
+
+
+@pytest.mark.parametrize("value", ["", "FILE", "/proc/no/such/dir"])
+def test_an_unusable_kernel_cache_warns_and_compiles_elsewhere(tmp_path, value):
+    if value == "FILE":
+        value = str(tmp_path / "a-file")
+        Path(value).write_text("")
+    env = dict(os.environ, CUTTERDYN_CACHE=value)
+    code = ("from cutterdyn.derivation import build_state_model\n"
+            "from cutterdyn.batch import compiled_rhs, cache_dir\n"
+            "import numpy as np\n"
+            "f = compiled_rhs(build_state_model('printed', 'controlled'))\n"
+            "p = np.full(16, 2.0); p[2] = 1.0  # H < L\n"
+            "out = np.empty(4); f(np.zeros(4), p, out); print(cache_dir())\n")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    warnings = [l for l in proc.stderr.splitlines() if l.startswith("warning: kernel cache")]
+    assert len(warnings) == 1 and "Traceback" not in proc.stderr
+    assert not Path(proc.stdout.strip()).is_relative_to(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == (["a-file"] if "a-file" in value else [])
+
+
+def test_the_default_cache_follows_xdg_cache_home(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "CUTTERDYN_CACHE"}
+    env["XDG_CACHE_HOME"] = str(tmp_path / "xdg")
+    proc = subprocess.run([sys.executable, "-c", "from cutterdyn.batch import cache_dir; print(cache_dir())"],
+                          env=env, capture_output=True, text=True, timeout=60)
+    assert Path(proc.stdout.strip()) == tmp_path / "xdg" / "cutterdyn" / "kernels"
