@@ -105,3 +105,39 @@ def test_the_default_cache_follows_xdg_cache_home(tmp_path):
     proc = subprocess.run([sys.executable, "-c", "from cutterdyn.batch import cache_dir; print(cache_dir())"],
                           env=env, capture_output=True, text=True, timeout=60)
     assert Path(proc.stdout.strip()) == tmp_path / "xdg" / "cutterdyn" / "kernels"
+
+
+def test_a_damaged_intermediate_stops_the_pipeline_with_one_line(pipeline_run, tmp_path):
+    """An emptied hopf_points.csv in a finished run: the rules that read it rerun and fail,
+    each log holding the one line that names the file, and no traceback anywhere."""
+    import shutil
+
+    from conftest import snakemake
+
+    work = tmp_path / "run"
+    shutil.copytree(pipeline_run, work, symlinks=True)
+    hopf = next((work / "results" / "stability").glob("*/hopf_points.csv"))
+    hopf.write_text("")
+    (work / "results" / "stability" / hopf.parent.name / f".{hopf.name}.sha256").unlink()  # damage, not a change
+    proc = snakemake(work)
+    assert proc.returncode != 0
+    logs = [p.read_text() for p in (work / "logs").rglob("*.log")]
+    hits = [t for t in logs if "damaged intermediate file: results/stability/" in t and "is empty" in t]
+    assert hits and not any("Traceback" in t for t in logs)
+
+
+def test_an_unlocatable_root_is_reported_not_raised(monkeypatch):
+    import cutterdyn.linear as L
+    from cutterdyn.derivation import build_state_model
+    from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
+
+    def fail(*a, **k):
+        raise RuntimeError("Failed to converge after 200 iterations")
+
+    monkeypatch.setattr(L, "brentq", fail)
+    P = dict(R=0.1, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175, kappa=0.0,
+             gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.0)
+    crossings, _ = find_crossings(LinearModel(build_state_model("printed", "controlled")), parameter_vector(P),
+                                  (0.03, 0.1), 100)
+    assert crossings and {c.kind for c in crossings} == {"unresolved"}
+    assert all(0.03 < c.R0 < 0.1 and np.isnan(c.omega0) for c in crossings)
