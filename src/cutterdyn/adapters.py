@@ -9,7 +9,7 @@ from typing import Iterator
 from .config import ConfigError
 from .intermediates import IntermediateError
 
-__all__ = ["one_line_errors"]
+__all__ = ["one_line_errors", "auto_runner"]
 
 
 @contextmanager
@@ -21,3 +21,13 @@ def one_line_errors() -> Iterator[None]:
     except (IntermediateError, ConfigError) as exc:
         print(str(exc), file=sys.stderr, flush=True)
         sys.exit(1)
+
+
+def auto_runner():
+    """The AUTO-07p runner of a stage's cross-check; where AUTO cannot be used, the log says why."""
+    from .bifurcation.auto import AutoRunner
+
+    runner = AutoRunner()
+    if runner.reason:
+        print(f"AUTO-07p cross-check skipped: {runner.reason}", file=sys.stderr)
+    return runner

@@ -57,16 +57,22 @@ def _finite(cell: str) -> bool:
         return False
 
 
-def read_table(path: str | Path, kind: str) -> list[dict[str, str]]:
-    """Rows of a CSV intermediate of ``kind`` (see :data:`TABLES`), checked."""
-    columns, numeric, required = TABLES[kind]
-    path = Path(path)
+def _text(path: Path, empty_hint: str = "") -> str:
+    """The file's text; unreadable or empty is an error naming it."""
     try:
         text = path.read_text()
     except OSError as exc:
         raise IntermediateError(path, f"cannot be read ({exc.strerror or exc})") from None
     if not text.strip():
-        raise IntermediateError(path, "is empty (a stage that finds nothing still writes the header)")
+        raise IntermediateError(path, "is empty" + empty_hint)
+    return text
+
+
+def read_table(path: str | Path, kind: str) -> list[dict[str, str]]:
+    """Rows of a CSV intermediate of ``kind`` (see :data:`TABLES`), checked."""
+    columns, numeric, required = TABLES[kind]
+    path = Path(path)
+    text = _text(path, " (a stage that finds nothing still writes the header)")
     try:
         rows = list(csv.DictReader(text.splitlines()))
         header = next(csv.reader(text.splitlines()))
@@ -91,12 +97,7 @@ def read_table(path: str | Path, kind: str) -> list[dict[str, str]]:
 def read_document(path: str | Path, kind: str) -> Any:
     """A JSON intermediate of ``kind`` (see :data:`DOCUMENTS`), checked."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise IntermediateError(path, f"cannot be read ({exc.strerror or exc})") from None
-    if not text.strip():
-        raise IntermediateError(path, "is empty")
+    text = _text(path)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:

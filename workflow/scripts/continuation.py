@@ -3,16 +3,13 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.bifurcation.auto import AutoRunner
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.adapters import auto_runner, one_line_errors
 from cutterdyn.intermediates import read_document, read_table
 from cutterdyn.model import load_model
 from cutterdyn.stages import run_continuation
 
 with one_line_errors():
-    runner = AutoRunner()
-    if runner.reason:
-        print(f"AUTO-07p cross-check skipped: {runner.reason}", file=sys.stderr)
+    runner = auto_runner()
     models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
     run_continuation(models, read_document(snakemake.input.parameters, "parameters")["parameters"], snakemake.params.variants,
                      snakemake.params.continuation, tuple(snakemake.params.R_range),
