@@ -240,9 +240,13 @@ def evaluate_claims(claims: Iterable[Claim], values: Mapping[str, Mapping[str, M
 
 def read_claim_values(paths: Iterable[str | Path]) -> dict[str, dict[str, dict]]:
     """Merge stage ``claim_values`` JSON files; a claim computed twice is an error."""
+    from .intermediates import IntermediateError, read_document
+
     merged: dict[str, dict[str, dict]] = {}
     for p in paths:
-        for variant, vals in json.loads(Path(p).read_text()).items():
+        for variant, vals in read_document(p, "claim_values").items():
+            if not isinstance(vals, Mapping) or not all(isinstance(v, Mapping) for v in vals.values()):
+                raise IntermediateError(p, f"{variant}: must map claim ids to value objects")
             target = merged.setdefault(variant, {})
             for cid, v in vals.items():
                 if cid in target:
