@@ -11,6 +11,7 @@ line naming the file and what is wrong, never a traceback or a silently differen
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 from pathlib import Path
@@ -74,8 +75,8 @@ def read_table(path: str | Path, kind: str) -> list[dict[str, str]]:
     path = Path(path)
     text = _text(path, " (a stage that finds nothing still writes the header)")
     try:
-        rows = list(csv.DictReader(text.splitlines()))
-        header = next(csv.reader(text.splitlines()))
+        rows = list(csv.DictReader(io.StringIO(text, newline="")))
+        header = next(csv.reader(io.StringIO(text, newline="")))
     except csv.Error as exc:
         raise IntermediateError(path, f"is not valid CSV ({exc})") from None
     missing = [c for c in columns if c not in header]

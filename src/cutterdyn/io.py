@@ -116,9 +116,20 @@ def _cell(v: Any) -> str:
 
 
 def read_csv(path: str | Path) -> list[dict[str, str]]:
-    """Rows of a CSV file as dicts of text."""
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
+    """Rows of a CSV file as dicts of text; an empty file, or a row longer than the header, is
+    an error naming the file (kinds with known columns: :func:`cutterdyn.intermediates.read_table`)."""
+    from .intermediates import IntermediateError
+
+    text = Path(path).read_text()
+    if not text.strip():
+        raise IntermediateError(path, "is empty (a table always has its header)")
+    import io
+
+    rows = list(csv.DictReader(io.StringIO(text, newline="")))
+    for i, r in enumerate(rows, start=2):
+        if None in r:
+            raise IntermediateError(path, f"line {i} has more cells than the header")
+    return rows
 
 
 def write_csv(rows: Iterable[Mapping[str, Any]], columns: Sequence[str], path: str | Path) -> None:

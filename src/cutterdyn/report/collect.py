@@ -13,6 +13,7 @@ from typing import Mapping, Sequence
 
 from ..claims import VERDICTS
 from ..config import claims_scenario, run_calibrations
+from ..intermediates import read_document, read_table
 from ..io import read_csv, read_json
 from ..model import VARIANTS
 from ..temperature import OPERATING_RANGE
@@ -79,7 +80,7 @@ def _claims_section(claims: list[dict], scenarios: Sequence[str], variants: Sequ
 
 
 def _parameters(results: Path, scenarios: Sequence[str]) -> dict:
-    per = {s: read_json(results / "stability" / s / "parameters.json") for s in scenarios}
+    per = {s: read_document(results / "stability" / s / "parameters.json", "parameters") for s in scenarios}
     names = sorted({n for p in per.values() for n in p["parameters"]})
     rows = [{"name": n, "cells": {s: {"value": per[s]["parameters"].get(n),
                                       "origin": per[s]["provenance"].get(n, {}).get("origin", ""),
@@ -97,7 +98,7 @@ def _calibrations(results: Path, calibrations: Mapping[str, Mapping]) -> list[di
     out = []
     for name, spec in calibrations.items():
         for variant in VARIANTS:
-            fit = read_json(results / "calibration" / name / variant / "fit.json")
+            fit = read_document(results / "calibration" / name / variant / "fit.json", "fit")
             out.append({"name": name, "variant": variant, "title": spec.get("title", name), "fit": fit,
                         "primary": variant == spec["variant"], "summary": comparison[(name, variant)]})
     return out
@@ -106,7 +107,7 @@ def _calibrations(results: Path, calibrations: Mapping[str, Mapping]) -> list[di
 def _stability(results: Path, focus: str, variants: Sequence[str]) -> dict:
     d = results / "stability" / focus
     return {
-        "hopf": read_csv(d / "hopf_points.csv"),
+        "hopf": read_table(d / "hopf_points.csv", "hopf_points"),
         "equilibria": read_json(d / "equilibria.json"),
         "maps": {v: figure(d / f"stability_map_{v}.png", f"stability map, {v} model") for v in variants},
     }
@@ -137,7 +138,7 @@ def _nonlinear(results: Path, focus: str, variants: Sequence[str]) -> dict:
 
 def _simulations(results: Path, focus: str, variants: Sequence[str], cases: Mapping[str, Mapping]) -> dict:
     d = results / "simulations" / focus
-    summary = read_csv(d / "summary.csv")
+    summary = read_table(d / "summary.csv", "simulation_summary")
     rows = []
     for name, case in cases.items():
         rows.append({
