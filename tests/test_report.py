@@ -144,3 +144,29 @@ def test_erratum_findings_say_stable_or_unstable_from_the_scan():
     assert "Printed model: no crossing of the imaginary axis in the searched range of R in scenario(s) b" in text
     assert "in b it is unstable throughout" in text
     assert "1 claim holds only under the paper's printed model" in text
+
+
+def test_every_verdict_sentence_carries_the_number_of_the_file_it_cites(run_dir):
+    """Page 1: each sentence's number is read here from the result file it names (not typed in)."""
+    from cutterdyn.report.findings import format_number
+    from cutterdyn.report.verdict import resolve_number, verdict_sentences
+
+    results = run_dir / "results"
+    sentences = verdict_sentences(results, "stated", ["stated"], ["derived", "printed"])
+    assert sentences
+    for s in sentences:
+        value = resolve_number(results, s)
+        assert value == pytest.approx(s["value"], rel=1e-12, abs=0.0), s["text"]
+        assert format_number(value, s["digits"]) in s["text"], s["text"]
+        assert s["anchor"].startswith("#") and s["source"].startswith("results/")
+
+
+def test_the_pdf_opens_with_the_verdict(run_dir):
+    pypdf = pytest.importorskip("pypdf")
+    from cutterdyn.report.verdict import verdict_sentences
+
+    first = pypdf.PdfReader(run_dir / "results" / "report" / "report.pdf").pages[0].extract_text()
+    flat = re.sub(r"\s+", "", first)
+    assert "Theverdictinbrief" in flat
+    for s in verdict_sentences(run_dir / "results", "stated", ["stated"], ["derived", "printed"])[:2]:
+        assert re.sub(r"\s+", "", s["text"])[:40] in flat

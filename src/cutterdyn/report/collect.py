@@ -21,6 +21,7 @@ from .equations import render_equation, state_equation
 from .erratum import collect_erratum
 from .files import figure
 from .findings import summarize_findings
+from .verdict import verdict_sentences
 
 __all__ = ["collect_report", "STAGE_SECTIONS", "PAPER_SECTIONS"]
 
@@ -233,5 +234,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "provenance": dict(provenance or {}),
     }
     data["erratum"] = collect_erratum(results, data, claims)
+    chart_Kc = float((config.get("chart", {}).get("Kc") or [1.5])[0])
+    data["verdict"] = verdict_sentences(results, focus, list(config["run"]["scenarios"]), variants, chart_Kc)
     data["findings"] = summarize_findings(data)
     return data
