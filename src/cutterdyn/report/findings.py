@@ -105,15 +105,22 @@ def _sweep_findings(data: Mapping) -> list[str]:
 
 
 def _continuation_findings(data: Mapping) -> list[str]:
-    out = []
+    """One sentence per variant: its folds of cycles and where it is bistable (the special-points
+    table of the continuation section holds every branch)."""
+    by_variant: dict[str, list] = {}
     for name, d in sorted(data["continuation"]["folds"].items()):
-        for bid, b in sorted(d["cycles"].items()):
-            folds = ", ".join(format_number(f["R"], 5) for f in b["folds"]) or "none"
-            out.append(f"{name}: cycle branch {bid} from the Hopf point at R = {format_number(b['from_hopf']['R'], 5)}"
-                       f" ({_plural(b['n_points'], 'point')}), folds at R = {folds}; ends: {b['end']}.")
-        spans = " and ".join(f"[{format_number(lo, 5)}, {format_number(hi, 5)}]" for lo, hi in d["bistable_R"])
-        out.append(f"{name}: " + (f"bistable (a stable equilibrium and a stable cycle at once) for R in {spans}."
-                                  if spans else "no R in the range with a stable equilibrium and a stable cycle at once."))
+        by_variant.setdefault(d.get("variant", name.split(",")[0]), []).append((name, d))
+    out = []
+    for v, items in sorted(by_variant.items()):
+        folds = sum(len(b["folds"]) for _, d in items for b in d["cycles"].values())
+        bist = [f"{name.split(', ', 1)[1]}: " + " and ".join(f"[{format_number(lo, 5)}, {format_number(hi, 5)}]"
+                                                            for lo, hi in d["bistable_R"])
+                for name, d in items if d["bistable_R"]]
+        n_cyc = sum(len(d["cycles"]) for _, d in items)
+        branches = f"{n_cyc} cycle branch" + ("" if n_cyc == 1 else "es")
+        out.append(f"{v.capitalize()} model: {branches} ({_plural(folds, 'fold')} of cycles); "
+                   + ("bistable (a stable equilibrium and a stable cycle at once) for R in " + "; ".join(bist)
+                      if bist else "no R with a stable equilibrium and a stable cycle at once") + ".")
     return out
 
 
