@@ -73,14 +73,25 @@ def _calibration_findings(data: Mapping) -> list[str]:
 
 
 def _nonlinear_findings(data: Mapping) -> list[str]:
+    """Per variant: the original system's criticality, and the controlled system's at each Kn
+    over the configured Kc, in one sentence each (the l1 table of the nonlinear section holds
+    the numbers)."""
     out = []
-    for r in data["nonlinear"]["lyapunov"]:
-        if r["boundary"] != "true":
-            continue
-        system = "original system" if r["system"] == "original" else f"controlled system (Kc = {r['Kc']}, Kn = {r['Kn']})"
-        out.append(f"{r['variant'].capitalize()} model, {system}: the Hopf point at R = "
-                   f"{format_number(r['R0'], 5)} is {r['criticality']} (l1 = {format_number(r['l1'], 3)}, "
-                   f"Psi = {format_number(r['psi'], 3)}).")
+    rows = [r for r in data["nonlinear"]["lyapunov"] if r["boundary"] == "true"]
+    for v in sorted({r["variant"] for r in rows}):
+        mine = [r for r in rows if r["variant"] == v]
+        for r in (r for r in mine if r["system"] == "original"):
+            out.append(f"{v.capitalize()} model, original system: the Hopf point at R = {format_number(r['R0'], 5)} "
+                       f"is {r['criticality']} (l1 = {format_number(r['l1'], 3)}).")
+        ctl = [r for r in mine if r["system"] == "controlled"]
+        parts = []
+        for kn in sorted({float(r["Kn"]) for r in ctl}):
+            at = [r for r in ctl if float(r["Kn"]) == kn]
+            kinds = sorted({r["criticality"] for r in at})
+            parts.append(f"Kn = {kn:g}: " + "; ".join(
+                k + " at Kc = " + ", ".join(f"{float(r['Kc']):g}" for r in at if r["criticality"] == k) for k in kinds))
+        if parts:
+            out.append(f"{v.capitalize()} model, controlled system, at its boundary Hopf points: " + "; ".join(parts) + ".")
     for v, nf in data["nonlinear"]["normal_form"].items():
         if nf.get("absent"):
             out.append(f"{v.capitalize()} model: no normal form ({nf.get('note', '')}).")
