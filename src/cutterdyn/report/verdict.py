@@ -89,7 +89,8 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
         add(f"Under the derived model, with the same parameters ({focus}), {{v}} of {len(rows)} claims hold "
             "(see the Erratum).", float(k), 3, "#erratum", source="results/claims.csv",
             where={"scenario": focus, "variant": "derived", "verdict": "reproduced"}, count=True)
-    # 5. Criticality and the Kn threshold (eq (61)/(62)).
+    # 5. Criticality and the Kn threshold (eq (61)/(62)); the paper's value from the claims data.
+    claims_path = results / "claims.csv"
     lyap = results / "nonlinear" / focus / "lyapunov.csv"
     if lyap.exists():
         rows = [r for r in read_csv(lyap) if r["variant"] == printed and r["system"] == "controlled"
@@ -97,8 +98,10 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
                 and float(r["Kc"]) == chart_Kc]
         if rows:
             r = rows[0]
+            c = _claim(results, "kn_threshold", focus, printed) if claims_path.exists() else None
+            paper = f" (the paper's eq (62): Kn > {c['paper_value']})" if c else ""
             add(f"At R0* (Kc = {float(r['Kc']):g}) the Hopf bifurcation is {r['criticality']} for Kn = 0 and its "
-                "criticality flips at Kn = {v} (the paper's eq (62): Kn > 0.0088).", float(r["Kn_critical"]), 5,
+                f"criticality flips at Kn = {{v}}{paper}.", float(r["Kn_critical"]), 5,
                 "#nonlinear", source=f"results/nonlinear/{focus}/lyapunov.csv",
                 where={"variant": printed, "system": "controlled", "Kc": r["Kc"], "Kn": "0.0", "boundary": "true"},
                 column="Kn_critical")
