@@ -70,7 +70,7 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     stability : mapping
         The config's ``stability`` section.
     title : str
-        The scenario's title, for figure captions.
+        The scenario's title, stored with its parameters.
     out : mapping
         Paths: ``hopf``, ``claims``, ``equilibria``, ``scan``, ``parameters`` and the
         patterns ``map_csv``, ``map_png``, ``map_svg`` with ``{variant}``.
@@ -121,7 +121,7 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
             R_grid, Kc_grid, data,
             hopf=[(r["R0"], r["Kc"]) for r in mine if r["kind"] == "hopf" and r["loses_stability"]],
             static=[(r["R0"], r["Kc"]) for r in mine if r["kind"] == "static"],
-            title=f"{title} — {v} model, controlled system",
+            title=f"{v} model, controlled system",
             paths=[out["map_png"].format(variant=v), out["map_svg"].format(variant=v)])
 
 
@@ -257,7 +257,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
     branch of every variant), ``special_points.csv``, ``folds.json`` (per system and gains:
     each cycle branch's start, end and folds, and the bistable R intervals, where a stable
     equilibrium and a stable cycle coexist), ``crosscheck.csv`` (against AUTO-07p when ``auto_runner`` is
-    given and AUTO is installed; ``not_run`` rows otherwise) and ``diagram_<variant>.png/svg``.
+    given and AUTO is installed; ``not_run`` rows otherwise) and ``diagram_<variant>.png/svg``, and ``diagram_headline.png/svg`` (both variants, two systems each).
     """
     import numpy as np
 
@@ -295,7 +295,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
                            "variant": v, "system": system, "Kc": Kc, "Kn": Kn}
             check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner)
             iw = m.state_names.index("omega1")
-            panel = {"label": label,
+            panel = {"label": label, "variant": v, "system": system, "Kn": Kn,
                      "branches": [{"kind": "equilibrium", "R": b.R, "amplitude": [0.0] * len(b.R),
                                    "stable": [nu == 0 for nu in b.n_unstable]} for b in pic.equilibria]
                      + [{"kind": "cycle", "R": [pt.R for pt in b.points],
@@ -318,6 +318,16 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
     for v in variants:
         plot_bifurcation_diagram(panels[v], f"bifurcation diagram in R, {v} model",
                                  [out_dir / f"diagram_{v}.png", out_dir / f"diagram_{v}.svg"])
+    # The report's headline: per variant, the original system beside the first controlled
+    # system with a cubic gain (where the bistability lies).
+    headline = []
+    for v in variants:
+        first = [pn for pn in panels[v] if pn["system"] == "original"][:1]
+        cubic = [pn for pn in panels[v] if pn["system"] == "controlled" and pn["Kn"] > 0][:1]
+        headline += first + cubic
+    plot_bifurcation_diagram(headline, "bifurcation diagrams in R, " + " and ".join(variants) + " models",
+                             [out_dir / "diagram_headline.png", out_dir / "diagram_headline.svg"],
+                             panel_height=1.9)
 
 
 def _normal_form_overlay(nf: Mapping, params: Mapping, system: str, Kc: float, Kn: float,

@@ -21,6 +21,7 @@ rule continuation:
             variant=VARIANTS,
             ext=["png", "svg"],
         ),
+        headline=multiext("results/continuation/{scenario}/diagram_headline", ".png", ".svg"),
     params:
         variants=VARIANTS,
         continuation=CONFIG.get("continuation", {}),
