@@ -41,7 +41,7 @@ def test_bad_latex_is_an_equation_error():
 def test_html_lists_every_claim_with_its_verdict(run_dir):
     html = (run_dir / "results" / "report" / "report.html").read_text()
     for r in _claim_rows(run_dir):
-        row = re.search(rf'<tr[^>]*id="claim-{re.escape(r["claim"])}-{r["variant"]}">(.*?)</tr>', html, re.S)
+        row = re.search(rf'<tr[^>]*id="claim-{re.escape(r["claim"])}-{r["variant"]}"[^>]*>(.*?)</tr>', html, re.S)
         assert row, f"claim {r['claim']} ({r['variant']}) missing from the HTML claims table"
         assert f"v-{r['verdict']}" in row.group(1)
         assert r["verdict"].replace("_", " ") in row.group(1)
@@ -63,12 +63,16 @@ def test_html_is_self_contained(run_dir):
 
 def test_pdf_text_contains_the_claims_rows(run_dir):
     pypdf = pytest.importorskip("pypdf")
+    from cutterdyn.report.collect import claim_sentence
+
     reader = pypdf.PdfReader(run_dir / "results" / "report" / "report.pdf")
     text = "".join(page.extract_text() for page in reader.pages)
     flat = re.sub(r"\s+", "", text)
     assert len(reader.pages) > 5
     for r in _claim_rows(run_dir):
-        assert r["claim"] in flat, f"claim {r['claim']} missing from the PDF text"
+        # Each claim is said as a sentence (its id is only an anchor, and a row of the appendix matrix).
+        assert re.sub(r"\s+", "", claim_sentence(r))[:40] in flat, f"claim {r['claim']} missing from the PDF text"
+        assert r["claim"] in flat
     for heading in ("Summary", "Claims", "Parameters", "Derivationaudit", "Linearstability",
                     "Nonlinearanalysis", "Simulations", "Continuation", "Provenance"):
         assert heading in flat
@@ -104,6 +108,87 @@ def test_html_renders_in_headless_chromium_without_console_errors(run_dir, tmp_p
     assert errors == []
     assert all(u.startswith(("file:", "data:")) for u in requests), requests
     assert shot.stat().st_size > 10_000
+
+
+def _browser(sync_api, p):
+    return p.chromium.launch(executable_path=CHROMIUM, args=[
+        "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--no-first-run"])
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+def test_html_has_no_horizontal_overflow_at_1280_px(run_dir, tmp_path):
+    sync_api = pytest.importorskip("playwright.sync_api")
+    wide = tmp_path / "wide.html"
+    wide.write_text('<html><body><div style="width: 2000px">x</div></body></html>')
+    measure = "[document.documentElement.scrollWidth, window.innerWidth]"
+    with sync_api.sync_playwright() as p:
+        browser = _browser(sync_api, p)
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        page.goto(wide.as_uri())
+        scroll, inner = page.evaluate(measure)
+        assert scroll > inner  # the measure can fail
+        page.goto((run_dir / "results" / "report" / "report.html").as_uri(), wait_until="load")
+        scroll, inner = page.evaluate(measure)
+        # Which elements stick out, should the check fail.
+        culprits = page.evaluate("""Array.from(document.querySelectorAll('body *'))
+            .filter(e => e.getBoundingClientRect().right > window.innerWidth + 1)
+            .slice(0, 5).map(e => e.tagName + '.' + e.className + ' ' + (e.id || ''))""")
+        browser.close()
+    assert scroll <= inner, culprits
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+def test_the_claims_filter_shows_the_rows_asked_for(run_dir):
+    """Playwright picks each filter and counts the visible rows against claims.csv."""
+    sync_api = pytest.importorskip("playwright.sync_api")
+    rows = _claim_rows(run_dir)
+    expected = {
+        (("verdict", "not_reproduced"),): sum(r["verdict"] == "not_reproduced" for r in rows),
+        (("variant", "derived"),): sum(r["variant"] == "derived" for r in rows),
+        (("section", "3"), ("variant", "printed")): sum(r["section"] == "3" and r["variant"] == "printed" for r in rows),
+        (("fitted", "false"), ("verdict", "reproduced")): sum(r["fitted"] == "false" and r["verdict"] == "reproduced"
+                                                             for r in rows),
+    }
+    with sync_api.sync_playwright() as p:
+        browser = _browser(sync_api, p)
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        page.goto((run_dir / "results" / "report" / "report.html").as_uri(), wait_until="load")
+        visible = "#claims-table tr.claim:not([hidden])"
+        assert page.locator(visible).count() == len(rows)
+        for choice, n in expected.items():
+            for key in ("verdict", "section", "variant", "fitted"):
+                page.select_option(f'#claim-filter select[data-key="{key}"]', dict(choice).get(key, ""))
+            assert page.locator(visible).count() == n, choice
+            assert page.locator("#claim-count").inner_text() == f"{n} of {len(rows)} rows"
+            # The rows left are the ones asked for.
+            for key, value in choice:
+                assert set(page.locator(visible).evaluate_all(f"rs => rs.map(r => r.dataset.{key})")) <= {value}
+        browser.close()
+    assert any(0 < n < len(rows) for n in expected.values())
+
+
+def test_every_figure_is_shown_at_its_print_size(run_dir):
+    """Figures are drawn at print size; the HTML shows each at that width, two to a row only
+    when each fits half the page, so no font shrinks below the size it was drawn at."""
+    from cutterdyn.plotting import HALF_WIDTH_IN, PRINT_WIDTH_IN
+
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    imgs = re.findall(r'<img[^>]*style="width: ([0-9.]+)in"', html)
+    assert imgs and len(imgs) == len(re.findall(r"<img ", html))
+    assert max(map(float, imgs)) <= PRINT_WIDTH_IN + 0.01
+    for cell in re.findall(r'<table class="figures">(.*?)</table>', html, re.S):
+        widths = [float(w) for w in re.findall(r'style="width: ([0-9.]+)in"', cell)]
+        assert all(w <= HALF_WIDTH_IN + 0.01 for w in widths), widths
+
+
+def test_the_main_body_fits_the_page_budget(run_dir):
+    """At most 25 A4 pages before the appendices begin, and the contents list the appendices."""
+    pypdf = pytest.importorskip("pypdf")
+    reader = pypdf.PdfReader(run_dir / "results" / "report" / "report.pdf")
+    flat = [re.sub(r"\s+", "", p.extract_text()) for p in reader.pages]
+    first_appendix = next(i for i, t in enumerate(flat) if t.startswith("AppendixA.Everyscenario"))
+    assert first_appendix <= 25, f"main body runs to {first_appendix} pages"
+    assert "Appendices" in flat[1] and "H.Provenance" in flat[1]
 
 
 def test_changing_a_caption_reruns_only_the_report(run_dir, tmp_path):

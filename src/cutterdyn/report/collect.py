@@ -23,7 +23,7 @@ from .files import figure
 from .findings import summarize_findings
 from .verdict import verdict_sentences
 
-__all__ = ["collect_report", "STAGE_SECTIONS", "PAPER_SECTIONS"]
+__all__ = ["collect_report", "claim_sentence", "STAGE_SECTIONS", "PAPER_SECTIONS"]
 
 # The report section that computes each stage's claims (anchors in the template).
 STAGE_SECTIONS = {
@@ -57,9 +57,23 @@ def _verdict_counts(rows: Sequence[Mapping[str, str]]) -> dict[str, int]:
     return {v: c.get(v, 0) for v in VERDICTS} | {"total": len(rows)}
 
 
+def claim_sentence(row: Mapping[str, str]) -> str:
+    """A claims row said as a sentence: the quantity, the paper's value and the model's.
+
+    >>> claim_sentence({"quantity": "Hopf point R0 [ohm]", "paper_value": "0.09", "computed_value": "0.0611",
+    ...                 "tolerance": "abs 0.005"})
+    'Hopf point R0 [ohm]: the paper gives 0.09, the model 0.0611 (tolerance abs 0.005).'
+    """
+    q = row["quantity"]
+    tol = row.get("tolerance", "")
+    tail = f" (tolerance {tol})" if tol and tol != "exact" else ""
+    return (f"{q[:1].upper()}{q[1:]}: the paper gives {row['paper_value'] or 'nothing'}, "
+            f"the model {row['computed_value'] or 'none'}{tail}.")
+
+
 def _claims_section(claims: list[dict], scenarios: Sequence[str], variants: Sequence[str],
                     focus: str) -> dict:
-    focus_rows = [dict(r, anchor=STAGE_SECTIONS.get(r["stage"], "claims"))
+    focus_rows = [dict(r, anchor=STAGE_SECTIONS.get(r["stage"], "claims"), sentence=claim_sentence(r))
                   for r in claims if r["scenario"] == focus]
     by_section = []
     for sec, title in PAPER_SECTIONS.items():
@@ -165,16 +179,20 @@ def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
         "special_points": read_csv(d / "special_points.csv"),
         "crosscheck": read_csv(d / "crosscheck.csv"),
         "diagrams": {v: figure(d / f"diagram_{v}.png", f"bifurcation diagram, {v} model") for v in variants},
+        "headline": figure(d / "diagram_headline.png", "bifurcation diagrams of both variants"),
         "basins": basins,
     }
 
 
 def _charts(results: Path, focus: str, variants: Sequence[str]) -> dict:
     d = results / "charts" / focus
+    summary = read_json(d / "chart.json")
     figs = {}
     for v in variants:
-        figs[v] = [figure(p, f"controller design chart, {v} model") for p in sorted(d.glob(f"chart*_{v}.png"))]
-    return {"summary": read_json(d / "chart.json"), "crosscheck": read_csv(d / "crosscheck.csv"), "figures": figs,
+        # A variant with no Hopf point at any Kc has no chart to draw: the findings say so in words.
+        if any(c.get("R0") is not None for c in summary.get(v, {}).values()):
+            figs[v] = [figure(p, f"controller design chart, {v} model") for p in sorted(d.glob(f"chart*_{v}.png"))]
+    return {"summary": summary, "crosscheck": read_csv(d / "crosscheck.csv"), "figures": figs,
             "bautin": {v: read_json(d / f"bautin_{v}.json") for v in variants}}
 
 

@@ -162,15 +162,19 @@ def _erratum_findings(data: Mapping) -> list[str]:
         if c["printed_only"]:
             n = len(c["printed_only"])
             verb = "holds" if n == 1 else "hold"
+            # A long list belongs to the appendix table; the sentence keeps the count.
+            which = (": " + ", ".join(c["printed_only"]) if n <= _LIST_AT_MOST else " (Appendix G lists them)")
             out.append(f"Scenario '{c['scenario']}': {_plural(n, 'claim')} {verb} only under the "
-                       f"paper's printed model, not under the derived one: " + ", ".join(c["printed_only"]) + ".")
-    for r in e["reachability"]:
-        kind = ", restricted to admissible values," if r["admissible_only"] else ""
-        state = "every target reached" if r["reached"] else f"{r['within']} of {r['n']} targets reached"
-        out.append(f"Calibration '{r['name']}' fitted under the {r['variant']} model{kind}: {state}, worst residual "
-                   f"{format_number(r['worst_residual'], 3)} tolerances; the fitted set is "
-                   f"{'admissible' if r['admissible'] else 'not admissible'}.")
+                       f"paper's printed model, not under the derived one{which}.")
+    for v in sorted({r["variant"] for r in e["reachability"]}):
+        mine = [r for r in e["reachability"] if r["variant"] == v]
+        reached = [r["name"] + (" (admissible only)" if r["admissible_only"] else "") for r in mine if r["reached"]]
+        out.append(f"Fitted under the {v} model, {len(reached)} of {len(mine)} calibrations reach every target"
+                   + (f" ({', '.join(reached)})" if reached else "") + "; the table of the Erratum has each residual.")
     return out
+
+
+_LIST_AT_MOST = 8
 
 
 def _chart_findings(data: Mapping) -> list[str]:
