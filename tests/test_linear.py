@@ -8,6 +8,7 @@ import sympy as sp
 from numpy.testing import assert_allclose
 
 from cutterdyn.linear import (LinearModel, find_crossings, find_equilibria, hurwitz_determinants,
+                              hurwitz_determinants_batch, scan_R,
                               hurwitz_matrix, parameter_vector, split_eigenvalues)
 from cutterdyn.model import StateModel
 from cutterdyn.symbols import param, state
@@ -135,3 +136,28 @@ def test_hurwitz_and_eigenvalue_routes_agree(fitted_printed):
         counts = [int(np.sum(np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=R))).real > 0))
                   for R in (c.R0 * (1 - 1e-6), c.R0 * (1 + 1e-6))]
         assert abs(counts[0] - counts[1]) == (2 if c.kind == "hopf" else 1)
+
+
+def test_batched_hurwitz_determinants_equal_the_one_at_a_time_route():
+    rng = np.random.default_rng(3)
+    P = rng.normal(size=(7, 5))
+    assert_allclose(hurwitz_determinants_batch(P), [hurwitz_determinants(p) for p in P], rtol=1e-12, atol=1e-12)
+
+
+def test_batched_scan_follows_the_branch_as_point_by_point_newton(fitted_printed):
+    """The chunked, batched scan against the plain route: Newton from the previous point."""
+    lm, p = fitted_printed
+    q = dict(p, T_L=50.0)  # a load moves the equilibrium off the origin, so Newton has work
+    pv = parameter_vector(q, R=0.02)
+    x0 = find_equilibria(lm, pv)[0]
+    R = np.linspace(0.02, 0.045, 57)  # the branch folds near R = 0.0486 at this load
+    scan = scan_R(lm, parameter_vector(q), R, x0)
+    x = x0
+    for k, r in enumerate(R):
+        x = lm.newton(x, parameter_vector(q, R=r))
+        assert_allclose(scan.equilibria[k], x, rtol=1e-9, atol=1e-12)
+        c = lm.charpoly(x, parameter_vector(q, R=r))
+        assert_allclose(scan.p[k], c, rtol=1e-9)
+        assert_allclose(np.sort_complex(scan.eig[k]), np.sort_complex(np.linalg.eigvals(lm.jacobian(x, parameter_vector(q, R=r)))),
+                        rtol=1e-8, atol=1e-10)
+    assert np.ptp(scan.equilibria[:, lm.model.state_names.index("I_q")]) > 0

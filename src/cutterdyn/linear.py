@@ -24,6 +24,7 @@ __all__ = [
     "EquilibriumError",
     "hurwitz_matrix",
     "hurwitz_determinants",
+    "hurwitz_determinants_batch",
     "find_equilibria",
     "find_crossings",
     "split_eigenvalues",
@@ -57,6 +58,17 @@ def hurwitz_determinants(p: Sequence[float]) -> np.ndarray:
     """Leading principal minors Δ_1..Δ_n of the Hurwitz matrix."""
     H = hurwitz_matrix(p)
     return np.array([np.linalg.det(H[:k, :k]) for k in range(1, len(p) + 1)])
+
+
+def hurwitz_determinants_batch(P: np.ndarray) -> np.ndarray:
+    """:func:`hurwitz_determinants` of each row of ``P`` (shape (N, n)), in one pass per minor."""
+    P = np.asarray(P, dtype=float)
+    N, n = P.shape
+    a = np.concatenate([np.ones((N, 1)), P, np.zeros((N, 1))], axis=1)  # index n + 1 holds the zeros
+    k = 2 * np.arange(1, n + 1)[:, None] - np.arange(1, n + 1)[None, :]
+    k = np.where((k >= 0) & (k <= n), k, n + 1)
+    H = a[:, k]
+    return np.stack([np.linalg.det(H[:, :m, :m]) for m in range(1, n + 1)], axis=1)
 
 
 def split_eigenvalues(eig: np.ndarray) -> tuple[complex, np.ndarray]:
@@ -149,6 +161,7 @@ class LinearModel:
         self.n = len(x)
         self._f = sp.lambdify([x, p], list(model.rhs), cse=True)
         self._J = sp.lambdify([x, p], J, cse=True)
+        self._J_rows = sp.lambdify([x, p], J.tolist(), cse=True)  # nested lists: batches broadcast entry by entry
         self._fR = sp.lambdify([x, p], list(model.rhs.diff(R)), cse=True)
         self._JR = sp.lambdify([x, p], J.diff(R), cse=True)
         self._Jx = sp.lambdify([x, p], [J.diff(xi) for xi in x], cse=True)
@@ -166,6 +179,54 @@ class LinearModel:
     def charpoly(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """p_1..p_n of det(λI - J) at (x; p), from the exact symbolic charpoly."""
         return np.asarray(self._charpoly(x, p), dtype=float)
+
+    # -- many points at once (rows of X and P) ----------------------------------------
+    def _batch(self, fn, X: np.ndarray, P: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+        N = X.shape[0]
+        out = fn(list(X.T), list(P.T))
+        flat = np.empty((N,) + shape)
+        # Constant entries come back as scalars: broadcast each entry over the batch.
+        for idx in np.ndindex(*shape):
+            e = out
+            for i in idx:
+                e = e[i]
+            flat[(slice(None),) + idx] = e
+        return flat
+
+    def rhs_batch(self, X: np.ndarray, P: np.ndarray) -> np.ndarray:
+        """f at each row of ``X`` (N, n) with the parameters of the same row of ``P`` (N, n_p)."""
+        return self._batch(self._f, X, P, (self.n,))
+
+    def jacobian_batch(self, X: np.ndarray, P: np.ndarray) -> np.ndarray:
+        """∂f/∂x at each row pair, shape (N, n, n)."""
+        return self._batch(self._J_rows, X, P, (self.n, self.n))
+
+    def charpoly_batch(self, X: np.ndarray, P: np.ndarray) -> np.ndarray:
+        """p_1..p_n at each row pair, shape (N, n)."""
+        return self._batch(self._charpoly, X, P, (self.n,))
+
+    def newton_batch(self, X0: np.ndarray, P: np.ndarray, max_iter: int = 20) -> tuple[np.ndarray, np.ndarray]:
+        """Newton's method at every row at once; returns (X, converged), converged by the
+        same test as :meth:`newton` (rows that fail are left for the caller to refine)."""
+        X = np.array(X0, dtype=float)
+        done = np.zeros(X.shape[0], dtype=bool)
+        polished = False
+        for _ in range(max_iter + 2):
+            F, J = self.rhs_batch(X, P), self.jacobian_batch(X, P)
+            res = np.max(np.abs(F), axis=1)
+            scale = 1.0 + np.max(np.abs(J), axis=(1, 2)) * (1.0 + np.max(np.abs(X), axis=1))
+            done = np.isfinite(res) & (res <= 1e-11 * scale)
+            if polished:
+                break
+            # One step more once all pass: the test admits an error the quadratic step removes,
+            # so the points agree with a tightly converged solver's to rounding.
+            polished = bool(done.all())
+            todo = np.isfinite(res) & (polished | ~done)
+            try:
+                X[todo] -= np.linalg.solve(J[todo], F[todo][..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                break  # a singular Jacobian in the batch: the caller refines the rest one by one
+        return X, done
 
     # -- equilibrium ----------------------------------------------------------------
     def newton(self, x0: np.ndarray, p: np.ndarray) -> np.ndarray | None:
@@ -269,22 +330,45 @@ class RScan:
     eig: np.ndarray
 
 
+_SCAN_CHUNK = 16
+
+
 def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> RScan:
-    """Follow the equilibrium along R by Newton from the previous point."""
-    xs, ps, ds, es = [], [], [], []
+    """Follow the equilibrium along R, a chunk of grid points at a time.
+
+    Each chunk is solved by one batched Newton iteration from the tangent predictor at the
+    last point found (dx/dR from the Jacobian), so the branch is followed as by stepping
+    point to point; a point whose batched Newton fails, or whose step from its neighbour is
+    far from the predictor's, is refined on its own from the previous point.
+    """
+    R_values = np.asarray(R_values, dtype=float)
+    N = R_values.size
+    P = np.tile(np.asarray(p, dtype=float), (N, 1))
+    P[:, _R_INDEX] = R_values
+    X = np.empty((N, lm.n))
     x = np.array(x_start, dtype=float)
-    for R in R_values:
-        q = _with_R(p, R)
-        xn = lm.newton(x, q)
-        if xn is None:
-            raise EquilibriumError(f"the equilibrium branch is lost at R = {R:.6g}")
-        x = xn
-        c = lm.charpoly(x, q)
-        xs.append(x)
-        ps.append(c)
-        ds.append(hurwitz_determinants(c))
-        es.append(np.linalg.eigvals(lm.jacobian(x, q)))
-    return RScan(np.asarray(R_values), np.array(xs), np.array(ps), np.array(ds), np.array(es))
+    R_prev, i = None, 0
+    while i < N:
+        j = min(N, i + _SCAN_CHUNK)
+        dR = R_values[i:j] - (R_values[i] if R_prev is None else R_prev)
+        slope = lm.equilibrium_derivative(x, P[i] if R_prev is None else _with_R(p, R_prev))
+        guess = x + dR[:, None] * slope[None, :]
+        Xc, ok = lm.newton_batch(guess, P[i:j])
+        # The batch may land on another branch where the predictor is poor: check each step.
+        prev = np.vstack([x[None, :], Xc[:-1]])
+        bound = 1e-3 * (1.0 + np.max(np.abs(prev), axis=1)) + 10 * np.max(np.abs(guess - prev), axis=1)
+        bad = np.flatnonzero(~ok | ~(np.max(np.abs(Xc - guess), axis=1) <= bound))
+        # From the first doubtful point on, step point by point from the previous one.
+        for k in range(bad[0] if bad.size else j - i, j - i):
+            xn = lm.newton(x if k == 0 else Xc[k - 1], P[i + k])
+            if xn is None:
+                raise EquilibriumError(f"the equilibrium branch is lost at R = {R_values[i + k]:.6g}")
+            Xc[k] = xn
+        X[i:j] = Xc
+        x, R_prev, i = Xc[-1], R_values[j - 1], j
+    C = lm.charpoly_batch(X, P)
+    eig = np.linalg.eigvals(lm.jacobian_batch(X, P))
+    return RScan(R_values, X, C, hurwitz_determinants_batch(C), eig)
 
 
 def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float], n_grid: int = 400,
@@ -319,10 +403,10 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     # every crossing below it: bracket on a log-spaced grid there.
     R_grid = np.geomspace(lo, hi, n_grid) if hi > 1e3 * lo else np.linspace(lo, hi, n_grid)
     if x_start is None:
-        eqs = find_equilibria(lm, _with_R(p, lo))
-        if not eqs:
+        # The one nearest the origin, as find_equilibria's first; the origin itself costs one step.
+        x_start = nearest_equilibrium(lm, _with_R(p, lo))
+        if x_start is None:
             raise EquilibriumError(f"no equilibrium found at R = {lo:.6g}")
-        x_start = eqs[0]
     scan = scan_R(lm, p, R_grid, x_start)
     n = lm.n
 
