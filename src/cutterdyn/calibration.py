@@ -15,7 +15,6 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 from scipy.optimize import least_squares
-from scipy.stats import qmc
 
 from .claims import Claim, judge_claim
 from .linear import EquilibriumError
@@ -180,6 +179,8 @@ def calibrate(spec: CalibrationSpec, base: Mapping[str, float],
     u_base = np.clip((np.array([base[n] for n in names]) - lo) / (hi - lo), 0.0, 1.0)
     starts = [u_base]
     if spec.starts > 1:
+        from scipy.stats import qmc  # only here: scipy.stats costs a quarter second to import
+
         starts += list(qmc.LatinHypercube(d=len(names), seed=spec.seed).random(spec.starts - 1))
     runs = []
     for u0 in starts:

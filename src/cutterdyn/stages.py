@@ -1,7 +1,8 @@
 """Stage runners: read a stage's inputs, run the science, write its result files.
 
 The Snakemake scripts call one function here each; so does anyone running a stage
-from Python. Result files are deterministic (see :mod:`cutterdyn.io`).
+from Python. Result files are deterministic (see :mod:`cutterdyn.io`). Each runner imports the heavy
+libraries only it needs (matplotlib, scipy.stats), since every pipeline job is a new process.
 """
 
 from __future__ import annotations
@@ -12,13 +13,11 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .calibration import CalibrationSpec, calibrate, default_analysis_factory
 from .claims import load_claims, write_claim_values
 from .io import write_csv, write_json
 from .linear import EquilibriumError, LinearModel, linear_model, nearest_equilibrium, parameter_vector, scan_R
 from .lyapunov import multilinear_forms
 from .model import StateModel
-from .plotting import plot_stability_map
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
 
 __all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
@@ -105,6 +104,8 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
             + [f"Delta{i}" for i in range(1, n_max + 1)])
     write_csv(scan, cols, out["scan"])
 
+    from .plotting import plot_stability_map
+
     mp = dict(stability.get("map", {}))
     kc_lo, kc_hi = mp.get("Kc_range", (0.0, max(Kc_values + [1.0])))
     R_grid = np.linspace(*settings.R_range, int(mp.get("n_R", 120)))
@@ -143,6 +144,8 @@ def run_calibration(name: str, spec: Mapping, base: Mapping[str, float],
     out : str
         Path of ``fit.json``.
     """
+    from .calibration import CalibrationSpec, calibrate, default_analysis_factory
+
     claims = {c.id: c for c in load_claims()}
     targets = [claims[c] for c in spec["targets"]]
     if "held_out" in spec:
