@@ -4,10 +4,12 @@ from pathlib import Path
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.report import collect_provenance, collect_report, write_report
+from cutterdyn.report import collect_provenance, collect_report, preload_equations, write_report
 from cutterdyn.adapters import one_line_errors
+from cutterdyn.io import read_json
 
 with one_line_errors():
+    preload_equations(read_json(snakemake.input.equations))
     templates = Path(snakemake.input.templates[0]).parent  # <project>/report
     provenance = collect_provenance(snakemake.params.config, templates.parent, snakemake.input.benchmarks,
                                     "results/benchmarks")

@@ -17,13 +17,14 @@ from ..intermediates import read_document, read_table
 from ..io import read_csv, read_json
 from ..model import VARIANTS
 from ..temperature import OPERATING_RANGE
-from .equations import render_equation, state_equation
-from .erratum import collect_erratum
+from ..io import write_json
+from .equations import render_equation, state_equation, typeset_equations
+from .erratum import collect_erratum, model_differences
 from .files import figure
 from .findings import summarize_findings
 from .verdict import verdict_sentences
 
-__all__ = ["collect_report", "claim_sentence", "STAGE_SECTIONS", "PAPER_SECTIONS"]
+__all__ = ["collect_report", "typeset_report", "claim_sentence", "STAGE_SECTIONS", "PAPER_SECTIONS"]
 
 # The report section that computes each stage's claims (anchors in the template).
 STAGE_SECTIONS = {
@@ -256,3 +257,22 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
     data["verdict"] = verdict_sentences(results, focus, list(config["run"]["scenarios"]), variants, chart_Kc)
     data["findings"] = summarize_findings(data)
     return data
+
+
+def typeset_report(results: str | Path, focus: str, variants: Sequence[str], out: str | Path) -> None:
+    """Typeset every equation the report shows, ahead of it, into ``out`` (JSON: size and LaTeX
+    to SVG), which the report job preloads.
+
+    Runs the report's own equation steps (derivation steps, the four state models, the focus
+    scenario's multiple-scales steps, the erratum's rows), so that the two cannot differ.
+    """
+    results = Path(results)
+    _derivation(results)
+    for v in ("derived", "printed"):
+        for s in ("original", "controlled"):
+            _model_equations(results / "derivation" / f"model_{v}_{s}.json")
+    steps = read_json(results / "nonlinear" / focus / "normal_form_steps.json")
+    for v in variants:
+        _equation_rows(steps.get(v, []))
+    model_differences(results)
+    write_json(typeset_equations(), out)

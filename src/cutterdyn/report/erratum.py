@@ -17,12 +17,13 @@ from ..model import load_model
 from .equations import render_equation, state_equation
 from .files import figure
 
-__all__ = ["collect_erratum"]
+__all__ = ["collect_erratum", "model_differences"]
 
 _EQUATION = {"original": "(17)", "controlled": "(27)"}
 
 
-def _model_differences(results: Path) -> list[dict]:
+def model_differences(results: Path) -> list[dict]:
+    """The rows in which the derived and printed state models differ, typeset."""
     out = []
     for system, label in _EQUATION.items():
         d = load_model(results / "derivation" / f"model_derived_{system}.json")
@@ -122,7 +123,7 @@ def collect_erratum(results: str | Path, data: Mapping, claims: Sequence[Mapping
                         "diagrams": {v: figure(results / "continuation" / s / f"diagram_{v}.png",
                                                f"bifurcation diagram, {s}, {v} model") for v in variants}})
     return {
-        "differences": _model_differences(results),
+        "differences": model_differences(results),
         "audit": [r for r in data["derivation"]["audit"] if r["status"] != "agrees"],
         "consequences": _consequences(claims, scenarios),
         "reachability": _reachability(data["calibrations"]),
