@@ -132,8 +132,8 @@ nonlinear:
 simulation:
   bound: 1000.0
   t_end: 200.0
-  # chi is never stated: every figure case is rerun over this grid (batched, compiled RK4).
-  chi_sweep: {range: [-100.0, 100.0], n: 41, h: 0.002}
+  # chi is never stated: every figure case is rerun over this grid (batched, compiled, adaptive).
+  chi_sweep: {range: [-100.0, 100.0], n: 41, rtol: 1.0e-7}
   cases:
     fig3: {figure: 3, system: original, R: 0.1, x0: 0.1,
            caption: "R = 0.1 ohm, initial value [0.1 0.1 0.1 0.1 0.1]: stable"}
@@ -175,4 +175,4 @@ chart: {Kc: [1.5], Kn_range: [0.0, 12.0], n_Kn: 17, check_n_Kn: 5, t_end: 600.0}
 
 # The paper's bistable case (Fig. 4 vs Fig. 5: R = 0.094, initial deviation 0.1 vs 0.7):
 # which initial conditions decay, on a slice through the equilibrium.
-basins: {case: fig5, n: 31, extent: 1.0, h: 0.002, paper_ic: [0.1, 0.7]}
+basins: {case: fig5, n: 31, extent: 1.0, rtol: 1.0e-7, paper_ic: [0.1, 0.7]}

@@ -2,12 +2,12 @@
 
 1,000 trajectories of the controlled model (printed variant, the eig_mechanical
 calibration's parameters, Kc = 1.5, Kn = 0.5) from random initial deviations and a
-range of R. The accuracy of each method is its final-state error against a DOP853
-reference at rtol 1e-12 on a subset; solve_ivp's tolerance is the loosest whose error
-is no larger than the batch integrator's. solve_ivp's throughput is measured on a
-subset and is per trajectory (it is serial). Prints trajectories per second and the ratio.
+range of R. Both integrators are Dormand-Prince 5(4) at the same relative tolerance
+(the batch controls the error of the deviation from the equilibrium, solve_ivp that of
+the state). solve_ivp's throughput is measured on a subset and is per trajectory (it is
+serial). Prints trajectories per second and the ratio.
 
-    python benchmarks/bench_simulate.py [--n 1000] [--t-end 50] [--scipy-n 20]
+    python benchmarks/bench_simulate.py [--n 1000] [--t-end 50] [--scipy-n 20] [--rtol 1e-7]
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=1000)
     ap.add_argument("--t-end", type=float, default=50.0)
-    ap.add_argument("--h", type=float, default=0.002)
+    ap.add_argument("--rtol", type=float, default=1e-7)
     ap.add_argument("--scipy-n", type=int, default=20)
     args = ap.parse_args()
     model = derive_all().models[("printed", "controlled")]
@@ -43,10 +43,10 @@ def main() -> None:
 
     t0 = time.perf_counter()
     rhs_nb = compile_rhs(model)
-    integrate_batch(rhs_nb, X0[:2], P[:2], Xeq[:2], 0.01, args.h, 1e3, 0.25, 2)  # JIT compile
+    integrate_batch(rhs_nb, X0[:2], P[:2], Xeq[:2], 0.01, 1e3, 0.25, 2, args.rtol)  # JIT compile
     t_compile = time.perf_counter() - t0
     t0 = time.perf_counter()
-    integrate_batch(rhs_nb, X0, P, Xeq, args.t_end, args.h, 1e3, 0.25, 2)
+    integrate_batch(rhs_nb, X0, P, Xeq, args.t_end, 1e3, 0.25, 2, args.rtol)
     t_batch = time.perf_counter() - t0
 
     # Plain Python right-hand side (lambdified sympy), as a user would write it.
@@ -57,32 +57,9 @@ def main() -> None:
     def py_rhs(p):
         return lambda t, x: f_py(x, p)
 
-    # Accuracy: final state against a tight reference on a subset.
-    sub = range(5)
-    ref = [solve_ivp(py_rhs(P[k]), (0, args.t_end), X0[k], method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
-           for k in sub]
-
-    def rk4_final(k):
-        n_steps = int(np.ceil(args.t_end / args.h))
-        x, p, h = X0[k].copy(), P[k], args.h
-        out = np.zeros((4, 4))
-        for _ in range(n_steps):
-            rhs_nb(x, p, out[0]); rhs_nb(x + 0.5 * h * out[0], p, out[1])
-            rhs_nb(x + 0.5 * h * out[1], p, out[2]); rhs_nb(x + h * out[2], p, out[3])
-            x = x + h / 6 * (out[0] + 2 * out[1] + 2 * out[2] + out[3])
-        return x
-
-    err_batch = max(np.max(np.abs(rk4_final(k) - r)) / np.max(np.abs(r)) for k, r in zip(sub, ref))
-    chosen = None
-    for rtol in (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10):
-        err = max(np.max(np.abs(solve_ivp(py_rhs(P[k]), (0, args.t_end), X0[k], method="RK45", rtol=rtol,
-                                          atol=rtol * 1e-3).y[:, -1] - r)) / np.max(np.abs(r))
-                  for k, r in zip(sub, ref))
-        if err <= err_batch:
-            chosen, err_scipy = rtol, err
-            break
-    if chosen is None:
-        chosen, err_scipy = 1e-10, err
+    # scipy at the same relative tolerance (its error control is on the state, ours on the
+    # deviation from the equilibrium, the stricter of the two here).
+    chosen = args.rtol
     t0 = time.perf_counter()
     for k in range(args.scipy_n):
         solve_ivp(py_rhs(P[k]), (0, args.t_end), X0[k], method="RK45", rtol=chosen, atol=chosen * 1e-3)
@@ -91,10 +68,10 @@ def main() -> None:
     rate_batch = N / t_batch
     rate_scipy = 1.0 / t_scipy
     print(f"trajectories: {N} x {args.t_end:g} s, controlled model (printed), R in [0.045, 0.07]")
-    print(f"batch RK4 (numba, {args.h:g} s step, parallel): {rate_batch:.1f} trajectories/s "
-          f"(compile {t_compile:.2f} s, not counted); relative final-state error {err_batch:.2e}")
+    print(f"batch Dormand-Prince 5(4) (numba, rtol {args.rtol:g}, parallel): {rate_batch:.1f} trajectories/s "
+          f"(compile {t_compile:.2f} s, not counted)")
     print(f"solve_ivp RK45 (plain Python rhs, rtol {chosen:g}): {rate_scipy:.2f} trajectories/s "
-          f"(from {args.scipy_n} trajectories); relative final-state error {err_scipy:.2e}")
+          f"(from {args.scipy_n} trajectories)")
     print(f"ratio: {rate_batch / rate_scipy:.0f}x (target >= 30x)")
 
 

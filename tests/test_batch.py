@@ -1,6 +1,7 @@
 """Batched compiled integration against scipy, and the chi sweep's bookkeeping."""
 
 import numpy as np
+import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
@@ -43,12 +44,12 @@ def test_batch_statistics_match_the_analytic_cycle_and_scipy():
     Rs = np.array([0.05, 0.09, 0.16])
     P = np.array([parameter_vector(BASE, R=R) for R in Rs])
     X0 = np.tile([0.1, 0.1, 0.1, 0.1], (3, 1))
-    st = integrate_batch(f, X0, P, np.zeros((3, 4)), 150.0, 0.002, 1e3, 0.25, 2)
+    st = integrate_batch(f, X0, P, np.zeros((3, 4)), 150.0, 1e3, 0.25, 2)
     settings = SimulationSettings()
     outcomes = [classify_statistics(st.t_diverge[k], st.size0[k], st.r1[k], st.r2[k], st.amp1[k], st.amp2[k],
                                     st.amp_w1[k], st.period[k], settings)[0] for k in range(3)]
     assert outcomes == ["decays", "limit_cycle", "limit_cycle"]
-    assert_allclose(st.amp_w1[1:], np.sqrt(Rs[1:] - 0.07), rtol=2e-3)  # sampled at the step
+    assert_allclose(st.amp_w1[1:], np.sqrt(Rs[1:] - 0.07), rtol=2e-3)  # the cycle has not quite settled
     assert_allclose(st.period[1:], np.pi, rtol=1e-4)
     # The largest deviation in the last window, against scipy at tight tolerance.
     def f_py(t, x):
@@ -65,8 +66,17 @@ def test_batch_divergence_stops_at_the_bound():
     rhs = sp.Matrix([-state("I_q"), -state("alpha"), x, -state("omega2")])
     f = compile_rhs(StateModel("derived", "controlled", rhs))
     st = integrate_batch(f, np.array([[0, 0, 0.1, 0]]), parameter_vector(BASE)[None, :], np.zeros((1, 4)),
-                         1e4, 0.001, 50.0, 0.25, 2)
+                         1e4, 50.0, 0.25, 2)
+    # Located on the step's interpolant, not at its end.
     assert_allclose(st.t_diverge[0], np.log(500.0), atol=2e-3)
+
+
+def test_batch_tolerance_is_checked():
+    m = hopf_model()
+    f = compile_rhs(m)
+    with pytest.raises(ValueError, match="rtol = 0.0 must lie in"):
+        integrate_batch(f, np.zeros((1, 4)), parameter_vector(BASE)[None, :], np.zeros((1, 4)), 1.0, 1e3, 0.25, 2,
+                        rtol=0.0)
 
 
 def test_holding_intervals():

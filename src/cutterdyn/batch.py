@@ -30,7 +30,7 @@ from .simulation import Trajectory
 _KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
 _SHOOTING = (resources.files("cutterdyn") / "_shooting_template.py").read_text()
 
-__all__ = ["cache_dir", "compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "stable_step", "BatchStats"]
+__all__ = ["cache_dir", "compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "BATCH_RTOL", "stable_step", "BatchStats"]
 
 
 _FALLBACK: list[Path] = []  # the private folder used once the cache proved unusable
@@ -150,7 +150,7 @@ def compile_rhs(model: StateModel) -> Callable:
     module = _load_cached_module(text)
     fn = module.rhs
     fn.__source__ = src
-    fn.integrate = module.integrate
+    fn.integrate = module.integrate_adaptive
     fn.trajectory = module.trajectory
     return fn
 
@@ -176,9 +176,17 @@ class BatchStats:
 _FIELDS = ("t_diverge", "size0", "r1", "r2", "amp1", "amp2", "amp_w1", "period", "n_cross")
 
 
-def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarray, t_end: float, h: float,
-                    bound: float, window: float, i_omega1: int) -> BatchStats:
-    """Integrate N trajectories in parallel (RK4, fixed step ``h``).
+#: Relative tolerance of :func:`integrate_batch` on the deviation from the equilibrium.
+BATCH_RTOL = 1e-7
+
+
+def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarray, t_end: float,
+                    bound: float, window: float, i_omega1: int, rtol: float = BATCH_RTOL) -> BatchStats:
+    """Integrate N trajectories in parallel and return their classification statistics.
+
+    The Dormand–Prince 5(4) pair with error control on the deviation from the equilibrium
+    (relative ``rtol``, absolute 1e-12 of the initial deviation); extrema and crossings come
+    from each step's Hermite interpolant.
 
     Parameters
     ----------
@@ -186,9 +194,11 @@ def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarra
     X0, Xeq : arrays (N, n)
         Initial states and the equilibria deviations are taken from.
     P : array (N, n_params)
-    t_end, h, bound, window : float
+    t_end, bound, window : float
     i_omega1 : int
         Index of omega1 (for the amplitude and period).
+    rtol : float
+        Relative tolerance on the deviation.
 
     Returns
     -------
@@ -197,11 +207,13 @@ def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarra
         last two windows), ``amp1``/``amp2`` (largest half peak-to-peak), ``amp_w1``,
         ``period``, ``n_cross``.
     """
+    if not (0.0 < rtol < 1.0):
+        raise ValueError(f"integrate_batch: rtol = {rtol!r} must lie in (0, 1)")
     X0 = np.ascontiguousarray(X0, dtype=np.float64)
     P = np.ascontiguousarray(P, dtype=np.float64)
     Xeq = np.ascontiguousarray(Xeq, dtype=np.float64)
     out = np.empty((X0.shape[0], len(_FIELDS)))
-    rhs.integrate(X0, P, Xeq, float(t_end), float(h), float(bound), float(window), int(i_omega1), out)
+    rhs.integrate(X0, P, Xeq, float(t_end), float(rtol), float(bound), float(window), int(i_omega1), out)
     return BatchStats(out, _FIELDS)
 
 

@@ -353,6 +353,7 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     """The chi sweep of one scenario and variant: ``csv``, ``json``, ``png``, ``svg`` paths."""
     import numpy as np
 
+    from .batch import BATCH_RTOL
     from .plotting import plot_chi_sweep
     from .simulation import Case, SimulationSettings
     from .sweeps import SWEEP_COLUMNS, chi_sweep
@@ -366,7 +367,7 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     lo, hi = sw.get("range", (-100.0, 100.0))
     chi = np.linspace(lo, hi, int(sw.get("n", 41)))
     claims = [c for c in load_claims() if c.stage == "simulation"]
-    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, float(sw.get("h", 0.002)),
+    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, float(sw.get("rtol", BATCH_RTOL)),
                               progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     write_csv(rows, SWEEP_COLUMNS, out["csv"])
     write_json(summary, out["json"])
@@ -386,7 +387,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     """
     import numpy as np
 
-    from .batch import compiled_rhs, integrate_batch
+    from .batch import BATCH_RTOL, compiled_rhs, integrate_batch
     from .bifurcation import OrbitPoint, ShootingProblem, orbit_at
     from .plotting import plot_basins
     from .simulation import Case, SimulationSettings, classify_statistics
@@ -418,7 +419,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     iw = m.state_names.index("omega1")
     print(f"basins {variant}: integrating {N} initial conditions over {case.t_end:g} s", file=sys.stderr, flush=True)
     st = integrate_batch(compiled_rhs(m), X0, np.tile(p, (N, 1)), np.tile(x_eq, (N, 1)), case.t_end,
-                         float(basins.get("h", 0.002)), settings.bound, settings.window, iw)
+                         settings.bound, settings.window, iw, float(basins.get("rtol", BATCH_RTOL)))
     outcomes = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
                                     st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, settings)[0]
                 for j in range(N)]

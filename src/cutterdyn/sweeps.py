@@ -38,11 +38,13 @@ def holding_intervals(chi: np.ndarray, holds: np.ndarray) -> list[list[float]]:
 
 def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], cases: Mapping[str, Case],
               claims: Sequence[Claim], variant: str, chi_values: Sequence[float], settings: SimulationSettings,
-              h: float, progress=None) -> tuple[list[dict], dict]:
+              rtol: float, progress=None) -> tuple[list[dict], dict]:
     """Run every case at every chi and judge the figure claims.
 
     Parameters
     ----------
+    rtol : float
+        Relative tolerance of the batched integrator (:func:`cutterdyn.batch.integrate_batch`).
     progress : callable, optional
         Called with a one-line message after each case (the pipeline logs it).
 
@@ -67,7 +69,8 @@ def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
         Xeq = np.array(Xeq)
         X0 = Xeq + np.asarray(case.x0)
         iw = models[key].state_names.index("omega1")
-        st = integrate_batch(compiled_rhs(models[key]), X0, P, Xeq, case.t_end, h, settings.bound, settings.window, iw)
+        st = integrate_batch(compiled_rhs(models[key]), X0, P, Xeq, case.t_end, settings.bound, settings.window, iw,
+                             rtol)
         res = []
         for k in range(len(chi_values)):
             if not np.all(np.isfinite(Xeq[k])):

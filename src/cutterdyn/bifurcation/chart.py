@@ -26,7 +26,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..batch import compiled_rhs, integrate_batch, stable_step
+from ..batch import compiled_rhs, integrate_batch
 from ..linear import LinearModel
 from ..lyapunov import MultilinearForms
 from ..model import StateModel
@@ -256,13 +256,10 @@ def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, si
     of the continuation where there is one, else the paper's 0.7 in every state)."""
     n = lm.n
     X0, P, Xeq, meta = [], [], [], []
-    h = simulation.h
     for row, starts, qk in todo:
         qp = qk.copy()
         qp[_IR] = row["R_sample"]
         x_eq = np.zeros(n)
-        J = lm.jacobian(x_eq, qp)
-        h = min(h, stable_step(J, simulation.h))
         big = x_eq + 0.7
         for br in starts:
             pts = [pt for pt in br.points if pt.stable]
@@ -279,7 +276,7 @@ def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, si
             P.append(qp)
             Xeq.append(x_eq)
         meta.append(row)
-    st = integrate_batch(compiled_rhs(model), np.array(X0), np.array(P), np.array(Xeq), settings.t_end, h,
+    st = integrate_batch(compiled_rhs(model), np.array(X0), np.array(P), np.array(Xeq), settings.t_end,
                          simulation.bound, simulation.window, iw)
     out = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
                                st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, simulation)[0]

@@ -194,7 +194,7 @@ properties:
       case: {type: string, description: "the figure case whose initial conditions are varied (default fig5)"}
       n: {type: integer, minimum: 3, maximum: 1000, description: grid points per axis}
       extent: {$ref: "#/$defs/positive", description: "half-width of the slice, per unit of sqrt(n) along each axis"}
-      h: {$ref: "#/$defs/positive", description: "fixed RK4 step [s]"}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "relative tolerance of the batched adaptive integrator on the deviation (default 1e-7)"}
       paper_ic:
         type: array
         items: {type: number}
@@ -258,7 +258,7 @@ properties:
         properties:
           range: {$ref: "#/$defs/range"}
           n: {type: integer, minimum: 2, maximum: 10000}
-          h: {$ref: "#/$defs/positive", description: "fixed RK4 step [s] of the batched integrator"}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "relative tolerance of the batched adaptive integrator on the deviation (default 1e-7)"}
       cases:
         type: object
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
