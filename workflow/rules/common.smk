@@ -93,7 +93,7 @@ def basin_branch(wildcards):
 
 def benchmark_files():
     """The benchmark file of every job of the run (for the report's provenance section)."""
-    files = [rules.derive.benchmark, rules.claims.benchmark]
+    files = [rules.derive.benchmark, rules.typeset.benchmark, rules.claims.benchmark]
     if RUN_CALIBRATIONS:
         files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS)
         files.append(rules.calibration_comparison.benchmark)
