@@ -1,6 +1,8 @@
 """Claims data and verdicts."""
 
 import json
+import re
+from pathlib import Path
 
 import pytest
 
@@ -87,3 +89,50 @@ def test_a_claim_computed_by_two_stages_is_an_error(tmp_path):
         write_claim_values({"derived": {"R0": {"value": 1.0}}}, tmp_path / name)
     with pytest.raises(ValueError, match="computed by two stages"):
         read_claim_values([tmp_path / "a.json", tmp_path / "b.json"])
+
+
+SEED = Path(__file__).resolve().parents[2] / "shared" / "seed" / "000_2e6ce223d56d50ab.txt"
+# An equation's label as the paper's text prints it: \tag{N}, "(N)" alone on a line, or
+# "(N)" (after \quad) at the end of a display.
+_LABEL = re.compile(r"\\tag\{(\d+)\}|^\s*\((\d+)\)\s*$|\\quad\s*\((\d+)\)|\((\d+)\)\s*\$\$\s*$|\$\$\s*\((\d+)\)\s*$")
+
+
+def _paper_sections():
+    """Where each equation label first appears, by the paper's section numbers."""
+    lines = SEED.read_text().splitlines()
+    starts = [(i, int(m.group(1))) for i, line in enumerate(lines) for m in [re.match(r"^(\d)\. [A-Z]", line)] if m]
+    where = {}
+    for i, line in enumerate(lines):
+        for m in _LABEL.finditer(line):
+            n = int(next(g for g in m.groups() if g))
+            where.setdefault(n, max([s for j, s in starts if j <= i], default=1))
+    return where
+
+
+@pytest.mark.skipif(not SEED.exists(), reason=f"the paper's text is not at {SEED}")
+def test_each_claim_sits_in_the_section_its_source_names():
+    """A claim's section is where its equation is first labelled in the paper, or the
+    section its source names ("sec. N")."""
+    where = _paper_sections()
+    checked = 0
+    for c in load_claims():
+        sec = re.match(r"sec\. (\d)", c.source)
+        eqs = [int(n) for n in re.findall(r"eqs? \((\d+)\)", c.source)]
+        if sec:
+            assert c.section == int(sec.group(1)), (c.id, c.source, c.section)
+            checked += 1
+        elif eqs and eqs[0] in where:
+            assert c.section == where[eqs[0]], (c.id, c.source, c.section, where[eqs[0]])
+            checked += 1
+    # The check covers most claims: it cannot pass by finding no labels.
+    assert checked >= 50, checked
+    assert where[18] == 3 and where[27] == 4
+
+
+def test_the_remark_reaches_claims_csv(tmp_path):
+    claims = [c for c in load_claims() if c.id == "fig11_12_order"]
+    values = {"derived": {"fig11_12_order": {"value": True, "note": "n"}}}
+    results = evaluate_claims(claims, values, [], ["derived"], "s")
+    write_claims_csv(results, tmp_path / "c.csv")
+    text = (tmp_path / "c.csv").read_text()
+    assert "K_n = 0.05" in text and "remark" in text.splitlines()[0]

@@ -47,6 +47,20 @@ def test_html_lists_every_claim_with_its_verdict(run_dir):
         assert r["verdict"].replace("_", " ") in row.group(1)
 
 
+def test_the_claims_added_from_the_paper_carry_verdicts_in_every_scenario(run_dir):
+    from cutterdyn.claims import VERDICTS
+
+    with open(run_dir / "results" / "claims.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    scenarios = {r["scenario"] for r in rows}
+    for cid in ("criticality_Kc1.5_Kn0.5", "criticality_Kc1.5_Kn10", "stable_area_larger"):
+        mine = [r for r in rows if r["claim"] == cid]
+        assert {(r["scenario"], r["variant"]) for r in mine} == {(s, v) for s in scenarios for v in ("derived", "printed")}
+        assert all(r["verdict"] in VERDICTS for r in mine)
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    assert "On the paper's text: The text compares Kn = 10 with" in html
+
+
 def test_config_markup_is_escaped(run_dir):
     html = (run_dir / "results" / "report" / "report.html").read_text()
     assert "Report test &lt;b&gt;not bold&lt;/b&gt; &amp; co" in html

@@ -94,31 +94,60 @@ class CaseRunner:
             outs = [self.run(variant, at["case"], s)[1].outcome for s in at["scales"]]
             return {"value": all(o == "diverges" for o in outs),
                     "note": "initial deviations x " + ", ".join(f"{s:g}: {o}" for s, o in zip(at["scales"], outs))}
-        if m == "nf_amplitude_vs_simulation":
-            return self._amplitude_check(variant, at, normal_form)
+        if m == "nf_amplitude_trend_vs_simulation":
+            return self._amplitude_trend(variant, at, normal_form)
         raise ValueError(f"claim {claim.id}: unknown measure {m!r}")
 
-    def _amplitude_check(self, variant: str, at: Mapping, nf: Mapping | None) -> dict:
+    def _simulated_near_hopf(self, variant: str, nf: Mapping, pred: Mapping, tag: str) -> Outcome:
+        """Simulate from the normal form's predicted cycle at one eta, long enough to settle."""
+        T = np.array(nf["T"])
+        self.cases[tag] = Case(name=tag, figure=None, system="controlled", R=pred["R"], Kc=nf["Kc"],
+                               Kn=nf["a"]["Kn"], x0=tuple(T[:, 0] * pred["r"]),
+                               t_end=12.0 / max(2 * abs(nf["delta_r"] * pred["eta"]), 1e-6))
+        return self.run(variant, tag)[1]
+
+    def _amplitude_trend(self, variant: str, at: Mapping, nf: Mapping | None) -> dict:
+        """Eq (63) against direct simulation in the trend the paper claims: the order of the
+        amplitude between two figure cases' Kn, and its direction with eta. The quantitative
+        difference nearest R0* is measured and reported, not judged (the paper claims none)."""
+        import sympy as sp
+
         if not nf or nf.get("absent"):
             return {"absent": True, "note": "no normal form (no boundary Hopf point of the controlled system)"}
-        preds = [a for a in nf["amplitude_prediction"] if a["r"] is not None]
-        if not preds:
-            return {"absent": True, "note": "the normal form predicts no limit cycle at the configured eta"}
-        pr = min(preds, key=lambda a: abs(a["eta"]))
-        T = np.array(nf["T"])
-        case = Case(name="nf_check", figure=None, system="controlled", R=pr["R"], Kc=nf["Kc"],
-                    Kn=nf["a"]["Kn"], x0=tuple(T[:, 0] * pr["r"]),
-                    t_end=12.0 / max(2 * abs(nf["delta_r"] * pr["eta"]), 1e-6))
-        self.cases["nf_check"] = case
-        traj, out = self.run(variant, "nf_check")
-        if out.outcome != "limit_cycle":
-            return {"value": False, "note": f"simulation at R = {pr['R']:.6g} gives {out.outcome}, "
-                                            f"normal form predicts omega1 amplitude {pr['amplitude_omega1']:.4g}"}
-        sim = out.amplitude["omega1"]
-        err = abs(pr["amplitude_omega1"] - sim) / sim
-        return {"value": bool(err <= at["tolerance"]),
-                "note": f"at eta = {pr['eta']:g}: predicted {pr['amplitude_omega1']:.5g}, simulated {sim:.5g} "
-                        f"(relative error {err:.3g}, tolerance {at['tolerance']:g})"}
+        small, large = (self.run(variant, at[k])[1] for k in ("smaller", "larger"))
+        if small.outcome != "limit_cycle" or large.outcome != "limit_cycle":
+            return {"absent": True, "note": f"{at['smaller']}: {small.outcome}, {at['larger']}: {large.outcome} "
+                                            "(both must be limit cycles)"}
+        a_expr = sp.sympify(nf["a"]["expression"]).subs(sp.Symbol("chi"), self.params["chi"])
+
+        def eq63(case: Case) -> float:
+            a = float(a_expr.subs(sp.Symbol("Kn"), case.Kn))
+            r2 = -nf["delta_r"] * (case.R - nf["R0"]) / a
+            return float(np.sqrt(r2) * nf["omega1_per_unit_r"]) if r2 > 0 else float("nan")
+
+        p_small, p_large = eq63(self.cases[at["smaller"]]), eq63(self.cases[at["larger"]])
+        if not (np.isfinite(p_small) and np.isfinite(p_large)):
+            return {"absent": True, "note": f"eq (63) predicts no cycle at {at['smaller']} or {at['larger']} "
+                                            f"(omega1 amplitudes {p_small:.4g}, {p_large:.4g})"}
+        order_ok = (p_small < p_large) == (small.amplitude["omega1"] < large.amplitude["omega1"])
+        note = (f"Kn order: eq (63) {at['smaller']} {p_small:.4g} vs {at['larger']} {p_large:.4g}, simulated "
+                f"{small.amplitude['omega1']:.4g} vs {large.amplitude['omega1']:.4g}")
+        preds = sorted((a for a in nf["amplitude_prediction"] if a["r"] is not None), key=lambda a: abs(a["eta"]))
+        trend_ok = True
+        if len(preds) >= 2:
+            outs = [self._simulated_near_hopf(variant, nf, pr, f"nf_check_{k}") for k, pr in enumerate(preds[:2])]
+            if any(o.outcome != "limit_cycle" for o in outs):
+                return {"value": False, "note": note + "; near R0*, simulation gives "
+                        + ", ".join(o.outcome for o in outs) + " where eq (63) predicts cycles"}
+            sims = [o.amplitude["omega1"] for o in outs]
+            pred_up = preds[1]["amplitude_omega1"] > preds[0]["amplitude_omega1"]
+            trend_ok = pred_up == (sims[1] > sims[0])
+            err = abs(preds[0]["amplitude_omega1"] - sims[0]) / sims[0]
+            note += (f"; with eta {preds[0]['eta']:g} -> {preds[1]['eta']:g}: eq (63) "
+                     f"{preds[0]['amplitude_omega1']:.4g} -> {preds[1]['amplitude_omega1']:.4g}, simulated "
+                     f"{sims[0]:.4g} -> {sims[1]:.4g}; measured, not judged: relative error {err:.3g} at eta = "
+                     f"{preds[0]['eta']:g}")
+        return {"value": bool(order_ok and trend_ok), "note": note}
 
     def claim_values(self, claims: Iterable[Claim], variants: Sequence[str],
                      normal_forms: Mapping[str, Mapping] | None = None) -> dict:

@@ -38,7 +38,7 @@ __all__ = [
 
 VERDICTS = ("reproduced", "not_reproduced", "not_checkable")
 CLAIMS_COLUMNS = ("claim", "section", "source", "quantity", "paper_value", "computed_value", "tolerance",
-                  "verdict", "variant", "scenario", "fitted", "stage", "note")
+                  "verdict", "variant", "scenario", "fitted", "stage", "note", "remark")
 
 _CLAIMS_PATH = Path(str(resources.files("cutterdyn") / "data" / "claims.yaml"))
 _SCHEMA_PATH = Path(str(resources.files("cutterdyn") / "schemas" / "claims.schema.yaml"))
@@ -65,6 +65,9 @@ class Claim:
         What a stage computes for the claim (see :mod:`cutterdyn.stability`).
     at : dict
         Where: system, gains, R, which eigenvalue. The paper's conditions, not results.
+    remark : str
+        What the reader of the claim should know of the paper's text: a typo and the reading
+        taken, a symbol it never defines.
     """
 
     id: str
@@ -79,6 +82,7 @@ class Claim:
     audit: str = ""
     measure: str = ""
     at: dict = field(default_factory=dict)
+    remark: str = ""
 
     def abs_tolerance(self) -> float:
         """The absolute tolerance of a number claim."""
@@ -128,7 +132,7 @@ class ClaimResult:
             "claim": c.id, "section": str(c.section), "source": c.source, "quantity": c.quantity, "paper_value": c.paper_text(),
             "computed_value": self.computed, "tolerance": c.tolerance_text(), "verdict": self.verdict,
             "variant": self.variant, "scenario": self.scenario, "fitted": "true" if self.fitted else "false",
-            "stage": c.stage, "note": self.note,
+            "stage": c.stage, "note": self.note, "remark": c.remark,
         }
 
 
@@ -153,6 +157,7 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
             stage=item["stage"], paper_value=item.get("paper_value"),
             tolerance=dict(item.get("tolerance", {})), accept=tuple(item.get("accept", ())),
             audit=item.get("audit", ""), measure=item.get("measure", ""), at=dict(item.get("at", {})),
+            remark=item.get("remark", ""),
         ))
     return claims
 

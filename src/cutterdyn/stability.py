@@ -132,10 +132,16 @@ class StabilityAnalysis:
                 return {"value": c.R0, "note": f"omega0 = {c.omega0:.6g} rad/s, dRe/dR = {c.dRe_dR:.6g}"}
             if m == "hopf_condition":
                 cond = c.conditions
-                return {"value": cond[at["condition"]],
-                        "note": f"at R0 = {c.R0:.6g}: p = [{', '.join(f'{v:.4g}' for v in c.p)}], "
-                                f"Delta = [{', '.join(f'{v:.4g}' for v in c.delta)}], "
-                                f"dDelta/dR = {c.dDelta_dR:.4g}"}
+                note = (f"at R0 = {c.R0:.6g}: p = [{', '.join(f'{v:.4g}' for v in c.p)}], "
+                        f"Delta = [{', '.join(f'{v:.4g}' for v in c.delta)}], dDelta/dR = {c.dDelta_dR:.4g}")
+                if at["condition"] == "delta_zero":
+                    n = len(c.p)
+                    # Which determinant vanishes is the paper's question for the 4-state system.
+                    note += (f". For the {n}-state system a pair +-i omega0 makes Delta_{n - 1} vanish (Orlando: "
+                             f"Delta_{n - 1} is the product of the sums of eigenvalue pairs); Delta_{n} = p_{n} "
+                             f"Delta_{n - 1} then vanishes with it: computed Delta_{n - 1} = {c.delta[n - 2]:.4g}, "
+                             f"Delta_{n} = {c.delta[n - 1]:.4g}")
+                return {"value": cond[at["condition"]], "note": note}
             if m == "hopf_pair_invertible":
                 scale = max(1.0, max(abs(v) for v in c.p))
                 ok = abs(c.p[-1]) > 1e-10 * scale and c.omega0 > 0
@@ -143,6 +149,19 @@ class StabilityAnalysis:
                                              f"omega0 = {c.omega0:.6g}"}
             part = c.dRe_dR if at["part"] == "re" else c.dIm_dR
             return {"value": part, "note": f"at the model's R0* = {c.R0:.6g}"}
+        if m == "hopf_point_below_original":
+            orig = self.boundary(variant, "original", None)
+            if orig is None:
+                return self._absent(variant, "original", None)
+            R0s = []
+            for k in at["Kc_values"]:
+                c = self.boundary(variant, system, k)
+                if c is None:
+                    return self._absent(variant, system, k)
+                R0s.append(c.R0)
+            return {"value": bool(all(r < orig.R0 for r in R0s)),
+                    "note": f"R0 = {orig.R0:.6g} (original); R0* = " + ", ".join(f"{r:.6g}" for r in R0s)
+                            + " for Kc = " + ", ".join(f"{k:g}" for k in at["Kc_values"])}
         if m == "hopf_point_decreasing":
             R0s = []
             for k in at["Kc_values"]:

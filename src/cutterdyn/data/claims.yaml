@@ -20,7 +20,8 @@ claims:
   - {id: eq09, section: 2, source: "eq (9)", kind: equation, audit: "(9)", stage: derivation,
      quantity: "phase-a voltage equation follows from the Lagrange–Maxwell equations (7)"}
   - {id: eq10, section: 2, source: "eq (10)", kind: equation, audit: "(10)", stage: derivation,
-     quantity: "phase-b voltage equation follows from the Lagrange–Maxwell equations (7)"}
+     quantity: "phase-b voltage equation follows from the Lagrange–Maxwell equations (7)",
+     remark: "Eq (10) writes M, which the paper never defines; the mutual inductance H of eqs (9) and (11) is meant. The audit compares the equation as printed, so M stays a difference."}
   - {id: eq11, section: 2, source: "eq (11)", kind: equation, audit: "(11)", stage: derivation,
      quantity: "phase-c voltage equation follows from the Lagrange–Maxwell equations (7)"}
   - {id: eq12, section: 2, source: "eq (12)", kind: equation, audit: "(12)", stage: derivation,
@@ -31,15 +32,15 @@ claims:
      quantity: "three-phase system (15) follows from the Lagrange–Maxwell equations (7)"}
   - {id: eq17, section: 2, source: "eq (17)", kind: equation, audit: "(17)", stage: derivation,
      quantity: "dq model (17) follows from (15) under the transform (16)"}
-  - {id: eq18, section: 2, source: "eq (18)", kind: equation, audit: "(18)", stage: derivation,
+  - {id: eq18, section: 3, source: "eq (18)", kind: equation, audit: "(18)", stage: derivation,
      quantity: "Jacobian (18) is the linearization of the printed (17) at the origin"}
-  - {id: eq20, section: 2, source: "eq (20)", kind: equation, audit: "(20)", stage: derivation,
+  - {id: eq20, section: 3, source: "eq (20)", kind: equation, audit: "(20)", stage: derivation,
      quantity: "coefficients (20) are the characteristic polynomial of the printed (18)"}
-  - {id: eq27, section: 2, source: "eq (27)", kind: equation, audit: "(27)", stage: derivation,
+  - {id: eq27, section: 4, source: "eq (27)", kind: equation, audit: "(27)", stage: derivation,
      quantity: "controlled model (27) follows from the dq model with I_d = 0 and u_q of (26)"}
-  - {id: eq28, section: 2, source: "eq (28)", kind: equation, audit: "(28)", stage: derivation,
+  - {id: eq28, section: 4, source: "eq (28)", kind: equation, audit: "(28)", stage: derivation,
      quantity: "Jacobian (28) is the linearization of the printed (27) at the origin"}
-  - {id: eq30, section: 2, source: "eq (30)", kind: equation, audit: "(30)", stage: derivation,
+  - {id: eq30, section: 4, source: "eq (30)", kind: equation, audit: "(30)", stage: derivation,
      quantity: "coefficients (30) are the characteristic polynomial of the printed (28)"}
 
   # --- Section 3: Hopf bifurcation of the original system ---------------------------
@@ -97,6 +98,9 @@ claims:
   - {id: stable_interval_grows, section: 4, source: "sec. 4, after eq (32)", kind: boolean, paper_value: true,
      
      measure: hopf_point_decreasing, at: {system: controlled, Kc_values: [0.5, 1.0, 1.5]}, stage: stability, quantity: "R0*(Kc) decreases as Kc grows (larger stable interval)"}
+  - {id: stable_area_larger, section: 4, source: "sec. 4, after eq (32)", kind: boolean, paper_value: true,
+     measure: hopf_point_below_original, at: {system: controlled, Kc_values: [0.5, 1.0, 1.5]}, stage: stability,
+     quantity: "the controlled system's stable interval is larger than the original's: every R0*(Kc) lies below the original system's R0"}
   - {id: hopf32_p_positive, section: 4, source: "eq (32)", kind: boolean, paper_value: true, 
      measure: hopf_condition, at: {system: controlled, Kc: 1.5, condition: p_positive}, stage: stability,
      quantity: "p'_i(R0*) > 0, i = 1..4, at Kc = 1.5"}
@@ -196,12 +200,20 @@ claims:
   - {id: kn_threshold, section: 4, source: "eqs (61), (62)", kind: number, paper_value: 0.0088, measure: nf_kn_threshold, at: {Kc: 1.5},
      stage: nonlinear,
      quantity: "Kn above which the Hopf bifurcation at R0*, Kc = 1.5, is supercritical"}
-  - {id: amplitude_formula, section: 4, source: "eq (63)", kind: boolean, paper_value: true, measure: nf_amplitude_vs_simulation, at: {tolerance: 0.05},
-     stage: simulation,
-     quantity: "the amplitude r = sqrt(-delta_r eta / a) of eq (63) matches direct simulation near R0*"}
+  - {id: criticality_Kc1.5_Kn0.5, section: 4, source: "sec. 4, after Fig. 12", kind: category, paper_value: supercritical,
+     measure: criticality, at: {system: controlled, Kc: 1.5, Kn: 0.5}, stage: nonlinear,
+     quantity: "type of the Hopf bifurcation at R0*, Kc = 1.5, Kn = 0.5 (the nonlinear controller added)"}
+  - {id: criticality_Kc1.5_Kn10, section: 4, source: "sec. 4, after Fig. 12", kind: category, paper_value: supercritical,
+     measure: criticality, at: {system: controlled, Kc: 1.5, Kn: 10.0}, stage: nonlinear,
+     quantity: "type of the Hopf bifurcation at R0*, Kc = 1.5, Kn = 10 (the nonlinear controller added)"}
+  - {id: amplitude_formula, section: 4, source: "eq (63), sec. 4 after Fig. 12", kind: boolean, paper_value: true,
+     measure: nf_amplitude_trend_vs_simulation, at: {smaller: fig12, larger: fig11}, stage: simulation,
+     quantity: "eq (63) and direct simulation agree in the trend of the limit-cycle amplitude (its order between Kn = 0.5 and Kn = 10, and its direction with eta)",
+     remark: "The paper claims the trend only: \"there is a certain error between the limit cycle amplitude obtained by numerical simulation and the analytical calculation [...] the variation trend of the limit cycle amplitude is consistent\". The quantitative error is measured and given in the note, not judged."}
   - {id: amplitude_decreases_with_Kn, section: 4, source: "sec. 4, Figs. 11-12; conclusion (3)", kind: boolean,
      paper_value: true, measure: nf_amplitude_trend, at: {Kc: 1.5, R: 0.05, Kn_values: [0.5, 10.0]},
-     stage: nonlinear, quantity: "the limit-cycle amplitude decreases as Kn grows"}
+     stage: nonlinear, quantity: "the limit-cycle amplitude decreases as Kn grows",
+     remark: "The text compares Kn = 10 with \"K_n = 0.05\", while the caption of Fig. 11 says Kn = 0.5: a typo in the text; the pipeline takes the caption's Kn = 0.5."}
   - {id: fig7, section: 4, source: "Fig. 7", kind: category, paper_value: decays, measure: case_outcome, at: {case: fig7},
      stage: simulation,
      quantity: "controlled, R = 0.085, Kc = 1.5, Kn = 0, x0 = 0.1: motion is stable"}
@@ -221,4 +233,5 @@ claims:
      quantity: "controlled, R = 0.05, Kc = 1.5, Kn = 10, x0 = 0.1: stable limit cycle"}
   - {id: fig11_12_order, section: 4, source: "Figs. 11-12", kind: boolean, paper_value: true, measure: amplitude_order, at: {smaller: fig12, larger: fig11},
      stage: simulation,
-     quantity: "limit-cycle amplitude at Kn = 10 (Fig. 12) is smaller than at Kn = 0.5 (Fig. 11)"}
+     quantity: "limit-cycle amplitude at Kn = 10 (Fig. 12) is smaller than at Kn = 0.5 (Fig. 11)",
+     remark: "The text compares Kn = 10 with \"K_n = 0.05\", while the caption of Fig. 11 says Kn = 0.5: a typo in the text; the pipeline takes the caption's Kn = 0.5."}

@@ -28,11 +28,13 @@ properties:
             rel: {type: number, exclusiveMinimum: 0}
         accept: {type: array, items: {type: string}, minItems: 1}
         audit: {type: string}
+        remark: {type: string, description: "what the paper's text says beside the claim: a typo and the reading taken, an undefined symbol"}
         measure:
           enum: [hopf_point, hopf_condition, hopf_pair_invertible, hopf_point_decreasing,
                  equilibrium_unchanged, eigenvalue, transversality, psi, criticality, nf_h_cubic,
                  nf_h_friction, transformation_entry, nf_omega, nf_coefficient, nf_kn_threshold, nf_amplitude_trend,
-                 case_outcome, amplitude_order, diverges_from_all, nf_amplitude_vs_simulation]
+                 case_outcome, amplitude_order, diverges_from_all, nf_amplitude_trend_vs_simulation,
+                 hopf_point_below_original]
         at:
           type: object
           additionalProperties: false
