@@ -76,4 +76,5 @@ def test_code_change_reruns_the_rules_that_use_it(pipeline_run):
         src.write_bytes(original)
     jobs = set(line.split()[1].rstrip(":") for line in (proc.stdout + proc.stderr).splitlines()
                if line.startswith(("rule ", "localrule ")))
-    assert jobs - {"all"} == {"critical_temperatures", "chart", "report"}, jobs  # the chart is in temperature too
+    # The chart uses the copper law; typeset runs the report's collection code, which imports it.
+    assert jobs - {"all"} == {"critical_temperatures", "chart", "typeset", "report"}, jobs
