@@ -76,7 +76,9 @@ class StateModel:
         if self.charpoly is not None:
             return self.charpoly
         lam = sp.Symbol("lambda")
-        return tuple(self.jacobian().charpoly(lam).all_coeffs()[1:])
+        # Expanded, not simplified: the same polynomials (their difference simplifies to 0) in
+        # a tenth of the time; sympy's default runs simplify() on every Berkowitz coefficient.
+        return tuple(self.jacobian().charpoly(lam, simplify=sp.expand).all_coeffs()[1:])
 
     def with_charpoly(self) -> "StateModel":
         """A copy carrying its characteristic coefficients."""
