@@ -61,6 +61,8 @@ def trajectory(x0, p, xeq, t_end, h, bound, every, out):
     return rows, np.nan
 
 
+# The Dormand-Prince tableau and step as in _shooting_template.py, written out again: a shared
+# numba function for the step (called, or inlined) made this kernel 40 % slower (measured).
 _A21 = 1.0 / 5.0
 _A31, _A32 = 3.0 / 40.0, 9.0 / 40.0
 _A41, _A42, _A43 = 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0

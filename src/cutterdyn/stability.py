@@ -149,9 +149,9 @@ class StabilityAnalysis:
                                              f"omega0 = {c.omega0:.6g}"}
             part = c.dRe_dR if at["part"] == "re" else c.dIm_dR
             return {"value": part, "note": f"at the model's R0* = {c.R0:.6g}"}
-        if m == "hopf_point_below_original":
-            orig = self.boundary(variant, "original", None)
-            if orig is None:
+        if m in ("hopf_point_below_original", "hopf_point_decreasing"):
+            orig = self.boundary(variant, "original", None) if m == "hopf_point_below_original" else None
+            if m == "hopf_point_below_original" and orig is None:
                 return self._absent(variant, "original", None)
             R0s = []
             for k in at["Kc_values"]:
@@ -159,19 +159,11 @@ class StabilityAnalysis:
                 if c is None:
                     return self._absent(variant, system, k)
                 R0s.append(c.R0)
-            return {"value": bool(all(r < orig.R0 for r in R0s)),
-                    "note": f"R0 = {orig.R0:.6g} (original); R0* = " + ", ".join(f"{r:.6g}" for r in R0s)
-                            + " for Kc = " + ", ".join(f"{k:g}" for k in at["Kc_values"])}
-        if m == "hopf_point_decreasing":
-            R0s = []
-            for k in at["Kc_values"]:
-                c = self.boundary(variant, system, k)
-                if c is None:
-                    return self._absent(variant, system, k)
-                R0s.append(c.R0)
-            dec = bool(np.all(np.diff(R0s) < 0))
-            return {"value": dec, "note": "R0* = " + ", ".join(f"{r:.6g}" for r in R0s)
-                                          + " for Kc = " + ", ".join(f"{k:g}" for k in at["Kc_values"])}
+            listed = "R0* = " + ", ".join(f"{r:.6g}" for r in R0s) + " for Kc = " + ", ".join(
+                f"{k:g}" for k in at["Kc_values"])
+            if m == "hopf_point_decreasing":
+                return {"value": bool(np.all(np.diff(R0s) < 0)), "note": listed}
+            return {"value": bool(all(r < orig.R0 for r in R0s)), "note": f"R0 = {orig.R0:.6g} (original); {listed}"}
         if m == "equilibrium_unchanged":
             orig = self.equilibria(variant, "original")
             ctrl = self.equilibria(variant, "controlled", Kc)
