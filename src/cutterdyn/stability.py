@@ -137,9 +137,11 @@ class StabilityAnalysis:
                 if at["condition"] == "delta_zero":
                     n = len(c.p)
                     # Which determinant vanishes is the paper's question for the 4-state system.
+                    scale = max(1.0, max(abs(d) for d in c.delta[: n - 2] or (1.0,)))
                     note += (f". For the {n}-state system a pair +-i omega0 makes Delta_{n - 1} vanish (Orlando: "
                              f"Delta_{n - 1} is the product of the sums of eigenvalue pairs); Delta_{n} = p_{n} "
-                             f"Delta_{n - 1} then vanishes with it: computed Delta_{n - 1} = {c.delta[n - 2]:.4g}, "
+                             f"Delta_{n - 1} then vanishes with it: computed Delta_{n - 1} = {c.delta[n - 2]:.4g} "
+                             f"({abs(c.delta[n - 2]) / scale:.1e} of the largest lower determinant), "
                              f"Delta_{n} = {c.delta[n - 1]:.4g}")
                 return {"value": cond[at["condition"]], "note": note}
             if m == "hopf_pair_invertible":

@@ -64,12 +64,19 @@ def claim_sentence(row: Mapping[str, str]) -> str:
     >>> claim_sentence({"quantity": "Hopf point R0 [ohm]", "paper_value": "0.09", "computed_value": "0.0611",
     ...                 "tolerance": "abs 0.005"})
     'Hopf point R0 [ohm]: the paper gives 0.09, the model 0.0611 (tolerance abs 0.005).'
+    >>> claim_sentence({"quantity": "eq (9) follows from (7)", "paper_value": "follows", "computed_value": "differs"})
+    'Eq (9) follows from (7), says the paper; the derivation differs.'
     """
     q = row["quantity"]
+    q = q[:1].upper() + q[1:]
+    paper, computed = row["paper_value"], row["computed_value"] or "none"
+    if paper == "follows":  # an equation claim: the audit's finding
+        return f"{q}, says the paper; the derivation {computed}."
+    if paper in ("true", "false"):
+        return f"{q}: the paper says {'so' if paper == 'true' else 'not'}; the model finds it {computed}."
     tol = row.get("tolerance", "")
     tail = f" (tolerance {tol})" if tol and tol != "exact" else ""
-    return (f"{q[:1].upper()}{q[1:]}: the paper gives {row['paper_value'] or 'nothing'}, "
-            f"the model {row['computed_value'] or 'none'}{tail}.")
+    return f"{q}: the paper gives {paper or 'nothing'}, the model {computed}{tail}."
 
 
 def _claims_section(claims: list[dict], scenarios: Sequence[str], variants: Sequence[str],
