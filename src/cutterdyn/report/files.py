@@ -6,12 +6,7 @@ import base64
 import struct
 from pathlib import Path
 
-__all__ = ["embed_png", "figure", "png_print_width"]
-
-
-def embed_png(path: str | Path) -> str:
-    """A PNG as a ``data:`` URI, so the HTML opens from disk with no other file."""
-    return "data:image/png;base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
+__all__ = ["figure", "png_print_width"]
 
 
 def png_print_width(data: bytes) -> float:
@@ -38,7 +33,8 @@ def png_print_width(data: bytes) -> float:
 
 
 def figure(path: str | Path, alt: str) -> dict:
-    """An embedded figure (``src``, ``alt``, ``file``, ``width_in``: its print width); the file must exist."""
+    """An embedded figure: ``src`` (a ``data:`` URI, so the HTML opens from disk with no other file),
+    ``alt``, ``file`` and ``width_in`` (its print width); the file must exist."""
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(f"report: figure {path} is missing (did its rule run?)")
