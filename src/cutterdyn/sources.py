@@ -9,6 +9,7 @@ the data files those read.
 from __future__ import annotations
 
 import ast
+from functools import lru_cache
 from pathlib import Path
 
 __all__ = ["module_sources", "PACKAGE_DIR"]
@@ -27,7 +28,8 @@ PACKAGE_DATA = {
 PACKAGE_HUBS = {"stages.py"}
 
 
-def _imports(path: Path) -> list[Path]:
+@lru_cache(maxsize=None)  # every rule asks again for the same modules; parse each once per process
+def _imports(path: Path) -> tuple[Path, ...]:
     """Package source files one module imports."""
     found = []
     for node in ast.walk(ast.parse(path.read_text())):
@@ -41,7 +43,7 @@ def _imports(path: Path) -> list[Path]:
             for cand in (t.with_suffix(".py"), t / "__init__.py"):
                 if cand.exists():
                     found.append(cand)
-    return found
+    return tuple(found)
 
 
 def module_sources(*names: str) -> list[str]:
@@ -67,5 +69,5 @@ def module_sources(*names: str) -> list[str]:
         rel = p.relative_to(PACKAGE_DIR).as_posix()
         todo += [PACKAGE_DIR / d for d in PACKAGE_DATA.get(rel, [])]
         if p.suffix == ".py" and rel not in PACKAGE_HUBS:
-            todo += _imports(p)
+            todo += list(_imports(p))
     return sorted(str(p) for p in seen)
