@@ -14,10 +14,9 @@ from typing import Mapping, Sequence
 from ..claims import VERDICTS
 from ..config import claims_scenario, run_calibrations
 from ..intermediates import read_document, read_table
-from ..io import read_csv, read_json
+from ..io import read_csv, read_json, write_json
 from ..model import VARIANTS
 from ..temperature import OPERATING_RANGE
-from ..io import write_json
 from .equations import render_equation, state_equation, typeset_equations
 from .erratum import collect_erratum, model_differences
 from .files import figure
