@@ -128,7 +128,6 @@ def plot_stability_map(R: np.ndarray, Kc: np.ndarray, data: dict, hopf: Sequence
     save_figure(fig, paths)
 
 
-_UNITS = {"I_d": "A", "I_q": "A", "alpha": "rad", "omega1": "rad/s", "omega2": "rad/s"}
 _LABELS = {"I_d": r"$\Delta I_d$", "I_q": r"$\Delta I_q$", "alpha": r"$\Delta\alpha$",
            "omega1": r"$\Delta\omega_1$", "omega2": r"$\Delta\omega_2$"}
 

@@ -24,6 +24,7 @@ import subprocess
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import sympy as sp
@@ -324,17 +325,9 @@ class AutoRunner:
             n, hb = self._hopf_label(model, p, d, start, R0, R_range)
             shutil.copy(d / "fort.8", d / "start.8")
             k = _par_index(other)
-            out = []
-            for ds in (1e-3, -1e-3):
-                shutil.copy(d / "start.8", d / "fort.3")
-                (d / "fort.2").write_text(constants(n, 1, hb.label, R_range, max_points, ds, 0.01, isw=2,
-                                                    second=(k, other_range[0], other_range[1])))
-                try:
-                    self._run(["./eqs.exe"], d)
-                except RuntimeError:
-                    continue
-                out += [(q.R, q.values[f"PAR({k})"]) for q in parse_fort7((d / "fort.7").read_text()).points]
-            return out
+            points = self._both_ways(d, lambda ds: constants(n, 1, hb.label, R_range, max_points, ds, 0.01, isw=2,
+                                                             second=(k, other_range[0], other_range[1])))
+            return [(q.R, q.values[f"PAR({k})"]) for q in points]
         finally:
             shutil.rmtree(d, ignore_errors=True)
 
@@ -364,18 +357,25 @@ class AutoRunner:
             self._run(["./eqs.exe"], d)
             ep = parse_fort7((d / "fort.7").read_text()).points[-1]
             shutil.copy(d / "fort.8", d / "start.8")
-            out = [(ep.R, ep.values[f"PAR({k})"], ep.period)]
-            for ds in (1e-3, -1e-3):
-                shutil.copy(d / "start.8", d / "fort.3")
-                (d / "fort.2").write_text(constants(n, 2, ep.label, R_range, max_points, ds, 0.5, isw=2, second=second))
-                try:
-                    self._run(["./eqs.exe"], d)
-                except RuntimeError:
-                    continue
-                out += [(q.R, q.values[f"PAR({k})"], q.period) for q in parse_fort7((d / "fort.7").read_text()).points]
-            return out
+            points = self._both_ways(d, lambda ds: constants(n, 2, ep.label, R_range, max_points, ds, 0.5, isw=2,
+                                                             second=second))
+            return [(q.R, q.values[f"PAR({k})"], q.period) for q in [ep] + points]
         finally:
             shutil.rmtree(d, ignore_errors=True)
+
+    def _both_ways(self, d: Path, fort2: Callable[[float], str]) -> list[AutoPoint]:
+        """Restart from ``d/start.8`` in both directions (``fort2(ds)`` gives the constants) and
+        return the points of both runs; a run AUTO fails is skipped."""
+        points = []
+        for ds in (1e-3, -1e-3):
+            shutil.copy(d / "start.8", d / "fort.3")
+            (d / "fort.2").write_text(fort2(ds))
+            try:
+                self._run(["./eqs.exe"], d)
+            except RuntimeError:
+                continue
+            points += parse_fort7((d / "fort.7").read_text()).points
+        return points
 
     def _hopf_label(self, model: StateModel, p: np.ndarray, d: Path, start: tuple[np.ndarray, float], R0: float,
                     R_range: tuple[float, float]) -> tuple[int, AutoPoint]:
