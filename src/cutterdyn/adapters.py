@@ -8,6 +8,7 @@ from typing import Iterator
 
 from .config import ConfigError
 from .intermediates import IntermediateError
+from .laws import LawError
 
 __all__ = ["one_line_errors", "auto_runner"]
 
@@ -18,7 +19,7 @@ def one_line_errors() -> Iterator[None]:
     line on stderr (the rule's log) and exit status 1, never a traceback."""
     try:
         yield
-    except (IntermediateError, ConfigError) as exc:
+    except (IntermediateError, ConfigError, LawError) as exc:
         print(str(exc), file=sys.stderr, flush=True)
         sys.exit(1)
 

@@ -63,7 +63,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _parameters(args: argparse.Namespace) -> dict[str, float]:
     config = load_config(args.config)
-    overrides = dict(parse_assignment(a) for a in args.set)
     known = {**config["scenarios"], **config.get("calibrations", {})}
     if args.scenario not in known:
         raise ConfigError("--scenario", args.scenario, "unknown scenario (defined: " + ", ".join(sorted(known)) + ")")
@@ -75,11 +74,14 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
             raise ConfigError("--scenario", args.scenario,
                               f"is a calibration and {path} does not exist (run the pipeline first)")
         fit = json.loads(path.read_text())
-    params, _ = apply_fit(scenario_spec(config, args.scenario), fit)
+    spec = scenario_spec(config, args.scenario)
+    params, _ = apply_fit(spec, fit)
+    overrides = dict(parse_assignment(a, params) for a in args.set)
+    args.laws = spec.get("laws", {})
     if overrides:
         # Overrides pass through the config schema: the same errors as in a config file.
         probe = {"run": {"scenarios": ["cli"], "variants": [args.variant]},
-                 "scenarios": {"cli": {"parameters": params}}}
+                 "scenarios": {"cli": {"parameters": params, **args.laws}}}
         params = {**params, **overrides}
         try:
             apply_overrides(probe, "cli", overrides)
@@ -104,12 +106,22 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
     return params
 
 
+def _model(args: argparse.Namespace, system: str):
+    """The scenario's state model of the variant and system (under its own laws, if it has them)."""
+    from .derivation import build_state_model
+    from .laws import apply_laws, parse_laws
+
+    if not args.laws:
+        return build_state_model(args.variant, system)
+    laws = parse_laws(args.laws.get("controller"), args.laws.get("load"), f"scenarios.{args.scenario}")
+    return apply_laws(build_state_model(args.variant, "original"), laws, system)
+
+
 def _crossings(args: argparse.Namespace):
     from .linear import LinearModel, find_crossings, parameter_vector
-    from .derivation import build_state_model
 
     params = _parameters(args)
-    model = build_state_model(args.variant, args.system)
+    model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
     p = parameter_vector(params, **gains)
     crossings, _ = find_crossings(LinearModel(model), p, tuple(args.R_range), args.n_grid)
@@ -144,10 +156,9 @@ def _continue(args: argparse.Namespace) -> dict:
     from .bifurcation.auto import AUTO_TYPES, AutoRunner
     from .linear import EquilibriumError, LinearModel, parameter_vector
     from .lyapunov import MultilinearForms
-    from .derivation import build_state_model
 
     params = _parameters(args)
-    model = build_state_model(args.variant, args.system)
+    model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": args.Kn} if args.system == "controlled" else {}
     p = parameter_vector(params, **gains)
     lm, forms, R_range = LinearModel(model), MultilinearForms(model), tuple(args.R_range)
@@ -195,7 +206,6 @@ def _chart(args: argparse.Namespace) -> dict:
     from .bifurcation.codim2 import HigherForms
     from .linear import LinearModel, parameter_vector
     from .lyapunov import MultilinearForms
-    from .derivation import build_state_model
 
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its Kn)")
@@ -205,7 +215,7 @@ def _chart(args: argparse.Namespace) -> dict:
     if not 2 <= args.n_Kn <= 400:
         raise ConfigError("--n-Kn", args.n_Kn, "must be in 2..400")
     params = _parameters(args)
-    model = build_state_model(args.variant, "controlled")
+    model = _model(args, "controlled")
     ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model),
                       parameter_vector(params), args.Kc, tuple(args.R_range),
                       ChartSettings(Kn_range=(lo, hi), n_Kn=args.n_Kn, check_n_Kn=0))

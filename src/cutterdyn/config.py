@@ -10,7 +10,7 @@ from __future__ import annotations
 import copy
 import difflib
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable, Mapping
@@ -18,6 +18,7 @@ from typing import Any, Iterable, Mapping
 import jsonschema
 import yaml
 
+from .laws import LawError, parse_laws
 from .symbols import PARAMETER_NAMES
 
 __all__ = [
@@ -35,6 +36,7 @@ __all__ = [
     "run_calibrations",
     "claims_scenario",
     "load_yaml",
+    "scenario_laws",
     "check_finite",
     "R_WINDOW",
 ]
@@ -66,15 +68,19 @@ class Scenario:
     name : str
     title : str
     parameters : dict
-        All of :data:`cutterdyn.symbols.PARAMETER_NAMES`, as floats.
+        All of :data:`cutterdyn.symbols.PARAMETER_NAMES`, then the laws' own, as floats.
     provenance : dict
         ``{name: {"origin": "paper"|"choice"|"fit"|"user", "note": str}}`` for every parameter.
+    laws : dict
+        The scenario's ``controller`` and ``load`` keys as the config gives them (inherited
+        through ``base``; empty for the paper's laws); :func:`cutterdyn.laws.parse_laws` reads them.
     """
 
     name: str
     title: str
     parameters: dict[str, float]
     provenance: dict[str, dict[str, str]]
+    laws: dict = field(default_factory=dict)
 
     def vector(self) -> list[float]:
         """Parameter values in :data:`PARAMETER_NAMES` order."""
@@ -301,16 +307,16 @@ def _check_calibrations(config: Mapping) -> None:
             raise ConfigError(f"{key}.base", cal["base"], _unknown_scenario(cal["base"], config["scenarios"]))
         for pname, bounds in cal["free"].items():
             _check_range(f"{key}.free.{pname}", bounds)
-        for field in ("targets", "held_out"):
-            for i, cid in enumerate(cal.get(field, [])):
+        for which in ("targets", "held_out"):
+            for i, cid in enumerate(cal.get(which, [])):
                 c = claims.get(cid)
                 if c is None:
                     hint = difflib.get_close_matches(cid, list(claims), n=1)
-                    raise ConfigError(f"{key}.{field}[{i}]", cid, "unknown claim"
+                    raise ConfigError(f"{key}.{which}[{i}]", cid, "unknown claim"
                                       + (f" (did you mean {hint[0]!r}?)" if hint else ""))
-                if c.stage != "stability" or (field == "targets" and c.kind != "number"):
-                    raise ConfigError(f"{key}.{field}[{i}]", cid, "must be a numeric claim of the stability stage"
-                                      if field == "targets" else "must be a claim of the stability stage")
+                if c.stage != "stability" or (which == "targets" and c.kind != "number"):
+                    raise ConfigError(f"{key}.{which}[{i}]", cid, "must be a numeric claim of the stability stage"
+                                      if which == "targets" else "must be a claim of the stability stage")
                 # (the stability stage computes everything a calibration can fit: the
                 # linearization, its eigenvalues and eigenvectors, Hopf points)
         overlap = set(cal["targets"]) & set(cal.get("held_out", []))
@@ -360,11 +366,23 @@ def resolve_scenario(config: Mapping, name: str) -> Scenario:
             raise ConfigError(f"scenarios.{name}.base", cur, "inheritance cycle: " + " -> ".join(chain + [cur]))
         chain.append(cur)
         cur = scenarios[cur].get("base")
-    params: dict[str, float] = {}
-    prov: dict[str, dict[str, str]] = {}
+    law_spec = scenario_laws(config, name)
+    try:
+        laws = parse_laws(law_spec.get("controller"), law_spec.get("load"), f"scenarios.{name}")
+    except LawError as exc:
+        raise ConfigError(exc.key, exc.value, exc.problem) from None
+    params: dict[str, float] = dict(laws.parameters)
+    prov: dict[str, dict[str, str]] = {k: {"origin": "choice", "note": "the default of the scenario's controller law"}
+                                       for k in laws.parameters}
+    known = PARAMETER_NAMES + laws.parameter_names
     for sc_name in reversed(chain):
         sc = scenarios[sc_name]
         for pname, value in (sc.get("parameters") or {}).items():
+            if pname not in known:
+                hint = difflib.get_close_matches(pname, known, n=1)
+                raise ConfigError(f"scenarios.{sc_name}.parameters.{pname}", _MISSING, "unknown key" + (
+                    f" (did you mean {hint[0]!r}?)" if hint else " (not a parameter of the paper or of the "
+                                                                 "scenario's controller law)"))
             params[pname] = value
             prov[pname] = dict((sc.get("provenance") or {}).get(pname, {"origin": "user"}))
             prov[pname].setdefault("note", f"set in scenario {sc_name!r}")
@@ -382,9 +400,29 @@ def resolve_scenario(config: Mapping, name: str) -> Scenario:
         raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
                           f"must be above -L/2 = {-params['L'] / 2!r}: the inductance matrix must be positive definite")
     title = next((scenarios[s]["title"] for s in chain if "title" in scenarios[s]), name)
+    for pname in laws.parameter_names:
+        if not _is_number(params[pname]):
+            raise ConfigError(f"scenarios.{name}.parameters.{pname}", params[pname], "must be a number")
     return Scenario(name=name, title=title,
-                    parameters={n: float(params[n]) for n in PARAMETER_NAMES},
-                    provenance={n: prov[n] for n in PARAMETER_NAMES})
+                    parameters={n: float(params[n]) for n in known},
+                    provenance={n: prov[n] for n in known}, laws=law_spec)
+
+
+def scenario_laws(config: Mapping, name: str) -> dict:
+    """A scenario's ``controller`` and ``load`` keys, each from the nearest scenario up its
+    ``base`` chain that sets it (empty: the paper's laws). A calibration takes its base's."""
+    cals = config.get("calibrations", {})
+    cur = cals[name]["base"] if name in cals and name not in config["scenarios"] else name
+    out: dict = {}
+    seen = set()
+    while cur is not None and cur not in seen and cur in config["scenarios"]:
+        seen.add(cur)
+        sc = config["scenarios"][cur]
+        for key in ("controller", "load"):
+            if key in sc and key not in out:
+                out[key] = copy.deepcopy(sc[key])
+        cur = sc.get("base")
+    return out
 
 
 def scenario_spec(config: Mapping, name: str) -> dict:
@@ -394,16 +432,17 @@ def scenario_spec(config: Mapping, name: str) -> dict:
     -------
     dict
         ``name``, ``title``, ``parameters``, ``provenance`` (of the scenario, or of a
-        calibration's base) and ``calibration`` (the calibration's name, or None).
+        calibration's base), ``calibration`` (the calibration's name, or None) and, where
+        the scenario has its own controller or load law, ``laws``.
     """
     cals = config.get("calibrations", {})
     if name in cals:
         base = resolve_scenario(config, cals[name]["base"])
         return {"name": name, "title": cals[name].get("title", name), "parameters": base.parameters,
-                "provenance": base.provenance, "calibration": name}
+                "provenance": base.provenance, "calibration": name, **({"laws": base.laws} if base.laws else {})}
     sc = resolve_scenario(config, name)
     return {"name": name, "title": sc.title, "parameters": sc.parameters, "provenance": sc.provenance,
-            "calibration": None}
+            "calibration": None, **({"laws": sc.laws} if sc.laws else {})}
 
 
 def claims_scenario(config: Mapping) -> str:
@@ -438,8 +477,11 @@ def apply_fit(spec: Mapping, fit: Mapping | None) -> tuple[dict[str, float], dic
     return params, prov
 
 
-def parse_assignment(text: str) -> tuple[str, float]:
+def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple[str, float]:
     """Parse ``NAME=VALUE`` from the command line into a parameter override.
+
+    ``names`` are the parameters that may be set: by default the paper's; a scenario's
+    laws add their own.
 
     Raises
     ------
@@ -449,8 +491,9 @@ def parse_assignment(text: str) -> tuple[str, float]:
     if "=" not in text:
         raise ConfigError("--set", text, "must be NAME=VALUE")
     name, raw = (s.strip() for s in text.split("=", 1))
-    if name not in PARAMETER_NAMES:
-        hint = difflib.get_close_matches(name, PARAMETER_NAMES, n=1)
+    names = list(names)
+    if name not in names:
+        hint = difflib.get_close_matches(name, names, n=1)
         raise ConfigError(f"--set {name}", _MISSING,
                           "unknown parameter" + (f" (did you mean {hint[0]!r}?)" if hint else ""))
     try:

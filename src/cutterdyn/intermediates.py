@@ -111,7 +111,8 @@ def read_document(path: str | Path, kind: str) -> Any:
         raise IntermediateError(path, f"lacks the key(s) {', '.join(missing)} of a {kind} document")
     if kind == "parameters":
         params = data["parameters"]
-        for name in PARAMETER_NAMES:
+        # The paper's parameters, and any a scenario's laws add.
+        for name in list(PARAMETER_NAMES) + sorted(set(params) - set(PARAMETER_NAMES) if isinstance(params, Mapping) else []):
             v = params.get(name) if isinstance(params, Mapping) else None
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
                 raise IntermediateError(path, f"parameters.{name} = {v!r} is not a finite number")

@@ -478,10 +478,12 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
 
 
 def parameter_vector(params: Mapping[str, float], **overrides: float) -> np.ndarray:
-    """Parameters in :data:`PARAMETER_NAMES` order, with overrides."""
+    """Parameters in :data:`PARAMETER_NAMES` order, then a scenario's law parameters sorted by
+    name (the order of :attr:`StateModel.parameter_names`), with overrides."""
     d = dict(params)
     d.update(overrides)
-    return np.array([float(d[n]) for n in PARAMETER_NAMES])
+    extra = sorted(set(d) - set(PARAMETER_NAMES))
+    return np.array([float(d[n]) for n in (*PARAMETER_NAMES, *extra)])
 
 
 __all__.append("parameter_vector")

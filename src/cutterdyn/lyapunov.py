@@ -151,11 +151,11 @@ def lyapunov_polynomial(model: StateModel, x0: np.ndarray, params: dict, omega0:
     l1 has in them (for this model at the origin: affine in Kn, quadratic in chi),
     which the caller verifies with ``sympy.Poly`` rather than assumes.
     """
-    from .symbols import param
+    from .symbols import param, symbol
 
     syms = {param(k) for k in keep}
     x = model.states
-    subs = {param(k): sp.Float(v, 17) for k, v in params.items() if param(k) not in syms}
+    subs = {symbol(k): sp.Float(v, 17) for k, v in params.items() if symbol(k) not in syms}
     at = dict(zip(x, [sp.Float(v, 17) for v in x0]))
     f = model.rhs.subs(subs)
     J = f.jacobian(x)

@@ -16,13 +16,12 @@ import numpy as np
 import sympy as sp
 
 from .io import write_text
-from .symbols import PARAMETER_NAMES, STATE_NAMES, param, state
+from .symbols import PARAMETER_NAMES, STATE_NAMES, symbol
 
 __all__ = [
     "VARIANTS",
     "SYSTEMS",
     "StateModel",
-    "derived_state_rhs",
     "save_model",
     "load_model",
     "per_model",
@@ -45,27 +44,38 @@ class StateModel:
     charpoly : tuple of sympy.Expr, optional
         p_1..p_n of det(λI - ∂f/∂x), in the states and parameters; computed once by
         :meth:`with_charpoly` (the 5x5 one takes seconds) and carried in the JSON.
+    extra_states : tuple of str
+        A controller law's own states (a PI integrator), after the system's states.
+    extra_parameters : tuple of str
+        A scenario's laws' own parameters, sorted, after the paper's parameters.
     """
 
     variant: str
     system: str
     rhs: sp.Matrix
     charpoly: tuple | None = field(default=None, compare=False)
+    extra_states: tuple[str, ...] = ()
+    extra_parameters: tuple[str, ...] = ()
 
     @property
     def state_names(self) -> tuple[str, ...]:
         """Names of the states, in order."""
-        return STATE_NAMES[self.system]
+        return STATE_NAMES[self.system] + tuple(self.extra_states)
 
     @property
     def states(self) -> list[sp.Symbol]:
         """State symbols, in order."""
-        return [state(n) for n in self.state_names]
+        return [symbol(n) for n in self.state_names]
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        """Names of the parameters: :data:`cutterdyn.symbols.PARAMETER_NAMES`, then the laws' own."""
+        return PARAMETER_NAMES + tuple(self.extra_parameters)
 
     @property
     def parameters(self) -> list[sp.Symbol]:
-        """All parameter symbols, in :data:`cutterdyn.symbols.PARAMETER_NAMES` order."""
-        return [param(n) for n in PARAMETER_NAMES]
+        """All parameter symbols, in :attr:`parameter_names` order."""
+        return [symbol(n) for n in self.parameter_names]
 
     def jacobian(self) -> sp.Matrix:
         """Exact Jacobian ∂f/∂x."""
@@ -99,7 +109,7 @@ class StateModel:
             "variant": self.variant,
             "system": self.system,
             "states": list(self.state_names),
-            "parameters": list(PARAMETER_NAMES),
+            "parameters": list(self.parameter_names),
             "rhs": [sp.srepr(e) for e in self.rhs],
             "latex": [sp.latex(e) for e in self.rhs],
             **({"charpoly": [sp.srepr(c) for c in self.charpoly]} if self.charpoly is not None else {}),
@@ -108,31 +118,18 @@ class StateModel:
     @classmethod
     def from_dict(cls, data: dict) -> "StateModel":
         """Rebuild a model written by :meth:`to_dict`."""
-        if tuple(data["states"]) != STATE_NAMES[data["system"]]:
+        base = STATE_NAMES[data["system"]]
+        if tuple(data["states"][:len(base)]) != base:
             raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")
+        names = tuple(data.get("parameters", PARAMETER_NAMES))
+        if names[:len(PARAMETER_NAMES)] != PARAMETER_NAMES:
+            raise ValueError(f"model file parameters {list(names)} do not start with the paper's")
         rhs = sp.Matrix([sp.sympify(s) for s in data["rhs"]])
+        if rhs.shape[0] != len(data["states"]):
+            raise ValueError(f"{rhs.shape[0]} right-hand sides for {len(data['states'])} states")
         cp = tuple(sp.sympify(s) for s in data["charpoly"]) if "charpoly" in data else None
-        return cls(variant=data["variant"], system=data["system"], rhs=rhs, charpoly=cp)
-
-
-def derived_state_rhs(original_rhs: sp.Matrix, system: str) -> sp.Matrix:
-    """Return the derived right-hand side of a system from the derived dq model.
-
-    Parameters
-    ----------
-    original_rhs : sympy.Matrix
-        The derived five-state model (I_d, I_q, alpha, omega1, omega2).
-    system : {"original", "controlled"}
-        ``controlled`` applies vector control I_d = 0 and the feedback
-        u_q = Kc*omega1 + Kn*omega1**3 of eq (26), and drops the I_d equation.
-    """
-    if system == "original":
-        return sp.Matrix(original_rhs)
-    if system == "controlled":
-        w1 = state("omega1")
-        subs = {state("I_d"): 0, param("u_q"): param("Kc") * w1 + param("Kn") * w1**3}
-        return sp.Matrix([sp.expand(e.subs(subs)) for e in original_rhs[1:]])
-    raise ValueError(f"system must be one of {SYSTEMS}, got {system!r}")
+        return cls(variant=data["variant"], system=data["system"], rhs=rhs, charpoly=cp,
+                   extra_states=tuple(data["states"][len(base):]), extra_parameters=names[len(PARAMETER_NAMES):])
 
 
 def save_model(model: StateModel, path: str | Path) -> None:

@@ -29,9 +29,9 @@ import numpy as np
 import sympy as sp
 
 from .model import StateModel
-from .symbols import param
+from .symbols import param, symbol
 
-__all__ = ["NormalForm", "transformation_matrix", "derive_normal_form"]
+__all__ = ["NormalForm", "transformation_matrix", "block_form", "derive_normal_form"]
 
 r, psi, eta = sp.symbols("r psi eta", real=True)
 D1r, D1phi, D2r, D2phi = sp.symbols("D1r D1phi D2r D2phi", real=True)
@@ -44,6 +44,9 @@ def transformation_matrix(A: np.ndarray, omega0: float) -> tuple[np.ndarray, np.
     The critical eigenvector u + i v belongs to +i w0. Every eigenvector has unit
     2-norm and its largest component real and positive (the form LAPACK's, and so
     MATLAB's, eig returns up to sign), so that T can be compared with the paper's.
+    A real non-critical eigenvalue takes one column; a complex pair a ± ib (a controller
+    law's states can bring one) takes two, Re and Im of the eigenvector of a + ib, listed
+    as a + ib, a - ib: T^-1 A T is then block diagonal (see :func:`block_form`).
     """
     w, V = np.linalg.eig(A)
     k = int(np.argmin(np.abs(w - 1j * omega0)))
@@ -53,13 +56,39 @@ def transformation_matrix(A: np.ndarray, omega0: float) -> tuple[np.ndarray, np.
     c = c * np.exp(-1j * np.angle(c[m]))
     rest = [j for j in range(len(w)) if j != k and not np.isclose(w[j], np.conj(w[k]), atol=1e-9 * np.abs(w[k]))]
     rest = sorted(rest, key=lambda j: w[j].real)
-    if any(abs(w[j].imag) > 1e-9 * max(1.0, abs(w[j])) for j in rest):
-        raise ValueError("the non-critical eigenvalues must be real for the paper's block form")
-    cols = [c.real, c.imag]
+    cols, eig = [c.real, c.imag], [w[k]]
     for j in rest:
-        u = np.real(V[:, j]) / np.linalg.norm(np.real(V[:, j]))
-        cols.append(u * np.sign(u[int(np.argmax(np.abs(u)))]))  # largest component positive
-    return np.column_stack(cols), np.array([w[k]] + [w[j] for j in rest])
+        if abs(w[j].imag) <= 1e-9 * max(1.0, abs(w[j])):
+            u = np.real(V[:, j]) / np.linalg.norm(np.real(V[:, j]))
+            cols.append(u * np.sign(u[int(np.argmax(np.abs(u)))]))  # largest component positive
+            eig.append(w[j])
+        elif w[j].imag > 0:
+            v = V[:, j] / np.linalg.norm(V[:, j])
+            v = v * np.exp(-1j * np.angle(v[int(np.argmax(np.abs(v)))]))
+            cols += [v.real, v.imag]
+            eig += [w[j], np.conj(w[j])]
+    if len(cols) != len(w):
+        raise ValueError("the eigenvalues do not split into the critical pair, real ones and conjugate pairs")
+    return np.column_stack(cols), np.array(eig)
+
+
+def block_form(eigenvalues: np.ndarray, omega0: float) -> np.ndarray:
+    """The real block-diagonal J that T^-1 A T equals, for T of :func:`transformation_matrix`:
+    [[0, w0], [-w0, 0]], then a on the diagonal for a real eigenvalue, [[a, b], [-b, a]] for a + ib."""
+    n = len(eigenvalues) + 1
+    J = np.zeros((n, n))
+    J[0, 1], J[1, 0] = omega0, -omega0
+    k = 2
+    while k < n:
+        lam = eigenvalues[k - 1]
+        if lam.imag > 0:
+            J[k, k] = J[k + 1, k + 1] = lam.real
+            J[k, k + 1], J[k + 1, k] = lam.imag, -lam.imag
+            k += 2
+        else:
+            J[k, k] = lam.real
+            k += 1
+    return J
 
 
 def _harmonics(expr: sp.Expr, nmax: int) -> dict[int, tuple[sp.Expr, sp.Expr]]:
@@ -134,7 +163,7 @@ def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: n
     Kn, chi = param("Kn"), param("chi")
     keep = {Kn, chi}
     n = len(model.states)
-    subs = {param(k): sp.Float(v, 17) for k, v in params.items() if param(k) not in keep}
+    subs = {symbol(k): sp.Float(v, 17) for k, v in params.items() if symbol(k) not in keep}
     f = model.rhs.subs(subs)
     A_num = np.array(model.jacobian().subs(subs).subs(dict(zip(model.states, x0))).subs({Kn: 0, chi: 0}),
                      dtype=float)
@@ -147,10 +176,7 @@ def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: n
     Tinv = np.linalg.inv(T)
     # The ansatz needs J in exact block form; T^{-1} A T equals it up to roundoff,
     # whose size is recorded rather than carried into the expansion.
-    J = np.zeros((n, n))
-    J[0, 1], J[1, 0] = omega0, -omega0
-    for k in range(2, n):
-        J[k, k] = eig[k - 1].real
+    J = block_form(eig, omega0)
     J_dev = float(np.max(np.abs(Tinv @ A_num @ T - J)) / np.max(np.abs(A_num)))
     M = Tinv @ dA_dR @ T
     ys = list(sp.symbols(f"y1:{n + 1}", real=True))

@@ -179,11 +179,14 @@ class Case:
     caption: str = ""
 
     @classmethod
-    def from_config(cls, name: str, c: Mapping, n_states: int, default_t_end: float) -> "Case":
+    def from_config(cls, name: str, c: Mapping, n_states: int, default_t_end: float, n_extra: int = 0) -> "Case":
+        """A case from its config entry; ``n_states`` counts the system's own states, and
+        ``n_extra`` a controller law's, which start at their equilibrium (deviation 0)."""
         x0 = c["x0"]
         x0 = tuple([float(x0)] * n_states) if isinstance(x0, (int, float)) else tuple(float(v) for v in x0)
         if len(x0) != n_states:
             raise ValueError(f"case {name}: x0 has {len(x0)} entries, the {c['system']} system {n_states} states")
+        x0 += (0.0,) * n_extra
         return cls(name=name, figure=c.get("figure"), system=c["system"], R=float(c["R"]),
                    Kc=float(c.get("Kc", 0.0)), Kn=float(c.get("Kn", 0.0)), x0=x0,
                    t_end=float(c.get("t_end", default_t_end)), caption=c.get("caption", ""))

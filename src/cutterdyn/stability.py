@@ -172,7 +172,8 @@ class StabilityAnalysis:
             if not orig or not ctrl:
                 return {"absent": True, "note": "no equilibrium found in the searched region"}
             a = np.asarray(orig[0])
-            b = np.concatenate([[0.0], ctrl[0]])  # I_d = 0 under vector control
+            # I_d = 0 under vector control; a controller law's own states have no counterpart.
+            b = np.concatenate([[0.0], ctrl[0][:a.size - 1]])
             same = bool(np.allclose(a, b, rtol=1e-9, atol=1e-9))
             return {"value": same, "note": f"original {np.round(a, 9).tolist()}, controlled (I_d = 0) "
                                            f"{np.round(b, 9).tolist()}; {len(orig)} and {len(ctrl)} equilibria found"}

@@ -16,6 +16,7 @@ __all__ = [
     "t",
     "param",
     "state",
+    "symbol",
     "abc_functions",
     "current_functions",
     "SQRT6_2",
@@ -66,6 +67,12 @@ def param(name: str) -> sp.Symbol:
 def state(name: str) -> sp.Symbol:
     """Return the sympy symbol of a named dq state (``I_d``, ``I_q``, ``alpha``, ...)."""
     return _STATES[name]
+
+
+def symbol(name: str) -> sp.Symbol:
+    """Return the real symbol of any state or parameter name: the paper's, or one a
+    scenario's controller law adds (equal to the symbol a law's expression holds)."""
+    return PARAMETERS.get(name) or _STATES.get(name) or sp.Symbol(name, real=True)
 
 
 def abc_functions() -> dict[str, sp.Function]:

@@ -6,8 +6,11 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
+import sympy as sp
+
 from ..io import write_text
-from ..model import SYSTEMS, VARIANTS, StateModel, derived_state_rhs
+from ..laws import Laws, apply_laws
+from ..model import SYSTEMS, VARIANTS, StateModel
 from ..paper import printed_state_rhs
 from .park import DqModel, derive_dq_model
 from .pmsm import AbcModel, derive_abc_model
@@ -62,7 +65,9 @@ def build_state_model(variant: str, system: str, derived_original_rhs: sp.Matrix
         return StateModel(variant, system, printed_state_rhs(system))
     if derived_original_rhs is None:
         derived_original_rhs = derive_dq_model(derive_abc_model()).rhs
-    return StateModel(variant, system, derived_state_rhs(derived_original_rhs, system))
+    # The controlled system follows from the derived one by eq (26)'s substitution: the
+    # paper's laws, the same route a scenario's own laws take.
+    return apply_laws(StateModel(variant, "original", sp.Matrix(derived_original_rhs)), Laws(), system)
 
 
 def derive_all() -> Derivation:

@@ -26,7 +26,11 @@ $defs:
     maxItems: 2
   parameters:
     type: object
-    additionalProperties: false
+    description: >
+      The paper's parameters, and (checked in cutterdyn.config) those the scenario's controller
+      law adds, each a number.
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/number"}
     properties:
       R: {$ref: "#/$defs/positive", description: "stator phase resistance [ohm]"}
       L: {$ref: "#/$defs/positive", description: "phase self-inductance [H]"}
@@ -94,9 +98,35 @@ properties:
           type: string
           description: another scenario whose parameters this one starts from
         parameters: {$ref: "#/$defs/parameters"}
-        provenance:
+        controller:
           type: object
           additionalProperties: false
+          description: >
+            The scenario's own feedback law in place of eq (26) (absent: the paper's), parsed
+            safely by cutterdyn.laws; inherited through base.
+          properties:
+            u_q:
+              type: string
+              description: "the q-axis voltage, an expression in the states and parameters, e.g. Kc*omega1 + Kd*(omega1 - omega2)"
+            parameters:
+              type: object
+              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+              additionalProperties: {type: number}
+              description: the law's own parameters with their default values (scenarios and --set override them)
+            states:
+              type: object
+              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+              additionalProperties: {type: string}
+              description: the controller's own states, name to right-hand side (e.g. a PI integrator)
+        load:
+          type: string
+          description: >
+            the load torque on the drum in place of eq (17)'s kappa + gamma*omega2 + chi*omega2**2 + T_L,
+            an expression in the states and parameters; inherited through base
+        provenance:
+          type: object
+          propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+          additionalProperties: {$ref: "#/$defs/provenance_entry"}
           properties:
             R: {$ref: "#/$defs/provenance_entry"}
             L: {$ref: "#/$defs/provenance_entry"}
