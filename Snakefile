@@ -13,6 +13,7 @@ report: "report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/derivation.smk"
+include: "workflow/rules/laws.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/nonlinear.smk"

@@ -20,8 +20,57 @@ from .lyapunov import multilinear_forms
 from .model import StateModel
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
 
-__all__ = ["run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
+__all__ = ["run_laws", "run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
            "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
+
+
+def run_laws(originals: Mapping[str, StateModel], spec: Mapping, key: str, model_pattern: str,
+             summary_path: str | Path) -> None:
+    """Build a scenario's state models under its own controller and load laws.
+
+    Parameters
+    ----------
+    originals : mapping
+        The original-system model of each variant, as the derivation stage wrote it.
+    spec : mapping
+        The scenario's ``controller`` and ``load`` keys (:func:`cutterdyn.config.scenario_laws`).
+    key : str
+        The scenario's config key, named by any error.
+    model_pattern : str
+        Path of each model, with ``{variant}`` and ``{system}`` fields.
+    summary_path : str or Path
+        ``laws.json``: each law as written and in LaTeX, and for each model the change of
+        every right-hand side from the paper's laws (zero where the law leaves it alone).
+    """
+    import sympy as sp
+
+    from .laws import Laws, apply_laws, parse_laws
+    from .model import SYSTEMS, save_model
+
+    laws = parse_laws(spec.get("controller"), spec.get("load"), key)
+    summary = {"laws": laws.text, "latex": {k: sp.latex(v) for k, v in
+                                            (("u_q", laws.u_q), ("load", laws.load)) if v is not None},
+               "states": {n: sp.latex(e) for n, e in laws.states.items()}, "models": {}}
+    for variant, original in sorted(originals.items()):
+        for system in SYSTEMS:
+            model = apply_laws(original, laws, system).with_charpoly()
+            paper = apply_laws(original, Laws(), system)
+            change = [sp.latex(sp.simplify(a - b)) for a, b in zip(model.rhs, paper.rhs)]
+            change += [sp.latex(e) for e in model.rhs[len(paper.rhs):]]
+            summary["models"][f"{variant}_{system}"] = {"states": list(model.state_names), "change": change}
+            save_model(model, model_pattern.format(variant=variant, system=system))
+    write_json(summary, summary_path)
+
+
+def _cases(models: Mapping[tuple[str, str], StateModel], simulation: Mapping) -> dict:
+    """The configured figure cases; a controller law's own states start at the equilibrium."""
+    from .simulation import Case
+    from .symbols import STATE_NAMES
+
+    t_end = float(simulation.get("t_end", 200.0))
+    extra = {s: len(m.extra_states) for (v, s), m in models.items()}
+    return {name: Case.from_config(name, c, len(STATE_NAMES[c["system"]]), t_end, extra[c["system"]])
+            for name, c in simulation.get("cases", {}).items()}
 
 
 def _linear_models(models: Mapping[tuple[str, str], StateModel]) -> dict[tuple[str, str], LinearModel]:
@@ -221,15 +270,12 @@ def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mappin
     """
     from .cases import SUMMARY_COLUMNS, CaseRunner
     from .plotting import plot_case
-    from .simulation import Case, SimulationSettings
+    from .simulation import SimulationSettings
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     settings = SimulationSettings.from_config(simulation)
-    t_end = float(simulation.get("t_end", 200.0))
-    n_states = {s: m.rhs.shape[0] for (v, s), m in models.items()}
-    cases = {name: Case.from_config(name, c, n_states[c["system"]], t_end)
-             for name, c in simulation.get("cases", {}).items()}
+    cases = _cases(models, simulation)
     runner = CaseRunner(models, params, cases, settings)
     summary = []
     for name, case in cases.items():
@@ -355,14 +401,11 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
 
     from .batch import BATCH_RTOL
     from .plotting import plot_chi_sweep
-    from .simulation import Case, SimulationSettings
+    from .simulation import SimulationSettings
     from .sweeps import SWEEP_COLUMNS, chi_sweep
 
     settings = SimulationSettings.from_config(simulation)
-    t_end = float(simulation.get("t_end", 200.0))
-    n_states = {s: m.rhs.shape[0] for (v, s), m in models.items()}
-    cases = {name: Case.from_config(name, c, n_states[c["system"]], t_end)
-             for name, c in simulation.get("cases", {}).items()}
+    cases = _cases(models, simulation)
     sw = dict(simulation.get("chi_sweep", {}))
     lo, hi = sw.get("range", (-100.0, 100.0))
     chi = np.linspace(lo, hi, int(sw.get("n", 41)))
@@ -390,13 +433,13 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     from .batch import BATCH_RTOL, compiled_rhs, integrate_batch
     from .bifurcation import OrbitPoint, ShootingProblem, orbit_at
     from .plotting import plot_basins
-    from .simulation import Case, SimulationSettings, classify_statistics
+    from .simulation import SimulationSettings, classify_statistics
 
     settings = SimulationSettings.from_config(simulation)
     name = basins.get("case", "fig5")
     cfg_case = simulation["cases"][name]
     m = models[(variant, cfg_case["system"])]
-    case = Case.from_config(name, cfg_case, m.rhs.shape[0], float(simulation.get("t_end", 200.0)))
+    case = _cases({(variant, cfg_case["system"]): m}, {**simulation, "cases": {name: cfg_case}})[name]
     over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
     p = parameter_vector(params, **over)
     lm = linear_model(m)

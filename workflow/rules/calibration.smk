@@ -1,7 +1,7 @@
 rule calibrate:
     """Fit a calibration's free parameters to its target claims."""
     input:
-        models=MODEL_FILES,
+        models=calibration_models,
         code=package_sources(
             "calibration.py", "linear.py", "stability.py", "stages.py", "io.py", "claims.py",
             "data/claims.yaml", "model.py"

@@ -3,7 +3,8 @@
 import sys
 from pathlib import Path
 
-from cutterdyn.config import ConfigError, claims_scenario, load_yaml, run_calibrations, scenario_spec, validate_config
+from cutterdyn.config import (ConfigError, claims_scenario, load_yaml, run_calibrations, scenario_laws, scenario_spec,
+                              validate_config)
 from cutterdyn.intermediates import IntermediateError
 from cutterdyn.io import verify_tree
 from cutterdyn.model import SYSTEMS, VARIANTS as MODEL_VARIANTS
@@ -35,6 +36,10 @@ FIT_PATTERN = "results/calibration/{calibration}/{variant}/fit.json"
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
 # Every stage reads the models of both variants (the derivation writes them all).
 MODEL_FILES = expand(MODEL_PATTERN, variant=MODEL_VARIANTS, system=SYSTEMS)
+# A scenario with its own controller or load law reads its own models (rule laws); a
+# calibration, those of its base scenario.
+LAW_PATTERN = "results/laws/{lawset}/model_{variant}_{system}.json"
+LAW_SETS = [n for n in [*CONFIG["scenarios"], *CALIBRATIONS] if scenario_laws(CONFIG, n)]
 # Every stage that judges claims writes one of these per scenario.
 CASES = list(CONFIG.get("simulation", {}).get("cases", {}))
 # The simulation settings the computing rules see: the figure captions are left out, as
@@ -62,8 +67,26 @@ STAGE_CLAIM_VALUES = [
 
 wildcard_constraints:
     scenario="|".join(SCENARIOS),
+    lawset="|".join(LAW_SETS) or "no-laws",
     calibration="|".join(CALIBRATIONS) or "no-calibration",
     variant="|".join(MODEL_VARIANTS),
+
+
+def models_of(name):
+    """The model files a scenario's or a calibration's stages read."""
+    if name not in LAW_SETS:
+        return MODEL_FILES
+    return expand(LAW_PATTERN, lawset=name, variant=MODEL_VARIANTS, system=SYSTEMS)
+
+
+def scenario_models(wildcards):
+    """The model files of the scenario of a job."""
+    return models_of(wildcards.scenario)
+
+
+def calibration_models(wildcards):
+    """The model files of the calibration of a job (its base scenario's laws)."""
+    return models_of(wildcards.calibration)
 
 
 def scenario_fit(wildcards):
@@ -94,6 +117,7 @@ def basin_branch(wildcards):
 def benchmark_files():
     """The benchmark file of every job of the run (for the report's provenance section)."""
     files = [rules.derive.benchmark, rules.typeset.benchmark, rules.claims.benchmark]
+    files += expand(rules.laws.benchmark, lawset=[n for n in LAW_SETS if n in SCENARIOS or n in RUN_CALIBRATIONS])
     if RUN_CALIBRATIONS:
         files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS)
         files.append(rules.calibration_comparison.benchmark)
@@ -123,5 +147,6 @@ def report_inputs(wildcards):
         "charts": expand(rules.chart.output, scenario=focus),
         "sweeps": expand(rules.chi_sweep.output, scenario=focus, variant=VARIANTS),
         "basins": expand(rules.basins.output, scenario=focus, variant=VARIANTS),
+        "laws": [f"results/laws/{s}/laws.json" for s in SCENARIOS if s in LAW_SETS],
         "benchmarks": benchmark_files(),
     }

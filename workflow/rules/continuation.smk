@@ -1,7 +1,7 @@
 rule continuation:
     """Every equilibrium and cycle branch in R, special points located, cross-checked by AUTO-07p."""
     input:
-        models=MODEL_FILES,
+        models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
         simulations="results/simulations/{scenario}/summary.csv",

@@ -1,7 +1,7 @@
 rule nonlinear:
     """First Lyapunov coefficient, Psi, and the multiple-scales normal form."""
     input:
-        models=MODEL_FILES,
+        models=scenario_models,
         hopf="results/stability/{scenario}/hopf_points.csv",
         parameters="results/stability/{scenario}/parameters.json",
         code=package_sources(

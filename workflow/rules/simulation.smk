@@ -1,7 +1,7 @@
 rule simulate:
     """Every figure case under every variant: trajectories, figures, classified outcomes."""
     input:
-        models=MODEL_FILES,
+        models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
         code=package_sources(

@@ -1,7 +1,7 @@
 rule stability:
     """Equilibria, crossings, Hopf points, transversality and the stability map."""
     input:
-        models=MODEL_FILES,
+        models=scenario_models,
         fit=scenario_fit,
         code=package_sources(
             "linear.py", "stability.py", "stages.py", "plotting.py", "io.py", "claims.py",

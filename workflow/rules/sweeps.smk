@@ -1,7 +1,7 @@
 rule chi_sweep:
     """Every figure case over a grid of chi (batched, compiled): where each figure claim holds."""
     input:
-        models=MODEL_FILES,
+        models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         code=package_sources(
             "sweeps.py", "batch.py", "_kernel_template.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
@@ -27,7 +27,7 @@ rule chi_sweep:
 rule basins:
     """Which initial conditions decay at the bistable case, on a 2-D slice (batched)."""
     input:
-        models=MODEL_FILES,
+        models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         branch=basin_branch,
         code=package_sources(

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from ..claims import VERDICTS
-from ..config import claims_scenario, run_calibrations
+from ..config import claims_scenario, run_calibrations, scenario_laws
 from ..intermediates import read_document, read_table
 from ..io import read_csv, read_json, write_json
 from ..model import VARIANTS
@@ -211,6 +211,20 @@ def _derivation(results: Path) -> dict:
     }
 
 
+def _laws(results: Path, config: Mapping, scenarios: Sequence[str]) -> list[dict]:
+    """The controller and load laws of each scenario that has its own (rule ``laws``)."""
+    out = []
+    for s in scenarios:
+        if not scenario_laws(config, s):
+            continue
+        summary = read_json(results / "laws" / s / "laws.json")
+        law = summary["laws"]
+        out.append({"scenario": s, "u_q": law.get("u_q"), "load": law.get("load"),
+                    "states": law.get("states", {}), "parameters": law.get("parameters", {}),
+                    "n_states": {k: len(m["states"]) for k, m in summary["models"].items()}})
+    return out
+
+
 def collect_report(results: str | Path, config: Mapping, provenance: Mapping | None = None) -> dict:
     """Read every result the report shows.
 
@@ -243,6 +257,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "variants": variants,
         "claims": _claims_section(claims, scenarios, variants, focus),
         "parameters": _parameters(results, scenarios),
+        "laws": _laws(results, config, scenarios),
         "calibrations": _calibrations(results, {k: calibrations[k] for k in run_calibrations(config)}),
         "derivation": _derivation(results),
         "models": {f"{v}_{s}": _model_equations(results / "derivation" / f"model_{v}_{s}.json")
