@@ -271,3 +271,35 @@ def test_the_command_line_runs_a_scenario_under_its_laws_and_sets_their_paramete
     assert main(args + ["--scenario", "damped", "--set", "Kdd=1"]) == 2
     assert "--set Kdd: unknown parameter (did you mean 'Kd'?)" in capsys.readouterr().err
     assert main(args + ["--scenario", "fitted", "--set", "Kd=1"]) == 2
+
+
+def test_a_hopf_search_over_a_gain_finds_the_gain_of_a_hopf_point_found_over_R(tmp_path, capsys):
+    """Scanning Kc at R = R0*(Kc = 1.5) must find Kc = 1.5, with the transversality numbers
+    related by the chain rule: dRe/dKc = dRe/dR * dR0/dKc, dR0/dKc from two R searches."""
+    import json
+
+    import yaml
+
+    from cutterdyn.cli import main
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["scenarios"]["fitted"] = {"base": "stated", "parameters": dict(P)}
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    base = ["hopf", "--config", str(path), "--scenario", "fitted", "--variant", "printed", "--system", "controlled"]
+
+    def run(*extra):
+        assert main(base + list(extra)) == 0, capsys.readouterr().err
+        return [c for c in json.loads(capsys.readouterr().out)["crossings"] if c["kind"] == "hopf"]
+
+    (h,) = run("--Kc", "1.5", "--R-range", "0.03", "0.1")
+    (g,) = run("--Kc", "1.5", "--over", "Kc", "--over-range", "0.5", "2.5", "--set", f"R={h['R0']!r}")
+    assert_allclose(g["value"], 1.5, rtol=1e-9)
+    assert_allclose(g["omega0"], h["omega0"], rtol=1e-9)
+    dK = 1e-4
+    (hp,) = run("--Kc", str(1.5 + dK), "--R-range", "0.03", "0.1")
+    (hm,) = run("--Kc", str(1.5 - dK), "--R-range", "0.03", "0.1")
+    assert_allclose(g["dRe"], -h["dRe_dR"] * (hp["R0"] - hm["R0"]) / (2 * dK), rtol=1e-5)
+    assert main(base + ["--over", "Kq", "--over-range", "0", "1"]) == 2
+    assert "--over = 'Kq': unknown parameter" in capsys.readouterr().err
+    assert main(base + ["--over", "Kc"]) == 2

@@ -29,7 +29,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--variant", required=True, choices=["derived", "printed"])
     p.add_argument("--system", required=True, choices=["original", "controlled"])
     p.add_argument("--Kc", type=float, default=0.0, help="linear feedback gain (controlled system)")
-    p.add_argument("--R-range", nargs=2, type=float, required=True, metavar=("LO", "HI"))
+    p.add_argument("--R-range", nargs=2, type=float, metavar=("LO", "HI"),
+                   help="the R range (required, except by hopf --over)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="override a parameter of the scenario (repeatable)")
     p.add_argument("--n-grid", type=int, default=400, help="R grid points for bracketing (default 400)")
@@ -43,6 +44,11 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     hopf = sub.add_parser("hopf", help="crossings (Hopf and static) of the equilibrium in an R range")
     _common(hopf)
+    hopf.add_argument("--over", metavar="NAME", default="R",
+                      help="search over this parameter (a gain, a law's parameter) instead of R, "
+                           "in --over-range, at R = the scenario's (or --set R=...)")
+    hopf.add_argument("--over-range", nargs=2, type=float, metavar=("LO", "HI"),
+                      help="the range of --over (required with it)")
     lyap = sub.add_parser("lyapunov", help="first Lyapunov coefficient l1 and the paper's Psi at each Hopf point")
     _common(lyap)
     lyap.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
@@ -88,15 +94,18 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
         except ConfigError as exc:
             key = exc.key.replace("scenarios.cli.parameters.", "--set ")
             raise ConfigError(key, exc.value, exc.problem) from None
-    for flag, value in (("--Kc", args.Kc), ("--Kn", getattr(args, "Kn", 0.0)), ("--R-range", args.R_range),
+    if args.R_range is None and getattr(args, "over", "R") == "R":
+        raise ConfigError("--R-range", None, "is required")
+    for flag, value in (("--Kc", args.Kc), ("--Kn", getattr(args, "Kn", 0.0)), ("--R-range", args.R_range or [1.0]),
                         ("--Kn-range", getattr(args, "Kn_range", [0.0]))):
         if not all(math.isfinite(v) for v in (value if isinstance(value, list) else [value])):
             raise ConfigError(flag, value, "must be a finite number")
-    lo, hi = args.R_range
-    if not 0 < lo < hi:
-        raise ConfigError("--R-range", [lo, hi], "must satisfy 0 < LO < HI")
-    if hi > R_WINDOW[1]:
-        raise ConfigError("--R-range", [lo, hi], f"HI must be <= {R_WINDOW[1]:g} ohm (a stator resistance)")
+    if args.R_range is not None:  # (hopf --over holds R at the scenario's value)
+        lo, hi = args.R_range
+        if not 0 < lo < hi:
+            raise ConfigError("--R-range", [lo, hi], "must satisfy 0 < LO < HI")
+        if hi > R_WINDOW[1]:
+            raise ConfigError("--R-range", [lo, hi], f"HI must be <= {R_WINDOW[1]:g} ohm (a stator resistance)")
     for gain in ("Kc", "Kn"):
         value = getattr(args, gain, 0.0)
         if args.system == "original" and value != 0:
@@ -223,7 +232,35 @@ def _chart(args: argparse.Namespace) -> dict:
             "lpc_curve": [{k: f[k] for k in ("Kn", "R", "amplitude_omega1", "period")} for f in ch.lpc]}
 
 
+def _hopf_over(args: argparse.Namespace) -> dict:
+    """``cutterdyn hopf --over NAME``: the crossings as one parameter runs, R held."""
+    from .linear import find_crossings_in, parameter_vector
+
+    if args.over_range is None:
+        raise ConfigError("--over-range", None, "is required with --over")
+    lo, hi = args.over_range
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise ConfigError("--over-range", [lo, hi], "must be finite with LO < HI")
+    params = _parameters(args)
+    if args.over not in params:
+        import difflib
+
+        hint = difflib.get_close_matches(args.over, list(params), n=1)
+        raise ConfigError("--over", args.over, "unknown parameter" + (f" (did you mean {hint[0]!r}?)" if hint else ""))
+    if args.over in ("Kc", "Kn") and args.system == "original":
+        raise ConfigError("--over", args.over, "the original system has no feedback (use --system controlled)")
+    model = _model(args, args.system)
+    gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
+    crossings = find_crossings_in(model, parameter_vector(params, **gains), args.over, (lo, hi), args.n_grid)
+    return {"parameter": args.over, "crossings": [
+        {"value": c.R0, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe_dR, "dIm": c.dIm_dR,
+         "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
+        for c in crossings]}
+
+
 def _hopf(args: argparse.Namespace) -> dict:
+    if args.over != "R":
+        return _hopf_over(args)
     _, _, crossings = _crossings(args)
     return {"crossings": [
         {"R0": c.R0, "omega0": c.omega0, "kind": c.kind, "dRe_dR": c.dRe_dR, "dIm_dR": c.dIm_dR,

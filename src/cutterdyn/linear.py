@@ -27,6 +27,7 @@ __all__ = [
     "hurwitz_determinants_batch",
     "find_equilibria",
     "find_crossings",
+    "find_crossings_in",
     "split_eigenvalues",
     "linear_model",
 ]
@@ -401,7 +402,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     lo, hi = R_range
     # Over several decades a linear grid would put all its points in the top one, missing
     # every crossing below it: bracket on a log-spaced grid there.
-    R_grid = np.geomspace(lo, hi, n_grid) if hi > 1e3 * lo else np.linspace(lo, hi, n_grid)
+    R_grid = np.geomspace(lo, hi, n_grid) if 0 < lo and hi > 1e3 * lo else np.linspace(lo, hi, n_grid)
     if x_start is None:
         # The one nearest the origin, as find_equilibria's first; the origin itself costs one step.
         x_start = nearest_equilibrium(lm, _with_R(p, lo))
@@ -475,6 +476,31 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
         delta=tuple(float(v) for v in hurwitz_determinants(c)), dDelta_dR=float(dD),
         equilibrium=tuple(float(v) for v in x),
     )
+
+
+def find_crossings_in(model: StateModel, p: np.ndarray, name: str, value_range: tuple[float, float],
+                      n_grid: int = 400) -> list[Crossing]:
+    """Every crossing of the imaginary axis as the parameter ``name`` (a gain, say) runs over
+    ``value_range``, the others (R among them) held at ``p``.
+
+    The model with R and ``name`` exchanged is scanned in its "R" by :func:`find_crossings`:
+    exact, as the exchange is a renaming of two symbols. Each crossing's ``R0`` is then the
+    value of ``name``, and ``dRe_dR``, ``dIm_dR``, ``dDelta_dR`` are derivatives in it.
+    """
+    from dataclasses import replace
+
+    if name == "R":
+        return find_crossings(linear_model(model), p, value_range, n_grid)[0]
+    names = list(model.parameter_names)
+    if name not in names:
+        raise ValueError(f"{name!r} is not a parameter of the model")
+    R, G = param("R"), model.parameters[names.index(name)]
+    swap = {R: G, G: R}
+    cp = model.characteristic_coefficients()
+    swapped = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
+    q = np.array(p, dtype=float)
+    q[[_R_INDEX, names.index(name)]] = q[[names.index(name), _R_INDEX]]
+    return find_crossings(LinearModel(swapped), q, value_range, n_grid)[0]
 
 
 def parameter_vector(params: Mapping[str, float], **overrides: float) -> np.ndarray:
