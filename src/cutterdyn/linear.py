@@ -28,6 +28,7 @@ __all__ = [
     "find_equilibria",
     "find_crossings",
     "find_crossings_in",
+    "exchange_parameters",
     "split_eigenvalues",
     "linear_model",
 ]
@@ -478,29 +479,42 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
     )
 
 
+def exchange_parameters(model: StateModel, p: np.ndarray, a: str, b: str) -> tuple[StateModel, np.ndarray]:
+    """The model and parameter vector with parameters ``a`` and ``b`` exchanged.
+
+    An exact renaming of two symbols: a stage that works in R (a crossing search, the design
+    chart's R axis) or in Kn (the chart's other axis) then works in any parameter, the
+    result's "R" (or "Kn") being the value of the other.
+    """
+    from dataclasses import replace
+
+    names = list(model.parameter_names)
+    for n in (a, b):
+        if n not in names:
+            raise ValueError(f"{n!r} is not a parameter of the model")
+    if a == b:
+        return model, np.array(p, dtype=float)
+    A, B = model.parameters[names.index(a)], model.parameters[names.index(b)]
+    swap = {A: B, B: A}
+    cp = model.characteristic_coefficients()
+    swapped = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
+    q = np.array(p, dtype=float)
+    ia, ib = names.index(a), names.index(b)
+    q[[ia, ib]] = q[[ib, ia]]
+    return swapped, q
+
+
 def find_crossings_in(model: StateModel, p: np.ndarray, name: str, value_range: tuple[float, float],
                       n_grid: int = 400) -> list[Crossing]:
     """Every crossing of the imaginary axis as the parameter ``name`` (a gain, say) runs over
     ``value_range``, the others (R among them) held at ``p``.
 
-    The model with R and ``name`` exchanged is scanned in its "R" by :func:`find_crossings`:
-    exact, as the exchange is a renaming of two symbols. Each crossing's ``R0`` is then the
-    value of ``name``, and ``dRe_dR``, ``dIm_dR``, ``dDelta_dR`` are derivatives in it.
+    The model with R and ``name`` exchanged (:func:`exchange_parameters`) is scanned in its
+    "R" by :func:`find_crossings`. Each crossing's ``R0`` is then the value of ``name``, and
+    ``dRe_dR``, ``dIm_dR``, ``dDelta_dR`` are derivatives in it.
     """
-    from dataclasses import replace
-
-    if name == "R":
-        return find_crossings(linear_model(model), p, value_range, n_grid)[0]
-    names = list(model.parameter_names)
-    if name not in names:
-        raise ValueError(f"{name!r} is not a parameter of the model")
-    R, G = param("R"), model.parameters[names.index(name)]
-    swap = {R: G, G: R}
-    cp = model.characteristic_coefficients()
-    swapped = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
-    q = np.array(p, dtype=float)
-    q[[_R_INDEX, names.index(name)]] = q[[names.index(name), _R_INDEX]]
-    return find_crossings(LinearModel(swapped), q, value_range, n_grid)[0]
+    swapped, q = exchange_parameters(model, p, "R", name)
+    return find_crossings(linear_model(swapped), q, value_range, n_grid)[0]
 
 
 def parameter_vector(params: Mapping[str, float], **overrides: float) -> np.ndarray:
