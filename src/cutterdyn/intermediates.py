@@ -37,6 +37,8 @@ TABLES: dict[str, tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]] = {
                     ("variant", "system", "kind", "boundary")),
     "simulation_summary": (("case", "variant", "system", "R", "Kc", "Kn", "outcome", "amplitude_omega1"),
                            ("R", "Kc", "Kn"), ("case", "variant", "system", "outcome")),
+    "lyapunov": (("variant", "system", "Kc", "R0", "omega0", "boundary", "l1_expression"), ("Kc", "R0", "omega0"),
+                 ("variant", "system", "boundary", "l1_expression")),
     "branch": (("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable"),
                ("Kc", "Kn", "R", "amplitude_omega1"), ("variant", "system", "branch", "kind", "stable")),
 }

@@ -395,14 +395,22 @@ def _normal_form_overlay(nf: Mapping, params: Mapping, system: str, Kc: float, K
 
 
 def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], variant: str,
-                  simulation: Mapping, out: Mapping[str, str]) -> None:
-    """The chi sweep of one scenario and variant: ``csv``, ``json``, ``png``, ``svg`` paths."""
+                  simulation: Mapping, out: Mapping[str, str], lyapunov: Sequence[Mapping] = (),
+                  normal_form: Mapping | None = None) -> None:
+    """The chi sweep of one scenario and variant, and the χ-set of every χ-dependent claim.
+
+    ``out`` holds the paths ``csv``, ``json``, ``png``, ``svg`` (the sweep) and ``claims``
+    (``chi_claims_<variant>.csv``), ``consistency`` (``chi_consistency_<variant>.json``),
+    ``claims_png``, ``claims_svg`` (claims against χ); ``lyapunov`` and ``normal_form`` are
+    the nonlinear stage's rows and the variant's normal form (the exact sets come from them).
+    """
     import numpy as np
 
     from .batch import BATCH_RTOL
-    from .plotting import plot_chi_sweep
+    from .chi_claims import CHI_CLAIM_COLUMNS, ChiSet, consistency, exact_chi_sets, refine_changes
+    from .plotting import plot_chi_claims, plot_chi_sweep
     from .simulation import SimulationSettings
-    from .sweeps import SWEEP_COLUMNS, chi_sweep
+    from .sweeps import SWEEP_COLUMNS, case_outcomes, chi_sweep, figure_claim_cases, judge_figure_claim
 
     settings = SimulationSettings.from_config(simulation)
     cases = _cases(models, simulation)
@@ -417,6 +425,35 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     ids = list(summary["claims"])
     holds = np.array([[r["holds"] for r in rows if r["claim"] == cid] for cid in ids])
     plot_chi_sweep(chi, ids, holds, f"figure claims against chi, {variant} model", [out["png"], out["svg"]])
+    if "claims" not in out:
+        return
+    # Figure claims: the grid's verdicts, each change refined by bisection.
+    rtol = float(sw.get("rtol", BATCH_RTOL))
+    steps = int(sw.get("bisect", 8))
+    by_id = {c.id: c for c in claims}
+    sets = []
+    for k, cid in enumerate(ids):
+        c = by_id[cid]
+
+        def evaluate(xs, c=c):
+            res = {n: case_outcomes(models, params, cases[n], variant, xs, settings, rtol) for n in figure_claim_cases(c)}
+            return [h for h, _, _, _ in judge_figure_claim(c, res)]
+
+        iv, ends = refine_changes(evaluate, chi, holds[k], steps)
+        sets.append(ChiSet(cid, iv, ends, f"sweep of {len(chi)} values, {steps} bisections per change"))
+    print(f"chi claims {variant}: figure claims refined", file=sys.stderr, flush=True)
+    all_claims = load_claims()
+    exact, skipped = exact_chi_sets(all_claims, variant, lyapunov, normal_form, (float(lo), float(hi)))
+    skipped += [{"claim": c.id, "why": "its trend needs a simulation per chi; judged at the scenario's chi only"}
+                for c in all_claims if c.stage == "simulation" and not figure_claim_cases(c)]
+    sets = exact + sets
+    write_csv([s.row() for s in sets], CHI_CLAIM_COLUMNS, out["claims"])
+    doc = consistency(sets, (float(lo), float(hi)), float(params["chi"]))
+    doc.update(variant=variant, not_analysed=skipped,
+               methods={s.claim: s.method for s in sets}, notes={s.claim: s.note for s in sets if s.note})
+    write_json(doc, out["consistency"])
+    plot_chi_claims(sets, (float(lo), float(hi)), float(params["chi"]), f"where each chi-dependent claim holds, "
+                    f"{variant} model", [out["claims_png"], out["claims_svg"]])
 
 
 def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], variant: str,

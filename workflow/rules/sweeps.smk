@@ -3,8 +3,10 @@ rule chi_sweep:
     input:
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
+        lyapunov="results/nonlinear/{scenario}/lyapunov.csv",
+        normal_form="results/nonlinear/{scenario}/normal_form.json",
         code=package_sources(
-            "sweeps.py", "batch.py", "_kernel_template.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
+            "sweeps.py", "chi_claims.py", "batch.py", "_kernel_template.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
             "claims.py", "data/claims.yaml", "model.py"
         ),
     output:
@@ -12,6 +14,10 @@ rule chi_sweep:
         json="results/sweeps/{scenario}/chi_{variant}.json",
         png="results/sweeps/{scenario}/chi_{variant}.png",
         svg="results/sweeps/{scenario}/chi_{variant}.svg",
+        claims="results/sweeps/{scenario}/chi_claims_{variant}.csv",
+        consistency="results/sweeps/{scenario}/chi_consistency_{variant}.json",
+        claims_png="results/sweeps/{scenario}/chi_claims_{variant}.png",
+        claims_svg="results/sweeps/{scenario}/chi_claims_{variant}.svg",
     params:
         simulation=SIMULATION,
     log:

@@ -4,7 +4,7 @@ import sys
 sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.adapters import one_line_errors
-from cutterdyn.intermediates import read_document
+from cutterdyn.intermediates import read_document, read_table
 from cutterdyn.model import load_model
 from cutterdyn.stages import run_chi_sweep
 
@@ -12,4 +12,6 @@ with one_line_errors():
     models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
     print(f"chi sweep: scenario {snakemake.wildcards.scenario}, variant {snakemake.wildcards.variant}", file=sys.stderr)
     run_chi_sweep(models, read_document(snakemake.input.parameters, "parameters")["parameters"], snakemake.wildcards.variant,
-                  snakemake.params.simulation, dict(snakemake.output.items()))
+                  snakemake.params.simulation, dict(snakemake.output.items()),
+                  read_table(snakemake.input.lyapunov, "lyapunov"),
+                  read_document(snakemake.input.normal_form, "normal_form").get(snakemake.wildcards.variant))

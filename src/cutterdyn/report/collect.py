@@ -171,7 +171,11 @@ def _simulations(results: Path, focus: str, variants: Sequence[str], cases: Mapp
     sweeps = {}
     for v in variants:
         p = results / "sweeps" / focus / f"chi_{v}.json"
-        sweeps[v] = {"data": read_json(p), "figure": figure(p.with_suffix(".png"), f"chi sweep, {v} model")}
+        cons = results / "sweeps" / focus / f"chi_consistency_{v}.json"
+        sweeps[v] = {"data": read_json(p), "figure": figure(p.with_suffix(".png"), f"chi sweep, {v} model"),
+                     "consistency": read_json(cons) if cons.exists() else None,
+                     "claims_figure": figure(cons.with_name(f"chi_claims_{v}.png"), f"claims against chi, {v} model")
+                     if cons.exists() else None}
     return {"cases": rows, "sweeps": sweeps}
 
 

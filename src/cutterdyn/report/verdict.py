@@ -115,13 +115,21 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
                 "#simulations", source="results/claims.csv",
                 where={"scenario": focus, "variant": printed, "stage": "simulation", "verdict": "reproduced"},
                 count=True)
-        nf = [r for r in rows if r["claim"].startswith("nf_")]
-        if nf:
-            k = sum(r["verdict"] == "reproduced" for r in nf)
-            add(f"The coefficients of the normal form (59) cannot be matched: {{v}} of {len(nf)} are reproduced "
-                "(they depend on the unstated χ and on T's normalization).", float(k), 3, "#nonlinear",
-                source="results/claims.csv",
-                where={"scenario": focus, "variant": printed, "verdict": "reproduced"}, count=True, prefix="nf_")
+    # 7. Is there any chi at which the paper is self-consistent?
+    cons = results / "sweeps" / focus / f"chi_consistency_{printed}.json"
+    if cons.exists():
+        cs = read_json(cons)
+        if not cs["self_consistent"] and cs["largest_subset"]["cells"]:
+            cell = cs["largest_subset"]["cells"][0]
+            add(f"No value of the unstated χ makes the paper self-consistent: at most {{v}} of its {cs['n_claims']} "
+                f"χ-dependent claims hold together (χ near {format_number(cell['chi'], 3)}), "
+                f"{len(cs['at_scenario_chi']['hold'])} at the chosen χ = {format_number(cs['at_scenario_chi']['chi'], 3)}.",
+                float(cs["largest_subset"]["size"]), 3, f"#chi-consistency-{printed}",
+                source=f"results/sweeps/{focus}/chi_consistency_{printed}.json", path=["largest_subset", "size"])
+        elif cs["self_consistent"]:
+            add("Every χ-dependent claim holds together for χ from {v}.", float(cs["all_hold_on"][0][0]), 6,
+                f"#chi-consistency-{printed}", source=f"results/sweeps/{focus}/chi_consistency_{printed}.json",
+                path=["all_hold_on", 0, 0])
     # 8.-9. The design chart: bistability at the paper's Kn = 0.5 and the soft onset.
     chart = results / "charts" / focus / "chart.json"
     if chart.exists():

@@ -289,6 +289,7 @@ properties:
           range: {$ref: "#/$defs/range"}
           n: {type: integer, minimum: 2, maximum: 10000}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "relative tolerance of the batched adaptive integrator on the deviation (default 1e-7)"}
+          bisect: {type: integer, minimum: 0, maximum: 40, description: "bisections refining each change of a figure claim's verdict between grid points (default 8)"}
       cases:
         type: object
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
