@@ -5,6 +5,7 @@ from pathlib import Path
 
 from cutterdyn.config import (ConfigError, claims_scenario, load_yaml, run_calibrations, scenario_laws, scenario_spec,
                               validate_config)
+from cutterdyn.environment import EnvironmentMismatch, check_environment
 from cutterdyn.intermediates import IntermediateError
 from cutterdyn.io import verify_tree
 from cutterdyn.model import SYSTEMS, VARIANTS as MODEL_VARIANTS
@@ -21,7 +22,11 @@ try:
     # the main process: a job's own process (on a cluster) may meet a file mid-write.
     if workflow.is_main_process:
         verify_tree("results")
-except (ConfigError, IntermediateError) as _err:
+        # The running packages against the lock: one line per difference, an error when strict.
+        for _line in check_environment(Path(workflow.basedir) / "requirements.lock",
+                                       bool(CONFIG["run"].get("strict_environment", False))):
+            print(_line, file=sys.stderr)
+except (ConfigError, IntermediateError, EnvironmentMismatch) as _err:
     sys.stderr.write(f"{_err}\n")
     sys.exit(1)
 

@@ -63,9 +63,16 @@ def rule_durations(benchmarks: Iterable[str | Path], root: str | Path) -> list[d
 def collect_provenance(config: Mapping, project_dir: str | Path, benchmarks: Iterable[str | Path],
                        benchmark_root: str | Path) -> dict:
     """Everything the provenance section shows. The only place with timestamps."""
+    from ..environment import check_environment, system_package_versions
+
     durations = rule_durations(benchmarks, benchmark_root)
     total = sum(float(r["seconds"]) for r in durations if r["seconds"] not in ("", "NA"))
+    lock = Path(project_dir) / "requirements.lock"
+    differences = check_environment(lock)
     return {
+        "environment": {"lock": lock.name, "matches": not differences,
+                        "differences": [d.removeprefix("environment: ") for d in differences]},
+        "system_packages": system_package_versions(),
         "git": git_revision(project_dir),
         "versions": package_versions(),
         "config_hash": config_hash(config),

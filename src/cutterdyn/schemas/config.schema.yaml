@@ -81,6 +81,11 @@ properties:
         description: >
           calibrations fitted (under both variants) and compared; default, every configured
           one. A calibration run as a scenario must be listed.
+      strict_environment:
+        type: boolean
+        description: >
+          stop before any rule when a locked package (requirements.lock) runs at another version;
+          by default each difference is a one-line warning and the report's provenance lists them
       claims_scenario:
         type: string
         description: the scenario (one of run.scenarios) whose results the claims table judges; default, the first
