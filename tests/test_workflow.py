@@ -19,7 +19,9 @@ def _snakemake(*args, cwd=ROOT):
 def test_slurm_profile_parses():
     prof = yaml.safe_load((PROFILE / "config.yaml").read_text())
     assert prof["executor"] == "slurm"
-    assert {"runtime", "mem_mb", "slurm_partition"} <= set(prof["default-resources"])
+    assert {"runtime", "mem_mb"} <= set(prof["default-resources"])
+    # The partition and account come from the cluster or the environment (workflow/profiles/slurm/run).
+    assert not {"slurm_partition", "slurm_account"} & set(prof["default-resources"])
 
 
 def test_slurm_profile_dry_run_builds_the_dag(tmp_path):
@@ -36,3 +38,45 @@ def test_slurm_profile_dry_run_builds_the_dag(tmp_path):
 def test_lint_is_clean():
     proc = _snakemake("--lint")
     assert "Congratulations, your workflow is in a good condition" in proc.stdout + proc.stderr, proc.stdout[-3000:]
+
+
+@pytest.mark.parametrize("storage, partition, expect, refuse", [
+    ("accounting_storage/none", "", ["--slurm-status-command squeue", "--slurm-no-account"], ["slurm_partition"]),
+    ("accounting_storage/slurmdbd", "gpu2", ["--slurm-status-command sacct", "slurm_partition=gpu2"],
+     ["--slurm-no-account"]),
+])
+def test_the_slurm_launcher_fits_the_profile_to_the_cluster(tmp_path, storage, partition, expect, refuse):
+    """workflow/profiles/slurm/run asks the cluster (scontrol) whether it keeps accounting, and takes
+    the partition from the environment; stand-ins for scontrol and snakemake show what it runs."""
+    import os
+
+    bin_ = tmp_path / "bin"
+    bin_.mkdir()
+    (bin_ / "scontrol").write_text(f"#!/bin/sh\necho 'AccountingStorageType   = {storage}'\n")
+    (bin_ / "snakemake").write_text("#!/bin/sh\necho \"$@\"\n")
+    for f in bin_.iterdir():
+        f.chmod(0o755)
+    env = {**os.environ, "PATH": f"{bin_}:{Path(sys.executable).parent}:{os.environ['PATH']}",
+           "CUTTERDYN_SLURM_PARTITION": partition}
+    out = subprocess.run([str(PROFILE / "run"), "-n"], capture_output=True, text=True, env=env, timeout=60,
+                         check=True).stdout
+    for e in expect:
+        assert e in out, out
+    for r in refuse:
+        assert r not in out, out
+    assert "runtime=30" in out and "mem_mb=4000" in out and out.rstrip().endswith("-n")
+
+
+def test_the_provenance_records_the_executor_and_the_slurm_job_ids(tmp_path):
+    from cutterdyn.report.provenance import executor_record
+
+    logs = tmp_path / ".snakemake" / "slurm_logs"
+    for rel in ("rule_derive/3.log", "rule_stability/stated/7.log", "rule_stability/stated/12.log",
+                "rule_claims/20.log"):
+        (logs / rel).parent.mkdir(parents=True, exist_ok=True)
+        (logs / rel).write_text("")
+    assert executor_record(tmp_path, {}) == {"executor": "local", "jobs": []}
+    rec = executor_record(tmp_path, {"SLURM_JOB_ID": "21"})
+    assert rec["executor"] == "slurm" and rec["report_job"] == "21"
+    assert rec["jobs"] == [{"job": "claims", "slurm_job_id": "20"}, {"job": "derive", "slurm_job_id": "3"},
+                           {"job": "stability/stated", "slurm_job_id": "12"}]

@@ -14,7 +14,8 @@ from typing import Iterable, Mapping
 
 import yaml
 
-__all__ = ["config_hash", "git_revision", "package_versions", "rule_durations", "collect_provenance"]
+__all__ = ["config_hash", "git_revision", "package_versions", "rule_durations", "executor_record",
+           "collect_provenance"]
 
 PACKAGES = ("cutterdyn", "sympy", "numpy", "scipy", "numba", "matplotlib", "pandas", "jinja2",
             "jsonschema", "snakemake", "weasyprint", "ziamath")
@@ -60,6 +61,28 @@ def rule_durations(benchmarks: Iterable[str | Path], root: str | Path) -> list[d
     return rows
 
 
+def executor_record(workdir: str | Path = ".", environ: Mapping[str, str] | None = None) -> dict:
+    """The executor a run used and, for a SLURM run, each job's SLURM id.
+
+    The report job runs under SLURM when the run does (``SLURM_JOB_ID`` is set); the ids are
+    those of the SLURM executor plugin's logs (``.snakemake/slurm_logs/rule_<rule>/<wildcards>/
+    <id>.log``), the newest per rule and wildcards: the job that wrote the current result.
+    """
+    import os
+
+    env = os.environ if environ is None else environ
+    if not env.get("SLURM_JOB_ID"):
+        return {"executor": "local", "jobs": []}
+    logs = Path(workdir) / ".snakemake" / "slurm_logs"
+    newest: dict[str, tuple[int, str]] = {}
+    for f in logs.rglob("*.log") if logs.is_dir() else []:
+        if f.stem.isdigit():
+            key = str(f.parent.relative_to(logs)).removeprefix("rule_")
+            newest[key] = max(newest.get(key, (-1, "")), (int(f.stem), f.stem))
+    return {"executor": "slurm", "report_job": env["SLURM_JOB_ID"],
+            "jobs": [{"job": k, "slurm_job_id": v[1]} for k, v in sorted(newest.items())]}
+
+
 def collect_provenance(config: Mapping, project_dir: str | Path, benchmarks: Iterable[str | Path],
                        benchmark_root: str | Path) -> dict:
     """Everything the provenance section shows. The only place with timestamps."""
@@ -70,6 +93,7 @@ def collect_provenance(config: Mapping, project_dir: str | Path, benchmarks: Ite
     lock = Path(project_dir) / "requirements.lock"
     differences = check_environment(lock)
     return {
+        "executor": executor_record(),
         "environment": {"lock": lock.name, "matches": not differences,
                         "differences": [d.removeprefix("environment: ") for d in differences]},
         "system_packages": system_package_versions(),
