@@ -303,3 +303,29 @@ def test_a_hopf_search_over_a_gain_finds_the_gain_of_a_hopf_point_found_over_R(t
     assert main(base + ["--over", "Kq", "--over-range", "0", "1"]) == 2
     assert "--over = 'Kq': unknown parameter" in capsys.readouterr().err
     assert main(base + ["--over", "Kc"]) == 2
+
+
+def test_both_hopf_points_of_a_pi_loop_are_found_by_the_search_and_the_continuation():
+    """An integrator's slow pair (omega ~ 0.03 rad/s) crosses just before the shaft mode
+    (6.1 rad/s): Delta_{n-1} changes sign twice within 0.0015 ohm. The crossing search must keep
+    the slow crossing (its pair is on the axis, the faster one is not), and the continuation must
+    not step over both (their signs cancel). Checked against the eigenvalues at each R0."""
+    from cutterdyn.bifurcation import equilibrium_picture
+
+    laws = parse_laws({"u_q": "Kc*omega1 + Kn*omega1**3 + Ki*z", "parameters": {"Ki": 0.0},
+                       "states": {"z": "omega1"}}, None, "s")
+    m = apply_laws(build_state_model("printed", "original"), laws, "controlled").with_charpoly()
+    lm = LinearModel(m)
+    pv = parameter_vector({**P, "Kn": 0.0, "Ki": 0.01})
+    hopf = [c for c in find_crossings(lm, pv, (0.01, 0.2), 400)[0] if c.kind == "hopf"]
+    assert len(hopf) == 2
+    slow, fast = hopf
+    assert slow.R0 < fast.R0 < slow.R0 + 0.003 and slow.omega0 < 0.1 < 6.0 < fast.omega0
+    for c in hopf:
+        q = pv.copy(); q[0] = c.R0
+        eig = np.linalg.eigvals(lm.jacobian(np.array(c.equilibrium), q))
+        k = int(np.argmin(np.abs(eig - 1j * c.omega0)))
+        assert abs(eig[k].real) < 1e-9 and abs(eig[k].imag - c.omega0) < 1e-9 * c.omega0
+    eqs = equilibrium_picture(lm, pv, (0.01, 0.2), MultilinearForms(m))
+    hb = sorted(s.R for b in eqs for s in b.special if s.type == "HB")
+    assert_allclose(hb, [slow.R0, fast.R0], rtol=1e-9)

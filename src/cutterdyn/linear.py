@@ -455,9 +455,18 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
     eig = np.linalg.eigvals(J)
     scale = max(1.0, float(np.max(np.abs(eig))))
     if kind == "hopf":
-        pair, others = split_eigenvalues(eig)
-        if pair.imag <= 1e-9 * scale or abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+        upper = np.flatnonzero(eig.imag > 1e-9 * scale)
+        if upper.size == 0:
             return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
+        # The crossing pair is the one on the axis, not the fastest (a slow controller mode
+        # can cross while the shaft mode is off it).
+        k = upper[int(np.argmin(np.abs(eig[upper].real)))]
+        pair = eig[k]
+        if abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+            return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
+        conj = int(np.argmin(np.abs(eig - np.conj(pair)) + (np.arange(eig.size) == k) * 1e300))
+        others = np.delete(eig, [k, conj])
+        others = others[np.argsort(others.real)]
         which = complex(0.0, pair.imag)
         omega0 = float(pair.imag)
     else:

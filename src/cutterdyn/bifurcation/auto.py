@@ -394,7 +394,11 @@ class AutoRunner:
         hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
         if not hbs:
             raise RuntimeError("AUTO-07p found no Hopf point to continue")
-        return n, min(hbs, key=lambda q: abs(q.R - R0))
+        hb = min(hbs, key=lambda q: abs(q.R - R0))
+        if abs(hb.R - R0) > 1e-4 * abs(R0):
+            # Another Hopf point's curve would be compared with this one's: no cross-check.
+            raise RuntimeError(f"AUTO-07p found no Hopf point at R0 = {R0:.6g} (nearest {hb.R:.6g})")
+        return n, hb
 
     def _compile(self, model: StateModel, p: np.ndarray, d: Path) -> int:
         """Write the equations file into ``d``, compile and link it; the state dimension."""

@@ -212,6 +212,13 @@ def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: 
             step /= 2  # the tangent turned too far in one step: retry smaller
             continue
         tests_new = curve.tests(v, t_new, sc)
+        flips = [k for k in ("LP", "BP", "HB") if np.isfinite(tests[k]) and np.isfinite(tests_new[k])
+                 and tests[k] * tests_new[k] < 0]
+        if not flips and step > 1e-6 and curve.stability(v)[0] != branch.n_unstable[-1]:
+            # The stability changed with no test function changing sign: two crossings in one
+            # step cancelled (a slow controller mode and the shaft mode, say). Split the step.
+            step /= 2
+            continue
         located = []
         for kind in ("LP", "BP", "HB"):
             a, b = tests[kind], tests_new[kind]
