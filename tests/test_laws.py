@@ -225,7 +225,10 @@ def test_the_normal_form_of_a_pi_loop_with_a_complex_non_critical_pair_equals_ku
     m = apply_laws(build_state_model("printed", "original"), laws, "controlled")
     lm = LinearModel(m)
     par = {**P, "Ki": 2.0}
-    (h,) = [c for c in find_crossings(lm, parameter_vector(par), (0.03, 0.1), 200)[0] if c.kind == "hopf"]
+    # The shaft mode's Hopf point (the integrator's slow pair has its own, nearby).
+    h = max((c for c in find_crossings(lm, parameter_vector(par), (0.03, 0.1), 200)[0] if c.kind == "hopf"),
+            key=lambda c: c.omega0)
+    assert h.omega0 > 6.0
     p = dict(par, R=h.R0)
     x0 = np.zeros(5)
     A = lm.jacobian(x0, parameter_vector(p))
