@@ -12,7 +12,7 @@ grid, each change of verdict refined by bisection.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
@@ -44,7 +44,6 @@ class ChiSet:
     endpoints: list[float]
     method: str
     note: str = ""
-    truth: Callable[[float], bool] | None = field(default=None, repr=False)
 
     def row(self) -> dict:
         """The row of ``chi_claims_<variant>.csv`` (full precision, ``;`` between intervals)."""
@@ -59,8 +58,7 @@ class ChiSet:
 
 def _sym(expr) -> sp.Expr:
     """An expression of a result file (sympy's str form) in the real symbols chi and Kn."""
-    e = sp.sympify(expr) if isinstance(expr, str) else sp.sympify(expr)
-    return e.xreplace({sp.Symbol("chi"): _chi, sp.Symbol("Kn"): _Kn})
+    return sp.sympify(expr).xreplace({sp.Symbol("chi"): _chi, sp.Symbol("Kn"): _Kn})
 
 
 def real_roots_in(expr: sp.Expr, domain: tuple[float, float]) -> list[float]:
@@ -109,7 +107,7 @@ def _rational(claim: Claim, N: sp.Expr, D: sp.Expr, domain, method: str, note: s
 
     truth = _number_truth(claim, f)
     iv, ends = holding_set(truth, [N - (v - tol) * D, N - (v + tol) * D, D], domain)
-    return ChiSet(claim.id, iv, ends, method, note, truth)
+    return ChiSet(claim.id, iv, ends, method, note)
 
 
 def _criticality(claim: Claim, l1: sp.Expr, domain, note: str) -> ChiSet:
@@ -117,7 +115,7 @@ def _criticality(claim: Claim, l1: sp.Expr, domain, note: str) -> ChiSet:
     accepted = claim.accept or (claim.paper_value,)
     truth = lambda x: ("supercritical" if float(fl(x)) < 0 else "subcritical") in accepted  # noqa: E731
     iv, ends = holding_set(truth, [l1], domain)
-    return ChiSet(claim.id, iv, ends, "exact: roots of l1(chi)", note, truth)
+    return ChiSet(claim.id, iv, ends, "exact: roots of l1(chi)", note)
 
 
 def _boundary_l1(lyapunov: Sequence[Mapping], variant: str, system: str, Kc: float | None) -> Mapping | None:
@@ -201,7 +199,7 @@ def _amplitude_trend(claim: Claim, a: sp.Expr, nf: Mapping, domain) -> ChiSet:
     polys = As + [A2 - A1 for A1, A2 in zip(As[:-1], As[1:])]
     iv, ends = holding_set(truth, polys, domain)
     return ChiSet(claim.id, iv, ends, "exact: roots of a(Kn_i, chi) and their differences",
-                  f"eta = {eta:.6g}, a = {sp.sstr(a)}", truth)
+                  f"eta = {eta:.6g}, a = {sp.sstr(a)}")
 
 
 def _ratio_sets(by_id: Mapping[str, Claim], a: sp.Expr, b: sp.Expr, domain) -> list[ChiSet]:
@@ -229,7 +227,7 @@ def _ratio_sets(by_id: Mapping[str, Claim], a: sp.Expr, b: sp.Expr, domain) -> l
         iv, ends = holding_set(truth, [N - rmin * D, N - rmax * D, D], domain)
         out.append(ChiSet(f"ratio {num}/{den}", iv, ends,
                           f"exact: printed {n0:g}/{d0:g} allows [{rmin:.6g}, {rmax:.6g}]",
-                          f"{sp.sstr(N)} / ({sp.sstr(D)})", truth))
+                          f"{sp.sstr(N)} / ({sp.sstr(D)})"))
     return out
 
 

@@ -18,7 +18,7 @@ from .io import write_csv, write_json
 from .linear import EquilibriumError, LinearModel, linear_model, nearest_equilibrium, parameter_vector, scan_R
 from .lyapunov import multilinear_forms
 from .model import StateModel
-from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, boundary_row, stability_map
+from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
 
 __all__ = ["run_laws", "run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
            "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
