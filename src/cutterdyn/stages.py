@@ -417,8 +417,10 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     sw = dict(simulation.get("chi_sweep", {}))
     lo, hi = sw.get("range", (-100.0, 100.0))
     chi = np.linspace(lo, hi, int(sw.get("n", 41)))
-    claims = [c for c in load_claims() if c.stage == "simulation"]
-    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, float(sw.get("rtol", BATCH_RTOL)),
+    all_claims = load_claims()
+    claims = [c for c in all_claims if c.stage == "simulation"]
+    rtol = float(sw.get("rtol", BATCH_RTOL))
+    rows, summary = chi_sweep(models, params, cases, claims, variant, chi, settings, rtol,
                               progress=lambda msg: print(msg, file=sys.stderr, flush=True))
     write_csv(rows, SWEEP_COLUMNS, out["csv"])
     write_json(summary, out["json"])
@@ -428,7 +430,6 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     if "claims" not in out:
         return
     # Figure claims: the grid's verdicts, each change refined by bisection.
-    rtol = float(sw.get("rtol", BATCH_RTOL))
     steps = int(sw.get("bisect", 8))
     by_id = {c.id: c for c in claims}
     sets = []
@@ -442,7 +443,6 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
         iv, ends = refine_changes(evaluate, chi, holds[k], steps)
         sets.append(ChiSet(cid, iv, ends, f"sweep of {len(chi)} values, {steps} bisections per change"))
     print(f"chi claims {variant}: figure claims refined", file=sys.stderr, flush=True)
-    all_claims = load_claims()
     exact, skipped = exact_chi_sets(all_claims, variant, lyapunov, normal_form, (float(lo), float(hi)))
     skipped += [{"claim": c.id, "why": "its trend needs a simulation per chi; judged at the scenario's chi only"}
                 for c in all_claims if c.stage == "simulation" and not figure_claim_cases(c)]
