@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A one-node SLURM cluster on this machine, for running the workflow through its SLURM profile:
 #   tests/slurm/one_node.sh start [STATE_DIR]    # installs slurm-wlm and munge when missing
-#   tests/slurm/one_node.sh stop  [STATE_DIR]    # ends exactly the daemons start began
+#   tests/slurm/one_node.sh stop  [STATE_DIR]    # ends exactly the daemons start began, removes its slurm.conf
 # STATE_DIR (default /tmp/cutterdyn-slurm) holds the state, spool, pid and log files. The node has
 # this machine's CPUs and memory (as slurmd -C reads them) in one default partition, no accounting.
 # A daemon that does not come up is a failure, with its log shown. Needs root (or sudo).
@@ -93,6 +93,13 @@ stop)
   stop_pid slurmd "$state/run/slurmd.pid"
   stop_pid slurmctld "$state/run/slurmctld.pid"
   stop_pid munged "$state/run/munged.pid"
+  # A slurm.conf naming a controller that is down makes every SLURM client wait out its
+  # MessageTimeout, and the SLURM executor plugin calls scontrol when Snakemake starts (each
+  # snakemake call took 9 s more): remove the configuration this script wrote.
+  if [ -e "$conf" ] && head -n 1 "$conf" | grep -qxF "$marker"; then
+    $SUDO rm -f "$conf"
+    echo "removed $conf"
+  fi
   ;;
 *)
   echo "usage: $0 start|stop [STATE_DIR]" >&2
