@@ -1,6 +1,7 @@
 """The design chart on an analytic Bautin system: fold curve, regions and their simulation check."""
 
 import numpy as np
+import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
@@ -28,7 +29,7 @@ def bautin_model():
 def test_chart_of_a_bautin_system():
     m = bautin_model()
     ch = design_chart(m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(BASE), 0.0,
-                      (0.05, 0.15), ChartSettings(Kn_range=(0.0, 2.0), n_Kn=5, check_n_Kn=3, t_end=120.0),
+                      (0.05, 0.15), ChartSettings(y_range=(0.0, 2.0), n_y=5, check_n_y=3, t_end=120.0),
                       Kn_marks=[0.3])
     assert_allclose(ch.R0, 0.1, atol=1e-12)
     (b,) = ch.bautin
@@ -51,3 +52,65 @@ def test_chart_of_a_bautin_system():
     assert [r["label"] for r in rows] == ["stable", "soft"]
     counts = ch.check_counts()
     assert counts and all(c["agree"] == c["checked"] for c in counts.values()), counts
+
+
+def moving_bautin_model():
+    """The Bautin system with its Hopf line moved by the stepped parameter and other names in
+    the chart's places: x = chi, y = kappa, held gamma. r' = r (10 (chi - 0.1 - 0.02 kappa)
+    + (1 - kappa) r^2 - r^4): Hopf line chi = 0.1 + 0.02 kappa, Bautin point at kappa = 1, folds
+    at chi = 0.1 + 0.02 kappa - (1 - kappa)^2 / 40."""
+    x, y = state("omega1"), state("omega2")
+    r2 = x**2 + y**2
+    g = 10 * (param("chi") - 0.1 - 0.02 * param("kappa")) + (1 - param("kappa")) * r2 - r2**2
+    return StateModel("derived", "controlled", sp.Matrix([-state("I_q"), -2 * state("alpha"), g * x - 2 * y,
+                                                          2 * x + g * y]))
+
+
+def test_relabelled_parameters_give_the_same_field():
+    from cutterdyn.linear import relabel_parameters
+
+    m = moving_bautin_model()
+    p = parameter_vector({**BASE, "chi": 0.13, "kappa": 0.4, "gamma": 0.7})
+    rel, q = relabel_parameters(m, p, {"R": "chi", "Kn": "kappa", "Kc": "gamma"})
+    names = list(m.parameter_names)
+    assert (q[names.index("R")], q[names.index("Kn")], q[names.index("Kc")]) == (0.13, 0.4, 0.7)
+    assert (q[names.index("chi")], q[names.index("kappa")], q[names.index("gamma")]) == (0.1, 0.0, 0.0)
+    f, g = LinearModel(m), LinearModel(rel)
+    for x in np.random.default_rng(0).normal(size=(5, 4)):
+        assert_allclose(g.rhs(x, q), f.rhs(x, p), rtol=1e-14)
+    with pytest.raises(ValueError, match="not distinct"):
+        relabel_parameters(m, p, {"R": "chi", "Kn": "chi"})
+
+
+def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(tmp_path):
+    from cutterdyn.io import read_csv, read_json
+    from cutterdyn.stages import run_chart
+
+    m = moving_bautin_model()
+    chart = {"x": "chi", "y": "kappa", "at": {"gamma": [0.0]}, "x_range": [0.05, 0.2], "at_range": [-1.0, 1.0],
+             "y_range": [0.0, 2.0], "n_y": 5, "check_n_y": 3, "t_end": 120.0}
+    run_chart({("derived", "controlled"): m}, BASE, ["derived"], chart, (0.01, 0.2), (0.0, 2.5),
+              {"branches": []}, {}, {"R_ref": 0.05}, {"cases": {}}, tmp_path)
+    (b,) = read_json(tmp_path / "bautin_derived.json")
+    assert_allclose([b["kappa"], b["chi"], b["omega0"]], [1.0, 0.12, 2.0], atol=1e-9)
+    assert_allclose(b["l2"], -4.0, rtol=1e-8)
+    folds = read_csv(tmp_path / "lpc_curve_derived.csv")
+    assert folds and set(folds[0]) == {"gamma", "kappa", "chi", "amplitude_omega1", "period"}
+    for f in folds:
+        k = float(f["kappa"])
+        assert_allclose(float(f["chi"]), 0.1 + 0.02 * k - (1 - k) ** 2 / 40, atol=1e-8)
+    regions = read_csv(tmp_path / "regions_derived.csv")
+    assert {"chi_from", "chi_to", "chi_sample", "kappa", "gamma"} <= set(regions[0])
+    # At kappa = 0.5 the Hopf line sits at chi = 0.11: bistable from the fold up to it.
+    rows = [r for r in regions if np.isclose(float(r["kappa"]), 0.5)]
+    assert [r["label"] for r in rows] == ["stable", "bistable", "soft"]
+    assert_allclose(float(rows[1]["chi_from"]), 0.11 - 0.25 / 40, atol=1e-8)
+    assert_allclose(float(rows[1]["chi_to"]), 0.11, atol=1e-9)
+    summary = read_json(tmp_path / "chart.json")["derived"]["0"]
+    assert_allclose(summary["soft_onset"]["kappa"], 1.0, atol=1e-9)
+    assert all(c["agree"] == c["checked"] for c in summary["check_counts"].values()), summary["check_counts"]
+    # The Hopf curve in (x, held) is the line chi = 0.1 + 0.02 kappa at kappa = 0, whatever gamma.
+    hopf = read_csv(tmp_path / "hopf_curve_derived.csv")
+    assert hopf and set(hopf[0]) == {"gamma", "chi", "omega0", "l1"}
+    assert_allclose([float(h["chi"]) for h in hopf], 0.1, atol=1e-9)
+    assert (tmp_path / "chart_derived.png").exists() and not (tmp_path / "chart_T_derived.png").exists()

@@ -227,7 +227,7 @@ def _chart(args: argparse.Namespace) -> dict:
     model = _model(args, "controlled")
     ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model),
                       parameter_vector(params), args.Kc, tuple(args.R_range),
-                      ChartSettings(Kn_range=(lo, hi), n_Kn=args.n_Kn, check_n_Kn=0))
+                      ChartSettings(y_range=(lo, hi), n_y=args.n_Kn, check_n_y=0))
     return {"bautin": [{k: b[k] for k in ("Kc", "R", "Kn", "omega0", "l2")} for b in ch.bautin],
             "lpc_curve": [{k: f[k] for k in ("Kn", "R", "amplitude_omega1", "period")} for f in ch.lpc]}
 

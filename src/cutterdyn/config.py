@@ -23,6 +23,7 @@ from .symbols import PARAMETER_NAMES
 
 __all__ = [
     "ConfigError",
+    "chart_axes",
     "Scenario",
     "SCHEMA_PATH",
     "load_schema",
@@ -290,7 +291,38 @@ def validate_config(config: Mapping) -> dict:
         _check_range("stability.equilibrium_omega_range", stab["equilibrium_omega_range"])
     if "Kc_range" in stab.get("map", {}):
         _check_range("stability.map.Kc_range", stab["map"]["Kc_range"])
+    _check_chart(config)
     return config
+
+
+def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
+    """The design chart's axes from the config's ``chart`` section: the continued parameter x,
+    the stepped one y, the held one and its values (defaults R, Kn, and Kc at 1.5)."""
+    (at, values), = dict(chart.get("at", {"Kc": [1.5]})).items()
+    return chart.get("x", "R"), chart.get("y", "Kn"), at, [float(v) for v in values]
+
+
+def _check_chart(config: Mapping) -> None:
+    """The chart's axes: distinct parameters of the focus scenario's models, with the windows
+    that a parameter other than R (continued) or Kc (held) needs."""
+    chart = config.get("chart", {})
+    x, y, at, _ = chart_axes(chart)
+    focus = claims_scenario(config)
+    known = list(PARAMETER_NAMES) + sorted(scenario_laws(config, focus).get("controller", {}).get("parameters", {}))
+    for key, name in (("chart.x", x), ("chart.y", y), ("chart.at", at)):
+        if name not in known:
+            close = difflib.get_close_matches(name, known, n=1)
+            raise ConfigError(key, name, f"is not a parameter of scenario {focus!r}"
+                              + (f" (did you mean {close[0]!r}?)" if close else ""))
+    if len({x, y, at}) < 3:
+        raise ConfigError("chart", {"x": x, "y": y, "at": at}, "x, y and the held parameter must be distinct")
+    for key, needed in (("x_range", x != "R"), ("at_range", at != "Kc")):
+        if needed and key not in chart:
+            raise ConfigError(f"chart.{key}", _MISSING, f"required: the chart's {'x' if key == 'x_range' else 'held'} "
+                              f"parameter is {x if key == 'x_range' else at}, which has no default window")
+    for key in ("x_range", "y_range", "at_range"):
+        if key in chart:
+            _check_range(f"chart.{key}", chart[key], positive=key == "x_range" and x == "R")
 
 
 def _check_calibrations(config: Mapping) -> None:

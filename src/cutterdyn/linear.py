@@ -28,6 +28,7 @@ __all__ = [
     "find_equilibria",
     "find_crossings",
     "find_crossings_in",
+    "relabel_parameters",
     "exchange_parameters",
     "split_eigenvalues",
     "linear_model",
@@ -511,6 +512,31 @@ def exchange_parameters(model: StateModel, p: np.ndarray, a: str, b: str) -> tup
     ia, ib = names.index(a), names.index(b)
     q[[ia, ib]] = q[[ib, ia]]
     return swapped, q
+
+
+def relabel_parameters(model: StateModel, p: np.ndarray,
+                       slots: Mapping[str, str]) -> tuple[StateModel, np.ndarray]:
+    """The model and parameter vector with parameter ``slots[s]`` in the place of ``s``.
+
+    A sequence of :func:`exchange_parameters`: a stage written over the places R, Kn and Kc
+    (the design chart) then works over any parameters, ``{"R": "Kc", "Kn": "Kd"}`` putting Kc
+    where the stage continues R and Kd where it steps Kn (the displaced R and Kn take the
+    vacated places). The names in ``slots`` must be distinct.
+    """
+    wanted = list(slots.values())
+    if len(set(wanted)) != len(wanted):
+        raise ValueError(f"the parameters {wanted} are not distinct")
+    names = list(model.parameter_names)
+    held = {n: n for n in names}          # place -> the parameter it holds
+    m, q = model, np.array(p, dtype=float)
+    for place, name in slots.items():
+        if name not in names:
+            raise ValueError(f"{name!r} is not a parameter of the model")
+        where = next(k for k, v in held.items() if v == name)
+        if where != place:
+            m, q = exchange_parameters(m, q, place, where)
+            held[place], held[where] = held[where], held[place]
+    return m, q
 
 
 def find_crossings_in(model: StateModel, p: np.ndarray, name: str, value_range: tuple[float, float],

@@ -328,7 +328,7 @@ __all__.append("plot_basins")
 
 
 def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x=None, xlabel: str | None = None,
-                      marks: Sequence[tuple[str, float, float]] = ()) -> None:
+                      marks: Sequence[tuple[str, float, float]] = (), ylabel: str = r"$K_n$") -> None:
     """The controller design chart: regions over (R, Kn), or over (winding temperature, Kn)
     with ``to_x`` mapping R to the temperature, in the whole window and zoomed on R0*.
 
@@ -336,10 +336,14 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
     ----------
     chart : dict
         ``regions`` (rows with Kn, R_from, R_to, label), ``Kn_grid``, ``R0``, ``other_lines``
-        [(type, R)], ``lpc`` (rows with Kn, R), ``bautin`` (rows with Kn, R), ``R_window``.
+        [(type, R)], ``lpc`` (rows with Kn, R), ``bautin`` (rows with Kn, R), ``R_window``,
+        and ``hopf_line`` (rows with R, Kn) where the Hopf curve is not the line R = R0.
+        A relabelled chart (another pair of parameters in the places R and Kn) passes its
+        axis labels.
     marks : sequence of (label, R, Kn)
         The paper's cases.
     """
+    relabelled = xlabel is not None and to_x is None   # another parameter than R on the x axis
     to_x = to_x or (lambda r: r)
     fig, axes = plt.subplots(1, 2, figsize=(PRINT_WIDTH_IN, 3.6))
     if chart.get("R0") is None:
@@ -360,8 +364,12 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
             x0, x1 = to_x(max(r["R_from"], a)), to_x(min(r["R_to"], b))
             if x1 > x0:
                 ax.fill_between([x0, x1], edges[j], edges[j + 1], color=_REGION_COLORS[r["label"]], lw=0)
-        ax.axvline(to_x(R0), color=COLORS["hopf"], lw=1.2)
-        for kind, v in chart["other_lines"]:
+        if chart.get("hopf_line"):
+            ax.plot([to_x(h["R"]) for h in chart["hopf_line"]], [h["Kn"] for h in chart["hopf_line"]], "-",
+                    color=COLORS["hopf"], lw=1.2)
+        else:
+            ax.axvline(to_x(R0), color=COLORS["hopf"], lw=1.2)
+        for kind, v in ([] if chart.get("hopf_line") else chart["other_lines"]):
             if a <= v <= b:
                 ax.axvline(to_x(v), color=COLORS["static"] if kind == "BP" else COLORS["hopf"], lw=1.0, ls="--")
         if chart["lpc"]:
@@ -376,8 +384,8 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
         ax.set_xlim(to_x(a), to_x(b))
         ax.set_ylim(edges[0], edges[-1])
         ax.set_xlabel(xlabel or r"$R$ [$\Omega$]")
-        ax.set_ylabel(r"$K_n$")
-    axes[1].set_title(r"zoom on $R_0^*$")
+        ax.set_ylabel(ylabel)
+    axes[1].set_title("zoom on the Hopf point" if relabelled else r"zoom on $R_0^*$")
     handles = [plt.Rectangle((0, 0), 1, 1, color=c, label=lab) for lab, c in
                (("equilibrium stable, alone", _REGION_COLORS["stable"]),
                 ("bistable: stable equilibrium and stable cycle", _REGION_COLORS["bistable"]),

@@ -19,6 +19,7 @@ from .linear import EquilibriumError, LinearModel, linear_model, nearest_equilib
 from .lyapunov import multilinear_forms
 from .model import StateModel
 from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
+from .symbols import PARAMETER_NAMES
 
 __all__ = ["run_laws", "run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
            "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
@@ -537,17 +538,24 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
               out_dir: str | Path, auto_runner=None) -> None:
     """The controller design chart of one scenario, for every variant (the controlled system).
 
-    Writes, in ``out_dir``: ``hopf_curve_<variant>.csv`` (Kc, R, omega0, l1: the Hopf curve
-    of the operating equilibrium continued in (R, Kc), l1 at Kn = 0), ``bautin_<variant>.json``,
-    ``lpc_curve_<variant>.csv``, ``regions_<variant>.csv``, ``chart_<variant>.png/svg`` (R, Kn),
-    ``chart_T_<variant>.png/svg`` (winding temperature, Kn), ``chart.json`` (the findings per
-    variant and Kc) and ``crosscheck.csv`` (against AUTO-07p's two-parameter continuations).
+    The chart is over (x, y) at each value of a held parameter (``chart.x``, ``chart.y``,
+    ``chart.at``; by default (R, Kn) at each Kc), x in ``chart.x_range`` (R: ``R_range``) and
+    the held parameter's Hopf curve in ``chart.at_range`` (Kc: ``Kc_range``). Writes, in
+    ``out_dir``, with those parameters' names for columns and keys: ``hopf_curve_<variant>.csv``
+    (the Hopf curve of the operating equilibrium continued in (x, held), l1 along it at the
+    chart's first y), ``bautin_<variant>.json``, ``lpc_curve_<variant>.csv``,
+    ``regions_<variant>.csv``, ``chart_<variant>.png/svg``, where x is R also
+    ``chart_T_<variant>.png/svg`` (winding temperature, y), ``chart.json`` (the findings per
+    variant and held value) and ``crosscheck.csv`` (against AUTO-07p's two-parameter
+    continuations).
     """
     import numpy as np
 
     from .bifurcation.chart import REGION_COLUMNS, ChartSettings, design_chart
     from .bifurcation.codim2 import continue_hopf_curve, higher_forms
     from .bifurcation.crosscheck import CROSSCHECK_COLUMNS, chart_crosscheck_rows
+    from .config import chart_axes
+    from .linear import relabel_parameters
     from .plotting import plot_design_chart
     from .simulation import SimulationSettings
     from .temperature import CopperLaw
@@ -557,53 +565,83 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
     settings = ChartSettings.from_config(chart)
     law = CopperLaw.from_config(temperature)
     sim = SimulationSettings.from_config(simulation)
-    Kc_values = [float(k) for k in chart.get("Kc", [1.5])]
+    x, y, at, at_values = chart_axes(chart)
+    x_range = tuple(R_range) if x == "R" else tuple(float(v) for v in chart["x_range"])
+    at_range = tuple(Kc_range) if at == "Kc" else tuple(float(v) for v in chart["at_range"])
+    # The chart works in the places R (x), Kn (y) and Kc (held): its results are renamed back.
+    names = {"R": x, "Kn": y, "Kc": at, "R_from": f"{x}_from", "R_to": f"{x}_to", "R_sample": f"{x}_sample"}
+
+    def named(rows):
+        return [{names.get(k, k): v for k, v in r.items()} for r in rows]
+
+    def value(entry, name):  # a branch's or case's value of a parameter: absent gains are 0
+        if name in entry:
+            return float(entry[name])
+        return None if name == "R" else 0.0 if name in ("Kc", "Kn") else float(params[name])
+
     summary, checks = {}, []
     for v in variants:
-        m = models[(v, "controlled")]
+        m, p = relabel_parameters(models[(v, "controlled")], parameter_vector(params), {"R": x, "Kn": y, "Kc": at})
         lm, forms, higher = linear_model(m), multilinear_forms(m), higher_forms(m)
         hopf_rows, bautin, lpc_rows, region_rows, per_Kc = [], [], [], [], {}
-        for Kc in Kc_values:
-            marks = sorted({float(b.get("Kn", 0.0)) for b in continuation.get("branches", [])
-                            if b["system"] == "controlled" and np.isclose(float(b.get("Kc", 0.0)), Kc)}
-                           | {float(k) for k in nonlinear.get("Kn", [])})
-            ch = design_chart(m, lm, forms, higher, parameter_vector(params), Kc, R_range, settings,
-                              Kn_marks=marks, simulation=sim)
-            print(f"{v}, Kc = {Kc:g}: R0* = {ch.R0}, {len(ch.bautin)} Bautin point(s), {len(ch.lpc)} folds on the "
-                  f"curve, checks {ch.check_counts()}", file=sys.stderr, flush=True)
+        for Kc in at_values:
+            marks = sorted({value(b, y) for b in continuation.get("branches", [])
+                            if b["system"] == "controlled" and value(b, y) is not None
+                            and np.isclose(value(b, at) or 0.0, Kc)}
+                           | ({float(k) for k in nonlinear.get("Kn", [])} if y == "Kn" else set()))
+            ch = design_chart(m, lm, forms, higher, p, Kc, x_range, settings, Kn_marks=marks, simulation=sim)
+            print(f"{v}, {at} = {Kc:g}: {x}0* = {ch.R0}, {len(ch.bautin)} Bautin point(s), {len(ch.lpc)} folds on "
+                  f"the curve, checks {ch.check_counts()}", file=sys.stderr, flush=True)
             bautin += ch.bautin
             lpc_rows += ch.lpc
             region_rows += ch.regions
             if ch.R0 is not None and not hopf_rows:
-                # The Hopf curve in (R, Kc) through this Kc's Hopf point; l1 along it at Kn = 0.
-                q = parameter_vector(params, R=ch.R0, Kc=Kc, Kn=0.0)
+                # The Hopf curve in (x, held) through this Hopf point; l1 along it at the first y.
+                q = np.array(p, dtype=float)
+                q[[_PLACE["R"], _PLACE["Kc"], _PLACE["Kn"]]] = ch.R0, Kc, ch.y_start
                 curve = continue_hopf_curve(m, lm, forms, q, "Kc", _operating_point(lm, q),
-                                            ch.omega0, R_range, tuple(Kc_range), higher=higher)
+                                            ch.omega0, x_range, at_range, higher=higher)
                 hopf_rows = [{"Kc": k, "R": r, "omega0": w, "l1": l} for r, k, w, l in
                              zip(curve.R, curve.other, curve.omega0, curve.l1)]
-                bautin += [{"Kc": b.gains["Kc"], "R": b.R, "Kn": 0.0, "omega0": b.omega0, "l2": b.l2}
+                bautin += [{"Kc": b.gains["Kc"], "R": b.R, "Kn": ch.y_start, "omega0": b.omega0, "l2": b.l2}
                            for b in curve.bautin]
-                checks += chart_crosscheck_rows(m, q, curve, ch, R_range, tuple(Kc_range), settings.Kn_range,
-                                                {"variant": v}, auto_runner)
-            per_Kc[f"{Kc:g}"] = _chart_findings(ch, marks, law)
-            cases = [(f"Fig. {c.get('figure', name)}", float(c["R"]), float(c.get("Kn", 0.0)))
+                checks += chart_crosscheck_rows(m, q, curve, ch, x_range, at_range, settings.y_range,
+                                                {"variant": v}, auto_runner, names=names)
+            per_Kc[f"{Kc:g}"] = _chart_findings(ch, marks, law if x == "R" else None, names)
+            cases = [(f"Fig. {c.get('figure', name)}", value(c, x), value(c, y))
                      for name, c in simulation.get("cases", {}).items()
-                     if c["system"] == "controlled" and np.isclose(float(c.get("Kc", 0.0)), Kc)]
-            data = {"regions": ch.regions, "Kn_grid": ch.Kn_grid.tolist(), "R0": ch.R0,
-                    "other_lines": ch.other_lines, "lpc": ch.lpc, "bautin": ch.bautin, "R_window": list(R_range)}
-            tag = "" if len(Kc_values) == 1 else f"_Kc{Kc:g}"
-            plot_design_chart(data, f"controller design chart, {v} model, Kc = {Kc:g}",
-                              [out_dir / f"chart{tag}_{v}.png", out_dir / f"chart{tag}_{v}.svg"], marks=cases)
-            plot_design_chart(data, f"controller design chart in winding temperature, {v} model, Kc = {Kc:g}",
-                              [out_dir / f"chart_T{tag}_{v}.png", out_dir / f"chart_T{tag}_{v}.svg"],
-                              to_x=law.temperature, xlabel="winding temperature [°C] (copper law)", marks=cases)
-        write_csv(hopf_rows, ["Kc", "R", "omega0", "l1"], out_dir / f"hopf_curve_{v}.csv")
-        write_json(bautin, out_dir / f"bautin_{v}.json")
-        write_csv(lpc_rows, ["Kc", "Kn", "R", "amplitude_omega1", "period"], out_dir / f"lpc_curve_{v}.csv")
-        write_csv(region_rows, REGION_COLUMNS, out_dir / f"regions_{v}.csv")
+                     if c["system"] == "controlled" and np.isclose(value(c, at) or 0.0, Kc)
+                     and value(c, x) is not None and value(c, y) is not None]
+            data = {"regions": ch.regions, "Kn_grid": ch.Kn_grid.tolist(), "R0": ch.R0, "hopf_line": ch.hopf_line,
+                    "other_lines": ch.other_lines, "lpc": ch.lpc, "bautin": ch.bautin, "R_window": list(x_range)}
+            tag = "" if len(at_values) == 1 else f"_{at}{Kc:g}"
+            labels = {"xlabel": None if x == "R" else _axis_label(x), "ylabel": _axis_label(y)}
+            plot_design_chart(data, f"controller design chart, {v} model, {at} = {Kc:g}",
+                              [out_dir / f"chart{tag}_{v}.png", out_dir / f"chart{tag}_{v}.svg"], marks=cases,
+                              **labels)
+            if x == "R":
+                plot_design_chart(data, f"controller design chart in winding temperature, {v} model, {at} = {Kc:g}",
+                                  [out_dir / f"chart_T{tag}_{v}.png", out_dir / f"chart_T{tag}_{v}.svg"],
+                                  to_x=law.temperature, xlabel="winding temperature [°C] (copper law)", marks=cases,
+                                  ylabel=labels["ylabel"])
+        write_csv(named(hopf_rows), [names[k] for k in ("Kc", "R")] + ["omega0", "l1"], out_dir / f"hopf_curve_{v}.csv")
+        write_json(named(bautin), out_dir / f"bautin_{v}.json")
+        write_csv(named(lpc_rows), [names[k] for k in ("Kc", "Kn", "R")] + ["amplitude_omega1", "period"],
+                  out_dir / f"lpc_curve_{v}.csv")
+        write_csv(named(region_rows), [names.get(k, k) for k in REGION_COLUMNS], out_dir / f"regions_{v}.csv")
         summary[v] = per_Kc
     write_json(summary, out_dir / "chart.json")
     write_csv(checks, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
+
+
+_PLACE = {k: PARAMETER_NAMES.index(k) for k in ("R", "Kc", "Kn")}
+
+
+def _axis_label(name: str) -> str:
+    """A parameter's axis label: K_n, K_c, ... as mathtext, others as they are."""
+    if len(name) > 1 and name[0] == "K":
+        return f"${name[0]}_{name[1:]}$" if len(name) == 2 else f"${name[0]}_{{{name[1:]}}}$"
+    return name
 
 
 def _operating_point(lm: LinearModel, q) -> "np.ndarray":
@@ -613,20 +651,22 @@ def _operating_point(lm: LinearModel, q) -> "np.ndarray":
     return x
 
 
-def _chart_findings(ch, marks: Sequence[float], law) -> dict:
-    """What the chart says at one Kc: the soft-onset Kn, the widest bistable interval in R and in
-    temperature at each configured Kn, whether each removes the bistability, the check counts."""
+def _chart_findings(ch, marks: Sequence[float], law, names: Mapping[str, str]) -> dict:
+    """What the chart says at one held value: the soft-onset y, the widest bistable interval in
+    x (and, x being R, in temperature) at each configured y, whether each removes the
+    bistability, the check counts. Keys carry the axes' names (``at_Kn``, ``bistable_R``)."""
     import numpy as np
 
-    out = {"R0": ch.R0, "omega0": ch.omega0, "bautin": ch.bautin, "check_counts": ch.check_counts(),
-           "soft_onset": None, "at_Kn": {}}
+    x, y = names["R"], names["Kn"]
+    out = {"R0": ch.R0, "omega0": ch.omega0, "bautin": [{names.get(k, k): v for k, v in b.items()} for b in ch.bautin],
+           "check_counts": ch.check_counts(), "soft_onset": None, f"at_{y}": {}}
     for b in ch.bautin:
-        out["soft_onset"] = {"Kn": b["Kn"], "side": b["soft_side"]}  # where l1 < 0: supercritical
+        out["soft_onset"] = {y: b["Kn"], "side": b["soft_side"]}  # where l1 < 0: supercritical
     for k in marks:
         rows = [r for r in ch.regions if np.isclose(r["Kn"], k) and r["label"] == "bistable"]
         widest = max(rows, key=lambda r: r["R_to"] - r["R_from"], default=None)
-        out["at_Kn"][f"{k:g}"] = {
-            "bistable_R": [widest["R_from"], widest["R_to"]] if widest else None,
-            "bistable_T": [law.temperature(widest["R_from"]), law.temperature(widest["R_to"])] if widest else None,
-            "bistable": widest is not None}
+        found = {f"bistable_{x}": [widest["R_from"], widest["R_to"]] if widest else None}
+        if law is not None:
+            found["bistable_T"] = [law.temperature(widest["R_from"]), law.temperature(widest["R_to"])] if widest else None
+        out[f"at_{y}"][f"{k:g}"] = {**found, "bistable": widest is not None}
     return out

@@ -24,4 +24,4 @@ simulation:
     fig10: {t_end: 150.0}
   chi_sweep: {range: [-50.0, 50.0], n: 5}
 basins: {n: 7}
-chart: {n_Kn: 9, check_n_Kn: 3, t_end: 300.0}
+chart: {n_y: 9, check_n_y: 3, t_end: 300.0}

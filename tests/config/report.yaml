@@ -22,4 +22,4 @@ simulation:
 continuation:
   max_steps: 8
 basins: {n: 5}
-chart: {n_Kn: 3, check_n_Kn: 1, t_end: 50.0}
+chart: {n_y: 3, check_n_y: 1, t_end: 50.0}

@@ -3,8 +3,8 @@
 import sys
 from pathlib import Path
 
-from cutterdyn.config import (ConfigError, claims_scenario, load_yaml, run_calibrations, scenario_laws, scenario_spec,
-                              validate_config)
+from cutterdyn.config import (ConfigError, chart_axes, claims_scenario, load_yaml, run_calibrations, scenario_laws,
+                              scenario_spec, validate_config)
 from cutterdyn.environment import EnvironmentMismatch, check_environment
 from cutterdyn.intermediates import IntermediateError
 from cutterdyn.io import verify_tree
@@ -56,9 +56,11 @@ SIMULATION = {
 }
 # (Kc, Kn) of each continued branch, formatted as in the file names (the original
 # system has no feedback: Kc = Kn = 0).
-_CHART_KC = [float(k) for k in CONFIG.get("chart", {}).get("Kc", [1.5])]
-CHART_FIGURES = (["chart", "chart_T"] if len(_CHART_KC) == 1
-                 else [f"{n}_Kc{k:g}" for k in _CHART_KC for n in ("chart", "chart_T")])
+# The design chart's figures: one per held value, and in temperature where x is R.
+_CHART_X, _, _CHART_AT, _CHART_AT_VALUES = chart_axes(CONFIG.get("chart", {}))
+_CHART_NAMES = ["chart", "chart_T"] if _CHART_X == "R" else ["chart"]
+CHART_FIGURES = (_CHART_NAMES if len(_CHART_AT_VALUES) == 1
+                 else [f"{n}_{_CHART_AT}{k:g}" for k in _CHART_AT_VALUES for n in _CHART_NAMES])
 BRANCHES = [
     (f"{float(b.get('Kc', 0)):g}", f"{float(b.get('Kn', 0)):g}") if b["system"] == "controlled" else ("0", "0")
     for b in CONFIG.get("continuation", {}).get("branches", [])

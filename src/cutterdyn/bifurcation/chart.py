@@ -1,10 +1,14 @@
 """The controller design chart in (R, Kn): where the drive is safe, oscillates softly, or is bistable.
 
-For one system and Kc:
+The chart is written over the places R (continued), Kn (stepped) and Kc (held) of the
+parameter vector; any other pair of parameters is charted by putting them there
+(:func:`cutterdyn.linear.relabel_parameters`). For one system and Kc:
 
-- the Hopf line R = R0*(Kc) of the operating equilibrium (Kn does not enter its
-  linearization) and the Bautin point on it, by continuing the Hopf point in (R, Kn)
-  (:func:`cutterdyn.bifurcation.codim2.continue_hopf_curve`), with l2 there;
+- the Hopf curve of the operating equilibrium, by continuing its Hopf point in (R, Kn)
+  (:func:`cutterdyn.bifurcation.codim2.continue_hopf_curve`), and the Bautin point on it,
+  with l2 there. At the paper's operating point Kn does not enter the linearization and
+  the curve is the line R = R0*(Kc); where the stepped parameter moves it, the Hopf points
+  are found anew at every step;
 - the fold-of-cycles (LPC) curve, by *dense one-parameter continuation*: at every Kn of
   a grid (which holds the configured Kn values, so the curve passes through the folds of
   their one-parameter branches), the cycle branches from the operating equilibrium's Hopf
@@ -47,25 +51,24 @@ _IR, _IKC, _IKN = (PARAMETER_NAMES.index(k) for k in ("R", "Kc", "Kn"))
 
 @dataclass(frozen=True)
 class ChartSettings:
-    """The config's ``chart`` section."""
+    """The config's ``chart`` section, in the chart's places: x is continued where R is, y
+    stepped where Kn is (the stage relabels the model's parameters to put them there)."""
 
-    Kn_range: tuple[float, float] = (0.0, 12.0)
-    n_Kn: int = 17
-    n_R: int = 80
-    check_n_Kn: int = 5                   # Kn values at which every region's interval is simulated
+    y_range: tuple[float, float] = (0.0, 12.0)
+    n_y: int = 17
+    n_x: int = 80
+    check_n_y: int = 5                    # y values at which every region's interval is simulated
     t_end: float = 600.0
 
     @classmethod
     def from_config(cls, section: Mapping | None) -> "ChartSettings":
         s = dict(section or {})
         kw = {}
-        if "Kn_range" in s:
-            kw["Kn_range"] = tuple(float(v) for v in s["Kn_range"])
-        for k in ("n_Kn", "n_R"):
+        if "y_range" in s:
+            kw["y_range"] = tuple(float(v) for v in s["y_range"])
+        for k in ("n_y", "n_x", "check_n_y"):
             if k in s:
                 kw[k] = int(s[k])
-        if "check_n_Kn" in s:
-            kw["check_n_Kn"] = int(s["check_n_Kn"])
         if "t_end" in s:
             kw["t_end"] = float(s["t_end"])
         return cls(**kw)
@@ -83,6 +86,8 @@ class DesignChart:
     lpc: list = field(default_factory=list)           # the fold curve from the Bautin point
     other_folds: list = field(default_factory=list)   # every other fold found on the grid
     regions: list = field(default_factory=list)       # rows of REGION_COLUMNS
+    y_start: float = 0.0                              # the Kn at which the Hopf points are found first
+    hopf_line: list = field(default_factory=list)     # dicts R, Kn: the Hopf curve, where Kn moves it
     Kn_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
     R_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
@@ -114,8 +119,11 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
         through their one-parameter folds.
     """
     chart = DesignChart(Kc=Kc)
+    lo, hi = settings.y_range
+    pad = (hi - lo) / 12.0                # the Hopf curve is followed a little beyond the range
+    chart.y_start = 0.0 if lo <= 0.0 <= hi else lo
     q = np.array(p, dtype=float)
-    q[_IKC], q[_IKN] = Kc, 0.0
+    q[_IKC], q[_IKN] = Kc, chart.y_start
     eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
     if not eqs:
         return chart
@@ -126,22 +134,25 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     h0 = hopf[0]
     chart.R0, chart.omega0 = h0.R, h0.data["omega0"]
     chart.other_lines = [("HB", s.R) for s in hopf[1:]] + [("BP", s.R) for s in eq1.special if s.type == "BP"]
-    lo, hi = settings.Kn_range
-    # The Bautin point: the Hopf point continued in (R, Kn) (a vertical line at the operating
-    # equilibrium), l1 along it, its zero located.
+    # The Bautin point: the Hopf point continued in (R, Kn), l1 along it, its zero located.
     q0 = q.copy()
     q0[_IR] = h0.R
     curve = continue_hopf_curve(model, lm, forms, q0, "Kn", h0.x, h0.data["omega0"], R_range,
-                                (lo - 1.0, hi + 1.0), higher=higher)
+                                (lo - pad, hi + pad), higher=higher)
     Kn_c, l1_c = np.array(curve.other), np.array(curve.l1)
+    # Kn enters no linearization at the paper's operating point (the Hopf line is vertical);
+    # another axis (a damping gain, say) moves the Hopf point, which is then found at every Kn.
+    moves = bool(curve.R) and np.ptp(curve.R) > 1e-8 * abs(h0.R)
+    if moves:
+        chart.hopf_line = [{"R": r, "Kn": k} for r, k in zip(curve.R, curve.other) if lo <= k <= hi]
     chart.bautin = [{"Kc": Kc, "R": b.R, "Kn": b.gains["Kn"], "omega0": b.omega0, "l2": b.l2,
                      # l1 < 0 (a soft, supercritical onset) on this side of the Bautin point:
                      "soft_side": "above" if np.mean(l1_c[Kn_c > b.gains["Kn"]]) < 0 else "below"}
-                    for b in curve.bautin if lo - 1.0 <= b.gains["Kn"] <= hi + 1.0]
-    grid = set(np.linspace(lo, hi, settings.n_Kn).tolist()) | {float(k) for k in Kn_marks if lo <= k <= hi}
-    grid |= {b["Kn"] + d for b in chart.bautin for d in (-0.05, -0.02, -0.005) if lo <= b["Kn"] + d <= hi}
+                    for b in curve.bautin if lo - pad <= b.gains["Kn"] <= hi + pad]
+    grid = set(np.linspace(lo, hi, settings.n_y).tolist()) | {float(k) for k in Kn_marks if lo <= k <= hi}
+    grid |= {b["Kn"] + d * pad for b in chart.bautin for d in (-0.05, -0.02, -0.005) if lo <= b["Kn"] + d * pad <= hi}
     chart.Kn_grid = np.array(sorted(grid))
-    chart.R_grid = np.linspace(R_range[0], R_range[1], settings.n_R)
+    chart.R_grid = np.linspace(R_range[0], R_range[1], settings.n_x)
     folds_at: dict[float, list] = {}
     per_Kn = {}
     iw = model.state_names.index("omega1")
@@ -149,12 +160,13 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     for Kn in chart.Kn_grid:
         qk = q.copy()
         qk[_IKN] = Kn
-        # At an operating point away from the origin Kn enters the linearization: follow it anew.
-        eqk = eq1 if trivial else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
+        # Away from the origin Kn enters the linearization, and a moving Hopf line is found anew.
+        eqk = eq1 if trivial and not moves else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
+        hopf_k = sorted([s for s in eqk.special if s.type == "HB"], key=lambda s: -s.R) if moves else hopf
         eq_stable = flag_spans(eqk.R, [nu == 0 for nu in eqk.n_unstable], eqk.at_special)
         eq_osc = []
         cyc_stable, starts, folds = [], [], []
-        for h in hopf:
+        for h in hopf_k:
             qh = qk.copy()
             qh[_IR] = h.R
             br, _ = branch_from_hopf(lm, forms, qh, h.R, h.data["omega0"], h.x, R_range=R_range,
@@ -164,8 +176,9 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
             folds += [{"Kc": Kc, "Kn": float(Kn), "R": s.R, "amplitude_omega1": s.amplitude_omega1,
                        "period": s.period} for s in br.special if s.type == "LPC"]
         folds_at[float(Kn)] = folds
-        per_Kn[float(Kn)] = (eq_stable, eq_osc, cyc_stable, starts, qk)
-    chart.lpc, chart.other_folds = _track_bautin_folds(folds_at, chart.bautin, h0.R)
+        per_Kn[float(Kn)] = (eq_stable, eq_osc, cyc_stable, starts, qk, eqk)
+    R_start = chart.bautin[0]["R"] if moves and chart.bautin else h0.R
+    chart.lpc, chart.other_folds = _track_bautin_folds(folds_at, chart.bautin, R_start)
     _regions(chart, per_Kn, lm, model, settings, simulation, iw)
     return chart
 
@@ -223,10 +236,10 @@ def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateMode
     points); check one sample point per interval at a subset of the Kn values."""
     Kns = sorted(per_Kn)
     lo, hi = float(chart.R_grid[0]), float(chart.R_grid[-1])
-    ck_K = set(np.round(np.linspace(0, len(Kns) - 1, settings.check_n_Kn)).astype(int).tolist())
+    ck_K = set(np.round(np.linspace(0, len(Kns) - 1, settings.check_n_y)).astype(int).tolist())
     todo = []
     for j, Kn in enumerate(Kns):
-        eq_stable, eq_osc, cyc_stable, starts, qk = per_Kn[Kn]
+        eq_stable, eq_osc, cyc_stable, starts, qk, eqk = per_Kn[Kn]
         cuts = sorted({lo, hi} | {min(max(v, lo), hi) for span in eq_stable + eq_osc + cyc_stable for v in span})
         rows = []
         for a, b in zip(cuts[:-1], cuts[1:]):
@@ -245,21 +258,31 @@ def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateMode
         if j in ck_K:
             for r in rows:
                 r["R_sample"] = 0.5 * (r["R_from"] + r["R_to"])
-                todo.append((r, starts, qk))
+                todo.append((r, starts, qk, _equilibrium_at(lm, eqk, qk, r["R_sample"])))
     if todo:
         _check(todo, lm, model, settings, simulation, iw)
+
+
+def _equilibrium_at(lm: LinearModel, eq, q: np.ndarray, R: float) -> np.ndarray:
+    """The operating equilibrium at R, from the nearest point of its continued branch (the
+    origin where the branch is the origin: a PI loop's integrator state, say, is not)."""
+    x = np.asarray(eq.x[int(np.argmin(np.abs(np.asarray(eq.R) - R)))], dtype=float)
+    if not np.any(x):
+        return np.zeros(lm.n)
+    qp = np.array(q, dtype=float)
+    qp[_IR] = R
+    found = lm.newton(x, qp)
+    return x if found is None else found
 
 
 def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, simulation: SimulationSettings,
            iw: int) -> None:
     """Simulate each sample point from a small deviation and from a large one (on a stable cycle
     of the continuation where there is one, else the paper's 0.7 in every state)."""
-    n = lm.n
     X0, P, Xeq, meta = [], [], [], []
-    for row, starts, qk in todo:
+    for row, starts, qk, x_eq in todo:
         qp = qk.copy()
         qp[_IR] = row["R_sample"]
-        x_eq = np.zeros(n)
         big = x_eq + 0.7
         for br in starts:
             pts = [pt for pt in br.points if pt.stable]

@@ -137,12 +137,16 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
 
 def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_range: tuple[float, float],
                           Kc_range: tuple[float, float], Kn_range: tuple[float, float], context: Mapping,
-                          runner: AutoRunner | None) -> list[dict]:
+                          runner: AutoRunner | None, names: Mapping[str, str] | None = None) -> list[dict]:
     """The design chart against AUTO-07p: the Hopf curve in (R, Kc) by AUTO's two-parameter Hopf
-    continuation, compared in R at common Kc; the Bautin point's Kn by the (R, Kn) Hopf
-    continuation, which at the operating equilibrium stays at R0* (a check that Kn does not
-    enter the linearization)."""
-    tag = f"controlled Kc={chart.Kc:g}"
+    continuation, compared in R at common Kc; the fold-of-cycles curve in (R, Kn) by AUTO's
+    fold continuation, compared in R at our folds' Kn.
+
+    ``names`` gives the parameters that stand in the places R, Kc and Kn (a relabelled chart,
+    :func:`cutterdyn.linear.relabel_parameters`), for the rows' labels.
+    """
+    nm = {"R": "R", "Kc": "Kc", "Kn": "Kn", **(names or {})}
+    tag = f"controlled {nm['Kc']}={chart.Kc:g}"
     pts = []
     if runner is not None and not runner.reason and chart.R0 is not None:
         x0 = curve.x[0]
@@ -163,7 +167,8 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             A = np.array(sorted(pts, key=lambda t: t[1]))
             if A[0, 1] <= k <= A[-1, 1]:
                 theirs = float(np.interp(k, A[:, 1], A[:, 0]))
-        rows.append(_row(context, f"{tag} Hopf curve", f"R on the Hopf curve at Kc = {k:.6g}", r, theirs, "R0"))
+        rows.append(_row(context, f"{tag} Hopf curve", f"{nm['R']} on the Hopf curve at {nm['Kc']} = {k:.6g}", r,
+                         theirs, "R0"))
     # The fold-of-cycles curve: AUTO continues the fold found on its own branch at one Kn of ours
     # in (R, Kn); compared in R at each of our folds' Kn inside its curve.
     if chart.lpc:
@@ -182,6 +187,6 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             theirs = None
             if A is not None and A[0, 1] <= f["Kn"] <= A[-1, 1]:
                 theirs = float(np.interp(f["Kn"], A[:, 1], A[:, 0]))
-            rows.append(_row(context, f"{tag} fold-of-cycles curve", f"R of the fold at Kn = {f['Kn']:.6g}", f["R"],
-                             theirs, "R"))
+            rows.append(_row(context, f"{tag} fold-of-cycles curve", f"{nm['R']} of the fold at {nm['Kn']} = "
+                             f"{f['Kn']:.6g}", f["R"], theirs, "R"))
     return rows

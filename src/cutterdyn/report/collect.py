@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from ..claims import VERDICTS
-from ..config import claims_scenario, run_calibrations, scenario_laws
+from ..config import chart_axes, claims_scenario, run_calibrations, scenario_laws
 from ..intermediates import read_document, read_table
 from ..io import read_csv, read_json, write_json
 from ..model import VARIANTS
@@ -195,8 +195,9 @@ def _continuation(results: Path, focus: str, variants: Sequence[str]) -> dict:
     }
 
 
-def _charts(results: Path, focus: str, variants: Sequence[str]) -> dict:
+def _charts(results: Path, focus: str, variants: Sequence[str], chart: Mapping) -> dict:
     d = results / "charts" / focus
+    x, y, at, values = chart_axes(chart)
     summary = read_json(d / "chart.json")
     figs = {}
     for v in variants:
@@ -204,6 +205,7 @@ def _charts(results: Path, focus: str, variants: Sequence[str]) -> dict:
         if any(c.get("R0") is not None for c in summary.get(v, {}).values()):
             figs[v] = [figure(p, f"controller design chart, {v} model") for p in sorted(d.glob(f"chart*_{v}.png"))]
     return {"summary": summary, "crosscheck": read_csv(d / "crosscheck.csv"), "figures": figs,
+            "axes": {"x": x, "y": y, "at": at, "values": values},
             "bautin": {v: read_json(d / f"bautin_{v}.json") for v in variants}}
 
 
@@ -274,11 +276,13 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "nonlinear": _nonlinear(results, focus, variants),
         "simulations": _simulations(results, focus, variants, config.get("simulation", {}).get("cases", {})),
         "continuation": _continuation(results, focus, variants),
-        "charts": _charts(results, focus, variants),
+        "charts": _charts(results, focus, variants, config.get("chart", {})),
         "provenance": dict(provenance or {}),
     }
     data["erratum"] = collect_erratum(results, data, claims)
-    chart_Kc = float((config.get("chart", {}).get("Kc") or [1.5])[0])
+    axes = data["charts"]["axes"]
+    # The verdict's design sentences are the paper's chart's, (R, Kn) at its Kc.
+    chart_Kc = axes["values"][0] if (axes["x"], axes["y"], axes["at"]) == ("R", "Kn", "Kc") else None
     data["verdict"] = verdict_sentences(results, focus, list(config["run"]["scenarios"]), variants, chart_Kc)
     data["findings"] = summarize_findings(data)
     return data

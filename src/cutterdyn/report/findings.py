@@ -178,31 +178,38 @@ _LIST_AT_MOST = 8
 
 
 def _chart_findings(data: Mapping) -> list[str]:
-    """The controller-design findings: soft onset, bistable intervals at the configured Kn."""
+    """The controller-design findings: soft onset, bistable intervals at the configured y."""
+    ax = data["charts"]["axes"]
+    x, y, at = ax["x"], ax["y"], ax["at"]
     out = []
     for v, per_Kc in sorted(data["charts"]["summary"].items()):
         for Kc, c in sorted(per_Kc.items()):
+            head = f"{v.capitalize()} model, {at} = {Kc}"
             if c["R0"] is None:
-                out.append(f"{v.capitalize()} model, Kc = {Kc}: the operating equilibrium has no Hopf point in the R "
-                           "window, so there is no design chart.")
+                out.append(f"{head}: the operating equilibrium has no Hopf point in the {x} window, so there is no "
+                           "design chart.")
                 continue
             if c["soft_onset"]:
                 so = c["soft_onset"]
                 cmp = ">" if so["side"] == "above" else "<"
                 b = c["bautin"][0]
-                out.append(f"{v.capitalize()} model, Kc = {Kc}: the onset at R0* = {format_number(c['R0'], 5)} is soft "
-                           f"(supercritical) for Kn {cmp} {format_number(so['Kn'], 5)}, the Bautin point "
+                out.append(f"{head}: the onset at {x}0* = {format_number(c['R0'], 5)} is soft "
+                           f"(supercritical) for {y} {cmp} {format_number(so[y], 5)}, the Bautin point "
                            f"(l2 = {format_number(b['l2'], 3)}).")
             else:
-                out.append(f"{v.capitalize()} model, Kc = {Kc}: no Bautin point in the Kn window; the criticality at "
-                           f"R0* = {format_number(c['R0'], 5)} does not change there.")
-            for k, a in sorted(c["at_Kn"].items(), key=lambda kv: float(kv[0])):
+                out.append(f"{head}: no Bautin point in the {y} window; the criticality at "
+                           f"{x}0* = {format_number(c['R0'], 5)} does not change there.")
+            for k, a in sorted(c[f"at_{y}"].items(), key=lambda kv: float(kv[0])):
                 if a["bistable"]:
-                    (r0, r1), (t0, t1) = a["bistable_R"], a["bistable_T"]
-                    out.append(f"  At Kn = {k}: bistable for R in [{format_number(r0, 6)}, {format_number(r1, 6)}] "
-                               f"ohm, i.e. winding temperatures [{format_number(t0, 4)}, {format_number(t1, 4)}] °C.")
+                    r0, r1 = a[f"bistable_{x}"]
+                    where = f"{x} in [{format_number(r0, 6)}, {format_number(r1, 6)}]"
+                    if a.get("bistable_T"):
+                        t0, t1 = a["bistable_T"]
+                        where += (f" ohm, i.e. winding temperatures [{format_number(t0, 4)}, "
+                                  f"{format_number(t1, 4)}] °C")
+                    out.append(f"  At {y} = {k}: bistable for {where}.")
                 else:
-                    out.append(f"  At Kn = {k}: no R with a stable operating point and a stable cycle at once.")
+                    out.append(f"  At {y} = {k}: no {x} with a stable operating point and a stable cycle at once.")
             counts = ", ".join(f"{n['agree']}/{n['checked']} {lab}" for lab, n in sorted(c["check_counts"].items()))
             if counts:
                 out.append(f"  Region labels confirmed by direct simulation: {counts}.")

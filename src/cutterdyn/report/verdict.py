@@ -41,8 +41,12 @@ def _claim(results: Path, claim: str, scenario: str, variant: str) -> dict | Non
 
 
 def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str], variants: Sequence[str],
-                      chart_Kc: float = 1.5) -> list[dict]:
-    """The verdict sentences: ``{"text", "value", "digits", "source", ..., "anchor"}``, at most ten."""
+                      chart_Kc: float | None = 1.5) -> list[dict]:
+    """The verdict sentences: ``{"text", "value", "digits", "source", ..., "anchor"}``, at most ten.
+
+    ``chart_Kc`` is the Kc of the paper's design chart in (R, Kn); None (a chart over other
+    parameters) leaves the design chart's sentences out, and the Kn threshold is taken at 1.5.
+    """
     results = Path(results)
     out: list[dict] = []
 
@@ -95,7 +99,7 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
     if lyap.exists():
         rows = [r for r in read_csv(lyap) if r["variant"] == printed and r["system"] == "controlled"
                 and r["boundary"] == "true" and _number(r["Kn_critical"]) is not None and r["Kn"] == "0.0"
-                and float(r["Kc"]) == chart_Kc]
+                and float(r["Kc"]) == (1.5 if chart_Kc is None else chart_Kc)]
         if rows:
             r = rows[0]
             c = _claim(results, "kn_threshold", focus, printed) if claims_path.exists() else None
@@ -132,7 +136,7 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
                 path=["all_hold_on", 0, 0])
     # 8.-9. The design chart: bistability at the paper's Kn = 0.5 and the soft onset.
     chart = results / "charts" / focus / "chart.json"
-    if chart.exists():
+    if chart.exists() and chart_Kc is not None:
         c = read_json(chart).get(printed, {}).get(f"{chart_Kc:g}")
         if c and c.get("at_Kn", {}).get("0.5", {}).get("bistable"):
             add("With Kn = 0.5 the drive is still bistable, for R from {v} Ω up to the fold of cycles at "

@@ -237,24 +237,22 @@ properties:
   chart:
     type: object
     additionalProperties: false
-    description: the controller design chart in (R, Kn)
+    description: "the controller design chart over (x, y) at each value of a held parameter: by default (R, Kn) at each Kc"
     properties:
-      Kc: {type: array, minItems: 1, items: {type: number}, description: the Kc of each chart}
-      Kn_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
-      n_Kn: {type: integer, minimum: 2, maximum: 400}
-      n_R: {type: integer, minimum: 2, maximum: 10000}
-      check_n_Kn: {type: integer, minimum: 0, maximum: 100, description: "Kn values at which every region is checked by simulation"}
-      t_end: {$ref: "#/$defs/span", description: "span of each check simulation [s]"}
-  chart:
-    type: object
-    additionalProperties: false
-    description: the controller design chart in (R, Kn)
-    properties:
-      Kc: {type: array, minItems: 1, items: {type: number}, description: the Kc of each chart}
-      Kn_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}}
-      n_Kn: {type: integer, minimum: 2, maximum: 400}
-      n_R: {type: integer, minimum: 2, maximum: 10000}
-      check_n_Kn: {type: integer, minimum: 0, maximum: 100, description: "Kn values at which every region is checked by simulation"}
+      x: {type: string, description: "the parameter continued along the chart's horizontal axis (default R)"}
+      y: {type: string, description: "the parameter stepped along its vertical axis (default Kn)"}
+      at:
+        type: object
+        minProperties: 1
+        maxProperties: 1
+        additionalProperties: {type: array, minItems: 1, items: {type: number}}
+        description: "the held parameter and its values, one chart per value (default {Kc: [1.5]})"
+      x_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the x window (x = R: stability.R_range)"}
+      y_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the y window"}
+      at_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the window of the Hopf curve continued in (x, held) (held = Kc: stability.map.Kc_range)"}
+      n_y: {type: integer, minimum: 2, maximum: 400, description: "y values of the grid"}
+      n_x: {type: integer, minimum: 2, maximum: 10000, description: "x values of the grid"}
+      check_n_y: {type: integer, minimum: 0, maximum: 100, description: "y values at which every region is checked by simulation"}
       t_end: {$ref: "#/$defs/span", description: "span of each check simulation [s]"}
   continuation:
     type: object
