@@ -68,6 +68,9 @@ stability:
   n_grid: 400
   equilibrium_omega_range: [-500.0, 500.0]
   map: {Kc_range: [0.0, 2.5], n_R: 120, n_Kc: 51}
+  # The Hopf search over each gain, at each R (the paper's figure resistance 0.0566 and its
+  # R0 = 0.09), the other parameters at the scenario's values: gain_crossings.csv.
+  gain_search: {R: [0.0566, 0.09], ranges: {Kc: [0.0, 2.5]}}
 
 # Each calibration fits its `free` parameters to its `targets` (claim ids), anew under
 # each model variant, and is usable as a scenario by name (with the fit under its

@@ -291,6 +291,7 @@ def validate_config(config: Mapping) -> dict:
         _check_range("stability.equilibrium_omega_range", stab["equilibrium_omega_range"])
     if "Kc_range" in stab.get("map", {}):
         _check_range("stability.map.Kc_range", stab["map"]["Kc_range"])
+    _check_gain_search(config)
     _check_chart(config)
     return config
 
@@ -300,6 +301,25 @@ def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
     the stepped one y, the held one and its values (defaults R, Kn, and Kc at 1.5)."""
     (at, values), = dict(chart.get("at", {"Kc": [1.5]})).items()
     return chart.get("x", "R"), chart.get("y", "Kn"), at, [float(v) for v in values]
+
+
+def _check_gain_search(config: Mapping) -> None:
+    """Each searched gain: a parameter of some run scenario's models, with an ordered range."""
+    ranges = config.get("stability", {}).get("gain_search", {}).get("ranges", {})
+    if not ranges:
+        return
+    known = set(PARAMETER_NAMES)
+    for name in config["run"]["scenarios"]:
+        known |= set(scenario_laws(config, name).get("controller", {}).get("parameters", {}))
+    for gain, rng in ranges.items():
+        key = f"stability.gain_search.ranges.{gain}"
+        if gain not in known:
+            close = difflib.get_close_matches(gain, sorted(known), n=1)
+            raise ConfigError(key, _MISSING, "not a parameter of any run scenario"
+                              + (f" (did you mean {close[0]!r}?)" if close else ""))
+        if gain == "R":
+            raise ConfigError(key, _MISSING, "R is searched by stability.R_range; list the gains here")
+        _check_range(key, rng)
 
 
 def _check_chart(config: Mapping) -> None:

@@ -35,6 +35,8 @@ class IntermediateError(ValueError):
 TABLES: dict[str, tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]] = {
     "hopf_points": (("variant", "system", "Kc", "R0", "omega0", "kind", "boundary"), ("Kc", "R0"),
                     ("variant", "system", "kind", "boundary")),
+    "gain_crossings": (("variant", "gain", "R", "value", "kind", "omega0", "direction", "eig_agrees"), ("R",),
+                       ("variant", "gain", "kind")),
     "simulation_summary": (("case", "variant", "system", "R", "Kc", "Kn", "outcome", "amplitude_omega1"),
                            ("R", "Kc", "Kn"), ("case", "variant", "system", "outcome")),
     "lyapunov": (("variant", "system", "Kc", "R0", "omega0", "boundary", "l1_expression"), ("Kc", "R0", "omega0"),

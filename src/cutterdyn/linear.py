@@ -429,13 +429,18 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     crossings = []
     for kind, fun, series in (("hopf", delta_crit, scan.delta[:, n - 2]), ("static", p_last, scan.p[:, -1])):
         s = np.sign(series)
-        for k in np.where(s[:-1] * s[1:] < 0)[0]:
+        # Brackets between successive grid points with a sign: a root exactly on a grid point
+        # (Δ = 0 there) is bracketed by its two neighbours, not lost between two half-cells.
+        signed = np.flatnonzero(s)
+        for a, b in zip(signed[:-1], signed[1:]):
+            if not s[a] * s[b] < 0:
+                continue
             try:
-                R0 = brentq(fun, R_grid[k], R_grid[k + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
+                R0 = brentq(fun, R_grid[a], R_grid[b], xtol=1e-15, rtol=1e-13, maxiter=200)
                 c = _make_crossing(lm, p, R0, eq_at(R0), kind, fun)
             except (RuntimeError, ValueError, EquilibriumError):
                 # Reported, never raised: the sign change is real, its root is not located.
-                crossings.append(_unresolved(R_grid[k], R_grid[k + 1], scan.equilibria[k], n))
+                crossings.append(_unresolved(R_grid[a], R_grid[b], scan.equilibria[a], n))
                 continue
             if c is not None:
                 crossings.append(c)

@@ -17,10 +17,14 @@ from .claims import Claim
 from .linear import (Crossing, EquilibriumError, LinearModel, find_crossings, find_equilibria,
                      nearest_equilibrium, parameter_vector, scan_R, split_eigenvalues)
 
-__all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "stability_map", "boundary_row"]
+__all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "GAIN_COLUMNS", "stability_map", "boundary_row",
+           "find_gain_crossings"]
 
 HOPF_COLUMNS = ("variant", "system", "Kc", "R0", "omega0", "dRe_dR", "dIm_dR", "kind", "loses_stability",
                 "boundary", "others", "p_positive", "delta_positive", "delta_zero", "transversal", "dDelta_dR")
+GAIN_COLUMNS = ("variant", "gain", "R", "range_from", "range_to", "value", "kind", "omega0", "dRe_dgain",
+                "dIm_dgain", "loses_stability", "direction", "eig_re", "eig_im", "eig_agrees")
+_EIG_RTOL = 1e-7   # the eigenvalue route's tolerance on Re λ = 0 and Im λ = ω0, relative to max(1, |λ|)
 
 
 @dataclass(frozen=True)
@@ -309,3 +313,54 @@ def stability_map(lm: LinearModel, params: Mapping[str, float], R_values: np.nda
         out["delta_crit"][i] = scan.delta[:, lm.n - 2]
         out["p_last"][i] = scan.p[:, -1]
     return out
+
+
+def find_gain_crossings(lm: LinearModel, p: np.ndarray, gain: str, R_values: Sequence[float],
+                        value_range: tuple[float, float], n_grid: int = 400) -> list[dict]:
+    """Every crossing of the imaginary axis as one gain runs over ``value_range``, at each R.
+
+    The crossings are found on the Hurwitz determinants (:func:`cutterdyn.linear.find_crossings_in`,
+    the gain in R's place); each is checked by a second route, the eigenvalues of the Jacobian
+    at the crossing (``eig_re``, ``eig_im``: the eigenvalue nearest i ω0, ``eig_agrees``: Re λ = 0
+    and Im λ = ω0 to ``_EIG_RTOL``). An R with no crossing in the range gets a row of kind
+    ``none``. ``direction``: ``stabilizes`` where every other eigenvalue is stable and Re λ falls
+    as the gain grows, ``destabilizes`` where it rises, ``among unstable modes`` otherwise.
+
+    Returns
+    -------
+    list of dict
+        Rows of :data:`GAIN_COLUMNS` (``variant`` left to the caller).
+    """
+    from .linear import exchange_parameters, linear_model
+
+    names = list(lm.model.parameter_names)
+    if gain not in names:
+        raise ValueError(f"{gain!r} is not a parameter of the model")
+    ig, iR = names.index(gain), names.index("R")
+    swapped, _ = exchange_parameters(lm.model, p, "R", gain)
+    slm = linear_model(swapped)
+    rows = []
+    for R in R_values:
+        q = np.array(p, dtype=float)
+        q[iR] = R
+        qs = q.copy()
+        qs[[iR, ig]] = qs[[ig, iR]]
+        base = {"gain": gain, "R": float(R), "range_from": float(value_range[0]), "range_to": float(value_range[1])}
+        found = find_crossings(slm, qs, value_range, n_grid)[0]
+        if not found:
+            rows.append({**base, "kind": "none"})
+        for c in found:
+            row = {**base, "value": c.R0, "kind": c.kind, "omega0": c.omega0, "dRe_dgain": c.dRe_dR,
+                   "dIm_dgain": c.dIm_dR, "loses_stability": c.loses_stability,
+                   "direction": ("among unstable modes" if not c.loses_stability else
+                                 "stabilizes" if c.dRe_dR < 0 else "destabilizes")}
+            if c.kind != "unresolved":
+                qc = q.copy()
+                qc[ig] = c.R0
+                eig = np.linalg.eigvals(lm.jacobian(np.array(c.equilibrium, dtype=float), qc))
+                lam = eig[np.argmin(np.abs(eig - 1j * c.omega0))]
+                tol = _EIG_RTOL * max(1.0, float(np.max(np.abs(eig))))
+                row.update(eig_re=float(lam.real), eig_im=float(abs(lam.imag)),
+                           eig_agrees=bool(abs(lam.real) <= tol and abs(abs(lam.imag) - c.omega0) <= tol))
+            rows.append(row)
+    return rows

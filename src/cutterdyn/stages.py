@@ -18,7 +18,8 @@ from .io import write_csv, write_json
 from .linear import EquilibriumError, LinearModel, linear_model, nearest_equilibrium, parameter_vector, scan_R
 from .lyapunov import multilinear_forms
 from .model import StateModel
-from .stability import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, stability_map
+from .stability import (GAIN_COLUMNS, HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, find_gain_crossings,
+                        stability_map)
 from .symbols import PARAMETER_NAMES
 
 __all__ = ["run_laws", "run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
@@ -121,8 +122,8 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     title : str
         The scenario's title, stored with its parameters.
     out : mapping
-        Paths: ``hopf``, ``claims``, ``equilibria``, ``scan``, ``parameters`` and the
-        patterns ``map_csv``, ``map_png``, ``map_svg`` with ``{variant}``.
+        Paths: ``hopf``, ``claims``, ``equilibria``, ``scan``, ``parameters``, ``gains`` and
+        the patterns ``map_csv``, ``map_png``, ``map_svg`` with ``{variant}``.
     """
     settings = StabilitySettings.from_config(stability)
     Kc_values = [float(k) for k in stability.get("Kc", [0.0])]
@@ -153,6 +154,22 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     cols = (["variant", "system", "Kc", "R", "max_re"] + [f"p{i}" for i in range(1, n_max + 1)]
             + [f"Delta{i}" for i in range(1, n_max + 1)])
     write_csv(scan, cols, out["scan"])
+
+    # The Hopf search over each gain of stability.gain_search, at each of its R (the
+    # scenario's R by default), the other parameters at the scenario's values.
+    search = dict(stability.get("gain_search", {}))
+    R_values = [float(r) for r in search.get("R", [params["R"]])]
+    gain_rows = []
+    for v in variants:
+        lm = sa.lms[(v, "controlled")]
+        for gain, rng in search.get("ranges", {}).items():
+            if gain not in lm.model.parameter_names:
+                print(f"stability.gain_search: {gain} is not a parameter of this scenario's controlled model: "
+                      "not searched", file=sys.stderr)
+                continue
+            gain_rows += [{"variant": v, **r} for r in
+                          find_gain_crossings(lm, sa.vector(), gain, R_values, tuple(rng), settings.n_grid)]
+    write_csv(gain_rows, GAIN_COLUMNS, out["gains"])
 
     from .plotting import plot_stability_map
 

@@ -1,5 +1,5 @@
 rule stability:
-    """Equilibria, crossings, Hopf points, transversality and the stability map."""
+    """Equilibria, crossings, Hopf points over R and over each gain, transversality and the stability map."""
     input:
         models=scenario_models,
         fit=scenario_fit,
@@ -13,6 +13,7 @@ rule stability:
         equilibria="results/stability/{scenario}/equilibria.json",
         scan="results/stability/{scenario}/hurwitz_scan.csv",
         parameters="results/stability/{scenario}/parameters.json",
+        gains="results/stability/{scenario}/gain_crossings.csv",
         maps=expand(
             "results/stability/{{scenario}}/stability_map_{variant}.{ext}",
             variant=VARIANTS,

@@ -23,6 +23,7 @@ with one_line_errors():
             "equilibria": snakemake.output.equilibria,
             "scan": snakemake.output.scan,
             "parameters": snakemake.output.parameters,
+            "gains": snakemake.output.gains,
             "map_csv": pattern + ".csv",
             "map_png": pattern + ".png",
             "map_svg": pattern + ".svg",

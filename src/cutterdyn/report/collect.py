@@ -130,6 +130,7 @@ def _stability(results: Path, focus: str, variants: Sequence[str]) -> dict:
     d = results / "stability" / focus
     return {
         "hopf": read_table(d / "hopf_points.csv", "hopf_points"),
+        "gains": read_table(d / "gain_crossings.csv", "gain_crossings"),
         "equilibria": read_json(d / "equilibria.json"),
         "maps": {v: figure(d / f"stability_map_{v}.png", f"stability map, {v} model") for v in variants},
     }

@@ -349,3 +349,17 @@ properties:
           Kc_range: {$ref: "#/$defs/range"}
           n_R: {type: integer, minimum: 5, maximum: 2000}
           n_Kc: {type: integer, minimum: 2, maximum: 2000}
+      gain_search:
+        type: object
+        additionalProperties: false
+        description: "the Hopf search over each gain (the controller's, a law's), at each R, the other parameters at the scenario's values"
+        properties:
+          R:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/positive"}
+            description: "the resistances [ohm] at which each gain is searched (default: the scenario's R)"
+          ranges:
+            type: object
+            additionalProperties: {$ref: "#/$defs/range"}
+            description: "each searched gain and its range, e.g. {Kc: [0.0, 2.5]}"
