@@ -27,31 +27,38 @@ def _result_files(root: Path) -> dict[str, bytes]:
     return out
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], ids=["SIGINT", "SIGTERM", "SIGKILL"])
-def test_interrupted_run_reruns_to_identical_results(pipeline_run, tmp_path, sig):
+def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
     reference = _result_files(pipeline_run)
     assert len(reference) > 30
-    # Stop the whole run (Snakemake and its jobs) at a random point: as Ctrl-C does (SIGINT),
-    # as `kill` does (SIGTERM), and as a lost machine does (SIGKILL).
-    delay = random.Random(int(time.time())).uniform(8.0, 30.0)
-    proc = snakemake(tmp_path, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    time.sleep(delay)
-    if proc.poll() is None:
-        os.killpg(proc.pid, sig)
-    proc.wait(timeout=120)
-    # The README's one recovery command, whatever the signal: --unlock (a hard kill leaves the
-    # lock), then a run that redoes the jobs left incomplete.
+    # Stop the whole run (Snakemake and its jobs) at a random point, restart it with the README's
+    # one recovery command, and stop it again, once per signal: as Ctrl-C does (SIGINT), as
+    # `kill` does (SIGTERM), and as a lost machine does (SIGKILL). One run interrupted three
+    # times costs one run, and each interruption lands in a later stage than the one before.
+    rng = random.Random(int(time.time()))
+    stops = []
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+        delay = rng.uniform(5.0, 12.0)  # three stops well inside the run (about 45 s on 2 cores)
+        # The recovery command, whatever the signal: --unlock (a hard kill leaves the lock),
+        # then a run that redoes the jobs left incomplete.
+        assert snakemake(tmp_path, "--unlock").returncode == 0
+        proc = snakemake(tmp_path, "--rerun-incomplete", start_new_session=True, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL)
+        time.sleep(delay)
+        if proc.poll() is None:
+            os.killpg(proc.pid, sig)
+            stops.append(f"{signal.Signals(sig).name} at {delay:.1f} s")
+        proc.wait(timeout=120)
+    assert len(stops) == 3, f"the run finished before every signal was sent: {stops}"
     assert snakemake(tmp_path, "--unlock").returncode == 0
-    rerun_args = ["--rerun-incomplete"]
     # No rule may leave a half-written output behind for a later rule to trust: every
     # result file that exists now is either complete (identical to the reference) or
     # redone by the rerun (Snakemake's incomplete-job tracking).
-    rerun = snakemake(tmp_path, *rerun_args)
-    assert rerun.returncode == 0, f"rerun after a kill at {delay:.1f} s failed:\n{rerun.stderr[-3000:]}"
+    rerun = snakemake(tmp_path, "--rerun-incomplete")
+    assert rerun.returncode == 0, f"rerun after {stops} failed:\n{rerun.stderr[-3000:]}"
     again = _result_files(tmp_path)
     assert sorted(again) == sorted(reference)
     differ = [k for k in reference if again[k] != reference[k]]
-    assert differ == [], f"killed at {delay:.1f} s; differ from an uninterrupted run: {differ}"
+    assert differ == [], f"stopped by {stops}; differ from an uninterrupted run: {differ}"
 
 
 def test_no_change_rerun_does_nothing_quickly(pipeline_run):

@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .io import record_checksum  # noqa: E402
@@ -372,6 +373,10 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
         for kind, v in ([] if chart.get("hopf_line") else chart["other_lines"]):
             if a <= v <= b:
                 ax.axvline(to_x(v), color=COLORS["static"] if kind == "BP" else COLORS["hopf"], lw=1.0, ls="--")
+        for sp_ in chart.get("special_at", []):  # where the stepped parameter moves them: one mark per row
+            if a <= sp_["R"] <= b:
+                ax.plot(to_x(sp_["R"]), sp_["Kn"], "|", ms=9, mew=1.5,
+                        color=COLORS["static"] if sp_["type"] == "BP" else COLORS["hopf"])
         if chart["lpc"]:
             ax.plot([to_x(f["R"]) for f in chart["lpc"]], [f["Kn"] for f in chart["lpc"]], "-",
                     color=COLORS["lpc"], lw=1.2)
@@ -382,6 +387,7 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
                 ax.plot(to_x(R), k, "k*", ms=7)
                 ax.annotate(label, (to_x(R), k), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_xlim(to_x(a), to_x(b))
+        ax.xaxis.set_major_locator(MaxNLocator(5))  # a narrow zoom's long tick labels would overlap
         ax.set_ylim(edges[0], edges[-1])
         ax.set_xlabel(xlabel or r"$R$ [$\Omega$]")
         ax.set_ylabel(ylabel)

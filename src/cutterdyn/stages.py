@@ -630,7 +630,8 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
                      if c["system"] == "controlled" and np.isclose(value(c, at) or 0.0, Kc)
                      and value(c, x) is not None and value(c, y) is not None]
             data = {"regions": ch.regions, "Kn_grid": ch.Kn_grid.tolist(), "R0": ch.R0, "hopf_line": ch.hopf_line,
-                    "other_lines": ch.other_lines, "lpc": ch.lpc, "bautin": ch.bautin, "R_window": list(x_range)}
+                    "special_at": ch.special_at, "other_lines": ch.other_lines, "lpc": ch.lpc, "bautin": ch.bautin,
+                    "R_window": list(x_range)}
             tag = "" if len(at_values) == 1 else f"_{at}{Kc:g}"
             labels = {"xlabel": None if x == "R" else _axis_label(x), "ylabel": _axis_label(y)}
             plot_design_chart(data, f"controller design chart, {v} model, {at} = {Kc:g}",

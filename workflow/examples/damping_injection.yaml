@@ -26,3 +26,9 @@ calibrations:
     targets: [eig_Kc1.5_re12, eig_Kc1.5_omega0, eig_Kc1.5_lambda3, eig_Kc1.5_lambda4]
     starts: 8
     seed: 1
+# The Hopf search also over Kd (Kc at the scenario's 0), and the design chart over (R, Kd) at
+# Kc = 1.5: how far damping injection moves the Hopf line, and where the static crossing (which
+# Kd cannot move: omega1 = omega2 at an equilibrium) takes over as the boundary.
+stability:
+  gain_search: {ranges: {Kc: [0.0, 2.5], Kd: [-1.0, 1.0]}}
+chart: {x: R, y: Kd, at: {Kc: [1.5]}, y_range: [-0.1, 0.1]}

@@ -88,6 +88,7 @@ class DesignChart:
     regions: list = field(default_factory=list)       # rows of REGION_COLUMNS
     y_start: float = 0.0                              # the Kn at which the Hopf points are found first
     hopf_line: list = field(default_factory=list)     # dicts R, Kn: the Hopf curve, where Kn moves it
+    special_at: list = field(default_factory=list)    # dicts type, R, Kn: other HB and BP points, where Kn moves them
     Kn_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
     R_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
@@ -121,7 +122,9 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     chart = DesignChart(Kc=Kc)
     lo, hi = settings.y_range
     pad = (hi - lo) / 12.0                # the Hopf curve is followed a little beyond the range
-    chart.y_start = 0.0 if lo <= 0.0 <= hi else lo
+    # The Hopf points are found first at the scenario's Kn (a law's gain at its value), else at
+    # Kn = 0, else at the range's foot.
+    chart.y_start = float(p[_IKN]) if lo <= p[_IKN] <= hi else 0.0 if lo <= 0.0 <= hi else lo
     q = np.array(p, dtype=float)
     q[_IKC], q[_IKN] = Kc, chart.y_start
     eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
@@ -163,6 +166,9 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
         # Away from the origin Kn enters the linearization, and a moving Hopf line is found anew.
         eqk = eq1 if trivial and not moves else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
         hopf_k = sorted([s for s in eqk.special if s.type == "HB"], key=lambda s: -s.R) if moves else hopf
+        if moves:  # the other crossings of this row (the boundary is on the Hopf curve)
+            chart.special_at += [{"type": s.type, "R": s.R, "Kn": float(Kn)} for s in eqk.special
+                                 if s.type in ("HB", "BP") and s is not (hopf_k[0] if hopf_k else None)]
         eq_stable = flag_spans(eqk.R, [nu == 0 for nu in eqk.n_unstable], eqk.at_special)
         eq_osc = []
         cyc_stable, starts, folds = [], [], []
