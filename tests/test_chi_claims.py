@@ -109,7 +109,7 @@ def test_the_exact_sets_agree_with_the_nonlinear_stage_at_a_chi(derivation, tmp_
     models, variants = dict(derivation.models), ["printed"]
     st = {"R_range": [0.03, 0.15], "Kc": [0.0, 1.5], "n_grid": 120, "map": {"Kc_range": [0.0, 2.0], "n_R": 4, "n_Kc": 3}}
     o = {k: str(tmp_path / f"{k}.{e}") for k, e in [("hopf", "csv"), ("claims", "json"), ("equilibria", "json"),
-                                                    ("scan", "csv"), ("parameters", "json")]}
+                                                    ("scan", "csv"), ("parameters", "json"), ("gains", "csv")]}
     o.update(map_csv=str(tmp_path / "map.csv"), map_png=str(tmp_path / "map.png"), map_svg=str(tmp_path / "map.svg"))
     run_stability(models, P, {k: {"origin": "choice"} for k in P}, variants, st, "test", o)
     nl = {k: str(tmp_path / f"nl_{k}.json") for k in ("normal_form", "steps", "claims")}
