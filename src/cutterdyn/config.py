@@ -18,8 +18,7 @@ from typing import Any, Iterable, Mapping
 import jsonschema
 import yaml
 
-from .laws import LawError, parse_laws
-from .symbols import PARAMETER_NAMES
+from .names import PARAMETER_NAMES
 
 __all__ = [
     "ConfigError",
@@ -419,14 +418,19 @@ def resolve_scenario(config: Mapping, name: str) -> Scenario:
         chain.append(cur)
         cur = scenarios[cur].get("base")
     law_spec = scenario_laws(config, name)
-    try:
-        laws = parse_laws(law_spec.get("controller"), law_spec.get("load"), f"scenarios.{name}")
-    except LawError as exc:
-        raise ConfigError(exc.key, exc.value, exc.problem) from None
-    params: dict[str, float] = dict(laws.parameters)
+    law_defaults, law_names = {}, ()
+    if law_spec:  # the paper's laws need no parsing (nor sympy, when the workflow starts)
+        from .laws import LawError, parse_laws
+
+        try:
+            laws = parse_laws(law_spec.get("controller"), law_spec.get("load"), f"scenarios.{name}")
+        except LawError as exc:
+            raise ConfigError(exc.key, exc.value, exc.problem) from None
+        law_defaults, law_names = dict(laws.parameters), laws.parameter_names
+    params: dict[str, float] = dict(law_defaults)
     prov: dict[str, dict[str, str]] = {k: {"origin": "choice", "note": "the default of the scenario's controller law"}
-                                       for k in laws.parameters}
-    known = PARAMETER_NAMES + laws.parameter_names
+                                       for k in law_defaults}
+    known = PARAMETER_NAMES + law_names
     for sc_name in reversed(chain):
         sc = scenarios[sc_name]
         for pname, value in (sc.get("parameters") or {}).items():
@@ -452,7 +456,7 @@ def resolve_scenario(config: Mapping, name: str) -> Scenario:
         raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
                           f"must be above -L/2 = {-params['L'] / 2!r}: the inductance matrix must be positive definite")
     title = next((scenarios[s]["title"] for s in chain if "title" in scenarios[s]), name)
-    for pname in laws.parameter_names:
+    for pname in law_names:
         if not _is_number(params[pname]):
             raise ConfigError(f"scenarios.{name}.parameters.{pname}", params[pname], "must be a number")
     return Scenario(name=name, title=title,

@@ -17,7 +17,7 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
-from .symbols import PARAMETER_NAMES
+from .names import PARAMETER_NAMES
 
 __all__ = ["IntermediateError", "read_table", "read_document", "TABLES", "DOCUMENTS"]
 

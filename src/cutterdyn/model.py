@@ -16,6 +16,7 @@ import numpy as np
 import sympy as sp
 
 from .io import write_text
+from .names import SYSTEMS, VARIANTS
 from .symbols import PARAMETER_NAMES, STATE_NAMES, symbol
 
 __all__ = [
@@ -27,8 +28,6 @@ __all__ = [
     "per_model",
 ]
 
-VARIANTS: tuple[str, ...] = ("derived", "printed")
-SYSTEMS: tuple[str, ...] = ("original", "controlled")
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .names import PARAMETER_NAMES, STATE_NAMES
+
 __all__ = [
     "PARAMETER_NAMES",
     "PARAMETERS",
@@ -21,19 +23,6 @@ __all__ = [
     "current_functions",
     "SQRT6_2",
 ]
-
-#: Parameter names, in the order used in result files.
-PARAMETER_NAMES: tuple[str, ...] = (
-    "R", "L", "H", "K", "J1", "J2", "psi_f", "C",
-    "kappa", "gamma", "chi", "T_L", "u_d", "u_q", "Kc", "Kn",
-)
-
-#: State names of each system: the original five-state model of eq (17) and the
-#: four-state controlled model of eq (27) (I_d = 0 by vector control).
-STATE_NAMES: dict[str, tuple[str, ...]] = {
-    "original": ("I_d", "I_q", "alpha", "omega1", "omega2"),
-    "controlled": ("I_q", "alpha", "omega1", "omega2"),
-}
 
 t = sp.Symbol("t", real=True)
 

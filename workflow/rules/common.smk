@@ -8,7 +8,7 @@ from cutterdyn.config import (ConfigError, chart_axes, claims_scenario, load_yam
 from cutterdyn.environment import EnvironmentMismatch, check_environment
 from cutterdyn.intermediates import IntermediateError
 from cutterdyn.io import verify_tree
-from cutterdyn.model import SYSTEMS, VARIANTS as MODEL_VARIANTS
+from cutterdyn.names import SYSTEMS, VARIANTS as MODEL_VARIANTS
 from cutterdyn.sources import module_sources
 
 try:
