@@ -3,7 +3,9 @@
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
+from numpy.testing import assert_allclose
 
 from cutterdyn.cli import main
 
@@ -107,16 +109,35 @@ def test_continue_rejects_a_gain_on_the_original_system(capsys):
 
 def test_chart_prints_bautin_points_and_the_fold_curve(capsys):
     args = ["chart", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
-            "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2", "--Kn-range", "0", "2",
-            "--n-Kn", "5"] + EIG_T35
+            "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2", "--y-range", "0", "2",
+            "--n-y", "5"] + EIG_T35
     assert main(args) == 0
     out = json.loads(capsys.readouterr().out)
     (b,) = out["bautin"]
     assert set(b) == {"Kc", "R", "Kn", "omega0", "l2"} and 0 < b["Kn"] < 2 and b["l2"] < 0
     kn = [f["Kn"] for f in out["lpc_curve"]]
     assert kn == sorted(kn) and all(f["R"] > b["R"] for f in out["lpc_curve"])
-    assert main(args[:-2] + ["--n-Kn", "1"]) == 2 and "--n-Kn" in capsys.readouterr().err
+    assert main(args[:-2] + ["--n-y", "1"]) == 2 and "--n-y" in capsys.readouterr().err
+    assert main(args + ["--y", "Kc"]) == 2 and "config error: --y = 'Kc'" in capsys.readouterr().err
 
+
+def test_chart_over_another_parameter_names_it(capsys):
+    # With Kn = 0.5, l1 = l1(Kn = 0.5, chi = 0) + c2 chi^2 (chi's friction enters l1 squared): the
+    # Bautin points in chi sit at +-sqrt(-l1(0.5, 0) / c2), c2 = l1(Kn = 0, chi = 10) / 100.
+    base = ["--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
+            "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2"] + EIG_T35
+
+    def l1(Kn, chi):
+        assert main(["lyapunov"] + base + ["--Kn", str(Kn), "--set", f"chi={chi}"]) == 0
+        (h,) = [h for h in json.loads(capsys.readouterr().out)["hopf"] if abs(h["R0"] - 0.0565) < 1e-4]
+        return h["l1"]
+
+    chi_b = np.sqrt(-l1(0.5, 0.0) / (l1(0.0, 10.0) / 100.0))
+    assert main(["chart"] + base + ["--y", "chi", "--y-range", "-100", "100", "--n-y", "5", "--set", "Kn=0.5"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [set(b) for b in out["bautin"]] == [{"Kc", "R", "chi", "omega0", "l2"}] * 2
+    assert_allclose(sorted(b["chi"] for b in out["bautin"]), [-chi_b, chi_b], rtol=1e-6)
+    assert out["lpc_curve"] and all(set(f) == {"chi", "R", "amplitude_omega1", "period"} for f in out["lpc_curve"])
 
 
 @pytest.mark.parametrize("extra, flag", [(["--Kc", "nan"], "--Kc"), (["--set", "K=inf"], "--set K"),

@@ -57,13 +57,16 @@ def build_parser() -> argparse.ArgumentParser:
     cont.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
     cont.add_argument("--engine", choices=["cutterdyn", "auto"], default="cutterdyn",
                       help="shooting continuation (default) or AUTO-07p's collocation")
-    chart = sub.add_parser("chart", help="the controller design chart in (R, Kn): Bautin points and the fold-of-cycles curve")
+    chart = sub.add_parser("chart", help="the controller design chart in (R, y), y = Kn by default: Bautin points "
+                                          "and the fold-of-cycles curve")
     _common(chart)
     chart.add_argument("--Kn", type=float, default=0.0, help="unused by the chart (accepted as by continue)")
     chart.add_argument("--engine", choices=["cutterdyn"], default="cutterdyn", help="the chart's engine")
-    chart.add_argument("--Kn-range", nargs=2, type=float, default=[0.0, 12.0], metavar=("LO", "HI"),
-                       help="the Kn window of the chart (default 0 12)")
-    chart.add_argument("--n-Kn", type=int, default=17, help="Kn grid points of the fold-of-cycles curve (default 17)")
+    chart.add_argument("--y", default="Kn", metavar="NAME",
+                       help="the chart's second axis: any parameter, a law's gain among them (default Kn)")
+    chart.add_argument("--y-range", nargs=2, type=float, default=[0.0, 12.0], metavar=("LO", "HI"),
+                       help="the window of --y (default 0 12)")
+    chart.add_argument("--n-y", type=int, default=17, help="--y grid points of the fold-of-cycles curve (default 17)")
     return parser
 
 
@@ -97,7 +100,7 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
     if args.R_range is None and getattr(args, "over", "R") == "R":
         raise ConfigError("--R-range", None, "is required")
     for flag, value in (("--Kc", args.Kc), ("--Kn", getattr(args, "Kn", 0.0)), ("--R-range", args.R_range or [1.0]),
-                        ("--Kn-range", getattr(args, "Kn_range", [0.0]))):
+                        ("--y-range", getattr(args, "y_range", [0.0]))):
         if not all(math.isfinite(v) for v in (value if isinstance(value, list) else [value])):
             raise ConfigError(flag, value, "must be a finite number")
     if args.R_range is not None:  # (hopf --over holds R at the scenario's value)
@@ -213,23 +216,30 @@ def _chart(args: argparse.Namespace) -> dict:
     """The Bautin points and the fold-of-cycles curve of ``cutterdyn chart``."""
     from .bifurcation.chart import ChartSettings, design_chart
     from .bifurcation.codim2 import HigherForms
-    from .linear import LinearModel, parameter_vector
+    from .linear import LinearModel, parameter_vector, relabel_parameters
     from .lyapunov import MultilinearForms
 
     if args.system != "controlled":
-        raise ConfigError("--system", args.system, "the design chart is of the controlled system (its Kn)")
-    lo, hi = args.Kn_range
+        raise ConfigError("--system", args.system, "the design chart is of the controlled system (its gains)")
+    lo, hi = args.y_range
     if not lo < hi:
-        raise ConfigError("--Kn-range", [lo, hi], "must satisfy LO < HI")
-    if not 2 <= args.n_Kn <= 400:
-        raise ConfigError("--n-Kn", args.n_Kn, "must be in 2..400")
+        raise ConfigError("--y-range", [lo, hi], "must satisfy LO < HI")
+    if not 2 <= args.n_y <= 400:
+        raise ConfigError("--n-y", args.n_y, "must be in 2..400")
     params = _parameters(args)
     model = _model(args, "controlled")
-    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model),
-                      parameter_vector(params), args.Kc, tuple(args.R_range),
-                      ChartSettings(y_range=(lo, hi), n_y=args.n_Kn, check_n_y=0))
-    return {"bautin": [{k: b[k] for k in ("Kc", "R", "Kn", "omega0", "l2")} for b in ch.bautin],
-            "lpc_curve": [{k: f[k] for k in ("Kn", "R", "amplitude_omega1", "period")} for f in ch.lpc]}
+    if args.y in ("R", "Kc") or args.y not in model.parameter_names:
+        raise ConfigError("--y", args.y, "must be a parameter of the controlled model other than R and Kc (one of "
+                          + ", ".join(n for n in model.parameter_names if n not in ("R", "Kc")) + ")")
+    # The chart steps Kn: the chosen parameter is put in its place.
+    model, p = relabel_parameters(model, parameter_vector(params), {"Kn": args.y})
+    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model), p, args.Kc,
+                      tuple(args.R_range), ChartSettings(y_range=(lo, hi), n_y=args.n_y, check_n_y=0))
+    y = args.y
+    return {"bautin": [{"Kc": b["Kc"], "R": b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]}
+                       for b in ch.bautin],
+            "lpc_curve": [{y: f["Kn"], "R": f["R"], "amplitude_omega1": f["amplitude_omega1"], "period": f["period"]}
+                          for f in ch.lpc]}
 
 
 def _hopf_over(args: argparse.Namespace) -> dict:
