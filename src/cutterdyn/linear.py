@@ -342,7 +342,8 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
     Each chunk is solved by one batched Newton iteration from the tangent predictor at the
     last point found (dx/dR from the Jacobian), so the branch is followed as by stepping
     point to point; a point whose batched Newton fails, or whose step from its neighbour is
-    far from the predictor's, is refined on its own from the previous point.
+    far from the predictor's, is refined on its own from the previous point. A start where
+    f is exactly zero at every R is the branch itself.
     """
     R_values = np.asarray(R_values, dtype=float)
     N = R_values.size
@@ -351,6 +352,11 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
     X = np.empty((N, lm.n))
     x = np.array(x_start, dtype=float)
     R_prev, i = None, 0
+    X0 = np.tile(x, (N, 1))
+    if np.all(lm.rhs_batch(X0, P) == 0.0):
+        # A branch that R does not move (the origin, where the paper's scenarios sit): every
+        # predictor and Newton step below would be exactly zero, so the start is the branch.
+        X[:], i = X0, N
     while i < N:
         j = min(N, i + _SCAN_CHUNK)
         dR = R_values[i:j] - (R_values[i] if R_prev is None else R_prev)
