@@ -170,14 +170,14 @@ continuation:
     - {system: controlled, Kc: 1.5, Kn: 0.5}
     - {system: controlled, Kc: 1.5, Kn: 10.0}
 
-# The controller design chart over (x, y) at each value of the held parameter `at`, here the
+# The controller design chart over (x, y) at each of at_values of the held parameter `at`, here the
 # paper's (R, Kn) at each Kc (and, x being R, in winding temperature): the Hopf line and its
 # Bautin point, the fold-of-cycles curve (dense continuation in x at every y of the grid,
 # which also holds the configured Kn values), the regions, and a check of every region at
 # check_n_y of the y values by direct simulation. Any pair of parameters, a law's gains
 # among them, may be charted: x other than R needs x_range, a held parameter other than Kc
 # needs at_range (the window of the Hopf curve continued in (x, held)).
-chart: {x: R, y: Kn, at: {Kc: [1.5]}, y_range: [0.0, 12.0], n_y: 17, check_n_y: 5, t_end: 600.0}
+chart: {x: R, y: Kn, at: Kc, at_values: [1.5], y_range: [0.0, 12.0], n_y: 17, check_n_y: 5, t_end: 600.0}
 
 # The paper's bistable case (Fig. 4 vs Fig. 5: R = 0.094, initial deviation 0.1 vs 0.7):
 # which initial conditions decay, on a slice through the equilibrium.

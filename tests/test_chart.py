@@ -87,7 +87,7 @@ def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(tmp_path):
     from cutterdyn.stages import run_chart
 
     m = moving_bautin_model()
-    chart = {"x": "chi", "y": "kappa", "at": {"gamma": [0.0]}, "x_range": [0.05, 0.2], "at_range": [-1.0, 1.0],
+    chart = {"x": "chi", "y": "kappa", "at": "gamma", "at_values": [0.0], "x_range": [0.05, 0.2], "at_range": [-1.0, 1.0],
              "y_range": [0.0, 2.0], "n_y": 5, "check_n_y": 3, "t_end": 120.0}
     run_chart({("derived", "controlled"): m}, BASE, ["derived"], chart, (0.01, 0.2), (0.0, 2.5),
               {"branches": []}, {}, {"R_ref": 0.05}, {"cases": {}}, tmp_path)

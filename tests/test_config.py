@@ -232,10 +232,11 @@ def test_a_non_finite_override_names_it():
     ({"x": "Kd"}, r"chart.x = 'Kd': is not a parameter of scenario"),
     ({"y": "Knn"}, r"chart.y = 'Knn': is not a parameter of scenario .* \(did you mean 'Kn'\?\)"),
     ({"x": "Kc"}, r"chart = .*: x, y and the held parameter must be distinct"),
-    ({"x": "Kc", "at": {"R": [0.0566]}, "at_range": [0.05, 0.1]}, r"chart.x_range: required: .* is Kc"),
-    ({"x": "Kc", "at": {"R": [0.0566]}, "x_range": [0.0, 2.5]}, r"chart.at_range: required: .* is R"),
+    ({"x": "Kc", "at": "R", "at_values": [0.0566], "at_range": [0.05, 0.1]}, r"chart.x_range: required: .* is Kc"),
+    ({"x": "Kc", "at": "R", "at_values": [0.0566], "x_range": [0.0, 2.5]}, r"chart.at_range: required: .* is R"),
+    ({"x": "Kc", "at": "R", "x_range": [0.0, 2.5], "at_range": [0.05, 0.1]}, r"chart.at_values: required: .* R"),
     ({"y_range": [2.0, 1.0]}, r"chart.y_range = \[2.0, 1.0\]: lower bound"),
-    ({"at": {"Kc": [1.5], "Kn": [0.0]}}, r"chart.at"),
+    ({"at": "Kc", "at_values": []}, r"chart.at_values = \[\]"),
 ])
 def test_chart_axes_are_checked(chart, message):
     cfg = copy.deepcopy(BASE)
@@ -248,5 +249,5 @@ def test_a_chart_over_a_law_gain_is_accepted():
     cfg = copy.deepcopy(BASE)
     # The report's scenario (a calibration) takes the laws of its base, the stated scenario.
     cfg["scenarios"]["stated"]["controller"] = {"u_q": "Kc*omega1 + Kd*(omega1 - omega2)", "parameters": {"Kd": 0.0}}
-    cfg["chart"] = {"x": "Kd", "y": "Kn", "at": {"Kc": [1.5]}, "x_range": [-0.1, 0.1]}
+    cfg["chart"] = {"x": "Kd", "y": "Kn", "at": "Kc", "at_values": [1.5], "x_range": [-0.1, 0.1]}
     assert validate_config(cfg)["chart"]["x"] == "Kd"

@@ -298,8 +298,9 @@ def validate_config(config: Mapping) -> dict:
 def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
     """The design chart's axes from the config's ``chart`` section: the continued parameter x,
     the stepped one y, the held one and its values (defaults R, Kn, and Kc at 1.5)."""
-    (at, values), = dict(chart.get("at", {"Kc": [1.5]})).items()
-    return chart.get("x", "R"), chart.get("y", "Kn"), at, [float(v) for v in values]
+    at = chart.get("at", "Kc")
+    values = chart.get("at_values", [1.5] if at == "Kc" else None)
+    return chart.get("x", "R"), chart.get("y", "Kn"), at, None if values is None else [float(v) for v in values]
 
 
 def _check_gain_search(config: Mapping) -> None:
@@ -335,6 +336,8 @@ def _check_chart(config: Mapping) -> None:
                               + (f" (did you mean {close[0]!r}?)" if close else ""))
     if len({x, y, at}) < 3:
         raise ConfigError("chart", {"x": x, "y": y, "at": at}, "x, y and the held parameter must be distinct")
+    if at != "Kc" and "at_values" not in chart:
+        raise ConfigError("chart.at_values", _MISSING, f"required: the values of the held parameter {at}")
     for key, needed in (("x_range", x != "R"), ("at_range", at != "Kc")):
         if needed and key not in chart:
             raise ConfigError(f"chart.{key}", _MISSING, f"required: the chart's {'x' if key == 'x_range' else 'held'} "
@@ -342,6 +345,11 @@ def _check_chart(config: Mapping) -> None:
     for key in ("x_range", "y_range", "at_range"):
         if key in chart:
             _check_range(f"chart.{key}", chart[key], positive=key == "x_range" and x == "R")
+    if at == "R":
+        lo, hi = config.get("stability", {}).get("R_range", [0.01, 0.2])
+        for i, r in enumerate(chart["at_values"]):
+            if not lo <= r <= hi:
+                raise ConfigError(f"chart.at_values[{i}]", r, f"the held R must lie in stability.R_range [{lo:g}, {hi:g}]")
 
 
 def _check_calibrations(config: Mapping) -> None:

@@ -31,4 +31,4 @@ calibrations:
 # Kd cannot move: omega1 = omega2 at an equilibrium) takes over as the boundary.
 stability:
   gain_search: {ranges: {Kc: [0.0, 2.5], Kd: [-1.0, 1.0]}}
-chart: {x: R, y: Kd, at: {Kc: [1.5]}, y_range: [-0.1, 0.1]}
+chart: {x: R, y: Kd, at: Kc, at_values: [1.5], y_range: [-0.1, 0.1]}

@@ -237,16 +237,12 @@ properties:
   chart:
     type: object
     additionalProperties: false
-    description: "the controller design chart over (x, y) at each value of a held parameter: by default (R, Kn) at each Kc"
+    description: "the controller design chart over (x, y) at each of at_values of the held parameter at: by default (R, Kn) at Kc = 1.5"
     properties:
       x: {type: string, description: "the parameter continued along the chart's horizontal axis (default R)"}
       y: {type: string, description: "the parameter stepped along its vertical axis (default Kn)"}
-      at:
-        type: object
-        minProperties: 1
-        maxProperties: 1
-        additionalProperties: {type: array, minItems: 1, items: {type: number}}
-        description: "the held parameter and its values, one chart per value (default {Kc: [1.5]})"
+      at: {type: string, description: "the parameter held at each chart's value (default Kc)"}
+      at_values: {type: array, minItems: 1, items: {type: number}, description: "the held parameter's values, one chart each (default, for Kc: [1.5])"}
       x_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the x window (x = R: stability.R_range)"}
       y_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the y window"}
       at_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the window of the Hopf curve continued in (x, held) (held = Kc: stability.map.Kc_range)"}
