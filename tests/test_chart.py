@@ -101,6 +101,12 @@ def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(tmp_path):
         assert_allclose(float(f["chi"]), 0.1 + 0.02 * k - (1 - k) ** 2 / 40, atol=1e-8)
     regions = read_csv(tmp_path / "regions_derived.csv")
     assert {"chi_from", "chi_to", "chi_sample", "kappa", "gamma"} <= set(regions[0])
+    # At every kappa the rows tile the chi window exactly.
+    for k in {r["kappa"] for r in regions}:
+        rows = [r for r in regions if r["kappa"] == k]
+        edges = [float(rows[0]["chi_from"])] + [float(r["chi_to"]) for r in rows]
+        assert edges[0] == 0.05 and edges[-1] == 0.2 and edges == sorted(edges)
+        assert all(float(a["chi_to"]) == float(b["chi_from"]) for a, b in zip(rows[:-1], rows[1:]))
     # At kappa = 0.5 the Hopf line sits at chi = 0.11: bistable from the fold up to it.
     rows = [r for r in regions if np.isclose(float(r["kappa"]), 0.5)]
     assert [r["label"] for r in rows] == ["stable", "bistable", "soft"]

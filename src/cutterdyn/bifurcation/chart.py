@@ -247,10 +247,17 @@ def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateMode
     for j, Kn in enumerate(Kns):
         eq_stable, eq_osc, cyc_stable, starts, qk, eqk = per_Kn[Kn]
         cuts = sorted({lo, hi} | {min(max(v, lo), hi) for span in eq_stable + eq_osc + cyc_stable for v in span})
-        rows = []
+        rows, start = [], None
         for a, b in zip(cuts[:-1], cuts[1:]):
             if b - a <= 1e-12 * hi:
+                # A sliver below the resolution (a branch ending a rounding error inside the
+                # window's edge) belongs to its neighbour: the rows still tile the window.
+                if rows:
+                    rows[-1]["R_to"] = b
+                elif start is None:
+                    start = a
                 continue
+            a, start = (a if start is None else start), None
             mid = 0.5 * (a + b)
             e, c = _inside(mid, eq_stable), _inside(mid, cyc_stable)
             label = "bistable" if e and c else "stable" if e else "soft" if c else "unstable"
