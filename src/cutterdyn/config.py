@@ -23,6 +23,7 @@ from .names import PARAMETER_NAMES
 __all__ = [
     "ConfigError",
     "chart_axes",
+    "detail_scenarios",
     "Scenario",
     "SCHEMA_PATH",
     "load_schema",
@@ -512,6 +513,14 @@ def scenario_spec(config: Mapping, name: str) -> dict:
 def claims_scenario(config: Mapping) -> str:
     """The scenario of the report's detailed sections: ``run.claims_scenario``, by default the first run."""
     return config["run"].get("claims_scenario", config["run"]["scenarios"][0])
+
+
+def detail_scenarios(config: Mapping) -> list[str]:
+    """The scenarios whose design chart, χ sweep and basins are computed (``run.detail``): by
+    default the report's scenario, the only one the report shows them for; ``all``: every run one."""
+    if config["run"].get("detail", "report") == "all":
+        return list(config["run"]["scenarios"])
+    return [claims_scenario(config)]
 
 
 def run_calibrations(config: Mapping) -> list[str]:

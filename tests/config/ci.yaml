@@ -4,6 +4,7 @@ run:
   scenarios: [stated, ci_variant, eig_mechanical]
   variants: [derived, printed]
   claims_scenario: eig_mechanical
+  detail: all            # CI exercises the chart, sweep and basins stages on every scenario
   calibrations: [eig_mechanical]
 scenarios:
   ci_variant:

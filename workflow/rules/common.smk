@@ -3,8 +3,8 @@
 import sys
 from pathlib import Path
 
-from cutterdyn.config import (ConfigError, chart_axes, claims_scenario, load_yaml, run_calibrations, scenario_laws,
-                              scenario_spec, validate_config)
+from cutterdyn.config import (ConfigError, chart_axes, claims_scenario, detail_scenarios, load_yaml, run_calibrations,
+                              scenario_laws, scenario_spec, validate_config)
 from cutterdyn.environment import EnvironmentMismatch, check_environment
 from cutterdyn.intermediates import IntermediateError
 from cutterdyn.io import verify_tree
@@ -32,6 +32,8 @@ except (ConfigError, IntermediateError, EnvironmentMismatch) as _err:
 
 VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
+# The scenarios whose design chart, chi sweep and basins are computed (run.detail).
+DETAIL_SCENARIOS = detail_scenarios(CONFIG)
 CALIBRATIONS = CONFIG.get("calibrations", {})
 # Calibrations fitted and compared, each under both model variants; a calibration's
 # scenario takes the fit under its configured variant.
@@ -131,7 +133,7 @@ def benchmark_files():
     for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
     for rule_ in (rules.chi_sweep, rules.basins):
-        files += expand(rule_.benchmark, scenario=SCENARIOS, variant=VARIANTS)
+        files += expand(rule_.benchmark, scenario=DETAIL_SCENARIOS, variant=VARIANTS)
     return [str(f) for f in files]
 
 

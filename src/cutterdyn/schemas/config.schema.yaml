@@ -89,6 +89,11 @@ properties:
       claims_scenario:
         type: string
         description: the scenario (one of run.scenarios) whose results the claims table judges; default, the first
+      detail:
+        enum: [report, all]
+        description: >
+          the scenarios whose design chart, chi sweep and basins are computed: the report's
+          (claims_scenario, the only one the report shows them for; default) or every run scenario
   scenarios:
     type: object
     minProperties: 1
