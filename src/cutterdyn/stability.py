@@ -337,14 +337,14 @@ def find_gain_crossings(lm: LinearModel, p: np.ndarray, gain: str, R_values: Seq
     if gain not in names:
         raise ValueError(f"{gain!r} is not a parameter of the model")
     ig, iR = names.index(gain), names.index("R")
-    swapped, _ = exchange_parameters(lm.model, p, "R", gain)
-    slm = linear_model(swapped)
+    swapped, qs0 = exchange_parameters(lm.model, p, "R", gain)
+    slm = linear_model(swapped)  # compiled once for every R
     rows = []
     for R in R_values:
         q = np.array(p, dtype=float)
         q[iR] = R
-        qs = q.copy()
-        qs[[iR, ig]] = qs[[ig, iR]]
+        qs = qs0.copy()
+        qs[ig] = R  # R's value sits in the gain's place of the exchanged model
         base = {"gain": gain, "R": float(R), "range_from": float(value_range[0]), "range_to": float(value_range[1])}
         found = find_crossings(slm, qs, value_range, n_grid)[0]
         if not found:
