@@ -15,13 +15,15 @@ from dataclasses import dataclass, field
 from decimal import Decimal
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Iterable, Mapping, Sequence
 
 import jsonschema
 import yaml
 
-from .audit import AuditRow
 from .io import write_csv, write_text
+
+if TYPE_CHECKING:  # the audit imports sympy, which the workflow's config check must not wait for
+    from .audit import AuditRow
 
 __all__ = [
     "VERDICTS",
@@ -144,8 +146,9 @@ def load_claims(path: str | Path | None = None) -> list[Claim]:
     path : path, optional
         A claims YAML file; by default the paper's claims shipped with the package.
     """
-    data = yaml.safe_load(Path(path or _CLAIMS_PATH).read_text())
-    jsonschema.validate(data, yaml.safe_load(_SCHEMA_PATH.read_text()))
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser where PyYAML has it
+    data = yaml.load(Path(path or _CLAIMS_PATH).read_text(), Loader=loader)
+    jsonschema.validate(data, yaml.load(_SCHEMA_PATH.read_text(), Loader=loader))
     claims = []
     seen = set()
     for item in data["claims"]:

@@ -90,7 +90,7 @@ class Scenario:
 
 def load_schema() -> dict:
     """Return the config JSON schema."""
-    return yaml.safe_load(SCHEMA_PATH.read_text())
+    return yaml.load(SCHEMA_PATH.read_text(), Loader=_SafeLoader)
 
 
 def _dotted(path: Iterable[Any]) -> str:
@@ -161,7 +161,11 @@ def check_finite(value: Any, key: str = "<config>") -> None:
         raise ConfigError(key, value, "must be a finite number")
 
 
-class _StrictLoader(yaml.SafeLoader):
+# libyaml's parser where PyYAML has it: ten times faster, and parsing is most of a no-op run's config check
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _StrictLoader(_SafeLoader):
     """YAML's safe loader that refuses a key given twice in one mapping."""
 
 
