@@ -36,6 +36,7 @@ rule all:
         expand("results/stability/{scenario}/critical_temperatures.csv", scenario=SCENARIOS),
         expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
         expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
+        expand(rules.case_figures.output, scenario=DETAIL_SCENARIOS),
         expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
         expand("results/charts/{scenario}/chart.json", scenario=DETAIL_SCENARIOS),
         expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=DETAIL_SCENARIOS, variant=VARIANTS),

@@ -13,8 +13,8 @@ run:
   # eig_T35 is the calibration under which the paper's linear results are consistent
   # (its fitted claims are marked as such); `stated` is the paper's parameters as given.
   claims_scenario: eig_T35
-  # The design chart, the chi sweep and the basins are computed for the report's scenario,
-  # the only one the report shows them for (`all`: for every scenario above).
+  # The design chart, the chi sweep, the basins and the case figures are computed for the
+  # report's scenario, the only one the report shows them for (`all`: for every scenario above).
   detail: report
 
 scenarios:

@@ -520,8 +520,9 @@ def claims_scenario(config: Mapping) -> str:
 
 
 def detail_scenarios(config: Mapping) -> list[str]:
-    """The scenarios whose design chart, χ sweep and basins are computed (``run.detail``): by
-    default the report's scenario, the only one the report shows them for; ``all``: every run one."""
+    """The scenarios whose design chart, χ sweep, basins and case figures are computed
+    (``run.detail``): by default the report's scenario, the only one the report shows them for;
+    ``all``: every run one."""
     if config["run"].get("detail", "report") == "all":
         return list(config["run"]["scenarios"])
     return [claims_scenario(config)]

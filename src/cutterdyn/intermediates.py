@@ -39,6 +39,8 @@ TABLES: dict[str, tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]] = {
                        ("variant", "gain", "kind")),
     "simulation_summary": (("case", "variant", "system", "R", "Kc", "Kn", "outcome", "amplitude_omega1"),
                            ("R", "Kc", "Kn"), ("case", "variant", "system", "outcome")),
+    # A case's trajectories (a controller law adds its own states' columns).
+    "trajectory": (("variant", "t", "alpha", "omega1", "omega2"), ("t", "alpha", "omega1", "omega2"), ("variant",)),
     "lyapunov": (("variant", "system", "Kc", "R0", "omega0", "boundary", "l1_expression"), ("Kc", "R0", "omega0"),
                  ("variant", "system", "boundary", "l1_expression")),
     "branch": (("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable"),

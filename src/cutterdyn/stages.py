@@ -23,7 +23,7 @@ from .stability import (GAIN_COLUMNS, HOPF_COLUMNS, StabilityAnalysis, Stability
 from .symbols import PARAMETER_NAMES
 
 __all__ = ["run_laws", "run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
-           "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
+           "draw_case_figures", "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
 
 
 def run_laws(originals: Mapping[str, StateModel], spec: Mapping, key: str, model_pattern: str,
@@ -280,14 +280,13 @@ def run_nonlinear(models: Mapping[tuple[str, str], StateModel], params: Mapping[
 
 def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
                     variants: Sequence[str], simulation: Mapping, normal_forms: Mapping | None,
-                    title: str, out_dir: str | Path) -> None:
+                    out_dir: str | Path) -> None:
     """Run the simulation stage for one scenario: every figure case under every variant.
 
-    Writes ``<case>.csv`` (trajectories, a ``variant`` column), ``<case>_<variant>.png/svg``,
-    ``summary.csv`` and ``claim_values.json`` in ``out_dir``.
+    Writes ``<case>.csv`` (trajectories, a ``variant`` column), ``summary.csv`` and
+    ``claim_values.json`` in ``out_dir``; :func:`draw_case_figures` draws them.
     """
     from .cases import SUMMARY_COLUMNS, CaseRunner
-    from .plotting import plot_case
     from .simulation import SimulationSettings
 
     out_dir = Path(out_dir)
@@ -303,15 +302,45 @@ def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mappin
             traj, outcome = runner.run(v, name)
             rows += [{"variant": v, "t": float(tt), **{s: float(x) for s, x in zip(names, traj.dx[:, k])}}
                      for k, tt in enumerate(traj.t)]
-            label = f"Fig. {case.figure}" if case.figure else name
-            plot_case(traj.t, traj.dx, names,
-                      f"{label}: {title}, {v} model, R = {case.R:g}"
-                      + (f", Kc = {case.Kc:g}, Kn = {case.Kn:g}" if case.system == "controlled" else ""),
-                      outcome.outcome, [out_dir / f"{name}_{v}.png", out_dir / f"{name}_{v}.svg"])
             summary.append(runner.summary_row(v, name))
         write_csv(rows, ["variant", "t", *names], out_dir / f"{name}.csv")
     write_csv(summary, SUMMARY_COLUMNS, out_dir / "summary.csv")
     write_claim_values(runner.claim_values(load_claims(), variants, normal_forms), out_dir / "claim_values.json")
+
+
+def draw_case_figures(summary: Sequence[Mapping[str, str]], trajectories: Mapping[str, Sequence[Mapping[str, str]]],
+                      variants: Sequence[str], title: str, out_dir: str | Path) -> None:
+    """Draw ``<case>_<variant>.png/svg`` in ``out_dir`` from the simulation stage's files.
+
+    Parameters
+    ----------
+    summary : sequence of mapping
+        Rows of ``summary.csv`` (each case's system, gains and outcome under each variant).
+    trajectories : mapping
+        Each case's rows of ``<case>.csv``.
+    variants : sequence of str
+    title : str
+        Said in every figure's title (the scenario).
+    out_dir : path
+    """
+    from .plotting import plot_case
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = {(r["case"], r["variant"]): r for r in summary}
+    for name, table in trajectories.items():
+        names = [c for c in table[0] if c not in ("variant", "t")] if table else []
+        for v in variants:
+            case = rows.get((name, v))
+            if case is None:
+                raise ValueError(f"simulation summary: no row for case {name} under the {v} model")
+            mine = [r for r in table if r["variant"] == v]
+            t = np.array([float(r["t"]) for r in mine])
+            dx = np.array([[float(r[s]) for r in mine] for s in names])
+            label = f"Fig. {case['figure']}" if case["figure"] else name
+            gains = f", Kc = {float(case['Kc']):g}, Kn = {float(case['Kn']):g}" if case["system"] == "controlled" else ""
+            plot_case(t, dx, names, f"{label}: {title}, {v} model, R = {float(case['R']):g}{gains}", case["outcome"],
+                      [out_dir / f"{name}_{v}.png", out_dir / f"{name}_{v}.svg"])
 
 
 def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],

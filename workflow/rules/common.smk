@@ -132,6 +132,7 @@ def benchmark_files():
         files.append(rules.calibration_comparison.benchmark)
     for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
+    files += expand(rules.case_figures.benchmark, scenario=DETAIL_SCENARIOS)
     for rule_ in (rules.chi_sweep, rules.basins):
         files += expand(rule_.benchmark, scenario=DETAIL_SCENARIOS, variant=VARIANTS)
     return [str(f) for f in files]
@@ -151,7 +152,7 @@ def report_inputs(wildcards):
         "stability": expand(rules.stability.output, scenario=SCENARIOS),
         "temperatures": expand(rules.critical_temperatures.output, scenario=SCENARIOS),
         "nonlinear": expand(rules.nonlinear.output, scenario=focus),
-        "simulations": expand(rules.simulate.output, scenario=focus),
+        "simulations": expand([*rules.simulate.output, *rules.case_figures.output], scenario=focus),
         "continuation": expand(rules.continuation.output, scenario=SCENARIOS),
         "charts": expand(rules.chart.output, scenario=focus),
         "sweeps": expand(rules.chi_sweep.output, scenario=focus, variant=VARIANTS),

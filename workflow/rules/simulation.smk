@@ -1,27 +1,19 @@
 rule simulate:
-    """Every figure case under every variant: trajectories, figures, classified outcomes."""
+    """Every figure case under every variant: trajectories and classified outcomes."""
     input:
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
         code=package_sources(
-            "simulation.py", "cases.py", "linear.py", "plotting.py", "stages.py", "io.py",
-            "claims.py", "data/claims.yaml", "model.py"
+            "simulation.py", "cases.py", "linear.py", "stages.py", "io.py", "claims.py", "data/claims.yaml", "model.py"
         ),
     output:
         summary="results/simulations/{scenario}/summary.csv",
         claims="results/simulations/{scenario}/claim_values.json",
         trajectories=expand("results/simulations/{{scenario}}/{case}.csv", case=CASES),
-        figures=expand(
-            "results/simulations/{{scenario}}/{case}_{variant}.{ext}",
-            case=CASES,
-            variant=VARIANTS,
-            ext=["png", "svg"],
-        ),
     params:
         variants=VARIANTS,
         simulation=SIMULATION,
-        title=lambda wildcards: f"scenario {wildcards.scenario}",
         out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
     log:
         "logs/simulation/{scenario}.log",
@@ -31,3 +23,31 @@ rule simulate:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/simulate.py"
+
+
+rule case_figures:
+    """The figure of every case (a detail scenario's: the report shows them), from its trajectories."""
+    input:
+        summary=rules.simulate.output.summary,
+        trajectories=rules.simulate.output.trajectories,
+        code=package_sources("plotting.py", "stages.py", "intermediates.py", "io.py"),
+    output:
+        figures=expand(
+            "results/simulations/{{scenario}}/{case}_{variant}.{ext}",
+            case=CASES,
+            variant=VARIANTS,
+            ext=["png", "svg"],
+        ),
+    params:
+        cases=CASES,
+        variants=VARIANTS,
+        title=lambda wildcards: f"scenario {wildcards.scenario}",
+        out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
+    log:
+        "logs/simulation/{scenario}_figures.log",
+    benchmark:
+        "results/benchmarks/simulation/{scenario}_figures.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/case_figures.py"

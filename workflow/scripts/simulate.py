@@ -11,5 +11,5 @@ from cutterdyn.stages import run_simulations
 with one_line_errors():
     models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
     run_simulations(models, read_document(snakemake.input.parameters, "parameters")["parameters"], snakemake.params.variants,
-                    snakemake.params.simulation, read_document(snakemake.input.normal_form, "normal_form"), snakemake.params.title,
+                    snakemake.params.simulation, read_document(snakemake.input.normal_form, "normal_form"),
                     snakemake.params.out_dir)

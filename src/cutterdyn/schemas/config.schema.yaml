@@ -92,7 +92,7 @@ properties:
       detail:
         enum: [report, all]
         description: >
-          the scenarios whose design chart, chi sweep and basins are computed: the report's
+          the scenarios whose design chart, chi sweep, basins and case figures are computed: the report's
           (claims_scenario, the only one the report shows them for; default) or every run scenario
   scenarios:
     type: object
