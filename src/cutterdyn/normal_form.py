@@ -54,7 +54,9 @@ def transformation_matrix(A: np.ndarray, omega0: float) -> tuple[np.ndarray, np.
     c = c / np.linalg.norm(c)
     m = int(np.argmax(np.abs(c)))
     c = c * np.exp(-1j * np.angle(c[m]))
-    rest = [j for j in range(len(w)) if j != k and not np.isclose(w[j], np.conj(w[k]), atol=1e-9 * np.abs(w[k]))]
+    # np.isclose(w[j], conj(w[k]), atol=1e-9 |w[k]|) written out: on scalars it costs more than eig
+    tol = 1e-9 * abs(w[k]) + 1e-5 * abs(w[k])
+    rest = [j for j in range(len(w)) if j != k and not abs(w[j] - np.conj(w[k])) <= tol]
     rest = sorted(rest, key=lambda j: w[j].real)
     cols, eig = [c.real, c.imag], [w[k]]
     for j in rest:

@@ -185,7 +185,7 @@ class StabilityAnalysis:
             eig = self.eigenvalues(variant, system, Kc, at["R"])
             if eig is None:
                 return {"absent": True, "note": f"no equilibrium at R = {at['R']:g}"}
-            pair, others = split_eigenvalues(eig)
+            pair, others = self._split(variant, system, Kc, at["R"])
             text = "eigenvalues " + ", ".join(f"{e.real:.6g}{e.imag:+.6g}j" for e in eig)
             w = at["which"]
             if w == "pair_re":
@@ -203,15 +203,23 @@ class StabilityAnalysis:
             eig = self.eigenvalues(variant, system, Kc, at["R"])
             if x is None or eig is None:
                 return {"absent": True, "note": f"no equilibrium at R = {at['R']:g}"}
-            pair, _ = split_eigenvalues(eig)
+            pair, _ = self._split(variant, system, Kc, at["R"])
             if pair.imag <= 0:
                 return {"absent": True, "note": f"no complex pair at R = {at['R']:g}: no T of eq (33)"}
-            over = self._gains(system, Kc)
-            over["R"] = at["R"]
-            try:
-                T, _ = transformation_matrix(self.lms[(variant, system)].jacobian(x, self.vector(**over)), pair.imag)
-            except ValueError as exc:
-                return {"absent": True, "note": str(exc)}
+            # One T serves every entry claimed at the same point (a calibration measures them all
+            # at every step of its fit).
+            key = ("T", variant, system, None if system == "original" else float(Kc or 0.0), float(at["R"]))
+            if key not in self._cache:
+                over = self._gains(system, Kc)
+                over["R"] = at["R"]
+                try:
+                    self._cache[key] = transformation_matrix(
+                        self.lms[(variant, system)].jacobian(x, self.vector(**over)), pair.imag)[0]
+                except ValueError as exc:
+                    self._cache[key] = str(exc)
+            T = self._cache[key]
+            if isinstance(T, str):
+                return {"absent": True, "note": T}
             names = self.lms[(variant, system)].model.state_names
             return {"value": float(T[names.index(at["state"]), at["column"] - 1]),
                     "note": f"T = [u v U1 U2] at R = {at['R']:g}: unit-norm columns, largest component real and "
@@ -241,6 +249,13 @@ class StabilityAnalysis:
                 over = self._gains(system, Kc)
                 over["R"] = R
                 self._cache[key] = np.linalg.eigvals(lm.jacobian(x, self.vector(**over)))
+        return self._cache[key]
+
+    def _split(self, variant: str, system: str, Kc: float | None, R: float) -> tuple[complex, np.ndarray]:
+        """:func:`split_eigenvalues` of :meth:`eigenvalues` (cached: every eigenvalue claim at R reads it)."""
+        key = ("split", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
+        if key not in self._cache:
+            self._cache[key] = split_eigenvalues(self.eigenvalues(variant, system, Kc, R))
         return self._cache[key]
 
     def claim_values(self, claims: Iterable[Claim], variants: Sequence[str]) -> dict:
