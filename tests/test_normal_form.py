@@ -90,3 +90,19 @@ def test_amplitude_matches_simulation_with_error_shrinking_as_eta_goes_to_zero(s
     rate = np.polyfit(np.log(np.abs(etas)), np.log(errors), 1)[0]
     assert errors[0] > errors[1] > errors[2]
     assert rate > 0.7  # first order in eta
+
+
+def test_every_step_is_an_equation_that_holds(setup):
+    """Each order's step is its equation (the report typesets them), not sympy's verdict on it:
+    order 1 is Y1 = (r cos psi, -r sin psi, 0, 0), and the secular conditions give the normal form."""
+    from cutterdyn.normal_form import psi, r
+
+    steps = dict(setup[4].steps)
+    assert set(steps) >= {"order1", "order2.rhs", "order2.harmonic_balance", "order2.secular", "order3.rhs",
+                          "order3.harmonic_balance", "order3.secular", "normal_form"}
+    for key in ("order1", "order2.rhs", "order2.harmonic_balance", "order2.secular", "order3.rhs",
+                "order3.harmonic_balance", "order3.secular", "normal_form"):
+        assert isinstance(steps[key], sp.Eq), key
+        assert "=" in sp.latex(steps[key]) and "False" not in sp.latex(steps[key]), key
+    assert sp.Matrix(steps["order1"].rhs) == sp.Matrix([r * sp.cos(psi), -r * sp.sin(psi), 0, 0])
+    assert sp.latex(steps["order2.rhs"].lhs) == r"\left(D_{0} - J\right) Y_{2}"

@@ -38,6 +38,17 @@ D1r, D1phi, D2r, D2phi = sp.symbols("D1r D1phi D2r D2phi", real=True)
 _E = sp.Symbol("E")  # e^{i psi}
 
 
+def _vector(name: str, n: int) -> sp.MatrixSymbol:
+    """An n-vector's name as the left side of a step: with a plain Symbol there, sympy decides
+    that a symbol and a matrix are unequal and the step becomes ``False``."""
+    return sp.MatrixSymbol(name, n, 1)
+
+
+def _operator_on(name: str, n: int) -> sp.MatrixExpr:
+    """(D_0 - J) Y_k, the left side of an order's equation D_0 Y_k - J Y_k = ..."""
+    return (sp.MatrixSymbol("D_0", n, n) - sp.MatrixSymbol("J", n, n)) * _vector(name, n)
+
+
 def transformation_matrix(A: np.ndarray, omega0: float) -> tuple[np.ndarray, np.ndarray]:
     """T = [u, v, U_1, ...] and the eigenvalues in that order.
 
@@ -200,7 +211,7 @@ def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: n
 
     # Order eps^1: Y1 = (r cos psi, -r sin psi, 0, ...)
     Y1 = sp.Matrix([r * sp.cos(psi), -r * sp.sin(psi)] + [0] * (n - 2))
-    steps.append(("order1", sp.Eq(sp.Symbol("Y_1"), Y1)))
+    steps.append(("order1", sp.Eq(_vector("Y_1", n), Y1)))
     D1Y1 = sp.Matrix([D1r * sp.cos(psi) - r * D1phi * sp.sin(psi), -D1r * sp.sin(psi) - r * D1phi * sp.cos(psi)]
                      + [0] * (n - 2))
     D2Y1 = D1Y1.subs({D1r: D2r, D1phi: D2phi})
@@ -242,13 +253,13 @@ def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: n
                 xk = big.LUsolve(rhs_k)
             Pn, Qn = xk[:n, 0], xk[n:, 0]
             sol += Pn * sp.cos(k * psi) + Qn * sp.sin(k * psi)
-        steps.append((f"{label}.harmonic_balance", sp.Eq(sp.Symbol(label.replace("order", "Y_")),
+        steps.append((f"{label}.harmonic_balance", sp.Eq(_vector(label.replace("order", "Y_"), n),
                                                          sp.Matrix([sp.expand(e) for e in sol]))))
         return sp.Matrix([sp.expand(e) for e in sol]), secular
 
     # Order eps^2: D0 Y2 - J Y2 = -D1 Y1 + Q(Y1)
     rhs2 = -D1Y1 + Q.subs(dict(zip(ys, Y1)))
-    steps.append(("order2.rhs", sp.Eq(sp.Symbol("D_0 Y_2 - J Y_2"), rhs2)))
+    steps.append(("order2.rhs", sp.Eq(_operator_on("Y_2", n), rhs2)))
     Y2, sec2 = balance(rhs2, 2, "order2")
     s2 = sp.solve(sec2, [D1r, D1phi], dict=True)[0]
     steps.append(("order2.secular", sp.Eq(sp.Matrix([D1r, D1phi]), sp.Matrix([s2[D1r], s2[D1phi]]))))
@@ -259,7 +270,7 @@ def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: n
     rhs3 = (-D2Y1 + eta * sp.Matrix(M.tolist()) * Y1 + 2 * quad(list(Y1), list(Y2))
             + K3.subs(dict(zip(ys, Y1))))
     rhs3 = sp.Matrix([sp.expand(e) for e in rhs3])
-    steps.append(("order3.rhs", sp.Eq(sp.Symbol("D_0 Y_3 - J Y_3"), rhs3)))
+    steps.append(("order3.rhs", sp.Eq(_operator_on("Y_3", n), rhs3)))
     Y3, sec3 = balance(rhs3, 3, "order3")
     s3 = sp.solve(sec3, [D2r, D2phi], dict=True)[0]
     steps.append(("order3.secular", sp.Eq(sp.Matrix([D2r, D2phi]), sp.Matrix([s3[D2r], s3[D2phi]]))))
