@@ -250,7 +250,33 @@ class NonlinearAnalysis:
         res = self.normal_form(variant, self.settings.nf_Kc)
         if res is None:
             return []
-        return [{"key": k, "latex": sp.latex(_rounded(e, 6))} for k, e in res[0].steps]
+        return [{"key": k, "latex": _step_latex(k, _rounded(e, 6))} for k, e in res[0].steps]
+
+
+#: A column entry longer than this (LaTeX characters) is set on lines of ``_TERMS_PER_LINE``
+#: terms each: a vector of long polynomials in one line cannot be read at print size.
+_LONG_ENTRY = 200
+_TERMS_PER_LINE = 3
+
+
+def _step_latex(key: str, expr: sp.Basic) -> str:
+    """LaTeX of one multiple-scales step; a column of long entries set one component per
+    line group, ``[lhs]_i = t1 + t2 + t3`` then continuation lines."""
+    lhs, rhs = (expr.lhs, expr.rhs) if isinstance(expr, sp.Eq) else (sp.Symbol(key), expr)
+    if not (isinstance(rhs, sp.MatrixBase) and rhs.shape[1] == 1
+            and max(len(sp.latex(e)) for e in rhs) > _LONG_ENTRY):
+        return sp.latex(expr)
+    name = sp.latex(lhs)  # component i: [name]_i
+    lines = []
+    for i, entry in enumerate(rhs, start=1):
+        # the printer's own order of the terms
+        terms = [sp.latex(t) for t in entry.as_ordered_terms()] if isinstance(entry, sp.Add) else [sp.latex(entry)]
+        groups = [terms[j:j + _TERMS_PER_LINE] for j in range(0, len(terms), _TERMS_PER_LINE)]
+        for g, group in enumerate(groups):
+            text = "".join((t if k == 0 and g == 0 else (" " + t if t.startswith("-") else " + " + t))
+                           for k, t in enumerate(group))
+            lines.append((r"\left[%s\right]_{%d} &= " % (name, i) if g == 0 else r"&\quad ") + text)
+    return r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"
 
 
 def _rounded(expr: sp.Basic, digits: int) -> sp.Basic:
