@@ -116,3 +116,19 @@ def test_variants_differ_exactly_where_the_audit_says(derivation, rows, system, 
     # Here: the torque term of the rotor equation, sign flipped, and nothing else.
     assert set(diffs) == {"omega1"}
     assert sp.simplify(diffs["omega1"] + sp.sqrt(6) * state("I_q") * param("psi_f") / param("J1")) == 0
+
+
+def test_solving_for_a_target_agrees_with_sympys_solve():
+    """The affine shortcut of the audit's solve against sp.solve, and the fallback for the rest."""
+    from cutterdyn.audit import _solve_for
+
+    t_, J, b, c = sp.symbols("t J b c", positive=True)
+    th = sp.Function("theta")(t_)
+    acc = th.diff(t_, 2)
+    eq = sp.Eq(J * acc + b * th.diff(t_) * sp.cos(th), c * sp.sin(th) - 3)
+    assert sp.simplify(_solve_for(eq, acc) - sp.solve(eq, acc)[0]) == 0
+    assert _solve_for(eq, acc) == sp.expand(sp.solve(eq, acc)[0])
+    u = sp.Symbol("u")
+    assert _solve_for(sp.Eq(sp.exp(u), J), u) == sp.log(J)  # not affine: sympy's solve
+    with pytest.raises(RuntimeError, match="cannot solve"):
+        _solve_for(sp.Eq(u**2, 4), u)

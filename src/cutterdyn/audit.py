@@ -156,6 +156,15 @@ def compare(equation: str, printed: sp.Expr, reference: sp.Expr, against: str,
 
 
 def _solve_for(eq: sp.Eq, target: sp.Expr) -> sp.Expr:
+    """``eq`` solved for ``target``, expanded.
+
+    Each audited equation is affine in its target (a voltage or an acceleration), a t + b = 0:
+    t = -b/a directly, a quarter of the time of ``sp.solve``, whose simplification ``expand``
+    undoes. Anything else goes to ``sp.solve``."""
+    e = (eq.lhs - eq.rhs).doit()
+    a = e.diff(target)
+    if a != 0 and not a.has(target):
+        return sp.expand(-e.subs(target, 0) / a)
     sol = sp.solve(eq.doit(), target)
     if len(sol) != 1:
         raise RuntimeError(f"cannot solve {eq} for {target}")
@@ -165,7 +174,8 @@ def _solve_for(eq: sp.Eq, target: sp.Expr) -> sp.Expr:
 def charpoly_coefficients(matrix: sp.Matrix) -> list[sp.Expr]:
     """Return p1..pn of ``det(λI - A) = λ^n + p1 λ^(n-1) + ... + pn``."""
     lam = sp.Symbol("lambda")
-    coeffs = matrix.charpoly(lam).all_coeffs()
+    # Berkowitz without simplifying each step: the coefficients are expanded anyway.
+    coeffs = matrix.charpoly(lam, simplify=lambda x: x).all_coeffs()
     return [sp.expand(c) for c in coeffs[1:]]
 
 
