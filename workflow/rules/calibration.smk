@@ -15,6 +15,7 @@ rule calibrate:
             "parameters"
         ],
         stability=CONFIG.get("stability", {}),
+    priority: calibration_priority
     log:
         "logs/calibration/{calibration}_{variant}.log",
     benchmark:

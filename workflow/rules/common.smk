@@ -160,3 +160,26 @@ def report_inputs(wildcards):
         "laws": [f"results/laws/{s}/laws.json" for s in SCENARIOS if s in LAW_SETS],
         "benchmarks": benchmark_files(),
     }
+
+
+# Scheduling. Snakemake's greedy scheduler, left to itself, prefers the jobs with the
+# largest inputs; the report waits on the chain of its own scenario (its calibration,
+# stability, nonlinear, simulation, continuation, basins), so that chain goes first, and
+# the long jobs (every continuation, the design chart, the typesetting) next.
+FOCUS = claims_scenario(CONFIG)
+_FOCUS_FIT = (FOCUS, CALIBRATIONS[FOCUS]["variant"]) if FOCUS in CALIBRATIONS else None
+
+
+def scenario_priority(long=False):
+    """A priority function for a per-scenario rule: 2 for the report's scenario, 1 for another
+    scenario's job of a long rule (``long``), 0 otherwise."""
+    return lambda wildcards: 2 if wildcards.scenario == FOCUS else int(long)
+
+
+def calibration_priority(wildcards):
+    """2 for the fit the report's scenario takes its parameters from, 1 for the fit of any
+    other run scenario, 0 for a fit that only the comparison reads."""
+    if (wildcards.calibration, wildcards.variant) == _FOCUS_FIT:
+        return 2
+    cal = CALIBRATIONS[wildcards.calibration]
+    return int(wildcards.calibration in SCENARIOS and wildcards.variant == cal["variant"])

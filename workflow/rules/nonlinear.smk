@@ -16,6 +16,7 @@ rule nonlinear:
     params:
         variants=VARIANTS,
         nonlinear=CONFIG.get("nonlinear", {}),
+    priority: scenario_priority()
     log:
         "logs/nonlinear/{scenario}.log",
     benchmark:

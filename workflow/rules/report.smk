@@ -12,6 +12,7 @@ rule typeset:
     params:
         focus=claims_scenario(CONFIG),
         variants=VARIANTS,
+    priority: 1
     log:
         "logs/typeset.log",
     benchmark:

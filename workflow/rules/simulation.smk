@@ -15,6 +15,7 @@ rule simulate:
         variants=VARIANTS,
         simulation=SIMULATION,
         out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
+    priority: scenario_priority()
     log:
         "logs/simulation/{scenario}.log",
     benchmark:
@@ -43,6 +44,7 @@ rule case_figures:
         variants=VARIANTS,
         title=lambda wildcards: f"scenario {wildcards.scenario}",
         out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
+    priority: scenario_priority()
     log:
         "logs/simulation/{scenario}_figures.log",
     benchmark:

@@ -24,6 +24,7 @@ rule stability:
         variants=VARIANTS,
         stability=CONFIG.get("stability", {}),
         map_pattern=lambda wildcards: f"results/stability/{wildcards.scenario}/stability_map_{{variant}}",
+    priority: scenario_priority()
     log:
         "logs/stability/{scenario}.log",
     benchmark:

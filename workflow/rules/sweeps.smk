@@ -48,6 +48,7 @@ rule basins:
     params:
         simulation=SIMULATION,
         basins=CONFIG.get("basins", {}),
+    priority: scenario_priority()
     log:
         "logs/basins/{scenario}_{variant}.log",
     benchmark:
