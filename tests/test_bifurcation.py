@@ -168,6 +168,32 @@ def test_auto_fort7_parser_on_stored_output():
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_set(derivation, tmp_path,
+                                                                                   monkeypatch):
+    """The parameters reach AUTO at run time: one cached executable for two gains, and its
+    Hopf points equal those of a fresh compile and the Hurwitz route's."""
+    from cutterdyn.bifurcation.auto import equations_file
+    from cutterdyn.linear import find_crossings
+
+    m = derivation.models[("printed", "controlled")]
+    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+             psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
+    assert "3975.291472887015" not in equations_file(m).replace("d+03", "")
+    hopf = {}
+    for cache, Kc in (("one", 1.5), ("one", 1.0), ("fresh", 1.0)):
+        monkeypatch.setenv("CUTTERDYN_CACHE", str(tmp_path / cache))
+        p = parameter_vector(dict(P, Kc=Kc))
+        auto = AutoRunner().picture(m, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
+        hopf[(cache, Kc)] = sorted(q.R for b in auto.equilibria for q in b.points if q.type == 3)
+    assert len(list((tmp_path / "one").glob("auto_*.exe"))) == 1
+    assert hopf[("one", 1.0)] == hopf[("fresh", 1.0)] and hopf[("one", 1.0)] != hopf[("one", 1.5)]
+    for Kc in (1.5, 1.0):
+        crossings = find_crossings(LinearModel(m), parameter_vector(dict(P, Kc=Kc)), (0.01, 0.3), 400)[0]
+        for R0 in (c.R0 for c in crossings if c.kind == "hopf"):
+            assert min(abs(R - R0) for R in hopf[("one", Kc)]) <= 1e-5 * R0  # AUTO's tolerance
+
+
+@pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
 def test_fold_of_cycles_agrees_with_auto(derivation):
     """The fold of cycles on Kn = 0.5 by shooting and by AUTO's collocation, to 1e-4 in R and 1e-3 in amplitude."""
     m = derivation.models[("printed", "controlled")]
