@@ -1,5 +1,5 @@
 rule calibrate:
-    """Fit a calibration's free parameters to its target claims."""
+    """Fit a calibration's free parameters to its target claims, under each model variant."""
     input:
         models=calibration_models,
         code=package_sources(
@@ -7,19 +7,21 @@ rule calibrate:
             "data/claims.yaml", "model.py"
         ),
     output:
-        FIT_PATTERN,
+        # One job per calibration: a fit takes a few seconds, as long as a job's start-up.
+        fits=expand(FIT_PATTERN, calibration="{calibration}", variant=FIT_VARIANTS),
     params:
         # The same targets and bounds under each variant.
-        spec=lambda wildcards: {**CALIBRATIONS[wildcards.calibration], "variant": wildcards.variant},
+        spec=lambda wildcards: CALIBRATIONS[wildcards.calibration],
+        variants=FIT_VARIANTS,
         base=lambda wildcards: scenario_spec(CONFIG, CALIBRATIONS[wildcards.calibration]["base"])[
             "parameters"
         ],
         stability=CONFIG.get("stability", {}),
     priority: calibration_priority
     log:
-        "logs/calibration/{calibration}_{variant}.log",
+        "logs/calibration/{calibration}.log",
     benchmark:
-        "results/benchmarks/calibration/{calibration}_{variant}.tsv"
+        "results/benchmarks/calibration/{calibration}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:

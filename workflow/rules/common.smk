@@ -128,7 +128,7 @@ def benchmark_files():
     files = [rules.derive.benchmark, rules.typeset.benchmark, rules.claims.benchmark]
     files += expand(rules.laws.benchmark, lawset=[n for n in LAW_SETS if n in SCENARIOS or n in RUN_CALIBRATIONS])
     if RUN_CALIBRATIONS:
-        files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS)
+        files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS)
         files.append(rules.calibration_comparison.benchmark)
     for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
@@ -167,7 +167,6 @@ def report_inputs(wildcards):
 # stability, nonlinear, simulation, continuation, basins), so that chain goes first, and
 # the long jobs (every continuation, the design chart, the typesetting) next.
 FOCUS = claims_scenario(CONFIG)
-_FOCUS_FIT = (FOCUS, CALIBRATIONS[FOCUS]["variant"]) if FOCUS in CALIBRATIONS else None
 
 
 def scenario_priority(long=False):
@@ -177,9 +176,8 @@ def scenario_priority(long=False):
 
 
 def calibration_priority(wildcards):
-    """2 for the fit the report's scenario takes its parameters from, 1 for the fit of any
-    other run scenario, 0 for a fit that only the comparison reads."""
-    if (wildcards.calibration, wildcards.variant) == _FOCUS_FIT:
+    """2 for the calibration the report's scenario takes its parameters from, 1 for that of
+    any other run scenario, 0 for one that only the comparison reads."""
+    if wildcards.calibration == FOCUS:
         return 2
-    cal = CALIBRATIONS[wildcards.calibration]
-    return int(wildcards.calibration in SCENARIOS and wildcards.variant == cal["variant"])
+    return int(wildcards.calibration in SCENARIOS)

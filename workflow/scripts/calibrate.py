@@ -1,4 +1,4 @@
-"""Snakemake adapter: run one calibration."""
+"""Snakemake adapter: run one calibration under each model variant."""
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")
@@ -9,5 +9,6 @@ from cutterdyn.adapters import one_line_errors
 
 with one_line_errors():
     models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}
-    run_calibration(snakemake.wildcards.calibration, snakemake.params.spec, snakemake.params.base, models,
-                    snakemake.params.stability, snakemake.output[0])
+    for variant, out in zip(snakemake.params.variants, snakemake.output.fits):
+        run_calibration(snakemake.wildcards.calibration, {**snakemake.params.spec, "variant": variant},
+                        snakemake.params.base, models, snakemake.params.stability, out)
