@@ -176,8 +176,7 @@ def scenario_priority(long=False):
 
 
 def calibration_priority(wildcards):
-    """2 for the calibration the report's scenario takes its parameters from, 1 for that of
-    any other run scenario, 0 for one that only the comparison reads."""
-    if wildcards.calibration == FOCUS:
-        return 2
-    return int(wildcards.calibration in SCENARIOS)
+    """2 for the calibration the report's scenario takes its parameters from, 1 for every
+    other: each heads a chain (a scenario's stages, or the comparison the report reads),
+    which left to the end would hold the report back."""
+    return 2 if wildcards.calibration == FOCUS else 1
