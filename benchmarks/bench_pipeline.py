@@ -63,6 +63,17 @@ def critical_path(jobs: dict[str, dict], seconds: dict[str, float]) -> tuple[flo
     return max((longest(j) for j in jobs), default=(0.0, []))
 
 
+def reference_seconds() -> float:
+    """A fixed pure-Python loop (30 million additions): the machine's speed at the time of the
+    run, so that runs on different machines, or on one shared machine at different times, can
+    be set side by side."""
+    t = time.perf_counter()
+    s = 0
+    for i in range(30_000_000):
+        s += i
+    return time.perf_counter() - t
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cores", type=int, default=2)
@@ -75,12 +86,14 @@ def main() -> None:
     env = dict(os.environ)
     if not args.warm_cache:
         env["CUTTERDYN_CACHE"] = tempfile.mkdtemp(prefix="cutterdyn-cache-")
+    reference = reference_seconds()
     full, log = run(workdir, args.cores, extra, env)
     noop, _ = run(workdir, args.cores, extra, env)
     root = workdir / "results" / "benchmarks"
     rows = [(r["job"], float(r["seconds"])) for r in rule_durations(root.rglob("*.tsv"), root)]
     total = sum(s for _, s in rows)
     print(f"workdir: {workdir}")
+    print(f"machine reference (30M-iteration Python loop): {reference:.2f} s")
     print(f"full pipeline, {args.cores} cores, from empty, {'warm' if args.warm_cache else 'cold'} kernel cache: "
           f"{full:.1f} s")
     print(f"no-change rerun: {noop:.1f} s")
