@@ -27,26 +27,35 @@ def _result_files(root: Path) -> dict[str, bytes]:
     return out
 
 
+def _n_files(root: Path) -> int:
+    return sum(1 for p in (root / "results").rglob("*") if p.is_file())
+
+
 def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
     reference = _result_files(pipeline_run)
     assert len(reference) > 30
+    n_total = _n_files(pipeline_run)
     # Stop the whole run (Snakemake and its jobs) at a random point, restart it with the README's
     # one recovery command, and stop it again, once per signal: as Ctrl-C does (SIGINT), as
     # `kill` does (SIGTERM), and as a lost machine does (SIGKILL). One run interrupted three
-    # times costs one run, and each interruption lands in a later stage than the one before.
+    # times costs one run, and each interruption lands in a later stage than the one before:
+    # the stops are set by progress (the share of the result files written), not by the clock,
+    # so a faster pipeline still meets all three.
     rng = random.Random(int(time.time()))
     stops = []
-    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
-        delay = rng.uniform(5.0, 12.0)  # three stops well inside the run (about 45 s on 2 cores)
+    for k, sig in enumerate((signal.SIGINT, signal.SIGTERM, signal.SIGKILL)):
+        share = rng.uniform(0.10 + 0.25 * k, 0.30 + 0.25 * k)
         # The recovery command, whatever the signal: --unlock (a hard kill leaves the lock),
         # then a run that redoes the jobs left incomplete.
         assert snakemake(tmp_path, "--unlock").returncode == 0
         proc = snakemake(tmp_path, "--rerun-incomplete", start_new_session=True, stdout=subprocess.DEVNULL,
                          stderr=subprocess.DEVNULL)
-        time.sleep(delay)
+        deadline = time.monotonic() + 600
+        while proc.poll() is None and _n_files(tmp_path) < share * n_total and time.monotonic() < deadline:
+            time.sleep(0.05)
         if proc.poll() is None:
             os.killpg(proc.pid, sig)
-            stops.append(f"{signal.Signals(sig).name} at {delay:.1f} s")
+            stops.append(f"{signal.Signals(sig).name} at {_n_files(tmp_path)} of {n_total} files")
         proc.wait(timeout=120)
     assert len(stops) == 3, f"the run finished before every signal was sent: {stops}"
     assert snakemake(tmp_path, "--unlock").returncode == 0
