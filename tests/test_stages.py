@@ -30,8 +30,7 @@ def _case_files(tmp_path):
 
 def test_case_figures_from_the_files_equal_those_drawn_from_the_trajectories(tmp_path):
     t, dx = _case_files(tmp_path)
-    draw_case_figures(read_table(tmp_path / "summary.csv", "simulation_summary"),
-                      {"fig9": read_table(tmp_path / "fig9.csv", "trajectory")}, ["derived", "printed"],
+    draw_case_figures(tmp_path / "summary.csv", {"fig9": tmp_path / "fig9.csv"}, ["derived", "printed"],
                       "scenario s", tmp_path / "out")
     for v, outcome in (("derived", "decays"), ("printed", "limit_cycle")):
         # The second route: the figure drawn straight from the arrays, as the stage drew it before.
@@ -41,12 +40,18 @@ def test_case_figures_from_the_files_equal_those_drawn_from_the_trajectories(tmp
             assert (tmp_path / "out" / f"fig9_{v}.{ext}").read_bytes() == (tmp_path / f"direct_{v}.{ext}").read_bytes()
 
 
-def test_a_case_missing_from_the_summary_is_named(tmp_path):
+def test_a_case_or_variant_missing_from_the_files_is_named(tmp_path):
     _case_files(tmp_path)
-    summary = [r for r in read_table(tmp_path / "summary.csv", "simulation_summary") if r["variant"] == "derived"]
-    with pytest.raises(ValueError, match="no row for case fig9 under the printed model"):
-        draw_case_figures(summary, {"fig9": read_table(tmp_path / "fig9.csv", "trajectory")}, ["derived", "printed"],
-                          "scenario s", tmp_path / "out")
+    summary = tmp_path / "summary.csv"
+    lines = summary.read_text().splitlines()
+    summary.write_text("\n".join(ln for ln in lines if ",printed," not in ln) + "\n")
+    with pytest.raises(IntermediateError, match=r"summary.csv: no row for case fig9 under the printed model"):
+        draw_case_figures(summary, {"fig9": tmp_path / "fig9.csv"}, ["derived", "printed"], "s", tmp_path / "out")
+    _case_files(tmp_path)
+    traj = tmp_path / "fig9.csv"
+    traj.write_text("\n".join(ln for ln in traj.read_text().splitlines() if not ln.startswith("printed,")) + "\n")
+    with pytest.raises(IntermediateError, match=r"fig9.csv: no trajectory under the printed model"):
+        draw_case_figures(summary, {"fig9": traj}, ["derived", "printed"], "s", tmp_path / "out")
 
 
 def test_a_damaged_trajectory_file_is_named(tmp_path):

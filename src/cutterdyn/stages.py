@@ -308,33 +308,42 @@ def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mappin
     write_claim_values(runner.claim_values(load_claims(), variants, normal_forms), out_dir / "claim_values.json")
 
 
-def draw_case_figures(summary: Sequence[Mapping[str, str]], trajectories: Mapping[str, Sequence[Mapping[str, str]]],
+def draw_case_figures(summary_path: str | Path, trajectory_paths: Mapping[str, str | Path],
                       variants: Sequence[str], title: str, out_dir: str | Path) -> None:
     """Draw ``<case>_<variant>.png/svg`` in ``out_dir`` from the simulation stage's files.
 
     Parameters
     ----------
-    summary : sequence of mapping
-        Rows of ``summary.csv`` (each case's system, gains and outcome under each variant).
-    trajectories : mapping
-        Each case's rows of ``<case>.csv``.
+    summary_path : path
+        ``summary.csv`` (each case's system, gains and outcome under each variant).
+    trajectory_paths : mapping
+        Each case's ``<case>.csv``.
     variants : sequence of str
     title : str
         Said in every figure's title (the scenario).
     out_dir : path
+
+    Raises
+    ------
+    IntermediateError
+        A file that is damaged, or lacks a case or variant the figures need.
     """
+    from .intermediates import IntermediateError, read_table
     from .plotting import plot_case
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    rows = {(r["case"], r["variant"]): r for r in summary}
-    for name, table in trajectories.items():
+    rows = {(r["case"], r["variant"]): r for r in read_table(summary_path, "simulation_summary")}
+    for name, path in trajectory_paths.items():
+        table = read_table(path, "trajectory")
         names = [c for c in table[0] if c not in ("variant", "t")] if table else []
         for v in variants:
             case = rows.get((name, v))
             if case is None:
-                raise ValueError(f"simulation summary: no row for case {name} under the {v} model")
+                raise IntermediateError(summary_path, f"no row for case {name} under the {v} model")
             mine = [r for r in table if r["variant"] == v]
+            if not mine:
+                raise IntermediateError(path, f"no trajectory under the {v} model")
             t = np.array([float(r["t"]) for r in mine])
             dx = np.array([[float(r[s]) for r in mine] for s in names])
             label = f"Fig. {case['figure']}" if case["figure"] else name

@@ -4,11 +4,8 @@ import sys
 sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.adapters import one_line_errors
-from cutterdyn.intermediates import read_table
 from cutterdyn.stages import draw_case_figures
 
 with one_line_errors():
-    draw_case_figures(read_table(snakemake.input.summary, "simulation_summary"),
-                      {case: read_table(path, "trajectory") for case, path in zip(snakemake.params.cases,
-                                                                                    snakemake.input.trajectories)},
+    draw_case_figures(snakemake.input.summary, dict(zip(snakemake.params.cases, snakemake.input.trajectories)),
                       snakemake.params.variants, snakemake.params.title, snakemake.params.out_dir)
