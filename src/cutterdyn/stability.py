@@ -76,9 +76,14 @@ class StabilityAnalysis:
     def _gains(self, system: str, Kc: float | None) -> dict:
         return {"Kc": float(Kc)} if system == "controlled" and Kc is not None else {}
 
+    @staticmethod
+    def _key(kind: str, variant: str, system: str, Kc: float | None, *R: float) -> tuple:
+        """The cache key of one result: the original system has no gain."""
+        return (kind, variant, system, None if system == "original" else float(Kc or 0.0), *map(float, R))
+
     def crossings(self, variant: str, system: str, Kc: float | None = None) -> list[Crossing]:
         """All crossings in the configured R range (cached)."""
-        key = ("crossings", variant, system, None if system == "original" else float(Kc or 0.0))
+        key = self._key("crossings", variant, system, Kc)
         if key not in self._cache:
             p = self.vector(**self._gains(system, Kc))
             s = self.settings
@@ -208,7 +213,7 @@ class StabilityAnalysis:
                 return {"absent": True, "note": f"no complex pair at R = {at['R']:g}: no T of eq (33)"}
             # One T serves every entry claimed at the same point (a calibration measures them all
             # at every step of its fit).
-            key = ("T", variant, system, None if system == "original" else float(Kc or 0.0), float(at["R"]))
+            key = self._key("T", variant, system, Kc, at["R"])
             if key not in self._cache:
                 over = self._gains(system, Kc)
                 over["R"] = at["R"]
@@ -228,7 +233,7 @@ class StabilityAnalysis:
 
     def equilibrium(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:
         """The equilibrium nearest the origin at R (cached)."""
-        key = ("equilibrium", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
+        key = self._key("equilibrium", variant, system, Kc, R)
         if key not in self._cache:
             over = self._gains(system, Kc)
             over["R"] = R
@@ -239,7 +244,7 @@ class StabilityAnalysis:
 
     def eigenvalues(self, variant: str, system: str, Kc: float | None, R: float) -> np.ndarray | None:
         """Eigenvalues of the Jacobian at the equilibrium nearest the origin, at R (cached)."""
-        key = ("eig", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
+        key = self._key("eig", variant, system, Kc, R)
         if key not in self._cache:
             x = self.equilibrium(variant, system, Kc, R)
             if x is None:
@@ -253,7 +258,7 @@ class StabilityAnalysis:
 
     def _split(self, variant: str, system: str, Kc: float | None, R: float) -> tuple[complex, np.ndarray]:
         """:func:`split_eigenvalues` of :meth:`eigenvalues` (cached: every eigenvalue claim at R reads it)."""
-        key = ("split", variant, system, None if system == "original" else float(Kc or 0.0), float(R))
+        key = self._key("split", variant, system, Kc, R)
         if key not in self._cache:
             self._cache[key] = split_eigenvalues(self.eigenvalues(variant, system, Kc, R))
         return self._cache[key]
