@@ -30,7 +30,7 @@ from typing import Callable
 import numpy as np
 import sympy as sp
 
-from ..model import StateModel
+from ..model import StateModel, per_model
 from ..symbols import PARAMETER_NAMES, param, symbol
 
 __all__ = ["AUTO_LIB", "auto_available", "AutoPoint", "AutoBranch", "AutoPicture", "AutoRunner", "parse_fort7", "AUTO_TYPES"]
@@ -201,6 +201,11 @@ END SUBROUTINE ICND
 SUBROUTINE FOPT
 END SUBROUTINE FOPT
 """
+
+
+#: Each model's equations file, written once per model object (every picture of a job keys
+#: its executable by it).
+_equations_source = per_model(equations_file)
 
 
 def _fnum(v: float) -> str:
@@ -411,7 +416,7 @@ class AutoRunner:
         the same model copies it."""
         from ..batch import cache_dir
 
-        source = equations_file(model)
+        source = _equations_source(model)
         compile_cmd = ["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"]
         link_cmd = ["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS]
         digest = hashlib.sha256("\n".join([source, *compile_cmd, *link_cmd]).encode()).hexdigest()[:20]
