@@ -11,7 +11,7 @@ from scipy.integrate import solve_ivp
 from cutterdyn.batch import compile_variational
 from cutterdyn.bifurcation import (CycleSettings, ShootingProblem, bifurcation_picture, branch_from_hopf,
                                    equilibrium_picture, orbit_at)
-from cutterdyn.bifurcation.auto import AutoRunner, auto_available, parse_fort7
+from cutterdyn.bifurcation.auto import AutoPoint, AutoRunner, _same_point, auto_available, parse_fort7
 from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
 from cutterdyn.lyapunov import MultilinearForms
 from cutterdyn.model import StateModel
@@ -165,6 +165,19 @@ def test_auto_fort7_parser_on_stored_output():
     assert amp[0] == 0.0 and all(b >= a for a, b in zip(amp, amp[1:]))
     with pytest.raises(ValueError, match="fort.7"):
         parse_fort7((DATA / "auto_fort7_cycles.txt").read_text() + "   1    41   0    0  0.1  0.2\n")
+
+
+def test_one_hopf_point_met_on_two_auto_runs_is_one_point():
+    """The Hopf point at R = 0.012527 of the printed controlled model, as AUTO located it on two
+    runs (4.6e-6 apart in R), is one point; the two Hopf points at R = 0.05586 and 0.05588 of
+    two equilibrium branches (4.3e-4 apart, states of opposite sign) are two."""
+    def hb(R, *x):
+        return AutoPoint(1, 1, 3, 1, {"PAR(1)": R, **{f"U({i + 1})": v for i, v in enumerate(x)}}, False)
+
+    assert _same_point(hb(0.012526902715, 0.0, 0.0, 0.0), hb(0.012526960371, -0.0, 0.0, 0.0))
+    assert not _same_point(hb(0.0558572, 1.44437, -0.00169, -0.02563), hb(0.0558812, -1.99185, 0.00233, 0.03543))
+    assert not _same_point(hb(0.0558572, 1.44437, -0.00169), hb(0.0558572, -1.99185, 0.00233))
+    assert not _same_point(hb(0.0558, 1.0), hb(0.0559, 1.0))
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")

@@ -122,6 +122,15 @@ def parse_fort7(text: str) -> AutoBranch:
     return out
 
 
+def _same_point(a: AutoPoint, b: AutoPoint) -> bool:
+    """Whether two special points are one point found on two runs: R within 1e-4 and every
+    printed state component within 1e-3, relative. AUTO locates a point to EPSS (1e-6) in its
+    own step measure; one Hopf point met on two runs differs by up to 5e-6 in R."""
+    xa, xb = a.state(), b.state()
+    return (abs(a.R - b.R) <= 1e-4 * abs(b.R)
+            and all(abs(v - xb[i]) <= 1e-3 * (1.0 + abs(xb[i])) for i, v in xa.items() if i in xb))
+
+
 def _par_index(name: str, names: tuple[str, ...] = PARAMETER_NAMES) -> int:
     # R is AUTO's continuation parameter PAR(1); the others from PAR(30) on (NPAR= 50 holds
     # the paper's sixteen and up to four of a scenario's laws' own).
@@ -314,11 +323,18 @@ class AutoRunner:
                             runs.append(r)
             if not runs:
                 raise RuntimeError("AUTO-07p failed on every equilibrium branch")
+            continued: list[AutoPoint] = []
             for branch, saved in runs:
                 pic.equilibria.append(branch)
                 for hb in [q for q in branch.points if q.type == 3]:
-                    if any(abs(hb.R - R) <= 1e-9 * abs(R) for R in pic.cycles):
-                        continue  # the same Hopf point reached again from a branch point
+                    first = next((q for q in continued if _same_point(hb, q)), None)
+                    if first is not None:
+                        # The same Hopf point reached again from a branch point: its cycles are
+                        # those continued from where it was first met.
+                        if first.R in pic.cycles:
+                            pic.cycles[hb.R] = pic.cycles[first.R]
+                        continue
+                    continued.append(hb)
                     r = run(constants(n, 2, hb.label, R_range, max_points, 1e-3, 2.0), saved)
                     if r is not None:
                         pic.cycles[hb.R] = r[0]
@@ -443,8 +459,12 @@ class AutoRunner:
                                      + " ".join(repr(float(v)) for v in x0) + "\n")
 
     def _run(self, cmd: list[str], cwd: Path) -> None:
+        # One OpenMP thread: a job holds one of Snakemake's cores, and on a system this small
+        # AUTO's threads cost more CPU than they save (one scenario's cycle runs: 13.5
+        # CPU-seconds in 6.9 s on two threads, 11.0 s on one).
+        env = {**os.environ, "OMP_NUM_THREADS": "1"}
         try:
-            r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout)
+            r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout, env=env)
         except subprocess.TimeoutExpired as e:
             raise RuntimeError(f"{cmd[0]} timed out after {self.timeout:g} s") from e
         if r.returncode != 0:
