@@ -11,6 +11,7 @@ from scipy.integrate import solve_ivp
 from cutterdyn.batch import compile_variational
 from cutterdyn.bifurcation import (CycleSettings, ShootingProblem, bifurcation_picture, branch_from_hopf,
                                    equilibrium_picture, orbit_at)
+from cutterdyn.bifurcation.crosscheck import crosscheck_rows
 from cutterdyn.bifurcation.auto import AutoPoint, AutoRunner, _same_point, auto_available, parse_fort7
 from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
 from cutterdyn.lyapunov import MultilinearForms
@@ -222,6 +223,33 @@ def test_fold_of_cycles_agrees_with_auto(derivation):
     assert ours and theirs
     assert_allclose(ours[0].R, theirs[0].R, rtol=1e-4)
     assert_allclose(ours[0].amplitude_omega1, theirs[0].amplitude_omega1, rtol=1e-3)
+
+
+#: The eig_T35 calibration's parameters (printed model fit), here on the derived controlled model.
+EIG_T35 = dict(BASE, R=0.09, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447,
+               J2=198.75574364782648, psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0,
+               Kc=1.5, Kn=0.5)
+
+
+@pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation):
+    """The derived controlled model at Kn = 0.5: the cycles born at R0 = 0.025918 (on an
+    equilibrium of Iq = -195 A) grow away from it and fold at the R where AUTO's collocation
+    folds (1e-4), though the seed's offset test points the first step back into the Hopf point."""
+    m = derivation.models[("derived", "controlled")]
+    p = parameter_vector(EIG_T35)
+    pic = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.2))
+    br = next(b for b in pic.cycles if abs(pic.origins[b.id]["R"] - 0.025918) < 1e-5)
+    assert br.complete and br.end == "left the R range"
+    iw = m.state_names.index("omega1")
+    assert max(float(q.amplitude[iw]) for q in br.points) > 100 * float(br.points[0].amplitude[iw])
+    ours = [s_ for s_ in br.special if s_.type == "LPC"]
+    assert len(ours) == 1
+    rows = crosscheck_rows(pic, m, p, (0.01, 0.2), {"variant": "derived", "system": "controlled", "Kc": 1.5,
+                                                    "Kn": 0.5}, AutoRunner())
+    fold = next(r for r in rows if r["branch"].endswith(br.id) and r["quantity"].startswith("LPC R"))
+    assert fold["verdict"] == "agree" and fold["tolerance"] <= 1e-4
+    assert_allclose(fold["auto"], ours[0].R, rtol=1e-4)
 
 
 def test_bistable_interval_ends_at_the_fold_and_the_hopf_point():

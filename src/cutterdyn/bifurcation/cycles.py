@@ -37,9 +37,11 @@ from ..symbols import PARAMETER_NAMES
 from .points import SpecialPoint, locate_zero
 
 __all__ = ["OrbitPoint", "CycleBranch", "CycleSettings", "ShootingProblem", "continue_cycles",
-           "branch_from_hopf", "orbit_at", "nontrivial_multipliers"]
+           "branch_from_hopf", "orbit_at", "nontrivial_multipliers", "SHRANK_AT_START"]
 
 _IR = PARAMETER_NAMES.index("R")
+#: How :func:`continue_cycles` ends a branch (``must_grow``) that heads back into its Hopf point.
+SHRANK_AT_START = "incomplete: the cycle shrank back toward its Hopf point"
 
 
 @dataclass(frozen=True)
@@ -262,13 +264,16 @@ class _Stepper:
 
 def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray, *, R_range: tuple[float, float],
                     settings: CycleSettings, period_max: float, branch_id: str = "PO1",
-                    amplitude_floor: np.ndarray | None = None, i_omega1: int = 0) -> CycleBranch:
+                    amplitude_floor: np.ndarray | None = None, i_omega1: int = 0,
+                    must_grow: bool = False) -> CycleBranch:
     """Follow a branch of periodic orbits from a converged orbit ``first`` along ``t0``.
 
     The branch ends, in order of the checks: on leaving the R range; at the amplitude
     bound; at the period bound (period blow-up: a homoclinic approach); when the cycle
     shrinks back to an equilibrium (arrival at a Hopf point); or, as ``incomplete``, at
-    ``max_steps`` or when the step size underflows.
+    ``max_steps`` or when the step size underflows. With ``must_grow`` (a branch leaving its
+    Hopf point), also as :data:`SHRANK_AT_START` when the amplitude falls to half the first
+    orbit's before ever exceeding it: the branch is heading back into its Hopf point.
     """
     s = settings
     st = _Stepper(problem, s)
@@ -288,7 +293,7 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
     t = _tangent(D * sc, t0)
     first.tangent = t
     step = s.ds
-    peak = float(first.amplitude[i_omega1])
+    peak = first_peak = float(first.amplitude[i_omega1])
 
     def end(note: str, complete: bool = True):
         last = br.points[-1]
@@ -339,6 +344,8 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
         if pt.T > period_max:
             return end(f"period blow-up (homoclinic approach): T = {pt.T:.6g} > {period_max:.6g}")
         a = float(pt.amplitude[i_omega1])
+        if must_grow and peak <= first_peak and a < 0.5 * first_peak:
+            return end(SHRANK_AT_START, False)
         peak = max(peak, a)
         if peak > 8 * float(first.amplitude[i_omega1]) and a < 0.05 * peak and len(br.points) > 3:
             return end("the cycle shrinks to an equilibrium: arrival at a Hopf point")
@@ -437,7 +444,12 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
     if t @ d < 0:
         t = -t
     br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, period_max=period_max,
-                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw)
+                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+    if br.end == SHRANK_AT_START:
+        # The offset test misjudged the way up the branch (it did on the derived controlled
+        # model, eig_T35, Kn = 0.5, at R0 = 0.025918: 400 steps crawling on vanishing cycles).
+        br = continue_cycles(problem, first, -t, R_range=R_range, settings=settings, period_max=period_max,
+                             branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
     if z < seed_amplitude / 2:
         _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
     return br, seed
