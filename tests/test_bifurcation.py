@@ -235,7 +235,8 @@ EIG_T35 = dict(BASE, R=0.09, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.475
 def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation):
     """The derived controlled model at Kn = 0.5: the cycles born at R0 = 0.025918 (on an
     equilibrium of Iq = -195 A) grow away from it and fold at the R where AUTO's collocation
-    folds (1e-4), though the seed's offset test points the first step back into the Hopf point."""
+    folds (1e-4), though the seed's offset test points the first step back into the Hopf point;
+    their amplitudes and periods agree with AUTO's along the branch."""
     m = derivation.models[("derived", "controlled")]
     p = parameter_vector(EIG_T35)
     pic = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.2))
@@ -250,6 +251,10 @@ def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation):
     fold = next(r for r in rows if r["branch"].endswith(br.id) and r["quantity"].startswith("LPC R"))
     assert fold["verdict"] == "agree" and fold["tolerance"] <= 1e-4
     assert_allclose(fold["auto"], ours[0].R, rtol=1e-4)
+    # AUTO's first cycles move R by 1e-12 either way, which is no fold: the amplitude and
+    # period along the branch find their counterparts on AUTO's (none did, at a 2-point head).
+    along = [r for r in rows if r["branch"].endswith(br.id) and " at R = " in r["quantity"]]
+    assert len(along) == 6 and all(r["verdict"] == "agree" for r in along)
 
 
 def test_bistable_interval_ends_at_the_fold_and_the_hopf_point():

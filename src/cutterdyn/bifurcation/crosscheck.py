@@ -36,15 +36,27 @@ def _row(context, branch, quantity, ours, theirs, tol_key):
             "auto": theirs, "rel_diff": rel, "tolerance": tol, "verdict": "agree" if rel <= tol else "disagree"}
 
 
-def _monotone_head(R: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The part of a branch before its first fold in R, sorted by R (for interpolation)."""
-    d = np.sign(np.diff(R))
+def _monotone_head(R: np.ndarray, y: np.ndarray, rel: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """The part of a branch before its first fold in R, sorted by R (for interpolation).
+
+    A fold is R turning back by more than ``rel`` of R from its furthest value so far: near a
+    Hopf point the branch is vertical in R and AUTO's first points move R by 1e-12 either
+    way, which is no fold (taken as one, it left AUTO's head two points long, and most of
+    the amplitude and period rows without a counterpart)."""
     k = len(R)
-    for i in range(1, len(d)):
-        if d[i] != d[0] and d[i] != 0:
-            k = i + 1
+    tol = rel * float(np.max(np.abs(R))) if k else 0.0
+    direction, far = 0.0, float(R[0]) if k else 0.0
+    for i in range(1, k):
+        if direction == 0.0:
+            if abs(R[i] - R[0]) > tol:
+                direction, far = float(np.sign(R[i] - R[0])), float(R[i])
+            continue
+        if direction * (R[i] - far) > 0:
+            far = float(R[i])
+        elif direction * (far - R[i]) > tol:
+            k = i
             break
-    order = np.argsort(R[:k])
+    order = np.argsort(R[:k], kind="stable")
     return R[:k][order], y[:k][order]
 
 
