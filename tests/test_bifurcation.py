@@ -225,6 +225,28 @@ def test_fold_of_cycles_agrees_with_auto(derivation):
     assert_allclose(ours[0].amplitude_omega1, theirs[0].amplitude_omega1, rtol=1e-3)
 
 
+@pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(derivation):
+    """The printed controlled model at Kn = 0.5: the cycles born at R0 = 0.0565 fold twice and
+    shrink onto the Hopf point of the other equilibrium branch (R = 0.05597); AUTO's run stops
+    there (a UZ point at PAR(22) = 0, 5 % of its largest amplitude), as the shooting branch
+    does, not after NMX = 800 points round the family again."""
+    m = derivation.models[("printed", "controlled")]
+    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+             psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
+    p = parameter_vector(P)
+    auto = AutoRunner().picture(m, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
+    pts = auto.cycles_from(0.0565, 1e-4).points
+    amp = np.array([q.amplitude_omega1 for q in pts])
+    assert len(pts) < 400 and abs(pts[-1].type) == 4
+    assert_allclose(amp[-1], 0.05 * amp.max(), rtol=1e-3)
+    assert_allclose(pts[-1].R, 0.05597, rtol=2e-3)  # 5 % of the peak amplitude, just short of it
+    assert sorted(round(q.R, 4) for q in pts if q.type == 5) == [0.0207, 0.0565]
+    ours = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.3))
+    br = next(b for b in ours.cycles if abs(ours.origins[b.id]["R"] - 0.0565) < 1e-4)
+    assert br.end.startswith("arrival at the Hopf point") and abs(br.points[-1].R - pts[-1].R) < 2e-3 * pts[-1].R
+
+
 #: The eig_T35 calibration's parameters (printed model fit), here on the derived controlled model.
 EIG_T35 = dict(BASE, R=0.09, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447,
                J2=198.75574364782648, psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0,

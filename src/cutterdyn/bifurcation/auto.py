@@ -13,7 +13,9 @@ Python layer fails under numpy 2, so this module does what that layer would:
 
 Parameters: ``PAR(1)`` is R; the others sit at ``PAR(30 + i)`` in
 :data:`cutterdyn.symbols.PARAMETER_NAMES` order (``PAR(11)`` is AUTO's period), and
-``PAR(20)``/``PAR(21)`` receive the maximum and minimum of ω1 over the solution (PVLS).
+``PAR(20)``/``PAR(21)`` receive the maximum and minimum of ω1 over the solution (PVLS), and
+``PAR(22)`` the amplitude less 5 % of the largest so far on the run (zero where a cycle
+shrinks back onto an equilibrium).
 """
 
 from __future__ import annotations
@@ -197,8 +199,19 @@ SUBROUTINE PVLS(NDIM,U,PAR)
   DOUBLE PRECISION, INTENT(IN) :: U(NDIM)
   DOUBLE PRECISION, INTENT(INOUT) :: PAR(*)
   DOUBLE PRECISION, EXTERNAL :: GETP
+  DOUBLE PRECISION, SAVE :: PEAK = 0.0D0
+  DOUBLE PRECISION :: AMP
   PAR(20) = GETP('MAX', {iw}, U)
   PAR(21) = GETP('MIN', {iw}, U)
+  ! PAR(22) falls through zero where a cycle that grew shrinks below 5 % of its largest
+  ! amplitude: the arrival at a Hopf point, where the shooting continuation also ends.
+  AMP = 0.5D0 * (PAR(20) - PAR(21))
+  PEAK = MAX(PEAK, AMP)
+  IF (PEAK > 0.0D0) THEN
+    PAR(22) = AMP - 0.05D0 * PEAK
+  ELSE
+    PAR(22) = 1.0D0
+  END IF
 END SUBROUTINE PVLS
 
 SUBROUTINE BCND
@@ -222,13 +235,19 @@ def _fnum(v: float) -> str:
 
 
 def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: int, ds: float, dsmax: float,
-              isw: int = 1, thu: dict[int, float] | None = None, second: tuple[int, float, float] | None = None) -> str:
+              isw: int = 1, thu: dict[int, float] | None = None, second: tuple[int, float, float] | None = None,
+              stop_at_hopf: bool = False) -> str:
     """fort.2 in AUTO's ``key= value`` form (``isw= -1``: switch branches at a branch point;
     ``isw= 2`` with ``second`` = (PAR index, lo, hi): continue the special point in R and that
-    parameter; ``thu``: weights of the states in the arclength, by 1-based index)."""
+    parameter; ``thu``: weights of the states in the arclength, by 1-based index;
+    ``stop_at_hopf``: a cycle branch stops where its cycle shrinks back onto an equilibrium,
+    PVLS's PAR(22) = 0, as the shooting continuation's does; else AUTO follows a family that
+    joins two Hopf points round and round to NMX)."""
     icp = [1, 20, 21] if ips == 1 else [1, 11, 20, 21]
     lo, hi = R_range
     stops = {1: [lo, hi]}
+    if stop_at_hopf:
+        icp, stops[22] = icp + [22], 0.0
     if second is not None:
         icp = [1, second[0]] + ([11] if ips == 2 else []) + [20, 21]
         stops[second[0]] = [second[1], second[2]]
@@ -238,7 +257,7 @@ def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: 
             f"ISW= {isw}, IPLT= 0, NBC= 0, NINT= 0, NMX= {nmx}, RL0= {lo!r}, RL1= {hi!r}, A0= 0.0, A1= 1.0e+6, "
             f"NPR= 100000, MXBF= 0, IID= 0, ITMX= 8, ITNW= 7, NWTN= 3, JAC= 1, EPSL= 1e-08, EPSU= 1e-08, "
             f"EPSS= 1e-06, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
-            f"THL= {{11: 0.0, 20: 0.0, 21: 0.0}}, THU= {thu or {}}, UZSTOP= {stops}\n")
+            f"THL= {{11: 0.0, 20: 0.0, 21: 0.0, 22: 0.0}}, THU= {thu or {}}, UZSTOP= {stops}\n")
 
 
 @dataclass
@@ -335,7 +354,7 @@ class AutoRunner:
                             pic.cycles[hb.R] = pic.cycles[first.R]
                         continue
                     continued.append(hb)
-                    r = run(constants(n, 2, hb.label, R_range, max_points, 1e-3, 2.0), saved)
+                    r = run(constants(n, 2, hb.label, R_range, max_points, 1e-3, 2.0, stop_at_hopf=True), saved)
                     if r is not None:
                         pic.cycles[hb.R] = r[0]
             return pic
@@ -371,7 +390,7 @@ class AutoRunner:
         try:
             n, hb = self._hopf_label(model, p, d, start, R0, R_range)
             shutil.copy(d / "fort.8", d / "fort.3")
-            (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0))
+            (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0, stop_at_hopf=True))
             self._run(["./eqs.exe"], d)
             lpcs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 5]
             if not lpcs:
