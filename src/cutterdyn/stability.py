@@ -320,11 +320,13 @@ def stability_map(lm: LinearModel, params: Mapping[str, float], R_values: np.nda
     out = {k: np.full(shape, np.nan) for k in ("n_unstable", "max_re", "delta_crit", "p_last")}
     for i, Kc in enumerate(Kc_values):
         p = parameter_vector(params, Kc=float(Kc), R=float(R_values[0]))
-        eqs = find_equilibria(lm, p)
-        if not eqs:
+        # The equilibrium nearest the origin (find_equilibria's first), for one Newton step
+        # where the origin is itself one, not 41.
+        x0 = nearest_equilibrium(lm, p)
+        if x0 is None:
             continue
         try:
-            scan = scan_R(lm, p, R_values, eqs[0])
+            scan = scan_R(lm, p, R_values, x0)
         except EquilibriumError:
             continue
         scale = np.maximum(1.0, np.max(np.abs(scan.eig), axis=1))
