@@ -157,16 +157,18 @@ def lyapunov_polynomial(model: StateModel, x0: np.ndarray, params: dict, omega0:
     x = model.states
     subs = {symbol(k): sp.Float(v, 17) for k, v in params.items() if symbol(k) not in syms}
     at = dict(zip(x, [sp.Float(v, 17) for v in x0]))
-    f = model.rhs.subs(subs)
+    # xreplace: the keys are plain symbols, so exact replacement is what subs would do,
+    # without its pattern matching on every one of the n^3 + n^4 tensor entries.
+    f = model.rhs.xreplace(subs)
     J = f.jacobian(x)
-    A_sym = J.subs(at)
+    A_sym = J.xreplace(at)
     if A_sym.free_symbols & syms:
         raise ValueError("the Jacobian at the equilibrium depends on " + ", ".join(keep))
     A = np.array(A_sym, dtype=float)
     q, p = critical_vectors(A, omega0)
     n = len(x)
-    H2 = [[[J[i, j].diff(x[k]).subs(at) for k in range(n)] for j in range(n)] for i in range(n)]
-    H3 = [[[[J[i, j].diff(x[k]).diff(x[m]).subs(at) for m in range(n)] for k in range(n)] for j in range(n)]
+    H2 = [[[J[i, j].diff(x[k]).xreplace(at) for k in range(n)] for j in range(n)] for i in range(n)]
+    H3 = [[[[J[i, j].diff(x[k]).diff(x[m]).xreplace(at) for m in range(n)] for k in range(n)] for j in range(n)]
           for i in range(n)]
 
     def B(a, b):
