@@ -1,19 +1,26 @@
-"""Kernel template for :mod:`cutterdyn.batch`: never imported as a module.
+"""Integration kernels for :mod:`cutterdyn.batch`, compiled once for every model.
 
-:func:`cutterdyn.batch.compile_rhs` writes each model's generated ``rhs(x, p, out)``
-followed by this file's text to one module in the cache folder and imports that, so
-numba's on-disk cache (``cache=True``) keeps the compiled kernels between processes:
-the first job compiles them, every later job of the run loads them.
+Each kernel takes the model's compiled right-hand side ``rhs(x, p, out)`` as its first
+argument, a first-class function of one fixed signature (:data:`RHS`), so numba compiles
+each kernel once, not once per model: :mod:`cutterdyn.batch` writes this file's text to a
+module in the cache folder and imports it, and numba's on-disk cache (``cache=True``)
+keeps the compiled kernels between processes. The explicit signatures compile them when
+the module is imported; an argument of another type is a ``TypeError``.
 """
-# ruff: noqa: F821  (``rhs`` is defined by the generated code in front of this text)
 import math
 
 import numba
 import numpy as np
+from numba import types
+
+_A1 = types.float64[::1]
+_A2 = types.float64[:, ::1]
+#: The type of a model's ``rhs(x, p, out)`` (and of ``variational(y, p, out)``).
+RHS = types.FunctionType(types.void(_A1, _A1, _A1))
 
 
 @numba.njit(cache=True)
-def rk4_stages(x, p, h, k1, k2, k3, k4, tmp):
+def rk4_stages(rhs, x, p, h, k1, k2, k3, k4, tmp):
     """The four stages of a classical RK4 step from ``x`` (``x`` itself is not changed)."""
     n = x.shape[0]
     rhs(x, p, k1)
@@ -28,8 +35,9 @@ def rk4_stages(x, p, h, k1, k2, k3, k4, tmp):
     rhs(tmp, p, k4)
 
 
-@numba.njit(cache=True)
-def trajectory(x0, p, xeq, t_end, h, bound, every, out):
+@numba.njit(types.Tuple((types.int64, types.float64))(RHS, _A1, _A1, _A1, types.float64, types.float64,
+                                                      types.float64, types.int64, _A2), cache=True)
+def trajectory(rhs, x0, p, xeq, t_end, h, bound, every, out):
     """RK4 from ``x0``; every ``every`` steps the deviation from ``xeq`` is stored in ``out``.
 
     Row k holds time ``k * every * h``. Returns the number of rows written and the time
@@ -47,7 +55,7 @@ def trajectory(x0, p, xeq, t_end, h, bound, every, out):
         out[0, i] = x[i] - xeq[i]
     rows = 1
     for s in range(n_steps):
-        rk4_stages(x, p, h, k1, k2, k3, k4, tmp)
+        rk4_stages(rhs, x, p, h, k1, k2, k3, k4, tmp)
         dev = 0.0
         for i in range(n):
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
@@ -74,8 +82,9 @@ _E1, _E3, _E4, _E5, _E6, _E7 = (71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, 
 _SUB = 8  # points per step at which the Hermite interpolant is sampled for extrema and crossings
 
 
-@numba.njit(cache=True)
-def integrate_adaptive(X0, P, Xeq, t_end, rtol, bound, window, iw, out):
+@numba.njit(types.void(RHS, _A2, _A2, _A2, types.float64, types.float64, types.float64, types.float64,
+                      types.int64, _A2), cache=True)
+def integrate_adaptive(rhs, X0, P, Xeq, t_end, rtol, bound, window, iw, out):
     """Classification statistics of N trajectories, by Dormand–Prince 5(4) with error control.
 
     ``out`` row k: time of divergence past ``bound`` (nan if none), initial deviation, the

@@ -1,8 +1,9 @@
-"""Shooting kernel template for :mod:`cutterdyn.batch`: never imported as a module.
+"""The shooting kernel for :mod:`cutterdyn.batch`, compiled once for every model.
 
-:func:`cutterdyn.batch.compile_variational` writes each model's generated
-``variational(y, p, out)`` followed by this file's text to one module in the cache
-folder, so numba's on-disk cache keeps the compiled integrator between processes.
+``shoot`` takes the model's compiled ``variational(y, p, out)`` as its first argument (a
+first-class function, :data:`VARIATIONAL`), so numba compiles it once, not once per model;
+:mod:`cutterdyn.batch` writes this file's text to a module in the cache folder, so numba's
+on-disk cache keeps it between processes.
 
 ``shoot`` integrates the state, its monodromy matrix and its R-sensitivity over one
 period with the Dormand–Prince 5(4) pair (error control on every component, as
@@ -10,11 +11,15 @@ period with the Dormand–Prince 5(4) pair (error control on every component, as
 thousands of Python callbacks. It also records the extremum of each state over the
 orbit from the cubic Hermite interpolant of every accepted step.
 """
-# ruff: noqa: F821  (``variational`` is defined by the generated code in front of this text)
 import math
 
 import numba
 import numpy as np
+from numba import types
+
+_A1 = types.float64[::1]
+#: The type of a model's ``variational(y, p, out)``.
+VARIATIONAL = types.FunctionType(types.void(_A1, _A1, _A1))
 
 _A21 = 1.0 / 5.0
 _A31, _A32 = 3.0 / 40.0, 9.0 / 40.0
@@ -26,8 +31,9 @@ _E1, _E3, _E4, _E5, _E6, _E7 = (71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, 
                                 22.0 / 525.0, -1.0 / 40.0)
 
 
-@numba.njit(cache=True)
-def shoot(y0, p, T, rtol, atol, bound, n, y_out, lo, hi):
+@numba.njit(types.int64(VARIATIONAL, _A1, _A1, types.float64, types.float64, types.float64, types.float64,
+                       types.int64, _A1, _A1, _A1), cache=True)
+def shoot(variational, y0, p, T, rtol, atol, bound, n, y_out, lo, hi):
     """Integrate ``y' = variational(y)`` from 0 to ``T``; the first ``n`` entries are the state.
 
     Returns 0 on success, 1 when the state left ``|x - x(0)| < bound`` (a trial orbit

@@ -11,6 +11,7 @@ its initial deviation (then classified ``decays``).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import importlib.util
 import os
@@ -70,10 +71,10 @@ def cache_dir() -> Path:
     return _FALLBACK[0]
 
 
-def _load_cached_module(text: str):
+def _load_cached_module(text: str, prefix: str = "model"):
     """Import generated kernel source from the cache folder (written once, named by its hash)."""
     digest = hashlib.sha256(text.encode()).hexdigest()[:20]
-    path = cache_dir() / f"model_{digest}.py"
+    path = cache_dir() / f"{prefix}_{digest}.py"
     if not path.exists():
         write_text(text, path)
     spec = importlib.util.spec_from_file_location(f"cutterdyn_kernels_{digest}", path)
@@ -82,6 +83,17 @@ def _load_cached_module(text: str):
     sys.modules[spec.name] = module
     spec.loader.exec_module(module)
     return module
+
+
+@functools.cache
+def _kernels(template: str):
+    """The model-independent kernels of one template, compiled (or loaded) once per process."""
+    return _load_cached_module({"kernels": _KERNELS, "shooting": _SHOOTING}[template], prefix=template)
+
+
+#: The one signature of every generated ``rhs`` and ``variational``: the kernels take them as
+#: first-class functions of this type.
+_SIGNATURE = '"void(float64[::1], float64[::1], float64[::1])"'
 
 
 def _assignments(model: StateModel) -> list[str]:
@@ -104,7 +116,7 @@ def compile_variational(model: StateModel) -> Callable:
     exprs = list(model.rhs) + [J[i, j] for i in range(n) for j in range(n)] + list(fR)
     subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c_"))
     lines = ["import math", "", "import numba", "import numpy as np", "", "",
-             "@numba.njit(cache=True)", "def variational(y, p, out):", "    x = y"]
+             f"@numba.njit({_SIGNATURE}, cache=True)", "def variational(y, p, out):", "    x = y"]
     lines += _assignments(model)
     lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
     lines += [f"    out[{i}] = {sp.pycode(reduced[i])}" for i in range(n)]
@@ -122,11 +134,9 @@ def compile_variational(model: StateModel) -> Callable:
               f"            for k in range({n}):",
               f"                a += J[i, k] * y[{n} + k * {n} + j]",
               f"            out[{n} + i * {n} + j] = a"]
-    src = "\n".join(lines) + "\n"
-    text = _SHOOTING.replace("\n\n\n", "\n\n\n" + src + "\n\n", 1)
-    module = _load_cached_module(text)
+    module = _load_cached_module("\n".join(lines) + "\n")
     fn = module.variational
-    fn.shoot = module.shoot
+    fn.shoot = functools.partial(_kernels("shooting").shoot, fn)
     return fn
 
 
@@ -134,24 +144,24 @@ def compile_rhs(model: StateModel) -> Callable:
     """Generate ``rhs(x, p, out)`` from the symbolic model and compile it with numba.
 
     The expressions go through common-subexpression elimination and sympy's Python
-    code printer. The generated source and the integration kernels
-    (``_kernel_template.py``) are written to one module in the cache folder
-    (:func:`cache_dir`), named by the hash of its
-    text, so numba's disk cache serves every later process. The source is kept on the
-    function as ``__source__`` for audit; the kernels as ``.integrate`` and ``.trajectory``.
+    code printer. The generated source is written to a module in the cache folder
+    (:func:`cache_dir`), named by the hash of its text, so numba's disk cache serves every
+    later process. The source is kept on the function as ``__source__`` for audit; the
+    integration kernels of ``_kernel_template.py`` (compiled once for every model, with
+    this function as their argument) as ``.integrate`` and ``.trajectory``.
     """
     subs, exprs = sp.cse(list(model.rhs), symbols=sp.numbered_symbols("c_"))
-    lines = ["@numba.njit(cache=True)", "def rhs(x, p, out):"]
+    lines = [f"@numba.njit({_SIGNATURE}, cache=True)", "def rhs(x, p, out):"]
     lines += _assignments(model)
     lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
     lines += [f"    out[{i}] = {sp.pycode(e)}" for i, e in enumerate(exprs)]
     src = "\n".join(lines) + "\n"
-    text = _KERNELS.replace("\n\n\n", "\n\n\n" + src + "\n\n", 1)
-    module = _load_cached_module(text)
+    module = _load_cached_module("import math\n\nimport numba\nimport numpy as np\n\n\n" + src)
     fn = module.rhs
     fn.__source__ = src
-    fn.integrate = module.integrate_adaptive
-    fn.trajectory = module.trajectory
+    kernels = _kernels("kernels")
+    fn.integrate = functools.partial(kernels.integrate_adaptive, fn)
+    fn.trajectory = functools.partial(kernels.trajectory, fn)
     return fn
 
 
@@ -240,7 +250,7 @@ def integrate_trajectory(rhs: Callable, x0: np.ndarray, p: np.ndarray, x_eq: np.
     n_out : int
         Approximate number of samples.
     """
-    args = (np.asarray(x0, float), np.asarray(p, float), np.asarray(x_eq, float))
+    args = tuple(np.ascontiguousarray(a, dtype=float) for a in (x0, p, x_eq))  # the kernel's exact types
     span = float(t_end)
     while True:
         n_steps = int(np.ceil(span / h))
