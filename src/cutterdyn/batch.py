@@ -134,9 +134,16 @@ def compile_variational(model: StateModel) -> Callable:
               f"            for k in range({n}):",
               f"                a += J[i, k] * y[{n} + k * {n} + j]",
               f"            out[{n} + i * {n} + j] = a"]
+    # A compiled caller of the shared kernel with this model's equations bound in: called
+    # from Python with the function as an argument, numba resolves its address on every
+    # call (30 us; a design chart shoots 15 000 times). Not cacheable (it links the shared
+    # kernel's module), so compiled once per process, in 0.1 s.
+    lines += ["", "", "@numba.njit", "def shoot(y0, p, T, rtol, atol, bound, n, y_out, lo, hi):",
+              "    return _shoot(variational, y0, p, T, rtol, atol, bound, n, y_out, lo, hi)"]
     module = _load_cached_module("\n".join(lines) + "\n")
+    module._shoot = _kernels("shooting").shoot
     fn = module.variational
-    fn.shoot = functools.partial(_kernels("shooting").shoot, fn)
+    fn.shoot = module.shoot
     return fn
 
 
