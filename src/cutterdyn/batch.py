@@ -91,6 +91,19 @@ def _kernels(template: str):
     return _load_cached_module({"kernels": _KERNELS, "shooting": _SHOOTING}[template], prefix=template)
 
 
+def _on_first_call(bind: Callable[[], Callable]) -> Callable:
+    """A function that builds its compiled target (``bind()``) when first called: a process
+    that only evaluates a model's equations compiles or loads no kernel."""
+    target: list[Callable] = []
+
+    def call(*args):
+        if not target:
+            target.append(bind())
+        return target[0](*args)
+
+    return call
+
+
 #: The one signature of every generated ``rhs`` and ``variational``: the kernels take them as
 #: first-class functions of this type.
 _SIGNATURE = '"void(float64[::1], float64[::1], float64[::1])"'
@@ -141,9 +154,13 @@ def compile_variational(model: StateModel) -> Callable:
     lines += ["", "", "@numba.njit", "def shoot(y0, p, T, rtol, atol, bound, n, y_out, lo, hi):",
               "    return _shoot(variational, y0, p, T, rtol, atol, bound, n, y_out, lo, hi)"]
     module = _load_cached_module("\n".join(lines) + "\n")
-    module._shoot = _kernels("shooting").shoot
+
+    def bind():
+        module._shoot = _kernels("shooting").shoot  # read when the caller compiles
+        return module.shoot
+
     fn = module.variational
-    fn.shoot = module.shoot
+    fn.shoot = _on_first_call(bind)
     return fn
 
 
@@ -166,9 +183,8 @@ def compile_rhs(model: StateModel) -> Callable:
     module = _load_cached_module("import math\n\nimport numba\nimport numpy as np\n\n\n" + src)
     fn = module.rhs
     fn.__source__ = src
-    kernels = _kernels("kernels")
-    fn.integrate = functools.partial(kernels.integrate_adaptive, fn)
-    fn.trajectory = functools.partial(kernels.trajectory, fn)
+    fn.integrate = _on_first_call(lambda: functools.partial(_kernels("kernels").integrate_adaptive, fn))
+    fn.trajectory = _on_first_call(lambda: functools.partial(_kernels("kernels").trajectory, fn))
     return fn
 
 
