@@ -27,7 +27,7 @@ import subprocess
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Mapping
 
 import numpy as np
 import sympy as sp
@@ -85,6 +85,11 @@ class AutoPoint:
         prints only the first few)."""
         return {int(k[2:-1]) - 1: v for k, v in self.values.items() if k.startswith("U(")}
 
+    def at_state(self, x: Mapping[int, float], rel: float = 1e-3) -> bool:
+        """Whether each state component fort.7 prints lies within ``rel`` of ``x``'s (by
+        0-based index; relative, with 1 as the floor of the scale)."""
+        return all(abs(v - x[i]) <= rel * (1.0 + abs(x[i])) for i, v in self.state().items() if i in x)
+
 
 @dataclass
 class AutoBranch:
@@ -128,9 +133,7 @@ def _same_point(a: AutoPoint, b: AutoPoint) -> bool:
     """Whether two special points are one point found on two runs: R within 1e-4 and every
     printed state component within 1e-3, relative. AUTO locates a point to EPSS (1e-6) in its
     own step measure; one Hopf point met on two runs differs by up to 5e-6 in R."""
-    xa, xb = a.state(), b.state()
-    return (abs(a.R - b.R) <= 1e-4 * abs(b.R)
-            and all(abs(v - xb[i]) <= 1e-3 * (1.0 + abs(xb[i])) for i, v in xa.items() if i in xb))
+    return abs(a.R - b.R) <= 1e-4 * abs(b.R) and a.at_state(b.state())
 
 
 def _par_index(name: str, names: tuple[str, ...] = PARAMETER_NAMES) -> int:

@@ -64,8 +64,8 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
     """The point nearest in R within ``rel``; with ``x``, only an equilibrium at the same state
     (in the components AUTO prints), so that two branches' Hopf points close in R are not confused."""
     if x is not None:
-        points = [a for a in points
-                  if all(abs(v - x[i]) <= 1e-3 * (1.0 + abs(x[i])) for i, v in a.state().items() if i < x.size)]
+        at = dict(enumerate(np.asarray(x, dtype=float)))
+        points = [a for a in points if a.at_state(at)]
     best = min(points, key=lambda a: abs(a.R - R)) if points else None
     return best if best is not None and abs(best.R - R) <= rel * abs(R) else None
 
