@@ -5,9 +5,9 @@ import pytest
 import sympy as sp
 
 from cutterdyn import paper
-from cutterdyn.audit import (audit_printed_equations, charpoly_coefficients, compare, compare_variants,
+from cutterdyn.audit import (audit_printed_equations, compare, compare_variants,
                              describe_difference, read_audit_csv, write_audit_csv)
-from cutterdyn.model import StateModel
+from cutterdyn.model import StateModel, characteristic_coefficients
 from cutterdyn.symbols import param, state
 
 
@@ -20,15 +20,10 @@ def rows(derivation):
 def test_printed_charpoly_matches_sympy_charpoly_of_printed_jacobian(system):
     """Eqs (20) and (30) against sympy's charpoly of the printed (18) and (28)."""
     printed = paper.printed_charpoly_coefficients(system)
-    computed = charpoly_coefficients(paper.printed_jacobian(system))
+    computed = characteristic_coefficients(paper.printed_jacobian(system))
     assert len(printed) == len(computed) == (5 if system == "original" else 4)
     for p, c in zip(printed, computed):
         assert sp.simplify(p - c) == 0
-
-
-def test_charpoly_coefficients_of_a_known_matrix():
-    # diag(1, 2, 3): (λ-1)(λ-2)(λ-3) = λ^3 - 6λ^2 + 11λ - 6
-    assert charpoly_coefficients(sp.diag(1, 2, 3)) == [-6, 11, -6]
 
 
 def test_audit_covers_every_printed_equation(rows):

@@ -6,7 +6,7 @@ import sympy as sp
 from numpy.testing import assert_allclose
 
 from cutterdyn.derivation import build_state_model
-from cutterdyn.model import load_model, save_model
+from cutterdyn.model import characteristic_coefficients, load_model, save_model
 from cutterdyn.symbols import PARAMETER_NAMES, param, state
 
 
@@ -42,3 +42,20 @@ def test_unknown_variant_or_system():
         build_state_model("guessed", "original")
     with pytest.raises(ValueError, match="system must be one of"):
         build_state_model("printed", "open-loop")
+
+
+def test_characteristic_coefficients_of_a_known_matrix():
+    # diag(1, 2, 3): (λ-1)(λ-2)(λ-3) = λ^3 - 6λ^2 + 11λ - 6
+    assert characteristic_coefficients(sp.diag(1, 2, 3)) == (-6, 11, -6)
+
+
+def test_characteristic_coefficients_expand_the_determinant():
+    """A symbolic 3x3 with fractions, against det(λI - A) expanded directly."""
+    a, b, c, lam = sp.symbols("a b c lambda")
+    A = sp.Matrix([[-a / b, 1, 0], [c, -1 / (a + b), b], [0, a * c, -2]])
+    det = sp.Poly(sp.expand((lam * sp.eye(3) - A).det() * b * (a + b)), lam)
+    expected = [sp.cancel(k / det.all_coeffs()[0]) for k in det.all_coeffs()[1:]]
+    got = characteristic_coefficients(A)
+    assert len(got) == 3
+    for g, e in zip(got, expected):
+        assert sp.simplify(g - e) == 0

@@ -20,7 +20,7 @@ import sympy as sp
 from .io import write_csv
 from . import paper
 from .derivation.pmsm import AbcModel
-from .model import StateModel
+from .model import StateModel, characteristic_coefficients
 from .symbols import abc_functions, t
 
 __all__ = [
@@ -28,7 +28,6 @@ __all__ = [
     "difference",
     "describe_difference",
     "compare",
-    "charpoly_coefficients",
     "audit_printed_equations",
     "compare_variants",
     "write_audit_csv",
@@ -171,14 +170,6 @@ def _solve_for(eq: sp.Eq, target: sp.Expr) -> sp.Expr:
     return sp.expand(sol[0])
 
 
-def charpoly_coefficients(matrix: sp.Matrix) -> list[sp.Expr]:
-    """Return p1..pn of ``det(λI - A) = λ^n + p1 λ^(n-1) + ... + pn``."""
-    lam = sp.Symbol("lambda")
-    # Berkowitz without simplifying each step: the coefficients are expanded anyway.
-    coeffs = matrix.charpoly(lam, simplify=lambda x: x).all_coeffs()
-    return [sp.expand(c) for c in coeffs[1:]]
-
-
 def audit_printed_equations(abc: AbcModel, models: dict[tuple[str, str], StateModel],
                             seed: int = 0) -> list[AuditRow]:
     """Audit eqs (9)–(13), (15), (17), (18), (20), (27), (28), (30).
@@ -228,7 +219,7 @@ def audit_printed_equations(abc: AbcModel, models: dict[tuple[str, str], StateMo
         rows.append(compare(f"({eq_jac})", paper.printed_jacobian(system), jac_ref,
                             f"sympy's Jacobian of the printed ({eq_model}) at x = 0", rng))
         p_printed = paper.printed_charpoly_coefficients(system)
-        p_ref = charpoly_coefficients(paper.printed_jacobian(system))
+        p_ref = characteristic_coefficients(paper.printed_jacobian(system))
         for n, (pp, pr) in enumerate(zip(p_printed, p_ref), start=1):
             rows.append(compare(f"({eq_poly}) p{n}", pp, pr,
                                 f"sympy's charpoly of the printed ({eq_jac})", rng))

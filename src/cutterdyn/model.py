@@ -23,6 +23,7 @@ __all__ = [
     "VARIANTS",
     "SYSTEMS",
     "StateModel",
+    "characteristic_coefficients",
     "save_model",
     "load_model",
     "per_model",
@@ -84,10 +85,7 @@ class StateModel:
         """p_1..p_n of ``det(λI - J) = λ^n + p_1 λ^(n-1) + ... + p_n``, J = ∂f/∂x."""
         if self.charpoly is not None:
             return self.charpoly
-        lam = sp.Symbol("lambda")
-        # Expanded, not simplified: the same polynomials (their difference simplifies to 0) in
-        # a tenth of the time; sympy's default runs simplify() on every Berkowitz coefficient.
-        return tuple(self.jacobian().charpoly(lam, simplify=sp.expand).all_coeffs()[1:])
+        return characteristic_coefficients(self.jacobian())
 
     def with_charpoly(self) -> "StateModel":
         """A copy carrying its characteristic coefficients."""
@@ -129,6 +127,17 @@ class StateModel:
         cp = tuple(sp.sympify(s) for s in data["charpoly"]) if "charpoly" in data else None
         return cls(variant=data["variant"], system=data["system"], rhs=rhs, charpoly=cp,
                    extra_states=tuple(data["states"][len(base):]), extra_parameters=names[len(PARAMETER_NAMES):])
+
+
+def characteristic_coefficients(matrix: sp.Matrix) -> tuple[sp.Expr, ...]:
+    """p_1..p_n of ``det(λI - A) = λ^n + p_1 λ^(n-1) + ... + p_n``, each expanded.
+
+    Berkowitz over the domain of the matrix's entries (sympy's ``DomainMatrix.charpoly``),
+    each coefficient expanded, not simplified: ``Matrix.charpoly`` gives the same expressions
+    but builds a ``PurePoly`` of them first, which took 0.5 s of the 0.53 s for a 5x5 model.
+    """
+    dm = matrix.to_DM()
+    return tuple(sp.expand(dm.domain.to_sympy(c)) for c in dm.charpoly()[1:])
 
 
 def save_model(model: StateModel, path: str | Path) -> None:
