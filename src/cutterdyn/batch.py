@@ -31,7 +31,7 @@ from .simulation import Trajectory
 _KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
 _SHOOTING = (resources.files("cutterdyn") / "_shooting_template.py").read_text()
 
-__all__ = ["cache_dir", "compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "BATCH_RTOL", "stable_step", "BatchStats"]
+__all__ = ["cache_dir", "compile_kernels", "compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "BATCH_RTOL", "stable_step", "BatchStats"]
 
 
 _FALLBACK: list[Path] = []  # the private folder used once the cache proved unusable
@@ -89,6 +89,23 @@ def _load_cached_module(text: str, prefix: str = "model"):
 def _kernels(template: str):
     """The model-independent kernels of one template, compiled (or loaded) once per process."""
     return _load_cached_module({"kernels": _KERNELS, "shooting": _SHOOTING}[template], prefix=template)
+
+
+def compile_kernels() -> dict[str, str]:
+    """Compile (or load) every model-independent kernel into the cache folder.
+
+    Returns
+    -------
+    dict
+        ``{template: module}``, the cached module of each template (named by its source's hash).
+
+    Notes
+    -----
+    A run compiles them in a job of its own beside the derivation, which leaves the second
+    core idle: the jobs that integrate then load them (0.3 s) instead of compiling them
+    (4 s), and two such jobs starting together no longer both compile them.
+    """
+    return {t: Path(_kernels(t).__file__).stem for t in ("kernels", "shooting")}
 
 
 def _on_first_call(bind: Callable[[], Callable]) -> Callable:

@@ -1,6 +1,7 @@
 rule chart:
     """The controller design chart: Hopf, Bautin and fold-of-cycles curves, regions in (R, Kn) and in temperature."""
     input:
+        kernels=KERNELS,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         code=package_sources("bifurcation", "plotting.py", "stages.py", "io.py", "model.py", "temperature.py"),

@@ -43,6 +43,9 @@ FIT_PATTERN = "results/calibration/{calibration}/{variant}/fit.json"
 MODEL_PATTERN = "results/derivation/model_{variant}_{system}.json"
 # Every stage reads the models of both variants (the derivation writes them all).
 MODEL_FILES = expand(MODEL_PATTERN, variant=MODEL_VARIANTS, system=SYSTEMS)
+# The compiled-kernel record: an input of every rule that integrates, so that its job finds
+# the kernels compiled (the record names the cached module of each template).
+KERNELS = "results/kernels.json"
 # A scenario with its own controller or load law reads its own models (rule laws); a
 # calibration, those of its base scenario.
 LAW_PATTERN = "results/laws/{lawset}/model_{variant}_{system}.json"
@@ -125,7 +128,7 @@ def basin_branch(wildcards):
 
 def benchmark_files():
     """The benchmark file of every job of the run (for the report's provenance section)."""
-    files = [rules.derive.benchmark, rules.typeset.benchmark, rules.claims.benchmark]
+    files = [rules.derive.benchmark, rules.compile_kernels.benchmark, rules.typeset.benchmark, rules.claims.benchmark]
     files += expand(rules.laws.benchmark, lawset=[n for n in LAW_SETS if n in SCENARIOS or n in RUN_CALIBRATIONS])
     if RUN_CALIBRATIONS:
         files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS)

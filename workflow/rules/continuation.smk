@@ -1,6 +1,7 @@
 rule continuation:
     """Every equilibrium and cycle branch in R, special points located, cross-checked by AUTO-07p."""
     input:
+        kernels=KERNELS,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",

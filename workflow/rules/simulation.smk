@@ -1,6 +1,7 @@
 rule simulate:
     """Every figure case under every variant: trajectories and classified outcomes."""
     input:
+        kernels=KERNELS,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
@@ -53,3 +54,21 @@ rule case_figures:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/case_figures.py"
+
+
+rule compile_kernels:
+    """Compile the model-independent integration kernels into the kernel cache, beside the
+    derivation (the run's first job, which leaves the other core idle)."""
+    input:
+        code=package_sources("batch.py", "_kernel_template.py", "_shooting_template.py"),
+    output:
+        KERNELS,
+    priority: 3
+    log:
+        "logs/compile_kernels.log",
+    benchmark:
+        "results/benchmarks/compile_kernels.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/compile_kernels.py"

@@ -1,6 +1,7 @@
 rule chi_sweep:
     """Every figure case over a grid of chi (batched, compiled): where each figure claim holds."""
     input:
+        kernels=KERNELS,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         lyapunov="results/nonlinear/{scenario}/lyapunov.csv",
@@ -33,6 +34,7 @@ rule chi_sweep:
 rule basins:
     """Which initial conditions decay at the bistable case, on a 2-D slice (batched)."""
     input:
+        kernels=KERNELS,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         branch=basin_branch,
