@@ -1,31 +1,36 @@
-rule calibrate:
-    """Fit a calibration's free parameters to its target claims, under each model variant."""
-    input:
-        models=calibration_models,
-        code=package_sources(
-            "calibration.py", "linear.py", "stability.py", "stages.py", "io.py", "claims.py",
-            "data/claims.yaml", "model.py"
-        ),
-    output:
-        # One job per calibration: a fit takes a few seconds, as long as a job's start-up.
-        fits=expand(FIT_PATTERN, calibration="{calibration}", variant=FIT_VARIANTS),
-    params:
-        # The same targets and bounds under each variant.
-        spec=lambda wildcards: CALIBRATIONS[wildcards.calibration],
-        variants=FIT_VARIANTS,
-        base=lambda wildcards: scenario_spec(CONFIG, CALIBRATIONS[wildcards.calibration]["base"])[
-            "parameters"
-        ],
-        stability=CONFIG.get("stability", {}),
-    priority: calibration_priority
-    log:
-        "logs/calibration/{calibration}.log",
-    benchmark:
-        "results/benchmarks/calibration/{calibration}.tsv"
-    conda:
-        "../envs/cutterdyn.yaml"
-    script:
-        "../scripts/calibrate.py"
+if RUN_CALIBRATIONS:
+
+    rule calibrate:
+        """Fit every calibration's free parameters to its target claims, under each model variant."""
+        input:
+            models=calibration_models(),
+            code=package_sources(
+                "calibration.py", "linear.py", "stability.py", "stages.py", "io.py", "claims.py",
+                "data/claims.yaml", "model.py"
+            ),
+        output:
+            # One job for them all: a fit takes 1-4 s, less than a job's start-up (imports,
+            # models, the first evaluation) costs each.
+            fits=expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
+        params:
+            # The same targets and bounds under each variant.
+            specs={name: CALIBRATIONS[name] for name in RUN_CALIBRATIONS},
+            models={name: models_of(name) for name in RUN_CALIBRATIONS},
+            bases={name: scenario_spec(CONFIG, CALIBRATIONS[name]["base"])["parameters"]
+                   for name in RUN_CALIBRATIONS},
+            variants=FIT_VARIANTS,
+            fit_pattern=lambda wildcards: FIT_PATTERN,
+            stability=CONFIG.get("stability", {}),
+        # It heads every calibrated scenario's chain, the report's among them.
+        priority: 2
+        log:
+            "logs/calibration/calibrate.log",
+        benchmark:
+            "results/benchmarks/calibration/calibrate.tsv"
+        conda:
+            "../envs/cutterdyn.yaml"
+        script:
+            "../scripts/calibrate.py"
 
 
 rule calibration_comparison:

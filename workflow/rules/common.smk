@@ -96,9 +96,9 @@ def scenario_models(wildcards):
     return models_of(wildcards.scenario)
 
 
-def calibration_models(wildcards):
-    """The model files of the calibration of a job (its base scenario's laws)."""
-    return models_of(wildcards.calibration)
+def calibration_models():
+    """The model files every calibration reads (each its base scenario's laws)."""
+    return sorted({f for name in RUN_CALIBRATIONS for f in models_of(name)})
 
 
 def scenario_fit(wildcards):
@@ -131,7 +131,7 @@ def benchmark_files():
     files = [rules.derive.benchmark, rules.compile_kernels.benchmark, rules.typeset.benchmark, rules.claims.benchmark]
     files += expand(rules.laws.benchmark, lawset=[n for n in LAW_SETS if n in SCENARIOS or n in RUN_CALIBRATIONS])
     if RUN_CALIBRATIONS:
-        files += expand(rules.calibrate.benchmark, calibration=RUN_CALIBRATIONS)
+        files.append(rules.calibrate.benchmark)
         files.append(rules.calibration_comparison.benchmark)
     for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
@@ -176,10 +176,3 @@ def scenario_priority(long=False):
     """A priority function for a per-scenario rule: 2 for the report's scenario, 1 for another
     scenario's job of a long rule (``long``), 0 otherwise."""
     return lambda wildcards: 2 if wildcards.scenario == FOCUS else int(long)
-
-
-def calibration_priority(wildcards):
-    """2 for the calibration the report's scenario takes its parameters from, 1 for every
-    other: each heads a chain (a scenario's stages, or the comparison the report reads),
-    which left to the end would hold the report back."""
-    return 2 if wildcards.calibration == FOCUS else 1
