@@ -22,7 +22,7 @@ if RUN_CALIBRATIONS:
             fit_pattern=lambda wildcards: FIT_PATTERN,
             stability=CONFIG.get("stability", {}),
         # It heads every calibrated scenario's chain, the report's among them.
-        priority: 2
+        priority: PRIORITY["calibrate"]
         log:
             "logs/calibration/calibrate.log",
         benchmark:

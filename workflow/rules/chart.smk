@@ -28,7 +28,7 @@ rule chart:
         temperature=CONFIG.get("temperature", {}),
         simulation=SIMULATION,
         out_dir=lambda wildcards: f"results/charts/{wildcards.scenario}",
-    priority: 1
+    priority: PRIORITY["chart"]
     log:
         "logs/charts/{scenario}.log",
     benchmark:

@@ -28,7 +28,7 @@ rule continuation:
         continuation=CONFIG.get("continuation", {}),
         R_range=CONFIG.get("stability", {}).get("R_range", [0.01, 0.2]),
         out_dir=lambda wildcards: f"results/continuation/{wildcards.scenario}",
-    priority: scenario_priority(long=True)
+    priority: scenario_priority("continuation")
     log:
         "logs/continuation/{scenario}.log",
     benchmark:

@@ -16,7 +16,7 @@ rule nonlinear:
     params:
         variants=VARIANTS,
         nonlinear=CONFIG.get("nonlinear", {}),
-    priority: scenario_priority()
+    priority: scenario_priority("chain")
     log:
         "logs/nonlinear/{scenario}.log",
     benchmark:

@@ -12,7 +12,7 @@ rule typeset:
     params:
         focus=claims_scenario(CONFIG),
         variants=VARIANTS,
-    priority: 1
+    priority: PRIORITY["typeset"]
     log:
         "logs/typeset.log",
     benchmark:

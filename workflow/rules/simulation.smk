@@ -16,7 +16,7 @@ rule simulate:
         variants=VARIANTS,
         simulation=SIMULATION,
         out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
-    priority: scenario_priority()
+    priority: scenario_priority("chain")
     log:
         "logs/simulation/{scenario}.log",
     benchmark:
@@ -45,7 +45,7 @@ rule case_figures:
         variants=VARIANTS,
         title=lambda wildcards: f"scenario {wildcards.scenario}",
         out_dir=lambda wildcards: f"results/simulations/{wildcards.scenario}",
-    priority: scenario_priority()
+    priority: PRIORITY["case_figures"]
     log:
         "logs/simulation/{scenario}_figures.log",
     benchmark:
@@ -63,7 +63,7 @@ rule compile_kernels:
         code=package_sources("batch.py", "_kernel_template.py", "_shooting_template.py"),
     output:
         KERNELS,
-    priority: 3
+    priority: PRIORITY["compile_kernels"]
     log:
         "logs/compile_kernels.log",
     benchmark:

@@ -24,7 +24,7 @@ rule stability:
         variants=VARIANTS,
         stability=CONFIG.get("stability", {}),
         map_pattern=lambda wildcards: f"results/stability/{wildcards.scenario}/stability_map_{{variant}}",
-    priority: scenario_priority()
+    priority: scenario_priority("chain")
     log:
         "logs/stability/{scenario}.log",
     benchmark:

@@ -21,6 +21,7 @@ rule chi_sweep:
         claims_svg="results/sweeps/{scenario}/chi_claims_{variant}.svg",
     params:
         simulation=SIMULATION,
+    priority: PRIORITY["chi_sweep"]
     log:
         "logs/sweeps/{scenario}_chi_{variant}.log",
     benchmark:
@@ -50,7 +51,7 @@ rule basins:
     params:
         simulation=SIMULATION,
         basins=CONFIG.get("basins", {}),
-    priority: scenario_priority()
+    priority: PRIORITY["basins"]
     log:
         "logs/basins/{scenario}_{variant}.log",
     benchmark:
