@@ -1,7 +1,8 @@
 if RUN_CALIBRATIONS:
 
     rule calibrate:
-        """Fit every calibration's free parameters to its target claims, under each model variant."""
+        """Fit every calibration's free parameters to its target claims, under each model variant,
+        and set the fits side by side."""
         input:
             models=calibration_models(),
             code=package_sources(
@@ -12,6 +13,7 @@ if RUN_CALIBRATIONS:
             # One job for them all: a fit takes 1-4 s, less than a job's start-up (imports,
             # models, the first evaluation) costs each.
             fits=expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
+            comparison="results/calibration/comparison.csv",
         params:
             # The same targets and bounds under each variant.
             specs={name: CALIBRATIONS[name] for name in RUN_CALIBRATIONS},
@@ -31,20 +33,3 @@ if RUN_CALIBRATIONS:
             "../envs/cutterdyn.yaml"
         script:
             "../scripts/calibrate.py"
-
-
-rule calibration_comparison:
-    """Every calibration side by side."""
-    input:
-        fits=expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
-        code=package_sources("stages.py", "io.py"),
-    output:
-        "results/calibration/comparison.csv",
-    log:
-        "logs/calibration/comparison.log",
-    benchmark:
-        "results/benchmarks/calibration/comparison.tsv"
-    conda:
-        "../envs/cutterdyn.yaml"
-    script:
-        "../scripts/compare_calibrations.py"

@@ -132,7 +132,6 @@ def benchmark_files():
     files += expand(rules.laws.benchmark, lawset=[n for n in LAW_SETS if n in SCENARIOS or n in RUN_CALIBRATIONS])
     if RUN_CALIBRATIONS:
         files.append(rules.calibrate.benchmark)
-        files.append(rules.calibration_comparison.benchmark)
     for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
     files += expand(rules.case_figures.benchmark, scenario=DETAIL_SCENARIOS)
@@ -151,7 +150,7 @@ def report_inputs(wildcards):
         "derivation": rules.derive.output,
         "parameters": expand(rules.stability.output.parameters, scenario=SCENARIOS),
         "fits": expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
-        "comparison": rules.calibration_comparison.output if RUN_CALIBRATIONS else [],
+        "comparison": rules.calibrate.output.comparison if RUN_CALIBRATIONS else [],
         "stability": expand(rules.stability.output, scenario=SCENARIOS),
         "temperatures": expand(rules.critical_temperatures.output, scenario=SCENARIOS),
         "nonlinear": expand(rules.nonlinear.output, scenario=focus),

@@ -1,11 +1,12 @@
-"""Snakemake adapter: run every calibration under each model variant."""
+"""Snakemake adapter: run every calibration under each model variant, and compare them."""
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_calibration
 from cutterdyn.adapters import one_line_errors
+from cutterdyn.intermediates import read_document
+from cutterdyn.model import load_model
+from cutterdyn.stages import compare_calibrations, run_calibration
 
 with one_line_errors():
     loaded = {}  # calibrations on the same base scenario's laws share its models
@@ -18,3 +19,5 @@ with one_line_errors():
             run_calibration(name, {**spec, "variant": variant}, snakemake.params.bases[name], models,
                             snakemake.params.stability, snakemake.params.fit_pattern.format(calibration=name,
                                                                                              variant=variant))
+    # From the files, as every later stage reads them.
+    compare_calibrations([read_document(p, "fit") for p in snakemake.output.fits], snakemake.output.comparison)
