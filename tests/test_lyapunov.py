@@ -95,3 +95,6 @@ def test_l1_polynomial_structure_on_the_drive_model(derivation):
     for kn, chi in ((0.5, 10.0), (3.0, -40.0)):
         num = hopf_coefficients(MultilinearForms(m), np.zeros(4), parameter_vector(p, Kn=kn, chi=chi), h.omega0)
         assert_allclose(float(expr.subs({param("Kn"): kn, param("chi"): chi})), num.l1, rtol=1e-9)
+    # The nonlinear stage computes it once per Hopf point for every configured Kn: the
+    # values given for the kept parameters do not enter it.
+    assert lyapunov_polynomial(m, np.zeros(4), dict(p, Kn=10.0, chi=-3.0), h.omega0) == expr

@@ -79,6 +79,7 @@ class NonlinearAnalysis:
         self.rows = [dict(r) for r in hopf_rows]
         self.settings = settings
         self._nf: dict = {}
+        self._l1_polys: dict = {}
 
     def _p(self, system: str, R: float, Kc: float, Kn: float) -> dict:
         p = dict(self.params, R=R)
@@ -108,7 +109,7 @@ class NonlinearAnalysis:
                "psi": hc.psi, "criticality": criticality(hc.l1, abs(hc.c1)), "c1_re": hc.c1.real,
                "c1_im": hc.c1.imag, "boundary": str(row["boundary"]).lower() == "true"}
         try:
-            expr = lyapunov_polynomial(self.models[key], x0, p, hc.omega0)
+            expr = self._lyapunov_polynomial(key, x0, p, hc.omega0)
             kn, chis = critical_values(expr, Kn, self.params["chi"])
             out.update(l1_expression=sp.sstr(sp.Float(1) * expr, full_prec=False),
                        Kn_critical=kn if system == "controlled" else None,
@@ -116,6 +117,21 @@ class NonlinearAnalysis:
         except ValueError as exc:
             out.update(l1_expression=f"not polynomial: {exc}", Kn_critical=None, chi_critical="")
         return out
+
+    def _lyapunov_polynomial(self, key: tuple[str, str], x0: np.ndarray, p: Mapping[str, float],
+                             omega0: float) -> sp.Expr:
+        """:func:`lyapunov_polynomial`, once per distinct input: the rows of one Hopf point at
+        each configured Kn differ only in Kn, which the polynomial keeps as a symbol."""
+        keep = ("Kn", "chi")
+        k = (key, x0.tobytes(), omega0, tuple(sorted((n, v) for n, v in p.items() if n not in keep)))
+        if k not in self._l1_polys:
+            try:
+                self._l1_polys[k] = lyapunov_polynomial(self.models[key], x0, p, omega0, keep)
+            except ValueError as exc:
+                self._l1_polys[k] = exc
+        if isinstance(self._l1_polys[k], ValueError):
+            raise self._l1_polys[k]
+        return self._l1_polys[k]
 
     def lyapunov_rows(self, variants: Sequence[str]) -> list[dict]:
         """One row per Hopf point of the stability table and Kn."""
