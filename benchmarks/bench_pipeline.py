@@ -113,6 +113,9 @@ def main() -> None:
     seconds = {by_bench[name]: s for name, s in rows if name in by_bench}
     length, path = critical_path(jobs, seconds)
     print(f"\ncritical path: {length:.1f} s of job time")
+    # The report reads every result, so it runs after every other job, alone on its core.
+    report = dict(rows).get("report", 0.0)
+    print(f"lower bound with the report after every other job: {report + (total - report) / args.cores:.1f} s")
     for j in path:
         print(f"  {seconds.get(j, 0.0):7.2f} s  {jobs[j]['rule']}"
               + (f"  ({Path(jobs[j]['benchmark']).stem})" if jobs[j]["benchmark"] else ""))
