@@ -1,5 +1,10 @@
 """Batched compiled integration against scipy, and the chi sweep's bookkeeping."""
 
+import json
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -98,3 +103,19 @@ def test_figure_case_trajectory_matches_scipy_on_the_printed_model(derivation):
     ref = simulate(lambda x: lm.rhs(x, p), x_eq, np.full(4, 0.7), 60.0, SimulationSettings(rtol=1e-11, atol=1e-12))
     ref_at = interp1d(ref.t, ref.dx, kind="cubic")(rk4.t[rk4.t <= ref.t[-1]])
     assert_allclose(rk4.dx[:, : ref_at.shape[1]], ref_at, atol=1e-6 * np.max(np.abs(ref.dx)))
+
+
+def test_compile_kernels_fills_the_cache_the_jobs_load_from(tmp_path):
+    """The compile_kernels job's function: every model-independent kernel compiled into the
+    cache folder, under the module name it reports (a later job loads that module)."""
+    env = dict(os.environ, CUTTERDYN_CACHE=str(tmp_path))
+    code = "import json; from cutterdyn.batch import compile_kernels; print(json.dumps(compile_kernels()))"
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    modules = json.loads(proc.stdout)
+    assert set(modules) == {"kernels", "shooting"}
+    compiled = {p.name.split(".")[0] + "." + p.name.split(".")[1].split("-")[0]
+                for p in (tmp_path / "__pycache__").glob("*.nbi")}
+    assert {f"{modules['kernels']}.trajectory", f"{modules['kernels']}.integrate_adaptive",
+            f"{modules['shooting']}.shoot"} <= compiled
+    for name in modules.values():
+        assert (tmp_path / f"{name}.py").is_file()
