@@ -132,7 +132,8 @@ def benchmark_files():
     files += expand(rules.laws.benchmark, lawset=[n for n in LAW_SETS if n in SCENARIOS or n in RUN_CALIBRATIONS])
     if RUN_CALIBRATIONS:
         files.append(rules.calibrate.benchmark)
-    for rule_ in (rules.stability, rules.critical_temperatures, rules.nonlinear, rules.simulate, rules.continuation):
+    files.append(rules.critical_temperatures.benchmark)
+    for rule_ in (rules.stability, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
     files += expand(rules.case_figures.benchmark, scenario=DETAIL_SCENARIOS)
     for rule_ in (rules.chi_sweep, rules.basins):
@@ -152,7 +153,7 @@ def report_inputs(wildcards):
         "fits": expand(FIT_PATTERN, calibration=RUN_CALIBRATIONS, variant=FIT_VARIANTS),
         "comparison": rules.calibrate.output.comparison if RUN_CALIBRATIONS else [],
         "stability": expand(rules.stability.output, scenario=SCENARIOS),
-        "temperatures": expand(rules.critical_temperatures.output, scenario=SCENARIOS),
+        "temperatures": rules.critical_temperatures.output,
         "nonlinear": expand(rules.nonlinear.output, scenario=focus),
         "simulations": expand([*rules.simulate.output, *rules.case_figures.output], scenario=focus),
         "continuation": expand(rules.continuation.output, scenario=SCENARIOS),

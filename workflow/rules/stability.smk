@@ -36,18 +36,19 @@ rule stability:
 
 
 rule critical_temperatures:
-    """Every stability boundary of a scenario as a critical winding temperature (copper law)."""
+    """Every stability boundary of every scenario as a critical winding temperature (copper law);
+    one job for all: each scenario's takes milliseconds, a job's start-up half a second."""
     input:
-        hopf="results/stability/{scenario}/hopf_points.csv",
+        hopf=expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
         code=package_sources("temperature.py", "io.py"),
     output:
-        "results/stability/{scenario}/critical_temperatures.csv",
+        expand("results/stability/{scenario}/critical_temperatures.csv", scenario=SCENARIOS),
     params:
         temperature=CONFIG["temperature"],
     log:
-        "logs/temperature/{scenario}.log",
+        "logs/temperature.log",
     benchmark:
-        "results/benchmarks/temperature/{scenario}.tsv"
+        "results/benchmarks/temperature.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:

@@ -1,4 +1,4 @@
-"""Snakemake adapter: the scenario's stability boundaries as critical winding temperatures."""
+"""Snakemake adapter: each scenario's stability boundaries as critical winding temperatures."""
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")
@@ -10,5 +10,5 @@ from cutterdyn.temperature import TEMPERATURE_COLUMNS, CopperLaw, critical_tempe
 
 with one_line_errors():
     law = CopperLaw.from_config(snakemake.params.temperature)
-    rows = critical_temperatures(read_table(snakemake.input.hopf, "hopf_points"), law)
-    write_csv(rows, TEMPERATURE_COLUMNS, snakemake.output[0])
+    for hopf, out in zip(snakemake.input.hopf, snakemake.output):
+        write_csv(critical_temperatures(read_table(hopf, "hopf_points"), law), TEMPERATURE_COLUMNS, out)
