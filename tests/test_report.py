@@ -269,3 +269,15 @@ def test_the_pdf_opens_with_the_verdict(run_dir):
     assert "Theverdictinbrief" in flat
     for s in verdict_sentences(run_dir / "results", "stated", ["stated"], ["derived", "printed"])[:2]:
         assert re.sub(r"\s+", "", s["text"])[:40] in flat
+
+
+def test_the_provenance_lists_every_job_of_the_run(run_dir):
+    """Each benchmark file the run wrote (one per job; the report's own is written after it
+    renders) has its row in the provenance table."""
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    table = html[html.index("Duration per job"):]
+    table = table[:table.index("</table>")]
+    listed = set(re.findall(r"<tr><td>([^<]+)</td>", table))
+    root = run_dir / "results" / "benchmarks"
+    written = {p.relative_to(root).with_suffix("").as_posix() for p in root.rglob("*.tsv")} - {"report"}
+    assert written and written == listed, (written - listed, listed - written)

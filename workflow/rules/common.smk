@@ -135,7 +135,7 @@ def benchmark_files():
     files.append(rules.critical_temperatures.benchmark)
     for rule_ in (rules.stability, rules.nonlinear, rules.simulate, rules.continuation):
         files += expand(rule_.benchmark, scenario=SCENARIOS)
-    files += expand(rules.case_figures.benchmark, scenario=DETAIL_SCENARIOS)
+    files += expand([rules.case_figures.benchmark, rules.chart.benchmark], scenario=DETAIL_SCENARIOS)
     for rule_ in (rules.chi_sweep, rules.basins):
         files += expand(rule_.benchmark, scenario=DETAIL_SCENARIOS, variant=VARIANTS)
     return [str(f) for f in files]
