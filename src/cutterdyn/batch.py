@@ -28,8 +28,9 @@ from .model import StateModel, per_model
 from .symbols import param
 from .simulation import Trajectory
 
-_KERNELS = (resources.files("cutterdyn") / "_kernel_template.py").read_text()
-_SHOOTING = (resources.files("cutterdyn") / "_shooting_template.py").read_text()
+#: The model-independent kernel templates' sources, by name (the prefix of their cached module).
+_TEMPLATES = {"kernels": (resources.files("cutterdyn") / "_kernel_template.py").read_text(),
+              "shooting": (resources.files("cutterdyn") / "_shooting_template.py").read_text()}
 
 __all__ = ["cache_dir", "compile_kernels", "compiled_rhs", "compiled_variational", "compile_rhs", "compile_variational", "integrate_batch", "integrate_trajectory", "BATCH_RTOL", "stable_step", "BatchStats"]
 
@@ -88,7 +89,7 @@ def _load_cached_module(text: str, prefix: str = "model"):
 @functools.cache
 def _kernels(template: str):
     """The model-independent kernels of one template, compiled (or loaded) once per process."""
-    return _load_cached_module({"kernels": _KERNELS, "shooting": _SHOOTING}[template], prefix=template)
+    return _load_cached_module(_TEMPLATES[template], prefix=template)
 
 
 def compile_kernels() -> dict[str, str]:
@@ -105,7 +106,7 @@ def compile_kernels() -> dict[str, str]:
     core idle: the jobs that integrate then load them (0.3 s) instead of compiling them
     (4 s), and two such jobs starting together no longer both compile them.
     """
-    return {t: Path(_kernels(t).__file__).stem for t in ("kernels", "shooting")}
+    return {t: Path(_kernels(t).__file__).stem for t in _TEMPLATES}
 
 
 def _on_first_call(bind: Callable[[], Callable]) -> Callable:
