@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from conftest import PIPELINE_CONFIG, snakemake
+from cutterdyn.report.collect import _equation_rows
 from cutterdyn.report.equations import EquationError, render_equation
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -31,6 +32,16 @@ def test_equation_svg_carries_escaped_source():
     assert svg.startswith("<svg") and 'class="eq"' in svg
     assert "<title>\\frac{a}{b} &lt; c</title>" in svg
     assert "<path" in svg
+
+
+def test_a_step_with_an_abridged_form_is_typeset_abridged():
+    full = r"\begin{aligned}\left[h\right]_{1} &= x + y + z \\ &\quad + w\end{aligned}"
+    short = r"\begin{aligned}\left[h\right]_{1} &= x + y + z + \ldots\end{aligned}"
+    rows = _equation_rows([{"key": "h", "latex": full, "abridged": {"latex": short, "terms": 4, "shown": 3}},
+                           {"key": "J", "latex": "J = 1"}])
+    assert rows[0]["svg"] == render_equation(short) and rows[0]["latex"] == full
+    assert rows[0]["abridged"] == {"latex": short, "terms": 4, "shown": 3}
+    assert rows[1]["svg"] == render_equation("J = 1") and rows[1]["abridged"] is None
 
 
 def test_bad_latex_is_an_equation_error():

@@ -37,9 +37,12 @@ PAPER_SECTIONS = {
 }
 
 
-def _equation_rows(items: Sequence[Mapping[str, str]]) -> list[dict]:
+def _equation_rows(items: Sequence[Mapping]) -> list[dict]:
+    """Each equation of a steps file, typeset: its abridged form where it has one (the
+    note says how many of its terms that shows), else its LaTeX."""
     return [{"key": it["key"], "title": it.get("title", it["key"]), "latex": it["latex"],
-             "svg": render_equation(it["latex"])} for it in items]
+             "abridged": it.get("abridged"),
+             "svg": render_equation(it.get("abridged", it)["latex"])} for it in items]
 
 
 def _model_equations(path: Path) -> list[dict]:
