@@ -1,12 +1,15 @@
 """State models: construction, serialization, numerics."""
 
+import json
+
 import numpy as np
 import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
 from cutterdyn.derivation import build_state_model
-from cutterdyn.model import characteristic_coefficients, load_model, save_model
+from cutterdyn.intermediates import IntermediateError
+from cutterdyn.model import _from_srepr, characteristic_coefficients, load_model, save_model
 from cutterdyn.symbols import PARAMETER_NAMES, param, state
 
 
@@ -18,6 +21,25 @@ def test_model_json_roundtrip_is_exact(derivation, variant, system, tmp_path):
     back = load_model(tmp_path / "m.json")
     assert back.variant == variant and back.system == system
     assert sp.simplify(back.rhs - m.rhs) == sp.zeros(len(m.states), 1)
+
+
+def test_srepr_is_read_back_exactly_and_a_damaged_one_names_the_file(derivation, tmp_path):
+    x = sp.Symbol("x", real=True)
+    # A user's law can bring in functions the derivation does not (a Piecewise prints
+    # ExprCondPair, a class sympy does not export).
+    extra = [sp.Piecewise((x, x > 0), (0, True)), sp.Heaviside(x) * sp.tanh(x), sp.Function("u")(x),
+             sp.Float("1e-300") * sp.sqrt(6) * sp.pi + sp.Rational(1, 3) * sp.Min(x, 1)]
+    m = derivation.models[("derived", "original")]
+    for e in [*m.rhs, *m.charpoly, *extra]:
+        back = _from_srepr(sp.srepr(e))
+        assert back == e and sp.srepr(back) == sp.srepr(e)
+    save_model(m, tmp_path / "m.json")
+    text = (tmp_path / "m.json").read_text()
+    first = m.to_dict()["rhs"][0]
+    for damaged in (first[:-3], "Foo(" + first + ")", "__import__('os').getcwd()", "[1, 2]"):
+        (tmp_path / "bad.json").write_text(text.replace(json.dumps(first), json.dumps(damaged), 1))
+        with pytest.raises(IntermediateError, match=r"bad\.json.*not a state model"):
+            load_model(tmp_path / "bad.json")
 
 
 def test_controlled_model_is_the_original_under_vector_control(derivation):

@@ -121,12 +121,41 @@ class StateModel:
         names = tuple(data.get("parameters", PARAMETER_NAMES))
         if names[:len(PARAMETER_NAMES)] != PARAMETER_NAMES:
             raise ValueError(f"model file parameters {list(names)} do not start with the paper's")
-        rhs = sp.Matrix([sp.sympify(s) for s in data["rhs"]])
+        rhs = sp.Matrix([_from_srepr(s) for s in data["rhs"]])
         if rhs.shape[0] != len(data["states"]):
             raise ValueError(f"{rhs.shape[0]} right-hand sides for {len(data['states'])} states")
-        cp = tuple(sp.sympify(s) for s in data["charpoly"]) if "charpoly" in data else None
+        cp = tuple(_from_srepr(s) for s in data["charpoly"]) if "charpoly" in data else None
         return cls(variant=data["variant"], system=data["system"], rhs=rhs, charpoly=cp,
                    extra_states=tuple(data["states"][len(base):]), extra_parameters=names[len(PARAMETER_NAMES):])
+
+
+_SYMPY_NAMES: dict[str, object] = {}
+
+
+def _from_srepr(text: str) -> sp.Expr:
+    """The expression whose ``sp.srepr`` is ``text``.
+
+    ``srepr``'s documented inverse, ``eval`` among sympy's names: what ``sp.sympify`` ends in,
+    without its tokenizer and transformations, which took 0.15 s of each job's four models.
+    A name sympy does not have is an error here (``sympify`` would invent a symbol for it).
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"expected an srepr string, got {type(text).__name__}")
+    if not _SYMPY_NAMES:
+        exec("from sympy import *", _SYMPY_NAMES)  # noqa: S102 - the names srepr prints
+        # and the classes it prints that sympy does not export (ExprCondPair, in a Piecewise)
+        todo = [sp.Basic]
+        while todo:
+            cls = todo.pop()
+            todo.extend(cls.__subclasses__())
+            _SYMPY_NAMES.setdefault(cls.__name__, cls)
+    try:
+        expr = eval(text, {"__builtins__": {}}, _SYMPY_NAMES)  # noqa: S307 - our own srepr
+    except Exception as exc:  # a damaged file can raise anything eval or a constructor raises
+        raise ValueError(f"not an srepr expression ({type(exc).__name__}: {exc})") from None
+    if not isinstance(expr, sp.Basic):
+        raise ValueError(f"not an srepr expression: {text[:60]!r}")
+    return expr
 
 
 def characteristic_coefficients(matrix: sp.Matrix) -> tuple[sp.Expr, ...]:
