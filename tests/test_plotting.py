@@ -66,3 +66,25 @@ def test_a_uniform_basin_map_and_a_quiet_diagram_say_so_in_words(tmp_path, monke
     plot_bifurcation_diagram([panel], "t", [])
     assert any("no bifurcation in the R range: 1 equilibrium branch stable throughout" in t.replace("\n", " ")
                for t in texts)
+
+
+def test_each_file_draws_the_figure_once_and_the_layout_holds(tmp_path):
+    def drawn(fig):
+        events = []
+        fig.canvas.mpl_connect("draw_event", lambda e: events.append(e))
+        return events
+
+    fig, ax = plt.subplots(figsize=(3.0, 2.0))
+    ax.plot([0, 1], [0, 1])
+    ax.set_xlabel("a long label that the layout must make room for")
+    events = drawn(fig)
+    save_figure(fig, [tmp_path / "f.png", tmp_path / "f.svg"])
+    # One draw per file: tight_layout's placeholder engine would add a draw before each.
+    assert len(events) == 2
+    # And the layout is tight_layout's: the same as a figure laid out and saved by hand.
+    ref, ax = plt.subplots(figsize=(3.0, 2.0))
+    ax.plot([0, 1], [0, 1])
+    ax.set_xlabel("a long label that the layout must make room for")
+    ref.tight_layout()
+    ref.savefig(tmp_path / "ref.png", dpi=120, metadata={"Software": None})
+    assert (tmp_path / "f.png").read_bytes() == (tmp_path / "ref.png").read_bytes()

@@ -78,6 +78,9 @@ def save_figure(fig, paths: Sequence[str | Path], rect: tuple | None = None) -> 
     _check_print_size(fig, Path(paths[0]).name if paths else "?")
     # Laid out once here; bbox_inches="tight" would draw the figure again for every file.
     fig.tight_layout(**({"rect": rect} if rect else {}))
+    # tight_layout leaves a placeholder layout engine, for which savefig draws the whole figure
+    # once more before each file (1.8 s in a continuation job); the layout is done.
+    fig.set_layout_engine(None)
     for p in paths:
         p = Path(p)
         meta = {"Date": None} if p.suffix == ".svg" else {"Software": None}
