@@ -8,6 +8,7 @@ exactly from the symbolic model and lambdified once per model (:class:`LinearMod
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -157,18 +158,45 @@ class LinearModel:
 
     def __init__(self, model: StateModel):
         self.model = model
-        x, p = model.states, model.parameters
-        R = param("R")
-        J = model.jacobian()
-        coeffs = list(model.characteristic_coefficients())
-        self.n = len(x)
-        self._f = sp.lambdify([x, p], list(model.rhs), cse=True)
-        self._J = sp.lambdify([x, p], J, cse=True)
-        self._J_rows = sp.lambdify([x, p], J.tolist(), cse=True)  # nested lists: batches broadcast entry by entry
-        self._fR = sp.lambdify([x, p], list(model.rhs.diff(R)), cse=True)
-        self._JR = sp.lambdify([x, p], J.diff(R), cse=True)
-        self._Jx = sp.lambdify([x, p], [J.diff(xi) for xi in x], cse=True)
-        self._charpoly = sp.lambdify([x, p], coeffs)
+        self.n = len(model.states)
+
+    # Each numeric form is lambdified when first used: a job that never evaluates the
+    # characteristic polynomial (the slowest to lambdify) or the R-derivatives pays nothing
+    # for them.
+    def _lambdify(self, expr, cse: bool = True):
+        return sp.lambdify([self.model.states, self.model.parameters], expr, cse=cse)
+
+    @cached_property
+    def _jacobian_expr(self) -> sp.Matrix:
+        return self.model.jacobian()
+
+    @cached_property
+    def _f(self):
+        return self._lambdify(list(self.model.rhs))
+
+    @cached_property
+    def _J(self):
+        return self._lambdify(self._jacobian_expr)
+
+    @cached_property
+    def _J_rows(self):
+        return self._lambdify(self._jacobian_expr.tolist())  # nested lists: batches broadcast entry by entry
+
+    @cached_property
+    def _fR(self):
+        return self._lambdify(list(self.model.rhs.diff(param("R"))))
+
+    @cached_property
+    def _JR(self):
+        return self._lambdify(self._jacobian_expr.diff(param("R")))
+
+    @cached_property
+    def _Jx(self):
+        return self._lambdify([self._jacobian_expr.diff(xi) for xi in self.model.states])
+
+    @cached_property
+    def _charpoly(self):
+        return self._lambdify(list(self.model.characteristic_coefficients()), cse=False)
 
     # -- evaluation -----------------------------------------------------------------
     def rhs(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
