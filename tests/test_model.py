@@ -36,7 +36,8 @@ def test_srepr_is_read_back_exactly_and_a_damaged_one_names_the_file(derivation,
     save_model(m, tmp_path / "m.json")
     text = (tmp_path / "m.json").read_text()
     first = m.to_dict()["rhs"][0]
-    for damaged in (first[:-3], "Foo(" + first + ")", "__import__('os').getcwd()", "[1, 2]"):
+    for damaged in (first[:-3], "Foo(" + first + ")", "__import__('os').getcwd()",
+                    "__builtins__['__import__']('os').getcwd()", "[1, 2]"):
         (tmp_path / "bad.json").write_text(text.replace(json.dumps(first), json.dumps(damaged), 1))
         with pytest.raises(IntermediateError, match=r"bad\.json.*not a state model"):
             load_model(tmp_path / "bad.json")

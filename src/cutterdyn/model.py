@@ -143,6 +143,7 @@ def _from_srepr(text: str) -> sp.Expr:
         raise TypeError(f"expected an srepr string, got {type(text).__name__}")
     if not _SYMPY_NAMES:
         exec("from sympy import *", _SYMPY_NAMES)  # noqa: S102 - the names srepr prints
+        del _SYMPY_NAMES["__builtins__"]  # which exec put there: no builtins in a model file
         # and the classes it prints that sympy does not export (ExprCondPair, in a Piecewise)
         todo = [sp.Basic]
         while todo:
