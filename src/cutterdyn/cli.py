@@ -144,7 +144,7 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from .lyapunov import MultilinearForms, criticality, hopf_coefficients
-    from .symbols import PARAMETER_NAMES
+    from .symbols import PARAMETER_INDEX
 
     model, p, crossings = _crossings(args)
     forms = MultilinearForms(model)
@@ -153,7 +153,7 @@ def _lyapunov(args: argparse.Namespace) -> dict:
         if c.kind != "hopf":
             continue
         q = np.array(p)
-        q[PARAMETER_NAMES.index("R")] = c.R0
+        q[PARAMETER_INDEX["R"]] = c.R0
         hc = hopf_coefficients(forms, np.array(c.equilibrium), q, c.omega0)
         out.append({"R0": c.R0, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
                     "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability})

@@ -17,7 +17,7 @@ import sympy as sp
 from scipy.optimize import brentq, root
 
 from .model import StateModel, per_model
-from .symbols import PARAMETER_NAMES, param
+from .symbols import PARAMETER_INDEX, PARAMETER_NAMES, param
 
 __all__ = [
     "LinearModel",
@@ -35,7 +35,6 @@ __all__ = [
     "linear_model",
 ]
 
-_R_INDEX = PARAMETER_NAMES.index("R")
 
 
 class EquilibriumError(RuntimeError):
@@ -303,7 +302,7 @@ linear_model = per_model(LinearModel)
 
 def _with_R(p: np.ndarray, R: float) -> np.ndarray:
     q = np.array(p, dtype=float)
-    q[_R_INDEX] = R
+    q[PARAMETER_INDEX["R"]] = R
     return q
 
 
@@ -376,7 +375,7 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
     R_values = np.asarray(R_values, dtype=float)
     N = R_values.size
     P = np.tile(np.asarray(p, dtype=float), (N, 1))
-    P[:, _R_INDEX] = R_values
+    P[:, PARAMETER_INDEX["R"]] = R_values
     X = np.empty((N, lm.n))
     x = np.array(x_start, dtype=float)
     R_prev, i = None, 0

@@ -6,13 +6,15 @@ pay for importing sympy); :mod:`cutterdyn.symbols` and :mod:`cutterdyn.model` re
 
 from __future__ import annotations
 
-__all__ = ["PARAMETER_NAMES", "STATE_NAMES", "VARIANTS", "SYSTEMS"]
+__all__ = ["PARAMETER_NAMES", "PARAMETER_INDEX", "STATE_NAMES", "VARIANTS", "SYSTEMS"]
 
 #: Parameter names, in the order used in result files.
 PARAMETER_NAMES: tuple[str, ...] = (
     "R", "L", "H", "K", "J1", "J2", "psi_f", "C",
     "kappa", "gamma", "chi", "T_L", "u_d", "u_q", "Kc", "Kn",
 )
+#: Each parameter's place in a parameter vector (a law's own parameters follow these).
+PARAMETER_INDEX: dict[str, int] = {name: i for i, name in enumerate(PARAMETER_NAMES)}
 
 #: State names of each system: the original five-state model of eq (17) and the
 #: four-state controlled model of eq (27) (I_d = 0 by vector control).

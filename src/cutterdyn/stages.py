@@ -20,7 +20,7 @@ from .lyapunov import multilinear_forms
 from .model import StateModel
 from .stability import (GAIN_COLUMNS, HOPF_COLUMNS, StabilityAnalysis, StabilitySettings, find_gain_crossings,
                         stability_map)
-from .symbols import PARAMETER_NAMES
+from .symbols import PARAMETER_INDEX
 
 __all__ = ["run_laws", "run_stability", "run_calibration", "compare_calibrations", "run_nonlinear", "run_simulations",
            "draw_case_figures", "run_continuation", "run_chi_sweep", "run_basins", "run_chart"]
@@ -653,7 +653,7 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
             if ch.R0 is not None and not hopf_rows:
                 # The Hopf curve in (x, held) through this Hopf point; l1 along it at the first y.
                 q = np.array(p, dtype=float)
-                q[[_PLACE["R"], _PLACE["Kc"], _PLACE["Kn"]]] = ch.R0, Kc, ch.y_start
+                q[[PARAMETER_INDEX["R"], PARAMETER_INDEX["Kc"], PARAMETER_INDEX["Kn"]]] = ch.R0, Kc, ch.y_start
                 curve = continue_hopf_curve(m, lm, forms, q, "Kc", _operating_point(lm, q),
                                             ch.omega0, x_range, at_range, higher=higher)
                 hopf_rows = [{"Kc": k, "R": r, "omega0": w, "l1": l} for r, k, w, l in
@@ -688,9 +688,6 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
         summary[v] = per_Kc
     write_json(summary, out_dir / "chart.json")
     write_csv(checks, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
-
-
-_PLACE = {k: PARAMETER_NAMES.index(k) for k in ("R", "Kc", "Kn")}
 
 
 def _axis_label(name: str) -> str:

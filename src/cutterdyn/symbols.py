@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .names import PARAMETER_NAMES, STATE_NAMES
+from .names import PARAMETER_INDEX, PARAMETER_NAMES, STATE_NAMES
 
 __all__ = [
     "PARAMETER_NAMES",
+    "PARAMETER_INDEX",
     "PARAMETERS",
     "STATE_NAMES",
     "t",

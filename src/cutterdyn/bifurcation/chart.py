@@ -35,7 +35,7 @@ from ..linear import LinearModel
 from ..lyapunov import MultilinearForms
 from ..model import StateModel
 from ..simulation import SimulationSettings, classify_statistics
-from ..symbols import PARAMETER_NAMES
+from ..symbols import PARAMETER_INDEX
 from .codim2 import HigherForms, continue_hopf_curve
 from .cycles import CycleSettings, ShootingProblem, branch_from_hopf, orbit_at
 from .equilibria import EquilibriumSettings, equilibrium_picture
@@ -46,7 +46,6 @@ __all__ = ["ChartSettings", "DesignChart", "design_chart", "REGION_LABELS", "REG
 REGION_LABELS = ("stable", "bistable", "soft", "unstable")
 REGION_COLUMNS = ("Kc", "Kn", "R_from", "R_to", "label", "equilibrium_stable", "stable_cycle", "R_sample",
                   "small_start", "large_start", "agrees")
-_IR, _IKC, _IKN = (PARAMETER_NAMES.index(k) for k in ("R", "Kc", "Kn"))
 
 
 @dataclass(frozen=True)
@@ -124,9 +123,10 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     pad = (hi - lo) / 12.0                # the Hopf curve is followed a little beyond the range
     # The Hopf points are found first at the scenario's Kn (a law's gain at its value), else at
     # Kn = 0, else at the range's foot.
-    chart.y_start = float(p[_IKN]) if lo <= p[_IKN] <= hi else 0.0 if lo <= 0.0 <= hi else lo
+    Kn0 = float(p[PARAMETER_INDEX["Kn"]])
+    chart.y_start = Kn0 if lo <= Kn0 <= hi else 0.0 if lo <= 0.0 <= hi else lo
     q = np.array(p, dtype=float)
-    q[_IKC], q[_IKN] = Kc, chart.y_start
+    q[PARAMETER_INDEX["Kc"]], q[PARAMETER_INDEX["Kn"]] = Kc, chart.y_start
     eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
     if not eqs:
         return chart
@@ -139,7 +139,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     chart.other_lines = [("HB", s.R) for s in hopf[1:]] + [("BP", s.R) for s in eq1.special if s.type == "BP"]
     # The Bautin point: the Hopf point continued in (R, Kn), l1 along it, its zero located.
     q0 = q.copy()
-    q0[_IR] = h0.R
+    q0[PARAMETER_INDEX["R"]] = h0.R
     curve = continue_hopf_curve(model, lm, forms, q0, "Kn", h0.x, h0.data["omega0"], R_range,
                                 (lo - pad, hi + pad), higher=higher)
     Kn_c, l1_c = np.array(curve.other), np.array(curve.l1)
@@ -162,7 +162,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     trivial = not np.any([np.any(x != 0) for x in eq1.x])
     for Kn in chart.Kn_grid:
         qk = q.copy()
-        qk[_IKN] = Kn
+        qk[PARAMETER_INDEX["Kn"]] = Kn
         # Away from the origin Kn enters the linearization, and a moving Hopf line is found anew.
         eqk = eq1 if trivial and not moves else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
         hopf_k = sorted([s for s in eqk.special if s.type == "HB"], key=lambda s: -s.R) if moves else hopf
@@ -174,7 +174,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
         cyc_stable, starts, folds = [], [], []
         for h in hopf_k:
             qh = qk.copy()
-            qh[_IR] = h.R
+            qh[PARAMETER_INDEX["R"]] = h.R
             br, _ = branch_from_hopf(lm, forms, qh, h.R, h.data["omega0"], h.x, R_range=R_range,
                                      settings=cycle_settings, seed_amplitude=_seed(forms, h, qh, chart.bautin))
             cyc_stable += cycle_spans(br, h.R)
@@ -283,7 +283,7 @@ def _equilibrium_at(lm: LinearModel, eq, q: np.ndarray, R: float) -> np.ndarray:
     if not np.any(x):
         return np.zeros(lm.n)
     qp = np.array(q, dtype=float)
-    qp[_IR] = R
+    qp[PARAMETER_INDEX["R"]] = R
     found = lm.newton(x, qp)
     return x if found is None else found
 
@@ -295,7 +295,7 @@ def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, si
     X0, P, Xeq, meta = [], [], [], []
     for row, starts, qk, x_eq in todo:
         qp = qk.copy()
-        qp[_IR] = row["R_sample"]
+        qp[PARAMETER_INDEX["R"]] = row["R_sample"]
         big = x_eq + 0.7
         for br in starts:
             pts = [pt for pt in br.points if pt.stable]

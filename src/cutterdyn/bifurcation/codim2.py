@@ -31,7 +31,7 @@ import sympy as sp
 from ..linear import LinearModel
 from ..lyapunov import MultilinearForms, critical_vectors, first_lyapunov
 from ..model import StateModel, per_model
-from ..symbols import PARAMETER_NAMES, param
+from ..symbols import PARAMETER_INDEX, param
 from .points import locate_zero
 
 __all__ = ["HigherForms", "higher_forms", "second_lyapunov", "HopfCurve", "continue_hopf_curve", "BautinPoint"]
@@ -180,11 +180,11 @@ class _HopfSystem:
         x, ps = model.states, model.parameters
         self.n = n = len(x)
         self.lm, self.p = lm, np.array(p, dtype=float)
-        self.iR, self.iO = PARAMETER_NAMES.index("R"), PARAMETER_NAMES.index(other)
+        self.iR, self.iO = PARAMETER_INDEX["R"], PARAMETER_INDEX[other]
         J = model.jacobian()
+        # J v is linear in v: its derivatives, taken at a symbolic v, serve both v_r and v_i.
         vr = sp.symbols(f"vr0:{n}", real=True)
-        vi = sp.symbols(f"vi0:{n}", real=True)
-        Jvr, Jvi = J * sp.Matrix(vr), J * sp.Matrix(vi)
+        Jvr = J * sp.Matrix(vr)
         pars = [param("R"), param(other)]
         f = model.rhs
         self._fx = sp.lambdify([x, ps], f.jacobian(x))
@@ -245,7 +245,7 @@ def continue_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearFo
     # A fixed normalization vector, not orthogonal to v: c.v = 1 fixes v's length and phase.
     sysm = _HopfSystem(model, lm, q0, other, vq.real + vq.imag)
     vq = vq / complex(sysm.c @ vq)
-    iR, iO = PARAMETER_NAMES.index("R"), PARAMETER_NAMES.index(other)
+    iR, iO = PARAMETER_INDEX["R"], PARAMETER_INDEX[other]
     u0 = np.concatenate([x0, vq.real, vq.imag, [omega0, q0[iR], q0[iO]]])
     scale = np.concatenate([1.0 + np.abs(u0[:-2]), [R_range[1] - R_range[0], other_range[1] - other_range[0]]])
 

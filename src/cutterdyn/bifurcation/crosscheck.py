@@ -14,7 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from ..model import StateModel
-from ..symbols import PARAMETER_NAMES
+from ..symbols import PARAMETER_INDEX
 from .auto import AUTO_TYPES, AutoPicture, AutoRunner
 
 __all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
@@ -188,7 +188,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
         if runner is not None and not runner.reason:
             f0 = chart.lpc[0]
             q = np.array(p, dtype=float)
-            q[PARAMETER_NAMES.index("Kc")], q[PARAMETER_NAMES.index("Kn")] = chart.Kc, f0["Kn"]
+            q[PARAMETER_INDEX["Kc"]], q[PARAMETER_INDEX["Kn"]] = chart.Kc, f0["Kn"]
             try:
                 folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, "Kn",
                                           Kn_range, R_range, f0["R"])

@@ -33,13 +33,12 @@ import numpy as np
 from ..batch import compiled_variational
 from ..linear import LinearModel
 from ..lyapunov import critical_vectors, first_lyapunov
-from ..symbols import PARAMETER_NAMES
+from ..symbols import PARAMETER_INDEX
 from .points import SpecialPoint, locate_zero
 
 __all__ = ["OrbitPoint", "CycleBranch", "CycleSettings", "ShootingProblem", "continue_cycles",
            "branch_from_hopf", "orbit_at", "nontrivial_multipliers", "SHRANK_AT_START"]
 
-_IR = PARAMETER_NAMES.index("R")
 #: How :func:`continue_cycles` ends a branch (``must_grow``) that heads back into its Hopf point.
 SHRANK_AT_START = "incomplete: the cycle shrank back toward its Hopf point"
 
@@ -152,7 +151,7 @@ class ShootingProblem:
 
     def _p(self, R: float) -> np.ndarray:
         q = self.p.copy()
-        q[_IR] = R
+        q[PARAMETER_INDEX["R"]] = R
         return q
 
     def flow(self, x0: np.ndarray, T: float, R: float):
@@ -411,7 +410,7 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
     solves for R.
     """
     q0 = np.array(p, dtype=float)
-    q0[_IR] = R0
+    q0[PARAMETER_INDEX["R"]] = R0
     A, H2, H3 = forms.at(x_eq, q0)
     qv, _ = critical_vectors(A, omega0)
     c1 = first_lyapunov(A, H2, H3, omega0)

@@ -24,12 +24,11 @@ import numpy as np
 
 from ..linear import LinearModel, find_equilibria, hurwitz_determinants
 from ..lyapunov import MultilinearForms, criticality, hopf_coefficients
-from ..symbols import PARAMETER_NAMES
+from ..symbols import PARAMETER_INDEX
 from .points import SpecialPoint, locate_zero
 
 __all__ = ["EquilibriumBranch", "EquilibriumSettings", "continue_equilibrium", "equilibrium_picture"]
 
-_IR = PARAMETER_NAMES.index("R")
 
 
 @dataclass(frozen=True)
@@ -96,7 +95,7 @@ class _Curve:
 
     def q(self, R: float) -> np.ndarray:
         q = self.p.copy()
-        q[_IR] = R
+        q[PARAMETER_INDEX["R"]] = R
         return q
 
     def scale(self, u: np.ndarray) -> np.ndarray:

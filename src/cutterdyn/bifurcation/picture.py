@@ -13,7 +13,7 @@ import numpy as np
 
 from ..linear import LinearModel
 from ..lyapunov import MultilinearForms
-from ..symbols import PARAMETER_NAMES
+from ..symbols import PARAMETER_INDEX
 from .cycles import CycleBranch, CycleSettings, branch_from_hopf
 from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
 from .points import SpecialPoint
@@ -132,7 +132,7 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
             continue
         bid = f"PO{len(pic.cycles) + 1}"
         q = np.array(p, dtype=float)
-        q[PARAMETER_NAMES.index("R")] = h.R
+        q[PARAMETER_INDEX["R"]] = h.R
         br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
                                     settings=cycle_settings, branch_id=bid)
         arrived = _arrival(br, [x for x in hopf if x is not h])
