@@ -161,3 +161,22 @@ def test_batched_scan_follows_the_branch_as_point_by_point_newton(fitted_printed
         assert_allclose(np.sort_complex(scan.eig[k]), np.sort_complex(np.linalg.eigvals(lm.jacobian(x, parameter_vector(q, R=r)))),
                         rtol=1e-8, atol=1e-10)
     assert np.ptp(scan.equilibria[:, lm.model.state_names.index("I_q")]) > 0
+
+
+def test_exchanging_two_parameters_renames_them_exactly_and_once_per_model():
+    from cutterdyn.linear import exchange_parameters, find_crossings_in
+
+    m = analytic_model()
+    p = _p(R=0.1, Kc=0.3)
+    swapped, q = exchange_parameters(m, p, "R", "Kc")
+    R, Kc = param("R"), param("Kc")
+    assert swapped.rhs == m.rhs.xreplace({R: Kc, Kc: R})
+    assert q[list(m.parameter_names).index("R")] == 0.3 and q[list(m.parameter_names).index("Kc")] == 0.1
+    # The same pair again, at other values: the same model, so its numeric forms are reused.
+    again, q2 = exchange_parameters(m, _p(R=0.2), "R", "Kc")
+    assert again is swapped and q2[list(m.parameter_names).index("Kc")] == 0.2
+    # Kc is absent from this model, R enters it: scanning "Kc" in R's place finds no
+    # crossing, and scanning R itself through the exchange back finds the analytic Hopf point.
+    assert find_crossings_in(m, p, "Kc", (0.0, 1.0)) == []
+    back = find_crossings_in(swapped, q, "Kc", (0.01, 0.3))
+    assert_allclose(sorted(c.R0 for c in back), [RC, RS], rtol=1e-9)

@@ -527,6 +527,9 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
     )
 
 
+_exchanged = per_model(lambda model: {})  # each model's exchanged copies, by the pair
+
+
 def exchange_parameters(model: StateModel, p: np.ndarray, a: str, b: str) -> tuple[StateModel, np.ndarray]:
     """The model and parameter vector with parameters ``a`` and ``b`` exchanged.
 
@@ -542,10 +545,15 @@ def exchange_parameters(model: StateModel, p: np.ndarray, a: str, b: str) -> tup
             raise ValueError(f"{n!r} is not a parameter of the model")
     if a == b:
         return model, np.array(p, dtype=float)
-    A, B = model.parameters[names.index(a)], model.parameters[names.index(b)]
-    swap = {A: B, B: A}
-    cp = model.characteristic_coefficients()
-    swapped = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
+    # One exchanged model per model and pair, so that its numeric forms (linear_model, ...)
+    # are built once however often a stage exchanges the same two parameters.
+    swaps = _exchanged(model)
+    if (a, b) not in swaps:
+        A, B = model.parameters[names.index(a)], model.parameters[names.index(b)]
+        swap = {A: B, B: A}
+        cp = model.characteristic_coefficients()
+        swaps[(a, b)] = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
+    swapped = swaps[(a, b)]
     q = np.array(p, dtype=float)
     ia, ib = names.index(a), names.index(b)
     q[[ia, ib]] = q[[ib, ia]]

@@ -353,22 +353,18 @@ def find_gain_crossings(lm: LinearModel, p: np.ndarray, gain: str, R_values: Seq
     list of dict
         Rows of :data:`GAIN_COLUMNS` (``variant`` left to the caller).
     """
-    from .linear import exchange_parameters, linear_model
+    from .linear import find_crossings_in
 
     names = list(lm.model.parameter_names)
     if gain not in names:
         raise ValueError(f"{gain!r} is not a parameter of the model")
     ig, iR = names.index(gain), names.index("R")
-    swapped, qs0 = exchange_parameters(lm.model, p, "R", gain)
-    slm = linear_model(swapped)  # compiled once for every R
     rows = []
     for R in R_values:
         q = np.array(p, dtype=float)
         q[iR] = R
-        qs = qs0.copy()
-        qs[ig] = R  # R's value sits in the gain's place of the exchanged model
         base = {"gain": gain, "R": float(R), "range_from": float(value_range[0]), "range_to": float(value_range[1])}
-        found = find_crossings(slm, qs, value_range, n_grid)[0]
+        found = find_crossings_in(lm.model, q, gain, value_range, n_grid)
         if not found:
             rows.append({**base, "kind": "none"})
         for c in found:
