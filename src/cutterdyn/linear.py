@@ -36,7 +36,6 @@ __all__ = [
 ]
 
 
-
 class EquilibriumError(RuntimeError):
     """No equilibrium was found in the searched region."""
 

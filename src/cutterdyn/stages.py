@@ -255,7 +255,6 @@ def compare_calibrations(fits: Sequence[Mapping], out: str | Path) -> None:
     write_csv(rows, cols, out)
 
 
-
 def run_nonlinear(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
                   hopf_rows: Sequence[Mapping], variants: Sequence[str], nonlinear: Mapping,
                   out: Mapping[str, str]) -> None:

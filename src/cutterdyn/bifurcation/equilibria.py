@@ -30,7 +30,6 @@ from .points import SpecialPoint, locate_zero
 __all__ = ["EquilibriumBranch", "EquilibriumSettings", "continue_equilibrium", "equilibrium_picture"]
 
 
-
 @dataclass(frozen=True)
 class EquilibriumSettings:
     """Numerical settings of the equilibrium continuation."""
