@@ -18,13 +18,16 @@ from pathlib import Path
 
 import numpy as np
 
-from cutterdyn.bifurcation import bifurcation_picture
-from cutterdyn.bifurcation.auto import AutoRunner
-from cutterdyn.config import apply_fit, load_config, scenario_spec
-from cutterdyn.derivation import derive_all
-from cutterdyn.linear import linear_model, parameter_vector
-from cutterdyn.lyapunov import multilinear_forms
-from cutterdyn.stages import run_calibration, run_continuation
+from cutterdyn.bifurcation.picture import bifurcation_picture
+from cutterdyn.bifurcation.auto.runner import AutoRunner
+from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
+from cutterdyn.pipeline.config import load_config
+from cutterdyn.model.derivation.results import derive_all
+from cutterdyn.linear.numeric import linear_model
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import multilinear_forms
+from cutterdyn.stages.calibrate import run_calibration
+from cutterdyn.stages.continuation import run_continuation
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -60,7 +63,7 @@ def main() -> None:
             pic = bifurcation_picture(lm, forms, p, R_range)
             t_all = time.perf_counter() - t0
             t0 = time.perf_counter()
-            from cutterdyn.bifurcation import equilibrium_picture
+            from cutterdyn.bifurcation.equilibria import equilibrium_picture
 
             equilibrium_picture(lm, p, R_range, forms)
             t_cyc = t_all - (time.perf_counter() - t0)

@@ -15,10 +15,13 @@ import tempfile
 import time
 from pathlib import Path
 
-from cutterdyn.config import apply_fit, load_config, scenario_spec
-from cutterdyn.derivation import derive_all
-from cutterdyn.io import read_json
-from cutterdyn.stages import run_calibration, run_nonlinear, run_stability
+from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
+from cutterdyn.pipeline.config import load_config
+from cutterdyn.model.derivation.results import derive_all
+from cutterdyn.files import read_json
+from cutterdyn.stages.calibrate import run_calibration
+from cutterdyn.stages.nonlinear import run_nonlinear
+from cutterdyn.stages.stability import run_stability
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -18,9 +18,10 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from cutterdyn.batch import compile_rhs, integrate_batch
-from cutterdyn.derivation import derive_all
-from cutterdyn.linear import parameter_vector
+from cutterdyn.simulation.kernels.compiled import compile_rhs
+from cutterdyn.simulation.batch import integrate_batch
+from cutterdyn.model.derivation.results import derive_all
+from cutterdyn.parameters import parameter_vector
 
 PARAMS = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
               kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.5)

@@ -1,10 +1,10 @@
-"""Compare two results/ trees, as issue 15 asks of every speed-up: before and after.
+"""Compare two results/ trees, as every speed-up and refactor must: before and after.
 
 Prints, for every CSV and JSON result (benchmarks and the report aside): identical, or the
-largest relative difference of its numbers, or what differs in its structure; then whether
-the claims' verdicts are identical. Exits 1 if a verdict, a file's presence or a file's
-structure differs, or a number moves by more than --rtol (default 1e-9, relative to
-max(1, |value|)).
+largest relative difference of its numbers, or what differs in its structure; then every
+figure (PNG, SVG) that is not byte-identical; then whether the claims' verdicts are
+identical. Exits 1 if a verdict, a file's presence or a file's structure differs, a number
+moves by more than --rtol (default 1e-9, relative to max(1, |value|)), or a figure differs.
 
     python benchmarks/compare_results.py BEFORE/results AFTER/results [--rtol 1e-9]
 """
@@ -19,11 +19,13 @@ import sys
 from pathlib import Path
 
 _SKIP = ("benchmarks/", "report/")
+_TABLES = (".csv", ".json")
+_FIGURES = (".png", ".svg")
 
 
-def _files(root: Path) -> dict[str, Path]:
+def _files(root: Path, suffixes: tuple[str, ...] = _TABLES) -> dict[str, Path]:
     return {p.relative_to(root).as_posix(): p for p in sorted(root.rglob("*"))
-            if p.is_file() and p.suffix in (".csv", ".json") and not p.relative_to(root).as_posix().startswith(_SKIP)}
+            if p.is_file() and p.suffix in suffixes and not p.relative_to(root).as_posix().startswith(_SKIP)}
 
 
 def _leaves(obj, path=""):
@@ -92,6 +94,13 @@ def main(argv=None) -> int:
         bad += bool(other) or worst > args.rtol
     same = len([n for n in fa if n in fb and fa[n].read_bytes() == fb[n].read_bytes()])
     print(f"{same} of {len(set(fa) | set(fb))} files byte-identical")
+    ga, gb = _files(args.before, _FIGURES), _files(args.after, _FIGURES)
+    differ = sorted(n for n in set(ga) | set(gb) if n not in ga or n not in gb or ga[n].read_bytes() != gb[n].read_bytes())
+    for name in differ:
+        print(f"figure differs: {name}" if name in ga and name in gb else
+              f"figure only in {'after' if name in gb else 'before'}: {name}")
+    print(f"{len(set(ga) | set(gb)) - len(differ)} of {len(set(ga) | set(gb))} figures byte-identical")
+    bad += len(differ)
     ca, cb = args.before / "claims.csv", args.after / "claims.csv"
     if ca.exists() and cb.exists():
         va = [(r.get("scenario"), r.get("variant"), r.get("claim"), r.get("verdict")) for r in _parse(ca)]

@@ -30,13 +30,14 @@ def pipeline_run(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def derivation():
-    from cutterdyn.derivation import derive_all
+    from cutterdyn.model.derivation.results import derive_all
 
     return derive_all()
 
 
 @pytest.fixture(scope="session")
 def stated_parameters():
-    from cutterdyn.config import load_config, resolve_scenario
+    from cutterdyn.pipeline.config import load_config
+    from cutterdyn.pipeline.scenarios import resolve_scenario
 
     return resolve_scenario(load_config(ROOT / "config.yaml"), "stated").parameters

@@ -4,11 +4,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from cutterdyn import paper
-from cutterdyn.audit import (audit_printed_equations, compare, compare_variants,
-                             describe_difference, read_audit_csv, write_audit_csv)
-from cutterdyn.model import StateModel, characteristic_coefficients
-from cutterdyn.symbols import param, state
+from cutterdyn.model import paper
+from cutterdyn.model.audit import (
+    audit_printed_equations, compare, compare_variants, describe_difference, read_audit_csv, write_audit_csv
+)
+from cutterdyn.model.state_model import StateModel, characteristic_coefficients
+from cutterdyn.model.symbols import param, state
 
 
 @pytest.fixture(scope="module")
@@ -115,7 +116,7 @@ def test_variants_differ_exactly_where_the_audit_says(derivation, rows, system, 
 
 def test_solving_for_a_target_agrees_with_sympys_solve():
     """The affine shortcut of the audit's solve against sp.solve, and the fallback for the rest."""
-    from cutterdyn.audit import _solve_for
+    from cutterdyn.model.audit import _solve_for
 
     t_, J, b, c = sp.symbols("t J b c", positive=True)
     th = sp.Function("theta")(t_)

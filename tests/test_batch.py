@@ -12,12 +12,16 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.interpolate import interp1d
 
-from cutterdyn.batch import compile_rhs, integrate_batch, integrate_trajectory, stable_step
-from cutterdyn.linear import LinearModel, nearest_equilibrium, parameter_vector
-from cutterdyn.model import StateModel
-from cutterdyn.simulation import SimulationSettings, classify_statistics, simulate
-from cutterdyn.sweeps import holding_intervals
-from cutterdyn.symbols import param, state
+from cutterdyn.simulation.kernels.compiled import compile_rhs
+from cutterdyn.simulation.batch import integrate_batch, integrate_trajectory, stable_step
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.equilibria import nearest_equilibrium
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.simulation.trajectories import SimulationSettings, simulate
+from cutterdyn.simulation.outcomes import classify_statistics
+from cutterdyn.claims.figure_sweep import holding_intervals
+from cutterdyn.model.symbols import param, state
 
 BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
             T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
@@ -109,7 +113,7 @@ def test_compile_kernels_fills_the_cache_the_jobs_load_from(tmp_path):
     """The compile_kernels job's function: every model-independent kernel compiled into the
     cache folder, under the module name it reports (a later job loads that module)."""
     env = dict(os.environ, CUTTERDYN_CACHE=str(tmp_path))
-    code = "import json; from cutterdyn.batch import compile_kernels; print(json.dumps(compile_kernels()))"
+    code = "import json; from cutterdyn.simulation.kernels.compiled import compile_kernels; print(json.dumps(compile_kernels()))"
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     modules = json.loads(proc.stdout)
     assert set(modules) == {"kernels", "shooting"}

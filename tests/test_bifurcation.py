@@ -8,15 +8,21 @@ import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
-from cutterdyn.batch import compile_variational
-from cutterdyn.bifurcation import (CycleSettings, ShootingProblem, bifurcation_picture, branch_from_hopf,
-                                   equilibrium_picture, orbit_at)
+from cutterdyn.simulation.kernels.compiled import compile_variational
+from cutterdyn.bifurcation.cycles import CycleSettings, branch_from_hopf
+from cutterdyn.bifurcation.shooting import ShootingProblem, orbit_at
+from cutterdyn.bifurcation.picture import bifurcation_picture
+from cutterdyn.bifurcation.equilibria import equilibrium_picture
 from cutterdyn.bifurcation.crosscheck import crosscheck_rows
-from cutterdyn.bifurcation.auto import AutoPoint, AutoRunner, _same_point, auto_available, parse_fort7
-from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
-from cutterdyn.lyapunov import MultilinearForms
-from cutterdyn.model import StateModel
-from cutterdyn.symbols import param, state
+from cutterdyn.bifurcation.auto.fort7 import AutoPoint, _same_point, parse_fort7
+from cutterdyn.bifurcation.auto.runner import AutoRunner
+from cutterdyn.bifurcation.auto.fortran import auto_available
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.crossings import find_crossings
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import MultilinearForms
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.model.symbols import param, state
 
 DATA = Path(__file__).parent / "data"
 BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
@@ -186,8 +192,8 @@ def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_s
                                                                                    monkeypatch):
     """The parameters reach AUTO at run time: one cached executable for two gains, and its
     Hopf points equal those of a fresh compile and the Hurwitz route's."""
-    from cutterdyn.bifurcation.auto import equations_file
-    from cutterdyn.linear import find_crossings
+    from cutterdyn.bifurcation.auto.fortran import equations_file
+    from cutterdyn.linear.crossings import find_crossings
 
     m = derivation.models[("printed", "controlled")]
     P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
@@ -282,7 +288,7 @@ def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation):
 def test_bistable_interval_ends_at_the_fold_and_the_hopf_point():
     """r' = mu r + r^3 - r^5, mu = 10 (R - 0.1): the origin is stable for R < 0.1 and the large
     stable cycle exists from the fold at R = 0.075: bistable exactly on [0.075, 0.1]."""
-    from cutterdyn.bifurcation import bistable_intervals
+    from cutterdyn.bifurcation.picture import bistable_intervals
 
     lm = oscillator(10 * (param("R") - 0.1), 1, -1)
     pic = bifurcation_picture(lm, MultilinearForms(lm.model), parameter_vector(BASE), (0.0, 0.2))

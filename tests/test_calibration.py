@@ -4,10 +4,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from cutterdyn.calibration import CalibrationSpec, calibrate, default_analysis_factory
-from cutterdyn.claims import load_claims
-from cutterdyn.linear import LinearModel
-from cutterdyn.stability import StabilityAnalysis, StabilitySettings
+from cutterdyn.claims.calibration import CalibrationSpec, calibrate, default_analysis_factory
+from cutterdyn.claims.claims import load_claims
+from cutterdyn.claims.measures import evaluate_measure
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.analysis import StabilityAnalysis, StabilitySettings
 
 TRUTH = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
              kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.0)
@@ -19,7 +20,7 @@ def setup(derivation):
     claims = {c.id: c for c in load_claims()}
     lms = {("printed", s): LinearModel(derivation.models[("printed", s)]) for s in ("original", "controlled")}
     factory = default_analysis_factory(lms, StabilitySettings(R_range=(0.02, 0.15), n_grid=150))
-    truth_values = {cid: factory(TRUTH).measure(claims[cid], "printed")["value"] for cid in EIG}
+    truth_values = {cid: evaluate_measure(claims[cid], factory(TRUTH), "printed")["value"] for cid in EIG}
     return claims, factory, truth_values
 
 

@@ -6,11 +6,12 @@ import sympy as sp
 from numpy.testing import assert_allclose
 
 from cutterdyn.bifurcation.chart import ChartSettings, design_chart
-from cutterdyn.bifurcation.codim2 import HigherForms
-from cutterdyn.linear import LinearModel, parameter_vector
-from cutterdyn.lyapunov import MultilinearForms
-from cutterdyn.model import StateModel
-from cutterdyn.symbols import param, state
+from cutterdyn.nonlinear.second_lyapunov import HigherForms
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import MultilinearForms
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.model.symbols import param, state
 
 BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
             T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
@@ -67,7 +68,7 @@ def moving_bautin_model():
 
 
 def test_relabelled_parameters_give_the_same_field():
-    from cutterdyn.linear import relabel_parameters
+    from cutterdyn.model.relabel import relabel_parameters
 
     m = moving_bautin_model()
     p = parameter_vector({**BASE, "chi": 0.13, "kappa": 0.4, "gamma": 0.7})
@@ -83,8 +84,8 @@ def test_relabelled_parameters_give_the_same_field():
 
 
 def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(tmp_path):
-    from cutterdyn.io import read_csv, read_json
-    from cutterdyn.stages import run_chart
+    from cutterdyn.files import read_csv, read_json
+    from cutterdyn.stages.chart import run_chart
 
     m = moving_bautin_model()
     chart = {"x": "chi", "y": "kappa", "at": "gamma", "at_values": [0.0], "x_range": [0.05, 0.2], "at_range": [-1.0, 1.0],

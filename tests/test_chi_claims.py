@@ -8,8 +8,8 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.chi_claims import consistency, exact_chi_sets, holding_set, real_roots_in, refine_changes
-from cutterdyn.claims import load_claims
+from cutterdyn.claims.chi_sets import consistency, exact_chi_sets, holding_set, real_roots_in, refine_changes
+from cutterdyn.claims.claims import load_claims
 
 CHI = sp.Symbol("chi", real=True)
 C0, C2 = "-2.5128584972198495e-8", "1.49107014048769e-8"
@@ -49,9 +49,11 @@ def test_bisection_finds_each_change_of_an_analytic_predicate():
 
 
 def test_the_bisection_endpoint_of_a_figure_claim_agrees_with_a_fine_sweep(derivation):
-    from cutterdyn.batch import BATCH_RTOL
-    from cutterdyn.simulation import Case, SimulationSettings
-    from cutterdyn.sweeps import case_outcomes, judge_figure_claim
+    from cutterdyn.simulation.batch import BATCH_RTOL
+    from cutterdyn.simulation.cases import Case
+    from cutterdyn.simulation.trajectories import SimulationSettings
+    from cutterdyn.simulation.chi_sweep import case_outcomes
+    from cutterdyn.claims.figure_sweep import judge_figure_claim
 
     P = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
              kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.5)
@@ -80,7 +82,7 @@ def test_the_bisection_endpoint_of_a_figure_claim_agrees_with_a_fine_sweep(deriv
 
 
 def test_consistency_finds_the_largest_subset_and_its_chi():
-    from cutterdyn.chi_claims import ChiSet
+    from cutterdyn.claims.chi_sets import ChiSet
 
     sets = [ChiSet("a", [(-1.0, 2.0)], [-1.0, 2.0], "exact"), ChiSet("b", [(1.0, 3.0)], [1.0, 3.0], "exact"),
             ChiSet("c", [(2.5, 4.0)], [2.5], "exact")]
@@ -96,10 +98,11 @@ def test_consistency_finds_the_largest_subset_and_its_chi():
 def test_the_exact_sets_agree_with_the_nonlinear_stage_at_a_chi(derivation, tmp_path, chi):
     """The nonlinear stage computes l1, Psi, a, b numerically at one χ; each exact χ-set read at
     that χ must give the verdict the claims table gives its value."""
-    from cutterdyn.claims import judge_claim
-    from cutterdyn.config import load_config
+    from cutterdyn.claims.claims import judge_claim
+    from cutterdyn.pipeline.config import load_config
     from cutterdyn.intermediates import read_table
-    from cutterdyn.stages import run_nonlinear, run_stability
+    from cutterdyn.stages.nonlinear import run_nonlinear
+    from cutterdyn.stages.stability import run_stability
 
     from conftest import ROOT
 

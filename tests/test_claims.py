@@ -6,9 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from cutterdyn.audit import AuditRow
-from cutterdyn.claims import (Claim, evaluate_claims, judge_claim, load_claims, read_claim_values,
-                              write_claim_values, write_claims_csv)
+from cutterdyn.model.audit import AuditRow
+from cutterdyn.claims.claims import (
+    Claim, ClaimsError, evaluate_claims, judge_claim, load_claims, read_claim_values, write_claim_values, write_claims_csv
+)
 
 
 def _num(value, **tol):
@@ -67,7 +68,7 @@ def test_duplicate_claim_ids_are_rejected(tmp_path):
     item = {"id": "a", "section": 3, "source": "s", "quantity": "q", "kind": "boolean", "stage": "continuation",
             "paper_value": True}
     (tmp_path / "c.yaml").write_text(json.dumps({"claims": [item, item]}))
-    with pytest.raises(ValueError, match="duplicate id 'a'"):
+    with pytest.raises(ClaimsError, match=r"^claims error: .*c.yaml: claim 'a': id = 'a': is the id of an earlier claim too$"):
         load_claims(tmp_path / "c.yaml")
 
 

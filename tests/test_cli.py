@@ -88,7 +88,7 @@ def test_continue_prints_special_points_and_branches(capsys):
 
 
 def test_continue_engines_agree_on_the_fold(capsys):
-    from cutterdyn.bifurcation.auto import auto_available
+    from cutterdyn.bifurcation.auto.fortran import auto_available
 
     if auto_available():
         pytest.skip(auto_available())

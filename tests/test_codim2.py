@@ -4,11 +4,13 @@ import numpy as np
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.bifurcation.codim2 import HigherForms, continue_hopf_curve, second_lyapunov
-from cutterdyn.linear import LinearModel, parameter_vector
-from cutterdyn.lyapunov import MultilinearForms, first_lyapunov
-from cutterdyn.model import StateModel
-from cutterdyn.symbols import param, state
+from cutterdyn.nonlinear.second_lyapunov import HigherForms, second_lyapunov
+from cutterdyn.bifurcation.codim2 import continue_hopf_curve
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import MultilinearForms, first_lyapunov
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.model.symbols import param, state
 
 BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
             T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)

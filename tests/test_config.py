@@ -8,9 +8,11 @@ from pathlib import Path
 import pytest
 import yaml
 
-from cutterdyn.config import (ConfigError, apply_overrides, load_config, parse_assignment,
-                              resolve_scenario, validate_config)
-from cutterdyn.symbols import PARAMETER_NAMES
+from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.pipeline.config import apply_overrides, load_config, validate_config
+from cutterdyn.cli import parse_assignment
+from cutterdyn.pipeline.scenarios import resolve_scenario
+from cutterdyn.model.symbols import PARAMETER_NAMES
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = yaml.safe_load((ROOT / "config.yaml").read_text())
@@ -194,7 +196,7 @@ def test_bad_calibration_names_key_and_value(case):
 
 
 def test_calibration_is_a_scenario_with_fitted_values():
-    from cutterdyn.config import apply_fit, scenario_spec
+    from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
 
     spec = scenario_spec(validate_config(BASE), "eig_mechanical")
     assert spec["calibration"] == "eig_mechanical"

@@ -7,9 +7,10 @@ import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
-from cutterdyn.derivation import apply_lagrange_maxwell, park_matrix
-from cutterdyn.derivation.pmsm import abc_state_equations, charge_to_current
-from cutterdyn.symbols import PARAMETER_NAMES, abc_functions, param, state, t
+from cutterdyn.model.derivation.lagrange_maxwell import apply_lagrange_maxwell
+from cutterdyn.model.derivation.park import park_matrix
+from cutterdyn.model.derivation.pmsm import abc_state_equations, charge_to_current
+from cutterdyn.model.symbols import PARAMETER_NAMES, abc_functions, param, state, t
 
 # Nonzero inputs and every friction term active; moderate stiffness keeps the
 # integration short while the shaft mode still oscillates many times.

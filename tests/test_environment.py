@@ -8,8 +8,10 @@ import tomllib
 
 import pytest
 
-from cutterdyn.environment import (LOCKS, EnvironmentMismatch, check_environment, dependency_hash,
-                                   lock_dependency_hash, read_lock, system_package_versions)
+from cutterdyn.pipeline.environment import (
+    LOCKS, EnvironmentMismatch, check_environment, dependency_hash, lock_dependency_hash, read_lock,
+    system_package_versions
+)
 
 from conftest import ROOT
 
@@ -21,9 +23,9 @@ def _names(requirements):
 @pytest.mark.parametrize("lock, extras", list(LOCKS.items()))
 def test_each_lock_was_made_from_the_current_dependency_list(lock, extras):
     """A changed pyproject.toml with stale locks fails here: regenerate them with
-    python -m cutterdyn.environment update-locks."""
+    python -m cutterdyn.pipeline.environment update-locks."""
     assert lock_dependency_hash(ROOT / lock) == dependency_hash(ROOT / "pyproject.toml", extras), (
-        f"{lock} is stale: run `pip install uv && python -m cutterdyn.environment update-locks`")
+        f"{lock} is stale: run `pip install uv && python -m cutterdyn.pipeline.environment update-locks`")
 
 
 @pytest.mark.parametrize("lock, extras", list(LOCKS.items()))

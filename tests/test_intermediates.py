@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cutterdyn.intermediates import IntermediateError, read_document, read_table
-from cutterdyn.io import read_json, verify_tree, write_csv, write_json
+from cutterdyn.files import read_json, verify_tree, write_csv, write_json
 
 HOPF = ("variant", "system", "Kc", "R0", "omega0", "kind", "boundary")
 
@@ -48,7 +48,7 @@ def test_each_kind_of_damage_to_a_table_names_the_file(tmp_path, damage, message
     (lambda t: t.replace('"K": 4.0', '"K": NaN'), "parameters.K = nan is not a finite number"),
 ])
 def test_each_kind_of_damage_to_a_document_names_the_file(tmp_path, damage, message):
-    from cutterdyn.symbols import PARAMETER_NAMES
+    from cutterdyn.model.symbols import PARAMETER_NAMES
 
     p = tmp_path / "parameters.json"
     write_json({"parameters": {n: 4.0 if n == "K" else 1.0 for n in PARAMETER_NAMES}, "provenance": {},
@@ -84,8 +84,8 @@ def test_an_unusable_kernel_cache_warns_and_compiles_elsewhere(tmp_path, value):
         value = str(tmp_path / "a-file")
         Path(value).write_text("")
     env = dict(os.environ, CUTTERDYN_CACHE=value)
-    code = ("from cutterdyn.derivation import build_state_model\n"
-            "from cutterdyn.batch import compiled_rhs, cache_dir\n"
+    code = ("from cutterdyn.model.derivation.results import build_state_model\n"
+            "from cutterdyn.simulation.kernels.compiled import compiled_rhs, cache_dir\n"
             "import numpy as np\n"
             "f = compiled_rhs(build_state_model('printed', 'controlled'))\n"
             "p = np.full(16, 2.0); p[2] = 1.0  # H < L\n"
@@ -102,7 +102,7 @@ def test_an_unusable_kernel_cache_warns_and_compiles_elsewhere(tmp_path, value):
 def test_the_default_cache_follows_xdg_cache_home(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "CUTTERDYN_CACHE"}
     env["XDG_CACHE_HOME"] = str(tmp_path / "xdg")
-    proc = subprocess.run([sys.executable, "-c", "from cutterdyn.batch import cache_dir; print(cache_dir())"],
+    proc = subprocess.run([sys.executable, "-c", "from cutterdyn.simulation.kernels.compiled import cache_dir; print(cache_dir())"],
                           env=env, capture_output=True, text=True, timeout=60)
     assert Path(proc.stdout.strip()) == tmp_path / "xdg" / "cutterdyn" / "kernels"
 
@@ -127,9 +127,11 @@ def test_a_damaged_intermediate_stops_the_pipeline_with_one_line(pipeline_run, t
 
 
 def test_an_unlocatable_root_is_reported_not_raised(monkeypatch):
-    import cutterdyn.linear as L
-    from cutterdyn.derivation import build_state_model
-    from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
+    import cutterdyn.linear.crossings as L
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.linear.numeric import LinearModel
+    from cutterdyn.linear.crossings import find_crossings
+    from cutterdyn.parameters import parameter_vector
 
     def fail(*a, **k):
         raise RuntimeError("Failed to converge after 200 iterations")

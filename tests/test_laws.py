@@ -8,12 +8,19 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.config import ConfigError, load_config, parse_assignment, resolve_scenario, validate_config
-from cutterdyn.derivation import build_state_model
-from cutterdyn.laws import LawError, Laws, apply_laws, parse_laws
-from cutterdyn.linear import LinearModel, find_crossings, nearest_equilibrium, parameter_vector
-from cutterdyn.lyapunov import MultilinearForms, critical_vectors, hopf_coefficients
-from cutterdyn.model import StateModel, load_model, save_model
+from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.pipeline.config import load_config, validate_config
+from cutterdyn.cli import parse_assignment
+from cutterdyn.pipeline.scenarios import resolve_scenario
+from cutterdyn.model.derivation.results import build_state_model
+from cutterdyn.model.expressions import LawError
+from cutterdyn.model.laws import Laws, apply_laws, parse_laws
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.crossings import find_crossings
+from cutterdyn.linear.equilibria import nearest_equilibrium
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import MultilinearForms, critical_vectors, hopf_coefficients
+from cutterdyn.model.state_model import StateModel, load_model, save_model
 
 from conftest import ROOT
 
@@ -216,9 +223,9 @@ def test_the_normal_form_of_a_pi_loop_with_a_complex_non_critical_pair_equals_ku
     """The integrator gives the non-critical spectrum a complex pair: the multiple-scales
     procedure then works in the real block form, and its r^3 and r^2 coefficients are still
     Re c1 / 4 and Im c1 / 4 of Kuznetsov's formula in the same normalization."""
-    from cutterdyn.lyapunov import first_lyapunov
-    from cutterdyn.normal_form import block_form, derive_normal_form, transformation_matrix
-    from cutterdyn.symbols import param
+    from cutterdyn.nonlinear.lyapunov import first_lyapunov
+    from cutterdyn.nonlinear.normal_form import block_form, derive_normal_form, transformation_matrix
+    from cutterdyn.model.symbols import param
 
     laws = parse_laws({"u_q": "Kc*omega1 + Kn*omega1**3 + Ki*z", "parameters": {"Ki": 0.0},
                        "states": {"z": "omega1"}}, None, "s")
@@ -313,7 +320,7 @@ def test_both_hopf_points_of_a_pi_loop_are_found_by_the_search_and_the_continuat
     (6.1 rad/s): Delta_{n-1} changes sign twice within 0.0015 ohm. The crossing search must keep
     the slow crossing (its pair is on the axis, the faster one is not), and the continuation must
     not step over both (their signs cancel). Checked against the eigenvalues at each R0."""
-    from cutterdyn.bifurcation import equilibrium_picture
+    from cutterdyn.bifurcation.equilibria import equilibrium_picture
 
     laws = parse_laws({"u_q": "Kc*omega1 + Kn*omega1**3 + Ki*z", "parameters": {"Ki": 0.0},
                        "states": {"z": "omega1"}}, None, "s")

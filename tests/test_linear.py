@@ -7,11 +7,13 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.linear import (LinearModel, find_crossings, find_equilibria, hurwitz_determinants,
-                              hurwitz_determinants_batch, scan_R,
-                              hurwitz_matrix, parameter_vector, split_eigenvalues)
-from cutterdyn.model import StateModel
-from cutterdyn.symbols import param, state
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.crossings import find_crossings, split_eigenvalues
+from cutterdyn.linear.equilibria import find_equilibria, scan_R
+from cutterdyn.linear.hurwitz import hurwitz_determinants, hurwitz_determinants_batch, hurwitz_matrix
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.model.symbols import param, state
 
 RC, RS = 0.07, 0.15  # the analytic Hopf and static points of the test system
 
@@ -99,7 +101,7 @@ def test_split_eigenvalues_orders_as_the_paper():
 def fitted_printed():
     """The printed controlled model at parameters where it has a Hopf point near 0.0565."""
 
-    from cutterdyn.derivation import derive_all
+    from cutterdyn.model.derivation.results import derive_all
 
     d = derive_all()
     lm = LinearModel(d.models[("printed", "controlled")])
@@ -164,7 +166,8 @@ def test_batched_scan_follows_the_branch_as_point_by_point_newton(fitted_printed
 
 
 def test_exchanging_two_parameters_renames_them_exactly_and_once_per_model():
-    from cutterdyn.linear import exchange_parameters, find_crossings_in
+    from cutterdyn.model.relabel import exchange_parameters
+    from cutterdyn.linear.crossings import find_crossings_in
 
     m = analytic_model()
     p = _p(R=0.1, Kc=0.3)

@@ -5,11 +5,12 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.linear import parameter_vector
-from cutterdyn.lyapunov import (MultilinearForms, criticality, first_lyapunov, hopf_coefficients,
-                                lyapunov_polynomial, paper_psi)
-from cutterdyn.model import StateModel
-from cutterdyn.symbols import param, state
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import (
+    MultilinearForms, criticality, first_lyapunov, hopf_coefficients, lyapunov_polynomial, paper_psi
+)
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.model.symbols import param, state
 
 BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0,
             chi=0.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
@@ -83,7 +84,8 @@ def test_l1_polynomial_structure_on_the_drive_model(derivation):
     m = derivation.models[("printed", "controlled")]
     p = dict(BASE, R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
              gamma=-266.288, chi=10.0, Kc=1.5, Kn=0.5)
-    from cutterdyn.linear import LinearModel, find_crossings
+    from cutterdyn.linear.numeric import LinearModel
+    from cutterdyn.linear.crossings import find_crossings
 
     (h,) = [c for c in find_crossings(LinearModel(m), parameter_vector(p), (0.03, 0.1), 200)[0]
             if c.kind == "hopf"]

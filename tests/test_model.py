@@ -7,10 +7,10 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.derivation import build_state_model
+from cutterdyn.model.derivation.results import build_state_model
 from cutterdyn.intermediates import IntermediateError
-from cutterdyn.model import _from_srepr, characteristic_coefficients, load_model, save_model
-from cutterdyn.symbols import PARAMETER_NAMES, param, state
+from cutterdyn.model.state_model import _from_srepr, characteristic_coefficients, load_model, save_model
+from cutterdyn.model.symbols import PARAMETER_NAMES, param, state
 
 
 @pytest.mark.parametrize("variant", ["derived", "printed"])

@@ -6,10 +6,12 @@ import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
-from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
-from cutterdyn.lyapunov import MultilinearForms, first_lyapunov
-from cutterdyn.normal_form import derive_normal_form, transformation_matrix
-from cutterdyn.symbols import param
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.crossings import find_crossings
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.nonlinear.lyapunov import MultilinearForms, first_lyapunov
+from cutterdyn.nonlinear.normal_form import derive_normal_form, transformation_matrix
+from cutterdyn.model.symbols import param
 
 P = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
          kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.5)
@@ -95,7 +97,7 @@ def test_amplitude_matches_simulation_with_error_shrinking_as_eta_goes_to_zero(s
 def test_every_step_is_an_equation_that_holds(setup):
     """Each order's step is its equation (the report typesets them), not sympy's verdict on it:
     order 1 is Y1 = (r cos psi, -r sin psi, 0, 0), and the secular conditions give the normal form."""
-    from cutterdyn.normal_form import psi, r
+    from cutterdyn.nonlinear.normal_form import psi, r
 
     steps = dict(setup[4].steps)
     assert set(steps) >= {"order1", "order2.rhs", "order2.harmonic_balance", "order2.secular", "order3.rhs",

@@ -83,7 +83,7 @@ def test_no_change_rerun_does_nothing_quickly(pipeline_run):
 def test_code_change_reruns_the_rules_that_use_it(pipeline_run):
     # Changing a package source a rule lists as input reruns that rule and what depends
     # on it, and nothing else (Snakemake compares contents, so the edit must be real).
-    src = Path(__file__).resolve().parents[1] / "src" / "cutterdyn" / "temperature.py"
+    src = Path(__file__).resolve().parents[1] / "src" / "cutterdyn" / "linear" / "temperature.py"
     original = src.read_bytes()
     try:
         src.write_bytes(original + b"\n# a change\n")

@@ -59,7 +59,7 @@ def test_html_lists_every_claim_with_its_verdict(run_dir):
 
 
 def test_the_claims_added_from_the_paper_carry_verdicts_in_every_scenario(run_dir):
-    from cutterdyn.claims import VERDICTS
+    from cutterdyn.claims.claims import VERDICTS
 
     with open(run_dir / "results" / "claims.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
@@ -195,7 +195,7 @@ def test_the_claims_filter_shows_the_rows_asked_for(run_dir):
 def test_every_figure_is_shown_at_its_print_size(run_dir):
     """Figures are drawn at print size; the HTML shows each at that width, two to a row only
     when each fits half the page, so no font shrinks below the size it was drawn at."""
-    from cutterdyn.plotting import HALF_WIDTH_IN, PRINT_WIDTH_IN
+    from cutterdyn.figures.style import HALF_WIDTH_IN, PRINT_WIDTH_IN
 
     html = (run_dir / "results" / "report" / "report.html").read_text()
     imgs = re.findall(r'<img[^>]*style="width: ([0-9.]+)in"', html)

@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from cutterdyn.simulation import Case, SimulationSettings, classify, simulate
+from cutterdyn.simulation.cases import Case
+from cutterdyn.simulation.trajectories import SimulationSettings, simulate
+from cutterdyn.simulation.outcomes import classify
 
 NAMES = ("I_q", "alpha", "omega1", "omega2")
 S = SimulationSettings(n_out=20000)

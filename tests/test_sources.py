@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from cutterdyn.sources import PACKAGE_DIR, module_sources
+from cutterdyn.pipeline.sources import PACKAGE_DIR, module_sources
 
 
 def names(*modules):
@@ -13,20 +13,24 @@ def names(*modules):
 
 def test_imports_are_followed_transitively_with_the_data_they_read():
     deps = names("bifurcation/cycles.py")
-    # cycles -> batch -> simulation, io, model, symbols; batch reads its kernel templates.
-    assert {"bifurcation/cycles.py", "bifurcation/points.py", "batch.py", "_kernel_template.py",
-            "_shooting_template.py", "simulation.py", "io.py", "model.py", "symbols.py", "linear.py",
-            "lyapunov.py"} <= deps
-    assert "claims.py" not in deps and "plotting.py" not in deps
+    # cycles -> shooting -> the compiled kernels, which read their templates; -> files, the model.
+    assert {"bifurcation/cycles.py", "bifurcation/points.py", "bifurcation/shooting.py",
+            "simulation/kernels/compiled.py", "simulation/kernels/_integrators.py", "simulation/kernels/_shooting.py",
+            "files.py", "model/state_model.py", "model/symbols.py", "linear/numeric.py",
+            "nonlinear/lyapunov.py"} <= deps
+    assert not any(d.startswith(("claims/", "figures/", "stages/")) for d in deps)
 
 
-def test_the_hub_is_not_followed():
-    assert names("stages.py") == {"stages.py"}
+def test_a_front_end_brings_its_subjects_and_nothing_else():
+    deps = names("stages/stability.py")
+    assert {"claims/stability_measures.py", "claims/measures.py", "data/claims.yaml", "linear/analysis.py",
+            "linear/maps.py", "figures/stability.py", "figures/style.py"} <= deps
+    assert not any(d.startswith(("bifurcation/", "simulation/", "report/")) for d in deps)
 
 
 def test_a_folder_means_all_its_modules_and_their_imports():
     deps = names("report")
-    assert {"report/collect.py", "report/erratum.py", "audit.py", "claims.py", "data/claims.yaml"} <= deps
+    assert {"report/collect.py", "report/erratum.py", "model/audit.py", "claims/claims.py", "data/claims.yaml"} <= deps
 
 
 def test_unknown_source_is_an_error():
@@ -34,24 +38,36 @@ def test_unknown_source_is_an_error():
         module_sources("nope.py")
 
 
-def _imports_by_syntax_tree(path: Path) -> set[Path]:
-    """The relative imports of a module from Python's own parser (the slow, exact route)."""
+def _imports_by_syntax_tree(path: Path, package: Path = PACKAGE_DIR) -> set[Path]:
+    """The package imports of a module from Python's own parser (the slow, exact route): relative,
+    or absolute from ``cutterdyn``; ``from pkg import module`` imports the module too."""
     import ast
 
     found = set()
     for node in ast.walk(ast.parse(path.read_text())):
-        if not isinstance(node, ast.ImportFrom) or node.level == 0:
+        if not isinstance(node, ast.ImportFrom):
             continue
-        base = path.parent
-        for _ in range(node.level - 1):
-            base = base.parent
-        targets = [base.joinpath(*node.module.split("."))] if node.module else [base / a.name for a in node.names]
-        found |= {c for t in targets for c in (t.with_suffix(".py"), t / "__init__.py") if c.exists()}
+        if node.level:
+            base = path.parent
+            for _ in range(node.level - 1):
+                base = base.parent
+            module = node.module
+        elif node.module and node.module.split(".")[0] == "cutterdyn":
+            base, module = package, node.module.partition(".")[2]
+        else:
+            continue
+        if module:
+            t = base.joinpath(*module.split("."))
+            found |= {c for c in (t.with_suffix(".py"), t / "__init__.py") if c.exists()}
+            found |= {t / f"{a.name}.py" for a in node.names if (t / f"{a.name}.py").exists()}
+        else:
+            found |= {c for a in node.names for c in ((base / a.name).with_suffix(".py"), base / a.name / "__init__.py")
+                      if c.exists()}
     return found
 
 
 def test_the_import_scan_finds_what_the_parser_finds_in_every_module():
-    from cutterdyn.sources import _imports
+    from cutterdyn.pipeline.sources import _imports
 
     modules = sorted(PACKAGE_DIR.rglob("*.py"))
     assert len(modules) > 40
@@ -60,7 +76,7 @@ def test_the_import_scan_finds_what_the_parser_finds_in_every_module():
 
 
 def test_the_scan_reads_every_form_of_relative_import(tmp_path):
-    from cutterdyn.sources import _imports
+    from cutterdyn.pipeline.sources import _imports
 
     pkg = tmp_path / "pkg"
     (pkg / "sub").mkdir(parents=True)

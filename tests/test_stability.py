@@ -5,10 +5,12 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cutterdyn.linear import LinearModel, find_crossings, parameter_vector
-from cutterdyn.model import StateModel
-from cutterdyn.stability import find_gain_crossings
-from cutterdyn.symbols import param, state
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.linear.crossings import find_crossings
+from cutterdyn.parameters import parameter_vector
+from cutterdyn.model.state_model import StateModel
+from cutterdyn.linear.gains import find_gain_crossings
+from cutterdyn.model.symbols import param, state
 
 BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
             T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
@@ -48,7 +50,7 @@ def test_the_kc_search_at_the_hopf_point_of_the_r_search_finds_its_kc():
     """Two searches of the same Hopf curve of the printed model: over R at Kc = 1.5, then over Kc
     at that R0; the chain rule ties their transversality numbers (dRe/dR dR + dRe/dKc dKc = 0
     along the curve is not needed: at a fixed R both give the same point)."""
-    from cutterdyn.derivation import derive_all
+    from cutterdyn.model.derivation.results import derive_all
 
     lm = LinearModel(derive_all().models[("printed", "controlled")])
     p = dict(BASE, R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from cutterdyn.intermediates import IntermediateError, read_table
-from cutterdyn.io import write_csv
-from cutterdyn.plotting import plot_case
-from cutterdyn.stages import draw_case_figures
+from cutterdyn.files import write_csv
+from cutterdyn.figures.cases import plot_case
+from cutterdyn.stages.case_figures import draw_case_figures
 
 STATES = ("I_d", "I_q", "alpha", "omega1", "omega2")
 

@@ -3,7 +3,7 @@
 import numpy as np
 from numpy.testing import assert_allclose
 
-from cutterdyn.temperature import CopperLaw, critical_temperatures
+from cutterdyn.linear.temperature import CopperLaw, critical_temperatures
 
 LAW = CopperLaw(R_ref=0.05, T_ref=20.0, alpha_Cu=0.00393)
 

@@ -12,15 +12,47 @@ the config, and exit status 2.
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 import math
 import sys
 from pathlib import Path
-from typing import Sequence
+from typing import Iterable, Sequence
 
-from .config import R_WINDOW, ConfigError, apply_fit, apply_overrides, load_config, parse_assignment, scenario_spec
+from .names import PARAMETER_NAMES
+from .pipeline.config import R_WINDOW, apply_overrides, load_config
+from .pipeline.loader import _MISSING, ConfigError
+from .pipeline.scenarios import apply_fit, scenario_spec
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "parse_assignment"]
+
+
+def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple[str, float]:
+    """Parse ``NAME=VALUE`` from the command line into a parameter override.
+
+    ``names`` are the parameters that may be set: by default the paper's; a scenario's
+    laws add their own.
+
+    Raises
+    ------
+    ConfigError
+        For an unknown name or a value that is not a number.
+    """
+    if "=" not in text:
+        raise ConfigError("--set", text, "must be NAME=VALUE")
+    name, raw = (s.strip() for s in text.split("=", 1))
+    names = list(names)
+    if name not in names:
+        hint = difflib.get_close_matches(name, names, n=1)
+        raise ConfigError(f"--set {name}", _MISSING,
+                          "unknown parameter" + (f" (did you mean {hint[0]!r}?)" if hint else ""))
+    try:
+        value = float(raw)
+    except ValueError:
+        raise ConfigError(f"--set {name}", raw, "must be a number") from None
+    if not math.isfinite(value):
+        raise ConfigError(f"--set {name}", raw, "must be a finite number")
+    return name, value
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -120,8 +152,8 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
 
 def _model(args: argparse.Namespace, system: str):
     """The scenario's state model of the variant and system (under its own laws, if it has them)."""
-    from .derivation import build_state_model
-    from .laws import apply_laws, parse_laws
+    from .model.derivation.results import build_state_model
+    from .model.laws import apply_laws, parse_laws
 
     if not args.laws:
         return build_state_model(args.variant, system)
@@ -130,7 +162,9 @@ def _model(args: argparse.Namespace, system: str):
 
 
 def _crossings(args: argparse.Namespace):
-    from .linear import LinearModel, find_crossings, parameter_vector
+    from .linear.numeric import LinearModel
+    from .linear.crossings import find_crossings
+    from .parameters import parameter_vector
 
     params = _parameters(args)
     model = _model(args, args.system)
@@ -143,8 +177,8 @@ def _crossings(args: argparse.Namespace):
 def _lyapunov(args: argparse.Namespace) -> dict:
     import numpy as np
 
-    from .lyapunov import MultilinearForms, criticality, hopf_coefficients
-    from .symbols import PARAMETER_INDEX
+    from .nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
+    from .model.symbols import PARAMETER_INDEX
 
     model, p, crossings = _crossings(args)
     forms = MultilinearForms(model)
@@ -164,10 +198,14 @@ def _continue(args: argparse.Namespace) -> dict:
     """The special points and branches of ``cutterdyn continue``."""
     import numpy as np
 
-    from .bifurcation import bifurcation_picture, equilibrium_picture
-    from .bifurcation.auto import AUTO_TYPES, AutoRunner
-    from .linear import EquilibriumError, LinearModel, parameter_vector
-    from .lyapunov import MultilinearForms
+    from .bifurcation.picture import bifurcation_picture
+    from .bifurcation.equilibria import equilibrium_picture
+    from .bifurcation.auto.fort7 import AUTO_TYPES
+    from .bifurcation.auto.runner import AutoRunner
+    from .linear.equilibria import EquilibriumError
+    from .linear.numeric import LinearModel
+    from .parameters import parameter_vector
+    from .nonlinear.lyapunov import MultilinearForms
 
     params = _parameters(args)
     model = _model(args, args.system)
@@ -215,9 +253,11 @@ def _auto_end(branch) -> str:
 def _chart(args: argparse.Namespace) -> dict:
     """The Bautin points and the fold-of-cycles curve of ``cutterdyn chart``."""
     from .bifurcation.chart import ChartSettings, design_chart
-    from .bifurcation.codim2 import HigherForms
-    from .linear import LinearModel, parameter_vector, relabel_parameters
-    from .lyapunov import MultilinearForms
+    from .nonlinear.second_lyapunov import HigherForms
+    from .linear.numeric import LinearModel
+    from .parameters import parameter_vector
+    from .model.relabel import relabel_parameters
+    from .nonlinear.lyapunov import MultilinearForms
 
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its gains)")
@@ -244,7 +284,8 @@ def _chart(args: argparse.Namespace) -> dict:
 
 def _hopf_over(args: argparse.Namespace) -> dict:
     """``cutterdyn hopf --over NAME``: the crossings as one parameter runs, R held."""
-    from .linear import find_crossings_in, parameter_vector
+    from .linear.crossings import find_crossings_in
+    from .parameters import parameter_vector
 
     if args.over_range is None:
         raise ConfigError("--over-range", None, "is required with --over")
@@ -282,7 +323,7 @@ def _hopf(args: argparse.Namespace) -> dict:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script."""
     args = build_parser().parse_args(argv)
-    from .linear import EquilibriumError
+    from .linear.equilibria import EquilibriumError
 
     try:
         if args.command == "hopf":

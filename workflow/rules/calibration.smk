@@ -5,10 +5,7 @@ if RUN_CALIBRATIONS:
         and set the fits side by side."""
         input:
             models=calibration_models(),
-            code=package_sources(
-                "calibration.py", "linear.py", "stability.py", "stages.py", "io.py", "claims.py",
-                "data/claims.yaml", "model.py"
-            ),
+            code=rule_sources("calibrate"),
         output:
             # One job for them all: a fit takes 1-4 s, less than a job's start-up (imports,
             # models, the first evaluation) costs each.

@@ -4,7 +4,7 @@ rule chart:
         kernels=KERNELS,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
-        code=package_sources("bifurcation", "plotting.py", "stages.py", "io.py", "model.py", "temperature.py"),
+        code=rule_sources("chart"),
     output:
         hopf=expand("results/charts/{{scenario}}/hopf_curve_{variant}.csv", variant=VARIANTS),
         bautin=expand("results/charts/{{scenario}}/bautin_{variant}.json", variant=VARIANTS),

@@ -3,7 +3,7 @@ rule claims:
     input:
         audit="results/derivation/audit.csv",
         values=expand(STAGE_CLAIM_VALUES, scenario=SCENARIOS),
-        code=package_sources("claims.py", "audit.py", "data/claims.yaml"),
+        code=rule_sources("claims"),
     output:
         "results/claims.csv",
     params:

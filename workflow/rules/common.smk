@@ -3,13 +3,15 @@
 import sys
 from pathlib import Path
 
-from cutterdyn.config import (ConfigError, chart_axes, claims_scenario, detail_scenarios, load_yaml, run_calibrations,
-                              scenario_laws, scenario_spec, validate_config)
-from cutterdyn.environment import EnvironmentMismatch, check_environment
+from cutterdyn.pipeline.loader import ConfigError, load_yaml
+from cutterdyn.pipeline.selection import chart_axes, claims_scenario, detail_scenarios, run_calibrations
+from cutterdyn.pipeline.scenarios import scenario_laws, scenario_spec
+from cutterdyn.pipeline.config import validate_config
+from cutterdyn.pipeline.environment import EnvironmentMismatch, check_environment
 from cutterdyn.intermediates import IntermediateError
-from cutterdyn.io import verify_tree
+from cutterdyn.files import verify_tree
 from cutterdyn.names import SYSTEMS, VARIANTS as MODEL_VARIANTS
-from cutterdyn.sources import module_sources
+from cutterdyn.pipeline.sources import script_sources
 
 try:
     # Snakemake has merged the files already, keeping the last of a duplicated key: read each
@@ -109,11 +111,11 @@ def scenario_fit(wildcards):
     return [FIT_PATTERN.format(calibration=name, variant=CALIBRATIONS[name]["variant"])]
 
 
-def package_sources(*names):
-    """Absolute paths of the package sources a rule depends on (the named modules, what
-    they import and the data they read), so that changing the science code reruns exactly
-    the rules that use it."""
-    return module_sources(*names)
+def rule_sources(script):
+    """The package sources behind the adapter ``workflow/scripts/<script>.py`` (what it imports,
+    its front end in ``cutterdyn.stages`` among them, all they import and the data they read),
+    so that changing the science code reruns exactly the rules that use it."""
+    return script_sources(Path(workflow.basedir) / "workflow" / "scripts" / f"{script}.py")
 
 
 def basin_branch(wildcards):

@@ -6,7 +6,7 @@ rule continuation:
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
         simulations="results/simulations/{scenario}/summary.csv",
-        code=package_sources("bifurcation", "plotting.py", "stages.py", "io.py", "model.py"),
+        code=rule_sources("continuation"),
     output:
         branches=expand(
             "results/continuation/{{scenario}}/branch_Kc{Kc}_Kn{Kn}.csv",

@@ -1,9 +1,7 @@
 rule derive:
     """Lagrange–Maxwell derivation, Park transform, state models and the audit."""
     input:
-        code=package_sources(
-            "symbols.py", "derivation", "paper.py", "audit.py", "model.py"
-        ),
+        code=rule_sources("derive"),
     output:
         steps="results/derivation/steps.json",
         tex="results/derivation/derivation.tex",

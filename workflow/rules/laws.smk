@@ -2,7 +2,7 @@ rule laws:
     """A scenario's state models under its own controller and load laws (in place of eqs 26 and 17)."""
     input:
         models=MODEL_FILES,
-        code=package_sources("laws.py", "stages.py", "model.py", "symbols.py"),
+        code=rule_sources("laws"),
     output:
         models=expand(
             "results/laws/{{lawset}}/model_{variant}_{system}.json",

@@ -4,10 +4,7 @@ rule nonlinear:
         models=scenario_models,
         hopf="results/stability/{scenario}/hopf_points.csv",
         parameters="results/stability/{scenario}/parameters.json",
-        code=package_sources(
-            "nonlinear.py", "lyapunov.py", "normal_form.py", "linear.py", "stages.py", "io.py",
-            "claims.py", "data/claims.yaml", "model.py"
-        ),
+        code=rule_sources("nonlinear"),
     output:
         lyapunov="results/nonlinear/{scenario}/lyapunov.csv",
         normal_form="results/nonlinear/{scenario}/normal_form.json",

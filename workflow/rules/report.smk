@@ -6,7 +6,7 @@ rule typeset:
     input:
         derivation=rules.derive.output,
         steps=f"results/nonlinear/{claims_scenario(CONFIG)}/normal_form_steps.json",
-        code=package_sources("report", "io.py", "audit.py", "model.py"),
+        code=rule_sources("typeset"),
     output:
         "results/report/equations.json",
     params:
@@ -29,7 +29,7 @@ rule report:
         unpack(report_inputs),
         equations=rules.typeset.output[0],
         templates=sorted(str(p) for p in REPORT_TEMPLATES.glob("*.j2")) + [str(REPORT_TEMPLATES / "style.css")],
-        code=package_sources("report", "io.py", "claims.py"),
+        code=rule_sources("report"),
     output:
         html=report("results/report/report.html", caption="../../report/report_html.rst", category="Report"),
         pdf=report("results/report/report.pdf", caption="../../report/report_pdf.rst", category="Report"),

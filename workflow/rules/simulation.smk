@@ -5,9 +5,7 @@ rule simulate:
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
-        code=package_sources(
-            "simulation.py", "cases.py", "linear.py", "stages.py", "io.py", "claims.py", "data/claims.yaml", "model.py"
-        ),
+        code=rule_sources("simulate"),
     output:
         summary="results/simulations/{scenario}/summary.csv",
         claims="results/simulations/{scenario}/claim_values.json",
@@ -32,7 +30,7 @@ rule case_figures:
     input:
         summary=rules.simulate.output.summary,
         trajectories=rules.simulate.output.trajectories,
-        code=package_sources("plotting.py", "stages.py", "intermediates.py", "io.py"),
+        code=rule_sources("case_figures"),
     output:
         figures=expand(
             "results/simulations/{{scenario}}/{case}_{variant}.{ext}",
@@ -60,7 +58,7 @@ rule compile_kernels:
     """Compile the model-independent integration kernels into the kernel cache, beside the
     derivation (the run's first job, which leaves the other core idle)."""
     input:
-        code=package_sources("batch.py", "_kernel_template.py", "_shooting_template.py"),
+        code=rule_sources("compile_kernels"),
     output:
         KERNELS,
     priority: PRIORITY["compile_kernels"]

@@ -3,10 +3,7 @@ rule stability:
     input:
         models=scenario_models,
         fit=scenario_fit,
-        code=package_sources(
-            "linear.py", "stability.py", "stages.py", "plotting.py", "io.py", "claims.py",
-            "data/claims.yaml", "model.py", "config.py"
-        ),
+        code=rule_sources("stability"),
     output:
         hopf="results/stability/{scenario}/hopf_points.csv",
         claims="results/stability/{scenario}/claim_values.json",
@@ -40,7 +37,7 @@ rule critical_temperatures:
     one job for all: each scenario's takes milliseconds, a job's start-up half a second."""
     input:
         hopf=expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
-        code=package_sources("temperature.py", "io.py"),
+        code=rule_sources("critical_temperatures"),
     output:
         expand("results/stability/{scenario}/critical_temperatures.csv", scenario=SCENARIOS),
     params:

@@ -6,10 +6,7 @@ rule chi_sweep:
         parameters="results/stability/{scenario}/parameters.json",
         lyapunov="results/nonlinear/{scenario}/lyapunov.csv",
         normal_form="results/nonlinear/{scenario}/normal_form.json",
-        code=package_sources(
-            "sweeps.py", "chi_claims.py", "batch.py", "_kernel_template.py", "simulation.py", "linear.py", "plotting.py", "stages.py", "io.py",
-            "claims.py", "data/claims.yaml", "model.py"
-        ),
+        code=rule_sources("chi_sweep"),
     output:
         csv="results/sweeps/{scenario}/chi_{variant}.csv",
         json="results/sweeps/{scenario}/chi_{variant}.json",
@@ -39,10 +36,7 @@ rule basins:
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         branch=basin_branch,
-        code=package_sources(
-            "batch.py", "_kernel_template.py", "simulation.py", "bifurcation", "linear.py", "plotting.py", "stages.py", "io.py",
-            "model.py"
-        ),
+        code=rule_sources("basins"),
     output:
         csv="results/basins/{scenario}/basin_{variant}.csv",
         json="results/basins/{scenario}/basin_{variant}.json",

@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.intermediates import read_document, read_table
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_basins
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.basins import run_basins
 
 with one_line_errors():
     branch = read_table(snakemake.input.branch, "branch")

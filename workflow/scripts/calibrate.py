@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.intermediates import read_document
-from cutterdyn.model import load_model
-from cutterdyn.stages import compare_calibrations, run_calibration
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.calibrate import compare_calibrations, run_calibration
 
 with one_line_errors():
     loaded = {}  # calibrations on the same base scenario's laws share its models

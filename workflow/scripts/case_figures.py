@@ -3,8 +3,8 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
-from cutterdyn.stages import draw_case_figures
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.stages.case_figures import draw_case_figures
 
 with one_line_errors():
     draw_case_figures(snakemake.input.summary, dict(zip(snakemake.params.cases, snakemake.input.trajectories)),

@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import auto_runner, one_line_errors
+from cutterdyn.pipeline.adapters import auto_runner, one_line_errors
 from cutterdyn.intermediates import read_document
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_chart
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.chart import run_chart
 
 with one_line_errors():
     runner = auto_runner()

@@ -3,17 +3,9 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.audit import read_audit_csv
-from cutterdyn.claims import evaluate_claims, load_claims, read_claim_values, write_claims_csv
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.stages.claims import run_claims
 
 with one_line_errors():
-    claims = load_claims()
-    audit = read_audit_csv(snakemake.input.audit)
-    results = []
-    for scenario in snakemake.params.scenarios:
-        files = [pattern.format(scenario=scenario) for pattern in snakemake.params.value_patterns]
-        results += evaluate_claims(claims, read_claim_values(files), audit,
-                                   variants=snakemake.params.variants, scenario=scenario,
-                                   fitted=snakemake.params.fitted.get(scenario, []))
-    write_claims_csv(results, snakemake.output[0])
+    run_claims(snakemake.input.audit, snakemake.params.scenarios, snakemake.params.variants,
+               snakemake.params.value_patterns, snakemake.params.fitted, snakemake.output[0])

@@ -3,9 +3,8 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
-from cutterdyn.batch import compile_kernels
-from cutterdyn.io import write_json
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.stages.compile_kernels import run_compile_kernels
 
 with one_line_errors():
-    write_json(compile_kernels(), snakemake.output[0])
+    run_compile_kernels(snakemake.output[0])

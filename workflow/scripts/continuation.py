@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import auto_runner, one_line_errors
+from cutterdyn.pipeline.adapters import auto_runner, one_line_errors
 from cutterdyn.intermediates import read_document, read_table
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_continuation
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.continuation import run_continuation
 
 with one_line_errors():
     runner = auto_runner()

@@ -3,9 +3,9 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_laws
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.laws import run_laws
 
 with one_line_errors():
     models = [load_model(p) for p in snakemake.input.models]

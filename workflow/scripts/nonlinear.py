@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.intermediates import read_document, read_table
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_nonlinear
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.nonlinear import run_nonlinear
 
 with one_line_errors():
     models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}

@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.intermediates import read_document
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_simulations
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.simulate import run_simulations
 
 with one_line_errors():
     models = {(m.variant, m.system): m for m in map(load_model, snakemake.input.models)}

@@ -3,11 +3,11 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.config import apply_fit
-from cutterdyn.adapters import one_line_errors
+from cutterdyn.pipeline.scenarios import apply_fit
+from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.intermediates import read_document
-from cutterdyn.model import load_model
-from cutterdyn.stages import run_stability
+from cutterdyn.model.state_model import load_model
+from cutterdyn.stages.stability import run_stability
 
 with one_line_errors():
     spec = snakemake.params.scenario

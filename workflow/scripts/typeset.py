@@ -3,8 +3,8 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")
 
-from cutterdyn.adapters import one_line_errors
-from cutterdyn.report import typeset_report
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.stages.typeset import run_typeset
 
 with one_line_errors():
-    typeset_report("results", snakemake.params.focus, snakemake.params.variants, snakemake.output[0])
+    run_typeset("results", snakemake.params.focus, snakemake.params.variants, snakemake.output[0])

@@ -30,14 +30,18 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..batch import compiled_rhs, integrate_batch
-from ..linear import LinearModel
-from ..lyapunov import MultilinearForms
-from ..model import StateModel
-from ..simulation import SimulationSettings, classify_statistics
-from ..symbols import PARAMETER_INDEX
-from .codim2 import HigherForms, continue_hopf_curve
-from .cycles import CycleSettings, ShootingProblem, branch_from_hopf, orbit_at
+from ..simulation.kernels.compiled import compiled_rhs
+from ..simulation.batch import integrate_batch
+from ..linear.numeric import LinearModel
+from ..nonlinear.lyapunov import MultilinearForms
+from ..model.state_model import StateModel
+from ..simulation.trajectories import SimulationSettings
+from ..simulation.outcomes import classify_statistics
+from ..model.symbols import PARAMETER_INDEX
+from ..nonlinear.second_lyapunov import HigherForms
+from .codim2 import continue_hopf_curve
+from .cycles import CycleSettings, branch_from_hopf
+from .shooting import ShootingProblem, orbit_at
 from .equilibria import EquilibriumSettings, equilibrium_picture
 from .picture import cycle_spans, flag_spans
 
@@ -194,7 +198,7 @@ def _seed(forms: MultilinearForms, h, q: np.ndarray, bautin: list) -> float:
     where the fold sits at |w|^2 = -Re(c1) / (2 l2), so that the branch starts before it."""
     if not bautin:
         return 1.0
-    from ..lyapunov import first_lyapunov
+    from ..nonlinear.lyapunov import first_lyapunov
 
     c1 = first_lyapunov(*forms.at(h.x, q), h.data["omega0"])
     l2 = bautin[0]["l2"]

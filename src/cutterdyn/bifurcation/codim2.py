@@ -1,4 +1,4 @@
-"""Codimension two: the Hopf curve in two parameters, l1 along it, Bautin points and l2.
+"""Codimension two: the Hopf curve in two parameters, l1 along it, and its Bautin points.
 
 The Hopf curve is continued by pseudo-arclength on the defining system in
 u = (x, v_re, v_im, ω, p1, p2):
@@ -7,144 +7,27 @@ u = (x, v_re, v_im, ω, p1, p2):
 
 (J v = iω v with v = v_re + i v_im, normalized against a fixed vector c), whose Jacobian
 is exact: J, the second-derivative tensor (d(Jv)/dx) and dJ/dp from the sympy model.
-l1 is evaluated along the curve (:func:`cutterdyn.lyapunov.hopf_coefficients`); a
+l1 is evaluated along the curve (:func:`cutterdyn.nonlinear.lyapunov.hopf_coefficients`); a
 Bautin (generalized Hopf) point is a zero of l1 on it, located by the same root finder
-as the one-parameter special points.
-
-The second Lyapunov coefficient follows Kuznetsov (1999, "Numerical normalization
-techniques for all codim 2 bifurcations of equilibria in ODE's", SIAM J. Numer. Anal.
-36, sec. 7), with q, p as for l1 (<q, q> = 1, <p, q> = 1) and exact multilinear forms
-up to fifth order: l2 = Re(G32) / 12, the coefficient of w|w|^4 in the normal form
-ẇ = iω w + (G21/2) w|w|^2 + (G32/12) w|w|^4 (as MatCont reports it). Its sign says on
-which side of the Hopf curve the fold of cycles emanates: l2 < 0, stable large cycles
-beyond the fold.
+as the one-parameter special points, with l2 there
+(:func:`cutterdyn.nonlinear.second_lyapunov.second_lyapunov`).
 """
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
 import sympy as sp
 
-from ..linear import LinearModel
-from ..lyapunov import MultilinearForms, critical_vectors, first_lyapunov
-from ..model import StateModel, per_model
-from ..symbols import PARAMETER_INDEX, param
-from .points import locate_zero
+from ..linear.numeric import LinearModel
+from ..nonlinear.lyapunov import MultilinearForms, critical_vectors, first_lyapunov
+from ..model.state_model import StateModel
+from ..model.symbols import PARAMETER_INDEX, param
+from ..nonlinear.second_lyapunov import HigherForms, second_lyapunov
+from .continuation import Continuation, locate_zero, null_tangent
 
-__all__ = ["HigherForms", "higher_forms", "second_lyapunov", "HopfCurve", "continue_hopf_curve", "BautinPoint"]
-
-
-class HigherForms:
-    """The fourth and fifth derivative forms D(a, b, c, d) and E(a, b, c, d, e) of a model,
-    exact and sparse: only the index tuples with a nonzero symbolic derivative are kept."""
-
-    def __init__(self, model: StateModel):
-        x, p = model.states, model.parameters
-        n = len(x)
-        self.n = n
-        self._terms = {}
-        for order in (4, 5):
-            entries = []
-            for i in range(n):
-                fi = model.rhs[i]
-                for idx in itertools.combinations_with_replacement(range(n), order):
-                    d = sp.diff(fi, *[x[k] for k in idx])
-                    if d != 0:
-                        entries.append((i, idx, d))
-            fn = sp.lambdify([x, p], [e[2] for e in entries]) if entries else None
-            self._terms[order] = ([(i, idx) for i, idx, _ in entries], fn)
-
-    def _form(self, order: int, xp, vecs) -> np.ndarray:
-        keys, fn = self._terms[order]
-        out = np.zeros(self.n, dtype=complex)
-        if fn is None:
-            return out
-        vals = fn(*xp)
-        for (i, idx), val in zip(keys, vals):
-            if val == 0:
-                continue
-            # Sum over the distinct orderings of the symmetric index tuple.
-            for perm in set(itertools.permutations(idx)):
-                term = complex(val)
-                for v, k in zip(vecs, perm):
-                    term *= v[k]
-                out[i] += term
-        return out
-
-    def D(self, x, p, a, b, c, d) -> np.ndarray:
-        """Σ ∂⁴f/∂x_j∂x_k∂x_l∂x_m a_j b_k c_l d_m."""
-        return self._form(4, (x, p), (a, b, c, d))
-
-    def E(self, x, p, a, b, c, d, e) -> np.ndarray:
-        """The fifth-order form."""
-        return self._form(5, (x, p), (a, b, c, d, e))
-
-
-#: The :class:`HigherForms` of a model, built once per model object.
-higher_forms = per_model(HigherForms)
-
-
-def _B(H2, a, b):
-    return np.einsum("ijk,j,k->i", H2, a, b)
-
-
-def _C(H3, a, b, c):
-    return np.einsum("ijkl,j,k,l->i", H3, a, b, c)
-
-
-def second_lyapunov(forms: MultilinearForms, higher: HigherForms, x: np.ndarray, p: np.ndarray,
-                    omega0: float) -> tuple[float, complex]:
-    """Kuznetsov's second Lyapunov coefficient l2 = Re(G32)/12 at a Hopf point, and G21.
-
-    Exact multilinear forms B, C (from :class:`MultilinearForms`) and D, E (from
-    :class:`HigherForms`) at (x, p); q, p normalized as for l1.
-    """
-    A, H2, H3 = forms.at(x, p)
-    n = A.shape[0]
-    I = np.eye(n)
-    q, pv = critical_vectors(A, omega0)
-    qb = np.conj(q)
-    w = 1j * omega0
-
-    def B(a, b):
-        return _B(H2, a, b)
-
-    def C(a, b, c):
-        return _C(H3, a, b, c)
-
-    def D(a, b, c, d):
-        return higher.D(x, p, a, b, c, d)
-
-    def E(a, b, c, d, e):
-        return higher.E(x, p, a, b, c, d, e)
-
-    def dot(v):  # <p, v> = conj(p) . v
-        return complex(np.vdot(pv, v))
-
-    h20 = np.linalg.solve(2 * w * I - A, B(q, q))
-    h11 = -np.linalg.solve(A, B(q, qb))
-    h30 = np.linalg.solve(3 * w * I - A, C(q, q, q) + 3 * B(q, h20))
-    r21 = C(q, q, qb) + B(qb, h20) + 2 * B(q, h11)
-    G21 = dot(r21)
-    # (iω - A) h21 = r21 - G21 q with <p, h21> = 0: a bordered system, since iω - A is singular.
-    M = np.block([[w * I - A, q.reshape(-1, 1)], [np.conj(pv).reshape(1, -1), np.zeros((1, 1))]])
-    h21 = np.linalg.solve(M, np.concatenate([r21 - G21 * q, [0.0]]))[:n]
-    h20b, h21b = np.conj(h20), np.conj(h21)
-    r31 = (D(q, q, q, qb) + 3 * C(q, q, h11) + 3 * C(q, qb, h20) + 3 * B(h20, h11) + B(qb, h30)
-           + 3 * B(q, h21) - 3 * G21 * h20)
-    h31 = np.linalg.solve(2 * w * I - A, r31)
-    r22 = (D(q, q, qb, qb) + 4 * C(q, qb, h11) + C(qb, qb, h20) + C(q, q, h20b) + 2 * B(h11, h11)
-           + 2 * B(q, h21b) + 2 * B(qb, h21) + B(h20b, h20) - (2 * G21 + 2 * np.conj(G21)) * h11)
-    h22 = -np.linalg.solve(A, r22)
-    G32 = (dot(E(q, q, q, qb, qb)) + dot(D(q, q, q, h20b)) + 3 * dot(D(q, qb, qb, h20)) + 6 * dot(D(q, q, qb, h11))
-           + dot(C(qb, qb, h30)) + 3 * dot(C(q, q, h21b)) + 6 * dot(C(q, qb, h21)) + 3 * dot(C(q, h20b, h20))
-           + 6 * dot(C(q, h11, h11)) + 6 * dot(C(qb, h20, h11))
-           + 2 * dot(B(qb, h31)) + 3 * dot(B(q, h22)) + dot(B(h20b, h30)) + 3 * dot(B(h21b, h20))
-           + 6 * dot(B(h11, h21)))
-    return float(G32.real / 12.0), G21
+__all__ = ["BautinPoint", "HopfCurve", "HopfCurveContinuation", "continue_hopf_curve"]
 
 
 @dataclass
@@ -232,6 +115,94 @@ class _HopfSystem:
         return D
 
 
+class HopfCurveContinuation(Continuation):
+    """One direction of a Hopf curve: the defining system of :class:`_HopfSystem` with its exact
+    Jacobian, l1 as the test function (a Bautin point is its zero, where l1 does not change sign
+    through infinity), and the end where either parameter leaves its range or ω0 -> 0."""
+
+    tests = ("l1",)
+    max_iter = 25
+
+    def __init__(self, sysm: _HopfSystem, forms: MultilinearForms, higher: HigherForms | None, u0: np.ndarray,
+                 t0: np.ndarray, scale: np.ndarray, other: str, R_range: tuple[float, float],
+                 other_range: tuple[float, float], ds: float, ds_max: float, max_steps: int):
+        super().__init__(ds, ds_max, 1e-8, max_steps)
+        self.sysm, self.forms, self.higher, self.sc, self.other = sysm, forms, higher, scale, other
+        self.R_range, self.other_range = R_range, other_range
+        self.u, self.t = u0, t0
+        self.points, self.l1, self.bautin = [u0], [self.l1_at(u0)], []
+
+    def l1_at(self, u: np.ndarray) -> float:
+        x, _, _, w = self.sysm.split(u)
+        return float(first_lyapunov(*self.forms.at(x, self.sysm.q(u)), w).real / w)
+
+    def tangent(self, u: np.ndarray, orient: np.ndarray | None) -> np.ndarray:
+        return null_tangent(self.sysm.DF(u) * self.sc, orient, normalize=False)
+
+    # -- the corrector on the Hopf defining system -------------------------------------------
+    def system(self, v):
+        return self.sysm.F(v), self.sysm.DF(v)
+
+    def converged(self, dv, F, sc) -> bool:
+        return bool(np.max(np.abs(dv / sc)) < 1e-12)
+
+    def unconverged(self, v):
+        return v if np.max(np.abs(self.sysm.F(v))) < 1e-9 else None
+
+    # -- the steps --------------------------------------------------------------------------
+    def step(self, ds: float):
+        v = self.newton(self.u, self.t, self.sc, ds)
+        if v is None:
+            return None
+        return v, self.tangent(v, self.t), self.l1_at(v)
+
+    def test_values(self, new) -> dict:
+        return {"l1": self.l1[-1] if new is None else new[2]}
+
+    def changes(self, kind: str, before: dict, after: dict) -> bool:
+        return bool(before[kind] * after[kind] < 0)
+
+    def locate(self, kind: str, new, ds: float, before: float, after: float):
+        u, t = self.u, self.t
+        sz = locate_zero(lambda s_: (self.l1_at(w) if (w := self.newton(u, t, self.sc, s_)) is not None else np.nan),
+                         ds, before, after, s_tol=1e-12 * ds)
+        w = self.newton(u, t, self.sc, sz)
+        # A zero of l1, not a pole: where the Hopf curve meets a static crossing
+        # (a zero-Hopf point) A is singular and l1 changes sign through infinity.
+        if w is None or not abs(self.l1_at(w)) <= 1e-3 * max(abs(before), abs(after)):
+            return None
+        x, _, _, om = self.sysm.split(w)
+        l2 = (second_lyapunov(self.forms, self.higher, x, self.sysm.q(w), om)[0] if self.higher is not None
+              else float("nan"))
+        return BautinPoint(R=float(w[-2]), gains={self.other: float(w[-1])}, omega0=float(om), l2=l2, x=x.copy())
+
+    def accept(self, new, hits: list) -> None:
+        v, tn, l1v = new
+        self.bautin += hits
+        self.points.append(v)
+        self.l1.append(l1v)
+        self.u, self.t = v, tn
+
+    def end(self, new) -> str:
+        v = new[0]
+        if not (self.R_range[0] <= v[-2] <= self.R_range[1]):
+            return "left the R range"
+        if not (self.other_range[0] <= v[-1] <= self.other_range[1]):
+            return f"left the {self.other} range"
+        if v[3 * self.sysm.n] <= 1e-9:
+            return "omega0 -> 0 (a Bogdanov-Takens point)"
+        return ""
+
+    def budget_note(self) -> str:
+        return f"max_steps = {self.max_steps} reached (incomplete)"
+
+    def underflow_note(self) -> str:
+        return "step size underflow (incomplete)"
+
+    def finish(self, note: str, complete: bool) -> str:
+        return note
+
+
 def continue_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearForms, p: np.ndarray, other: str,
                         x0: np.ndarray, omega0: float, R_range: tuple[float, float],
                         other_range: tuple[float, float], ds: float = 0.01, ds_max: float = 0.05,
@@ -248,68 +219,13 @@ def continue_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearFo
     iR, iO = PARAMETER_INDEX["R"], PARAMETER_INDEX[other]
     u0 = np.concatenate([x0, vq.real, vq.imag, [omega0, q0[iR], q0[iO]]])
     scale = np.concatenate([1.0 + np.abs(u0[:-2]), [R_range[1] - R_range[0], other_range[1] - other_range[0]]])
-
-    def l1_at(u):
-        x, _, _, w = sysm.split(u)
-        q = sysm.q(u)
-        return float(first_lyapunov(*forms.at(x, q), w).real / w)
-
-    def correct(u, t, s):
-        v = u + s * t * scale
-        for _ in range(25):
-            G = np.concatenate([sysm.F(v), [t @ ((v - u) / scale) - s]])
-            dv = scale * np.linalg.lstsq(np.vstack([sysm.DF(v) * scale, t]), -G, rcond=None)[0]
-            v = v + dv
-            if np.max(np.abs(dv / scale)) < 1e-12:
-                return v
-        return v if np.max(np.abs(sysm.F(v))) < 1e-9 else None
-
-    def tangent(u, orient):
-        t = np.linalg.svd(sysm.DF(u) * scale)[2][-1]
-        return -t if orient is not None and t @ orient < 0 else t
-
+    t_start = null_tangent(sysm.DF(u0) * scale, None, normalize=False)
     halves = []
-    t_start = tangent(u0, None)
     for sign in (1.0, -1.0):
-        us, ls_, bts = [u0], [l1_at(u0)], []
-        u, t, step = u0, sign * t_start, ds
-        why = f"max_steps = {max_steps} reached (incomplete)"
-        for _ in range(max_steps):
-            v = correct(u, t, step)
-            if v is None:
-                step /= 2
-                if step < 1e-8:
-                    why = "step size underflow (incomplete)"
-                    break
-                continue
-            tn = tangent(v, t)
-            l1v = l1_at(v)
-            if ls_[-1] * l1v < 0:
-                uu, tt, ss = u, t, step
-                sz = locate_zero(lambda s_: (l1_at(w) if (w := correct(uu, tt, s_)) is not None else np.nan),
-                                 ss, ls_[-1], l1v, s_tol=1e-12 * ss)
-                w = correct(uu, tt, sz)
-                # A zero of l1, not a pole: where the Hopf curve meets a static crossing
-                # (a zero-Hopf point) A is singular and l1 changes sign through infinity.
-                if w is not None and abs(l1_at(w)) <= 1e-3 * max(abs(ls_[-1]), abs(l1v)):
-                    x, _, _, om = sysm.split(w)
-                    l2 = (second_lyapunov(forms, higher, x, sysm.q(w), om)[0] if higher is not None else float("nan"))
-                    bts.append(BautinPoint(R=float(w[-2]), gains={other: float(w[-1])}, omega0=float(om), l2=l2,
-                                           x=x.copy()))
-            us.append(v)
-            ls_.append(l1v)
-            u, t = v, tn
-            if not (R_range[0] <= v[-2] <= R_range[1]):
-                why = "left the R range"
-                break
-            if not (other_range[0] <= v[-1] <= other_range[1]):
-                why = f"left the {other} range"
-                break
-            if v[3 * n] <= 1e-9:
-                why = "omega0 -> 0 (a Bogdanov-Takens point)"
-                break
-            step = min(1.5 * step, ds_max)
-        halves.append((us, ls_, bts, why))
+        c = HopfCurveContinuation(sysm, forms, higher, u0, sign * t_start, scale, other, R_range, other_range, ds,
+                                  ds_max, max_steps)
+        why = c.run()
+        halves.append((c.points, c.l1, c.bautin, why))
     (ub, lb, bb, wb), (uf, lf, bf, wf) = halves[1], halves[0]
     curve = HopfCurve(parameter=other, end=f"{wb}; {wf}")
     for u, l1v in list(zip(ub[::-1], lb[::-1])) + list(zip(uf[1:], lf[1:])):

@@ -13,9 +13,10 @@ from typing import Mapping
 
 import numpy as np
 
-from ..model import StateModel
-from ..symbols import PARAMETER_INDEX
-from .auto import AUTO_TYPES, AutoPicture, AutoRunner
+from ..model.state_model import StateModel
+from ..model.symbols import PARAMETER_INDEX
+from .auto.fort7 import AUTO_TYPES
+from .auto.runner import AutoPicture, AutoRunner
 
 __all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
 

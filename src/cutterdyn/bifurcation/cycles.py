@@ -1,20 +1,11 @@
-"""Branches of periodic orbits in R, by single shooting, with their special points located.
+"""Branches of periodic orbits in R, by single shooting (:mod:`cutterdyn.bifurcation.shooting`),
+with their special points located.
 
-For u = (x0, T, R) the shooting residual is
-
-    F(u) = [ phi_T(x0; R) - x0 ;  f(x_ref; R_ref) . (x0 - x_ref) ] = 0,
-
-with phi the flow. The state, the monodromy Phi(T) and the R-sensitivity are integrated
-together in compiled code (:func:`cutterdyn.batch.compile_variational`), which gives the
-whole Jacobian of F and the Floquet multipliers. Pseudo-arclength steps are scaled by
-the current cycle's size, so a branch can grow by orders of magnitude in a few dozen
-steps. A step is rejected and retried smaller when the corrector needs too many
-iterations, the tangent turns by more than ``max_turn``, or the amplitude or period jumps
-(the guard against jumping onto another family of cycles).
-
-The trivial multiplier is identified by its eigenvector, which is the flow direction
-f(x0) (an exact eigenvector of Phi(T) with multiplier 1), and removed; the others decide
-stability and the test functions of the special points:
+Pseudo-arclength steps are scaled by the current cycle's size, so a branch can grow by orders
+of magnitude in a few dozen steps. A step is rejected and retried smaller when the corrector
+needs too many iterations, the tangent turns by more than ``max_turn``, or the amplitude or
+period jumps (the guard against jumping onto another family of cycles). The nontrivial Floquet
+multipliers decide stability and the test functions of the special points:
 
 - LPC: the R component of the oriented tangent;
 - PD: prod (mu_i + 1);
@@ -28,16 +19,19 @@ jaxcont (pulls in JAX for a four- or five-state ODE).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+
 import numpy as np
 
-from ..batch import compiled_variational
-from ..linear import LinearModel
-from ..lyapunov import critical_vectors, first_lyapunov
-from ..symbols import PARAMETER_INDEX
-from .points import SpecialPoint, locate_zero
+from ..linear.numeric import LinearModel
+from ..model.symbols import PARAMETER_INDEX
+from ..nonlinear.lyapunov import critical_vectors, first_lyapunov
+from .continuation import Continuation, locate_zero, null_tangent
+from .points import SpecialPoint
+from .shooting import OrbitPoint, ShootingProblem, _newton_step
 
-__all__ = ["OrbitPoint", "CycleBranch", "CycleSettings", "ShootingProblem", "continue_cycles",
-           "branch_from_hopf", "orbit_at", "nontrivial_multipliers", "SHRANK_AT_START"]
+__all__ = ["SHRANK_AT_START", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles",
+           "branch_from_hopf"]
+
 
 #: How :func:`continue_cycles` ends a branch (``must_grow``) that heads back into its Hopf point.
 SHRANK_AT_START = "incomplete: the cycle shrank back toward its Hopf point"
@@ -69,52 +63,6 @@ class CycleSettings:
         return cls(**kw)
 
 
-def nontrivial_multipliers(Phi: np.ndarray, f0: np.ndarray) -> np.ndarray:
-    """The Floquet multipliers of a monodromy matrix but the trivial one.
-
-    The trivial multiplier belongs to the flow direction ``f0`` = f(x0): the removed one is
-    that whose eigenvector is most nearly parallel to it, not the one nearest 1 (which
-    near a fold or a branch point of cycles may be another)."""
-    mu, V = np.linalg.eig(Phi)
-    fn = f0 / np.linalg.norm(f0)
-    align = np.abs(np.conj(V).T @ fn) / np.linalg.norm(V, axis=0)
-    return np.delete(mu, int(np.argmax(align)))
-
-
-@dataclass
-class OrbitPoint:
-    """One periodic orbit on a branch."""
-
-    x0: np.ndarray
-    T: float
-    R: float
-    multipliers: np.ndarray      # the nontrivial ones
-    amplitude: np.ndarray        # half peak-to-peak of each state
-    tangent: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    special: bool = False        # a located special point, inserted between two steps
-
-    @property
-    def stable(self) -> bool:
-        """Every nontrivial multiplier inside the unit circle."""
-        return bool(np.all(np.abs(self.multipliers) < 1.0))
-
-    @property
-    def max_multiplier(self) -> float:
-        """The largest modulus of a nontrivial multiplier."""
-        return float(np.max(np.abs(self.multipliers))) if self.multipliers.size else 0.0
-
-    def tests(self) -> dict[str, float]:
-        """The test functions of LPC, PD, NS and BPC at this point."""
-        mu = self.multipliers
-        ns = 1.0
-        for i in range(mu.size):
-            for j in range(i + 1, mu.size):
-                ns *= mu[i] * mu[j] - 1.0
-        return {"LPC": float(self.tangent[-1]) if self.tangent.size else 0.0,
-                "PD": float(np.real(np.prod(mu + 1.0))), "NS": float(np.real(ns)),
-                "BPC": float(np.real(np.prod(mu - 1.0)))}
-
-
 @dataclass
 class CycleBranch:
     """A branch of periodic orbits, its located special points and how it ended."""
@@ -126,121 +74,33 @@ class CycleBranch:
     complete: bool = True
 
 
-class ShootingProblem:
-    """Periodic orbits of ``x' = f(x; p)`` with R free.
+class CycleContinuation(Continuation):
+    """One direction of a branch of periodic orbits: the shooting system in u = (x0, T, R)
+    (:class:`cutterdyn.bifurcation.shooting.ShootingProblem`), the test functions LPC, PD, NS
+    and BPC of the nontrivial multipliers, and the ends of :func:`continue_cycles`.
 
-    Parameters
-    ----------
-    lm : LinearModel
-    p : array
-        Parameters (R is replaced).
-    rtol, atol : float
-        Integration tolerances of the shooting.
-    bound : float
-        A trial orbit leaving ``|x - x0| < bound`` fails at once instead of running on.
+    The phase condition's reference is the current orbit, with the flow direction in the scaled
+    metric as its normal; the steps are scaled by the current cycle's size.
     """
 
-    def __init__(self, lm: LinearModel, p: np.ndarray, rtol: float = 1e-10, atol: float = 1e-12,
-                 bound: float = 1e6):
-        self.lm = lm
-        self.f = lm.rhs
-        self.shoot = compiled_variational(lm.model).shoot
-        self.p = np.array(p, dtype=float)
-        self.rtol, self.atol, self.bound = rtol, atol, bound
-        self.n = lm.n
+    tests = ("LPC", "PD", "NS", "BPC")
+    rcond = 1e-10    # truncated SVD: directions the residual barely sees get no noise-driven step
 
-    def _p(self, R: float) -> np.ndarray:
-        q = self.p.copy()
-        q[PARAMETER_INDEX["R"]] = R
-        return q
+    def __init__(self, problem: ShootingProblem, first: OrbitPoint, t: np.ndarray, *, R_range: tuple[float, float],
+                 settings: CycleSettings, period_max: float, branch_id: str, floor: np.ndarray, i_omega1: int,
+                 must_grow: bool):
+        super().__init__(settings.ds, settings.ds_max, settings.ds_min, settings.max_steps)
+        self.max_iter = settings.max_iter
+        self.pr, self.s, self.n = problem, settings, problem.n
+        self.R_range, self.period_max, self.floor, self.iw, self.must_grow = R_range, period_max, floor, i_omega1, must_grow
+        self.br = CycleBranch(id=branch_id, points=[first])
+        self.u = np.concatenate([first.x0, [first.T, first.R]])
+        self.t = t
+        self.peak = self.first_peak = float(first.amplitude[i_omega1])
+        self.ref: tuple | None = None
 
-    def flow(self, x0: np.ndarray, T: float, R: float):
-        """x(T), the monodromy Phi(T), dx(T)/dR and the extrema (lo, hi) of each state."""
-        n = self.n
-        y0 = np.concatenate([x0, np.eye(n).ravel(), np.zeros(n)])
-        y = np.empty_like(y0)
-        lo, hi = np.empty(n), np.empty(n)
-        status = self.shoot(y0, self._p(R), float(T), self.rtol, self.atol, self.bound, n, y, lo, hi)
-        if status != 0 or not np.all(np.isfinite(y)):
-            raise RuntimeError("the trial orbit escaped" if status == 1 else "the shooting integration failed")
-        return y[:n], y[n:n + n * n].reshape(n, n), y[n + n * n:], (lo, hi)
-
-    def residual(self, u: np.ndarray, ref: tuple[np.ndarray, np.ndarray]):
-        """F(u), dF/du, Phi and the state extrema for u = (x0, T, R); ``ref`` = (x_ref, g): the
-        phase condition is g . (x0 - x_ref) = 0 (g the flow direction at x_ref, maybe scaled)."""
-        n = self.n
-        x0, T, R = u[:n], u[n], u[n + 1]
-        xT, Phi, s, ext = self.flow(x0, T, R)
-        x_ref, f_ref = ref
-        F = np.concatenate([xT - x0, [f_ref @ (x0 - x_ref)]])
-        D = np.zeros((n + 1, n + 2))
-        D[:n, :n] = Phi - np.eye(n)
-        D[:n, n] = self.f(xT, self._p(R))
-        D[:n, n + 1] = s
-        D[n, :n] = f_ref
-        return F, D, Phi, ext
-
-    def orbit_point(self, u: np.ndarray, Phi: np.ndarray, ext) -> OrbitPoint:
-        n = self.n
-        lo, hi = ext
-        mu = nontrivial_multipliers(Phi, self.f(u[:n], self._p(u[n + 1])))
-        return OrbitPoint(x0=u[:n].copy(), T=float(u[n]), R=float(u[n + 1]), multipliers=mu,
-                          amplitude=0.5 * (hi - lo))
-
-    def samples(self, x0: np.ndarray, T: float, R: float, k: int = 300) -> np.ndarray:
-        """The orbit sampled at ``k`` equally spaced times over one period (rows: times)."""
-        from scipy.integrate import solve_ivp
-
-        q = self._p(R)
-        sol = solve_ivp(lambda t, x: self.f(x, q), (0.0, T), x0, method="DOP853", rtol=self.rtol,
-                        atol=self.atol, t_eval=np.linspace(0.0, T, k))
-        return sol.y.T
-
-
-def _newton_step(A: np.ndarray, b: np.ndarray, sc: np.ndarray) -> np.ndarray:
-    """Newton step in scaled variables by truncated SVD: directions the residual barely
-    sees (a slow mode with multiplier near 1) get no noise-driven step."""
-    return sc * np.linalg.lstsq(A * sc, b, rcond=1e-10)[0]
-
-
-def _tangent(D: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
-    t = np.linalg.svd(D)[2][-1]
-    if previous is not None and t @ previous < 0:
-        t = -t
-    return t / np.linalg.norm(t)
-
-
-class _Stepper:
-    """Corrector and tangent of the cycle continuation, in scaled variables."""
-
-    def __init__(self, problem: ShootingProblem, settings: CycleSettings):
-        self.pr, self.s = problem, settings
-        self.n = problem.n
-
-    def scale(self, pt: OrbitPoint, floor: np.ndarray) -> np.ndarray:
-        return np.concatenate([np.maximum(pt.amplitude, floor), [pt.T, max(abs(pt.R), 1e-12)]])
-
-    def correct(self, u: np.ndarray, t: np.ndarray, sc: np.ndarray, ds: float, ref):
-        """The point at arclength ``ds`` from ``u`` along ``t``: (v, D, Phi, ext, iterations) or None."""
-        n, s = self.n, self.s
-        v = u + ds * t * sc
-        for it in range(1, s.max_iter + 1):
-            try:
-                F, D, Phi, ext = self.pr.residual(v, ref)
-            except RuntimeError:
-                return None
-            G = np.concatenate([F, [t @ ((v - u) / sc) - ds]])
-            dv = _newton_step(np.vstack([D, t / sc]), -G, sc)
-            v = v + dv
-            if v[n] <= 0:
-                return None
-            if np.max(np.abs(dv / sc)) < s.newton_tol or np.max(np.abs(F[:n] / sc[:n])) < 1e-9:
-                try:
-                    F, D, Phi, ext = self.pr.residual(v, ref)
-                except RuntimeError:
-                    return None
-                return v, D, Phi, ext, it
-        return None
+    def scale(self, pt: OrbitPoint) -> np.ndarray:
+        return np.concatenate([np.maximum(pt.amplitude, self.floor), [pt.T, max(abs(pt.R), 1e-12)]])
 
     def normal(self, u: np.ndarray, sc: np.ndarray) -> np.ndarray:
         """The phase condition's normal at ``u``: the flow direction in the scaled metric, so
@@ -257,8 +117,142 @@ class _Stepper:
         pt = self.pr.orbit_point(v, Phi, ext)
         D = D.copy()
         D[n, :n] = self.normal(v, sc)
-        pt.tangent = _tangent(D * sc, orient)
+        pt.tangent = null_tangent(D * sc, orient)
         return pt
+
+    # -- the corrector on the shooting system ----------------------------------------------
+    def system(self, v):
+        try:
+            return self.pr.residual(v, self.ref)
+        except RuntimeError:
+            return None
+
+    def bordered(self, D, t, sc):
+        return np.vstack([D, t / sc]) * sc
+
+    def admissible(self, v) -> bool:
+        return not v[self.n] <= 0
+
+    def converged(self, dv, F, sc) -> bool:
+        n = self.n
+        return bool(np.max(np.abs(dv / sc)) < self.s.newton_tol or np.max(np.abs(F[:n] / sc[:n])) < 1e-9)
+
+    def solution(self, v, iterations):
+        try:
+            F, D, Phi, ext = self.pr.residual(v, self.ref)
+        except RuntimeError:
+            return None
+        return v, D, Phi, ext, iterations
+
+    # -- the steps ------------------------------------------------------------------------
+    def step(self, ds: float):
+        pt0 = self.br.points[-1]
+        self.sc = self.scale(pt0)
+        self.ref = (self.u[:self.n].copy(), self.normal(self.u, self.sc))
+        res = self.newton(self.u, self.t, self.sc, ds)
+        if res is None:
+            return None
+        v, D, Phi, ext, iters = res
+        pt = self.point(v, D, Phi, ext, self.sc, self.t)
+        n, s = self.n, self.s
+        a0, a1 = float(np.max(pt0.amplitude / self.sc[:n])), float(np.max(pt.amplitude / self.sc[:n]))
+        if not (float(np.arccos(np.clip(pt.tangent @ self.t, -1.0, 1.0))) <= s.max_turn
+                and abs(a1 - a0) <= s.max_jump * max(a0, 1.0)
+                and abs(pt.T - pt0.T) <= s.max_jump * pt0.T):
+            return None
+        return v, pt, iters
+
+    def test_values(self, new) -> dict:
+        return (self.br.points[-1] if new is None else new[1]).tests()
+
+    def changes(self, kind: str, before: dict, after: dict) -> bool:
+        # BPC's test also changes sign at a fold: a BPC is sought only where no fold is.
+        lpc_here = before["LPC"] * after["LPC"] < 0
+        return not (before[kind] * after[kind] >= 0 or (kind == "BPC" and lpc_here))
+
+    def locate(self, kind: str, new, ds: float, before: float, after: float):
+        """A sign change of ``kind``'s test function inside the step: (the special point, its
+        orbit, its arclength from the current point), or None."""
+        cache = {}
+
+        def at(s_):
+            res = self.newton(self.u, self.t, self.sc, s_)
+            if res is None:
+                return np.nan
+            pt = self.point(*res[:4], self.sc, self.t)
+            cache[s_] = pt
+            return pt.tests()[kind]
+
+        s_tol = 1e-10 * ds if kind == "LPC" else 1e-8 * ds
+        s_zero = locate_zero(at, ds, before, after, s_tol=s_tol)
+        at(s_zero)
+        pt = cache.get(s_zero)
+        if pt is None or not abs(pt.tests()[kind]) <= 1e-3 * max(abs(before), abs(after)):
+            return None  # a jump of the test function (e.g. a tangent flipped at a branch's start), no zero
+        mu = pt.multipliers
+        data = {"multipliers": [[float(m.real), float(m.imag)] for m in mu]}
+        if kind == "NS":
+            on_circle = [m for m in mu if abs(m.imag) > 1e-6 and abs(abs(m) - 1.0) < 1e-3]
+            if not on_circle:
+                return None  # a real pair with mu_i mu_j = 1: no torus bifurcation
+            note = f"Neimark-Sacker (torus): multipliers {on_circle[0].real:.6g} +/- {abs(on_circle[0].imag):.6g}i"
+        elif kind == "PD":
+            note = "period doubling: a multiplier at -1"
+        elif kind == "BPC":
+            note = "branch point of cycles: a second multiplier at +1"
+        else:
+            note = "fold of cycles"
+        return (SpecialPoint(kind, self.br.id, pt.R, float(pt.amplitude[self.iw]), pt.T, x=pt.x0.copy(), note=note,
+                             data=data), pt, s_zero)
+
+    def accept(self, new, hits: list) -> None:
+        v, pt, _ = new
+        # Located points join the branch in their place along the step, so that stability
+        # intervals end exactly at them.
+        for sp, opt, _ in sorted(hits, key=lambda h: h[2]):
+            self.br.special.append(sp)
+            opt.special = True
+            self.br.points.append(opt)
+        self.br.points.append(pt)
+        self.u, self.t = v, pt.tangent
+
+    def end(self, new) -> str:
+        _, pt, _ = new
+        s = self.s
+        if not self.R_range[0] <= pt.R <= self.R_range[1]:
+            return "left the R range"
+        if float(np.max(pt.amplitude)) > s.amplitude_max:
+            return f"amplitude bound {s.amplitude_max:g} reached"
+        if pt.T > self.period_max:
+            return f"period blow-up (homoclinic approach): T = {pt.T:.6g} > {self.period_max:.6g}"
+        a = float(pt.amplitude[self.iw])
+        if self.must_grow and self.peak <= self.first_peak and a < 0.5 * self.first_peak:
+            return SHRANK_AT_START
+        self.peak = max(self.peak, a)
+        if self.peak > 8 * self.first_peak and a < 0.05 * self.peak and len(self.br.points) > 3:
+            return "the cycle shrinks to an equilibrium: arrival at a Hopf point"
+        return ""
+
+    def grow(self, step: float, new) -> float:
+        iters = new[2]
+        if iters <= 3:
+            return min(step * 1.5, self.s.ds_max)
+        if iters >= self.s.max_iter - 2:
+            return max(step / 1.5, self.s.ds_min)
+        return step
+
+    def exhausted(self, attempts: int) -> bool:
+        return len(self.br.points) >= self.max_steps
+
+    def underflow_note(self) -> str:
+        return "incomplete: step size underflow (the corrector failed or the branch jumped)"
+
+    def finish(self, note: str, complete: bool) -> CycleBranch:
+        br, last = self.br, self.br.points[-1]
+        br.end, br.complete = note, complete and note != SHRANK_AT_START
+        br.special.append(SpecialPoint("END", br.id, last.R, float(last.amplitude[self.iw]), last.T,
+                                       x=last.x0.copy(), note=note))
+        return br
 
 
 def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray, *, R_range: tuple[float, float],
@@ -274,85 +268,22 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
     Hopf point), also as :data:`SHRANK_AT_START` when the amplitude falls to half the first
     orbit's before ever exceeding it: the branch is heading back into its Hopf point.
     """
-    s = settings
-    st = _Stepper(problem, s)
     n = problem.n
     floor = amplitude_floor if amplitude_floor is not None else np.full(n, 1e-9)
-    br = CycleBranch(id=branch_id, points=[first])
-    u = np.concatenate([first.x0, [first.T, first.R]])
+    cont = CycleContinuation(problem, first, t0, R_range=R_range, settings=settings, period_max=period_max,
+                             branch_id=branch_id, floor=floor, i_omega1=i_omega1, must_grow=must_grow)
     # The tangent depends on the phase condition's reference: take it with this
     # continuation's (the first orbit itself), oriented like t0.
-    sc = st.scale(first, floor)
-    ref = (u[:n].copy(), st.normal(u, sc))
+    sc = cont.scale(first)
+    cont.ref = (cont.u[:n].copy(), cont.normal(cont.u, sc))
     try:
-        D = problem.residual(u, ref)[1]
+        D = problem.residual(cont.u, cont.ref)[1]
     except RuntimeError:
         return CycleBranch(id=branch_id, points=[first], end="incomplete: the first cycle cannot be integrated",
                            complete=False)
-    t = _tangent(D * sc, t0)
-    first.tangent = t
-    step = s.ds
-    peak = first_peak = float(first.amplitude[i_omega1])
-
-    def end(note: str, complete: bool = True):
-        last = br.points[-1]
-        br.end, br.complete = note, complete
-        br.special.append(SpecialPoint("END", branch_id, last.R, float(last.amplitude[i_omega1]), last.T,
-                                       x=last.x0.copy(), note=note))
-        return br
-
-    while len(br.points) < s.max_steps:
-        pt0 = br.points[-1]
-        sc = st.scale(pt0, floor)
-        ref = (u[:n].copy(), st.normal(u, sc))
-        res = st.correct(u, t, sc, step, ref)
-        ok = res is not None
-        if ok:
-            v, D, Phi, ext, iters = res
-            pt = st.point(v, D, Phi, ext, sc, t)
-            a0, a1 = float(np.max(pt0.amplitude / sc[:n])), float(np.max(pt.amplitude / sc[:n]))
-            ok = (float(np.arccos(np.clip(pt.tangent @ t, -1.0, 1.0))) <= s.max_turn
-                  and abs(a1 - a0) <= s.max_jump * max(a0, 1.0)
-                  and abs(pt.T - pt0.T) <= s.max_jump * pt0.T)
-        if not ok:
-            step /= 2
-            if step < s.ds_min:
-                return end("incomplete: step size underflow (the corrector failed or the branch jumped)", False)
-            continue
-        tests0, tests1 = pt0.tests(), pt.tests()
-        lpc_here = tests0["LPC"] * tests1["LPC"] < 0
-        found = []
-        for kind in ("LPC", "PD", "NS", "BPC"):
-            if tests0[kind] * tests1[kind] >= 0 or (kind == "BPC" and lpc_here):
-                continue
-            hit = _locate(st, u, t, sc, step, ref, kind, tests0[kind], tests1[kind], branch_id, i_omega1)
-            if hit is not None:
-                found.append(hit)
-        # Located points join the branch in their place along the step, so that stability
-        # intervals end exactly at them.
-        for sp, opt, _ in sorted(found, key=lambda h: h[2]):
-            br.special.append(sp)
-            opt.special = True
-            br.points.append(opt)
-        br.points.append(pt)
-        u, t = v, pt.tangent
-        if not R_range[0] <= pt.R <= R_range[1]:
-            return end("left the R range")
-        if float(np.max(pt.amplitude)) > s.amplitude_max:
-            return end(f"amplitude bound {s.amplitude_max:g} reached")
-        if pt.T > period_max:
-            return end(f"period blow-up (homoclinic approach): T = {pt.T:.6g} > {period_max:.6g}")
-        a = float(pt.amplitude[i_omega1])
-        if must_grow and peak <= first_peak and a < 0.5 * first_peak:
-            return end(SHRANK_AT_START, False)
-        peak = max(peak, a)
-        if peak > 8 * float(first.amplitude[i_omega1]) and a < 0.05 * peak and len(br.points) > 3:
-            return end("the cycle shrinks to an equilibrium: arrival at a Hopf point")
-        if iters <= 3:
-            step = min(step * 1.5, s.ds_max)
-        elif iters >= s.max_iter - 2:
-            step = max(step / 1.5, s.ds_min)
-    return end(f"incomplete: max_steps = {s.max_steps} reached", False)
+    cont.t = null_tangent(D * sc, t0)
+    first.tangent = cont.t
+    return cont.run()
 
 
 def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
@@ -361,41 +292,6 @@ def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
     the shooting is nearly singular and a test function can change sign without a bifurcation."""
     peak = max((float(p.amplitude[i_omega1]) for p in br.points), default=0.0)
     br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude_omega1 >= 0.01 * peak]
-
-
-def _locate(st: _Stepper, u, t, sc, step, ref, kind, psi0, psi1, bid, iw):
-    """Locate a sign change of ``kind``'s test function inside the step from ``u``:
-    (the special point, its orbit, its arclength from ``u``), or None."""
-    cache = {}
-
-    def at(ds):
-        res = st.correct(u, t, sc, ds, ref)
-        if res is None:
-            return np.nan
-        pt = st.point(*res[:4], sc, t)
-        cache[ds] = pt
-        return pt.tests()[kind]
-
-    s_tol = 1e-10 * step if kind == "LPC" else 1e-8 * step
-    ds = locate_zero(at, step, psi0, psi1, s_tol=s_tol)
-    at(ds)
-    pt = cache.get(ds)
-    if pt is None or not abs(pt.tests()[kind]) <= 1e-3 * max(abs(psi0), abs(psi1)):
-        return None  # a jump of the test function (e.g. a tangent flipped at a branch's start), no zero
-    mu = pt.multipliers
-    data = {"multipliers": [[float(m.real), float(m.imag)] for m in mu]}
-    if kind == "NS":
-        on_circle = [m for m in mu if abs(m.imag) > 1e-6 and abs(abs(m) - 1.0) < 1e-3]
-        if not on_circle:
-            return None  # a real pair with mu_i mu_j = 1: no torus bifurcation
-        note = f"Neimark-Sacker (torus): multipliers {on_circle[0].real:.6g} +/- {abs(on_circle[0].imag):.6g}i"
-    elif kind == "PD":
-        note = "period doubling: a multiplier at -1"
-    elif kind == "BPC":
-        note = "branch point of cycles: a second multiplier at +1"
-    else:
-        note = "fold of cycles"
-    return SpecialPoint(kind, bid, pt.R, float(pt.amplitude[iw]), pt.T, x=pt.x0.copy(), note=note, data=data), pt, ds
 
 
 def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: float, x_eq: np.ndarray, *,
@@ -483,24 +379,5 @@ def _first_point(problem: ShootingProblem, x0: np.ndarray, T0: float, R0: float,
     except RuntimeError:
         return None
     pt = problem.orbit_point(u, Phi, ext)
-    pt.tangent = _tangent(D * np.concatenate([np.maximum(pt.amplitude, 1e-12), [pt.T, abs(pt.R)]]), None)
+    pt.tangent = null_tangent(D * np.concatenate([np.maximum(pt.amplitude, 1e-12), [pt.T, abs(pt.R)]]), None)
     return pt
-
-
-def orbit_at(problem: ShootingProblem, start: OrbitPoint, R: float, newton_tol: float = 1e-10,
-             max_iter: int = 30) -> OrbitPoint:
-    """The periodic orbit at a given R, by Newton from a nearby branch point (R pinned)."""
-    n = start.x0.size
-    u = np.concatenate([start.x0, [start.T, R]])
-    ref = (start.x0.copy(), problem.f(start.x0, problem._p(start.R)))
-    sc = np.concatenate([np.maximum(start.amplitude, 1e-12), [start.T, abs(R)]])
-    for _ in range(max_iter):
-        F, D, Phi, ext = problem.residual(u, ref)
-        du = _newton_step(np.vstack([D, np.eye(n + 2)[n + 1]]), -np.concatenate([F, [0.0]]), sc)
-        u = u + du
-        if np.max(np.abs(du / sc)) < newton_tol or np.max(np.abs(F[:n] / sc[:n])) < 1e-10:
-            break
-    else:
-        raise RuntimeError(f"no periodic orbit converged at R = {R:g}")
-    F, D, Phi, ext = problem.residual(u, ref)
-    return problem.orbit_point(u, Phi, ext)

@@ -10,7 +10,7 @@ Between two accepted points three test functions are watched:
 - HB: the Hurwitz determinant Δ_{n-1} (zero where two eigenvalues sum to zero), kept as
   a Hopf point only where the eigenvalues show a pure imaginary pair.
 
-Each sign change is located by :func:`cutterdyn.bifurcation.points.locate_zero`. At a
+Each sign change is located by :func:`cutterdyn.bifurcation.continuation.locate_zero`. At a
 branch point the other branch is followed from the two-dimensional null space of
 ``f_u`` (branch switching), in both directions.
 """
@@ -22,12 +22,15 @@ from typing import Sequence
 
 import numpy as np
 
-from ..linear import LinearModel, find_equilibria, hurwitz_determinants
-from ..lyapunov import MultilinearForms, criticality, hopf_coefficients
-from ..symbols import PARAMETER_INDEX
-from .points import SpecialPoint, locate_zero
+from ..linear.numeric import LinearModel
+from ..linear.equilibria import find_equilibria
+from ..linear.hurwitz import hurwitz_determinants
+from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
+from ..parameters import with_parameters
+from .continuation import Continuation, locate_zero, null_tangent
+from .points import SpecialPoint
 
-__all__ = ["EquilibriumBranch", "EquilibriumSettings", "continue_equilibrium", "equilibrium_picture"]
+__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_picture"]
 
 
 @dataclass(frozen=True)
@@ -84,6 +87,10 @@ class EquilibriumBranch:
                    for r, xx in zip(self.R, self.x))
 
 
+#: The per-point lists of an :class:`EquilibriumBranch`.
+_POINT_FIELDS = ("R", "x", "n_unstable", "n_real_unstable", "max_re", "at_special")
+
+
 class _Curve:
     """f(x; R) = 0 of one model at fixed other parameters, in scaled variables."""
 
@@ -93,9 +100,7 @@ class _Curve:
         self.R_scale = R_scale
 
     def q(self, R: float) -> np.ndarray:
-        q = self.p.copy()
-        q[PARAMETER_INDEX["R"]] = R
-        return q
+        return with_parameters(self.p, R=R)
 
     def scale(self, u: np.ndarray) -> np.ndarray:
         return np.concatenate([1.0 + np.abs(u[:-1]), [self.R_scale]])
@@ -105,25 +110,7 @@ class _Curve:
         return np.hstack([self.lm.jacobian(u[:-1], q), np.asarray(self.lm._fR(u[:-1], q), float).reshape(-1, 1)])
 
     def tangent(self, u: np.ndarray, sc: np.ndarray, orient: np.ndarray | None) -> np.ndarray:
-        t = np.linalg.svd(self.D(u) * sc)[2][-1]
-        if orient is not None and t @ orient < 0:
-            t = -t
-        return t / np.linalg.norm(t)
-
-    def correct(self, u: np.ndarray, t: np.ndarray, sc: np.ndarray, s: float) -> np.ndarray | None:
-        """The branch point at arclength ``s`` from ``u`` along the predictor ``t``."""
-        v = u + s * t * sc
-        for _ in range(20):
-            F = self.lm.rhs(v[:-1], self.q(v[-1]))
-            G = np.concatenate([F, [t @ ((v - u) / sc) - s]])
-            A = np.vstack([self.D(v) * sc, t])
-            # Least squares: exactly at a branch point the bordered matrix is singular.
-            dv = sc * np.linalg.lstsq(A, -G, rcond=None)[0]
-            v = v + dv
-            if np.max(np.abs(dv / sc)) < self.s.newton_tol:
-                return v if np.all(np.isfinite(v)) else None
-        F = self.lm.rhs(v[:-1], self.q(v[-1]))
-        return v if np.max(np.abs(F)) < 1e-8 * (1 + np.max(np.abs(self.D(v)))) else None
+        return null_tangent(self.D(u) * sc, orient)
 
     def correct_between(self, u: np.ndarray, v: np.ndarray, sc: np.ndarray, theta: float) -> np.ndarray | None:
         """The branch point between two close points ``u``, ``v`` whose component of largest
@@ -170,103 +157,128 @@ def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: Equi
     return ""
 
 
-def continue_equilibrium(curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: EquilibriumBranch, *,
-                         R_range: tuple[float, float], iw: int, forms: MultilinearForms | None,
-                         known_bp: list) -> list[tuple[np.ndarray, np.ndarray, str]]:
-    """Follow one direction of an equilibrium branch from ``u0`` along ``t0``; append to ``branch``.
+class EquilibriumContinuation(Continuation):
+    """One direction of an equilibrium branch: the defining system f(x; R) = 0 in u = (x, R), the
+    test functions LP, BP and HB (see the module docstring), and the end at the R range, the
+    searched speed range or the state box.
 
-    Returns the branch points found on it that are not yet in ``known_bp``, as
-    (u, switching direction, note) for the caller to follow.
+    The points are appended to ``branch``; the branch points found that are not yet in
+    ``known_bp`` are in :attr:`new_bps` after :meth:`run`, as (u, switching direction, note),
+    for the caller to follow.
     """
-    s = curve.s
-    u, t = u0.copy(), t0.copy()
-    sc = curve.scale(u)
-    t = curve.tangent(u, sc, t)
-    tests = curve.tests(u, t, sc)
-    step = s.ds
-    new_bps = []
 
-    def record(v, special=False):
-        n_u, mre, eig = curve.stability(v)
-        branch.R.append(float(v[-1]))
-        branch.x.append(v[:-1].copy())
-        branch.n_unstable.append(n_u)
-        branch.n_real_unstable.append(curve.real_unstable(eig))
-        branch.max_re.append(mre)
-        branch.at_special.append(special)
+    tests = ("LP", "BP", "HB")
+    max_iter = 20
 
-    record(u)
-    for _ in range(s.max_steps):
-        v = curve.correct(u, t, sc, step)
+    def __init__(self, curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: EquilibriumBranch, *,
+                 R_range: tuple[float, float], iw: int, forms: MultilinearForms | None, known_bp: list):
+        s = curve.s
+        super().__init__(s.ds, s.ds_max, 1e-8, s.max_steps)
+        self.curve, self.branch, self.R_range, self.iw, self.forms, self.known_bp = curve, branch, R_range, iw, forms, known_bp
+        self.new_bps: list = []
+        self.u = u0.copy()
+        self.sc = curve.scale(self.u)
+        self.t = curve.tangent(self.u, self.sc, t0.copy())
+        self.tests_now = curve.tests(self.u, self.t, self.sc)
+        self._record(self.u)
+
+    def _record(self, v: np.ndarray, special: bool = False) -> None:
+        n_u, mre, eig = self.curve.stability(v)
+        b = self.branch
+        b.R.append(float(v[-1]))
+        b.x.append(v[:-1].copy())
+        b.n_unstable.append(n_u)
+        b.n_real_unstable.append(self.curve.real_unstable(eig))
+        b.max_re.append(mre)
+        b.at_special.append(special)
+
+    # -- the corrector on f(x; R) = 0 ---------------------------------------------------
+    def system(self, v):
+        c = self.curve
+        return c.lm.rhs(v[:-1], c.q(v[-1])), c.D(v)
+
+    def converged(self, dv, F, sc) -> bool:
+        return bool(np.max(np.abs(dv / sc)) < self.curve.s.newton_tol)
+
+    def solution(self, v, iterations):
+        return v if np.all(np.isfinite(v)) else None
+
+    def unconverged(self, v):
+        c = self.curve
+        F = c.lm.rhs(v[:-1], c.q(v[-1]))
+        return v if np.max(np.abs(F)) < 1e-8 * (1 + np.max(np.abs(c.D(v)))) else None
+
+    # -- the steps ----------------------------------------------------------------------
+    def step(self, ds: float):
+        c = self.curve
+        v = self.newton(self.u, self.t, self.sc, ds)
         if v is None:
-            step /= 2
-            if step < 1e-8:
-                branch.special.append(SpecialPoint("END", branch.id, float(u[-1]), x=u[:-1].copy(),
-                                                   note="incomplete: step size underflow"))
-                return new_bps
-            continue
-        t_new = curve.tangent(v, sc, t)
-        if t_new @ t < np.cos(0.3) and step > 1e-6:
-            step /= 2  # the tangent turned too far in one step: retry smaller
-            continue
-        tests_new = curve.tests(v, t_new, sc)
-        flips = [k for k in ("LP", "BP", "HB") if np.isfinite(tests[k]) and np.isfinite(tests_new[k])
-                 and tests[k] * tests_new[k] < 0]
-        if not flips and step > 1e-6 and curve.stability(v)[0] != branch.n_unstable[-1]:
+            return None
+        t_new = c.tangent(v, self.sc, self.t)
+        if t_new @ self.t < np.cos(0.3) and ds > 1e-6:
+            return None  # the tangent turned too far in one step: retry smaller
+        tests_new = c.tests(v, t_new, self.sc)
+        flips = [k for k in self.tests if self.changes(k, self.tests_now, tests_new)]
+        if not flips and ds > 1e-6 and c.stability(v)[0] != self.branch.n_unstable[-1]:
             # The stability changed with no test function changing sign: two crossings in one
             # step cancelled (a slow controller mode and the shaft mode, say). Split the step.
-            step /= 2
-            continue
-        located = []
-        for kind in ("LP", "BP", "HB"):
-            a, b = tests[kind], tests_new[kind]
-            if not (np.isfinite(a) and np.isfinite(b)) or a * b >= 0:
-                continue
+            return None
+        return v, t_new, tests_new
 
-            def at(theta, kind=kind):
-                w = curve.correct_between(u, v, sc, theta)
-                # Near a branch point the corrector can land on the other branch: such a
-                # point is no point of this step, and the root finder bisects instead.
-                if w is None or not _within(w, u, v, t, t_new, sc):
-                    return np.nan
-                return curve.tests(w, curve.tangent(w, sc, t), sc)[kind]
+    def test_values(self, new) -> dict:
+        return self.tests_now if new is None else new[2]
 
-            theta = locate_zero(at, 1.0, a, b, s_tol=1e-13)
-            w = curve.correct_between(u, v, sc, theta)
+    def locate(self, kind: str, new, ds: float, before: float, after: float):
+        c, u, t, sc = self.curve, self.u, self.t, self.sc
+        v, t_new, _ = new
+
+        def at(theta):
+            w = c.correct_between(u, v, sc, theta)
+            # Near a branch point the corrector can land on the other branch: such a
+            # point is no point of this step, and the root finder bisects instead.
             if w is None or not _within(w, u, v, t, t_new, sc):
-                continue
-            pt = _classify(curve, w, kind, branch.id, forms)
-            if pt is None:
-                continue
-            if kind == "BP":
-                if any(abs(w[-1] - r) <= 1e-7 * abs(r) and np.max(np.abs(w[:-1] - xb) / (1 + np.abs(xb))) < 1e-5
-                       for r, xb in known_bp):
-                    continue  # where this branch was born, or a crossing already followed
-                known_bp.append((w[-1], w[:-1].copy()))
-                d = _switch_direction(curve, w, curve.tangent(w, sc, t), sc)
-                if d is not None:
-                    new_bps.append((w, d, f"BP of {branch.id} at R = {w[-1]:.10g}"))
-            branch.special.append(pt)
-            located.append((theta, w))
-        located.sort(key=lambda h: h[0])
+                return np.nan
+            return c.tests(w, c.tangent(w, sc, t), sc)[kind]
+
+        theta = locate_zero(at, 1.0, before, after, s_tol=1e-13)
+        w = c.correct_between(u, v, sc, theta)
+        if w is None or not _within(w, u, v, t, t_new, sc):
+            return None
+        pt = _classify(c, w, kind, self.branch.id, self.forms)
+        if pt is None:
+            return None
+        if kind == "BP":
+            if any(abs(w[-1] - r) <= 1e-7 * abs(r) and np.max(np.abs(w[:-1] - xb) / (1 + np.abs(xb))) < 1e-5
+                   for r, xb in self.known_bp):
+                return None  # where this branch was born, or a crossing already followed
+            self.known_bp.append((w[-1], w[:-1].copy()))
+            d = _switch_direction(c, w, c.tangent(w, sc, t), sc)
+            if d is not None:
+                self.new_bps.append((w, d, f"BP of {self.branch.id} at R = {w[-1]:.10g}"))
+        self.branch.special.append(pt)
+        return theta, w
+
+    def accept(self, new, hits: list) -> None:
+        v, t_new, tests_new = new
+        located = sorted(hits, key=lambda h: h[0])
         for k, (th, w) in enumerate(located):
             if k:
                 # An ordinary point between two located ones, so that the state between them
                 # (e.g. unstable only through its oscillatory modes) is on record.
-                mid = curve.correct_between(u, v, sc, 0.5 * (located[k - 1][0] + th))
+                mid = self.curve.correct_between(self.u, v, self.sc, 0.5 * (located[k - 1][0] + th))
                 if mid is not None:
-                    record(mid)
-            record(w, special=True)  # in its place along the step: stability changes exactly there
-        u, t, sc, tests = v, t_new, curve.scale(v), tests_new
-        record(u)
-        why = _out_of_bounds(u, R_range, iw, s)
-        if why:
-            branch.special.append(SpecialPoint("END", branch.id, float(u[-1]), x=u[:-1].copy(), note=why))
-            return new_bps
-        step = min(step * 1.5, s.ds_max)
-    branch.special.append(SpecialPoint("END", branch.id, float(u[-1]), x=u[:-1].copy(),
-                                       note=f"incomplete: max_steps = {s.max_steps} reached"))
-    return new_bps
+                    self._record(mid)
+            self._record(w, special=True)  # in its place along the step: stability changes exactly there
+        self.u, self.t, self.sc, self.tests_now = v, t_new, self.curve.scale(v), tests_new
+        self._record(self.u)
+
+    def end(self, new) -> str:
+        return _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s)
+
+    def finish(self, note: str, complete: bool) -> list:
+        self.branch.special.append(SpecialPoint("END", self.branch.id, float(self.u[-1]), x=self.u[:-1].copy(),
+                                                note=note))
+        return self.new_bps
 
 
 def _within(w: np.ndarray, u: np.ndarray, v: np.ndarray, tu: np.ndarray, tv: np.ndarray, sc: np.ndarray) -> bool:
@@ -372,23 +384,15 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
         halves = []
         for sign in ((1.0,) if d is None else (1.0, -1.0)):
             h = EquilibriumBranch(id=b.id)
-            new = continue_equilibrium(curve, u, sign * t, h, R_range=R_range, iw=iw, forms=forms, known_bp=known_bp)
+            new = EquilibriumContinuation(curve, u, sign * t, h, R_range=R_range, iw=iw, forms=forms,
+                                          known_bp=known_bp).run()
             halves.append(h)
             queue += [(w, dd, o) for w, dd, o in new]
-        if len(halves) == 2:
-            back, fwd = halves
-            b.R = back.R[::-1] + fwd.R[1:]
-            b.x = back.x[::-1] + fwd.x[1:]
-            b.n_unstable = back.n_unstable[::-1] + fwd.n_unstable[1:]
-            b.n_real_unstable = back.n_real_unstable[::-1] + fwd.n_real_unstable[1:]
-            b.max_re = back.max_re[::-1] + fwd.max_re[1:]
-            b.at_special = back.at_special[::-1] + fwd.at_special[1:]
-            b.special = back.special + fwd.special
-        else:
-            h = halves[0]
-            b.R, b.x, b.n_unstable, b.max_re, b.at_special, b.special = (h.R, h.x, h.n_unstable, h.max_re,
-                                                                         h.at_special, h.special)
-            b.n_real_unstable = h.n_real_unstable
+        # Both halves from a branch point: the backward one reversed, then the forward one.
+        back, fwd = halves if len(halves) == 2 else (None, halves[0])
+        for name in _POINT_FIELDS:
+            setattr(b, name, (getattr(back, name)[::-1] + getattr(fwd, name)[1:]) if back else getattr(fwd, name))
+        b.special = (back.special if back else []) + fwd.special
         ks = (len(b.R) // 4, len(b.R) // 2, 3 * len(b.R) // 4)
         if d is not None and any(all(o.contains(b.x[k], b.R[k], tol=1e-3) for k in ks) for o in branches):
             continue  # the switch landed back on a known branch

@@ -8,18 +8,20 @@ would start: that point is then not continued again, so each family appears once
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..linear import LinearModel
-from ..lyapunov import MultilinearForms
-from ..symbols import PARAMETER_INDEX
+from ..linear.numeric import LinearModel
+from ..nonlinear.lyapunov import MultilinearForms
+from ..nonlinear.normal_form import predicted_amplitude
+from ..model.symbols import PARAMETER_INDEX
 from .cycles import CycleBranch, CycleSettings, branch_from_hopf
 from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
 from .points import SpecialPoint
 
 __all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals", "flag_spans", "union_spans",
-           "cycle_spans"]
+           "cycle_spans", "simulated_cycles", "normal_form_overlay"]
 
 BRANCH_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable",
                   "max_multiplier", "n_unstable")
@@ -56,6 +58,48 @@ class Picture:
                              "n_unstable": int(np.sum(np.abs(pt.multipliers) > 1.0)),
                              **{f"x0_{s}": float(v) for s, v in zip(self.state_names, pt.x0)}})
         return rows
+
+    def folds_summary(self, **context) -> dict:
+        """This picture's entry of ``folds.json``: each cycle branch's start, end and folds, and the R
+        intervals where a stable equilibrium and a stable cycle coexist (``context``: variant,
+        system, gains)."""
+        return {"cycles": {b.id: {"from_hopf": self.origins[b.id], "end": b.end, "complete": b.complete,
+                                  "n_points": len(b.points),
+                                  "folds": [{"R": sp.R, "amplitude_omega1": sp.amplitude_omega1}
+                                            for sp in b.special if sp.type == "LPC"]} for b in self.cycles},
+                "bistable_R": [list(iv) for iv in bistable_intervals(self)], **context}
+
+    def panel(self, label: str, variant: str, system: str, Kn: float) -> dict:
+        """This picture as a panel of :func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`:
+        every branch's R, ω1 amplitude and stability, and the special points (no overlays yet)."""
+        iw = self.state_names.index("omega1")
+        return {"label": label, "variant": variant, "system": system, "Kn": Kn,
+                "branches": [{"kind": "equilibrium", "R": b.R, "amplitude": [0.0] * len(b.R),
+                              "stable": [nu == 0 for nu in b.n_unstable]} for b in self.equilibria]
+                + [{"kind": "cycle", "R": [pt.R for pt in b.points],
+                    "amplitude": [float(pt.amplitude[iw]) for pt in b.points],
+                    "stable": [pt.stable for pt in b.points]} for b in self.cycles],
+                "special": [{"type": sp.type, "R": sp.R, "amplitude": sp.amplitude_omega1}
+                            for sp in self.special_points]}
+
+
+def simulated_cycles(summary: Sequence[Mapping], variant: str, system: str, Kc: float, Kn: float) -> list:
+    """(case, R, ω1 amplitude) of each simulated figure case that ends on a limit cycle at these
+    gains (``summary.csv`` rows), for a diagram's overlay."""
+    return [(s_["case"], float(s_["R"]), float(s_["amplitude_omega1"])) for s_ in summary
+            if s_["variant"] == variant and s_["outcome"] == "limit_cycle" and s_.get("system") in (None, system)
+            and s_["amplitude_omega1"] not in ("", None)
+            and np.isclose(float(s_.get("Kc") or 0.0), Kc) and np.isclose(float(s_.get("Kn") or 0.0), Kn)]
+
+
+def normal_form_overlay(nf: Mapping, chi: float, system: str, Kc: float, Kn: float,
+                        R_range: tuple[float, float]) -> list:
+    """The normal form's cycle amplitude (eq 63) near R0*, for the controlled system at its Kc,
+    for a diagram's overlay (empty elsewhere)."""
+    if not nf or nf.get("absent") or system != "controlled" or not np.isclose(Kc, nf["Kc"]):
+        return []
+    R = np.linspace(max(R_range[0], 0.9 * nf["R0"]), min(R_range[1], 1.1 * nf["R0"]), 200)
+    return [(f"normal form, Kn={Kn:g}", R, predicted_amplitude(nf, R, Kn, chi))]
 
 
 def flag_spans(R: list, flag: list, special: list) -> list[tuple[float, float]]:

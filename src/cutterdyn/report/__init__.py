@@ -1,9 +1,18 @@
-"""The report: collect results, render the jinja2 templates in ``report/`` to HTML and PDF."""
+"""The report: collect the results, typeset the equations, render the jinja2 templates in
+``report/`` to HTML and PDF.
 
-from .collect import collect_report, typeset_report
-from .equations import preload_equations, render_equation
-from .provenance import collect_provenance
-from .render import render_html, render_pdf, write_report
-
-__all__ = ["collect_report", "typeset_report", "preload_equations", "collect_provenance", "render_equation", "render_html", "render_pdf",
-           "write_report"]
+Modules
+-------
+collect
+    Every result the report shows, gathered into one mapping.
+equations
+    LaTeX to SVG (ziamath), ahead of the report.
+findings, verdict, erratum
+    The report's sentences, computed from the results.
+provenance
+    Commit, versions, config, and the time of every job.
+files
+    Figures as data URIs, at their print width.
+render
+    HTML and PDF from the templates.
+"""

@@ -11,12 +11,13 @@ from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from ..claims import VERDICTS
-from ..config import chart_axes, claims_scenario, run_calibrations, scenario_laws
+from ..claims.claims import VERDICTS
+from ..pipeline.selection import chart_axes, claims_scenario, run_calibrations
+from ..pipeline.scenarios import scenario_laws
 from ..intermediates import read_document, read_table
-from ..io import read_csv, read_json, write_json
-from ..model import VARIANTS
-from ..temperature import OPERATING_RANGE
+from ..files import read_csv, read_json, write_json
+from ..model.state_model import VARIANTS
+from ..linear.temperature import OPERATING_RANGE
 from .equations import render_equation, state_equation, typeset_equations
 from .erratum import collect_erratum, model_differences
 from .files import figure

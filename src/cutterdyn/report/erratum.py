@@ -12,8 +12,8 @@ from typing import Mapping, Sequence
 
 import sympy as sp
 
-from ..audit import compare_variants
-from ..model import load_model
+from ..model.audit import compare_variants
+from ..model.state_model import load_model
 from .equations import render_equation, state_equation
 from .files import figure
 

@@ -86,7 +86,7 @@ def executor_record(workdir: str | Path = ".", environ: Mapping[str, str] | None
 def collect_provenance(config: Mapping, project_dir: str | Path, benchmarks: Iterable[str | Path],
                        benchmark_root: str | Path) -> dict:
     """Everything the provenance section shows. The only place with timestamps."""
-    from ..environment import check_environment, system_package_versions
+    from ..pipeline.environment import check_environment, system_package_versions
 
     durations = rule_durations(benchmarks, benchmark_root)
     total = sum(float(r["seconds"]) for r in durations if r["seconds"] not in ("", "NA"))

@@ -8,7 +8,7 @@ from typing import Mapping
 import jinja2
 from markupsafe import Markup
 
-from ..io import write_bytes, write_text
+from ..files import write_bytes, write_text
 from .findings import format_number
 
 __all__ = ["render_html", "render_pdf", "write_report", "TEMPLATE"]

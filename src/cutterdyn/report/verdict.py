@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-from ..io import read_csv, read_json
+from ..files import read_csv, read_json
 from .findings import format_number
 
 __all__ = ["verdict_sentences", "resolve_number"]

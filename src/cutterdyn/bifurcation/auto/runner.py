@@ -1,0 +1,259 @@
+"""AUTO-07p as a second engine: the same branches by collocation, driven through its Fortran core.
+
+Debian's ``auto-07p`` 0.9.2 ships the compiled core (``/usr/lib/auto-07p/lib/*.o``); its
+Python layer fails under numpy 2, so this module does what that layer would: it compiles the
+equations file (:mod:`cutterdyn.bifurcation.auto.fortran`) with gfortran against the package's
+objects, once per model into the kernel cache; runs it, equilibria first (``IPS= 1``), then the
+cycles from each Hopf label (``IPS= 2``, restarting from ``fort.3``), and two-parameter
+continuations of Hopf points and folds of cycles; and parses ``fort.7``
+(:mod:`cutterdyn.bifurcation.auto.fort7`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from ...model.state_model import StateModel
+from .fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
+from .fortran import _LINK_OBJECTS, AUTO_LIB, _equations_source, _fnum, _par_index, auto_available, constants
+
+__all__ = ["AutoPicture", "AutoRunner"]
+
+
+@dataclass
+class AutoPicture:
+    """What one :meth:`AutoRunner.picture` computes."""
+
+    equilibria: list[AutoBranch] = field(default_factory=list)   # the first is through the start
+    cycles: dict[float, AutoBranch] = field(default_factory=dict)  # by the R of their Hopf point
+
+    def cycles_from(self, R: float, rel: float = 1e-6) -> AutoBranch | None:
+        """The cycle branch from the Hopf point at R (within ``rel``), or None."""
+        k = min(self.cycles, key=lambda r: abs(r - R)) if self.cycles else None
+        return self.cycles[k] if k is not None and abs(k - R) <= rel * abs(R) else None
+
+    def points(self, *types: int) -> list[AutoPoint]:
+        """The special points of the given AUTO type codes on every equilibrium branch."""
+        return [q for b in self.equilibria for q in b.points if q.type in types]
+
+
+class AutoRunner:
+    """Compile a model's equations once, then run equilibrium and cycle continuations in R.
+
+    Parameters
+    ----------
+    workdir : path, optional
+        Where the equations, executable and fort.* files go (default: a fresh temporary folder).
+    timeout : float
+        Seconds one AUTO run may take.
+    """
+
+    def __init__(self, workdir: str | Path | None = None, timeout: float = 120.0):
+        self.reason = auto_available()
+        self.workdir = Path(workdir) if workdir else None
+        self.timeout = timeout
+
+    def _folder(self) -> Path:
+        d = Path(tempfile.mkdtemp(prefix="cutterdyn-auto-", dir=self.workdir))
+        return d
+
+    def picture(self, model: StateModel, p: np.ndarray, starts: list[tuple[np.ndarray, float, float]],
+                R_range: tuple[float, float], max_points: int = 800,
+                state_scale: np.ndarray | None = None) -> "AutoPicture":
+        """Equilibrium branches from each start (equilibrium, R, direction of R), the branches
+        switched onto at their branch points (both directions), and the cycle branch from every
+        Hopf point on any of them. ``state_scale``: the size of each state along the branches,
+        so that AUTO's arclength steps R as finely on a branch of large currents as near zero."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            n = self._compile(model, d)
+            pic = AutoPicture()
+            counter = iter(range(10**6))
+
+            def run(text: str, restart: Path | None) -> tuple[AutoBranch, Path] | None:
+                (d / "fort.2").write_text(text)
+                if restart is not None:
+                    shutil.copy(restart, d / "fort.3")
+                try:
+                    self._run(["./eqs.exe"], d)
+                except RuntimeError:
+                    return None
+                keep = d / f"run{next(counter)}.8"
+                shutil.copy(d / "fort.8", keep)
+                return parse_fort7((d / "fort.7").read_text()), keep
+
+            thu = None
+            if state_scale is not None:
+                thu = {i + 1: float(1.0 / max(1.0, abs(v)) ** 2) for i, v in enumerate(state_scale)}
+            runs = []
+            for x0, R0, direction in starts:
+                self._start(d, (x0, R0), p)
+                first = run(constants(n, 1, 0, R_range, max_points, 1e-3 * (1 if direction >= 0 else -1), 0.005,
+                                      thu=thu), None)
+                if first is None:
+                    continue
+                runs.append(first)
+                for bp in [q for q in first[0].points if q.type == 1]:
+                    for ds in (1e-3, -1e-3):
+                        r = run(constants(n, 1, bp.label, R_range, max_points, ds, 0.005, isw=-1, thu=thu), first[1])
+                        if r is not None:
+                            runs.append(r)
+            if not runs:
+                raise RuntimeError("AUTO-07p failed on every equilibrium branch")
+            continued: list[AutoPoint] = []
+            for branch, saved in runs:
+                pic.equilibria.append(branch)
+                for hb in [q for q in branch.points if q.type == 3]:
+                    first = next((q for q in continued if _same_point(hb, q)), None)
+                    if first is not None:
+                        # The same Hopf point reached again from a branch point: its cycles are
+                        # those continued from where it was first met.
+                        if first.R in pic.cycles:
+                            pic.cycles[hb.R] = pic.cycles[first.R]
+                        continue
+                    continued.append(hb)
+                    r = run(constants(n, 2, hb.label, R_range, max_points, 1e-3, 2.0, stop_at_hopf=True), saved)
+                    if r is not None:
+                        pic.cycles[hb.R] = r[0]
+            return pic
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+    def hopf_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
+                   other_range: tuple[float, float], R_range: tuple[float, float],
+                   max_points: int = 400) -> list[tuple[float, float]]:
+        """AUTO's two-parameter continuation of the Hopf point nearest R0 in (R, ``other``), both
+        directions: the (R, other) pairs of the curve."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            n, hb = self._hopf_label(model, p, d, start, R0, R_range)
+            shutil.copy(d / "fort.8", d / "start.8")
+            k = _par_index(other, model.parameter_names)
+            points = self._both_ways(d, lambda ds: constants(n, 1, hb.label, R_range, max_points, ds, 0.01, isw=2,
+                                                             second=(k, other_range[0], other_range[1])))
+            return [(q.R, q.values[f"PAR({k})"]) for q in points]
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+    def fold_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
+                   other_range: tuple[float, float], R_range: tuple[float, float], near_R: float,
+                   max_points: int = 120) -> list[tuple[float, float, float]]:
+        """AUTO's two-parameter continuation of the fold of cycles nearest ``near_R`` on the cycle
+        branch from the Hopf point nearest R0, in (R, ``other``): (R, other, period) of the curve."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            n, hb = self._hopf_label(model, p, d, start, R0, R_range)
+            shutil.copy(d / "fort.8", d / "fort.3")
+            (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0, stop_at_hopf=True))
+            self._run(["./eqs.exe"], d)
+            lpcs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 5]
+            if not lpcs:
+                raise RuntimeError("AUTO-07p found no fold of cycles on the branch")
+            lpc = min(lpcs, key=lambda q: abs(q.R - near_R))
+            k = _par_index(other, model.parameter_names)
+            second = (k, other_range[0], other_range[1])
+            # AUTO first generates the starting data of the fold's extended system and stops at
+            # an EP label ("Generating starting data"); the continuation restarts from that label.
+            shutil.copy(d / "fort.8", d / "fort.3")
+            (d / "fort.2").write_text(constants(n, 2, lpc.label, R_range, 5, 1e-3, 0.05, isw=2, second=second))
+            self._run(["./eqs.exe"], d)
+            ep = parse_fort7((d / "fort.7").read_text()).points[-1]
+            shutil.copy(d / "fort.8", d / "start.8")
+            points = self._both_ways(d, lambda ds: constants(n, 2, ep.label, R_range, max_points, ds, 0.5, isw=2,
+                                                             second=second))
+            return [(q.R, q.values[f"PAR({k})"], q.period) for q in [ep] + points]
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
+    def _both_ways(self, d: Path, fort2: Callable[[float], str]) -> list[AutoPoint]:
+        """Restart from ``d/start.8`` in both directions (``fort2(ds)`` gives the constants) and
+        return the points of both runs; a run AUTO fails is skipped."""
+        points = []
+        for ds in (1e-3, -1e-3):
+            shutil.copy(d / "start.8", d / "fort.3")
+            (d / "fort.2").write_text(fort2(ds))
+            try:
+                self._run(["./eqs.exe"], d)
+            except RuntimeError:
+                continue
+            points += parse_fort7((d / "fort.7").read_text()).points
+        return points
+
+    def _hopf_label(self, model: StateModel, p: np.ndarray, d: Path, start: tuple[np.ndarray, float], R0: float,
+                    R_range: tuple[float, float]) -> tuple[int, AutoPoint]:
+        """Compile, follow the equilibria from ``start`` and return (n, the Hopf point nearest R0);
+        its solution is in ``d/fort.8``."""
+        n = self._compile(model, d)
+        self._start(d, start, p)
+        (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
+        self._run(["./eqs.exe"], d)
+        hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
+        if not hbs:
+            raise RuntimeError("AUTO-07p found no Hopf point to continue")
+        hb = min(hbs, key=lambda q: abs(q.R - R0))
+        if abs(hb.R - R0) > 1e-4 * abs(R0):
+            # Another Hopf point's curve would be compared with this one's: no cross-check.
+            raise RuntimeError(f"AUTO-07p found no Hopf point at R0 = {R0:.6g} (nearest {hb.R:.6g})")
+        return n, hb
+
+    def _compile(self, model: StateModel, d: Path) -> int:
+        """Put the model's AUTO executable in ``d`` as ``eqs.exe``; the state dimension.
+
+        The executable holds no parameter value, so it is compiled once per model and kept in
+        the kernel cache (:func:`cutterdyn.batch.cache_dir`), named by the hash of its source
+        and of the compile and link commands: every later picture, gain, scenario and job of
+        the same model copies it."""
+        from ...simulation.kernels.compiled import cache_dir
+
+        source = _equations_source(model)
+        compile_cmd = ["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"]
+        link_cmd = ["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS]
+        digest = hashlib.sha256("\n".join([source, *compile_cmd, *link_cmd]).encode()).hexdigest()[:20]
+        cached = cache_dir() / f"auto_{digest}.exe"
+        if cached.exists():
+            shutil.copy2(cached, d / "eqs.exe")
+            return len(model.states)
+        (d / "eqs.f90").write_text(source)
+        self._run(compile_cmd, d)
+        self._run(link_cmd, d)
+        # Copied under a private name and renamed: two jobs compiling the same model at once
+        # both leave a whole executable.
+        tmp = cached.with_name(f"{cached.name}.{os.getpid()}.tmp")
+        shutil.copy2(d / "eqs.exe", tmp)
+        os.replace(tmp, cached)
+        return len(model.states)
+
+    @staticmethod
+    def _start(d: Path, start: tuple[np.ndarray, float], p: np.ndarray) -> None:
+        """``start.dat`` for STPNT: the parameters (in the model's order), the starting R and
+        the starting equilibrium."""
+        x0, R0 = start
+        (d / "start.dat").write_text(" ".join(_fnum(v) for v in p) + "\n" + f"{float(R0)!r}\n"
+                                     + " ".join(repr(float(v)) for v in x0) + "\n")
+
+    def _run(self, cmd: list[str], cwd: Path) -> None:
+        # One OpenMP thread: a job holds one of Snakemake's cores, and on a system this small
+        # AUTO's threads cost more CPU than they save (one scenario's cycle runs: 13.5
+        # CPU-seconds in 6.9 s on two threads, 11.0 s on one).
+        env = {**os.environ, "OMP_NUM_THREADS": "1"}
+        try:
+            r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout, env=env)
+        except subprocess.TimeoutExpired as e:
+            raise RuntimeError(f"{cmd[0]} timed out after {self.timeout:g} s") from e
+        if r.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd[:2])} failed: {(r.stderr or r.stdout).strip()[-400:]}")

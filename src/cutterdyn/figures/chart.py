@@ -1,0 +1,96 @@
+"""The controller design chart: regions over (x, y), the Hopf, Bautin and fold-of-cycles curves,
+the paper's figure cases marked; in R or in winding temperature."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+from matplotlib.ticker import MaxNLocator
+
+from .style import (COLORS, PRINT_WIDTH_IN, REGION_COLORS, plt, save_figure, say)
+
+__all__ = ["plot_design_chart"]
+
+
+def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x=None, xlabel: str | None = None,
+                      marks: Sequence[tuple[str, float, float]] = (), ylabel: str = r"$K_n$") -> None:
+    """The controller design chart: regions over (R, Kn), or over (winding temperature, Kn)
+    with ``to_x`` mapping R to the temperature, in the whole window and zoomed on R0*.
+
+    Parameters
+    ----------
+    chart : dict
+        ``regions`` (rows with Kn, R_from, R_to, label), ``Kn_grid``, ``R0``, ``other_lines``
+        [(type, R)], ``lpc`` (rows with Kn, R), ``bautin`` (rows with Kn, R), ``R_window``,
+        and ``hopf_line`` (rows with R, Kn) where the Hopf curve is not the line R = R0.
+        A relabelled chart (another pair of parameters in the places R and Kn) passes its
+        axis labels.
+    marks : sequence of (label, R, Kn)
+        The paper's cases.
+    """
+    relabelled = xlabel is not None and to_x is None   # another parameter than R on the x axis
+    to_x = to_x or (lambda r: r)
+    fig, axes = plt.subplots(1, 2, figsize=(PRINT_WIDTH_IN, 3.6))
+    if chart.get("R0") is None:
+        for ax in axes:
+            ax.axis("off")
+        say(axes[0], "no Hopf point of the operating equilibrium in the R window: no chart")
+        save_figure(fig, paths)
+        return
+    Kn = np.asarray(chart["Kn_grid"], dtype=float)
+    edges = np.concatenate([[Kn[0]], 0.5 * (Kn[1:] + Kn[:-1]), [Kn[-1]]]) if Kn.size > 1 else np.array([Kn[0], Kn[0] + 1])
+    R0 = chart["R0"]
+    lo, hi = chart["R_window"]
+    near = [v for _, v in chart["other_lines"] if abs(v - R0) < 0.05 * R0] + [f["R"] for f in chart["lpc"]]
+    zlo, zhi = min([R0] + near) - 0.004 * R0, max([R0] + near) + 0.004 * R0
+    for ax, (a, b) in zip(axes, ((lo, hi), (zlo, zhi))):
+        for r in chart["regions"]:
+            j = int(np.argmin(np.abs(Kn - r["Kn"])))
+            x0, x1 = to_x(max(r["R_from"], a)), to_x(min(r["R_to"], b))
+            if x1 > x0:
+                ax.fill_between([x0, x1], edges[j], edges[j + 1], color=REGION_COLORS[r["label"]], lw=0)
+        if chart.get("hopf_line"):
+            ax.plot([to_x(h["R"]) for h in chart["hopf_line"]], [h["Kn"] for h in chart["hopf_line"]], "-",
+                    color=COLORS["hopf"], lw=1.2)
+        else:
+            ax.axvline(to_x(R0), color=COLORS["hopf"], lw=1.2)
+        for kind, v in ([] if chart.get("hopf_line") else chart["other_lines"]):
+            if a <= v <= b:
+                ax.axvline(to_x(v), color=COLORS["static"] if kind == "BP" else COLORS["hopf"], lw=1.0, ls="--")
+        for sp_ in chart.get("special_at", []):  # where the stepped parameter moves them: one mark per row
+            if a <= sp_["R"] <= b:
+                ax.plot(to_x(sp_["R"]), sp_["Kn"], "|", ms=9, mew=1.5,
+                        color=COLORS["static"] if sp_["type"] == "BP" else COLORS["hopf"])
+        if chart["lpc"]:
+            ax.plot([to_x(f["R"]) for f in chart["lpc"]], [f["Kn"] for f in chart["lpc"]], "-",
+                    color=COLORS["lpc"], lw=1.2)
+        for bt in chart["bautin"]:
+            ax.plot(to_x(bt["R"]), bt["Kn"], "o", color="k", ms=5)
+        for label, R, k in marks:
+            if a <= R <= b:
+                ax.plot(to_x(R), k, "k*", ms=7)
+                ax.annotate(label, (to_x(R), k), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set_xlim(to_x(a), to_x(b))
+        ax.xaxis.set_major_locator(MaxNLocator(5))  # a narrow zoom's long tick labels would overlap
+        ax.set_ylim(edges[0], edges[-1])
+        ax.set_xlabel(xlabel or r"$R$ [$\Omega$]")
+        ax.set_ylabel(ylabel)
+    axes[1].set_title("zoom on the Hopf point" if relabelled else r"zoom on $R_0^*$")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=c, label=lab) for lab, c in
+               (("equilibrium stable, alone", REGION_COLORS["stable"]),
+                ("bistable: stable equilibrium and stable cycle", REGION_COLORS["bistable"]),
+                ("soft oscillation: stable cycle only", REGION_COLORS["soft"]),
+                ("unstable", REGION_COLORS["unstable"]))]
+    handles += [plt.Line2D([], [], color=COLORS["hopf"], label="Hopf"),
+                plt.Line2D([], [], color=COLORS["static"], ls="--", label="static crossing (BP)"),
+                plt.Line2D([], [], color=COLORS["lpc"], label="fold of cycles (LPC)"),
+                plt.Line2D([], [], color="k", marker="o", ls="", label="Bautin point"),
+                plt.Line2D([], [], color="k", marker="*", ls="", label="paper's case")]
+    fig.legend(handles=handles, loc="lower center", ncol=3, frameon=False)
+    fig.suptitle(title)
+    save_figure(fig, paths, rect=(0, 0.2, 1, 1))
+
+
+__all__.append("plot_design_chart")

@@ -1,0 +1,227 @@
+"""Crossings of the imaginary axis by the spectrum in R: Hopf points (Δ_{n-1} = 0) and
+static crossings (p_n = 0), located on a grid and refined by Brent's method, each confirmed
+by the eigenvalues, with the transversality numbers dRe λ/dR, dIm λ/dR from left and right
+eigenvectors and the conditions of eqs (22)/(32).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ..model.relabel import exchange_parameters
+from ..model.state_model import StateModel
+from ..parameters import with_parameters
+from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
+from .hurwitz import hurwitz_determinants
+from .numeric import LinearModel, linear_model
+
+__all__ = ["split_eigenvalues", "Crossing", "find_crossings", "find_crossings_in"]
+
+
+def split_eigenvalues(eig: np.ndarray) -> tuple[complex, np.ndarray]:
+    """Split eigenvalues into a critical pair and the others.
+
+    The pair is the complex eigenvalue with the largest positive imaginary part; with
+    none, the real eigenvalue of largest real part. The others (the pair and its
+    conjugate, or the two largest real ones, removed) are sorted by real part, most
+    negative first, the order in which the paper lists λ3, λ4.
+    """
+    eig = np.asarray(eig, dtype=complex)
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    cplx = np.where(eig.imag > 1e-9 * scale)[0]
+    if cplx.size:
+        k = cplx[np.argmax(eig.imag[cplx])]
+        pair = eig[k]
+        conj = np.argmin(np.abs(eig - np.conj(pair)) + (np.arange(eig.size) == k) * 1e300)
+        rest = np.delete(eig, [k, conj])
+    else:
+        order = np.argsort(eig.real)
+        pair = complex(eig[order[-1]].real, 0.0)
+        rest = eig[order[:-2]]
+    return pair, rest[np.argsort(rest.real)]
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """One crossing of the imaginary axis by the spectrum, at R = R0.
+
+    Attributes
+    ----------
+    kind : {"hopf", "static", "unresolved"}
+        ``unresolved``: a bracketed sign change whose root could not be located (R0 is the
+        bracket's midpoint, the other numbers are nan).
+    R0, omega0 : float
+    dRe_dR, dIm_dR : float
+        Transversality numbers d Re λ/dR, d Im λ/dR of the critical eigenvalue.
+    loses_stability : bool
+        All other eigenvalues are in the open left half-plane.
+    others : tuple of complex
+        The remaining eigenvalues at R0.
+    p, delta : tuple of float
+        Characteristic-polynomial coefficients and Hurwitz determinants at R0.
+    dDelta_dR : float
+        Derivative of the critical Hurwitz determinant (Δ_{n-1} for Hopf, p_n for static).
+    equilibrium : tuple of float
+    """
+
+    kind: str
+    R0: float
+    omega0: float
+    dRe_dR: float
+    dIm_dR: float
+    loses_stability: bool
+    others: tuple
+    p: tuple
+    delta: tuple
+    dDelta_dR: float
+    equilibrium: tuple
+
+    @property
+    def conditions(self) -> dict[str, bool]:
+        """The conditions of eq (22)/(32): p_i > 0, Δ_1..Δ_{n-2} > 0, the critical
+        determinant zero and its R-derivative nonzero."""
+        n = len(self.p)
+        crit = self.delta[n - 2] if self.kind == "hopf" else self.p[-1]
+        scale = max(1.0, max(abs(d) for d in self.delta[: n - 2] or (1.0,)))
+        return {
+            "p_positive": bool(all(x > 0 for x in self.p)),
+            "delta_positive": bool(all(d > 0 for d in self.delta[: n - 2])),
+            "delta_zero": bool(abs(crit) <= 1e-8 * scale),
+            "transversal": bool(self.dDelta_dR != 0 and np.isfinite(self.dDelta_dR)),
+        }
+
+
+def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float], n_grid: int = 400,
+                   x_start: np.ndarray | None = None) -> tuple[list[Crossing], RScan]:
+    """Locate every crossing of the imaginary axis by the spectrum in an R range.
+
+    Sign changes of Δ_{n-1}(R) (a pair λ_i + λ_j = 0, by Orlando's formula) and of
+    p_n(R) (a zero eigenvalue) are bracketed on a grid and refined by Brent's method
+    to 1e-12 relative. Each root is confirmed by the eigenvalues: a pure imaginary pair
+    is a Hopf crossing, a zero eigenvalue a static one; a real pair ±a (Δ_{n-1} = 0
+    without a crossing) is dropped.
+
+    Parameters
+    ----------
+    lm : LinearModel
+    p : array
+        Parameters (R is replaced along the scan).
+    R_range : (float, float)
+    n_grid : int
+    x_start : array, optional
+        Equilibrium guess at the lower end; by default the one nearest the origin.
+
+    Returns
+    -------
+    crossings : list of Crossing
+        Ordered by R.
+    scan : RScan
+        The grid data.
+    """
+    lo, hi = R_range
+    # Over several decades a linear grid would put all its points in the top one, missing
+    # every crossing below it: bracket on a log-spaced grid there.
+    R_grid = np.geomspace(lo, hi, n_grid) if 0 < lo and hi > 1e3 * lo else np.linspace(lo, hi, n_grid)
+    if x_start is None:
+        # The one nearest the origin, as find_equilibria's first; the origin itself costs one step.
+        x_start = nearest_equilibrium(lm, with_parameters(p, R=lo))
+        if x_start is None:
+            raise EquilibriumError(f"no equilibrium found at R = {lo:.6g}")
+    scan = scan_R(lm, p, R_grid, x_start)
+    n = lm.n
+
+    def eq_at(R: float) -> np.ndarray:
+        k = int(np.argmin(np.abs(R_grid - R)))
+        x = lm.newton(scan.equilibria[k], with_parameters(p, R=R))
+        if x is None:
+            raise EquilibriumError(f"the equilibrium branch is lost at R = {R:.6g}")
+        return x
+
+    def delta_crit(R: float) -> float:
+        return float(hurwitz_determinants(lm.charpoly(eq_at(R), with_parameters(p, R=R)))[n - 2])
+
+    def p_last(R: float) -> float:
+        return float(lm.charpoly(eq_at(R), with_parameters(p, R=R))[-1])
+
+    crossings = []
+    for kind, fun, series in (("hopf", delta_crit, scan.delta[:, n - 2]), ("static", p_last, scan.p[:, -1])):
+        s = np.sign(series)
+        # Brackets between successive grid points with a sign: a root exactly on a grid point
+        # (Δ = 0 there) is bracketed by its two neighbours, not lost between two half-cells.
+        signed = np.flatnonzero(s)
+        for a, b in zip(signed[:-1], signed[1:]):
+            if not s[a] * s[b] < 0:
+                continue
+            try:
+                R0 = brentq(fun, R_grid[a], R_grid[b], xtol=1e-15, rtol=1e-13, maxiter=200)
+                c = _make_crossing(lm, p, R0, eq_at(R0), kind, fun)
+            except (RuntimeError, ValueError, EquilibriumError):
+                # Reported, never raised: the sign change is real, its root is not located.
+                crossings.append(_unresolved(R_grid[a], R_grid[b], scan.equilibria[a], n))
+                continue
+            if c is not None:
+                crossings.append(c)
+    return sorted(crossings, key=lambda c: c.R0), scan
+
+
+def _unresolved(a: float, b: float, x: np.ndarray, n: int) -> Crossing:
+    """A sign change whose root the finder could not locate: kind ``unresolved``, at the midpoint."""
+    nan = float("nan")
+    return Crossing(kind="unresolved", R0=float(0.5 * (a + b)), omega0=nan, dRe_dR=nan, dIm_dR=nan,
+                    loses_stability=False, others=(), p=(nan,) * n, delta=(nan,) * n, dDelta_dR=nan,
+                    equilibrium=tuple(float(v) for v in x))
+
+
+def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: str, fun) -> Crossing | None:
+    q = with_parameters(p, R=R0)
+    J = lm.jacobian(x, q)
+    eig = np.linalg.eigvals(J)
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    if kind == "hopf":
+        upper = np.flatnonzero(eig.imag > 1e-9 * scale)
+        if upper.size == 0:
+            return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
+        # The crossing pair is the one on the axis, not the fastest (a slow controller mode
+        # can cross while the shaft mode is off it).
+        k = upper[int(np.argmin(np.abs(eig[upper].real)))]
+        pair = eig[k]
+        if abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
+            return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
+        conj = int(np.argmin(np.abs(eig - np.conj(pair)) + (np.arange(eig.size) == k) * 1e300))
+        others = np.delete(eig, [k, conj])
+        others = others[np.argsort(others.real)]
+        which = complex(0.0, pair.imag)
+        omega0 = float(pair.imag)
+    else:
+        k = int(np.argmin(np.abs(eig)))
+        which = 0.0
+        others = np.sort_complex(np.delete(eig, k))
+        others = others[np.argsort(others.real)]
+        omega0 = 0.0
+    dl = lm.eigenvalue_derivative(x, q, which)
+    h = 1e-6 * R0
+    dD = (fun(R0 + h) - fun(R0 - h)) / (2 * h)
+    c = lm.charpoly(x, q)
+    return Crossing(
+        kind=kind, R0=float(R0), omega0=omega0, dRe_dR=dl.real, dIm_dR=dl.imag if kind == "hopf" else 0.0,
+        loses_stability=bool(np.all(np.asarray(others).real < -1e-9 * scale)),
+        others=tuple(complex(e) for e in others), p=tuple(float(v) for v in c),
+        delta=tuple(float(v) for v in hurwitz_determinants(c)), dDelta_dR=float(dD),
+        equilibrium=tuple(float(v) for v in x),
+    )
+
+
+def find_crossings_in(model: StateModel, p: np.ndarray, name: str, value_range: tuple[float, float],
+                      n_grid: int = 400) -> list[Crossing]:
+    """Every crossing of the imaginary axis as the parameter ``name`` (a gain, say) runs over
+    ``value_range``, the others (R among them) held at ``p``.
+
+    The model with R and ``name`` exchanged (:func:`exchange_parameters`) is scanned in its
+    "R" by :func:`find_crossings`. Each crossing's ``R0`` is then the value of ``name``, and
+    ``dRe_dR``, ``dIm_dR``, ``dDelta_dR`` are derivatives in it.
+    """
+    swapped, q = exchange_parameters(model, p, "R", name)
+    return find_crossings(linear_model(swapped), q, value_range, n_grid)[0]

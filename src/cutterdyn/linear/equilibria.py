@@ -1,0 +1,122 @@
+"""Equilibria of a state model: the multistart search, the one nearest the origin, and
+the branch followed along a grid of R (for the Hurwitz determinants and spectra of the
+report's curves).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..names import PARAMETER_INDEX
+from ..parameters import with_parameters
+from .hurwitz import hurwitz_determinants_batch
+from .numeric import LinearModel
+
+__all__ = ["EquilibriumError", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R"]
+
+
+class EquilibriumError(RuntimeError):
+    """No equilibrium was found in the searched region."""
+
+
+def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, float] = (-500.0, 500.0),
+                    n_starts: int = 41, box: float = 1e6) -> list[np.ndarray]:
+    """Find the equilibria of a model in a searched region by multistart Newton.
+
+    Starts lie along the speed axis (omega1 = omega2 = w for w in ``omega_range``; the
+    other states 0), since at any equilibrium omega1 = omega2. Solutions are kept
+    inside the box ``|x_i| <= box`` and ``omega`` in range, and de-duplicated.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Sorted by distance from the origin; empty if none was found.
+    """
+    names = lm.model.state_names
+    iw = [names.index(n) for n in ("omega1", "omega2")]
+    found: list[np.ndarray] = []
+    lo, hi = omega_range
+    for w in np.unique(np.concatenate([[0.0], np.linspace(lo, hi, n_starts)])):
+        x0 = np.zeros(lm.n)
+        x0[iw] = w
+        x = lm.newton(x0, p)
+        if x is None or np.max(np.abs(x)) > box or not (lo - 1e-9 <= x[iw[0]] <= hi + 1e-9):
+            continue
+        if all(np.max(np.abs(x - y)) > 1e-7 * (1 + np.max(np.abs(y))) for y in found):
+            found.append(x)
+    return sorted(found, key=lambda y: float(np.linalg.norm(y)))
+
+
+def nearest_equilibrium(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, float] = (-500.0, 500.0),
+                        n_starts: int = 41) -> np.ndarray | None:
+    """The equilibrium nearest the origin, or None if there is none in the searched region.
+
+    Newton from the origin first: it lands on the nearest equilibrium in the ordinary
+    case and costs one step where the origin is itself one; where it fails or lands
+    farther out, the multistart search of :func:`find_equilibria` decides.
+    """
+    x = lm.newton(np.zeros(lm.n), p)
+    if x is not None and np.max(np.abs(x)) <= 1e-9:
+        return x
+    eqs = find_equilibria(lm, p, omega_range, n_starts)
+    return eqs[0] if eqs else None
+
+
+@dataclass
+class RScan:
+    """The linear analysis sampled over a grid of R (for tables and plots)."""
+
+    R: np.ndarray
+    equilibria: np.ndarray
+    p: np.ndarray
+    delta: np.ndarray
+    eig: np.ndarray
+
+
+_SCAN_CHUNK = 16
+
+
+def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> RScan:
+    """Follow the equilibrium along R, a chunk of grid points at a time.
+
+    Each chunk is solved by one batched Newton iteration from the tangent predictor at the
+    last point found (dx/dR from the Jacobian), so the branch is followed as by stepping
+    point to point; a point whose batched Newton fails, or whose step from its neighbour is
+    far from the predictor's, is refined on its own from the previous point. A start where
+    f is exactly zero at every R is the branch itself.
+    """
+    R_values = np.asarray(R_values, dtype=float)
+    N = R_values.size
+    P = np.tile(np.asarray(p, dtype=float), (N, 1))
+    P[:, PARAMETER_INDEX["R"]] = R_values
+    X = np.empty((N, lm.n))
+    x = np.array(x_start, dtype=float)
+    R_prev, i = None, 0
+    X0 = np.tile(x, (N, 1))
+    if np.all(lm.rhs_batch(X0, P) == 0.0):
+        # A branch that R does not move (the origin, where the paper's scenarios sit): every
+        # predictor and Newton step below would be exactly zero, so the start is the branch.
+        X[:], i = X0, N
+    while i < N:
+        j = min(N, i + _SCAN_CHUNK)
+        dR = R_values[i:j] - (R_values[i] if R_prev is None else R_prev)
+        slope = lm.equilibrium_derivative(x, P[i] if R_prev is None else with_parameters(p, R=R_prev))
+        guess = x + dR[:, None] * slope[None, :]
+        Xc, ok = lm.newton_batch(guess, P[i:j])
+        # The batch may land on another branch where the predictor is poor: check each step.
+        prev = np.vstack([x[None, :], Xc[:-1]])
+        bound = 1e-3 * (1.0 + np.max(np.abs(prev), axis=1)) + 10 * np.max(np.abs(guess - prev), axis=1)
+        bad = np.flatnonzero(~ok | ~(np.max(np.abs(Xc - guess), axis=1) <= bound))
+        # From the first doubtful point on, step point by point from the previous one.
+        for k in range(bad[0] if bad.size else j - i, j - i):
+            xn = lm.newton(x if k == 0 else Xc[k - 1], P[i + k])
+            if xn is None:
+                raise EquilibriumError(f"the equilibrium branch is lost at R = {R_values[i + k]:.6g}")
+            Xc[k] = xn
+        X[i:j] = Xc
+        x, R_prev, i = Xc[-1], R_values[j - 1], j
+    C = lm.charpoly_batch(X, P)
+    eig = np.linalg.eigvals(lm.jacobian_batch(X, P))
+    return RScan(R_values, X, C, hurwitz_determinants_batch(C), eig)

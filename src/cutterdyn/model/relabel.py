@@ -1,0 +1,72 @@
+"""Parameters of a model exchanged or relabelled: an exact renaming of symbols, so that an
+analysis written over given parameter places (a crossing search in R, the design chart's
+axes) runs over any parameters.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from .state_model import StateModel, per_model
+
+__all__ = ["exchange_parameters", "relabel_parameters"]
+
+
+_exchanged = per_model(lambda model: {})  # each model's exchanged copies, by the pair
+
+
+def exchange_parameters(model: StateModel, p: np.ndarray, a: str, b: str) -> tuple[StateModel, np.ndarray]:
+    """The model and parameter vector with parameters ``a`` and ``b`` exchanged.
+
+    An exact renaming of two symbols: a stage that works in R (a crossing search, the design
+    chart's R axis) or in Kn (the chart's other axis) then works in any parameter, the
+    result's "R" (or "Kn") being the value of the other.
+    """
+    from dataclasses import replace
+
+    names = list(model.parameter_names)
+    for n in (a, b):
+        if n not in names:
+            raise ValueError(f"{n!r} is not a parameter of the model")
+    if a == b:
+        return model, np.array(p, dtype=float)
+    # One exchanged model per model and pair, so that its numeric forms (linear_model, ...)
+    # are built once however often a stage exchanges the same two parameters.
+    swaps = _exchanged(model)
+    if (a, b) not in swaps:
+        A, B = model.parameters[names.index(a)], model.parameters[names.index(b)]
+        swap = {A: B, B: A}
+        cp = model.characteristic_coefficients()
+        swaps[(a, b)] = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
+    swapped = swaps[(a, b)]
+    q = np.array(p, dtype=float)
+    ia, ib = names.index(a), names.index(b)
+    q[[ia, ib]] = q[[ib, ia]]
+    return swapped, q
+
+
+def relabel_parameters(model: StateModel, p: np.ndarray,
+                       slots: Mapping[str, str]) -> tuple[StateModel, np.ndarray]:
+    """The model and parameter vector with parameter ``slots[s]`` in the place of ``s``.
+
+    A sequence of :func:`exchange_parameters`: a stage written over the places R, Kn and Kc
+    (the design chart) then works over any parameters, ``{"R": "Kc", "Kn": "Kd"}`` putting Kc
+    where the stage continues R and Kd where it steps Kn (the displaced R and Kn take the
+    vacated places). The names in ``slots`` must be distinct.
+    """
+    wanted = list(slots.values())
+    if len(set(wanted)) != len(wanted):
+        raise ValueError(f"the parameters {wanted} are not distinct")
+    names = list(model.parameter_names)
+    held = {n: n for n in names}          # place -> the parameter it holds
+    m, q = model, np.array(p, dtype=float)
+    for place, name in slots.items():
+        if name not in names:
+            raise ValueError(f"{name!r} is not a parameter of the model")
+        where = next(k for k, v in held.items() if v == name)
+        if where != place:
+            m, q = exchange_parameters(m, q, place, where)
+            held[place], held[where] = held[where], held[place]
+    return m, q

@@ -1,0 +1,204 @@
+"""State models of the drive: the derived and the printed variant of each system.
+
+A :class:`StateModel` is the symbolic right-hand side ``x' = f(x; p)`` with its state
+and parameter names. Models travel between pipeline stages as JSON (sympy ``srepr``),
+so a later stage uses exactly the model the derivation stage wrote.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import sympy as sp
+
+from ..files import write_text
+from ..names import SYSTEMS, VARIANTS
+from .symbols import PARAMETER_NAMES, STATE_NAMES, symbol
+
+__all__ = [
+    "VARIANTS",
+    "SYSTEMS",
+    "StateModel",
+    "characteristic_coefficients",
+    "save_model",
+    "load_model",
+    "per_model",
+]
+
+
+
+@dataclass(frozen=True)
+class StateModel:
+    """A symbolic state model ``x' = f(x; p)``.
+
+    Attributes
+    ----------
+    variant : {"derived", "printed"}
+    system : {"original", "controlled"}
+    rhs : sympy.Matrix
+        Column of right-hand sides, one per state.
+    charpoly : tuple of sympy.Expr, optional
+        p_1..p_n of det(λI - ∂f/∂x), in the states and parameters; computed once by
+        :meth:`with_charpoly` (the 5x5 one takes seconds) and carried in the JSON.
+    extra_states : tuple of str
+        A controller law's own states (a PI integrator), after the system's states.
+    extra_parameters : tuple of str
+        A scenario's laws' own parameters, sorted, after the paper's parameters.
+    """
+
+    variant: str
+    system: str
+    rhs: sp.Matrix
+    charpoly: tuple | None = field(default=None, compare=False)
+    extra_states: tuple[str, ...] = ()
+    extra_parameters: tuple[str, ...] = ()
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """Names of the states, in order."""
+        return STATE_NAMES[self.system] + tuple(self.extra_states)
+
+    @property
+    def states(self) -> list[sp.Symbol]:
+        """State symbols, in order."""
+        return [symbol(n) for n in self.state_names]
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        """Names of the parameters: :data:`cutterdyn.symbols.PARAMETER_NAMES`, then the laws' own."""
+        return PARAMETER_NAMES + tuple(self.extra_parameters)
+
+    @property
+    def parameters(self) -> list[sp.Symbol]:
+        """All parameter symbols, in :attr:`parameter_names` order."""
+        return [symbol(n) for n in self.parameter_names]
+
+    def jacobian(self) -> sp.Matrix:
+        """Exact Jacobian ∂f/∂x."""
+        return self.rhs.jacobian(self.states)
+
+    def characteristic_coefficients(self) -> tuple:
+        """p_1..p_n of ``det(λI - J) = λ^n + p_1 λ^(n-1) + ... + p_n``, J = ∂f/∂x."""
+        if self.charpoly is not None:
+            return self.charpoly
+        return characteristic_coefficients(self.jacobian())
+
+    def with_charpoly(self) -> "StateModel":
+        """A copy carrying its characteristic coefficients."""
+        return replace(self, charpoly=self.characteristic_coefficients())
+
+    def lambdify(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
+        """Return ``f(x, p)`` as a numpy function (p in PARAMETER_NAMES order)."""
+        fn = sp.lambdify([self.states, self.parameters], list(self.rhs), modules="numpy", cse=True)
+
+        def f(x: np.ndarray, p: np.ndarray) -> np.ndarray:
+            return np.array(fn(x, p), dtype=float)
+
+        return f
+
+    def to_dict(self) -> dict:
+        """Return a JSON-ready description (exact srepr plus LaTeX)."""
+        return {
+            "variant": self.variant,
+            "system": self.system,
+            "states": list(self.state_names),
+            "parameters": list(self.parameter_names),
+            "rhs": [sp.srepr(e) for e in self.rhs],
+            "latex": [sp.latex(e) for e in self.rhs],
+            **({"charpoly": [sp.srepr(c) for c in self.charpoly]} if self.charpoly is not None else {}),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "StateModel":
+        """Rebuild a model written by :meth:`to_dict`."""
+        base = STATE_NAMES[data["system"]]
+        if tuple(data["states"][:len(base)]) != base:
+            raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")
+        names = tuple(data.get("parameters", PARAMETER_NAMES))
+        if names[:len(PARAMETER_NAMES)] != PARAMETER_NAMES:
+            raise ValueError(f"model file parameters {list(names)} do not start with the paper's")
+        rhs = sp.Matrix([_from_srepr(s) for s in data["rhs"]])
+        if rhs.shape[0] != len(data["states"]):
+            raise ValueError(f"{rhs.shape[0]} right-hand sides for {len(data['states'])} states")
+        cp = tuple(_from_srepr(s) for s in data["charpoly"]) if "charpoly" in data else None
+        return cls(variant=data["variant"], system=data["system"], rhs=rhs, charpoly=cp,
+                   extra_states=tuple(data["states"][len(base):]), extra_parameters=names[len(PARAMETER_NAMES):])
+
+
+_SYMPY_NAMES: dict[str, object] = {}
+
+
+def _from_srepr(text: str) -> sp.Expr:
+    """The expression whose ``sp.srepr`` is ``text``.
+
+    ``srepr``'s documented inverse, ``eval`` among sympy's names: what ``sp.sympify`` ends in,
+    without its tokenizer and transformations, which took 0.15 s of each job's four models.
+    A name sympy does not have is an error here (``sympify`` would invent a symbol for it).
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"expected an srepr string, got {type(text).__name__}")
+    if not _SYMPY_NAMES:
+        exec("from sympy import *", _SYMPY_NAMES)  # noqa: S102 - the names srepr prints
+        del _SYMPY_NAMES["__builtins__"]  # which exec put there: no builtins in a model file
+        # and the classes it prints that sympy does not export (ExprCondPair, in a Piecewise)
+        todo = [sp.Basic]
+        while todo:
+            cls = todo.pop()
+            todo.extend(cls.__subclasses__())
+            _SYMPY_NAMES.setdefault(cls.__name__, cls)
+    try:
+        expr = eval(text, {"__builtins__": {}}, _SYMPY_NAMES)  # noqa: S307 - our own srepr
+    except Exception as exc:  # a damaged file can raise anything eval or a constructor raises
+        raise ValueError(f"not an srepr expression ({type(exc).__name__}: {exc})") from None
+    if not isinstance(expr, sp.Basic):
+        raise ValueError(f"not an srepr expression: {text[:60]!r}")
+    return expr
+
+
+def characteristic_coefficients(matrix: sp.Matrix) -> tuple[sp.Expr, ...]:
+    """p_1..p_n of ``det(λI - A) = λ^n + p_1 λ^(n-1) + ... + p_n``, each expanded.
+
+    Berkowitz over the domain of the matrix's entries (sympy's ``DomainMatrix.charpoly``),
+    each coefficient expanded, not simplified: ``Matrix.charpoly`` gives the same expressions
+    but builds a ``PurePoly`` of them first, which took 0.5 s of the 0.53 s for a 5x5 model.
+    """
+    dm = matrix.to_DM()
+    return tuple(sp.expand(dm.domain.to_sympy(c)) for c in dm.charpoly()[1:])
+
+
+def save_model(model: StateModel, path: str | Path) -> None:
+    """Write a model to JSON."""
+    write_text(json.dumps(model.to_dict(), indent=1, sort_keys=True) + "\n", path)
+
+
+def load_model(path: str | Path) -> StateModel:
+    """Read a model written by :func:`save_model` (checked: a damaged file is one line naming it)."""
+    from ..intermediates import IntermediateError, read_document
+
+    data = read_document(path, "model")
+    try:
+        return StateModel.from_dict(data)
+    except (ValueError, TypeError, SyntaxError, sp.SympifyError) as exc:
+        raise IntermediateError(path, f"is not a state model ({exc})") from None
+
+
+def per_model(factory: Callable[[StateModel], object]) -> Callable[[StateModel], object]:
+    """Memoize a numeric form of a model per model object (built once, whoever asks first).
+
+    The analysis modules build their numeric forms (lambdified Jacobians, compiled kernels)
+    with this, so the model holds only the equations and imports none of them.
+    """
+    cache: dict[int, tuple[StateModel, object]] = {}
+
+    def get(model: StateModel):
+        hit = cache.get(id(model))
+        if hit is None or hit[0] is not model:  # the model is kept, so its id is never reused
+            hit = cache[id(model)] = (model, factory(model))
+        return hit[1]
+
+    get.__doc__ = f"The memoized ``{getattr(factory, '__name__', 'form')}`` of a model."
+    return get

@@ -1,0 +1,193 @@
+"""First Lyapunov coefficient two ways: Kuznetsov's l1 and the paper's Psi of eq (24).
+
+Kuznetsov (Elements of Applied Bifurcation Theory, 3rd ed., sec. 3.5 and 10.2): with
+A q = i w0 q, A^T p = -i w0 p, <p, q> = conj(p).q = 1,
+
+    c1 = 1/2 <p, C(q, q, q̄) + B(q̄, h20) + 2 B(q, h11)>,
+    h11 = -A^{-1} B(q, q̄),   h20 = (2 i w0 I - A)^{-1} B(q, q),
+    l1 = Re(c1) / w0,
+
+for the normalization x = z q + z̄ q̄; l1 < 0 is supercritical. Here q is normalized to
+<q, q> = 1 (Kuznetsov's choice), which makes l1 unique.
+
+The paper's Psi, eq (24), as printed, with U A = i w0 U, A V = i w0 V, U V = 1 and V of
+unit Euclidean norm (the normalization "normalized ... vectors" implies):
+
+    Psi = Re(-U C(V, V, V̄) + 2 U B(V, A^{-1} B(V, V̄)) + U B(V̄, (A - 2 i w0 I)^{-1} B(V, V)))
+
+Since (A - 2 i w0)^{-1} = -(2 i w0 - A)^{-1}, Psi = -Re(2 c1) = -2 w0 l1 exactly: the
+paper's "Psi > 0 is supercritical" agrees with l1 < 0 supercritical.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+import sympy as sp
+
+from ..model.state_model import StateModel, per_model
+
+__all__ = ["MultilinearForms", "multilinear_forms", "HopfCoefficients", "critical_vectors", "first_lyapunov", "paper_psi",
+           "criticality"]
+
+
+class MultilinearForms:
+    """The Jacobian and the second/third derivative tensors of a model, exact.
+
+    ``B(x, y)_i = Σ ∂²f_i/∂x_j∂x_k x_j y_k`` and ``C(x, y, z)_i = Σ ∂³f_i/∂x_j∂x_k∂x_l x_j y_k z_l``
+    at a point, from the symbolic right-hand side.
+    """
+
+    def __init__(self, model: StateModel):
+        x, p = model.states, model.parameters
+        n = len(x)
+        f = model.rhs
+        J = f.jacobian(x)
+        H2 = [[[J[i, j].diff(x[k]) for k in range(n)] for j in range(n)] for i in range(n)]
+        H3 = [[[[H2[i][j][k].diff(x[m]) for m in range(n)] for k in range(n)] for j in range(n)]
+              for i in range(n)]
+        self.n = n
+        self._J = sp.lambdify([x, p], J)
+        self._H2 = sp.lambdify([x, p], H2)
+        self._H3 = sp.lambdify([x, p], H3)
+
+    def at(self, x: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(A, H2, H3) as arrays at the point."""
+        return (np.asarray(self._J(x, p), dtype=float), np.asarray(self._H2(x, p), dtype=float),
+                np.asarray(self._H3(x, p), dtype=float))
+
+
+#: The :class:`MultilinearForms` of a model, built once per model object.
+multilinear_forms = per_model(MultilinearForms)
+
+
+def _B(H2, a, b):
+    return np.einsum("ijk,j,k->i", H2, a, b)
+
+
+def _C(H3, a, b, c):
+    return np.einsum("ijkl,j,k,l->i", H3, a, b, c)
+
+
+def critical_vectors(A: np.ndarray, omega0: float) -> tuple[np.ndarray, np.ndarray]:
+    """q, p with A q = i w0 q, A^T p = -i w0 p, <q, q> = 1, <p, q> = 1.
+
+    ``<a, b> = conj(a) . b``. The phase of q is fixed by making its largest component real
+    (LAPACK's convention), so results are reproducible.
+    """
+    w, vl, vr = sla.eig(A, left=True, right=True)
+    k = int(np.argmin(np.abs(w - 1j * omega0)))
+    q = vr[:, k] / np.linalg.norm(vr[:, k])
+    m = int(np.argmax(np.abs(q)))
+    q = q * np.exp(-1j * np.angle(q[m]))
+    # Left eigenvector u (u^H A = λ u^H) is conj of p with A^T p = -i w0 p... p = u.
+    u = vl[:, k]
+    p = u / np.conj(np.vdot(u, q))  # np.vdot(u, q) = conj(u).q ; want conj(p).q = 1
+    return q, p
+
+
+@dataclass(frozen=True)
+class HopfCoefficients:
+    """Nonlinear coefficients at a Hopf point."""
+
+    omega0: float
+    c1: complex
+    l1: float
+    psi: float
+
+
+def first_lyapunov(A: np.ndarray, H2: np.ndarray, H3: np.ndarray, omega0: float,
+                   q: np.ndarray | None = None, p: np.ndarray | None = None) -> complex:
+    """Kuznetsov's c1 (complex) for x = z q + z̄ q̄; by default q normalized, <q, q> = 1."""
+    if q is None or p is None:
+        q, p = critical_vectors(A, omega0)
+    n = A.shape[0]
+    h11 = -np.linalg.solve(A, _B(H2, q, np.conj(q)))
+    h20 = np.linalg.solve(2j * omega0 * np.eye(n) - A, _B(H2, q, q))
+    g = _C(H3, q, q, np.conj(q)) + _B(H2, np.conj(q), h20) + 2 * _B(H2, q, h11)
+    return complex(0.5 * np.vdot(p, g))
+
+
+def paper_psi(A: np.ndarray, H2: np.ndarray, H3: np.ndarray, omega0: float) -> float:
+    """Psi of eq (24) as printed, with |V| = 1 and U V = 1."""
+    w, vl, vr = sla.eig(A, left=True, right=True)
+    k = int(np.argmin(np.abs(w - 1j * omega0)))
+    V = vr[:, k] / np.linalg.norm(vr[:, k])
+    U = np.conj(vl[:, k])  # row vector: U A = λ U
+    U = U / (U @ V)
+    n = A.shape[0]
+    Vb = np.conj(V)
+    term1 = -U @ _C(H3, V, V, Vb)
+    term2 = 2 * U @ _B(H2, V, np.linalg.solve(A, _B(H2, V, Vb)))
+    term3 = U @ _B(H2, Vb, np.linalg.solve(A - 2j * omega0 * np.eye(n), _B(H2, V, V)))
+    return float(np.real(term1 + term2 + term3))
+
+
+def criticality(l1: float, scale: float = 1.0) -> str:
+    """``supercritical`` (l1 < 0), ``subcritical`` (l1 > 0) or ``degenerate``."""
+    if abs(l1) <= 1e-12 * max(1.0, scale):
+        return "degenerate"
+    return "supercritical" if l1 < 0 else "subcritical"
+
+
+def hopf_coefficients(forms: MultilinearForms, x: np.ndarray, p: np.ndarray, omega0: float) -> HopfCoefficients:
+    """c1, l1 and Psi at a Hopf point (x, p)."""
+    A, H2, H3 = forms.at(x, p)
+    c1 = first_lyapunov(A, H2, H3, omega0)
+    return HopfCoefficients(omega0=omega0, c1=c1, l1=c1.real / omega0, psi=paper_psi(A, H2, H3, omega0))
+
+
+__all__.append("hopf_coefficients")
+
+
+def lyapunov_polynomial(model: StateModel, x0: np.ndarray, params: dict, omega0: float,
+                        keep: tuple[str, ...] = ("Kn", "chi")) -> sp.Expr:
+    """l1 as an exact expression in the parameters ``keep`` (all others numeric).
+
+    The critical vectors are numeric (the Jacobian at x0 must not depend on ``keep``);
+    the multilinear forms B and C keep the symbols, so the result shows the structure
+    l1 has in them (for this model at the origin: affine in Kn, quadratic in chi),
+    which the caller verifies with ``sympy.Poly`` rather than assumes.
+    """
+    from ..model.symbols import param, symbol
+
+    syms = {param(k) for k in keep}
+    x = model.states
+    subs = {symbol(k): sp.Float(v, 17) for k, v in params.items() if symbol(k) not in syms}
+    at = dict(zip(x, [sp.Float(v, 17) for v in x0]))
+    # xreplace: the keys are plain symbols, so exact replacement is what subs would do,
+    # without its pattern matching on every one of the n^3 + n^4 tensor entries.
+    f = model.rhs.xreplace(subs)
+    J = f.jacobian(x)
+    A_sym = J.xreplace(at)
+    if A_sym.free_symbols & syms:
+        raise ValueError("the Jacobian at the equilibrium depends on " + ", ".join(keep))
+    A = np.array(A_sym, dtype=float)
+    q, p = critical_vectors(A, omega0)
+    n = len(x)
+    H2 = [[[J[i, j].diff(x[k]).xreplace(at) for k in range(n)] for j in range(n)] for i in range(n)]
+    H3 = [[[[J[i, j].diff(x[k]).diff(x[m]).xreplace(at) for m in range(n)] for k in range(n)] for j in range(n)]
+          for i in range(n)]
+
+    def B(a, b):
+        return sp.Matrix([sum(H2[i][j][k] * a[j] * b[k] for j in range(n) for k in range(n)) for i in range(n)])
+
+    def C(a, b, c):
+        return sp.Matrix([sum(H3[i][j][k][m] * a[j] * b[k] * c[m] for j in range(n) for k in range(n)
+                              for m in range(n)) for i in range(n)])
+
+    qs = sp.Matrix([sp.Float(v.real, 17) + sp.I * sp.Float(v.imag, 17) for v in q])
+    qb = qs.conjugate()
+    Ainv = sp.Matrix(np.linalg.inv(A).tolist())
+    R2 = sp.Matrix(np.linalg.inv(2j * omega0 * np.eye(n) - A).tolist())
+    h11 = -Ainv * B(qs, qb)
+    h20 = R2 * B(qs, qs)
+    g = C(qs, qs, qb) + B(qb, h20) + 2 * B(qs, h11)
+    ps = sp.Matrix([sp.Float(v.real, 17) - sp.I * sp.Float(v.imag, 17) for v in p])  # conj(p)
+    c1 = sp.expand((ps.T * g)[0] / 2)
+    return sp.expand(sp.re(c1) / omega0)
+
+
+__all__.append("lyapunov_polynomial")

@@ -1,0 +1,35 @@
+"""What every Snakemake adapter script shares: bad input ends it with one line, not a traceback."""
+
+from __future__ import annotations
+
+import sys
+from contextlib import contextmanager
+from typing import Iterator
+
+from ..claims.claims import ClaimsError
+from ..intermediates import IntermediateError
+from ..model.expressions import LawError
+from .loader import ConfigError
+
+__all__ = ["one_line_errors", "auto_runner"]
+
+
+@contextmanager
+def one_line_errors() -> Iterator[None]:
+    """Run a stage adapter so that a damaged input file or a bad value ends it with its one
+    line on stderr (the rule's log) and exit status 1, never a traceback."""
+    try:
+        yield
+    except (IntermediateError, ConfigError, LawError, ClaimsError) as exc:
+        print(str(exc), file=sys.stderr, flush=True)
+        sys.exit(1)
+
+
+def auto_runner():
+    """The AUTO-07p runner of a stage's cross-check; where AUTO cannot be used, the log says why."""
+    from ..bifurcation.auto.runner import AutoRunner
+
+    runner = AutoRunner()
+    if runner.reason:
+        print(f"AUTO-07p cross-check skipped: {runner.reason}", file=sys.stderr)
+    return runner

@@ -1,0 +1,80 @@
+"""The config's YAML read strictly, and the one error type of a bad config value.
+
+A missing file, invalid YAML, a key given twice in one mapping, NaN or infinity anywhere:
+each is one :class:`ConfigError` line naming the file or the key.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+__all__ = ["ConfigError", "check_finite", "load_yaml"]
+
+
+class ConfigError(ValueError):
+    """A config value is invalid; the message is one line naming key and value."""
+
+    def __init__(self, key: str, value: Any, problem: str):
+        self.key, self.value, self.problem = key, value, problem
+        shown = "" if value is _MISSING else f" = {value!r}"
+        super().__init__(f"config error: {key}{shown}: {problem}")
+
+
+_MISSING = object()
+
+
+def check_finite(value: Any, key: str = "<config>") -> None:
+    """Reject NaN and infinity anywhere in a config (YAML's .nan and .inf are floats, and a
+    JSON schema's number bounds do not catch them)."""
+    if isinstance(value, Mapping):
+        for k, v in value.items():
+            check_finite(v, f"{key}.{k}" if key != "<config>" else str(k))
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            check_finite(v, f"{key}[{i}]")
+    elif isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(key, value, "must be a finite number")
+
+
+# libyaml's parser where PyYAML has it: ten times faster, and parsing is most of a no-op run's config check
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _StrictLoader(_SafeLoader):
+    """YAML's safe loader that refuses a key given twice in one mapping."""
+
+
+def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    seen = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        if key in seen:
+            raise ConfigError(f"{key}", _MISSING, f"duplicate key at line {key_node.start_mark.line + 1} "
+                              f"(first at line {seen[key]}): YAML would silently keep the last value")
+        seen[key] = key_node.start_mark.line + 1
+    return loader.construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def load_yaml(path: str | Path) -> Any:
+    """Parse a YAML config file strictly: a missing file, invalid YAML or a duplicate key is a
+    one-line :class:`ConfigError` naming the file (and the key and its line)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ConfigError("config file", str(path), exc.strerror or "cannot be read") from None
+    try:
+        return yaml.load(text, Loader=_StrictLoader)
+    except ConfigError as exc:
+        raise ConfigError(f"config file {path}: {exc.key}", _MISSING, exc.problem) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        raise ConfigError("config file", str(path), f"is not valid YAML{where}") from None

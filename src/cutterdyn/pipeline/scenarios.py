@@ -1,0 +1,187 @@
+"""A scenario resolved to its parameters: ``base`` inheritance, the origin of every value, its
+controller and load laws, and a calibration's fitted values applied.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+from ..names import PARAMETER_NAMES
+from .loader import _MISSING, ConfigError
+
+__all__ = ["Scenario", "resolve_scenario", "scenario_laws", "scenario_spec", "apply_fit"]
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A named parameter set with the origin of each value.
+
+    Attributes
+    ----------
+    name : str
+    title : str
+    parameters : dict
+        All of :data:`cutterdyn.symbols.PARAMETER_NAMES`, then the laws' own, as floats.
+    provenance : dict
+        ``{name: {"origin": "paper"|"choice"|"fit"|"user", "note": str}}`` for every parameter.
+    laws : dict
+        The scenario's ``controller`` and ``load`` keys as the config gives them (inherited
+        through ``base``; empty for the paper's laws); :func:`cutterdyn.laws.parse_laws` reads them.
+    """
+
+    name: str
+    title: str
+    parameters: dict[str, float]
+    provenance: dict[str, dict[str, str]]
+    laws: dict = field(default_factory=dict)
+
+    def vector(self) -> list[float]:
+        """Parameter values in :data:`PARAMETER_NAMES` order."""
+        return [self.parameters[n] for n in PARAMETER_NAMES]
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _unknown_scenario(name: str, scenarios: Mapping) -> str:
+    hint = difflib.get_close_matches(str(name), list(scenarios), n=1)
+    known = ", ".join(sorted(scenarios))
+    return "unknown scenario" + (f" (did you mean {hint[0]!r}?)" if hint else f" (defined: {known})")
+
+
+def resolve_scenario(config: Mapping, name: str) -> Scenario:
+    """Resolve a scenario, following ``base`` links, to a full parameter set.
+
+    Parameters
+    ----------
+    config : mapping
+        A config (validated or not; the scenario's values are checked here).
+    name : str
+        Scenario name.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    ConfigError
+        For an unknown name, an inheritance cycle, a missing parameter or L <= H.
+    """
+    scenarios = config["scenarios"]
+    if name not in scenarios:
+        raise ConfigError("scenario", name, _unknown_scenario(name, scenarios))
+    chain, cur = [], name
+    while cur is not None:
+        if cur in chain:
+            raise ConfigError(f"scenarios.{name}.base", cur, "inheritance cycle: " + " -> ".join(chain + [cur]))
+        chain.append(cur)
+        cur = scenarios[cur].get("base")
+    law_spec = scenario_laws(config, name)
+    law_defaults, law_names = {}, ()
+    if law_spec:  # the paper's laws need no parsing (nor sympy, when the workflow starts)
+        from ..model.expressions import LawError
+        from ..model.laws import parse_laws
+
+        try:
+            laws = parse_laws(law_spec.get("controller"), law_spec.get("load"), f"scenarios.{name}")
+        except LawError as exc:
+            raise ConfigError(exc.key, exc.value, exc.problem) from None
+        law_defaults, law_names = dict(laws.parameters), laws.parameter_names
+    params: dict[str, float] = dict(law_defaults)
+    prov: dict[str, dict[str, str]] = {k: {"origin": "choice", "note": "the default of the scenario's controller law"}
+                                       for k in law_defaults}
+    known = PARAMETER_NAMES + law_names
+    for sc_name in reversed(chain):
+        sc = scenarios[sc_name]
+        for pname, value in (sc.get("parameters") or {}).items():
+            if pname not in known:
+                hint = difflib.get_close_matches(pname, known, n=1)
+                raise ConfigError(f"scenarios.{sc_name}.parameters.{pname}", _MISSING, "unknown key" + (
+                    f" (did you mean {hint[0]!r}?)" if hint else " (not a parameter of the paper or of the "
+                                                                 "scenario's controller law)"))
+            params[pname] = value
+            prov[pname] = dict((sc.get("provenance") or {}).get(pname, {"origin": "user"}))
+            prov[pname].setdefault("note", f"set in scenario {sc_name!r}")
+    for pname in PARAMETER_NAMES:
+        if pname not in params:
+            raise ConfigError(f"scenarios.{name}.parameters.{pname}", _MISSING, "required parameter is missing")
+        if not _is_number(params[pname]):
+            raise ConfigError(f"scenarios.{name}.parameters.{pname}", params[pname], "must be a number")
+    if params["L"] <= params["H"]:
+        raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
+                          f"must be below L = {params['L']!r}: L - H is the dq inductance")
+    if params["H"] <= -params["L"] / 2:
+        # The phase inductance matrix [[L, H, H], ...] has eigenvalues L - H (twice) and L + 2H:
+        # the magnetic energy is positive only for -L/2 < H < L.
+        raise ConfigError(f"scenarios.{name}.parameters.H", params["H"],
+                          f"must be above -L/2 = {-params['L'] / 2!r}: the inductance matrix must be positive definite")
+    title = next((scenarios[s]["title"] for s in chain if "title" in scenarios[s]), name)
+    for pname in law_names:
+        if not _is_number(params[pname]):
+            raise ConfigError(f"scenarios.{name}.parameters.{pname}", params[pname], "must be a number")
+    return Scenario(name=name, title=title,
+                    parameters={n: float(params[n]) for n in known},
+                    provenance={n: prov[n] for n in known}, laws=law_spec)
+
+
+def scenario_laws(config: Mapping, name: str) -> dict:
+    """A scenario's ``controller`` and ``load`` keys, each from the nearest scenario up its
+    ``base`` chain that sets it (empty: the paper's laws). A calibration takes its base's."""
+    cals = config.get("calibrations", {})
+    cur = cals[name]["base"] if name in cals and name not in config["scenarios"] else name
+    out: dict = {}
+    seen = set()
+    while cur is not None and cur not in seen and cur in config["scenarios"]:
+        seen.add(cur)
+        sc = config["scenarios"][cur]
+        for key in ("controller", "load"):
+            if key in sc and key not in out:
+                out[key] = copy.deepcopy(sc[key])
+        cur = sc.get("base")
+    return out
+
+
+def scenario_spec(config: Mapping, name: str) -> dict:
+    """Describe a scenario or a calibration for a pipeline rule.
+
+    Returns
+    -------
+    dict
+        ``name``, ``title``, ``parameters``, ``provenance`` (of the scenario, or of a
+        calibration's base), ``calibration`` (the calibration's name, or None) and, where
+        the scenario has its own controller or load law, ``laws``.
+    """
+    cals = config.get("calibrations", {})
+    if name in cals:
+        base = resolve_scenario(config, cals[name]["base"])
+        return {"name": name, "title": cals[name].get("title", name), "parameters": base.parameters,
+                "provenance": base.provenance, "calibration": name, **({"laws": base.laws} if base.laws else {})}
+    sc = resolve_scenario(config, name)
+    return {"name": name, "title": sc.title, "parameters": sc.parameters, "provenance": sc.provenance,
+            "calibration": None, **({"laws": sc.laws} if sc.laws else {})}
+
+
+def apply_fit(spec: Mapping, fit: Mapping | None) -> tuple[dict[str, float], dict[str, dict]]:
+    """Parameters and provenance of a scenario spec, with a calibration's fitted values.
+
+    Raises
+    ------
+    ConfigError
+        If the spec is a calibration and no fit is given, or the fit is of another one.
+    """
+    params, prov = dict(spec["parameters"]), {k: dict(v) for k, v in spec["provenance"].items()}
+    if spec.get("calibration") is None:
+        return params, prov
+    if fit is None or fit.get("name") != spec["calibration"]:
+        raise ConfigError("scenario", spec["name"], "calibration has no matching fit.json")
+    targets = ", ".join(fit["targets"])
+    for k, v in fit["fitted"].items():
+        params[k] = float(v)
+        prov[k] = {"origin": "fit", "note": f"fitted by calibration {spec['calibration']!r} "
+                                            f"({fit['variant']} model) to {targets}"}
+    return params, prov

@@ -1,0 +1,38 @@
+"""What a run computes, from the config's ``run`` and ``chart`` sections: the report's scenario,
+the scenarios whose detailed stages run, the calibrations fitted, and the design chart's axes.
+No sympy or numpy here: the workflow reads these when it builds its job graph.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "run_calibrations"]
+
+
+def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
+    """The design chart's axes from the config's ``chart`` section: the continued parameter x,
+    the stepped one y, the held one and its values (defaults R, Kn, and Kc at 1.5)."""
+    at = chart.get("at", "Kc")
+    values = chart.get("at_values", [1.5] if at == "Kc" else None)
+    return chart.get("x", "R"), chart.get("y", "Kn"), at, None if values is None else [float(v) for v in values]
+
+
+def claims_scenario(config: Mapping) -> str:
+    """The scenario of the report's detailed sections: ``run.claims_scenario``, by default the first run."""
+    return config["run"].get("claims_scenario", config["run"]["scenarios"][0])
+
+
+def detail_scenarios(config: Mapping) -> list[str]:
+    """The scenarios whose design chart, χ sweep, basins and case figures are computed
+    (``run.detail``): by default the report's scenario, the only one the report shows them for;
+    ``all``: every run one."""
+    if config["run"].get("detail", "report") == "all":
+        return list(config["run"]["scenarios"])
+    return [claims_scenario(config)]
+
+
+def run_calibrations(config: Mapping) -> list[str]:
+    """The calibrations a run fits and compares: ``run.calibrations``, by default all."""
+    cals = config.get("calibrations", {})
+    return list(config["run"].get("calibrations", list(cals)))

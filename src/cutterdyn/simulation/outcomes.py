@@ -1,0 +1,99 @@
+"""The automatic classification of a trajectory's outcome: ``decays``, ``limit_cycle`` (amplitude
+of each state and period, after transients), ``diverges`` or ``other``, from statistics of its
+last two windows (the rule every integrator shares).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from .trajectories import SimulationSettings, Trajectory
+
+__all__ = ["OUTCOMES", "Outcome", "classify_statistics", "classify", "envelope_rate"]
+
+
+OUTCOMES = ("decays", "limit_cycle", "diverges", "other")
+
+
+@dataclass
+class Outcome:
+    """The classified outcome of a trajectory."""
+
+    outcome: str
+    amplitude: dict = field(default_factory=dict)
+    period: float | None = None
+    t_diverge: float | None = None
+    note: str = ""
+
+
+def _period(t: np.ndarray, y: np.ndarray) -> float | None:
+    """Mean period from upward crossings of the mean (linear interpolation)."""
+    y = y - y.mean()
+    idx = np.where((y[:-1] < 0) & (y[1:] >= 0))[0]
+    if idx.size < 3:
+        return None
+    tc = t[idx] - y[idx] * (t[idx + 1] - t[idx]) / (y[idx + 1] - y[idx])
+    return float(np.mean(np.diff(tc)))
+
+
+def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: float, amp1: float, amp2: float,
+                        amp_w1: float, period: float | None, settings: SimulationSettings) -> tuple[str, str]:
+    """The classification rule, on window statistics (shared by every integrator).
+
+    ``r1``, ``r2``: largest deviation in the last-but-one and last window; ``amp1``,
+    ``amp2``: largest half peak-to-peak oscillation there; ``amp_w1``: that of omega1
+    in the last window; ``period`` from omega1's crossings (None if too few).
+    The deviation has decayed when it ends below ``decay_tol`` of its start or is still
+    shrinking; a cycle when the oscillation is steady to ``cycle_tol``; anything else
+    (growing without reaching the bound, settling away from the equilibrium) is
+    ``other``, with a note saying which.
+    """
+    if t_diverge is not None and np.isfinite(t_diverge):
+        return "diverges", f"|x - x_eq| passed the bound {settings.bound:g} at t = {t_diverge:.4g}"
+    size0 = size0 or 1.0
+    if r2 <= settings.decay_tol * size0:
+        return "decays", f"deviation fell to {r2 / size0:.3g} of its start"
+    steady = abs(amp2 - amp1) <= settings.cycle_tol * max(amp1, 1e-300)
+    oscillating = period is not None and np.isfinite(period) and amp_w1 > 1e-6 * size0
+    if steady and oscillating:
+        return "limit_cycle", f"amplitude steady to {abs(amp2 / amp1 - 1):.2g} between the last two windows"
+    if r2 < r1 * (1 - settings.cycle_tol):
+        return "decays", f"still decaying at the end (last/previous window {r2 / r1:.3g})"
+    if not oscillating and amp2 <= 1e-3 * r2:
+        return "other", "settles away from the equilibrium"
+    return "other", f"growing without reaching the bound (last/previous window {r2 / r1:.3g})"
+
+
+def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings) -> Outcome:
+    """Classify a trajectory: ``decays``, ``limit_cycle``, ``diverges`` or ``other``
+    (see :func:`classify_statistics` for the rule)."""
+    if traj.t_diverge is not None:
+        outcome, note = classify_statistics(traj.t_diverge, 0, 0, 0, 0, 0, 0, None, settings)
+        return Outcome(outcome, t_diverge=traj.t_diverge, note=note)
+    t, dx = traj.t, traj.dx
+    n = t.size
+    w = max(10, int(settings.window * n))
+    w1, w2 = slice(n - 2 * w, n - w), slice(n - w, n)
+    amp = {name: float(0.5 * (dx[i, w2].max() - dx[i, w2].min())) for i, name in enumerate(state_names)}
+    amp1 = max(0.5 * (dx[i, w1].max() - dx[i, w1].min()) for i in range(dx.shape[0]))
+    iw = list(state_names).index("omega1")
+    period = _period(t[w2], dx[iw, w2])
+    outcome, note = classify_statistics(None, float(np.max(np.abs(dx[:, 0]))), float(np.max(np.abs(dx[:, w1]))),
+                                        float(np.max(np.abs(dx[:, w2]))), float(amp1), max(amp.values()),
+                                        amp["omega1"], period, settings)
+    return Outcome(outcome, amplitude=amp, period=period, note=note)
+
+
+def envelope_rate(traj: Trajectory, settings: SimulationSettings) -> float | None:
+    """Growth rate [1/s] of the deviation between the last two windows (ln ratio / Δt)."""
+    if traj.t_diverge is not None:
+        return None
+    n = traj.t.size
+    w = max(10, int(settings.window * n))
+    r1 = np.max(np.abs(traj.dx[:, n - 2 * w:n - w]))
+    r2 = np.max(np.abs(traj.dx[:, n - w:]))
+    dt = traj.t[n - w] - traj.t[n - 2 * w]
+    return float(np.log(r2 / r1) / dt) if r1 > 0 and r2 > 0 and dt > 0 else None
