@@ -28,6 +28,14 @@ def pipeline_run(tmp_path_factory) -> Path:
     return d
 
 
+@pytest.fixture
+def base_parameters() -> dict:
+    """A unit drive for the analytic tests: L = K = J1 = J2 = psi_f = 1, R = 0.1, everything else 0
+    (a fresh copy for each test, so a test may change it)."""
+    return dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
+                T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+
+
 @pytest.fixture(scope="session")
 def derivation():
     from cutterdyn.model.derivation.results import derive_all

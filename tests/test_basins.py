@@ -13,11 +13,9 @@ from cutterdyn.model.state_model import StateModel
 from cutterdyn.stages.basins import run_basins
 from cutterdyn.model.symbols import param, state
 
-BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
-def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(tmp_path):
+def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(base_parameters, tmp_path):
     """mu = 10 (R - 0.1), r' = mu r + r^3 - r^5: at R = 0.09 (mu = -0.1) the origin is stable,
     an unstable cycle at r^2 = (1 - sqrt(0.6))/2 separates it from a stable one at (1 + sqrt(0.6))/2."""
     x, y = state("omega1"), state("omega2")
@@ -26,13 +24,13 @@ def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(tmp_path):
     rhs = sp.Matrix([-state("I_q"), -2 * state("alpha"), g * x - 2 * y, 2 * x + g * y])
     model = StateModel("derived", "controlled", rhs)
     lm = LinearModel(model)
-    branch, _ = branch_from_hopf(lm, MultilinearForms(model), parameter_vector(BASE), 0.1, 2.0, np.zeros(4),
+    branch, _ = branch_from_hopf(lm, MultilinearForms(model), parameter_vector(base_parameters), 0.1, 2.0, np.zeros(4),
                                  R_range=(0.0, 0.2), settings=CycleSettings(amplitude_max=10.0), seed_amplitude=0.1)
     rows = [{"variant": "derived", "branch": "PO1", "kind": "cycle", "R": p.R, "period": p.T,
              **{f"x0_{s}": v for s, v in zip(model.state_names, p.x0)}} for p in branch.points]
     simulation = {"t_end": 60.0, "cases": {"bi": {"system": "controlled", "R": 0.09, "x0": 0.1}}}
     out = {k: str(tmp_path / f"b.{k}") for k in ("csv", "json", "png", "svg")}
-    run_basins({("derived", "controlled"): model}, BASE, "derived", simulation,
+    run_basins({("derived", "controlled"): model}, base_parameters, "derived", simulation,
                {"case": "bi", "n": 15, "extent": 0.8, "h": 0.005}, rows, out)
     info = json.loads((tmp_path / "b.json").read_text())
     assert info["counts"].get("decays", 0) > 0 and info["counts"].get("limit_cycle", 0) > 0

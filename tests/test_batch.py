@@ -23,8 +23,6 @@ from cutterdyn.simulation.outcomes import classify_statistics
 from cutterdyn.claims.figure_sweep import holding_intervals
 from cutterdyn.model.symbols import param, state
 
-BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
 def hopf_model():
@@ -47,11 +45,11 @@ def test_compiled_rhs_equals_the_symbolic_model(derivation):
         assert_allclose(out, exact, rtol=1e-12)
 
 
-def test_batch_statistics_match_the_analytic_cycle_and_scipy():
+def test_batch_statistics_match_the_analytic_cycle_and_scipy(base_parameters):
     m = hopf_model()
     f = compile_rhs(m)
     Rs = np.array([0.05, 0.09, 0.16])
-    P = np.array([parameter_vector(BASE, R=R) for R in Rs])
+    P = np.array([parameter_vector(base_parameters, R=R) for R in Rs])
     X0 = np.tile([0.1, 0.1, 0.1, 0.1], (3, 1))
     st = integrate_batch(f, X0, P, np.zeros((3, 4)), 150.0, 1e3, 0.25, 2)
     settings = SimulationSettings()
@@ -70,21 +68,21 @@ def test_batch_statistics_match_the_analytic_cycle_and_scipy():
     assert_allclose(st.r2[1], np.max(np.abs(window)), rtol=1e-4)
 
 
-def test_batch_divergence_stops_at_the_bound():
+def test_batch_divergence_stops_at_the_bound(base_parameters):
     x = state("omega1")
     rhs = sp.Matrix([-state("I_q"), -state("alpha"), x, -state("omega2")])
     f = compile_rhs(StateModel("derived", "controlled", rhs))
-    st = integrate_batch(f, np.array([[0, 0, 0.1, 0]]), parameter_vector(BASE)[None, :], np.zeros((1, 4)),
+    st = integrate_batch(f, np.array([[0, 0, 0.1, 0]]), parameter_vector(base_parameters)[None, :], np.zeros((1, 4)),
                          1e4, 50.0, 0.25, 2)
     # Located on the step's interpolant, not at its end.
     assert_allclose(st.t_diverge[0], np.log(500.0), atol=2e-3)
 
 
-def test_batch_tolerance_is_checked():
+def test_batch_tolerance_is_checked(base_parameters):
     m = hopf_model()
     f = compile_rhs(m)
     with pytest.raises(ValueError, match="rtol = 0.0 must lie in"):
-        integrate_batch(f, np.zeros((1, 4)), parameter_vector(BASE)[None, :], np.zeros((1, 4)), 1.0, 1e3, 0.25, 2,
+        integrate_batch(f, np.zeros((1, 4)), parameter_vector(base_parameters)[None, :], np.zeros((1, 4)), 1.0, 1e3, 0.25, 2,
                         rtol=0.0)
 
 
@@ -94,11 +92,11 @@ def test_holding_intervals():
     assert holding_intervals(chi, np.zeros(6, bool)) == []
 
 
-def test_figure_case_trajectory_matches_scipy_on_the_printed_model(derivation):
+def test_figure_case_trajectory_matches_scipy_on_the_printed_model(base_parameters, derivation):
     # The figure cases run on the compiled RK4 integrator; solve_ivp (DOP853, tight
     # tolerances) is the independent reference, on the paper's Fig 9 setting.
     m = derivation.models[("printed", "controlled")]
-    params = dict(BASE, R=0.0566, Kc=1.5, Kn=0.0, C=-9.87, gamma=-262.0, K=3975.0, J1=198.5, J2=198.8, chi=10.0)
+    params = dict(base_parameters, R=0.0566, Kc=1.5, Kn=0.0, C=-9.87, gamma=-262.0, K=3975.0, J1=198.5, J2=198.8, chi=10.0)
     p = parameter_vector(params)
     lm = LinearModel(m)
     x_eq = nearest_equilibrium(lm, p)

@@ -25,8 +25,6 @@ from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
 
 DATA = Path(__file__).parent / "data"
-BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
 def oscillator(mu, cubic, quintic, w=2.0):
@@ -38,9 +36,9 @@ def oscillator(mu, cubic, quintic, w=2.0):
     return LinearModel(StateModel("derived", "controlled", rhs))
 
 
-def test_supercritical_cycles_period_amplitude_and_multipliers():
+def test_supercritical_cycles_period_amplitude_and_multipliers(base_parameters):
     lm = oscillator(param("R") - 0.07, -1, 0)
-    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(BASE), 0.07, 2.0, np.zeros(4),
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), 0.07, 2.0, np.zeros(4),
                           R_range=(0.0, 0.4), settings=CycleSettings(), seed_amplitude=0.05)[0]
     assert len(br.points) > 10 and br.end == "left the R range" and br.complete
     assert not [s for s in br.special if s.type != "END"]
@@ -54,10 +52,10 @@ def test_supercritical_cycles_period_amplitude_and_multipliers():
                         sorted([np.exp(-2 * np.pi), np.exp(-np.pi), np.exp(-2 * mu * np.pi)]), rtol=1e-6)
 
 
-def test_fold_of_cycles_located_exactly():
+def test_fold_of_cycles_located_exactly(base_parameters):
     """mu = 10 (R - 0.1): subcritical at R = 0.1, fold at mu = -1/4 (R = 0.075), r^2 = 1/2."""
     lm = oscillator(10 * (param("R") - 0.1), 1, -1)
-    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(BASE), 0.1, 2.0, np.zeros(4),
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), 0.1, 2.0, np.zeros(4),
                           R_range=(0.0, 0.2), settings=CycleSettings(), seed_amplitude=0.1)[0]
     (lpc,) = [s for s in br.special if s.type == "LPC"]
     assert_allclose(lpc.R, 0.075, atol=1e-8)
@@ -69,14 +67,14 @@ def test_fold_of_cycles_located_exactly():
         assert_allclose(mu + r2 - r2**2, 0.0, atol=1e-5)  # amplitude from the Hermite extrema: ~1e-6 relative
 
 
-def test_equilibrium_branches_branch_point_and_hopf_point():
+def test_equilibrium_branches_branch_point_and_hopf_point(base_parameters):
     """omega1' = (R - 0.1) omega1 - omega1^2 (+ a rotation that makes R = 0.3 a Hopf point of the
     nontrivial branch): a transcritical branch point at R = 0.1 and two branches."""
     w1, w2, Iq, al = state("omega1"), state("omega2"), state("I_q"), state("alpha")
     R = param("R")
     rhs = sp.Matrix([-Iq, -al, (R - 0.1) * w1 - w1**2, w1 - w2])
     lm = LinearModel(StateModel("derived", "controlled", rhs))
-    brs = equilibrium_picture(lm, parameter_vector(BASE), (0.0, 0.3))
+    brs = equilibrium_picture(lm, parameter_vector(base_parameters), (0.0, 0.3))
     assert len(brs) == 2
     (bp,) = [s for b in brs for s in b.special if s.type == "BP"]
     assert_allclose(bp.R, 0.1, atol=1e-10)
@@ -89,25 +87,25 @@ def test_equilibrium_branches_branch_point_and_hopf_point():
     assert all(nu == 1 for Rk, nu in zip(triv.R, triv.n_unstable) if Rk > 0.101)
 
 
-def test_hopf_point_on_equilibrium_branch_located_exactly():
+def test_hopf_point_on_equilibrium_branch_located_exactly(base_parameters):
     lm = oscillator(param("R") - 0.07, -1, 0)
-    (b,) = equilibrium_picture(lm, parameter_vector(BASE), (0.0, 0.2), MultilinearForms(lm.model))
+    (b,) = equilibrium_picture(lm, parameter_vector(base_parameters), (0.0, 0.2), MultilinearForms(lm.model))
     (hb,) = [s for s in b.special if s.type == "HB"]
     assert_allclose(hb.R, 0.07, atol=1e-12)
     assert_allclose(hb.data["omega0"], 2.0, rtol=1e-12)
     assert hb.data["l1"] < 0
 
 
-def test_stable_branch_matches_direct_simulation(derivation):
+def test_stable_branch_matches_direct_simulation(base_parameters, derivation):
     """The printed controlled model, Kn = 0.5: the continued orbit at R = 0.05 has the
     amplitude a long simulation settles to, within 1 %."""
     m = derivation.models[("printed", "controlled")]
     lm = LinearModel(m)
-    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+    P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
              gamma=-266.288, chi=10.0, Kc=1.5, Kn=0.5)
     (h,) = [c for c in find_crossings(lm, parameter_vector(P), (0.03, 0.1), 200)[0] if c.kind == "hopf"]
-    p = parameter_vector(P, R=h.R0)
-    br, _ = branch_from_hopf(lm, MultilinearForms(m), p, h.R0, h.omega0, np.zeros(4), R_range=(0.04, 0.1),
+    p = parameter_vector(P, R=h.value)
+    br, _ = branch_from_hopf(lm, MultilinearForms(m), p, h.value, h.omega0, np.zeros(4), R_range=(0.04, 0.1),
                              settings=CycleSettings())
     start = min(br.points, key=lambda pt: abs(pt.R - 0.05))
     orbit = orbit_at(ShootingProblem(lm, p), start, 0.05)
@@ -136,11 +134,11 @@ def test_compiled_variational_equations_match_the_python_ones(derivation):
         assert_allclose(out, expected, rtol=1e-12, atol=1e-12)
 
 
-def test_compiled_shooting_matches_solve_ivp(derivation):
+def test_compiled_shooting_matches_solve_ivp(base_parameters, derivation):
     """The compiled Dormand-Prince flow of the variational system against scipy's DOP853."""
     m = derivation.models[("printed", "controlled")]
     lm = LinearModel(m)
-    P = parameter_vector(dict(BASE, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+    P = parameter_vector(dict(base_parameters, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
                               gamma=-266.288, chi=10.0, Kc=1.5, Kn=0.5, R=0.05))
     pr = ShootingProblem(lm, P)
     x0 = np.array([0.5, 1e-4, 0.1, 0.1])
@@ -188,7 +186,7 @@ def test_one_hopf_point_met_on_two_auto_runs_is_one_point():
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
-def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_set(derivation, tmp_path,
+def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_set(base_parameters, derivation, tmp_path,
                                                                                    monkeypatch):
     """The parameters reach AUTO at run time: one cached executable for two gains, and its
     Hopf points equal those of a fresh compile and the Hurwitz route's."""
@@ -196,7 +194,7 @@ def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_s
     from cutterdyn.linear.crossings import find_crossings
 
     m = derivation.models[("printed", "controlled")]
-    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+    P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
              psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
     assert "3975.291472887015" not in equations_file(m).replace("d+03", "")
     hopf = {}
@@ -209,15 +207,15 @@ def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_s
     assert hopf[("one", 1.0)] == hopf[("fresh", 1.0)] and hopf[("one", 1.0)] != hopf[("one", 1.5)]
     for Kc in (1.5, 1.0):
         crossings = find_crossings(LinearModel(m), parameter_vector(dict(P, Kc=Kc)), (0.01, 0.3), 400)[0]
-        for R0 in (c.R0 for c in crossings if c.kind == "hopf"):
+        for R0 in (c.value for c in crossings if c.kind == "hopf"):
             assert min(abs(R - R0) for R in hopf[("one", Kc)]) <= 1e-5 * R0  # AUTO's tolerance
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
-def test_fold_of_cycles_agrees_with_auto(derivation):
+def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
     """The fold of cycles on Kn = 0.5 by shooting and by AUTO's collocation, to 1e-4 in R and 1e-3 in amplitude."""
     m = derivation.models[("printed", "controlled")]
-    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+    P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
              psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
     p = parameter_vector(P)
     lm = LinearModel(m)
@@ -232,13 +230,13 @@ def test_fold_of_cycles_agrees_with_auto(derivation):
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
-def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(derivation):
+def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(base_parameters, derivation):
     """The printed controlled model at Kn = 0.5: the cycles born at R0 = 0.0565 fold twice and
     shrink onto the Hopf point of the other equilibrium branch (R = 0.05597); AUTO's run stops
     there (a UZ point at PAR(22) = 0, 5 % of its largest amplitude), as the shooting branch
     does, not after NMX = 800 points round the family again."""
     m = derivation.models[("printed", "controlled")]
-    P = dict(BASE, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+    P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
              psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
     p = parameter_vector(P)
     auto = AutoRunner().picture(m, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
@@ -253,20 +251,22 @@ def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(deriva
     assert br.end.startswith("arrival at the Hopf point") and abs(br.points[-1].R - pts[-1].R) < 2e-3 * pts[-1].R
 
 
-#: The eig_T35 calibration's parameters (printed model fit), here on the derived controlled model.
-EIG_T35 = dict(BASE, R=0.09, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447,
-               J2=198.75574364782648, psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0,
-               Kc=1.5, Kn=0.5)
+@pytest.fixture
+def eig_t35(base_parameters):
+    """The eig_T35 calibration's parameters (printed model fit), here on the derived controlled model."""
+    return dict(base_parameters, R=0.09, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447,
+                J2=198.75574364782648, psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0,
+                Kc=1.5, Kn=0.5)
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
-def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation):
+def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation, eig_t35):
     """The derived controlled model at Kn = 0.5: the cycles born at R0 = 0.025918 (on an
     equilibrium of Iq = -195 A) grow away from it and fold at the R where AUTO's collocation
     folds (1e-4), though the seed's offset test points the first step back into the Hopf point;
     their amplitudes and periods agree with AUTO's along the branch."""
     m = derivation.models[("derived", "controlled")]
-    p = parameter_vector(EIG_T35)
+    p = parameter_vector(eig_t35)
     pic = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.2))
     br = next(b for b in pic.cycles if abs(pic.origins[b.id]["R"] - 0.025918) < 1e-5)
     assert br.complete and br.end == "left the R range"
@@ -285,12 +285,12 @@ def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation):
     assert len(along) == 6 and all(r["verdict"] == "agree" for r in along)
 
 
-def test_bistable_interval_ends_at_the_fold_and_the_hopf_point():
+def test_bistable_interval_ends_at_the_fold_and_the_hopf_point(base_parameters):
     """r' = mu r + r^3 - r^5, mu = 10 (R - 0.1): the origin is stable for R < 0.1 and the large
     stable cycle exists from the fold at R = 0.075: bistable exactly on [0.075, 0.1]."""
     from cutterdyn.bifurcation.picture import bistable_intervals
 
     lm = oscillator(10 * (param("R") - 0.1), 1, -1)
-    pic = bifurcation_picture(lm, MultilinearForms(lm.model), parameter_vector(BASE), (0.0, 0.2))
+    pic = bifurcation_picture(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), (0.0, 0.2))
     (iv,) = bistable_intervals(pic)
     assert_allclose(iv, (0.075, 0.1), atol=1e-8)

@@ -8,7 +8,8 @@ from cutterdyn.claims.calibration import CalibrationSpec, calibrate, default_ana
 from cutterdyn.claims.claims import load_claims
 from cutterdyn.claims.measures import evaluate_measure
 from cutterdyn.linear.numeric import LinearModel
-from cutterdyn.linear.analysis import StabilityAnalysis, StabilitySettings
+from cutterdyn.linear.analysis import StabilityAnalysis
+from cutterdyn.linear.settings import StabilitySettings
 
 TRUTH = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
              kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.0)

@@ -13,8 +13,6 @@ from cutterdyn.nonlinear.lyapunov import MultilinearForms
 from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
 
-BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
 def bautin_model():
@@ -27,9 +25,9 @@ def bautin_model():
                                                           2 * x + g * y]))
 
 
-def test_chart_of_a_bautin_system():
+def test_chart_of_a_bautin_system(base_parameters):
     m = bautin_model()
-    ch = design_chart(m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(BASE), 0.0,
+    ch = design_chart(m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(base_parameters), 0.0,
                       (0.05, 0.15), ChartSettings(y_range=(0.0, 2.0), n_y=5, check_n_y=3, t_end=120.0),
                       Kn_marks=[0.3])
     assert_allclose(ch.R0, 0.1, atol=1e-12)
@@ -67,11 +65,11 @@ def moving_bautin_model():
                                                           2 * x + g * y]))
 
 
-def test_relabelled_parameters_give_the_same_field():
+def test_relabelled_parameters_give_the_same_field(base_parameters):
     from cutterdyn.model.relabel import relabel_parameters
 
     m = moving_bautin_model()
-    p = parameter_vector({**BASE, "chi": 0.13, "kappa": 0.4, "gamma": 0.7})
+    p = parameter_vector({**base_parameters, "chi": 0.13, "kappa": 0.4, "gamma": 0.7})
     rel, q = relabel_parameters(m, p, {"R": "chi", "Kn": "kappa", "Kc": "gamma"})
     names = list(m.parameter_names)
     assert (q[names.index("R")], q[names.index("Kn")], q[names.index("Kc")]) == (0.13, 0.4, 0.7)
@@ -83,14 +81,14 @@ def test_relabelled_parameters_give_the_same_field():
         relabel_parameters(m, p, {"R": "chi", "Kn": "chi"})
 
 
-def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(tmp_path):
+def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(base_parameters, tmp_path):
     from cutterdyn.files import read_csv, read_json
     from cutterdyn.stages.chart import run_chart
 
     m = moving_bautin_model()
     chart = {"x": "chi", "y": "kappa", "at": "gamma", "at_values": [0.0], "x_range": [0.05, 0.2], "at_range": [-1.0, 1.0],
              "y_range": [0.0, 2.0], "n_y": 5, "check_n_y": 3, "t_end": 120.0}
-    run_chart({("derived", "controlled"): m}, BASE, ["derived"], chart, (0.01, 0.2), (0.0, 2.5),
+    run_chart({("derived", "controlled"): m}, base_parameters, ["derived"], chart, (0.01, 0.2), (0.0, 2.5),
               {"branches": []}, {}, {"R_ref": 0.05}, {"cases": {}}, tmp_path)
     (b,) = read_json(tmp_path / "bautin_derived.json")
     assert_allclose([b["kappa"], b["chi"], b["omega0"]], [1.0, 0.12, 2.0], atol=1e-9)

@@ -12,8 +12,6 @@ from cutterdyn.nonlinear.lyapunov import MultilinearForms, first_lyapunov
 from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
 
-BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-            T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
 def planar(mu, c1, c2, w=1.0, bend=False):
@@ -36,32 +34,32 @@ def planar(mu, c1, c2, w=1.0, bend=False):
     return StateModel("derived", "controlled", rhs)
 
 
-def _l1_l2(model, omega=1.0):
+def _l1_l2(base_parameters, model, omega=1.0):
     forms = MultilinearForms(model)
-    x, p = np.zeros(4), parameter_vector(BASE)
+    x, p = np.zeros(4), parameter_vector(base_parameters)
     A, H2, H3 = forms.at(x, p)
     l2, G21 = second_lyapunov(forms, HigherForms(model), x, p, omega)
     return first_lyapunov(A, H2, H3, omega), l2, G21
 
 
-def test_l2_of_the_planar_normal_form():
+def test_l2_of_the_planar_normal_form(base_parameters):
     """With <q, q> = 1, z = sqrt(2) w: G21/2 = 2 c1 and G32/12 = 4 c2, so l2 = 4 Re(c2)."""
-    c1, l2, G21 = _l1_l2(planar(0, 0, sp.Rational(-3, 10) + sp.I / 5))
+    c1, l2, G21 = _l1_l2(base_parameters, planar(0, 0, sp.Rational(-3, 10) + sp.I / 5))
     assert_allclose(l2, -1.2, rtol=1e-12)
     assert abs(G21) < 1e-14
-    c1, l2, G21 = _l1_l2(planar(0, sp.Rational(1, 4) - sp.I / 2, sp.Rational(-3, 10)))
+    c1, l2, G21 = _l1_l2(base_parameters, planar(0, sp.Rational(1, 4) - sp.I / 2, sp.Rational(-3, 10)))
     assert_allclose(G21 / 2, 2 * (0.25 - 0.5j), rtol=1e-12)
     assert_allclose(c1, G21 / 2, rtol=1e-12)  # the same c1 as the l1 code
 
 
-def test_l2_is_invariant_under_a_nonlinear_change_of_coordinates():
+def test_l2_is_invariant_under_a_nonlinear_change_of_coordinates(base_parameters):
     """The bent system has quadratic, cubic and quartic terms; l1 = 0 and l2 = 4 Re(c2) still."""
-    c1, l2, _ = _l1_l2(planar(0, 0, sp.Rational(-3, 10) + sp.I / 5, bend=True))
+    c1, l2, _ = _l1_l2(base_parameters, planar(0, 0, sp.Rational(-3, 10) + sp.I / 5, bend=True))
     assert abs(c1.real) < 1e-12
     assert_allclose(l2, -1.2, rtol=1e-10)
 
 
-def test_hopf_curve_and_its_bautin_point():
+def test_hopf_curve_and_its_bautin_point(base_parameters):
     """mu = R - 0.5 + 0.2 Kc, cubic Kc - 1, quintic -1, w = 2: the Hopf curve is R = 0.5 - 0.2 Kc,
     l1 = 2 (Kc - 1)/w along it, a Bautin point at Kc = 1 (R = 0.3) with l2 = -4."""
     x, y = state("omega1"), state("omega2")
@@ -71,7 +69,7 @@ def test_hopf_curve_and_its_bautin_point():
     m = StateModel("derived", "controlled", sp.Matrix([-state("I_q"), -2 * state("alpha"), g * x - 2 * y,
                                                         2 * x + g * y]))
     lm, forms = LinearModel(m), MultilinearForms(m)
-    p = parameter_vector(BASE, R=0.4, Kc=0.5)
+    p = parameter_vector(base_parameters, R=0.4, Kc=0.5)
     curve = continue_hopf_curve(m, lm, forms, p, "Kc", np.zeros(4), 2.0, (0.0, 1.0), (0.0, 2.0),
                                 higher=HigherForms(m))
     Rs, Ks = np.array(curve.R), np.array(curve.other)

@@ -142,4 +142,4 @@ def test_an_unlocatable_root_is_reported_not_raised(monkeypatch):
     crossings, _ = find_crossings(LinearModel(build_state_model("printed", "controlled")), parameter_vector(P),
                                   (0.03, 0.1), 100)
     assert crossings and {c.kind for c in crossings} == {"unresolved"}
-    assert all(0.03 < c.R0 < 0.1 and np.isnan(c.omega0) for c in crossings)
+    assert all(0.03 < c.value < 0.1 and np.isnan(c.omega0) for c in crossings)

@@ -151,10 +151,10 @@ def test_a_known_cubic_term_adds_its_share_to_l1():
         hopf = [c for c in find_crossings(lm, p, (0.04, 0.07))[0] if c.kind == "hopf"]
         assert len(hopf) == 1
         h = hopf[0]
-        q = p.copy(); q[0] = h.R0
+        q = p.copy(); q[0] = h.value
         out[K3] = (h, hopf_coefficients(forms, np.array(h.equilibrium), q, h.omega0), q)
     (h0, c0, q0), (h4, c4, _) = out[0.0], out[4.0]
-    assert_allclose(h4.R0, h0.R0, rtol=1e-10)
+    assert_allclose(h4.value, h0.value, rtol=1e-10)
     A = LinearModel(m).jacobian(np.array(h0.equilibrium), q0)
     qv, pv = critical_vectors(A, h0.omega0)
     iq, iw = 0, 2
@@ -163,7 +163,7 @@ def test_a_known_cubic_term_adds_its_share_to_l1():
     # And the same law written as the paper's (Kn = K3) gives the paper model's l1.
     paper = build_state_model("printed", "controlled")
     cp = hopf_coefficients(MultilinearForms(paper), np.array(h0.equilibrium),
-                           parameter_vector({**P, "R": h0.R0, "Kn": 4.0}), h0.omega0)
+                           parameter_vector({**P, "R": h0.value, "Kn": 4.0}), h0.omega0)
     assert_allclose(cp.l1, c4.l1, rtol=1e-10)
 
 
@@ -236,7 +236,7 @@ def test_the_normal_form_of_a_pi_loop_with_a_complex_non_critical_pair_equals_ku
     h = max((c for c in find_crossings(lm, parameter_vector(par), (0.03, 0.1), 200)[0] if c.kind == "hopf"),
             key=lambda c: c.omega0)
     assert h.omega0 > 6.0
-    p = dict(par, R=h.R0)
+    p = dict(par, R=h.value)
     x0 = np.zeros(5)
     A = lm.jacobian(x0, parameter_vector(p))
     T, eig = transformation_matrix(A, h.omega0)
@@ -330,12 +330,12 @@ def test_both_hopf_points_of_a_pi_loop_are_found_by_the_search_and_the_continuat
     hopf = [c for c in find_crossings(lm, pv, (0.01, 0.2), 400)[0] if c.kind == "hopf"]
     assert len(hopf) == 2
     slow, fast = hopf
-    assert slow.R0 < fast.R0 < slow.R0 + 0.003 and slow.omega0 < 0.1 < 6.0 < fast.omega0
+    assert slow.value < fast.value < slow.value + 0.003 and slow.omega0 < 0.1 < 6.0 < fast.omega0
     for c in hopf:
-        q = pv.copy(); q[0] = c.R0
+        q = pv.copy(); q[0] = c.value
         eig = np.linalg.eigvals(lm.jacobian(np.array(c.equilibrium), q))
         k = int(np.argmin(np.abs(eig - 1j * c.omega0)))
         assert abs(eig[k].real) < 1e-9 and abs(eig[k].imag - c.omega0) < 1e-9 * c.omega0
     eqs = equilibrium_picture(lm, pv, (0.01, 0.2), MultilinearForms(m))
     hb = sorted(s.R for b in eqs for s in b.special if s.type == "HB")
-    assert_allclose(hb, [slow.R0, fast.R0], rtol=1e-9)
+    assert_allclose(hb, [slow.value, fast.value], rtol=1e-9)

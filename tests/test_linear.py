@@ -39,12 +39,6 @@ def analytic():
     return LinearModel(analytic_model())
 
 
-def _p(**kw):
-    base = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0,
-                chi=0.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
-    return parameter_vector(base, **kw)
-
-
 def test_hurwitz_matrix_layout_of_eq21():
     H = hurwitz_matrix([1.0, 2.0, 3.0, 4.0, 5.0])
     assert_allclose(H[:3, :3], [[1, 1, 0], [3, 2, 1], [5, 4, 3]])
@@ -61,33 +55,33 @@ def test_orlando_formula():
     assert np.all(hurwitz_determinants(p) > 0)  # all roots stable
 
 
-def test_finds_the_analytic_hopf_and_static_points(analytic):
-    crossings, _ = find_crossings(analytic, _p(), (0.01, 0.3), 100)
+def test_finds_the_analytic_hopf_and_static_points(base_parameters, analytic):
+    crossings, _ = find_crossings(analytic, parameter_vector(base_parameters), (0.01, 0.3), 100)
     kinds = {c.kind: c for c in crossings}
     assert set(kinds) == {"hopf", "static"}
     h = kinds["hopf"]
-    assert_allclose(h.R0, RC, rtol=1e-12)
+    assert_allclose(h.value, RC, rtol=1e-12)
     assert_allclose(h.omega0, 1 + 2 * RC, rtol=1e-10)
-    assert_allclose(h.dRe_dR, -1.0, rtol=1e-8)
-    assert_allclose(h.dIm_dR, 2.0, rtol=1e-8)
+    assert_allclose(h.dRe, -1.0, rtol=1e-8)
+    assert_allclose(h.dIm, 2.0, rtol=1e-8)
     assert h.loses_stability  # the others (-1, RC - RS < 0) are stable
     s = kinds["static"]
-    assert_allclose(s.R0, RS, rtol=1e-12)
-    assert_allclose(s.dRe_dR, 1.0, rtol=1e-8)
+    assert_allclose(s.value, RS, rtol=1e-12)
+    assert_allclose(s.dRe, 1.0, rtol=1e-8)
     assert s.loses_stability  # at RS > RC the pair is stable (Re = RC - RS), so is -1
 
 
-def test_equilibria_known_and_unique(analytic):
-    eqs = find_equilibria(analytic, _p(R=0.2))
+def test_equilibria_known_and_unique(base_parameters, analytic):
+    eqs = find_equilibria(analytic, parameter_vector(base_parameters, R=0.2))
     assert len(eqs) == 1 and np.allclose(eqs[0], 0)
 
 
-def test_equilibria_not_unique_reported():
+def test_equilibria_not_unique_reported(base_parameters):
     """x' = x (1 - x^2)-type speed equation: three equilibria, all found."""
     w1, w2 = state("omega1"), state("omega2")
     rhs = sp.Matrix([-state("I_q"), -state("alpha"), w2 - w1, w1 * (1 - w1**2) - 0 * w2])
     lm = LinearModel(StateModel("derived", "controlled", rhs))
-    eqs = find_equilibria(lm, _p(), omega_range=(-5, 5))
+    eqs = find_equilibria(lm, parameter_vector(base_parameters), omega_range=(-5, 5))
     assert_allclose(sorted(e[2] for e in eqs), [-1.0, 0.0, 1.0], atol=1e-10)
 
 
@@ -118,11 +112,11 @@ def test_transversality_matches_finite_differences(fitted_printed):
     for c in hopf:
         h = 1e-7
         lam = []
-        for R in (c.R0 - h, c.R0 + h):
+        for R in (c.value - h, c.value + h):
             eig = np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=R)))
             lam.append(eig[np.argmin(np.abs(eig - 1j * c.omega0))])
         fd = (lam[1] - lam[0]) / (2 * h)
-        assert_allclose([c.dRe_dR, c.dIm_dR], [fd.real, fd.imag], rtol=1e-5)
+        assert_allclose([c.dRe, c.dIm], [fd.real, fd.imag], rtol=1e-5)
 
 
 def test_hurwitz_and_eigenvalue_routes_agree(fitted_printed):
@@ -132,11 +126,11 @@ def test_hurwitz_and_eigenvalue_routes_agree(fitted_printed):
     crossings, _ = find_crossings(lm, parameter_vector(p), (0.02, 0.12), 300)
     assert {c.kind for c in crossings} == {"hopf", "static"}
     for c in crossings:
-        eig = np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=c.R0)))
+        eig = np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=c.value)))
         crit = eig[np.argmin(np.abs(eig - 1j * c.omega0))]
         assert abs(crit.real) < 1e-8 * np.max(np.abs(eig))
         counts = [int(np.sum(np.linalg.eigvals(lm.jacobian(np.zeros(4), parameter_vector(p, R=R))).real > 0))
-                  for R in (c.R0 * (1 - 1e-6), c.R0 * (1 + 1e-6))]
+                  for R in (c.value * (1 - 1e-6), c.value * (1 + 1e-6))]
         assert abs(counts[0] - counts[1]) == (2 if c.kind == "hopf" else 1)
 
 
@@ -165,21 +159,21 @@ def test_batched_scan_follows_the_branch_as_point_by_point_newton(fitted_printed
     assert np.ptp(scan.equilibria[:, lm.model.state_names.index("I_q")]) > 0
 
 
-def test_exchanging_two_parameters_renames_them_exactly_and_once_per_model():
+def test_exchanging_two_parameters_renames_them_exactly_and_once_per_model(base_parameters):
     from cutterdyn.model.relabel import exchange_parameters
     from cutterdyn.linear.crossings import find_crossings_in
 
     m = analytic_model()
-    p = _p(R=0.1, Kc=0.3)
+    p = parameter_vector(base_parameters, R=0.1, Kc=0.3)
     swapped, q = exchange_parameters(m, p, "R", "Kc")
     R, Kc = param("R"), param("Kc")
     assert swapped.rhs == m.rhs.xreplace({R: Kc, Kc: R})
     assert q[list(m.parameter_names).index("R")] == 0.3 and q[list(m.parameter_names).index("Kc")] == 0.1
     # The same pair again, at other values: the same model, so its numeric forms are reused.
-    again, q2 = exchange_parameters(m, _p(R=0.2), "R", "Kc")
+    again, q2 = exchange_parameters(m, parameter_vector(base_parameters, R=0.2), "R", "Kc")
     assert again is swapped and q2[list(m.parameter_names).index("Kc")] == 0.2
     # Kc is absent from this model, R enters it: scanning "Kc" in R's place finds no
     # crossing, and scanning R itself through the exchange back finds the analytic Hopf point.
     assert find_crossings_in(m, p, "Kc", (0.0, 1.0)) == []
     back = find_crossings_in(swapped, q, "Kc", (0.01, 0.3))
-    assert_allclose(sorted(c.R0 for c in back), [RC, RS], rtol=1e-9)
+    assert_allclose(sorted(c.value for c in back), [RC, RS], rtol=1e-9)

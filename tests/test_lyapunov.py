@@ -12,8 +12,6 @@ from cutterdyn.nonlinear.lyapunov import (
 from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
 
-BASE = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0,
-            chi=0.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
 def planar_model(coeffs, omega):
@@ -38,13 +36,13 @@ def gh_coefficient(coeffs, w):
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_l1_matches_the_planar_formula(seed):
+def test_l1_matches_the_planar_formula(base_parameters, seed):
     rng = np.random.default_rng(seed)
     monos = [(2, 0), (1, 1), (0, 2), (3, 0), (2, 1), (1, 2), (0, 3)]
     coeffs = {k: {m: float(rng.normal()) for m in monos} for k in ("f", "g")}
     w = 1.7
     model = planar_model(coeffs, w)
-    hc = hopf_coefficients(MultilinearForms(model), np.zeros(4), parameter_vector(BASE), w)
+    hc = hopf_coefficients(MultilinearForms(model), np.zeros(4), parameter_vector(base_parameters), w)
     # With <q, q> = 1, x + i y = sqrt(2) conj(z): the polar coefficient a = Re(c1)/2.
     assert_allclose(hc.c1.real / 2, gh_coefficient(coeffs, w), rtol=1e-10)
 
@@ -68,28 +66,28 @@ def test_psi_is_minus_two_omega_l1_exactly():
         assert_allclose(paper_psi(A, H2, H3, w), -2 * w * l1, rtol=1e-9)
 
 
-def test_sign_conventions():
+def test_sign_conventions(base_parameters):
     """Psi > 0 (paper: supercritical) is l1 < 0 (Kuznetsov: supercritical)."""
     x, y = state("omega1"), state("omega2")
     for s, expected in ((-0.3, "supercritical"), (0.3, "subcritical")):
         rhs = sp.Matrix([-state("I_q"), -state("alpha"), -2 * y + s * x * (x**2 + y**2),
                          2 * x + s * y * (x**2 + y**2)])
         hc = hopf_coefficients(MultilinearForms(StateModel("derived", "controlled", rhs)), np.zeros(4),
-                               parameter_vector(BASE), 2.0)
+                               parameter_vector(base_parameters), 2.0)
         assert criticality(hc.l1) == expected
         assert (hc.psi > 0) == (expected == "supercritical")
 
 
-def test_l1_polynomial_structure_on_the_drive_model(derivation):
+def test_l1_polynomial_structure_on_the_drive_model(base_parameters, derivation):
     m = derivation.models[("printed", "controlled")]
-    p = dict(BASE, R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+    p = dict(base_parameters, R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
              gamma=-266.288, chi=10.0, Kc=1.5, Kn=0.5)
     from cutterdyn.linear.numeric import LinearModel
     from cutterdyn.linear.crossings import find_crossings
 
     (h,) = [c for c in find_crossings(LinearModel(m), parameter_vector(p), (0.03, 0.1), 200)[0]
             if c.kind == "hopf"]
-    p["R"] = h.R0
+    p["R"] = h.value
     expr = lyapunov_polynomial(m, np.zeros(4), p, h.omega0)
     poly = sp.Poly(expr, param("Kn"), param("chi"))
     assert poly.degree(param("Kn")) == 1 and poly.degree(param("chi")) == 2

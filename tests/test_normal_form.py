@@ -22,7 +22,7 @@ def setup(derivation):
     m = derivation.models[("printed", "controlled")]
     lm = LinearModel(m)
     (h,) = [c for c in find_crossings(lm, parameter_vector(P), (0.03, 0.1), 200)[0] if c.kind == "hopf"]
-    p = dict(P, R=h.R0)
+    p = dict(P, R=h.value)
     x0 = np.zeros(4)
     dA = lm.jacobian_derivative(x0, parameter_vector(p))
     nf = derive_normal_form(m, x0, p, dA, h.omega0)
@@ -46,7 +46,7 @@ def test_cubic_coefficients_equal_kuznetsov_c1_in_the_same_normalization(setup):
 
 def test_linear_terms_are_the_transversality_numbers(setup):
     _, _, h, _, nf = setup
-    assert_allclose([nf.delta_r, nf.delta_theta], [h.dRe_dR, h.dIm_dR], rtol=1e-10)
+    assert_allclose([nf.delta_r, nf.delta_theta], [h.dRe, h.dIm], rtol=1e-10)
     assert_allclose(nf.omega0, h.omega0)
 
 
@@ -86,7 +86,7 @@ def test_amplitude_matches_simulation_with_error_shrinking_as_eta_goes_to_zero(s
         predicted = r * nf.state_amplitude(iw1)
         x_start = nf.T[:, 0] * r  # start on the predicted cycle: short transient
         rate = 2 * abs(nf.delta_r * eta)
-        measured = _simulated_amplitude(lm, p, h.R0 + eta, x_start, 12.0 / rate)
+        measured = _simulated_amplitude(lm, p, h.value + eta, x_start, 12.0 / rate)
         errors.append(abs(predicted - measured) / measured)
     assert errors[-1] < 0.02
     rate = np.polyfit(np.log(np.abs(etas)), np.log(errors), 1)[0]

@@ -162,8 +162,8 @@ def _model(args: argparse.Namespace, system: str):
 
 
 def _crossings(args: argparse.Namespace):
-    from .linear.numeric import LinearModel
     from .linear.crossings import find_crossings
+    from .linear.numeric import LinearModel
     from .parameters import parameter_vector
 
     params = _parameters(args)
@@ -178,7 +178,7 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from .nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
-    from .model.symbols import PARAMETER_INDEX
+    from .parameters import with_parameters
 
     model, p, crossings = _crossings(args)
     forms = MultilinearForms(model)
@@ -186,26 +186,24 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     for c in crossings:
         if c.kind != "hopf":
             continue
-        q = np.array(p)
-        q[PARAMETER_INDEX["R"]] = c.R0
+        q = with_parameters(p, R=c.value)
         hc = hopf_coefficients(forms, np.array(c.equilibrium), q, c.omega0)
-        out.append({"R0": c.R0, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
+        out.append({"R0": c.value, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
                     "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability})
     return {"hopf": out}
 
 
 def _continue(args: argparse.Namespace) -> dict:
     """The special points and branches of ``cutterdyn continue``."""
-    import numpy as np
-
-    from .bifurcation.picture import bifurcation_picture
-    from .bifurcation.equilibria import equilibrium_picture
     from .bifurcation.auto.fort7 import AUTO_TYPES
     from .bifurcation.auto.runner import AutoRunner
+    from .bifurcation.crosscheck import auto_picture
+    from .bifurcation.equilibria import equilibrium_picture
+    from .bifurcation.picture import bifurcation_picture
     from .linear.equilibria import EquilibriumError
     from .linear.numeric import LinearModel
-    from .parameters import parameter_vector
     from .nonlinear.lyapunov import MultilinearForms
+    from .parameters import parameter_vector
 
     params = _parameters(args)
     model = _model(args, args.system)
@@ -226,10 +224,7 @@ def _continue(args: argparse.Namespace) -> dict:
     eqs = equilibrium_picture(lm, p, R_range, forms)
     if not eqs:
         raise EquilibriumError(f"no equilibrium found in R = [{R_range[0]:g}, {R_range[1]:g}]")
-    starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in eqs
-              if b.origin.startswith("equilibrium found")]
-    auto = runner.picture(model, p, starts, R_range,
-                              state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in eqs], axis=0))
+    auto = auto_picture(runner, model, p, eqs, R_range)
     points, branches = [], []
     for k, eq in enumerate(auto.equilibria, start=1):
         points += [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1, "period": a.period,
@@ -253,11 +248,11 @@ def _auto_end(branch) -> str:
 def _chart(args: argparse.Namespace) -> dict:
     """The Bautin points and the fold-of-cycles curve of ``cutterdyn chart``."""
     from .bifurcation.chart import ChartSettings, design_chart
-    from .nonlinear.second_lyapunov import HigherForms
     from .linear.numeric import LinearModel
-    from .parameters import parameter_vector
     from .model.relabel import relabel_parameters
     from .nonlinear.lyapunov import MultilinearForms
+    from .nonlinear.second_lyapunov import HigherForms
+    from .parameters import parameter_vector
 
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its gains)")
@@ -304,7 +299,7 @@ def _hopf_over(args: argparse.Namespace) -> dict:
     gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
     crossings = find_crossings_in(model, parameter_vector(params, **gains), args.over, (lo, hi), args.n_grid)
     return {"parameter": args.over, "crossings": [
-        {"value": c.R0, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe_dR, "dIm": c.dIm_dR,
+        {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
          "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
         for c in crossings]}
 
@@ -314,7 +309,7 @@ def _hopf(args: argparse.Namespace) -> dict:
         return _hopf_over(args)
     _, _, crossings = _crossings(args)
     return {"crossings": [
-        {"R0": c.R0, "omega0": c.omega0, "kind": c.kind, "dRe_dR": c.dRe_dR, "dIm_dR": c.dIm_dR,
+        {"R0": c.value, "omega0": c.omega0, "kind": c.kind, "dRe_dR": c.dRe, "dIm_dR": c.dIm,
          "loses_stability": c.loses_stability,
          "others": [[e.real, e.imag] for e in c.others]}
         for c in crossings]}

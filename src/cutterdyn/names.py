@@ -1,7 +1,7 @@
 """The names shared by the configuration, the result files and the models, without sympy.
 
 The workflow reads them when it builds its job graph (so a run with nothing to do does not
-pay for importing sympy); :mod:`cutterdyn.symbols` and :mod:`cutterdyn.model` re-export them.
+pay for importing sympy); :mod:`cutterdyn.model.symbols` and :mod:`cutterdyn.model.state_model` use them.
 """
 
 from __future__ import annotations

@@ -1,1 +1,367 @@
-../../src/cutterdyn/schemas/config.schema.yaml
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: cutterdyn configuration
+description: >
+  The single source of truth for what a cutterdyn config may contain. Checks that a
+  schema cannot express (a range's lower bound below its upper bound, L > H, names
+  that must refer to a defined scenario) are made in cutterdyn.pipeline.config.
+type: object
+additionalProperties: false
+required: [run, scenarios]
+
+$defs:
+  positive:
+    type: number
+    exclusiveMinimum: 0
+  number:
+    type: number
+  span:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 100000
+    description: a time span [s], at most 1e5 s
+  range:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 2
+  parameters:
+    type: object
+    description: >
+      The paper's parameters, and (checked in cutterdyn.pipeline.scenarios) those the scenario's controller
+      law adds, each a number.
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/number"}
+    properties:
+      R: {$ref: "#/$defs/positive", description: "stator phase resistance [ohm]"}
+      L: {$ref: "#/$defs/positive", description: "phase self-inductance [H]"}
+      H: {$ref: "#/$defs/number", description: "phase mutual inductance [H]"}
+      K: {$ref: "#/$defs/positive", description: "shaft torsional stiffness [N m/rad]"}
+      J1: {$ref: "#/$defs/positive", description: "rotor moment of inertia [kg m^2]"}
+      J2: {$ref: "#/$defs/positive", description: "driven-side moment of inertia [kg m^2]"}
+      psi_f: {$ref: "#/$defs/positive", description: "permanent-magnet flux linkage [Wb]"}
+      C: {$ref: "#/$defs/number", description: "shaft viscous damping [N m s/rad]"}
+      kappa: {$ref: "#/$defs/number", description: "constant friction torque [N m]"}
+      gamma: {$ref: "#/$defs/number", description: "linear friction coefficient [N m s/rad]"}
+      chi: {$ref: "#/$defs/number", description: "quadratic friction coefficient [N m s^2/rad^2]"}
+      T_L: {$ref: "#/$defs/number", description: "load torque on theta2 [N m]"}
+      u_d: {$ref: "#/$defs/number", description: "d-axis voltage [V]"}
+      u_q: {$ref: "#/$defs/number", description: "q-axis voltage [V]"}
+      Kc: {$ref: "#/$defs/number", description: "linear speed-feedback gain [V s/rad]"}
+      Kn: {$ref: "#/$defs/number", description: "cubic speed-feedback gain [V s^3/rad^3]"}
+  provenance_entry:
+    type: object
+    additionalProperties: false
+    required: [origin]
+    properties:
+      origin: {enum: [paper, choice, fit]}
+      note: {type: string}
+
+properties:
+  title:
+    type: string
+  run:
+    type: object
+    additionalProperties: false
+    required: [scenarios, variants]
+    properties:
+      scenarios:
+        type: array
+        minItems: 1
+        items: {type: string}
+        description: scenarios every stage is run for
+      variants:
+        type: array
+        minItems: 1
+        items: {enum: [derived, printed]}
+        description: model variants every stage is run for
+      calibrations:
+        type: array
+        items: {type: string}
+        uniqueItems: true
+        description: >
+          calibrations fitted (under both variants) and compared; default, every configured
+          one. A calibration run as a scenario must be listed.
+      strict_environment:
+        type: boolean
+        description: >
+          stop before any rule when a locked package (requirements.lock) runs at another version;
+          by default each difference is a one-line warning and the report's provenance lists them
+      claims_scenario:
+        type: string
+        description: the scenario (one of run.scenarios) whose results the claims table judges; default, the first
+      detail:
+        enum: [report, all]
+        description: >
+          the scenarios whose design chart, chi sweep, basins and case figures are computed: the report's
+          (claims_scenario, the only one the report shows them for; default) or every run scenario
+  scenarios:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        title: {type: string}
+        description: {type: string}
+        base:
+          type: string
+          description: another scenario whose parameters this one starts from
+        parameters: {$ref: "#/$defs/parameters"}
+        controller:
+          type: object
+          additionalProperties: false
+          description: >
+            The scenario's own feedback law in place of eq (26) (absent: the paper's), parsed
+            safely by cutterdyn.model.expressions; inherited through base.
+          properties:
+            u_q:
+              type: string
+              description: "the q-axis voltage, an expression in the states and parameters, e.g. Kc*omega1 + Kd*(omega1 - omega2)"
+            parameters:
+              type: object
+              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+              additionalProperties: {type: number}
+              description: the law's own parameters with their default values (scenarios and --set override them)
+            states:
+              type: object
+              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+              additionalProperties: {type: string}
+              description: the controller's own states, name to right-hand side (e.g. a PI integrator)
+        load:
+          type: string
+          description: >
+            the load torque on the drum in place of eq (17)'s kappa + gamma*omega2 + chi*omega2**2 + T_L,
+            an expression in the states and parameters; inherited through base
+        provenance:
+          type: object
+          propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+          additionalProperties: {$ref: "#/$defs/provenance_entry"}
+          properties:
+            R: {$ref: "#/$defs/provenance_entry"}
+            L: {$ref: "#/$defs/provenance_entry"}
+            H: {$ref: "#/$defs/provenance_entry"}
+            K: {$ref: "#/$defs/provenance_entry"}
+            J1: {$ref: "#/$defs/provenance_entry"}
+            J2: {$ref: "#/$defs/provenance_entry"}
+            psi_f: {$ref: "#/$defs/provenance_entry"}
+            C: {$ref: "#/$defs/provenance_entry"}
+            kappa: {$ref: "#/$defs/provenance_entry"}
+            gamma: {$ref: "#/$defs/provenance_entry"}
+            chi: {$ref: "#/$defs/provenance_entry"}
+            T_L: {$ref: "#/$defs/provenance_entry"}
+            u_d: {$ref: "#/$defs/provenance_entry"}
+            u_q: {$ref: "#/$defs/provenance_entry"}
+            Kc: {$ref: "#/$defs/provenance_entry"}
+            Kn: {$ref: "#/$defs/provenance_entry"}
+      # A scenario that starts from no other must give every parameter.
+      if:
+        not: {required: [base]}
+      then:
+        required: [parameters]
+        properties:
+          parameters:
+            required: [R, L, H, K, J1, J2, psi_f, C, kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn]
+  calibrations:
+    type: object
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    description: >
+      Fits of free parameters to the paper's reported numbers; each calibration is
+      usable as a scenario by name (its base scenario with the fitted values).
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [base, variant, free, targets]
+      properties:
+        title: {type: string}
+        base: {type: string, description: the scenario supplying every parameter not fitted}
+        variant:
+          enum: [derived, printed]
+          description: >
+            the variant whose fit gives the scenario of this name its parameters; every
+            calibration is fitted anew under both variants, with the same targets
+        free:
+          type: object
+          minProperties: 1
+          additionalProperties: false
+          properties:
+            R: {$ref: "#/$defs/range"}
+            L: {$ref: "#/$defs/range"}
+            H: {$ref: "#/$defs/range"}
+            K: {$ref: "#/$defs/range"}
+            J1: {$ref: "#/$defs/range"}
+            J2: {$ref: "#/$defs/range"}
+            psi_f: {$ref: "#/$defs/range"}
+            C: {$ref: "#/$defs/range"}
+            gamma: {$ref: "#/$defs/range"}
+        targets:
+          type: array
+          minItems: 1
+          items: {type: string}
+          description: ids of the claims fitted (numeric stability claims)
+        held_out:
+          type: array
+          items: {type: string}
+          description: ids of the claims predicted, not fitted (default, every other stability claim)
+        starts: {type: integer, minimum: 1, maximum: 1000}
+        seed: {type: integer, minimum: 0}
+        admissible_only:
+          type: boolean
+          description: restrict the fit to physically admissible values (C >= 0, gamma <= 0)
+  nonlinear:
+    type: object
+    additionalProperties: false
+    properties:
+      Kn:
+        type: array
+        items: {type: number}
+        minItems: 1
+        description: cubic feedback gains at which l1 and Psi are computed for the controlled system
+      normal_form:
+        type: object
+        additionalProperties: false
+        properties:
+          Kc: {type: number, description: linear gain whose boundary Hopf point the normal form is taken at}
+          Kn: {type: number, description: cubic gain the coefficients are evaluated at}
+          eta:
+            type: array
+            items: {type: number}
+            description: offsets R - R0* at which the limit-cycle amplitude is predicted
+  basins:
+    type: object
+    additionalProperties: false
+    required: [case]
+    properties:
+      case: {type: string, description: "the figure case whose initial conditions are varied (the bistable case)"}
+      n: {type: integer, minimum: 3, maximum: 1000, description: grid points per axis}
+      extent: {$ref: "#/$defs/positive", description: "half-width of the slice, per unit of sqrt(n) along each axis"}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "relative tolerance of the batched adaptive integrator on the deviation (default 1e-7)"}
+      paper_ic:
+        type: array
+        items: {type: number}
+        description: the paper's initial deviations (all states equal), marked on the map (default none) (default none)
+  chart:
+    type: object
+    additionalProperties: false
+    description: "the controller design chart over (x, y) at each of at_values of the held parameter at (by default (R, Kn) at the given Kc)"
+    properties:
+      x: {type: string, description: "the parameter continued along the chart's horizontal axis (default R)"}
+      y: {type: string, description: "the parameter stepped along its vertical axis (default Kn)"}
+      at: {type: string, description: "the parameter held at each chart's value (default Kc)"}
+      at_values: {type: array, minItems: 1, items: {type: number}, description: "the held parameter's values, one chart each (required where at is not Kc; for Kc the default is the scenario's own value)"}
+      x_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the x window (x = R: stability.R_range)"}
+      y_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the y window"}
+      at_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the window of the Hopf curve continued in (x, held) (held = Kc: stability.map.Kc_range)"}
+      n_y: {type: integer, minimum: 2, maximum: 400, description: "y values of the grid"}
+      n_x: {type: integer, minimum: 2, maximum: 10000, description: "x values of the grid"}
+      check_n_y: {type: integer, minimum: 0, maximum: 100, description: "y values at which every region is checked by simulation"}
+      t_end: {$ref: "#/$defs/span", description: "span of each check simulation [s]"}
+  continuation:
+    type: object
+    additionalProperties: false
+    properties:
+      max_steps: {type: integer, minimum: 1, maximum: 100000, description: "safety limit of points per cycle branch; reaching it ends the branch as incomplete"}
+      amplitude_max: {$ref: "#/$defs/positive", description: largest state amplitude at which a branch stops}
+      ds_max: {$ref: "#/$defs/positive", description: "largest cycle step, in scaled arclength"}
+      period_max_factor: {$ref: "#/$defs/positive", description: "period bound in multiples of the Hopf period (homoclinic approach)"}
+      branches:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [system]
+          properties:
+            system: {enum: [original, controlled]}
+            Kc: {type: number}
+            Kn: {type: number}
+  simulation:
+    type: object
+    additionalProperties: false
+    properties:
+      bound: {$ref: "#/$defs/positive", description: "|x - x_eq| at which a trajectory has diverged"}
+      t_end: {$ref: "#/$defs/span", description: "default time span [s]"}
+      h: {$ref: "#/$defs/positive", description: "RK4 step of the figure cases [s] (reduced for a fast equilibrium)"}
+      rtol: {$ref: "#/$defs/positive", description: "solve_ivp reference tolerance (tests, benchmarks)"}
+      atol: {$ref: "#/$defs/positive", description: "solve_ivp reference tolerance (tests, benchmarks)"}
+      n_out: {type: integer, minimum: 100, maximum: 1000000}
+      window: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      cycle_tol: {$ref: "#/$defs/positive"}
+      decay_tol: {$ref: "#/$defs/positive"}
+      chi_sweep:
+        type: object
+        additionalProperties: false
+        properties:
+          range: {$ref: "#/$defs/range"}
+          n: {type: integer, minimum: 2, maximum: 10000}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "relative tolerance of the batched adaptive integrator on the deviation (default 1e-7)"}
+          bisect: {type: integer, minimum: 0, maximum: 40, description: "bisections refining each change of a figure claim's verdict between grid points (default 8)"}
+      cases:
+        type: object
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [system, R, x0]
+          properties:
+            figure: {type: integer}
+            system: {enum: [original, controlled]}
+            R: {$ref: "#/$defs/positive"}
+            Kc: {type: number}
+            Kn: {type: number}
+            x0:
+              oneOf:
+                - {type: number}
+                - {type: array, items: {type: number}, minItems: 4, maxItems: 5}
+              description: initial deviation from the equilibrium (a number for every state, or one per state)
+            t_end: {$ref: "#/$defs/span"}
+            caption: {type: string}
+  temperature:
+    type: object
+    additionalProperties: false
+    required: [R_ref]
+    description: copper law R(T) = R_ref (1 + alpha_Cu (T - T_ref)) mapping each stability boundary to a winding temperature
+    properties:
+      R_ref: {$ref: "#/$defs/positive", description: "stator resistance [ohm] at T_ref"}
+      T_ref: {type: number, minimum: -273.15, description: "reference temperature [deg C]"}
+      alpha_Cu: {$ref: "#/$defs/positive", description: "temperature coefficient of resistance [1/K]"}
+  stability:
+    type: object
+    additionalProperties: false
+    properties:
+      R_range:
+        $ref: "#/$defs/range"
+        description: resistance range [ohm] searched for losses of stability
+      Kc:
+        type: array
+        items: {type: number}
+        minItems: 1
+        description: linear feedback gains at which the Hopf point is located
+      n_grid:
+        type: integer
+        minimum: 10
+        maximum: 100000
+        description: R grid points on which sign changes are bracketed
+      equilibrium_omega_range:
+        $ref: "#/$defs/range"
+        description: speed range [rad/s] searched for equilibria
+      map:
+        type: object
+        additionalProperties: false
+        properties:
+          Kc_range: {$ref: "#/$defs/range", description: "the Kc window of the map and of the design chart's Hopf curve in (R, Kc) (default from 0 to the larger of 2.5 and the largest stability.Kc)"}
+          n_R: {type: integer, minimum: 5, maximum: 2000}
+          n_Kc: {type: integer, minimum: 2, maximum: 2000}
+      gain_search:
+        type: object
+        additionalProperties: false
+        description: "the Hopf search over each gain (the controller's, a law's), at each R, the other parameters at the scenario's values"
+        properties:
+          R:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/positive"}
+            description: "the resistances [ohm] at which each gain is searched (default: the scenario's R)"
+          ranges:
+            type: object
+            additionalProperties: {$ref: "#/$defs/range"}
+            description: "each searched gain and its range, e.g. {Kc: [0.0, 2.5]}"

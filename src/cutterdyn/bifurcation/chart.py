@@ -2,7 +2,7 @@
 
 The chart is written over the places R (continued), Kn (stepped) and Kc (held) of the
 parameter vector; any other pair of parameters is charted by putting them there
-(:func:`cutterdyn.linear.relabel_parameters`). For one system and Kc:
+(:func:`cutterdyn.model.relabel.relabel_parameters`). For one system and Kc:
 
 - the Hopf curve of the operating equilibrium, by continuing its Hopf point in (R, Kn)
   (:func:`cutterdyn.bifurcation.codim2.continue_hopf_curve`), and the Bautin point on it,
@@ -30,20 +30,21 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..simulation.kernels.compiled import compiled_rhs
-from ..simulation.batch import integrate_batch
 from ..linear.numeric import LinearModel
-from ..nonlinear.lyapunov import MultilinearForms
 from ..model.state_model import StateModel
-from ..simulation.trajectories import SimulationSettings
-from ..simulation.outcomes import classify_statistics
 from ..model.symbols import PARAMETER_INDEX
+from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.second_lyapunov import HigherForms
+from ..parameters import with_parameters
+from ..simulation.batch import integrate_batch
+from ..simulation.kernels.compiled import compiled_rhs
+from ..simulation.outcomes import classify_statistics
+from ..simulation.trajectories import SimulationSettings
 from .codim2 import continue_hopf_curve
 from .cycles import CycleSettings, branch_from_hopf
-from .shooting import ShootingProblem, orbit_at
 from .equilibria import EquilibriumSettings, equilibrium_picture
 from .picture import cycle_spans, flag_spans
+from .shooting import ShootingProblem, orbit_at
 
 __all__ = ["ChartSettings", "DesignChart", "design_chart", "REGION_LABELS", "REGION_COLUMNS"]
 
@@ -129,8 +130,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     # Kn = 0, else at the range's foot.
     Kn0 = float(p[PARAMETER_INDEX["Kn"]])
     chart.y_start = Kn0 if lo <= Kn0 <= hi else 0.0 if lo <= 0.0 <= hi else lo
-    q = np.array(p, dtype=float)
-    q[PARAMETER_INDEX["Kc"]], q[PARAMETER_INDEX["Kn"]] = Kc, chart.y_start
+    q = with_parameters(p, Kc=Kc, Kn=chart.y_start)
     eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
     if not eqs:
         return chart
@@ -142,8 +142,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     chart.R0, chart.omega0 = h0.R, h0.data["omega0"]
     chart.other_lines = [("HB", s.R) for s in hopf[1:]] + [("BP", s.R) for s in eq1.special if s.type == "BP"]
     # The Bautin point: the Hopf point continued in (R, Kn), l1 along it, its zero located.
-    q0 = q.copy()
-    q0[PARAMETER_INDEX["R"]] = h0.R
+    q0 = with_parameters(q, R=h0.R)
     curve = continue_hopf_curve(model, lm, forms, q0, "Kn", h0.x, h0.data["omega0"], R_range,
                                 (lo - pad, hi + pad), higher=higher)
     Kn_c, l1_c = np.array(curve.other), np.array(curve.l1)
@@ -165,8 +164,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     iw = model.state_names.index("omega1")
     trivial = not np.any([np.any(x != 0) for x in eq1.x])
     for Kn in chart.Kn_grid:
-        qk = q.copy()
-        qk[PARAMETER_INDEX["Kn"]] = Kn
+        qk = with_parameters(q, Kn=Kn)
         # Away from the origin Kn enters the linearization, and a moving Hopf line is found anew.
         eqk = eq1 if trivial and not moves else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
         hopf_k = sorted([s for s in eqk.special if s.type == "HB"], key=lambda s: -s.R) if moves else hopf
@@ -177,8 +175,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
         eq_osc = []
         cyc_stable, starts, folds = [], [], []
         for h in hopf_k:
-            qh = qk.copy()
-            qh[PARAMETER_INDEX["R"]] = h.R
+            qh = with_parameters(qk, R=h.R)
             br, _ = branch_from_hopf(lm, forms, qh, h.R, h.data["omega0"], h.x, R_range=R_range,
                                      settings=cycle_settings, seed_amplitude=_seed(forms, h, qh, chart.bautin))
             cyc_stable += cycle_spans(br, h.R)
@@ -286,8 +283,7 @@ def _equilibrium_at(lm: LinearModel, eq, q: np.ndarray, R: float) -> np.ndarray:
     x = np.asarray(eq.x[int(np.argmin(np.abs(np.asarray(eq.R) - R)))], dtype=float)
     if not np.any(x):
         return np.zeros(lm.n)
-    qp = np.array(q, dtype=float)
-    qp[PARAMETER_INDEX["R"]] = R
+    qp = with_parameters(q, R=R)
     found = lm.newton(x, qp)
     return x if found is None else found
 
@@ -298,8 +294,7 @@ def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, si
     of the continuation where there is one, else the paper's 0.7 in every state)."""
     X0, P, Xeq, meta = [], [], [], []
     for row, starts, qk, x_eq in todo:
-        qp = qk.copy()
-        qp[PARAMETER_INDEX["R"]] = row["R_sample"]
+        qp = with_parameters(qk, R=row["R_sample"])
         big = x_eq + 0.7
         for br in starts:
             pts = [pt for pt in br.points if pt.stable]

@@ -16,14 +16,14 @@ import numpy as np
 from ..linear.equilibria import EquilibriumError, nearest_equilibrium
 from ..linear.numeric import LinearModel
 from ..linear.temperature import CopperLaw
+from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.second_lyapunov import HigherForms
-from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from .chart import DesignChart
 from .codim2 import HopfCurve, continue_hopf_curve
 
-__all__ = ["ChartAxes", "held_hopf_curve", "chart_findings", "chart_plot_data", "axis_label"]
+__all__ = ["ChartAxes", "held_hopf_curve", "held_value_summary", "chart_plot_data", "axis_label"]
 
 
 @dataclass(frozen=True)
@@ -98,7 +98,8 @@ def held_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearForms,
     return curve, q, rows, bautin
 
 
-def chart_findings(chart: DesignChart, marks: Sequence[float], law: CopperLaw | None, names: Mapping[str, str]) -> dict:
+def held_value_summary(chart: DesignChart, marks: Sequence[float], law: CopperLaw | None,
+                       names: Mapping[str, str]) -> dict:
     """What the chart says at one held value: the soft-onset y, the widest bistable interval in
     x (and, x being R, in temperature) at each configured y, whether each removes the
     bistability, the check counts. Keys carry the axes' names (``at_Kn``, ``bistable_R``)."""

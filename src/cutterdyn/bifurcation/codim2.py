@@ -21,9 +21,9 @@ import numpy as np
 import sympy as sp
 
 from ..linear.numeric import LinearModel
-from ..nonlinear.lyapunov import MultilinearForms, critical_vectors, first_lyapunov
 from ..model.state_model import StateModel
 from ..model.symbols import PARAMETER_INDEX, param
+from ..nonlinear.lyapunov import MultilinearForms, critical_vectors, first_lyapunov
 from ..nonlinear.second_lyapunov import HigherForms, second_lyapunov
 from .continuation import Continuation, locate_zero, null_tangent
 

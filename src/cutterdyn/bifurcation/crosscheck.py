@@ -9,16 +9,16 @@ Without AUTO every row says ``not_run``.
 
 from __future__ import annotations
 
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 
 from ..model.state_model import StateModel
-from ..model.symbols import PARAMETER_INDEX
+from ..parameters import with_parameters
 from .auto.fort7 import AUTO_TYPES
 from .auto.runner import AutoPicture, AutoRunner
 
-__all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
+__all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
 
 CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
 
@@ -71,6 +71,17 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
     return best if best is not None and abs(best.R - R) <= rel * abs(R) else None
 
 
+def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibria: Sequence,
+                 R_range: tuple[float, float]) -> AutoPicture:
+    """AUTO-07p's picture of the same system: started where each of our equilibrium branches was
+    started from a found equilibrium (the others it reaches by switching at branch points, as we
+    do), its arclength weighted by the size each state reaches on our branches."""
+    starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in equilibria
+              if b.origin.startswith("equilibrium found")]
+    return runner.picture(model, p, starts, R_range,
+                          state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in equilibria], axis=0))
+
+
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
                     runner: AutoRunner | None) -> list[dict]:
     """Cross-check rows for one system and gains (see the module docstring)."""
@@ -79,13 +90,8 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
         return []
     auto = AutoPicture()
     if runner is not None and not runner.reason:
-        # AUTO starts where each of our branches was started from a found equilibrium (the
-        # others it reaches by switching at branch points, as we do).
-        starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in pic.equilibria
-                  if b.origin.startswith("equilibrium found")]
         try:
-            auto = runner.picture(model, p, starts, R_range,
-                              state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in pic.equilibria], axis=0))
+            auto = auto_picture(runner, model, p, pic.equilibria, R_range)
         except RuntimeError:
             auto = AutoPicture()
     rows = []
@@ -156,7 +162,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
     fold continuation, compared in R at our folds' Kn.
 
     ``names`` gives the parameters that stand in the places R, Kc and Kn (a relabelled chart,
-    :func:`cutterdyn.linear.relabel_parameters`), for the rows' labels.
+    :func:`cutterdyn.model.relabel.relabel_parameters`), for the rows' labels.
     """
     nm = {"R": "R", "Kc": "Kc", "Kn": "Kn", **(names or {})}
     tag = f"controlled {nm['Kc']}={chart.Kc:g}"
@@ -188,8 +194,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
         folds = []
         if runner is not None and not runner.reason:
             f0 = chart.lpc[0]
-            q = np.array(p, dtype=float)
-            q[PARAMETER_INDEX["Kc"]], q[PARAMETER_INDEX["Kn"]] = chart.Kc, f0["Kn"]
+            q = with_parameters(p, Kc=chart.Kc, Kn=f0["Kn"])
             try:
                 folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, "Kn",
                                           Kn_range, R_range, f0["R"])

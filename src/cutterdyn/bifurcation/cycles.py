@@ -23,8 +23,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..linear.numeric import LinearModel
-from ..model.symbols import PARAMETER_INDEX
 from ..nonlinear.lyapunov import critical_vectors, first_lyapunov
+from ..parameters import with_parameters
 from .continuation import Continuation, locate_zero, null_tangent
 from .points import SpecialPoint
 from .shooting import OrbitPoint, ShootingProblem, _newton_step
@@ -305,8 +305,7 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
     close to it); the first point keeps the amplitude along the seed direction and
     solves for R.
     """
-    q0 = np.array(p, dtype=float)
-    q0[PARAMETER_INDEX["R"]] = R0
+    q0 = with_parameters(p, R=R0)
     A, H2, H3 = forms.at(x_eq, q0)
     qv, _ = critical_vectors(A, omega0)
     c1 = first_lyapunov(A, H2, H3, omega0)

@@ -22,9 +22,9 @@ from typing import Sequence
 
 import numpy as np
 
-from ..linear.numeric import LinearModel
 from ..linear.equilibria import find_equilibria
 from ..linear.hurwitz import hurwitz_determinants
+from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
 from ..parameters import with_parameters
 from .continuation import Continuation, locate_zero, null_tangent

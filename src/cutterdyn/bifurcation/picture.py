@@ -15,7 +15,7 @@ import numpy as np
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.normal_form import predicted_amplitude
-from ..model.symbols import PARAMETER_INDEX
+from ..parameters import with_parameters
 from .cycles import CycleBranch, CycleSettings, branch_from_hopf
 from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
 from .points import SpecialPoint
@@ -175,8 +175,7 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         if id(h) in covered:
             continue
         bid = f"PO{len(pic.cycles) + 1}"
-        q = np.array(p, dtype=float)
-        q[PARAMETER_INDEX["R"]] = h.R
+        q = with_parameters(p, R=h.R)
         br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
                                     settings=cycle_settings, branch_id=bid)
         arrived = _arrival(br, [x for x in hopf if x is not h])

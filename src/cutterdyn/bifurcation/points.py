@@ -7,6 +7,7 @@ accepted points and locates it along the step (:func:`cutterdyn.bifurcation.cont
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+
 import numpy as np
 
 __all__ = ["SpecialPoint", "SPECIAL_POINT_COLUMNS", "EQUILIBRIUM_TYPES", "CYCLE_TYPES"]

@@ -20,7 +20,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..linear.numeric import LinearModel
-from ..model.symbols import PARAMETER_INDEX
+from ..parameters import with_parameters
 from ..simulation.kernels.compiled import compiled_variational
 
 __all__ = ["nontrivial_multipliers", "OrbitPoint", "ShootingProblem", "orbit_at", "orbits_at"]
@@ -96,9 +96,7 @@ class ShootingProblem:
         self.n = lm.n
 
     def _p(self, R: float) -> np.ndarray:
-        q = self.p.copy()
-        q[PARAMETER_INDEX["R"]] = R
-        return q
+        return with_parameters(self.p, R=R)
 
     def flow(self, x0: np.ndarray, T: float, R: float):
         """x(T), the monodromy Phi(T), dx(T)/dR and the extrema (lo, hi) of each state."""

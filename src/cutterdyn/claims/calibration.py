@@ -16,7 +16,8 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..linear.analysis import StabilityAnalysis, StabilitySettings
+from ..linear.analysis import StabilityAnalysis
+from ..linear.settings import StabilitySettings
 from . import stability_measures  # noqa: F401 - registers the measures a calibration fits
 from .claims import Claim, judge_claim
 from .measures import evaluate_measure

@@ -74,7 +74,7 @@ class Claim:
     audit : str
         Audit-label prefix for ``equation`` claims.
     measure : str
-        What a stage computes for the claim (see :mod:`cutterdyn.stability`).
+        What a stage computes for the claim (see :mod:`cutterdyn.claims.measures`).
     at : dict
         Where: system, gains, R, which eigenvalue. The paper's conditions, not results.
     remark : str

@@ -67,7 +67,7 @@ def chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
     Parameters
     ----------
     rtol : float
-        Relative tolerance of the batched integrator (:func:`cutterdyn.batch.integrate_batch`).
+        Relative tolerance of the batched integrator (:func:`cutterdyn.simulation.batch.integrate_batch`).
     progress : callable, optional
         Called with a one-line message after each case (the pipeline logs it).
 

@@ -36,7 +36,7 @@ def hopf_point(sa: StabilityAnalysis, claim: Claim, variant: str) -> dict:
     c, absent = _boundary(sa, claim, variant)
     if c is None:
         return absent
-    return {"value": c.R0, "note": f"omega0 = {c.omega0:.6g} rad/s, dRe/dR = {c.dRe_dR:.6g}"}
+    return {"value": c.value, "note": f"omega0 = {c.omega0:.6g} rad/s, dRe/dR = {c.dRe:.6g}"}
 
 
 @measure("hopf_condition", "stability", eq="(22), (32)")
@@ -47,8 +47,8 @@ def hopf_condition(sa: StabilityAnalysis, claim: Claim, variant: str) -> dict:
         return absent
     at = claim.at
     cond = c.conditions
-    note = (f"at R0 = {c.R0:.6g}: p = [{', '.join(f'{v:.4g}' for v in c.p)}], "
-            f"Delta = [{', '.join(f'{v:.4g}' for v in c.delta)}], dDelta/dR = {c.dDelta_dR:.4g}")
+    note = (f"at R0 = {c.value:.6g}: p = [{', '.join(f'{v:.4g}' for v in c.p)}], "
+            f"Delta = [{', '.join(f'{v:.4g}' for v in c.delta)}], dDelta/dR = {c.dDelta:.4g}")
     if at["condition"] == "delta_zero":
         n = len(c.p)
         # Which determinant vanishes is the paper's question for the 4-state system.
@@ -69,7 +69,7 @@ def hopf_pair_invertible(sa: StabilityAnalysis, claim: Claim, variant: str) -> d
         return absent
     scale = max(1.0, max(abs(v) for v in c.p))
     ok = abs(c.p[-1]) > 1e-10 * scale and c.omega0 > 0
-    return {"value": ok, "note": f"at R0 = {c.R0:.6g}: det A = p_n = {c.p[-1]:.6g}, omega0 = {c.omega0:.6g}"}
+    return {"value": ok, "note": f"at R0 = {c.value:.6g}: det A = p_n = {c.p[-1]:.6g}, omega0 = {c.omega0:.6g}"}
 
 
 @measure("transversality", "stability", eq="(60)")
@@ -78,8 +78,8 @@ def transversality(sa: StabilityAnalysis, claim: Claim, variant: str) -> dict:
     c, absent = _boundary(sa, claim, variant)
     if c is None:
         return absent
-    part = c.dRe_dR if claim.at["part"] == "re" else c.dIm_dR
-    return {"value": part, "note": f"at the model's R0* = {c.R0:.6g}"}
+    part = c.dRe if claim.at["part"] == "re" else c.dIm
+    return {"value": part, "note": f"at the model's R0* = {c.value:.6g}"}
 
 
 def _shifted(sa: StabilityAnalysis, claim: Claim, variant: str) -> tuple[list[float] | None, dict | None, str]:
@@ -90,7 +90,7 @@ def _shifted(sa: StabilityAnalysis, claim: Claim, variant: str) -> tuple[list[fl
         c = sa.boundary(variant, system, k)
         if c is None:
             return None, {"absent": True, "note": sa.absence(variant, system, k)}, ""
-        R0s.append(c.R0)
+        R0s.append(c.value)
     listed = "R0* = " + ", ".join(f"{r:.6g}" for r in R0s) + " for Kc = " + ", ".join(
         f"{k:g}" for k in claim.at["Kc_values"])
     return R0s, None, listed
@@ -105,7 +105,7 @@ def hopf_point_below_original(sa: StabilityAnalysis, claim: Claim, variant: str)
     R0s, absent, listed = _shifted(sa, claim, variant)
     if R0s is None:
         return absent
-    return {"value": bool(all(r < orig.R0 for r in R0s)), "note": f"R0 = {orig.R0:.6g} (original); {listed}"}
+    return {"value": bool(all(r < orig.value for r in R0s)), "note": f"R0 = {orig.value:.6g} (original); {listed}"}
 
 
 @measure("hopf_point_decreasing", "stability", eq="(32)")

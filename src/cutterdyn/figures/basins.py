@@ -8,8 +8,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .style import (COLORS, HALF_WIDTH_IN, OUTCOME_COLORS, STABILITY_STYLE,
-                    plt, save_figure, say, wrap_title)
+from .style import COLORS, HALF_WIDTH_IN, OUTCOME_COLORS, STABILITY_STYLE, plt, save_figure, say, wrap_title
 
 __all__ = ["plot_basins"]
 

@@ -7,7 +7,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .style import (PRINT_WIDTH_IN, plt, save_figure, wrap_title)
+from .style import PRINT_WIDTH_IN, plt, save_figure, wrap_title
 
 __all__ = ["plot_case"]
 

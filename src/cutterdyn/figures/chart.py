@@ -9,7 +9,7 @@ from typing import Sequence
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from .style import (COLORS, PRINT_WIDTH_IN, REGION_COLORS, plt, save_figure, say)
+from .style import COLORS, PRINT_WIDTH_IN, REGION_COLORS, plt, save_figure, say
 
 __all__ = ["plot_design_chart"]
 

@@ -8,7 +8,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .style import (COLORS, PRINT_WIDTH_IN, plt, save_figure, wrap_title)
+from .style import COLORS, PRINT_WIDTH_IN, plt, save_figure, wrap_title
 
 __all__ = ["plot_chi_sweep", "plot_chi_claims"]
 

@@ -8,8 +8,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .style import (COLORS, PRINT_WIDTH_IN, STABILITY_STYLE,
-                    VARIANT_COLORS, plt, save_figure, say)
+from .style import COLORS, PRINT_WIDTH_IN, STABILITY_STYLE, VARIANT_COLORS, plt, save_figure, say
 
 __all__ = ["plot_bifurcation_diagram"]
 

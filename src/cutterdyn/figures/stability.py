@@ -7,7 +7,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .style import (COLORS, HALF_WIDTH_IN, plt, save_figure, say, wrap_title)
+from .style import COLORS, HALF_WIDTH_IN, plt, save_figure, say, wrap_title
 
 __all__ = ["plot_stability_map"]
 
@@ -21,7 +21,7 @@ def plot_stability_map(R: np.ndarray, Kc: np.ndarray, data: dict, hopf: Sequence
     R, Kc : arrays
         Grid axes.
     data : dict
-        Output of :func:`cutterdyn.stability.stability_map`.
+        Output of :func:`cutterdyn.linear.maps.stability_map`.
     hopf, static : sequence of (R0, Kc)
         Located crossings, drawn as markers.
     """

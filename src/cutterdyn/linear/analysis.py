@@ -8,7 +8,6 @@ calibration's many evaluations share one computation of each.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
@@ -17,34 +16,12 @@ from ..parameters import parameter_vector
 from .crossings import Crossing, find_crossings, split_eigenvalues
 from .equilibria import find_equilibria, nearest_equilibrium
 from .numeric import LinearModel
+from .settings import StabilitySettings
 
 __all__ = ["StabilitySettings", "StabilityAnalysis", "HOPF_COLUMNS", "boundary_row"]
 
 HOPF_COLUMNS = ("variant", "system", "Kc", "R0", "omega0", "dRe_dR", "dIm_dR", "kind", "loses_stability",
                 "boundary", "others", "p_positive", "delta_positive", "delta_zero", "transversal", "dDelta_dR")
-
-
-@dataclass(frozen=True)
-class StabilitySettings:
-    """Numerical settings of the stability stage (from the config's ``stability``)."""
-
-    R_range: tuple[float, float] = (0.01, 0.2)
-    n_grid: int = 400
-    omega_range: tuple[float, float] = (-500.0, 500.0)
-    n_starts: int = 41
-
-    @classmethod
-    def from_config(cls, section: Mapping | None) -> "StabilitySettings":
-        """Build from the config's ``stability`` section (missing keys: defaults)."""
-        s = dict(section or {})
-        kw = {}
-        if "R_range" in s:
-            kw["R_range"] = tuple(s["R_range"])
-        if "n_grid" in s:
-            kw["n_grid"] = int(s["n_grid"])
-        if "equilibrium_omega_range" in s:
-            kw["omega_range"] = tuple(s["equilibrium_omega_range"])
-        return cls(**kw)
 
 
 class StabilityAnalysis:
@@ -100,19 +77,19 @@ class StabilityAnalysis:
         the largest R0 at which a pair crosses with every other eigenvalue stable and
         the equilibrium stable for R > R0 (d Re λ/dR < 0)."""
         cands = [c for c in self.crossings(variant, system, Kc)
-                 if c.kind == "hopf" and c.loses_stability and c.dRe_dR < 0]
-        return max(cands, key=lambda c: c.R0) if cands else None
+                 if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
+        return max(cands, key=lambda c: c.value) if cands else None
 
     def absence(self, variant: str, system: str, Kc: float | None) -> str:
         """Why there is no boundary Hopf point: the crossings the R range holds, if any."""
         found = self.crossings(variant, system, Kc)
         lo, hi = self.settings.R_range
-        where = f"{system} system" + (f", Kc = {Kc:g}" if system == "controlled" else "")
+        where = f"{system} system" + (f", Kc = {Kc:g}" if system == "controlled" and Kc is not None else "")
         if not found:
             what = "the spectrum does not cross the imaginary axis"
         else:
             what = "crossings: " + "; ".join(
-                f"{c.kind} at R = {c.R0:.6g}" + ("" if c.loses_stability else " (others unstable)")
+                f"{c.kind} at R = {c.value:.6g}" + ("" if c.loses_stability else " (others unstable)")
                 for c in found)
         return f"no Hopf point bounding a stable region in R in [{lo:g}, {hi:g}] ({where}; {what})"
 
@@ -154,21 +131,22 @@ class StabilityAnalysis:
         return self.memo(self.key("split", variant, system, Kc, R),
                          lambda: split_eigenvalues(self.eigenvalues(variant, system, Kc, R)))
 
-    def hopf_rows(self, variants: Sequence[str], Kc_values: Sequence[float]) -> list[dict]:
-        """One row per crossing: the original system and the controlled one per Kc."""
+    def hopf_rows(self, variants: Sequence[str], Kc_values: Sequence[float],
+                  systems: Sequence[str] = ("original", "controlled")) -> list[dict]:
+        """One row per crossing: the original system, and the controlled one per Kc."""
         rows = []
         for v in variants:
-            for system, gains in [("original", [0.0])] + [("controlled", list(Kc_values))]:
+            for system, gains in [(s, [0.0] if s == "original" else list(Kc_values)) for s in systems]:
                 for Kc in gains:
                     b = self.boundary(v, system, Kc)
                     for c in self.crossings(v, system, Kc):
                         cond = c.conditions
                         rows.append({
-                            "variant": v, "system": system, "Kc": Kc, "R0": c.R0, "omega0": c.omega0,
-                            "dRe_dR": c.dRe_dR, "dIm_dR": c.dIm_dR, "kind": c.kind,
+                            "variant": v, "system": system, "Kc": Kc, "R0": c.value, "omega0": c.omega0,
+                            "dRe_dR": c.dRe, "dIm_dR": c.dIm, "kind": c.kind,
                             "loses_stability": c.loses_stability, "boundary": c is b,
                             "others": " ".join(f"{e.real:.6g}{e.imag:+.6g}j" for e in c.others),
-                            **cond, "dDelta_dR": c.dDelta_dR,
+                            **cond, "dDelta_dR": c.dDelta,
                         })
         return rows
 

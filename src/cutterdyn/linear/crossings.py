@@ -21,6 +21,13 @@ from .numeric import LinearModel, linear_model
 __all__ = ["split_eigenvalues", "Crossing", "find_crossings", "find_crossings_in"]
 
 
+def _without_pair(eig: np.ndarray, k: int) -> np.ndarray:
+    """The eigenvalues without ``eig[k]`` and its conjugate, sorted by real part, most negative first."""
+    conj = np.argmin(np.abs(eig - np.conj(eig[k])) + (np.arange(eig.size) == k) * 1e300)
+    rest = np.delete(eig, [k, conj])
+    return rest[np.argsort(rest.real)]
+
+
 def split_eigenvalues(eig: np.ndarray) -> tuple[complex, np.ndarray]:
     """Split eigenvalues into a critical pair and the others.
 
@@ -34,49 +41,48 @@ def split_eigenvalues(eig: np.ndarray) -> tuple[complex, np.ndarray]:
     cplx = np.where(eig.imag > 1e-9 * scale)[0]
     if cplx.size:
         k = cplx[np.argmax(eig.imag[cplx])]
-        pair = eig[k]
-        conj = np.argmin(np.abs(eig - np.conj(pair)) + (np.arange(eig.size) == k) * 1e300)
-        rest = np.delete(eig, [k, conj])
-    else:
-        order = np.argsort(eig.real)
-        pair = complex(eig[order[-1]].real, 0.0)
-        rest = eig[order[:-2]]
-    return pair, rest[np.argsort(rest.real)]
+        return eig[k], _without_pair(eig, k)
+    order = np.argsort(eig.real)
+    rest = eig[order[:-2]]
+    return complex(eig[order[-1]].real, 0.0), rest[np.argsort(rest.real)]
 
 
 @dataclass(frozen=True)
 class Crossing:
-    """One crossing of the imaginary axis by the spectrum, at R = R0.
+    """One crossing of the imaginary axis by the spectrum, where the searched parameter (R, or
+    the gain a search runs over) has the value ``value`` (R0 of eqs (22)/(32) in R).
 
     Attributes
     ----------
     kind : {"hopf", "static", "unresolved"}
-        ``unresolved``: a bracketed sign change whose root could not be located (R0 is the
-        bracket's midpoint, the other numbers are nan).
-    R0, omega0 : float
-    dRe_dR, dIm_dR : float
-        Transversality numbers d Re λ/dR, d Im λ/dR of the critical eigenvalue.
+        ``unresolved``: a bracketed sign change whose root could not be located (``value`` is
+        the bracket's midpoint, the other numbers are nan).
+    value, omega0 : float
+    dRe, dIm : float
+        Transversality numbers d Re λ/dp, d Im λ/dp of the critical eigenvalue, in the searched
+        parameter p.
     loses_stability : bool
         All other eigenvalues are in the open left half-plane.
     others : tuple of complex
-        The remaining eigenvalues at R0.
+        The remaining eigenvalues at the crossing.
     p, delta : tuple of float
-        Characteristic-polynomial coefficients and Hurwitz determinants at R0.
-    dDelta_dR : float
-        Derivative of the critical Hurwitz determinant (Δ_{n-1} for Hopf, p_n for static).
+        Characteristic-polynomial coefficients and Hurwitz determinants at the crossing.
+    dDelta : float
+        Derivative of the critical Hurwitz determinant (Δ_{n-1} for Hopf, p_n for static) in the
+        searched parameter.
     equilibrium : tuple of float
     """
 
     kind: str
-    R0: float
+    value: float
     omega0: float
-    dRe_dR: float
-    dIm_dR: float
+    dRe: float
+    dIm: float
     loses_stability: bool
     others: tuple
     p: tuple
     delta: tuple
-    dDelta_dR: float
+    dDelta: float
     equilibrium: tuple
 
     @property
@@ -90,7 +96,7 @@ class Crossing:
             "p_positive": bool(all(x > 0 for x in self.p)),
             "delta_positive": bool(all(d > 0 for d in self.delta[: n - 2])),
             "delta_zero": bool(abs(crit) <= 1e-8 * scale),
-            "transversal": bool(self.dDelta_dR != 0 and np.isfinite(self.dDelta_dR)),
+            "transversal": bool(self.dDelta != 0 and np.isfinite(self.dDelta)),
         }
 
 
@@ -164,14 +170,14 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
                 continue
             if c is not None:
                 crossings.append(c)
-    return sorted(crossings, key=lambda c: c.R0), scan
+    return sorted(crossings, key=lambda c: c.value), scan
 
 
 def _unresolved(a: float, b: float, x: np.ndarray, n: int) -> Crossing:
     """A sign change whose root the finder could not locate: kind ``unresolved``, at the midpoint."""
     nan = float("nan")
-    return Crossing(kind="unresolved", R0=float(0.5 * (a + b)), omega0=nan, dRe_dR=nan, dIm_dR=nan,
-                    loses_stability=False, others=(), p=(nan,) * n, delta=(nan,) * n, dDelta_dR=nan,
+    return Crossing(kind="unresolved", value=float(0.5 * (a + b)), omega0=nan, dRe=nan, dIm=nan,
+                    loses_stability=False, others=(), p=(nan,) * n, delta=(nan,) * n, dDelta=nan,
                     equilibrium=tuple(float(v) for v in x))
 
 
@@ -190,9 +196,7 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
         pair = eig[k]
         if abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
             return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
-        conj = int(np.argmin(np.abs(eig - np.conj(pair)) + (np.arange(eig.size) == k) * 1e300))
-        others = np.delete(eig, [k, conj])
-        others = others[np.argsort(others.real)]
+        others = _without_pair(eig, k)
         which = complex(0.0, pair.imag)
         omega0 = float(pair.imag)
     else:
@@ -206,10 +210,10 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
     dD = (fun(R0 + h) - fun(R0 - h)) / (2 * h)
     c = lm.charpoly(x, q)
     return Crossing(
-        kind=kind, R0=float(R0), omega0=omega0, dRe_dR=dl.real, dIm_dR=dl.imag if kind == "hopf" else 0.0,
+        kind=kind, value=float(R0), omega0=omega0, dRe=dl.real, dIm=dl.imag if kind == "hopf" else 0.0,
         loses_stability=bool(np.all(np.asarray(others).real < -1e-9 * scale)),
         others=tuple(complex(e) for e in others), p=tuple(float(v) for v in c),
-        delta=tuple(float(v) for v in hurwitz_determinants(c)), dDelta_dR=float(dD),
+        delta=tuple(float(v) for v in hurwitz_determinants(c)), dDelta=float(dD),
         equilibrium=tuple(float(v) for v in x),
     )
 
@@ -220,8 +224,8 @@ def find_crossings_in(model: StateModel, p: np.ndarray, name: str, value_range: 
     ``value_range``, the others (R among them) held at ``p``.
 
     The model with R and ``name`` exchanged (:func:`exchange_parameters`) is scanned in its
-    "R" by :func:`find_crossings`. Each crossing's ``R0`` is then the value of ``name``, and
-    ``dRe_dR``, ``dIm_dR``, ``dDelta_dR`` are derivatives in it.
+    "R" by :func:`find_crossings`. Each crossing's ``value`` is then the value of ``name``, and
+    ``dRe``, ``dIm``, ``dDelta`` are derivatives in it.
     """
     swapped, q = exchange_parameters(model, p, "R", name)
     return find_crossings(linear_model(swapped), q, value_range, n_grid)[0]

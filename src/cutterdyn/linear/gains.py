@@ -48,12 +48,12 @@ def find_gain_crossings(lm: LinearModel, p: np.ndarray, gain: str, R_values: Seq
         if not found:
             rows.append({**base, "kind": "none"})
         for c in found:
-            row = {**base, "value": c.R0, "kind": c.kind, "omega0": c.omega0, "dRe_dgain": c.dRe_dR,
-                   "dIm_dgain": c.dIm_dR, "loses_stability": c.loses_stability,
+            row = {**base, "value": c.value, "kind": c.kind, "omega0": c.omega0, "dRe_dgain": c.dRe,
+                   "dIm_dgain": c.dIm, "loses_stability": c.loses_stability,
                    "direction": ("among unstable modes" if not c.loses_stability else
-                                 "stabilizes" if c.dRe_dR < 0 else "destabilizes")}
+                                 "stabilizes" if c.dRe < 0 else "destabilizes")}
             if c.kind != "unresolved":
-                qc = with_parameters(q, names, **{gain: c.R0})
+                qc = with_parameters(q, names, **{gain: c.value})
                 eig = np.linalg.eigvals(lm.jacobian(np.array(c.equilibrium, dtype=float), qc))
                 lam = eig[np.argmin(np.abs(eig - 1j * c.omega0))]
                 tol = _EIG_RTOL * max(1.0, float(np.max(np.abs(eig))))

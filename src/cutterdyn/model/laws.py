@@ -16,8 +16,8 @@ from typing import Any, Mapping
 
 import sympy as sp
 
-from .expressions import _NAME, _PARSE_GLOBALS, FUNCTIONS, LawError, parse_law_expression
 from ..names import SYSTEMS
+from .expressions import _NAME, _PARSE_GLOBALS, FUNCTIONS, LawError, parse_law_expression
 from .state_model import StateModel
 from .symbols import PARAMETER_NAMES, STATE_NAMES, param, state
 from .symbols import symbol as _symbol

@@ -11,7 +11,7 @@ Transcription conventions (the paper's own notation, read literally):
   k2 = -sqrt(6) psi_f / (2 (L-H)), k3 = -sqrt(6) psi_f / (2 J1), kc = Kc/(L-H).
 * Eq (27) is in x2..x5 = (I_q, alpha, omega1, omega2) with u_q = Kc x4 + Kn x4^3.
 
-Nothing here is a result: the audit (:mod:`cutterdyn.audit`) compares these
+Nothing here is a result: the audit (:mod:`cutterdyn.model.audit`) compares these
 transcriptions with what the derivation gives.
 """
 
@@ -111,7 +111,7 @@ def printed_state_rhs(system: str) -> sp.Matrix:
     Returns
     -------
     sympy.Matrix
-        In the states of :data:`cutterdyn.symbols.STATE_NAMES` for that system.
+        In the states of :data:`cutterdyn.names.STATE_NAMES` for that system.
     """
     R, L, H, psi_f, K, C, J1, J2 = (param(n) for n in ("R", "L", "H", "psi_f", "K", "C", "J1", "J2"))
     kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn = (

@@ -69,7 +69,7 @@ class StateModel:
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
-        """Names of the parameters: :data:`cutterdyn.symbols.PARAMETER_NAMES`, then the laws' own."""
+        """Names of the parameters: :data:`cutterdyn.names.PARAMETER_NAMES`, then the laws' own."""
         return PARAMETER_NAMES + tuple(self.extra_parameters)
 
     @property

@@ -18,7 +18,7 @@ chi stay symbols, so a and b come out as exact polynomials in them. Eigenvectors
 normalized as LAPACK (and MATLAB) returns them: unit 2-norm, largest component real;
 its sign is fixed positive.
 With that T, a = Re(c1)/4 and b = Im(c1)/4 for Kuznetsov's c1 in the normalization
-x = z q + z̄ q̄, q = u + i v (``cutterdyn.lyapunov.first_lyapunov`` with that q).
+x = z q + z̄ q̄, q = u + i v (``cutterdyn.nonlinear.lyapunov.first_lyapunov`` with that q).
 """
 
 from __future__ import annotations

@@ -15,10 +15,11 @@ from typing import Any, Iterable, Mapping
 import jsonschema
 import yaml
 
-from ..names import PARAMETER_NAMES
+from ..linear.settings import StabilitySettings
+from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
 from .scenarios import _unknown_scenario, resolve_scenario, scenario_laws
-from .selection import chart_axes, claims_scenario
+from .selection import branch_tag, chart_axes, claims_scenario
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
 
@@ -155,7 +156,7 @@ def validate_config(config: Mapping) -> dict:
         resolve_scenario(config, name)  # inheritance cycles and L > H
     for name, case in config.get("simulation", {}).get("cases", {}).items():
         x0 = case["x0"]
-        n = 5 if case["system"] == "original" else 4
+        n = len(STATE_NAMES[case["system"]])
         if isinstance(x0, list) and len(x0) != n:
             raise ConfigError(f"simulation.cases.{name}.x0", x0, f"the {case['system']} system has {n} states")
     bcase = config.get("basins", {}).get("case")
@@ -163,7 +164,7 @@ def validate_config(config: Mapping) -> dict:
         raise ConfigError("basins.case", bcase, "is not one of simulation.cases")
     seen = {}
     for i, b in enumerate(config.get("continuation", {}).get("branches", [])):
-        key = ("0", "0") if b["system"] == "original" else (f"{b.get('Kc', 0):g}", f"{b.get('Kn', 0):g}")
+        key = branch_tag(b)
         if key in seen:
             raise ConfigError(f"continuation.branches[{i}]", b, f"writes the same file as branches[{seen[key]}] "
                               "(the original system is Kc = Kn = 0)")
@@ -228,7 +229,7 @@ def _check_chart(config: Mapping) -> None:
         if key in chart:
             _check_range(f"chart.{key}", chart[key], positive=key == "x_range" and x == "R")
     if at == "R":
-        lo, hi = config.get("stability", {}).get("R_range", [0.01, 0.2])
+        lo, hi = StabilitySettings.from_config(config.get("stability")).R_range
         for i, r in enumerate(chart["at_values"]):
             if not lo <= r <= hi:
                 raise ConfigError(f"chart.at_values[{i}]", r, f"the held R must lie in stability.R_range [{lo:g}, {hi:g}]")

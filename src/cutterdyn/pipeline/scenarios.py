@@ -24,12 +24,12 @@ class Scenario:
     name : str
     title : str
     parameters : dict
-        All of :data:`cutterdyn.symbols.PARAMETER_NAMES`, then the laws' own, as floats.
+        All of :data:`cutterdyn.names.PARAMETER_NAMES`, then the laws' own, as floats.
     provenance : dict
         ``{name: {"origin": "paper"|"choice"|"fit"|"user", "note": str}}`` for every parameter.
     laws : dict
         The scenario's ``controller`` and ``load`` keys as the config gives them (inherited
-        through ``base``; empty for the paper's laws); :func:`cutterdyn.laws.parse_laws` reads them.
+        through ``base``; empty for the paper's laws); :func:`cutterdyn.model.laws.parse_laws` reads them.
     """
 
     name: str

@@ -7,14 +7,15 @@ from __future__ import annotations
 
 from typing import Mapping
 
-__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "run_calibrations"]
+__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "run_calibrations", "branch_gains", "branch_tag"]
 
 
 def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
     """The design chart's axes from the config's ``chart`` section: the continued parameter x,
-    the stepped one y, the held one and its values (defaults R, Kn, and Kc at 1.5)."""
+    the stepped one y, the held one (defaults R, Kn, Kc) and its values (``at_values``; None
+    without them: the chart is then at the scenario's own value of the held parameter)."""
     at = chart.get("at", "Kc")
-    values = chart.get("at_values", [1.5] if at == "Kc" else None)
+    values = chart.get("at_values")
     return chart.get("x", "R"), chart.get("y", "Kn"), at, None if values is None else [float(v) for v in values]
 
 
@@ -36,3 +37,17 @@ def run_calibrations(config: Mapping) -> list[str]:
     """The calibrations a run fits and compares: ``run.calibrations``, by default all."""
     cals = config.get("calibrations", {})
     return list(config["run"].get("calibrations", list(cals)))
+
+
+def branch_gains(entry: Mapping) -> tuple[float, float]:
+    """(Kc, Kn) of a configured branch (``continuation.branches``) or figure case: the original
+    system has no feedback, Kc = Kn = 0."""
+    if entry["system"] != "controlled":
+        return 0.0, 0.0
+    return float(entry.get("Kc", 0.0)), float(entry.get("Kn", 0.0))
+
+
+def branch_tag(entry: Mapping) -> str:
+    """The name of a branch's file, ``branch_<tag>.csv``: ``Kc<Kc>_Kn<Kn>`` of :func:`branch_gains`."""
+    Kc, Kn = branch_gains(entry)
+    return f"Kc{Kc:g}_Kn{Kn:g}"

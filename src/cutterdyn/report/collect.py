@@ -12,12 +12,12 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from ..claims.claims import VERDICTS
-from ..pipeline.selection import chart_axes, claims_scenario, run_calibrations
-from ..pipeline.scenarios import scenario_laws
-from ..intermediates import read_document, read_table
 from ..files import read_csv, read_json, write_json
-from ..model.state_model import VARIANTS
+from ..intermediates import read_document, read_table
 from ..linear.temperature import OPERATING_RANGE
+from ..model.state_model import VARIANTS
+from ..pipeline.scenarios import scenario_laws
+from ..pipeline.selection import chart_axes, claims_scenario, run_calibrations
 from .equations import render_equation, state_equation, typeset_equations
 from .erratum import collect_erratum, model_differences
 from .files import figure

@@ -3,7 +3,7 @@ title: cutterdyn configuration
 description: >
   The single source of truth for what a cutterdyn config may contain. Checks that a
   schema cannot express (a range's lower bound below its upper bound, L > H, names
-  that must refer to a defined scenario) are made in cutterdyn.config.
+  that must refer to a defined scenario) are made in cutterdyn.pipeline.config.
 type: object
 additionalProperties: false
 required: [run, scenarios]
@@ -27,7 +27,7 @@ $defs:
   parameters:
     type: object
     description: >
-      The paper's parameters, and (checked in cutterdyn.config) those the scenario's controller
+      The paper's parameters, and (checked in cutterdyn.pipeline.scenarios) those the scenario's controller
       law adds, each a number.
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
     additionalProperties: {$ref: "#/$defs/number"}
@@ -113,7 +113,7 @@ properties:
           additionalProperties: false
           description: >
             The scenario's own feedback law in place of eq (26) (absent: the paper's), parsed
-            safely by cutterdyn.laws; inherited through base.
+            safely by cutterdyn.model.expressions; inherited through base.
           properties:
             u_q:
               type: string
@@ -230,24 +230,25 @@ properties:
   basins:
     type: object
     additionalProperties: false
+    required: [case]
     properties:
-      case: {type: string, description: "the figure case whose initial conditions are varied (default fig5)"}
+      case: {type: string, description: "the figure case whose initial conditions are varied (the bistable case)"}
       n: {type: integer, minimum: 3, maximum: 1000, description: grid points per axis}
       extent: {$ref: "#/$defs/positive", description: "half-width of the slice, per unit of sqrt(n) along each axis"}
       rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "relative tolerance of the batched adaptive integrator on the deviation (default 1e-7)"}
       paper_ic:
         type: array
         items: {type: number}
-        description: the paper's initial deviations (all states equal), marked on the map
+        description: the paper's initial deviations (all states equal), marked on the map (default none) (default none)
   chart:
     type: object
     additionalProperties: false
-    description: "the controller design chart over (x, y) at each of at_values of the held parameter at: by default (R, Kn) at Kc = 1.5"
+    description: "the controller design chart over (x, y) at each of at_values of the held parameter at (by default (R, Kn) at the given Kc)"
     properties:
       x: {type: string, description: "the parameter continued along the chart's horizontal axis (default R)"}
       y: {type: string, description: "the parameter stepped along its vertical axis (default Kn)"}
       at: {type: string, description: "the parameter held at each chart's value (default Kc)"}
-      at_values: {type: array, minItems: 1, items: {type: number}, description: "the held parameter's values, one chart each (default, for Kc: [1.5])"}
+      at_values: {type: array, minItems: 1, items: {type: number}, description: "the held parameter's values, one chart each (required where at is not Kc; for Kc the default is the scenario's own value)"}
       x_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the x window (x = R: stability.R_range)"}
       y_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the y window"}
       at_range: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: "the window of the Hopf curve continued in (x, held) (held = Kc: stability.map.Kc_range)"}
@@ -347,7 +348,7 @@ properties:
         type: object
         additionalProperties: false
         properties:
-          Kc_range: {$ref: "#/$defs/range"}
+          Kc_range: {$ref: "#/$defs/range", description: "the Kc window of the map and of the design chart's Hopf curve in (R, Kc) (default from 0 to the larger of 2.5 and the largest stability.Kc)"}
           n_R: {type: integer, minimum: 5, maximum: 2000}
           n_Kc: {type: integer, minimum: 2, maximum: 2000}
       gain_search:

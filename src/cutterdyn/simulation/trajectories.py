@@ -19,7 +19,7 @@ class SimulationSettings:
     """Integration and classification settings (the config's ``simulation`` section)."""
 
     bound: float = 1.0e3          # |x - x_eq|_inf at which a trajectory has diverged
-    h: float = 0.002              # RK4 step of the figure-case trajectories (cutterdyn.batch)
+    h: float = 0.002              # RK4 step of the figure-case trajectories (cutterdyn.simulation.batch)
     rtol: float = 1e-8
     atol: float = 1e-10
     n_out: int = 4000             # output samples per trajectory

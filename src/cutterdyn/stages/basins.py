@@ -32,7 +32,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
     projected onto it.
     """
     settings = SimulationSettings.from_config(simulation)
-    name = basins.get("case", "fig5")
+    name = basins["case"]
     cfg_case = simulation["cases"][name]
     m = models[(variant, cfg_case["system"])]
     case = model_cases({(variant, cfg_case["system"]): m}, {**simulation, "cases": {name: cfg_case}})[name]
@@ -56,7 +56,7 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
         a, b = project(X, sl)
         cycles.append({"stable": stable, "a": a, "b": b})
     n = lm.n
-    paper = {f"x0 = {s:g}": [s * np.sqrt(n), 0.0] for s in basins.get("paper_ic", [0.1, 0.7])}
+    paper = {f"x0 = {s:g}": [s * np.sqrt(n), 0.0] for s in basins.get("paper_ic", [])}
     counts = {o: outcomes.count(o) for o in sorted(set(outcomes))}
     write_json({"case": name, "variant": variant, "R": case.R, "slice": {"d1": sl.d1, "d2": sl.d2}, "counts": counts,
                 "cycles_overlaid": len(cycles), "cycle_stability": [c["stable"] for c in cycles],

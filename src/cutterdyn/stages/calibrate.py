@@ -6,11 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from ..claims.calibration import (COMPARISON_COLUMNS, calibrate, calibration_spec, comparison_rows,
-                                  default_analysis_factory)
+from ..claims.calibration import COMPARISON_COLUMNS, calibrate, calibration_spec, comparison_rows
+from ..claims.calibration import default_analysis_factory
 from ..claims.claims import load_claims
 from ..files import write_csv, write_json
-from ..linear.analysis import StabilitySettings
+from ..linear.settings import StabilitySettings
 from ..linear.numeric import linear_model
 from ..model.state_model import StateModel
 

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from ..bifurcation.chart import REGION_COLUMNS, ChartSettings, design_chart
-from ..bifurcation.chart_study import ChartAxes, axis_label, chart_findings, chart_plot_data, held_hopf_curve
+from ..bifurcation.chart_study import ChartAxes, axis_label, held_value_summary, chart_plot_data, held_hopf_curve
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, chart_crosscheck_rows
 from ..figures.chart import plot_design_chart
 from ..files import write_csv, write_json
@@ -48,6 +48,7 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
     law = CopperLaw.from_config(temperature)
     sim = SimulationSettings.from_config(simulation)
     x, y, at, at_values = chart_axes(chart)
+    at_values = at_values if at_values is not None else [float(params[at])]  # the scenario's own value
     axes = ChartAxes(x, y, at, tuple(at_values),
                      tuple(R_range) if x == "R" else tuple(float(v) for v in chart["x_range"]),
                      tuple(Kc_range) if at == "Kc" else tuple(float(v) for v in chart["at_range"]))
@@ -70,7 +71,7 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
                 bautin += curve_bautin
                 checks += chart_crosscheck_rows(m, q, curve, ch, axes.x_range, axes.at_range, settings.y_range,
                                                 {"variant": v}, auto_runner, names=names)
-            per_Kc[f"{Kc:g}"] = chart_findings(ch, marks, law if x == "R" else None, names)
+            per_Kc[f"{Kc:g}"] = held_value_summary(ch, marks, law if x == "R" else None, names)
             cases = axes.case_marks(simulation.get("cases", {}), Kc, params)
             data = chart_plot_data(ch, axes.x_range)
             tag = "" if len(at_values) == 1 else f"_{at}{Kc:g}"

@@ -17,15 +17,9 @@ from ..linear.numeric import linear_model
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import multilinear_forms
 from ..parameters import parameter_vector
+from ..pipeline.selection import branch_gains, branch_tag
 
-__all__ = ["run_continuation", "branch_gains"]
-
-
-def branch_gains(spec: Mapping) -> tuple[float, float]:
-    """(Kc, Kn) of a configured branch (``continuation.branches``): the original system has no feedback."""
-    if spec["system"] != "controlled":
-        return 0.0, 0.0
-    return float(spec.get("Kc", 0.0)), float(spec.get("Kn", 0.0))
+__all__ = ["run_continuation"]
 
 
 def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
@@ -67,7 +61,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
                                                        R_range)
             panels[v].append(panel)
         x0_cols = [f"x0_{s_}" for s_ in models[(variants[0], system)].state_names]
-        write_csv(rows, list(BRANCH_COLUMNS) + x0_cols, out_dir / f"branch_Kc{Kc:g}_Kn{Kn:g}.csv")
+        write_csv(rows, list(BRANCH_COLUMNS) + x0_cols, out_dir / f"branch_{branch_tag(spec)}.csv")
     write_csv(special_rows, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
     write_csv(check_rows, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(info, out_dir / "folds.json")

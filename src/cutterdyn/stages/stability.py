@@ -13,7 +13,8 @@ from ..claims.claims import load_claims, write_claim_values
 from ..claims.measures import claim_values
 from ..figures.stability import plot_stability_map
 from ..files import write_csv, write_json
-from ..linear.analysis import HOPF_COLUMNS, StabilityAnalysis, StabilitySettings
+from ..linear.analysis import HOPF_COLUMNS, StabilityAnalysis
+from ..linear.settings import StabilitySettings
 from ..linear.gains import GAIN_COLUMNS, gain_search_rows
 from ..linear.maps import MAP_COLUMNS, equilibria_report, map_rows, scan_columns, scan_rows, stability_map
 from ..linear.numeric import linear_model
@@ -43,7 +44,7 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
         the patterns ``map_csv``, ``map_png``, ``map_svg`` with ``{variant}``.
     """
     settings = StabilitySettings.from_config(stability)
-    Kc_values = [float(k) for k in stability.get("Kc", [0.0])]
+    Kc_values = list(settings.Kc_values)
     sa = StabilityAnalysis({k: linear_model(m) for k, m in models.items()}, params, settings)
 
     write_json({"parameters": params, "provenance": provenance, "title": title}, out["parameters"])
@@ -63,10 +64,8 @@ def run_stability(models: Mapping[tuple[str, str], StateModel], params: Mapping[
               "not searched", file=sys.stderr)
     write_csv(gain_rows, GAIN_COLUMNS, out["gains"])
 
-    mp = dict(stability.get("map", {}))
-    kc_lo, kc_hi = mp.get("Kc_range", (0.0, max(Kc_values + [1.0])))
-    R_grid = np.linspace(*settings.R_range, int(mp.get("n_R", 120)))
-    Kc_grid = np.linspace(kc_lo, kc_hi, int(mp.get("n_Kc", 41)))
+    R_grid = np.linspace(*settings.R_range, settings.n_R)
+    Kc_grid = np.linspace(*settings.Kc_window, settings.n_Kc)
     for v in variants:
         data = stability_map(sa.lms[(v, "controlled")], params, R_grid, Kc_grid)
         write_csv(map_rows(R_grid, Kc_grid, data), MAP_COLUMNS, out["map_csv"].format(variant=v))

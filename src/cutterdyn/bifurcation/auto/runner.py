@@ -215,7 +215,7 @@ class AutoRunner:
         """Put the model's AUTO executable in ``d`` as ``eqs.exe``; the state dimension.
 
         The executable holds no parameter value, so it is compiled once per model and kept in
-        the kernel cache (:func:`cutterdyn.batch.cache_dir`), named by the hash of its source
+        the kernel cache (:func:`cutterdyn.simulation.kernels.compiled.cache_dir`), named by the hash of its source
         and of the compile and link commands: every later picture, gain, scenario and job of
         the same model copies it."""
         from ...simulation.kernels.compiled import cache_dir

@@ -73,7 +73,7 @@ def derive_dq_model(abc: AbcModel) -> DqModel:
     Parameters
     ----------
     abc : AbcModel
-        Output of :func:`cutterdyn.derivation.derive_abc_model`.
+        Output of :func:`cutterdyn.model.derivation.pmsm.derive_abc_model`.
 
     Returns
     -------

@@ -166,7 +166,7 @@ def abc_state_equations(abc: AbcModel) -> tuple[list[sp.Symbol], sp.Matrix]:
         ``i_a, i_b, i_c, theta1, theta2, omega1, omega2``.
     rhs : sympy.Matrix
         Their time derivatives; the phase voltages ``u_a, u_b, u_c`` remain as
-        the time functions of :func:`cutterdyn.symbols.abc_functions`.
+        the time functions of :func:`cutterdyn.model.symbols.abc_functions`.
     """
     f = abc_functions()
     th1, th2 = f["theta1"], f["theta2"]

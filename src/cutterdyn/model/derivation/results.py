@@ -10,8 +10,8 @@ import sympy as sp
 
 from ...files import write_text
 from ..laws import Laws, apply_laws
-from ..state_model import SYSTEMS, VARIANTS, StateModel
 from ..paper import printed_state_rhs
+from ..state_model import SYSTEMS, VARIANTS, StateModel
 from .park import DqModel, derive_dq_model
 from .pmsm import AbcModel, derive_abc_model
 from .steps import DerivationStep, export_steps
