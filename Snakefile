@@ -12,6 +12,8 @@ report: "report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/startup.smk"
+include: "workflow/rules/priorities.smk"
 include: "workflow/rules/derivation.smk"
 include: "workflow/rules/laws.smk"
 include: "workflow/rules/calibration.smk"
@@ -22,6 +24,7 @@ include: "workflow/rules/continuation.smk"
 include: "workflow/rules/chart.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/report_inputs.smk"
 include: "workflow/rules/report.smk"
 
 

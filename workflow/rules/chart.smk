@@ -21,8 +21,8 @@ rule chart:
     params:
         variants=VARIANTS,
         chart=CONFIG.get("chart", {}),
-        R_range=CONFIG.get("stability", {}).get("R_range", [0.01, 0.2]),
-        Kc_range=CONFIG.get("stability", {}).get("map", {}).get("Kc_range", [0.0, 2.5]),
+        R_range=STABILITY.R_range,
+        Kc_range=STABILITY.Kc_window,
         continuation=CONFIG.get("continuation", {}),
         nonlinear=CONFIG.get("nonlinear", {}),
         temperature=CONFIG.get("temperature", {}),

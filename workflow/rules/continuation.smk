@@ -8,12 +8,7 @@ rule continuation:
         simulations="results/simulations/{scenario}/summary.csv",
         code=rule_sources("continuation"),
     output:
-        branches=expand(
-            "results/continuation/{{scenario}}/branch_Kc{Kc}_Kn{Kn}.csv",
-            zip,
-            Kc=[b[0] for b in BRANCHES],
-            Kn=[b[1] for b in BRANCHES],
-        ),
+        branches=expand("results/continuation/{{scenario}}/branch_{tag}.csv", tag=BRANCH_TAGS),
         folds="results/continuation/{scenario}/folds.json",
         special_points="results/continuation/{scenario}/special_points.csv",
         crosscheck="results/continuation/{scenario}/crosscheck.csv",
@@ -26,7 +21,7 @@ rule continuation:
     params:
         variants=VARIANTS,
         continuation=CONFIG.get("continuation", {}),
-        R_range=CONFIG.get("stability", {}).get("R_range", [0.01, 0.2]),
+        R_range=STABILITY.R_range,
         out_dir=lambda wildcards: f"results/continuation/{wildcards.scenario}",
     priority: scenario_priority("continuation")
     log:

@@ -58,17 +58,25 @@ def _imports(path: Path) -> tuple[Path, ...]:
     return tuple(found)
 
 
+@lru_cache(maxsize=None)
+def _reach(path: Path) -> frozenset[Path]:
+    """The file and every package file it depends on (imports, the data it reads, the packages'
+    __init__ files that importing it runs), once per file and process (the imports hold no cycle)."""
+    deps: list[Path] = []
+    if PACKAGE_DIR in path.parents:
+        deps += [PACKAGE_DIR / d for d in PACKAGE_DATA.get(path.relative_to(PACKAGE_DIR).as_posix(), [])]
+        # Importing a module runs its packages' __init__ files first.
+        deps += [q / "__init__.py" for q in path.parents if (q == PACKAGE_DIR or PACKAGE_DIR in q.parents)
+                 and (q / "__init__.py").is_file() and q / "__init__.py" != path]
+    if path.suffix == ".py":
+        deps += list(_imports(path))
+    return frozenset({path}).union(*(_reach(d) for d in deps))
+
+
 def _closure(todo: list[Path]) -> list[str]:
     seen: set[Path] = set()
-    while todo:
-        p = todo.pop()
-        if p in seen:
-            continue
-        seen.add(p)
-        if PACKAGE_DIR in p.parents:
-            todo += [PACKAGE_DIR / d for d in PACKAGE_DATA.get(p.relative_to(PACKAGE_DIR).as_posix(), [])]
-        if p.suffix == ".py":
-            todo += list(_imports(p))
+    for p in todo:
+        seen |= _reach(p)
     return sorted(str(p) for p in seen if PACKAGE_DIR in p.parents)
 
 
