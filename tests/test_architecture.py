@@ -1,0 +1,178 @@
+"""The package's shape: a tree by subject whose layers import downwards, small modules, thin
+front ends, and rules whose code inputs hold everything their front ends import.
+
+The imports are read here with Python's own parser, independently of the workflow's fast
+text scan (:mod:`cutterdyn.pipeline.sources`), which these tests check.
+"""
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+from cutterdyn.pipeline.sources import PACKAGE_DIR, script_sources
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPTS = ROOT / "workflow" / "scripts"
+
+#: The layers, lowest first: a module imports only from its own layer or lower ones.
+LAYERS = [
+    {"names", "parameters", "files", "intermediates"},
+    {"figures"},          # draws plain arrays and mappings: it needs no analysis
+    {"model"},
+    {"linear"},
+    {"nonlinear"},
+    {"simulation"},
+    {"bifurcation"},
+    {"claims"},
+    {"pipeline"},
+    {"report"},
+    {"stages", "cli"},
+]
+
+
+def _modules() -> list[Path]:
+    return sorted(PACKAGE_DIR.rglob("*.py"))
+
+
+def _name(path: Path) -> str:
+    rel = path.relative_to(PACKAGE_DIR).with_suffix("")
+    parts = rel.parts[:-1] if rel.name == "__init__" else rel.parts
+    return ".".join(parts)
+
+
+def _imports(path: Path) -> set[str]:
+    """The package modules a file imports (relative or absolute from ``cutterdyn``, at any depth,
+    ``from pkg import module`` counting the module), by dotted name within the package."""
+    here = list(path.relative_to(PACKAGE_DIR).parts[:-1]) if PACKAGE_DIR in path.parents else []
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        if node.level:
+            base = here[: len(here) - (node.level - 1)] if node.level > 1 else list(here)
+            parts = base + (node.module.split(".") if node.module else [])
+        elif node.module and node.module.split(".")[0] == "cutterdyn":
+            parts = node.module.split(".")[1:]
+        else:
+            continue
+        candidates = [parts] + [parts + [a.name] for a in node.names]
+        for c in candidates:
+            p = PACKAGE_DIR.joinpath(*c)
+            if p.with_suffix(".py").is_file() or (p / "__init__.py").is_file():
+                found.add(".".join(c))
+    return found - {""}
+
+
+def _graph() -> dict[str, set[str]]:
+    return {_name(m): _imports(m) for m in _modules()}
+
+
+def _layer(module: str) -> int:
+    top = module.split(".")[0]
+    return next(k for k, layer in enumerate(LAYERS) if top in layer)
+
+
+def test_every_module_is_in_a_layer_and_imports_downwards_only():
+    graph = _graph()
+    wrong = [(m, d) for m, deps in graph.items() if m for d in deps if _layer(d) > _layer(m)]
+    assert not wrong, f"upward imports: {wrong}"
+
+
+def test_there_is_no_import_cycle():
+    graph = _graph()
+    state: dict[str, int] = {}
+
+    def visit(m, path):
+        state[m] = 1
+        for d in sorted(graph.get(m, ())):
+            if state.get(d) == 1:
+                raise AssertionError("import cycle: " + " -> ".join(path + [m, d]))
+            if d not in state:
+                visit(d, path + [m])
+        state[m] = 2
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m, [])
+
+
+def test_no_module_is_over_400_lines_and_few_sit_at_the_top():
+    long = {m.relative_to(PACKAGE_DIR).as_posix(): n for m in _modules()
+            if (n := len(m.read_text().splitlines())) > 400}
+    assert not long
+    top = sorted(p.name for p in PACKAGE_DIR.glob("*.py"))
+    assert len(top) <= 8, top
+
+
+def test_every_module_says_what_it_computes_and_exports():
+    for m in _modules():
+        if m.name.startswith("_"):
+            continue  # kernel templates, read as text
+        tree = ast.parse(m.read_text())
+        assert ast.get_docstring(tree), m
+        if m.name != "__init__.py":
+            assert any(isinstance(n, ast.Assign) and any(getattr(t, "id", "") == "__all__" for t in n.targets)
+                       for n in tree.body), f"{m} has no __all__"
+
+
+def test_package_inits_import_nothing():
+    # A package's __init__ that imported its modules would tie every rule using one of them to all.
+    for init in PACKAGE_DIR.rglob("__init__.py"):
+        assert not _imports(init), init
+
+
+def _front_end(script: Path) -> str:
+    found = re.findall(r"^from cutterdyn\.stages\.(\w+) import", script.read_text(), re.M)
+    assert len(found) == 1, f"{script.name} calls {found}: an adapter calls one front end"
+    return found[0]
+
+
+@pytest.mark.parametrize("script", sorted(SCRIPTS.glob("*.py")), ids=lambda p: p.stem)
+def test_each_adapter_calls_one_thin_front_end_named_after_it(script):
+    front = PACKAGE_DIR / "stages" / f"{_front_end(script)}.py"
+    assert front.stem == script.stem
+    assert len(front.read_text().splitlines()) <= 150
+
+
+@pytest.mark.parametrize("script", sorted(SCRIPTS.glob("*.py")), ids=lambda p: p.stem)
+def test_a_rules_code_inputs_hold_everything_its_front_end_imports(script):
+    """The rule's code inputs (the import scan of its adapter) against the transitive imports
+    Python's parser finds: none missing."""
+    listed = {Path(p).relative_to(PACKAGE_DIR).as_posix() for p in script_sources(script)}
+    todo, seen = list(_imports_of_script(script)), set()
+    while todo:
+        m = todo.pop()
+        if m in seen:
+            continue
+        seen.add(m)
+        path = PACKAGE_DIR.joinpath(*m.split("."))
+        path = path.with_suffix(".py") if path.with_suffix(".py").is_file() else path / "__init__.py"
+        assert path.relative_to(PACKAGE_DIR).as_posix() in listed, f"{script.stem}: {m} is not among its inputs"
+        todo += list(_imports(path))
+    assert seen
+
+
+def _imports_of_script(script: Path) -> set[str]:
+    out = set()
+    for node in ast.walk(ast.parse(script.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "cutterdyn":
+            out.add(".".join(node.module.split(".")[1:]))
+    return out
+
+
+def test_every_rule_lists_its_adapters_sources():
+    """Each rule with a script names that script's sources as its code input."""
+    for smk in sorted((ROOT / "workflow" / "rules").glob("*.smk")):
+        text = smk.read_text()
+        for block in re.split(r"(?m)^\s*rule ", text)[1:]:
+            script = re.search(r'script:\s*\n\s*"\.\./scripts/(\w+)\.py"', block)
+            if script:
+                assert f'code=rule_sources("{script.group(1)}")' in block, (smk.name, block.split(":")[0])
+
+
+def test_the_readme_maps_every_subject():
+    readme = (ROOT / "README.md").read_text()
+    for pkg in sorted(p.parent.name for p in PACKAGE_DIR.glob("*/__init__.py")):
+        assert f"`{pkg}/`" in readme, f"the README's package map lacks {pkg}/"
