@@ -1,10 +1,10 @@
-"""Integration kernels for :mod:`cutterdyn.batch`, compiled once for every model.
+"""The integration kernels of :mod:`cutterdyn.simulation.kernels.compiled`, compiled once for every model.
 
 Each kernel takes the model's compiled right-hand side ``rhs(x, p, out)`` as its first
 argument, a first-class function of one fixed signature (:data:`RHS`), so numba compiles
-each kernel once, not once per model: :mod:`cutterdyn.batch` writes this file's text to a
-module in the cache folder and imports it, and numba's on-disk cache (``cache=True``)
-keeps the compiled kernels between processes. The explicit signatures compile them when
+each kernel once, not once per model: :mod:`cutterdyn.simulation.kernels.compiled` writes this
+file's text to a module in the cache folder and imports it, and numba's on-disk cache
+(``cache=True``) keeps the compiled kernels between processes. The explicit signatures compile them when
 the module is imported; an argument of another type is a ``TypeError``.
 """
 import math
@@ -69,7 +69,7 @@ def trajectory(rhs, x0, p, xeq, t_end, h, bound, every, out):
     return rows, np.nan
 
 
-# The Dormand-Prince tableau and step as in _shooting_template.py, written out again: a shared
+# The Dormand-Prince tableau and step as in _shooting.py, written out again: a shared
 # numba function for the step (called, or inlined) made this kernel 40 % slower (measured).
 _A21 = 1.0 / 5.0
 _A31, _A32 = 3.0 / 40.0, 9.0 / 40.0

@@ -1,9 +1,9 @@
-"""The shooting kernel for :mod:`cutterdyn.batch`, compiled once for every model.
+"""The shooting kernel of :mod:`cutterdyn.simulation.kernels.compiled`, compiled once for every model.
 
 ``shoot`` takes the model's compiled ``variational(y, p, out)`` as its first argument (a
 first-class function, :data:`VARIATIONAL`), so numba compiles it once, not once per model;
-:mod:`cutterdyn.batch` writes this file's text to a module in the cache folder, so numba's
-on-disk cache keeps it between processes.
+:mod:`cutterdyn.simulation.kernels.compiled` writes this file's text to a module in the cache
+folder, so numba's on-disk cache keeps it between processes.
 
 ``shoot`` integrates the state, its monodromy matrix and its R-sensitivity over one
 period with the Dormand–Prince 5(4) pair (error control on every component, as
