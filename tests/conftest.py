@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import sympy as sp
 
 ROOT = Path(__file__).resolve().parents[1]
 PIPELINE_CONFIG = ROOT / "tests" / "config" / "report.yaml"
@@ -49,3 +50,15 @@ def stated_parameters():
     from cutterdyn.pipeline.scenarios import resolve_scenario
 
     return resolve_scenario(load_config(ROOT / "config.yaml"), "stated").parameters
+
+
+def gh_coefficient(coeffs, w):
+    """Guckenheimer & Holmes (3.4.11): a = 1/16 (f_xxx + f_xyy + g_xxy + g_yyy)
+    + 1/(16 w) (f_xy (f_xx + f_yy) - g_xy (g_xx + g_yy) - f_xx g_xx + f_yy g_yy)."""
+    x, y = sp.symbols("x y")
+    f = sum(c * x**i * y**j for (i, j), c in coeffs["f"].items())
+    g = sum(c * x**i * y**j for (i, j), c in coeffs["g"].items())
+    d = lambda e, *v: float(sp.diff(e, *v).subs({x: 0, y: 0}))  # noqa: E731
+    return (d(f, x, x, x) + d(f, x, y, y) + d(g, x, x, y) + d(g, y, y, y)) / 16 + (
+        d(f, x, y) * (d(f, x, x) + d(f, y, y)) - d(g, x, y) * (d(g, x, x) + d(g, y, y))
+        - d(f, x, x) * d(g, x, x) + d(f, y, y) * d(g, y, y)) / (16 * w)

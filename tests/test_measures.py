@@ -17,6 +17,7 @@ from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
 from cutterdyn.nonlinear.analysis import NonlinearAnalysis, NonlinearSettings
 from cutterdyn.pipeline.sources import PACKAGE_DIR
+from conftest import gh_coefficient
 
 RC, RS = 0.07, 0.15      # the analytic Hopf and static points
 W = 1.7                  # the planar system's frequency
@@ -38,12 +39,10 @@ def hopf_model() -> StateModel:
                                                           w * x + mu * y - y * (x**2 + y**2)]))
 
 
-@pytest.fixture(scope="module")
-def stability():
+@pytest.fixture
+def stability(base_parameters):
     lms = {("derived", "controlled"): LinearModel(hopf_model())}
-    params = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-                  T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
-    return StabilityAnalysis(lms, params, StabilitySettings(R_range=(0.01, 0.3), n_grid=200))
+    return StabilityAnalysis(lms, base_parameters, StabilitySettings(R_range=(0.01, 0.3), n_grid=200))
 
 
 def test_the_stability_measures_give_the_analytic_hopf_point(stability):
@@ -61,11 +60,9 @@ def test_the_stability_measures_give_the_analytic_hopf_point(stability):
     assert m("eigenvalue", R=0.1, which="other_3")["absent"]
 
 
-def test_a_hopf_point_outside_the_range_is_absent_not_uncheckable():
+def test_a_hopf_point_outside_the_range_is_absent_not_uncheckable(base_parameters):
     lms = {("derived", "controlled"): LinearModel(hopf_model())}
-    params = dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-                  T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
-    sa = StabilityAnalysis(lms, params, StabilitySettings(R_range=(0.1, 0.3), n_grid=100))
+    sa = StabilityAnalysis(lms, base_parameters, StabilitySettings(R_range=(0.1, 0.3), n_grid=100))
     v = evaluate_measure(_claim("hopf_point", "stability"), sa, "derived")
     assert v["absent"] and "static at R = 0.15" in v["note"]
     assert judge_claim(_claim("hopf_point", "stability"), v)[1] == "not_reproduced"
@@ -81,35 +78,18 @@ def planar_hopf_model(coeffs) -> StateModel:
                                                           (RC - R) * x - W * y + f, W * x + (RC - R) * y + g]))
 
 
-def gh_a(coeffs, w):
-    """Guckenheimer & Holmes (3.4.11): the cubic coefficient of r' = mu r + a r^3."""
-    x, y = sp.symbols("x y")
-    f = sum(c * x**i * y**j for (i, j), c in coeffs["f"].items())
-    g = sum(c * x**i * y**j for (i, j), c in coeffs["g"].items())
-    d = lambda e, *v: float(sp.diff(e, *v).subs({x: 0, y: 0}))  # noqa: E731
-    return (d(f, x, x, x) + d(f, x, y, y) + d(g, x, x, y) + d(g, y, y, y)) / 16 + (
-        d(f, x, y) * (d(f, x, x) + d(f, y, y)) - d(g, x, y) * (d(g, x, x) + d(g, y, y))
-        - d(f, x, x) * d(g, x, x) + d(f, y, y) * d(g, y, y)) / (16 * w)
-
-
-@pytest.fixture(scope="module", params=[0, 1])
-def planar(request, base_parameters_module):
+@pytest.fixture(params=[0, 1])
+def planar(request, base_parameters):
     rng = np.random.default_rng(request.param)
     monos = [(2, 0), (1, 1), (0, 2), (3, 0), (2, 1), (1, 2), (0, 3)]
     coeffs = {k: {m: round(float(rng.normal()), 3) for m in monos} for k in ("f", "g")}
     model = planar_hopf_model(coeffs)
-    params = base_parameters_module
+    params = base_parameters
     sa = StabilityAnalysis({("derived", "controlled"): LinearModel(model)}, params,
                            StabilitySettings(R_range=(0.01, 0.2), n_grid=100))
     rows = sa.hopf_rows(["derived"], [0.0], systems=("controlled",))
     settings = NonlinearSettings(Kn=(0.0,), nf_Kc=0.0, nf_Kn=0.0, eta=(-0.001, -0.002))
-    return NonlinearAnalysis({("derived", "controlled"): model}, params, rows, settings), gh_a(coeffs, W)
-
-
-@pytest.fixture(scope="module")
-def base_parameters_module():
-    return dict(R=0.1, L=1.0, H=0.0, K=1.0, J1=1.0, J2=1.0, psi_f=1.0, C=0.0, kappa=0.0, gamma=0.0, chi=0.0,
-                T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+    return NonlinearAnalysis({("derived", "controlled"): model}, params, rows, settings), gh_coefficient(coeffs, W)
 
 
 def test_the_nonlinear_analysis_gives_guckenheimer_holmes_l1(planar):
