@@ -63,7 +63,7 @@ def main() -> None:
             pic = bifurcation_picture(lm, forms, p, R_range)
             t_all = time.perf_counter() - t0
             t0 = time.perf_counter()
-            from cutterdyn.bifurcation.equilibria import equilibrium_picture
+            from cutterdyn.bifurcation.picture import equilibrium_picture
 
             equilibrium_picture(lm, p, R_range, forms)
             t_cyc = t_all - (time.perf_counter() - t0)

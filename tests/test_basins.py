@@ -5,7 +5,8 @@ import json
 import numpy as np
 import sympy as sp
 
-from cutterdyn.bifurcation.cycles import CycleSettings, branch_from_hopf
+from cutterdyn.bifurcation.cycles import CycleSettings
+from cutterdyn.bifurcation.hopf_cycles import branch_from_hopf
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.parameters import parameter_vector
 from cutterdyn.nonlinear.lyapunov import MultilinearForms

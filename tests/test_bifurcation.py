@@ -1,5 +1,7 @@
 """The bifurcation picture against analytic branches, a known fold, simulation and AUTO-07p."""
 
+import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -9,13 +11,13 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
 from cutterdyn.simulation.kernels.compiled import compile_variational
-from cutterdyn.bifurcation.cycles import CycleSettings, branch_from_hopf
+from cutterdyn.bifurcation.cycles import SHRUNK, CycleSettings
+from cutterdyn.bifurcation.hopf_cycles import branch_from_hopf
 from cutterdyn.bifurcation.shooting import ShootingProblem, orbit_at
-from cutterdyn.bifurcation.picture import bifurcation_picture
-from cutterdyn.bifurcation.equilibria import equilibrium_picture
-from cutterdyn.bifurcation.crosscheck import crosscheck_rows
-from cutterdyn.bifurcation.auto.fort7 import AutoPoint, _same_point, parse_fort7
-from cutterdyn.bifurcation.auto.runner import AutoRunner
+from cutterdyn.bifurcation.picture import bifurcation_picture, equilibrium_picture
+from cutterdyn.bifurcation.crosscheck import auto_picture, crosscheck_rows
+from cutterdyn.bifurcation.auto.fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
+from cutterdyn.bifurcation.auto.runner import AutoPicture, AutoRunner
 from cutterdyn.bifurcation.auto.fortran import auto_available
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.linear.crossings import find_crossings
@@ -94,6 +96,73 @@ def test_hopf_point_on_equilibrium_branch_located_exactly(base_parameters):
     assert_allclose(hb.R, 0.07, atol=1e-12)
     assert_allclose(hb.data["omega0"], 2.0, rtol=1e-12)
     assert hb.data["l1"] < 0
+
+
+def test_branches_that_leave_the_range_end_exactly_on_its_bound(base_parameters):
+    """r' = (R - 0.07) r - r^3: the cycle branch leaves R in [0, 0.4] at 0.4, where r = sqrt(0.33);
+    its last orbit lies on the bound, as the equilibrium branch's ends do."""
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    p = parameter_vector(base_parameters)
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), p, 0.07, 2.0, np.zeros(4), R_range=(0.0, 0.4),
+                          settings=CycleSettings(), seed_amplitude=0.05)[0]
+    assert br.end == "left the R range"
+    end = br.special[-1]
+    assert end.type == "END" and end.R == br.points[-1].R
+    assert_allclose(end.R, 0.4, rtol=1e-12)
+    assert_allclose(br.points[-1].amplitude[2], np.sqrt(0.33), rtol=1e-6)
+    assert all(0.0 <= q.R <= 0.4 for q in br.points)
+    (eq,) = equilibrium_picture(lm, p, (0.0, 0.2), MultilinearForms(lm.model))
+    assert_allclose([eq.R[0], eq.R[-1]], [0.0, 0.2], atol=1e-14)
+    assert [s_.R for s_ in eq.special if s_.type == "END"] == [eq.R[-1]]
+
+
+def test_cycle_branch_ends_exactly_at_the_amplitude_bound(base_parameters):
+    """With amplitude_max = 0.5, the branch r^2 = R - 0.07 ends where r = 0.5: R = 0.32; the note
+    names the state and its amplitude."""
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), 0.07, 2.0,
+                          np.zeros(4), R_range=(0.0, 1.0), settings=CycleSettings(amplitude_max=0.5),
+                          seed_amplitude=0.05)[0]
+    last = br.points[-1]
+    assert_allclose(np.max(last.amplitude), 0.5, rtol=1e-9)
+    assert_allclose(last.R, 0.32, rtol=1e-6)  # the amplitude from the orbit's sampled extrema
+    # On the circle the two states' amplitudes are equal: the note names the larger one's state.
+    assert re.fullmatch(r"amplitude bound reached: the omega[12] amplitude 0\.5 rad/s at R = 0\.32", br.end)
+    assert all(np.max(q.amplitude) <= 0.5 * (1 + 1e-9) for q in br.points)
+
+
+def saddle_loop():
+    """x' = y, y' = x - x^2 + y (R - 0.3 - H), H = y^2/2 - x^2/2 + x^3/3 (in omega1, omega2; two
+    decaying states). dH/dt = y^2 (R - 0.3 - H): the level set H = R - 0.3 is an attracting cycle
+    for R - 0.3 in (-1/6, 0). It is born at a Hopf point of (1, 0) at R = 0.3 - 1/6 (omega = 1) and
+    ends at R = 0.3 on the loop H = 0 of the saddle (0, 0), its period growing without bound."""
+    x, y = state("omega1"), state("omega2")
+    H = y**2 / 2 - x**2 / 2 + x**3 / 3
+    rhs = sp.Matrix([-state("I_q"), -2 * state("alpha"), y, x - x**2 + y * (param("R") - sp.Rational(3, 10) - H)])
+    return LinearModel(StateModel("derived", "controlled", rhs))
+
+
+def test_cycle_family_ends_on_a_saddle_loop_at_its_known_parameter(base_parameters):
+    """The family ends as HOM at R = 0.3, named after the saddle's branch, with no fold where R
+    has settled and only the period grows. Near the loop the shooting is ill conditioned (the
+    monodromy grows as the inverse distance to the saddle): R is known there to about 1e-8."""
+    lm = saddle_loop()
+    pic = bifurcation_picture(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), (0.05, 0.5))
+    (hb,) = [s_ for b in pic.equilibria for s_ in b.special if s_.type == "HB"]
+    assert_allclose([hb.R, hb.data["omega0"]], [0.3 - 1 / 6, 1.0], rtol=1e-10)
+    (br,) = pic.cycles
+    end = br.special[-1]
+    assert end.type == "HOM" and br.complete
+    assert abs(end.R - 0.3) < 1e-8
+    assert end.period > CycleSettings().homoclinic_factor * 2 * np.pi
+    assert_allclose(end.data["equilibrium"], np.zeros(4), atol=1e-10)
+    saddle = next(b for b in pic.equilibria if b.contains(np.zeros(4), end.R))
+    assert end.data["equilibrium_branch"] == saddle.id
+    assert f"the equilibrium on {saddle.id} (1 unstable of 4 eigenvalues)" in br.end
+    assert [s_.type for s_ in br.special] == ["HOM"]
+    for q in br.points:  # every orbit lies on the level set H = R - 0.3
+        x, y = q.x0[2], q.x0[3]
+        assert_allclose(y**2 / 2 - x**2 / 2 + x**3 / 3, q.R - 0.3, atol=1e-9 if q.T < 3 * 2 * np.pi else 2e-7)
 
 
 def test_stable_branch_matches_direct_simulation(base_parameters, derivation):
@@ -211,6 +280,46 @@ def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_s
             assert min(abs(R - R0) for R in hopf[("one", Kc)]) <= 1e-5 * R0  # AUTO's tolerance
 
 
+class StoredAuto:
+    """An AutoRunner stand-in that returns a picture AUTO-07p computed before
+    (``tests/data/make_auto_picture.py``), so that the comparison runs without AUTO."""
+
+    reason = None
+
+    def __init__(self, path: Path):
+        data = json.loads(path.read_text())
+        self.parameters, self.R_range = data["parameters"], tuple(data["R_range"])
+        pts = lambda rows: AutoBranch([AutoPoint(**r) for r in rows])  # noqa: E731
+        self.pic = AutoPicture(equilibria=[pts(b) for b in data["equilibria"]])
+        for c in data["cycles"]:
+            b = pts(c["points"])
+            for R in c["R"]:
+                self.pic.cycles[R] = b
+
+    def picture(self, *args, **kwargs) -> AutoPicture:
+        return self.pic
+
+
+def test_a_closed_family_finds_its_counterparts_on_a_stored_auto_run(derivation):
+    """The printed controlled model at Kn = 0: the family born at R = 0.012527 closes on the
+    Hopf point of EQ2 at R = 0.055831. AUTO runs it from both ends; compared as curves (R at an
+    amplitude on steep stretches, amplitude at AUTO's R elsewhere), every row has a counterpart
+    and agrees."""
+    stored = StoredAuto(DATA / "auto_picture_printed_Kn0.json")
+    m = derivation.models[("printed", "controlled")]
+    p = parameter_vector(stored.parameters)
+    pic = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, stored.R_range)
+    closed = next(b for b in pic.cycles if "ends_at" in pic.origins[b.id])
+    assert_allclose([pic.origins[closed.id]["R"], pic.origins[closed.id]["ends_at"]["R"]], [0.012527, 0.055831],
+                    rtol=1e-4)
+    rows = crosscheck_rows(pic, m, p, stored.R_range, {"variant": "printed", "system": "controlled", "Kc": 1.5,
+                                                       "Kn": 0.0}, stored)
+    mine = [r for r in rows if r["branch"].endswith(closed.id)]
+    assert len(mine) >= 6
+    assert all(r["auto"] is not None and r["verdict"] == "agree" for r in mine), mine
+    assert not [r for r in rows if r["verdict"] != "agree"]
+
+
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
 def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
     """The fold of cycles on Kn = 0.5 by shooting and by AUTO's collocation, to 1e-4 in R and 1e-3 in amplitude."""
@@ -233,22 +342,22 @@ def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
 def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(base_parameters, derivation):
     """The printed controlled model at Kn = 0.5: the cycles born at R0 = 0.0565 fold twice and
     shrink onto the Hopf point of the other equilibrium branch (R = 0.05597); AUTO's run stops
-    there (a UZ point at PAR(22) = 0, 5 % of its largest amplitude), as the shooting branch
-    does, not after NMX = 800 points round the family again."""
+    there (a UZ point at PAR(22) = 0, :data:`SHRUNK` of its largest amplitude), as the shooting
+    branch does, not after NMX = 3200 points round the family again."""
     m = derivation.models[("printed", "controlled")]
     P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
              psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
     p = parameter_vector(P)
-    auto = AutoRunner().picture(m, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
+    ours = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.3))
+    auto = auto_picture(AutoRunner(), m, p, ours.equilibria, (0.01, 0.3))
     pts = auto.cycles_from(0.0565, 1e-4).points
     amp = np.array([q.amplitude_omega1 for q in pts])
-    assert len(pts) < 400 and abs(pts[-1].type) == 4
-    assert_allclose(amp[-1], 0.05 * amp.max(), rtol=1e-3)
-    assert_allclose(pts[-1].R, 0.05597, rtol=2e-3)  # 5 % of the peak amplitude, just short of it
+    assert len(pts) < 1000 and abs(pts[-1].type) == 4
+    assert_allclose(amp[-1], SHRUNK * amp.max(), rtol=1e-3)
+    assert_allclose(pts[-1].R, 0.055973, rtol=1e-5)  # SHRUNK of the peak amplitude: at the Hopf point
     assert sorted(round(q.R, 4) for q in pts if q.type == 5) == [0.0207, 0.0565]
-    ours = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.3))
     br = next(b for b in ours.cycles if abs(ours.origins[b.id]["R"] - 0.0565) < 1e-4)
-    assert br.end.startswith("arrival at the Hopf point") and abs(br.points[-1].R - pts[-1].R) < 2e-3 * pts[-1].R
+    assert br.end.startswith("arrival at the Hopf point of EQ2") and abs(br.points[-1].R - pts[-1].R) < 1e-6
 
 
 @pytest.fixture
@@ -280,8 +389,10 @@ def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation, ei
     assert fold["verdict"] == "agree" and fold["tolerance"] <= 1e-4
     assert_allclose(fold["auto"], ours[0].R, rtol=1e-4)
     # AUTO's first cycles move R by 1e-12 either way, which is no fold: the amplitude and
-    # period along the branch find their counterparts on AUTO's (none did, at a 2-point head).
-    along = [r for r in rows if r["branch"].endswith(br.id) and " at R = " in r["quantity"]]
+    # period along the branch find their counterparts on AUTO's curve, as R at an amplitude on
+    # steep stretches, as amplitude at AUTO's R elsewhere.
+    along = [r for r in rows if r["branch"].endswith(br.id) and (" at R = " in r["quantity"]
+                                                               or " at amplitude " in r["quantity"])]
     assert len(along) == 6 and all(r["verdict"] == "agree" for r in along)
 
 

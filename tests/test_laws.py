@@ -320,7 +320,7 @@ def test_both_hopf_points_of_a_pi_loop_are_found_by_the_search_and_the_continuat
     (6.1 rad/s): Delta_{n-1} changes sign twice within 0.0015 ohm. The crossing search must keep
     the slow crossing (its pair is on the axis, the faster one is not), and the continuation must
     not step over both (their signs cancel). Checked against the eigenvalues at each R0."""
-    from cutterdyn.bifurcation.equilibria import equilibrium_picture
+    from cutterdyn.bifurcation.picture import equilibrium_picture
 
     laws = parse_laws({"u_q": "Kc*omega1 + Kn*omega1**3 + Ki*z", "parameters": {"Ki": 0.0},
                        "states": {"z": "omega1"}}, None, "s")

@@ -12,9 +12,10 @@ def names(*modules):
 
 
 def test_imports_are_followed_transitively_with_the_data_they_read():
-    deps = names("bifurcation/cycles.py")
-    # cycles -> shooting -> the compiled kernels, which read their templates; -> files, the model.
-    assert {"bifurcation/cycles.py", "bifurcation/points.py", "bifurcation/shooting.py",
+    deps = names("bifurcation/hopf_cycles.py")
+    # hopf_cycles -> cycles -> shooting -> the compiled kernels, which read their templates;
+    # -> files, the model; hopf_cycles -> the Lyapunov coefficient.
+    assert {"bifurcation/hopf_cycles.py", "bifurcation/cycles.py", "bifurcation/points.py", "bifurcation/shooting.py",
             "simulation/kernels/compiled.py", "simulation/kernels/_integrators.py", "simulation/kernels/_shooting.py",
             "files.py", "model/state_model.py", "model/symbols.py", "linear/numeric.py",
             "nonlinear/lyapunov.py"} <= deps

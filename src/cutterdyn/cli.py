@@ -198,7 +198,7 @@ def _continue(args: argparse.Namespace) -> dict:
     from .bifurcation.auto.fort7 import AUTO_TYPES
     from .bifurcation.auto.runner import AutoRunner
     from .bifurcation.crosscheck import auto_picture
-    from .bifurcation.equilibria import equilibrium_picture
+    from .bifurcation.picture import equilibrium_picture
     from .bifurcation.picture import bifurcation_picture
     from .linear.equilibria import EquilibriumError
     from .linear.numeric import LinearModel

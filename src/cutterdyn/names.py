@@ -6,7 +6,7 @@ pay for importing sympy); :mod:`cutterdyn.model.symbols` and :mod:`cutterdyn.mod
 
 from __future__ import annotations
 
-__all__ = ["PARAMETER_NAMES", "PARAMETER_INDEX", "STATE_NAMES", "VARIANTS", "SYSTEMS"]
+__all__ = ["PARAMETER_NAMES", "PARAMETER_INDEX", "STATE_NAMES", "STATE_UNITS", "VARIANTS", "SYSTEMS"]
 
 #: Parameter names, in the order used in result files.
 PARAMETER_NAMES: tuple[str, ...] = (
@@ -22,6 +22,9 @@ STATE_NAMES: dict[str, tuple[str, ...]] = {
     "original": ("I_d", "I_q", "alpha", "omega1", "omega2"),
     "controlled": ("I_q", "alpha", "omega1", "omega2"),
 }
+
+#: The units of the states (SI): the phase currents, the shaft's twist, the angular speeds.
+STATE_UNITS: dict[str, str] = {"I_d": "A", "I_q": "A", "alpha": "rad", "omega1": "rad/s", "omega2": "rad/s"}
 
 #: The model variants: as derived here, and as the paper prints its equations.
 VARIANTS: tuple[str, ...] = ("derived", "printed")

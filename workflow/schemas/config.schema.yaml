@@ -263,7 +263,8 @@ properties:
       max_steps: {type: integer, minimum: 1, maximum: 100000, description: "safety limit of points per cycle branch; reaching it ends the branch as incomplete"}
       amplitude_max: {$ref: "#/$defs/positive", description: largest state amplitude at which a branch stops}
       ds_max: {$ref: "#/$defs/positive", description: "largest cycle step, in scaled arclength"}
-      period_max_factor: {$ref: "#/$defs/positive", description: "period bound in multiples of the Hopf period (homoclinic approach)"}
+      period_max_factor: {$ref: "#/$defs/positive", description: "period bound in multiples of the Hopf period"}
+      homoclinic_factor: {$ref: "#/$defs/positive", description: "a branch whose period passes this many Hopf periods while R settles and the orbit nears an equilibrium ends at a homoclinic orbit (HOM)"}
       branches:
         type: array
         items:

@@ -41,9 +41,10 @@ from ..simulation.kernels.compiled import compiled_rhs
 from ..simulation.outcomes import classify_statistics
 from ..simulation.trajectories import SimulationSettings
 from .codim2 import continue_hopf_curve
-from .cycles import CycleSettings, branch_from_hopf
-from .equilibria import EquilibriumSettings, equilibrium_picture
-from .picture import cycle_spans, flag_spans
+from .cycles import CycleSettings
+from .hopf_cycles import branch_from_hopf
+from .equilibria import EquilibriumSettings
+from .picture import cycle_spans, equilibrium_picture, flag_spans
 from .shooting import ShootingProblem, orbit_at
 
 __all__ = ["ChartSettings", "DesignChart", "design_chart", "REGION_LABELS", "REGION_COLUMNS"]

@@ -3,7 +3,10 @@
 For every equilibrium branch (AUTO follows the one through the analysed equilibrium and
 switches at its branch points) and every cycle branch, compares the Hopf points (R0, ω0),
 every fold and branch point (R, and ω1 amplitude on cycles), and the amplitude and period
-at common R values.
+along each cycle branch, against AUTO's branches of the same family (run from both of its Hopf
+points where it joins two) compared as curves: at AUTO's computed point nearest each sample of
+ours, our orbit at exactly that R (its amplitude and period), or, where R barely moves along the
+branch, R and the period at the same amplitude.
 Without AUTO every row says ``not_run``.
 """
 
@@ -13,10 +16,13 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..linear.numeric import linear_model
 from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from .auto.fort7 import AUTO_TYPES
 from .auto.runner import AutoPicture, AutoRunner
+from .cycles import CycleSettings
+from .shooting import ShootingProblem, orbit_at
 
 __all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
 
@@ -37,30 +43,6 @@ def _row(context, branch, quantity, ours, theirs, tol_key):
             "auto": theirs, "rel_diff": rel, "tolerance": tol, "verdict": "agree" if rel <= tol else "disagree"}
 
 
-def _monotone_head(R: np.ndarray, y: np.ndarray, rel: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
-    """The part of a branch before its first fold in R, sorted by R (for interpolation).
-
-    A fold is R turning back by more than ``rel`` of R from its furthest value so far: near a
-    Hopf point the branch is vertical in R and AUTO's first points move R by 1e-12 either
-    way, which is no fold (taken as one, it left AUTO's head two points long, and most of
-    the amplitude and period rows without a counterpart)."""
-    k = len(R)
-    tol = rel * float(np.max(np.abs(R))) if k else 0.0
-    direction, far = 0.0, float(R[0]) if k else 0.0
-    for i in range(1, k):
-        if direction == 0.0:
-            if abs(R[i] - R[0]) > tol:
-                direction, far = float(np.sign(R[i] - R[0])), float(R[i])
-            continue
-        if direction * (R[i] - far) > 0:
-            far = float(R[i])
-        elif direction * (far - R[i]) > tol:
-            k = i
-            break
-    order = np.argsort(R[:k], kind="stable")
-    return R[:k][order], y[:k][order]
-
-
 def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
     """The point nearest in R within ``rel``; with ``x``, only an equilibrium at the same state
     (in the components AUTO prints), so that two branches' Hopf points close in R are not confused."""
@@ -72,26 +54,29 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
 
 
 def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibria: Sequence,
-                 R_range: tuple[float, float]) -> AutoPicture:
+                 R_range: tuple[float, float], amplitude_max: float = CycleSettings.amplitude_max) -> AutoPicture:
     """AUTO-07p's picture of the same system: started where each of our equilibrium branches was
     started from a found equilibrium (the others it reaches by switching at branch points, as we
-    do), its arclength weighted by the size each state reaches on our branches."""
+    do), its arclength weighted by the size each state reaches on our branches, its cycle
+    branches stopped at the same amplitude bound as ours."""
     starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in equilibria
               if b.origin.startswith("equilibrium found")]
     return runner.picture(model, p, starts, R_range,
-                          state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in equilibria], axis=0))
+                          state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in equilibria], axis=0),
+                          amplitude_max=amplitude_max)
 
 
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
-                    runner: AutoRunner | None) -> list[dict]:
-    """Cross-check rows for one system and gains (see the module docstring)."""
+                    runner: AutoRunner | None, amplitude_max: float = CycleSettings.amplitude_max) -> list[dict]:
+    """Cross-check rows for one system and gains (see the module docstring); ``amplitude_max``:
+    the bound at which ``pic``'s cycle branches stopped."""
     tag = f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
     if not pic.equilibria:
         return []
     auto = AutoPicture()
     if runner is not None and not runner.reason:
         try:
-            auto = auto_picture(runner, model, p, pic.equilibria, R_range)
+            auto = auto_picture(runner, model, p, pic.equilibria, R_range, amplitude_max)
         except RuntimeError:
             auto = AutoPicture()
     rows = []
@@ -109,12 +94,12 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                 om = 2 * np.pi / ac.points[0].period if ac is not None and ac.points else None
                 rows.append(_row(context, f"{tag} {b.id}", f"HB omega0 at {sp.R:.6g}", sp.data["omega0"], om,
                                  "omega0"))
-    # Cycles: each branch against AUTO's from the same Hopf point.
+    # Cycles: each branch against AUTO's branches of the same family, compared as curves.
     iw = model.state_names.index("omega1")
+    problem = ShootingProblem(linear_model(model), p)
     for b in pic.cycles:
-        R0 = pic.origins[b.id]["R"]
-        ab = auto.cycles_from(R0, 1e-4)
-        auto_special = [x for x in (ab.points if ab else []) if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]
+        family = _family(auto, pic.origins[b.id])
+        auto_special = [x for ab in family for x in ab.points if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]
         for sp in [s_ for s_ in b.special if s_.type in ("LPC", "PD", "NS", "BPC")]:
             # The same kind of point, near in R and in amplitude (AUTO may flag a point at a
             # branch's start that is no bifurcation; that one is not this one).
@@ -124,34 +109,113 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
             rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} R at {sp.R:.6g}", sp.R, x.R if x else None, "R"))
             rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} amplitude at {sp.R:.6g}", sp.amplitude_omega1,
                              x.amplitude_omega1 if x else None, "amplitude"))
-        # Amplitude and period at common R values on the branch's first monotone stretch.
         R = np.array([pt.R for pt in b.points])
         A = np.array([float(pt.amplitude[iw]) for pt in b.points])
         T = np.array([pt.T for pt in b.points])
         if len(R) < 4:
             continue
-        R1, A1 = _monotone_head(R, A)
-        _, T1 = _monotone_head(R, T)
-        if ab is not None and len(ab.points) > 3:
-            Ra = np.array([x.R for x in ab.points])
-            Ra1, Aa1 = _monotone_head(Ra, np.array([x.amplitude_omega1 for x in ab.points]))
-            _, Ta1 = _monotone_head(Ra, np.array([x.period for x in ab.points]))
-        else:
-            Ra1 = Aa1 = Ta1 = None
+        curves = [(np.array([x.R for x in ab.points]), np.array([x.amplitude_omega1 for x in ab.points]),
+                   np.array([x.period for x in ab.points])) for ab in family if len(ab.points) > 3]
         # Away from the Hopf point, where both engines' points are sparse in R for the amplitude.
-        away = np.where(A1 >= 0.1 * A1.max())[0]
-        if away.size == 0:
-            continue
+        away = np.where(A >= 0.1 * A.max())[0]
         for frac in (0.0, 0.5, 1.0):
             k = int(away[int(frac * (away.size - 1))])
-            r = float(R1[k])
-            inside = Ra1 is not None and Ra1[0] <= r <= Ra1[-1]
-            # A^2 is nearly linear in R near a Hopf point: interpolate it, not A.
-            rows.append(_row(context, f"{tag} {b.id}", f"amplitude at R = {r:.6g}", float(A1[k]),
-                             float(np.sqrt(np.interp(r, Ra1, Aa1 ** 2))) if inside else None, "amplitude"))
-            rows.append(_row(context, f"{tag} {b.id}", f"period at R = {r:.6g}", float(T1[k]),
-                             float(np.interp(r, Ra1, Ta1)) if inside else None, "period"))
+            r, a_, t_ = float(R[k]), float(A[k]), float(T[k])
+            where = f"{tag} {b.id}"
+            if _steep(R, A, k):
+                # R barely moves along the branch here: R at the amplitude is the well-posed comparison.
+                theirs = _on_curves(curves, 1, a_, 0, r)
+                if theirs[0] is not None:
+                    rows.append(_row(context, where, f"R at amplitude {a_:.6g}", r, theirs[0], "R"))
+                    rows.append(_row(context, where, f"period at amplitude {a_:.6g}", t_, theirs[2], "period"))
+                    continue
+                # AUTO's curve does not reach this amplitude (it stops short of an end): the
+                # amplitude at an R AUTO computed, below.
+            # AUTO's computed point nearest ours on the family, and our orbit at exactly its R: two
+            # solutions at one R, with no interpolation between either engine's sparse points.
+            near = _nearest_point(curves, r, a_)
+            mine = None
+            if near is not None:
+                j = int(np.argmin(((R - near[0]) / r) ** 2 + ((A - near[1]) / a_) ** 2))
+                try:
+                    mine = orbit_at(problem, b.points[j], near[0])
+                except RuntimeError:
+                    mine = None
+            if mine is None:
+                rows.append(_row(context, where, f"amplitude at R = {r:.6g}", a_, None, "amplitude"))
+                rows.append(_row(context, where, f"period at R = {r:.6g}", t_, None, "period"))
+                continue
+            rows.append(_row(context, where, f"amplitude at R = {near[0]:.6g}", float(mine.amplitude[iw]), near[1],
+                             "amplitude"))
+            rows.append(_row(context, where, f"period at R = {near[0]:.6g}", mine.T, near[2], "period"))
     return rows
+
+
+def _family(auto: AutoPicture, origin: Mapping) -> list:
+    """AUTO's cycle branches of a family of ours: those from its Hopf point and, where ours ends on
+    another Hopf point, from that one (a family joining two Hopf points, run from both ends)."""
+    ends = [origin["R"]] + ([origin["ends_at"]["R"]] if "ends_at" in origin else [])
+    out = []
+    for R0 in ends:
+        ab = auto.cycles_from(R0, 1e-4)
+        if ab is not None and all(ab is not o for o in out):
+            out.append(ab)
+    return out
+
+
+def _nearest_point(curves: Sequence[tuple[np.ndarray, ...]], r: float, a: float, within: float = 0.2
+                   ) -> tuple[float, float, float] | None:
+    """(R, amplitude, period) of AUTO's point nearest (r, a), in relative distance, on any of the
+    curves; None where none is within ``within`` (AUTO's branch does not come near)."""
+    best, best_d = None, within ** 2
+    for Rs, As, Ts in curves:
+        d = ((Rs - r) / r) ** 2 + ((As - a) / max(a, 1e-300)) ** 2
+        j = int(np.argmin(d))
+        if d[j] <= best_d:
+            best, best_d = (float(Rs[j]), float(As[j]), float(Ts[j])), float(d[j])
+    return best
+
+
+def _steep(R: np.ndarray, A: np.ndarray, k: int, ratio: float = 0.1) -> bool:
+    """Whether a branch is steep at its point ``k``: on both segments next to it, R changes by
+    less than ``ratio`` of the amplitude's relative change (as near a Hopf point, or on a
+    near-vertical stretch), and the amplitude is no extremum there (at a peak the amplitude at R
+    is the well-posed comparison, and R at the peak amplitude has no neighbour to interpolate)."""
+    segs = [(i, i + 1) for i in (k - 1, k) if 0 <= i and i + 1 < len(R)]
+    if len(segs) == 2 and (A[k] - A[k - 1]) * (A[k + 1] - A[k]) <= 0:
+        return False
+    rel = lambda v, i, j: abs(v[j] - v[i]) / max(abs(v[k]), 1e-300)  # noqa: E731
+    return bool(segs) and all(rel(R, i, j) < ratio * rel(A, i, j) for i, j in segs)
+
+
+def _on_curves(curves: Sequence[tuple[np.ndarray, ...]], axis: int, value: float, near: int, target: float
+               ) -> tuple[float | None, ...]:
+    """The point of AUTO's curves (R, amplitude, period arrays) where coordinate ``axis`` equals
+    ``value``, by linear interpolation along each curve's segments (the squared amplitude where the
+    abscissa is R: it is nearly linear in R near a Hopf point); of several crossings, the one whose
+    coordinate ``near`` is nearest ``target``. (None, None, None) where no curve reaches ``value``
+    (an end within 1e-7 of it counts, as where both engines stop on a range's bound)."""
+    best, best_d = (None, None, None), np.inf
+    for cv in curves:
+        X = cv[axis]
+        tol = 1e-7 * max(abs(value), 1e-300)
+        for i in range(len(X) - 1):
+            x0, x1 = X[i], X[i + 1]
+            if not (min(x0, x1) - tol <= value <= max(x0, x1) + tol):
+                continue
+            w = 0.0 if x1 == x0 else float(np.clip((value - x0) / (x1 - x0), 0.0, 1.0))
+            point = []
+            for c, Y in enumerate(cv):
+                if c == axis:
+                    point.append(value)
+                elif c == 1 and axis == 0:
+                    point.append(float(np.sqrt((1 - w) * Y[i] ** 2 + w * Y[i + 1] ** 2)))
+                else:
+                    point.append(float((1 - w) * Y[i] + w * Y[i + 1]))
+            d = abs(point[near] - target)
+            if d < best_d:
+                best, best_d = tuple(point), d
+    return best
 
 
 def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_range: tuple[float, float],
@@ -205,6 +269,15 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             theirs = None
             if A is not None and A[0, 1] <= f["Kn"] <= A[-1, 1]:
                 theirs = float(np.interp(f["Kn"], A[:, 1], A[:, 0]))
+            elif runner is not None and not runner.reason:
+                # Beyond AUTO's curve (it creeps toward a Bautin point in small steps): AUTO
+                # restarted at this fold's Kn, its own fold of cycles there.
+                q = with_parameters(p, Kc=chart.Kc, Kn=f["Kn"])
+                try:
+                    theirs = runner.fold_at(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, R_range,
+                                            f["R"]).R
+                except RuntimeError:
+                    theirs = None
             rows.append(_row(context, f"{tag} fold-of-cycles curve", f"{nm['R']} of the fold at {nm['Kn']} = "
                              f"{f['Kn']:.6g}", f["R"], theirs, "R"))
     return rows

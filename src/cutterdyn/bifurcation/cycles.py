@@ -22,19 +22,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..linear.numeric import LinearModel
-from ..nonlinear.lyapunov import critical_vectors, first_lyapunov
-from ..parameters import with_parameters
+from ..names import STATE_UNITS
 from .continuation import Continuation, locate_zero, null_tangent
 from .points import SpecialPoint
-from .shooting import OrbitPoint, ShootingProblem, _newton_step
+from .shooting import OrbitPoint, ShootingProblem, approach_to_equilibrium, orbit_at
 
-__all__ = ["SHRANK_AT_START", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles",
-           "branch_from_hopf"]
+__all__ = ["SHRANK_AT_START", "SHRUNK", "HOMOCLINIC", "NEAR", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles"]
 
 
 #: How :func:`continue_cycles` ends a branch (``must_grow``) that heads back into its Hopf point.
 SHRANK_AT_START = "incomplete: the cycle shrank back toward its Hopf point"
+#: A branch that grew ends where its cycle has shrunk to this fraction of its largest amplitude:
+#: it has arrived at a Hopf point (AUTO-07p's runs stop at the same fraction, PVLS's PAR(22)).
+SHRUNK = 1e-3
+#: How a branch that nears a homoclinic orbit ends (the END point's type is ``HOM``).
+HOMOCLINIC = "homoclinic orbit"
+#: An orbit within this fraction of its size from an equilibrium nears it.
+NEAR = 0.01
 
 
 @dataclass(frozen=True)
@@ -50,6 +54,8 @@ class CycleSettings:
     max_jump: float = 0.5       # largest relative jump of amplitude or period per step
     amplitude_max: float = 2000.0
     period_max_factor: float = 20.0   # period bound, in multiples of the Hopf period
+    homoclinic_factor: float = 5.0    # a period above this many Hopf periods, on an orbit that
+    #                                   nears an equilibrium, is the approach to a homoclinic orbit
     newton_tol: float = 1e-9
     rtol: float = 1e-10
     atol: float = 1e-12
@@ -59,7 +65,8 @@ class CycleSettings:
         """From the config's ``continuation`` section (missing keys: defaults)."""
         s = dict(section or {})
         kw = {k: type(getattr(cls, k))(s[k]) for k in ("ds", "ds_max", "max_steps", "amplitude_max",
-                                                         "period_max_factor", "max_turn", "max_jump") if k in s}
+                                                         "period_max_factor", "homoclinic_factor", "max_turn",
+                                                         "max_jump") if k in s}
         return cls(**kw)
 
 
@@ -87,12 +94,13 @@ class CycleContinuation(Continuation):
     rcond = 1e-10    # truncated SVD: directions the residual barely sees get no noise-driven step
 
     def __init__(self, problem: ShootingProblem, first: OrbitPoint, t: np.ndarray, *, R_range: tuple[float, float],
-                 settings: CycleSettings, period_max: float, branch_id: str, floor: np.ndarray, i_omega1: int,
+                 settings: CycleSettings, hopf_period: float, branch_id: str, floor: np.ndarray, i_omega1: int,
                  must_grow: bool):
         super().__init__(settings.ds, settings.ds_max, settings.ds_min, settings.max_steps)
         self.max_iter = settings.max_iter
         self.pr, self.s, self.n = problem, settings, problem.n
-        self.R_range, self.period_max, self.floor, self.iw, self.must_grow = R_range, period_max, floor, i_omega1, must_grow
+        self.R_range, self.floor, self.iw, self.must_grow = R_range, floor, i_omega1, must_grow
+        self.hopf_period, self.period_max = hopf_period, settings.period_max_factor * hopf_period
         self.br = CycleBranch(id=branch_id, points=[first])
         self.u = np.concatenate([first.x0, [first.T, first.R]])
         self.t = t
@@ -152,6 +160,7 @@ class CycleContinuation(Continuation):
         res = self.newton(self.u, self.t, self.sc, ds)
         if res is None:
             return None
+        self.last_step = (self.u, self.t, ds, pt0)  # where the step began, to locate an end in it
         v, D, Phi, ext, iters = res
         pt = self.point(v, D, Phi, ext, self.sc, self.t)
         n, s = self.n, self.s
@@ -189,6 +198,8 @@ class CycleContinuation(Continuation):
         pt = cache.get(s_zero)
         if pt is None or not abs(pt.tests()[kind]) <= 1e-3 * max(abs(before), abs(after)):
             return None  # a jump of the test function (e.g. a tangent flipped at a branch's start), no zero
+        if not self.R_range[0] <= pt.R <= self.R_range[1]:
+            return None  # beyond the bound where the branch ends
         mu = pt.multipliers
         data = {"multipliers": [[float(m.real), float(m.imag)] for m in mu]}
         if kind == "NS":
@@ -220,18 +231,78 @@ class CycleContinuation(Continuation):
         _, pt, _ = new
         s = self.s
         if not self.R_range[0] <= pt.R <= self.R_range[1]:
+            self._end_on_bound(pt)
             return "left the R range"
         if float(np.max(pt.amplitude)) > s.amplitude_max:
-            return f"amplitude bound {s.amplitude_max:g} reached"
+            pt = self._end_on_amplitude(pt)
+            k = int(np.argmax(pt.amplitude))
+            name = self.pr.lm.model.state_names[k]
+            unit = f" {STATE_UNITS[name]}" if name in STATE_UNITS else ""
+            return f"amplitude bound reached: the {name} amplitude {pt.amplitude[k]:.6g}{unit} at R = {pt.R:.6g}"
+        if pt.T > s.homoclinic_factor * self.hopf_period:
+            prev = self.br.points[-2] if len(self.br.points) > 1 else pt
+            # The period grows while R has settled (to 1e-8): the orbit nears a homoclinic one.
+            if abs(pt.R - prev.R) <= 1e-8 * abs(pt.R) and pt.T > prev.T and self._homoclinic(pt):
+                return HOMOCLINIC
         if pt.T > self.period_max:
-            return f"period blow-up (homoclinic approach): T = {pt.T:.6g} > {self.period_max:.6g}"
+            return f"period bound reached: T = {pt.T:.6g} > {self.period_max:.6g} at R = {pt.R:.6g}"
         a = float(pt.amplitude[self.iw])
         if self.must_grow and self.peak <= self.first_peak and a < 0.5 * self.first_peak:
             return SHRANK_AT_START
         self.peak = max(self.peak, a)
-        if self.peak > 8 * self.first_peak and a < 0.05 * self.peak and len(self.br.points) > 3:
+        if self.peak > 8 * self.first_peak and a < SHRUNK * self.peak and len(self.br.points) > 3:
             return "the cycle shrinks to an equilibrium: arrival at a Hopf point"
         return ""
+
+    def _homoclinic(self, pt: OrbitPoint) -> bool:
+        """Whether the orbit passes within :data:`NEAR` of its size from an equilibrium (kept in
+        ``self.saddle``: the equilibrium and the distance)."""
+        self.saddle = approach_to_equilibrium(self.pr, pt, self.floor)
+        return self.saddle is not None and self.saddle[1] < NEAR
+
+    def _end_on_bound(self, pt: OrbitPoint) -> None:
+        """Move the branch's last orbit, just outside the R range, onto the bound it crossed: the
+        orbit there by Newton from it, R pinned."""
+        bound = self.R_range[0] if pt.R < self.R_range[0] else self.R_range[1]
+        try:
+            orb = orbit_at(self.pr, pt, bound)
+        except RuntimeError:
+            return  # the last orbit stays where the step left the range
+        orb.tangent = pt.tangent
+        self.br.points[-1] = orb
+        self.u = np.concatenate([orb.x0, [orb.T, orb.R]])
+
+    def _end_on_amplitude(self, pt: OrbitPoint) -> OrbitPoint:
+        """Move the branch's last orbit, whose largest state amplitude passed the bound, back
+        along the step to where it equals the bound (located as a test function's zero); the
+        orbit there, or ``pt`` where the location fails."""
+        bound = self.s.amplitude_max
+        u0, t0, ds, start = self.last_step
+        a0 = float(np.max(start.amplitude)) - bound
+        if not a0 < 0:
+            return pt
+        cache = {}
+
+        def at(s_):
+            res = self.newton(u0, t0, self.sc, s_)
+            if res is None:
+                return np.nan
+            cache[s_] = self.point(*res[:4], self.sc, t0)
+            return float(np.max(cache[s_].amplitude)) - bound
+
+        s_zero = locate_zero(at, ds, a0, float(np.max(pt.amplitude)) - bound, s_tol=1e-10 * abs(ds))
+        at(s_zero)
+        orb = cache.get(s_zero)
+        if orb is None:
+            return pt
+        # The step's points beyond the bound (its end, and points located inside it) go.
+        k = next(i for i in range(len(self.br.points) - 1, -1, -1) if self.br.points[i] is start)
+        beyond = [q for q in self.br.points[k + 1:] if float(np.max(q.amplitude)) > bound]
+        self.br.points = [q for q in self.br.points if not any(q is b for b in beyond)] + [orb]
+        gone = {(float(q.R), float(q.T)) for q in beyond}
+        self.br.special = [sp for sp in self.br.special if (float(sp.R), float(sp.period)) not in gone]
+        self.u, self.t = np.concatenate([orb.x0, [orb.T, orb.R]]), orb.tangent
+        return orb
 
     def grow(self, step: float, new) -> float:
         iters = new[2]
@@ -249,28 +320,53 @@ class CycleContinuation(Continuation):
 
     def finish(self, note: str, complete: bool) -> CycleBranch:
         br, last = self.br, self.br.points[-1]
+        kind, data = "END", {}
+        if note != HOMOCLINIC and not complete and last.T > self.s.homoclinic_factor * self.hopf_period \
+                and self._homoclinic(last):
+            # The shooting gave up on a long orbit that nears an equilibrium: the same end, R
+            # known to the last step's change.
+            prev = br.points[-2] if len(br.points) > 1 else last
+            note, complete = HOMOCLINIC, True
+            data["R_accuracy"] = abs(last.R - prev.R)
+        if note == HOMOCLINIC:
+            x_eq, dist = self.saddle
+            kind = "HOM"
+            # Where R has settled on the homoclinic one (to 1e-8), its wiggles are the shooting's
+            # error, not folds.
+            noise = [sp for sp in br.special if abs(sp.R - last.R) <= 1e-8 * abs(last.R)]
+            br.special = [sp for sp in br.special if not any(sp is q for q in noise)]
+            for q in br.points:
+                if q.special and any(q.R == sp.R and q.T == sp.period for sp in noise):
+                    q.special = False
+            data.update(equilibrium=[float(v) for v in x_eq], distance=float(dist),
+                        period_ratio=float(last.T / self.hopf_period))
+            note = (f"homoclinic orbit at R = {last.R:.10g}: the period {last.T:.6g} is "
+                    f"{last.T / self.hopf_period:.3g} Hopf periods and the orbit passes within {dist:.2g} of "
+                    f"its size from an equilibrium")
         br.end, br.complete = note, complete and note != SHRANK_AT_START
-        br.special.append(SpecialPoint("END", br.id, last.R, float(last.amplitude[self.iw]), last.T,
-                                       x=last.x0.copy(), note=note))
+        br.special.append(SpecialPoint(kind, br.id, last.R, float(last.amplitude[self.iw]), last.T,
+                                       x=last.x0.copy(), note=note, data=data))
         return br
 
 
 def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray, *, R_range: tuple[float, float],
-                    settings: CycleSettings, period_max: float, branch_id: str = "PO1",
+                    settings: CycleSettings, hopf_period: float, branch_id: str = "PO1",
                     amplitude_floor: np.ndarray | None = None, i_omega1: int = 0,
                     must_grow: bool = False) -> CycleBranch:
     """Follow a branch of periodic orbits from a converged orbit ``first`` along ``t0``.
 
-    The branch ends, in order of the checks: on leaving the R range; at the amplitude
-    bound; at the period bound (period blow-up: a homoclinic approach); when the cycle
-    shrinks back to an equilibrium (arrival at a Hopf point); or, as ``incomplete``, at
-    ``max_steps`` or when the step size underflows. With ``must_grow`` (a branch leaving its
+    The branch ends, in order of the checks: on leaving the R range (on the bound); at the
+    amplitude bound (on it); at a homoclinic orbit (:data:`HOMOCLINIC`: the period above
+    ``homoclinic_factor`` Hopf periods and growing while R changes by less than 1e-8, the orbit
+    within :data:`NEAR` of its size from an equilibrium; also where the shooting fails on such
+    an orbit); at the period bound; when the cycle shrinks back to an equilibrium (arrival at a
+    Hopf point); or, as ``incomplete``, at ``max_steps`` or when the step size underflows. With ``must_grow`` (a branch leaving its
     Hopf point), also as :data:`SHRANK_AT_START` when the amplitude falls to half the first
     orbit's before ever exceeding it: the branch is heading back into its Hopf point.
     """
     n = problem.n
     floor = amplitude_floor if amplitude_floor is not None else np.full(n, 1e-9)
-    cont = CycleContinuation(problem, first, t0, R_range=R_range, settings=settings, period_max=period_max,
+    cont = CycleContinuation(problem, first, t0, R_range=R_range, settings=settings, hopf_period=hopf_period,
                              branch_id=branch_id, floor=floor, i_omega1=i_omega1, must_grow=must_grow)
     # The tangent depends on the phase condition's reference: take it with this
     # continuation's (the first orbit itself), oriented like t0.
@@ -284,99 +380,3 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
     cont.t = null_tangent(D * sc, t0)
     first.tangent = cont.t
     return cont.run()
-
-
-def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
-    """Drop special points on cycles too small to tell from the equilibrium (below 1 % of
-    the branch's largest amplitude), on a branch whose seed had to shrink to converge: there
-    the shooting is nearly singular and a test function can change sign without a bifurcation."""
-    peak = max((float(p.amplitude[i_omega1]) for p in br.points), default=0.0)
-    br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude_omega1 >= 0.01 * peak]
-
-
-def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: float, x_eq: np.ndarray, *,
-                     R_range: tuple[float, float], settings: CycleSettings, branch_id: str = "PO1",
-                     seed_amplitude: float = 1.0) -> tuple[CycleBranch, dict]:
-    """Continue the cycles born at a Hopf point, starting from the normal-form prediction.
-
-    With x = z q + c.c. (|q| = 1) and d Re λ/dR = δ, the first Lyapunov coefficient gives
-    the cycle of |z| at R = R0 + η, η = -Re(c1) |z|^2 / δ. The seed is that cycle with
-    amplitude 2|z| = ``seed_amplitude`` (scaled down until the first point converges
-    close to it); the first point keeps the amplitude along the seed direction and
-    solves for R.
-    """
-    q0 = with_parameters(p, R=R0)
-    A, H2, H3 = forms.at(x_eq, q0)
-    qv, _ = critical_vectors(A, omega0)
-    c1 = first_lyapunov(A, H2, H3, omega0)
-    dlam = lm.eigenvalue_derivative(x_eq, q0, 1j * omega0)
-    n = lm.n
-    problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
-    iw = lm.model.state_names.index("omega1")
-    period_max = settings.period_max_factor * 2 * np.pi / omega0
-    z = seed_amplitude / 2
-    for _ in range(6):
-        eta = -c1.real * z**2 / dlam.real if dlam.real != 0 else 0.0
-        eta = float(np.clip(eta, -0.05 * R0, 0.05 * R0))
-        x0 = x_eq + 2 * z * qv.real  # x = z q + c.c. at phase 0
-        T0 = 2 * np.pi / (omega0 + dlam.imag * eta)
-        first = _first_point(problem, x0, T0, R0 + eta, x_eq, np.full(n, 2 * z))
-        if first is not None and abs(first.amplitude @ np.abs(qv) - 2 * z) < 0.5 * 2 * z:
-            break
-        z /= 4
-    seed = {"R": R0 + eta, "T": T0, "amplitude": 2 * z, "c1": [c1.real, c1.imag],
-            "dlambda_dR": [dlam.real, dlam.imag]}
-    if first is None:
-        br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
-        br.special.append(SpecialPoint("END", branch_id, R0, note=br.end))
-        return br, seed
-    floor = 1e-3 * np.maximum(first.amplitude, 1e-12)
-    sc = np.concatenate([np.maximum(first.amplitude, floor), [first.T, R0]])
-    t = first.tangent
-    # Head away from the Hopf point: the amplitude grows along the branch's start.
-    d = np.concatenate([(first.x0 - x_eq) / sc[:n], [0.0, 0.0]])
-    if t @ d < 0:
-        t = -t
-    br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, period_max=period_max,
-                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
-    if br.end == SHRANK_AT_START:
-        # The offset test misjudged the way up the branch (it did on the derived controlled
-        # model, eig_T35, Kn = 0.5, at R0 = 0.025918: 400 steps crawling on vanishing cycles).
-        br = continue_cycles(problem, first, -t, R_range=R_range, settings=settings, period_max=period_max,
-                             branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
-    if z < seed_amplitude / 2:
-        _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
-    return br, seed
-
-
-def _first_point(problem: ShootingProblem, x0: np.ndarray, T0: float, R0: float, x_eq: np.ndarray,
-                 sc_x: np.ndarray) -> OrbitPoint | None:
-    """Newton from the seed with the amplitude along the seed direction pinned and R free.
-
-    Near a Hopf point R - R0 grows like the amplitude squared: R is well determined by the
-    amplitude, while the amplitude is ill determined by R."""
-    n = problem.n
-    sc = np.concatenate([sc_x, [T0, max(abs(R0), 1e-12)]])
-    u = np.concatenate([x0, [T0, R0]])
-    ref = (x0.copy(), problem.f(x0, problem._p(R0)))
-    d = x0 - x_eq
-    pin = np.concatenate([d / np.linalg.norm(d), [0.0, 0.0]])
-    u_seed = u.copy()
-    for _ in range(30):
-        try:
-            F, D, Phi, ext = problem.residual(u, ref)
-        except RuntimeError:
-            return None
-        du = _newton_step(np.vstack([D, pin]), -np.concatenate([F, [pin @ (u - u_seed)]]), sc)
-        u = u + du
-        if np.max(np.abs(du / sc)) < 1e-10 or np.max(np.abs(F[:n] / sc[:n])) < 1e-9:
-            break
-    else:
-        return None
-    try:
-        F, D, Phi, ext = problem.residual(u, ref)
-    except RuntimeError:
-        return None
-    pt = problem.orbit_point(u, Phi, ext)
-    pt.tangent = null_tangent(D * np.concatenate([np.maximum(pt.amplitude, 1e-12), [pt.T, abs(pt.R)]]), None)
-    return pt

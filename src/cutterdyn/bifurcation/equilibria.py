@@ -1,4 +1,5 @@
-"""Every equilibrium branch in R, with its Hopf, fold and branch points located.
+"""An equilibrium branch in R, with its Hopf, fold and branch points located
+(:func:`cutterdyn.bifurcation.picture.equilibrium_picture` follows every branch).
 
 Pseudo-arclength continuation of ``f(x; R) = 0`` in ``u = (x, R)``, scaled so that one
 unit of arclength is a relative change of the state and a fixed fraction of the R range.
@@ -12,17 +13,16 @@ Between two accepted points three test functions are watched:
 
 Each sign change is located by :func:`cutterdyn.bifurcation.continuation.locate_zero`. At a
 branch point the other branch is followed from the two-dimensional null space of
-``f_u`` (branch switching), in both directions.
+``f_u`` (branch switching), in both directions. A branch that leaves the R range ends on
+the bound it crosses.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
 
-from ..linear.equilibria import find_equilibria
 from ..linear.hurwitz import hurwitz_determinants
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
@@ -30,7 +30,7 @@ from ..parameters import with_parameters
 from .continuation import Continuation, locate_zero, null_tangent
 from .points import SpecialPoint
 
-__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_picture"]
+__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_curve", "POINT_FIELDS"]
 
 
 @dataclass(frozen=True)
@@ -88,7 +88,7 @@ class EquilibriumBranch:
 
 
 #: The per-point lists of an :class:`EquilibriumBranch`.
-_POINT_FIELDS = ("R", "x", "n_unstable", "n_real_unstable", "max_re", "at_special")
+POINT_FIELDS = ("R", "x", "n_unstable", "n_real_unstable", "max_re", "at_special")
 
 
 class _Curve:
@@ -145,6 +145,12 @@ class _Curve:
     def real_unstable(eig: np.ndarray) -> int:
         scale = max(1.0, float(np.max(np.abs(eig))))
         return int(np.sum((eig.real > 1e-10 * scale) & (np.abs(eig.imag) <= 1e-9 * scale)))
+
+
+def equilibrium_curve(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
+                      settings: EquilibriumSettings) -> _Curve:
+    """The defining system f(x; R) = 0 of one model over an R range, for :class:`EquilibriumContinuation`."""
+    return _Curve(lm, p, R_scale=R_range[1] - R_range[0], settings=settings)
 
 
 def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings) -> str:
@@ -242,8 +248,8 @@ class EquilibriumContinuation(Continuation):
 
         theta = locate_zero(at, 1.0, before, after, s_tol=1e-13)
         w = c.correct_between(u, v, sc, theta)
-        if w is None or not _within(w, u, v, t, t_new, sc):
-            return None
+        if w is None or not _within(w, u, v, t, t_new, sc) or not self.R_range[0] <= w[-1] <= self.R_range[1]:
+            return None  # (a point beyond the range's bound, where the branch ends, is none of its points)
         pt = _classify(c, w, kind, self.branch.id, self.forms)
         if pt is None:
             return None
@@ -273,7 +279,26 @@ class EquilibriumContinuation(Continuation):
         self._record(self.u)
 
     def end(self, new) -> str:
-        return _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s)
+        why = _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s)
+        if why == "left the R range":
+            self._end_on_bound()
+        return why
+
+    def _end_on_bound(self) -> None:
+        """Move the branch's last point, just outside the R range, onto the bound it crossed: the
+        equilibrium there by Newton from the chord between the last two points."""
+        b, c = self.branch, self.curve
+        lo, hi = self.R_range
+        bound = lo if self.u[-1] < lo else hi
+        R0, R1 = b.R[-2], b.R[-1]
+        theta = (bound - R0) / (R1 - R0) if R1 != R0 else 1.0
+        x = c.lm.newton(b.x[-2] + theta * (b.x[-1] - b.x[-2]), c.q(bound))
+        if x is None:
+            return  # the last point stays where the step left the range
+        for name in POINT_FIELDS:
+            getattr(b, name).pop()
+        self.u = np.concatenate([x, [bound]])
+        self._record(self.u)
 
     def finish(self, note: str, complete: bool) -> list:
         self.branch.special.append(SpecialPoint("END", self.branch.id, float(self.u[-1]), x=self.u[:-1].copy(),
@@ -328,73 +353,3 @@ def _switch_direction(curve: _Curve, w: np.ndarray, t: np.ndarray, sc: np.ndarra
     if best is None or np.linalg.norm(best) < 1e-6:
         return None
     return best / np.linalg.norm(best)
-
-
-def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
-                        forms: MultilinearForms | None = None,
-                        settings: EquilibriumSettings = EquilibriumSettings(),
-                        seeds: Sequence[np.ndarray] | None = None) -> list[EquilibriumBranch]:
-    """Every equilibrium branch over an R range: those through the equilibria found at
-    either end of the range, and every branch born at a branch point of another.
-
-    Parameters
-    ----------
-    lm : LinearModel
-    p : array
-        Parameters (R is replaced).
-    R_range : (float, float)
-    forms : MultilinearForms, optional
-        When given, each Hopf point carries l1 and Ψ.
-    settings : EquilibriumSettings
-    seeds : sequence of arrays, optional
-        Equilibria at R_range[0] to start from (default: every one :func:`find_equilibria` finds
-        at both ends of the range).
-
-    Returns
-    -------
-    list of EquilibriumBranch
-        Ids ``EQ1``, ``EQ2``, ... in the order found; each branch's points ordered along it.
-    """
-    lo, hi = R_range
-    curve = _Curve(lm, p, R_scale=hi - lo, settings=settings)
-    iw = lm.model.state_names.index("omega1")
-    starts = []
-    if seeds is not None:
-        starts = [(np.asarray(x, float), lo) for x in seeds]
-    else:
-        for R in (lo, hi):
-            starts += [(x, R) for x in find_equilibria(lm, curve.q(R), settings.omega_range, box=settings.box)]
-    branches: list[EquilibriumBranch] = []
-    known_bp: list = []
-    queue: list = []  # (u, direction, origin)
-    for x, R in starts:
-        queue.append((np.concatenate([x, [R]]), None, f"equilibrium found at R = {R:.10g}"))
-    while queue:
-        u, d, origin = queue.pop(0)
-        n_on = sum(b.contains(u[:-1], u[-1]) for b in branches)
-        if n_on >= (1 if d is None else 2):
-            continue  # a seed on a known branch, or a crossing whose other branch is known
-        b = EquilibriumBranch(id=f"EQ{len(branches) + 1}", origin=origin)
-        sc = curve.scale(u)
-        t = d if d is not None else curve.tangent(u, sc, None)
-        if d is None:
-            # From an end of the range, head into it.
-            if (u[-1] <= lo and t[-1] < 0) or (u[-1] >= hi and t[-1] > 0):
-                t = -t
-        halves = []
-        for sign in ((1.0,) if d is None else (1.0, -1.0)):
-            h = EquilibriumBranch(id=b.id)
-            new = EquilibriumContinuation(curve, u, sign * t, h, R_range=R_range, iw=iw, forms=forms,
-                                          known_bp=known_bp).run()
-            halves.append(h)
-            queue += [(w, dd, o) for w, dd, o in new]
-        # Both halves from a branch point: the backward one reversed, then the forward one.
-        back, fwd = halves if len(halves) == 2 else (None, halves[0])
-        for name in _POINT_FIELDS:
-            setattr(b, name, (getattr(back, name)[::-1] + getattr(fwd, name)[1:]) if back else getattr(fwd, name))
-        b.special = (back.special if back else []) + fwd.special
-        ks = (len(b.R) // 4, len(b.R) // 2, 3 * len(b.R) // 4)
-        if d is not None and any(all(o.contains(b.x[k], b.R[k], tol=1e-3) for k in ks) for o in branches):
-            continue  # the switch landed back on a known branch
-        branches.append(b)
-    return branches

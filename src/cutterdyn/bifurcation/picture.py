@@ -12,15 +12,17 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..linear.equilibria import find_equilibria
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.normal_form import predicted_amplitude
 from ..parameters import with_parameters
-from .cycles import CycleBranch, CycleSettings, branch_from_hopf
-from .equilibria import EquilibriumBranch, EquilibriumSettings, equilibrium_picture
+from .cycles import CycleBranch, CycleSettings
+from .hopf_cycles import branch_from_hopf
+from .equilibria import POINT_FIELDS, EquilibriumBranch, EquilibriumContinuation, EquilibriumSettings, equilibrium_curve
 from .points import SpecialPoint
 
-__all__ = ["Picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals", "flag_spans", "union_spans",
+__all__ = ["Picture", "equilibrium_picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals", "flag_spans", "union_spans",
            "cycle_spans", "simulated_cycles", "normal_form_overlay"]
 
 BRANCH_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable",
@@ -158,6 +160,89 @@ def _arrival(br: CycleBranch, hopf: list[SpecialPoint]) -> SpecialPoint | None:
     return min(near, key=lambda h: abs(h.R - last.R) + np.max(np.abs(h.x - last.x0)) * 1e-9) if near else None
 
 
+def _name_saddle(br: CycleBranch, eqs: list[EquilibriumBranch], lm: LinearModel, p: np.ndarray) -> None:
+    """Name, in a homoclinic end's note, the equilibrium branch the orbit returns to, with the
+    equilibrium's eigenvalue signature (a saddle: ``n_unstable`` of them in the right half plane)."""
+    end = br.special[-1]
+    x_eq, R = np.array(end.data["equilibrium"]), end.R
+    on = next((b.id for b in eqs if b.contains(x_eq, R, tol=1e-6)), None)
+    lam = np.linalg.eigvals(lm.jacobian(x_eq, with_parameters(p, R=R)))
+    kind = f"{int(np.sum(lam.real > 0))} unstable of {lam.size} eigenvalues"
+    end.data["equilibrium_branch"] = on
+    where = f"the equilibrium on {on}" if on else "an equilibrium on no computed branch"
+    br.end = br.end.replace("from an equilibrium", f"from {where} ({kind})")
+
+
+def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
+                        forms: MultilinearForms | None = None,
+                        settings: EquilibriumSettings = EquilibriumSettings(),
+                        seeds: Sequence[np.ndarray] | None = None) -> list[EquilibriumBranch]:
+    """Every equilibrium branch over an R range: those through the equilibria found at
+    either end of the range, and every branch born at a branch point of another.
+
+    Parameters
+    ----------
+    lm : LinearModel
+    p : array
+        Parameters (R is replaced).
+    R_range : (float, float)
+    forms : MultilinearForms, optional
+        When given, each Hopf point carries l1 and Ψ.
+    settings : EquilibriumSettings
+    seeds : sequence of arrays, optional
+        Equilibria at R_range[0] to start from (default: every one :func:`find_equilibria` finds
+        at both ends of the range).
+
+    Returns
+    -------
+    list of EquilibriumBranch
+        Ids ``EQ1``, ``EQ2``, ... in the order found; each branch's points ordered along it.
+    """
+    lo, hi = R_range
+    curve = equilibrium_curve(lm, p, R_range, settings)
+    iw = lm.model.state_names.index("omega1")
+    starts = []
+    if seeds is not None:
+        starts = [(np.asarray(x, float), lo) for x in seeds]
+    else:
+        for R in (lo, hi):
+            starts += [(x, R) for x in find_equilibria(lm, curve.q(R), settings.omega_range, box=settings.box)]
+    branches: list[EquilibriumBranch] = []
+    known_bp: list = []
+    queue: list = []  # (u, direction, origin)
+    for x, R in starts:
+        queue.append((np.concatenate([x, [R]]), None, f"equilibrium found at R = {R:.10g}"))
+    while queue:
+        u, d, origin = queue.pop(0)
+        n_on = sum(b.contains(u[:-1], u[-1]) for b in branches)
+        if n_on >= (1 if d is None else 2):
+            continue  # a seed on a known branch, or a crossing whose other branch is known
+        b = EquilibriumBranch(id=f"EQ{len(branches) + 1}", origin=origin)
+        sc = curve.scale(u)
+        t = d if d is not None else curve.tangent(u, sc, None)
+        if d is None:
+            # From an end of the range, head into it.
+            if (u[-1] <= lo and t[-1] < 0) or (u[-1] >= hi and t[-1] > 0):
+                t = -t
+        halves = []
+        for sign in ((1.0,) if d is None else (1.0, -1.0)):
+            h = EquilibriumBranch(id=b.id)
+            new = EquilibriumContinuation(curve, u, sign * t, h, R_range=R_range, iw=iw, forms=forms,
+                                          known_bp=known_bp).run()
+            halves.append(h)
+            queue += [(w, dd, o) for w, dd, o in new]
+        # Both halves from a branch point: the backward one reversed, then the forward one.
+        back, fwd = halves if len(halves) == 2 else (None, halves[0])
+        for name in POINT_FIELDS:
+            setattr(b, name, (getattr(back, name)[::-1] + getattr(fwd, name)[1:]) if back else getattr(fwd, name))
+        b.special = (back.special if back else []) + fwd.special
+        ks = (len(b.R) // 4, len(b.R) // 2, 3 * len(b.R) // 4)
+        if d is not None and any(all(o.contains(b.x[k], b.R[k], tol=1e-3) for k in ks) for o in branches):
+            continue  # the switch landed back on a known branch
+        branches.append(b)
+    return branches
+
+
 def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, R_range: tuple[float, float],
                         cycle_settings: CycleSettings = CycleSettings(),
                         equilibrium_settings: EquilibriumSettings = EquilibriumSettings()) -> Picture:
@@ -193,5 +278,7 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
             pic.origins[bid]["ends_at"] = {"hopf_branch": arrived.branch, "R": arrived.R}
         elif br.end.startswith("the cycle shrinks"):
             br.end, br.complete = "incomplete: the cycle shrank away from every Hopf point", False
+        elif br.special[-1].type == "HOM":
+            _name_saddle(br, eqs, lm, p)
         br.special[-1].note = br.end
     return pic

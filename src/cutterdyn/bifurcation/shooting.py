@@ -9,7 +9,8 @@ R-sensitivity are integrated together in compiled code
 (:func:`cutterdyn.simulation.kernels.compiled.compile_variational`), which gives the whole
 Jacobian of F and the Floquet multipliers. The trivial multiplier is identified by its
 eigenvector, the flow direction f(x0) (an exact eigenvector of Phi(T) with multiplier 1), and
-removed; the others decide stability.
+removed; the others decide stability. An orbit's closest approach to an equilibrium
+(:func:`approach_to_equilibrium`) tells a cycle near a homoclinic orbit.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from ..linear.numeric import LinearModel
 from ..parameters import with_parameters
 from ..simulation.kernels.compiled import compiled_variational
 
-__all__ = ["nontrivial_multipliers", "OrbitPoint", "ShootingProblem", "orbit_at", "orbits_at"]
+__all__ = ["nontrivial_multipliers", "OrbitPoint", "ShootingProblem", "orbit_at", "orbits_at", "approach_to_equilibrium"]
 
 
 def nontrivial_multipliers(Phi: np.ndarray, f0: np.ndarray) -> np.ndarray:
@@ -131,13 +132,23 @@ class ShootingProblem:
         return OrbitPoint(x0=u[:n].copy(), T=float(u[n]), R=float(u[n + 1]), multipliers=mu,
                           amplitude=0.5 * (hi - lo))
 
-    def samples(self, x0: np.ndarray, T: float, R: float, k: int = 300) -> np.ndarray:
-        """The orbit sampled at ``k`` equally spaced times over one period (rows: times)."""
+    def samples(self, x0: np.ndarray, T: float, R: float, k: int = 300, bound: float | None = None) -> np.ndarray:
+        """The orbit sampled at ``k`` equally spaced times over one period (rows: times); only
+        those before the integration leaves ``|x - x0| < bound`` (default: the shooting's bound).
+        An orbit near a homoclinic one can leave by the saddle's unstable manifold and escape
+        to infinity, in a blow-up that stiffens as it goes: a bound near the orbit's size ends
+        the integration at once."""
         from scipy.integrate import solve_ivp
 
         q = self._p(R)
+        bound = self.bound if bound is None else bound
+
+        def escape(t, x):
+            return bound - float(np.max(np.abs(x - x0)))
+
+        escape.terminal = True
         sol = solve_ivp(lambda t, x: self.f(x, q), (0.0, T), x0, method="DOP853", rtol=self.rtol,
-                        atol=self.atol, t_eval=np.linspace(0.0, T, k))
+                        atol=self.atol, t_eval=np.linspace(0.0, T, k), events=escape)
         return sol.y.T
 
 
@@ -149,21 +160,48 @@ def _newton_step(A: np.ndarray, b: np.ndarray, sc: np.ndarray) -> np.ndarray:
 
 def orbit_at(problem: ShootingProblem, start: OrbitPoint, R: float, newton_tol: float = 1e-10,
              max_iter: int = 30) -> OrbitPoint:
-    """The periodic orbit at a given R, by Newton from a nearby branch point (R pinned)."""
+    """The periodic orbit at a given R, by Newton from a nearby branch point (R pinned).
+
+    The phase condition's normal is the flow direction in the metric scaled by the orbit's
+    amplitudes, as the continuation's: with the plain flow direction a fast state of large
+    amplitude (a current) makes the section nearly that state's level, and Newton can run off
+    to a negative period."""
     n = start.x0.size
     u = np.concatenate([start.x0, [start.T, R]])
-    ref = (start.x0.copy(), problem.f(start.x0, problem._p(start.R)))
     sc = np.concatenate([np.maximum(start.amplitude, 1e-12), [start.T, abs(R)]])
+    g = problem.f(start.x0, problem._p(start.R)) / sc[:n]
+    ref = (start.x0.copy(), g / sc[:n] / np.linalg.norm(g))
     for _ in range(max_iter):
         F, D, Phi, ext = problem.residual(u, ref)
         du = _newton_step(np.vstack([D, np.eye(n + 2)[n + 1]]), -np.concatenate([F, [0.0]]), sc)
         u = u + du
+        if not u[n] > 0:
+            raise RuntimeError(f"no periodic orbit converged at R = {R:g}: the period fell to {u[n]:.3g}")
         if np.max(np.abs(du / sc)) < newton_tol or np.max(np.abs(F[:n] / sc[:n])) < 1e-10:
             break
     else:
         raise RuntimeError(f"no periodic orbit converged at R = {R:g}")
     F, D, Phi, ext = problem.residual(u, ref)
     return problem.orbit_point(u, Phi, ext)
+
+
+def approach_to_equilibrium(problem: ShootingProblem, pt: OrbitPoint, floor: np.ndarray,
+                            k: int = 400) -> tuple[np.ndarray, float] | None:
+    """The equilibrium an orbit passes closest to, and how close, relative to the orbit's size.
+
+    The orbit is sampled at ``k`` equal times; Newton's method from the slowest sample (an
+    orbit near a homoclinic one spends most of its period by the equilibrium) gives the
+    equilibrium; the distance is the least, over the samples, of the largest state difference
+    in units of that state's amplitude. None where Newton fails.
+    """
+    X = problem.samples(pt.x0, pt.T, pt.R, k, bound=10 * float(np.max(pt.amplitude)))
+    q = problem._p(pt.R)
+    size = np.maximum(pt.amplitude, floor)
+    speed = [float(np.max(np.abs(problem.f(x, q)) / size)) for x in X]
+    x_eq = problem.lm.newton(X[int(np.argmin(speed))], q)
+    if x_eq is None:
+        return None
+    return x_eq, float(np.min(np.max(np.abs(X - x_eq) / size, axis=1)))
 
 
 def orbits_at(problem: ShootingProblem, branch_rows: Sequence[Mapping], state_names: Sequence[str], R: float,

@@ -68,11 +68,12 @@ class AutoRunner:
 
     def picture(self, model: StateModel, p: np.ndarray, starts: list[tuple[np.ndarray, float, float]],
                 R_range: tuple[float, float], max_points: int = 800,
-                state_scale: np.ndarray | None = None) -> "AutoPicture":
+                state_scale: np.ndarray | None = None, amplitude_max: float = np.inf) -> "AutoPicture":
         """Equilibrium branches from each start (equilibrium, R, direction of R), the branches
         switched onto at their branch points (both directions), and the cycle branch from every
         Hopf point on any of them. ``state_scale``: the size of each state along the branches,
-        so that AUTO's arclength steps R as finely on a branch of large currents as near zero."""
+        so that AUTO's arclength steps R as finely on a branch of large currents as near zero;
+        ``amplitude_max``: a cycle branch stops where a state's amplitude passes it."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
@@ -98,7 +99,7 @@ class AutoRunner:
                 thu = {i + 1: float(1.0 / max(1.0, abs(v)) ** 2) for i, v in enumerate(state_scale)}
             runs = []
             for x0, R0, direction in starts:
-                self._start(d, (x0, R0), p)
+                self._start(d, (x0, R0), p, amplitude_max)
                 first = run(constants(n, 1, 0, R_range, max_points, 1e-3 * (1 if direction >= 0 else -1), 0.005,
                                       thu=thu), None)
                 if first is None:
@@ -123,7 +124,7 @@ class AutoRunner:
                             pic.cycles[hb.R] = pic.cycles[first.R]
                         continue
                     continued.append(hb)
-                    r = run(constants(n, 2, hb.label, R_range, max_points, 1e-3, 2.0, stop_at_hopf=True), saved)
+                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, 0.005, thu=thu, stop_at_hopf=True), saved)
                     if r is not None:
                         pic.cycles[hb.R] = r[0]
             return pic
@@ -148,6 +149,18 @@ class AutoRunner:
         finally:
             shutil.rmtree(d, ignore_errors=True)
 
+    def fold_at(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float,
+                R_range: tuple[float, float], near_R: float) -> AutoPoint:
+        """AUTO's fold of cycles nearest ``near_R`` on the cycle branch from the Hopf point nearest
+        R0, at the parameters ``p`` (a one-parameter run in R)."""
+        if self.reason:
+            raise RuntimeError(self.reason)
+        d = self._folder()
+        try:
+            return self._fold_label(model, p, d, start, R0, R_range, near_R)[1]
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+
     def fold_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
                    other_range: tuple[float, float], R_range: tuple[float, float], near_R: float,
                    max_points: int = 120) -> list[tuple[float, float, float]]:
@@ -157,14 +170,7 @@ class AutoRunner:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n, hb = self._hopf_label(model, p, d, start, R0, R_range)
-            shutil.copy(d / "fort.8", d / "fort.3")
-            (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0, stop_at_hopf=True))
-            self._run(["./eqs.exe"], d)
-            lpcs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 5]
-            if not lpcs:
-                raise RuntimeError("AUTO-07p found no fold of cycles on the branch")
-            lpc = min(lpcs, key=lambda q: abs(q.R - near_R))
+            n, lpc = self._fold_label(model, p, d, start, R0, R_range, near_R)
             k = _par_index(other, model.parameter_names)
             second = (k, other_range[0], other_range[1])
             # AUTO first generates the starting data of the fold's extended system and stops at
@@ -179,6 +185,19 @@ class AutoRunner:
             return [(q.R, q.values[f"PAR({k})"], q.period) for q in [ep] + points]
         finally:
             shutil.rmtree(d, ignore_errors=True)
+
+    def _fold_label(self, model: StateModel, p: np.ndarray, d: Path, start: tuple[np.ndarray, float], R0: float,
+                    R_range: tuple[float, float], near_R: float) -> tuple[int, AutoPoint]:
+        """Compile, follow the cycles from the Hopf point nearest R0 and return (n, the fold of
+        cycles nearest ``near_R``); its solution is in ``d/fort.8``."""
+        n, hb = self._hopf_label(model, p, d, start, R0, R_range)
+        shutil.copy(d / "fort.8", d / "fort.3")
+        (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0, stop_at_hopf=True))
+        self._run(["./eqs.exe"], d)
+        lpcs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 5]
+        if not lpcs:
+            raise RuntimeError("AUTO-07p found no fold of cycles on the branch")
+        return n, min(lpcs, key=lambda q: abs(q.R - near_R))
 
     def _both_ways(self, d: Path, fort2: Callable[[float], str]) -> list[AutoPoint]:
         """Restart from ``d/start.8`` in both directions (``fort2(ds)`` gives the constants) and
@@ -239,12 +258,13 @@ class AutoRunner:
         return len(model.states)
 
     @staticmethod
-    def _start(d: Path, start: tuple[np.ndarray, float], p: np.ndarray) -> None:
-        """``start.dat`` for STPNT: the parameters (in the model's order), the starting R and
-        the starting equilibrium."""
+    def _start(d: Path, start: tuple[np.ndarray, float], p: np.ndarray, amplitude_max: float = np.inf) -> None:
+        """``start.dat`` for STPNT: the parameters (in the model's order), the starting R, the
+        starting equilibrium and the cycles' amplitude bound (PAR(24))."""
         x0, R0 = start
         (d / "start.dat").write_text(" ".join(_fnum(v) for v in p) + "\n" + f"{float(R0)!r}\n"
-                                     + " ".join(repr(float(v)) for v in x0) + "\n")
+                                     + " ".join(repr(float(v)) for v in x0) + "\n"
+                                     + _fnum(min(float(amplitude_max), 1e300)) + "\n")
 
     def _run(self, cmd: list[str], cwd: Path) -> None:
         # One OpenMP thread: a job holds one of Snakemake's cores, and on a system this small

@@ -1,0 +1,116 @@
+"""The cycles born at a Hopf point: the seed the first Lyapunov coefficient predicts, and the
+branch continued from it (:func:`cutterdyn.bifurcation.cycles.continue_cycles`).
+
+Near a Hopf point at R0 with d Re λ/dR = δ, the cycle of complex amplitude z satisfies
+R = R0 + η, η = -Re(c1) |z|^2 / δ (c1 by :func:`cutterdyn.nonlinear.lyapunov.first_lyapunov`);
+the period is 2π / (ω0 + η d Im λ/dR).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..linear.numeric import LinearModel
+from ..nonlinear.lyapunov import critical_vectors, first_lyapunov
+from ..parameters import with_parameters
+from .continuation import null_tangent
+from .cycles import SHRANK_AT_START, CycleBranch, CycleSettings, continue_cycles
+from .points import SpecialPoint
+from .shooting import OrbitPoint, ShootingProblem, _newton_step
+
+__all__ = ["branch_from_hopf"]
+
+
+def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
+    """Drop special points on cycles too small to tell from the equilibrium (below 1 % of
+    the branch's largest amplitude), on a branch whose seed had to shrink to converge: there
+    the shooting is nearly singular and a test function can change sign without a bifurcation."""
+    peak = max((float(p.amplitude[i_omega1]) for p in br.points), default=0.0)
+    br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude_omega1 >= 0.01 * peak]
+
+
+def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: float, x_eq: np.ndarray, *,
+                     R_range: tuple[float, float], settings: CycleSettings, branch_id: str = "PO1",
+                     seed_amplitude: float = 1.0) -> tuple[CycleBranch, dict]:
+    """Continue the cycles born at a Hopf point, starting from the normal-form prediction.
+
+    With x = z q + c.c. (|q| = 1) and d Re λ/dR = δ, the first Lyapunov coefficient gives
+    the cycle of |z| at R = R0 + η, η = -Re(c1) |z|^2 / δ. The seed is that cycle with
+    amplitude 2|z| = ``seed_amplitude`` (scaled down until the first point converges
+    close to it); the first point keeps the amplitude along the seed direction and
+    solves for R.
+    """
+    q0 = with_parameters(p, R=R0)
+    A, H2, H3 = forms.at(x_eq, q0)
+    qv, _ = critical_vectors(A, omega0)
+    c1 = first_lyapunov(A, H2, H3, omega0)
+    dlam = lm.eigenvalue_derivative(x_eq, q0, 1j * omega0)
+    n = lm.n
+    problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
+    iw = lm.model.state_names.index("omega1")
+    z = seed_amplitude / 2
+    for _ in range(6):
+        eta = -c1.real * z**2 / dlam.real if dlam.real != 0 else 0.0
+        eta = float(np.clip(eta, -0.05 * R0, 0.05 * R0))
+        x0 = x_eq + 2 * z * qv.real  # x = z q + c.c. at phase 0
+        T0 = 2 * np.pi / (omega0 + dlam.imag * eta)
+        first = _first_point(problem, x0, T0, R0 + eta, x_eq, np.full(n, 2 * z))
+        if first is not None and abs(first.amplitude @ np.abs(qv) - 2 * z) < 0.5 * 2 * z:
+            break
+        z /= 4
+    seed = {"R": R0 + eta, "T": T0, "amplitude": 2 * z, "c1": [c1.real, c1.imag],
+            "dlambda_dR": [dlam.real, dlam.imag]}
+    if first is None:
+        br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
+        br.special.append(SpecialPoint("END", branch_id, R0, note=br.end))
+        return br, seed
+    floor = 1e-3 * np.maximum(first.amplitude, 1e-12)
+    sc = np.concatenate([np.maximum(first.amplitude, floor), [first.T, R0]])
+    t = first.tangent
+    # Head away from the Hopf point: the amplitude grows along the branch's start.
+    d = np.concatenate([(first.x0 - x_eq) / sc[:n], [0.0, 0.0]])
+    if t @ d < 0:
+        t = -t
+    br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
+                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+    if br.end == SHRANK_AT_START:
+        # The offset test misjudged the way up the branch (it did on the derived controlled
+        # model, eig_T35, Kn = 0.5, at R0 = 0.025918: 400 steps crawling on vanishing cycles).
+        br = continue_cycles(problem, first, -t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
+                             branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+    if z < seed_amplitude / 2:
+        _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
+    return br, seed
+
+
+def _first_point(problem: ShootingProblem, x0: np.ndarray, T0: float, R0: float, x_eq: np.ndarray,
+                 sc_x: np.ndarray) -> OrbitPoint | None:
+    """Newton from the seed with the amplitude along the seed direction pinned and R free.
+
+    Near a Hopf point R - R0 grows like the amplitude squared: R is well determined by the
+    amplitude, while the amplitude is ill determined by R."""
+    n = problem.n
+    sc = np.concatenate([sc_x, [T0, max(abs(R0), 1e-12)]])
+    u = np.concatenate([x0, [T0, R0]])
+    ref = (x0.copy(), problem.f(x0, problem._p(R0)))
+    d = x0 - x_eq
+    pin = np.concatenate([d / np.linalg.norm(d), [0.0, 0.0]])
+    u_seed = u.copy()
+    for _ in range(30):
+        try:
+            F, D, Phi, ext = problem.residual(u, ref)
+        except RuntimeError:
+            return None
+        du = _newton_step(np.vstack([D, pin]), -np.concatenate([F, [pin @ (u - u_seed)]]), sc)
+        u = u + du
+        if np.max(np.abs(du / sc)) < 1e-10 or np.max(np.abs(F[:n] / sc[:n])) < 1e-9:
+            break
+    else:
+        return None
+    try:
+        F, D, Phi, ext = problem.residual(u, ref)
+    except RuntimeError:
+        return None
+    pt = problem.orbit_point(u, Phi, ext)
+    pt.tangent = null_tangent(D * np.concatenate([np.maximum(pt.amplitude, 1e-12), [pt.T, abs(pt.R)]]), None)
+    return pt
