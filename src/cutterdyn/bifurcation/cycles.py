@@ -27,7 +27,7 @@ from .continuation import Continuation, locate_zero, null_tangent
 from .points import SpecialPoint
 from .shooting import OrbitPoint, ShootingProblem, approach_to_equilibrium, orbit_at
 
-__all__ = ["SHRANK_AT_START", "SHRUNK", "HOMOCLINIC", "NEAR", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles"]
+__all__ = ["SHRANK_AT_START", "SHRUNK", "HOMOCLINIC", "NEAR", "SETTLED", "PERIOD_GROWTH", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles"]
 
 
 #: How :func:`continue_cycles` ends a branch (``must_grow``) that heads back into its Hopf point.
@@ -38,7 +38,11 @@ SHRUNK = 1e-3
 #: How a branch that nears a homoclinic orbit ends (the END point's type is ``HOM``).
 HOMOCLINIC = "homoclinic orbit"
 #: An orbit within this fraction of its size from an equilibrium nears it.
-NEAR = 0.01
+NEAR = 0.1
+#: R has settled on a homoclinic orbit when it changes by less than this, relatively, over a
+#: stretch of the branch where the period grows by the factor :data:`PERIOD_GROWTH`.
+SETTLED = 1e-9
+PERIOD_GROWTH = 1.1
 
 
 @dataclass(frozen=True)
@@ -54,7 +58,7 @@ class CycleSettings:
     max_jump: float = 0.5       # largest relative jump of amplitude or period per step
     amplitude_max: float = 2000.0
     period_max_factor: float = 20.0   # period bound, in multiples of the Hopf period
-    homoclinic_factor: float = 5.0    # a period above this many Hopf periods, on an orbit that
+    homoclinic_factor: float = 2.0    # a period above this many Hopf periods, on an orbit that
     #                                   nears an equilibrium, is the approach to a homoclinic orbit
     newton_tol: float = 1e-9
     rtol: float = 1e-10
@@ -87,7 +91,8 @@ class CycleContinuation(Continuation):
     and BPC of the nontrivial multipliers, and the ends of :func:`continue_cycles`.
 
     The phase condition's reference is the current orbit, with the flow direction in the scaled
-    metric as its normal; the steps are scaled by the current cycle's size.
+    metric as its normal; the steps are scaled by the current cycle's size, or by the drift of its
+    center (mid-range) from the first orbit's where that is larger and the cycle is not shrinking.
     """
 
     tests = ("LPC", "PD", "NS", "BPC")
@@ -103,12 +108,21 @@ class CycleContinuation(Continuation):
         self.hopf_period, self.period_max = hopf_period, settings.period_max_factor * hopf_period
         self.br = CycleBranch(id=branch_id, points=[first])
         self.u = np.concatenate([first.x0, [first.T, first.R]])
+        self.origin = first.center.copy() if first.center.size else first.x0.copy()
         self.t = t
         self.peak = self.first_peak = float(first.amplitude[i_omega1])
         self.ref: tuple | None = None
 
     def scale(self, pt: OrbitPoint) -> np.ndarray:
-        return np.concatenate([np.maximum(pt.amplitude, self.floor), [pt.T, max(abs(pt.R), 1e-12)]])
+        # A state whose cycle drifts far from where the branch began (an integrator's mean,
+        # growing like the amplitude squared) is scaled by that drift, not by its own small
+        # swing, which would make every step a crawl along it; but a cycle shrinking toward a
+        # Hopf point (below a tenth of the branch's peak) is stepped by its own size, or the
+        # corrector jumps past the arrival.
+        size = pt.amplitude
+        if float(pt.amplitude[self.iw]) >= 0.1 * self.peak and pt.center.size:
+            size = np.maximum(size, np.abs(pt.center - self.origin))
+        return np.concatenate([np.maximum(size, self.floor), [pt.T, max(abs(pt.R), 1e-12)]])
 
     def normal(self, u: np.ndarray, sc: np.ndarray) -> np.ndarray:
         """The phase condition's normal at ``u``: the flow direction in the scaled metric, so
@@ -155,8 +169,22 @@ class CycleContinuation(Continuation):
     # -- the steps ------------------------------------------------------------------------
     def step(self, ds: float):
         pt0 = self.br.points[-1]
-        self.sc = self.scale(pt0)
+        before, self.sc = getattr(self, "sc", None), self.scale(pt0)
         self.ref = (self.u[:self.n].copy(), self.normal(self.u, self.sc))
+        if before is not None:
+            # The tangent is a unit vector in the previous step's scaled variables: the same
+            # direction in this step's. Where the scale jumps (a shrinking cycle drops its drift
+            # from the scale) the phase condition, scaled too, turns with it: the tangent is
+            # taken afresh under the new one.
+            t = self.t * before / self.sc
+            t = t / np.linalg.norm(t)
+            if np.max(np.abs(np.log(before / self.sc))) > np.log(1.5):
+                try:
+                    D = self.pr.residual(self.u, self.ref)[1]
+                    t = null_tangent(D * self.sc, t)
+                except RuntimeError:
+                    pass
+            self.t = t
         res = self.newton(self.u, self.t, self.sc, ds)
         if res is None:
             return None
@@ -239,11 +267,9 @@ class CycleContinuation(Continuation):
             name = self.pr.lm.model.state_names[k]
             unit = f" {STATE_UNITS[name]}" if name in STATE_UNITS else ""
             return f"amplitude bound reached: the {name} amplitude {pt.amplitude[k]:.6g}{unit} at R = {pt.R:.6g}"
-        if pt.T > s.homoclinic_factor * self.hopf_period:
-            prev = self.br.points[-2] if len(self.br.points) > 1 else pt
-            # The period grows while R has settled (to 1e-8): the orbit nears a homoclinic one.
-            if abs(pt.R - prev.R) <= 1e-8 * abs(pt.R) and pt.T > prev.T and self._homoclinic(pt):
-                return HOMOCLINIC
+        if pt.T > s.homoclinic_factor * self.hopf_period and self._period_grows_at_settled_R(pt) \
+                and self._homoclinic(pt):
+            return HOMOCLINIC
         if pt.T > self.period_max:
             return f"period bound reached: T = {pt.T:.6g} > {self.period_max:.6g} at R = {pt.R:.6g}"
         a = float(pt.amplitude[self.iw])
@@ -254,6 +280,18 @@ class CycleContinuation(Continuation):
             return "the cycle shrinks to an equilibrium: arrival at a Hopf point"
         return ""
 
+    def _period_grows_at_settled_R(self, pt: OrbitPoint) -> bool:
+        """Whether, over the branch's last points with R within :data:`SETTLED` of ``pt``'s, the
+        period has grown by :data:`PERIOD_GROWTH`: a period that grows at a fixed R is the
+        signature of an approach to a homoclinic orbit (R converges exponentially, the period
+        grows like its logarithm), which at double precision ends where R stops resolving."""
+        T_least = pt.T
+        for q in reversed(self.br.points):
+            if abs(q.R - pt.R) > SETTLED * abs(pt.R):
+                break
+            T_least = min(T_least, q.T)
+        return pt.T >= PERIOD_GROWTH * T_least
+
     def _homoclinic(self, pt: OrbitPoint) -> bool:
         """Whether the orbit passes within :data:`NEAR` of its size from an equilibrium (kept in
         ``self.saddle``: the equilibrium and the distance)."""
@@ -261,26 +299,36 @@ class CycleContinuation(Continuation):
         return self.saddle is not None and self.saddle[1] < NEAR
 
     def _end_on_bound(self, pt: OrbitPoint) -> None:
-        """Move the branch's last orbit, just outside the R range, onto the bound it crossed: the
-        orbit there by Newton from it, R pinned."""
+        """Move the branch's last orbit, just outside the R range, onto the bound it crossed:
+        located along the step like a test function's zero, then R pinned to the bound exactly
+        by Newton from there (from the last orbit itself where the location fails)."""
         bound = self.R_range[0] if pt.R < self.R_range[0] else self.R_range[1]
+        side = 1.0 if bound == self.R_range[1] else -1.0
+        near = self._back_along_step(pt, lambda q: side * (q.R - bound))
         try:
-            orb = orbit_at(self.pr, pt, bound)
+            orb = orbit_at(self.pr, near if near is not None else pt, bound)
         except RuntimeError:
             return  # the last orbit stays where the step left the range
-        orb.tangent = pt.tangent
+        orb.tangent = (near if near is not None else pt).tangent
         self.br.points[-1] = orb
         self.u = np.concatenate([orb.x0, [orb.T, orb.R]])
 
     def _end_on_amplitude(self, pt: OrbitPoint) -> OrbitPoint:
         """Move the branch's last orbit, whose largest state amplitude passed the bound, back
-        along the step to where it equals the bound (located as a test function's zero); the
-        orbit there, or ``pt`` where the location fails."""
+        along the step to where it equals the bound; the orbit there, or ``pt`` where the
+        location fails."""
         bound = self.s.amplitude_max
+        orb = self._back_along_step(pt, lambda q: float(np.max(q.amplitude)) - bound)
+        return pt if orb is None else orb
+
+    def _back_along_step(self, pt: OrbitPoint, g) -> OrbitPoint | None:
+        """The orbit where ``g`` (negative inside, positive beyond a bound) is zero on the last
+        step, located as a test function's zero; the step's points beyond the bound (its end,
+        and points located inside it) are replaced by it. None where the location fails."""
         u0, t0, ds, start = self.last_step
-        a0 = float(np.max(start.amplitude)) - bound
+        a0 = g(start)
         if not a0 < 0:
-            return pt
+            return None
         cache = {}
 
         def at(s_):
@@ -288,16 +336,15 @@ class CycleContinuation(Continuation):
             if res is None:
                 return np.nan
             cache[s_] = self.point(*res[:4], self.sc, t0)
-            return float(np.max(cache[s_].amplitude)) - bound
+            return g(cache[s_])
 
-        s_zero = locate_zero(at, ds, a0, float(np.max(pt.amplitude)) - bound, s_tol=1e-10 * abs(ds))
+        s_zero = locate_zero(at, ds, a0, g(pt), s_tol=1e-10 * abs(ds))
         at(s_zero)
         orb = cache.get(s_zero)
         if orb is None:
-            return pt
-        # The step's points beyond the bound (its end, and points located inside it) go.
+            return None
         k = next(i for i in range(len(self.br.points) - 1, -1, -1) if self.br.points[i] is start)
-        beyond = [q for q in self.br.points[k + 1:] if float(np.max(q.amplitude)) > bound]
+        beyond = [q for q in self.br.points[k + 1:] if g(q) > 0]
         self.br.points = [q for q in self.br.points if not any(q is b for b in beyond)] + [orb]
         gone = {(float(q.R), float(q.T)) for q in beyond}
         self.br.special = [sp for sp in self.br.special if (float(sp.R), float(sp.period)) not in gone]
@@ -322,7 +369,7 @@ class CycleContinuation(Continuation):
         br, last = self.br, self.br.points[-1]
         kind, data = "END", {}
         if note != HOMOCLINIC and not complete and last.T > self.s.homoclinic_factor * self.hopf_period \
-                and self._homoclinic(last):
+                and self._period_grows_at_settled_R(last) and self._homoclinic(last):
             # The shooting gave up on a long orbit that nears an equilibrium: the same end, R
             # known to the last step's change.
             prev = br.points[-2] if len(br.points) > 1 else last
@@ -357,8 +404,8 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
 
     The branch ends, in order of the checks: on leaving the R range (on the bound); at the
     amplitude bound (on it); at a homoclinic orbit (:data:`HOMOCLINIC`: the period above
-    ``homoclinic_factor`` Hopf periods and growing while R changes by less than 1e-8, the orbit
-    within :data:`NEAR` of its size from an equilibrium; also where the shooting fails on such
+    ``homoclinic_factor`` Hopf periods and grown by :data:`PERIOD_GROWTH` while R changed by less
+    than :data:`SETTLED`, the orbit within :data:`NEAR` of its size from an equilibrium; also where the shooting fails on such
     an orbit); at the period bound; when the cycle shrinks back to an equilibrium (arrival at a
     Hopf point); or, as ``incomplete``, at ``max_steps`` or when the step size underflows. With ``must_grow`` (a branch leaving its
     Hopf point), also as :data:`SHRANK_AT_START` when the amplitude falls to half the first

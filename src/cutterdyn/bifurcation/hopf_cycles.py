@@ -64,7 +64,9 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
         br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
         br.special.append(SpecialPoint("END", branch_id, R0, note=br.end))
         return br, seed
-    floor = 1e-3 * np.maximum(first.amplitude, 1e-12)
+    # A state that does not swing on the first cycle but is offset from the equilibrium (a mean
+    # pushed by the square of the others) is floored by that offset.
+    floor = 1e-3 * np.maximum(np.maximum(first.amplitude, np.abs(first.center - x_eq)), 1e-12)
     sc = np.concatenate([np.maximum(first.amplitude, floor), [first.T, R0]])
     t = first.tangent
     # Head away from the Hopf point: the amplitude grows along the branch's start.

@@ -48,6 +48,7 @@ class OrbitPoint:
     R: float
     multipliers: np.ndarray      # the nontrivial ones
     amplitude: np.ndarray        # half peak-to-peak of each state
+    center: np.ndarray = field(default_factory=lambda: np.zeros(0))  # mid-range of each state
     tangent: np.ndarray = field(default_factory=lambda: np.zeros(0))
     special: bool = False        # a located special point, inserted between two steps
 
@@ -130,7 +131,7 @@ class ShootingProblem:
         lo, hi = ext
         mu = nontrivial_multipliers(Phi, self.f(u[:n], self._p(u[n + 1])))
         return OrbitPoint(x0=u[:n].copy(), T=float(u[n]), R=float(u[n + 1]), multipliers=mu,
-                          amplitude=0.5 * (hi - lo))
+                          amplitude=0.5 * (hi - lo), center=0.5 * (hi + lo))
 
     def samples(self, x0: np.ndarray, T: float, R: float, k: int = 300, bound: float | None = None) -> np.ndarray:
         """The orbit sampled at ``k`` equally spaced times over one period (rows: times); only
@@ -175,6 +176,7 @@ def orbit_at(problem: ShootingProblem, start: OrbitPoint, R: float, newton_tol: 
         F, D, Phi, ext = problem.residual(u, ref)
         du = _newton_step(np.vstack([D, np.eye(n + 2)[n + 1]]), -np.concatenate([F, [0.0]]), sc)
         u = u + du
+        u[n + 1] = R  # pinned: its Newton step is zero but for rounding
         if not u[n] > 0:
             raise RuntimeError(f"no periodic orbit converged at R = {R:g}: the period fell to {u[n]:.3g}")
         if np.max(np.abs(du / sc)) < newton_tol or np.max(np.abs(F[:n] / sc[:n])) < 1e-10:

@@ -264,7 +264,7 @@ properties:
       amplitude_max: {$ref: "#/$defs/positive", description: largest state amplitude at which a branch stops}
       ds_max: {$ref: "#/$defs/positive", description: "largest cycle step, in scaled arclength"}
       period_max_factor: {$ref: "#/$defs/positive", description: "period bound in multiples of the Hopf period"}
-      homoclinic_factor: {$ref: "#/$defs/positive", description: "a branch whose period passes this many Hopf periods while R settles and the orbit nears an equilibrium ends at a homoclinic orbit (HOM)"}
+      homoclinic_factor: {$ref: "#/$defs/positive", description: "a branch whose period passes this many Hopf periods and grows by 10 % while R settles to 1e-9, the orbit near an equilibrium, ends at a homoclinic orbit (HOM)"}
       branches:
         type: array
         items:
