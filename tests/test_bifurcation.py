@@ -14,11 +14,11 @@ from cutterdyn.simulation.kernels.compiled import compile_variational
 from cutterdyn.bifurcation.cycles import SHRUNK, CycleSettings
 from cutterdyn.bifurcation.hopf_cycles import branch_from_hopf
 from cutterdyn.bifurcation.shooting import ShootingProblem, orbit_at
-from cutterdyn.bifurcation.picture import bifurcation_picture, equilibrium_picture
-from cutterdyn.bifurcation.crosscheck import auto_picture, crosscheck_rows
+from cutterdyn.bifurcation.picture import Picture, bifurcation_picture, equilibrium_picture
+from cutterdyn.bifurcation.crosscheck import auto_picture, crosscheck_rows, cycle_meshes
 from cutterdyn.bifurcation.auto.fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
 from cutterdyn.bifurcation.auto.runner import AutoPicture, AutoRunner
-from cutterdyn.bifurcation.auto.fortran import auto_available
+from cutterdyn.bifurcation.auto.fortran import auto_available, mesh_intervals
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.linear.crossings import find_crossings
 from cutterdyn.parameters import parameter_vector
@@ -129,6 +129,35 @@ def test_cycle_branch_ends_exactly_at_the_amplitude_bound(base_parameters):
     # On the circle the two states' amplitudes are equal: the note names the larger one's state.
     assert re.fullmatch(r"amplitude bound reached: the omega[12] amplitude 0\.5 rad/s at R = 0\.32", br.end)
     assert all(np.max(q.amplitude) <= 0.5 * (1 + 1e-9) for q in br.points)
+
+
+def test_a_state_that_drifts_with_the_amplitude_does_not_make_the_steps_crawl(base_parameters):
+    """r^2 = R - 0.07 with I_q' = -I_q + 100 r^2: on each cycle I_q = 100 (R - 0.07) with no swing,
+    so a step scaled by I_q's swing alone would crawl; scaled by its drift, the branch reaches the
+    R bound in under a hundred steps (it underflowed at the first), every orbit on the analytic one."""
+    x, y, iq = state("omega1"), state("omega2"), state("I_q")
+    r2, g = x**2 + y**2, param("R") - 0.07 - (x**2 + y**2)
+    lm = LinearModel(StateModel("derived", "controlled", sp.Matrix([-iq + 100 * r2, -2 * state("alpha"),
+                                                                     g * x - 2 * y, 2 * x + g * y])))
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), 0.07, 2.0, np.zeros(4),
+                          R_range=(0.0, 0.4), settings=CycleSettings(), seed_amplitude=0.05)[0]
+    assert br.end == "left the R range" and len(br.points) < 100
+    for pt in br.points:
+        assert_allclose(pt.x0[0], 100 * (pt.R - 0.07), rtol=1e-6, atol=1e-8)
+        assert_allclose(pt.amplitude[2], np.sqrt(pt.R - 0.07), rtol=1e-5)  # from the Hermite extrema
+
+
+def test_auto_mesh_from_the_period_and_the_fastest_rate(base_parameters):
+    """On the circle r^2 = R - 0.07, theta' = 2: each state changes at relative rate 2 over the
+    period pi, 2 pi in all, which gives 8 * 2 pi -> 51 mesh intervals; the scale is the radius."""
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), 0.07, 2.0, np.zeros(4),
+                          R_range=(0.0, 0.4), settings=CycleSettings(), seed_amplitude=0.05)[0]
+    pic = Picture(cycles=[br], origins={br.id: {"R": 0.07}})
+    (mesh,) = cycle_meshes(pic, ShootingProblem(lm, parameter_vector(base_parameters))).values()
+    assert mesh["ntst"] == int(np.ceil(8 * 2 * np.pi)) and "period_stop" not in mesh
+    assert_allclose(mesh["scale"][2:], np.sqrt(0.4 - 0.07), rtol=1e-6)
+    assert mesh_intervals(500 * 25) == 1600 and mesh_intervals(1.0) == 50
 
 
 def saddle_loop():

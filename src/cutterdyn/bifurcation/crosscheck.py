@@ -6,7 +6,9 @@ every fold and branch point (R, and ω1 amplitude on cycles), and the amplitude 
 along each cycle branch, against AUTO's branches of the same family (run from both of its Hopf
 points where it joins two) compared as curves: at AUTO's computed point nearest each sample of
 ours, our orbit at exactly that R (its amplitude and period), or, where R barely moves along the
-branch, R and the period at the same amplitude.
+branch, R and the period at the same amplitude (R and the amplitude at the same period where the
+amplitude is not reached, as near a homoclinic end; R and the amplitude of both ends where both
+stop on the same bound).
 Without AUTO every row says ``not_run``.
 """
 
@@ -20,11 +22,12 @@ from ..linear.numeric import linear_model
 from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from .auto.fort7 import AUTO_TYPES
+from .auto.fortran import mesh_intervals
 from .auto.runner import AutoPicture, AutoRunner
 from .cycles import CycleSettings
 from .shooting import ShootingProblem, orbit_at
 
-__all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
+__all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "cycle_meshes", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
 
 CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
 
@@ -54,16 +57,52 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
 
 
 def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibria: Sequence,
-                 R_range: tuple[float, float], amplitude_max: float = CycleSettings.amplitude_max) -> AutoPicture:
+                 R_range: tuple[float, float], amplitude_max: float = CycleSettings.amplitude_max,
+                 meshes: Mapping[float, Mapping] | None = None) -> AutoPicture:
     """AUTO-07p's picture of the same system: started where each of our equilibrium branches was
     started from a found equilibrium (the others it reaches by switching at branch points, as we
-    do), its arclength weighted by the size each state reaches on our branches, its cycle
-    branches stopped at the same amplitude bound as ours."""
+    do), its arclength weighted by the size each state reaches on our branches, each of our Hopf
+    points looked for again where AUTO's steps pass over it, its cycle branches stopped at the
+    same amplitude bound as ours, with the mesh and state weights ``meshes`` (by Hopf point,
+    :func:`cycle_meshes`)."""
     starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in equilibria
               if b.origin.startswith("equilibrium found")]
+    hopf = [(np.asarray(sp.x, dtype=float), sp.R) for b in equilibria for sp in b.special if sp.type == "HB"]
     return runner.picture(model, p, starts, R_range,
                           state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in equilibria], axis=0),
-                          amplitude_max=amplitude_max)
+                          amplitude_max=amplitude_max, hopf=hopf, meshes=meshes)
+
+
+def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float, dict]:
+    """AUTO's mesh for the cycles from each of our Hopf points: ``ntst``
+    (:func:`cutterdyn.bifurcation.auto.fortran.mesh_intervals`) from the largest period times
+    fastest relative rate, max |f_i| / A_i over the orbit, of ``samples`` orbits along the
+    branch (its last among them); ``scale``, each state's largest amplitude (or drift) on the
+    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period."""
+    out = {}
+    for b in pic.cycles:
+        pts = b.points
+        picks = sorted({int(k) for k in np.linspace(0, len(pts) - 1, samples)})
+        worst = 0.0
+        for k in picks:
+            pt = pts[k]
+            try:
+                X = problem.samples(pt.x0, pt.T, pt.R, 400)
+            except RuntimeError:
+                continue
+            q = problem._p(pt.R)
+            F = np.abs(np.array([problem.f(x, q) for x in X]))
+            live = pt.amplitude > 1e-12
+            if np.any(live):
+                worst = max(worst, pt.T * float(np.max(F[:, live] / pt.amplitude[live])))
+        # A state's size on the family: its swing, or its drift from the first orbit where
+        # that is larger (an integrator's mean), as the shooting continuation scales its steps.
+        size = np.max([np.maximum(q.amplitude, np.abs(q.center - pts[0].center)) if q.center.size else q.amplitude
+                       for q in pts], axis=0)
+        out[pic.origins[b.id]["R"]] = {"ntst": mesh_intervals(worst), "scale": size, "rate_times_period": worst}
+        if b.special and b.special[-1].type == "HOM":
+            out[pic.origins[b.id]["R"]]["period_stop"] = b.special[-1].period
+    return out
 
 
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
@@ -74,9 +113,11 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
     if not pic.equilibria:
         return []
     auto = AutoPicture()
+    problem = ShootingProblem(linear_model(model), p)
     if runner is not None and not runner.reason:
         try:
-            auto = auto_picture(runner, model, p, pic.equilibria, R_range, amplitude_max)
+            auto = auto_picture(runner, model, p, pic.equilibria, R_range, amplitude_max,
+                                meshes=cycle_meshes(pic, problem))
         except RuntimeError:
             auto = AutoPicture()
     rows = []
@@ -96,7 +137,6 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                                  "omega0"))
     # Cycles: each branch against AUTO's branches of the same family, compared as curves.
     iw = model.state_names.index("omega1")
-    problem = ShootingProblem(linear_model(model), p)
     for b in pic.cycles:
         family = _family(auto, pic.origins[b.id])
         auto_special = [x for ab in family for x in ab.points if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]
@@ -117,7 +157,10 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
         curves = [(np.array([x.R for x in ab.points]), np.array([x.amplitude_omega1 for x in ab.points]),
                    np.array([x.period for x in ab.points])) for ab in family if len(ab.points) > 3]
         # Away from the Hopf point, where both engines' points are sparse in R for the amplitude.
-        away = np.where(A >= 0.1 * A.max())[0]
+        # Not on a located point: a fold's own rows compare it, and at a fold the orbit at a
+        # given R is singular (the branch's end stays, where it is one).
+        away = np.array([i for i in np.where(A >= 0.1 * A.max())[0]
+                         if not b.points[i].special or i == len(b.points) - 1])
         for frac in (0.0, 0.5, 1.0):
             k = int(away[int(frac * (away.size - 1))])
             r, a_, t_ = float(R[k]), float(A[k]), float(T[k])
@@ -129,8 +172,21 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                     rows.append(_row(context, where, f"R at amplitude {a_:.6g}", r, theirs[0], "R"))
                     rows.append(_row(context, where, f"period at amplitude {a_:.6g}", t_, theirs[2], "period"))
                     continue
-                # AUTO's curve does not reach this amplitude (it stops short of an end): the
-                # amplitude at an R AUTO computed, below.
+                # AUTO's curve does not reach this amplitude (the amplitude wiggles where R has
+                # settled on a homoclinic orbit): R and the amplitude at the same period.
+                theirs = _on_curves(curves, 2, t_, 0, r)
+                if theirs[0] is not None:
+                    rows.append(_row(context, where, f"R at period {t_:.6g}", r, theirs[0], "R"))
+                    rows.append(_row(context, where, f"amplitude at period {t_:.6g}", a_, theirs[1], "amplitude"))
+                    continue
+                if k == len(R) - 1 and curves:
+                    # Both stop on the same bound, located each on its own mesh: the ends compared.
+                    end = min((cv for cv in curves), key=lambda cv: ((cv[0][-1] - r) / r) ** 2
+                              + ((cv[1][-1] - a_) / max(a_, 1e-300)) ** 2)
+                    rows.append(_row(context, where, "R at the end", r, float(end[0][-1]), "R"))
+                    rows.append(_row(context, where, "amplitude at the end", a_, float(end[1][-1]), "amplitude"))
+                    continue
+                # Else the amplitude at an R AUTO computed, below.
             # AUTO's computed point nearest ours on the family, and our orbit at exactly its R: two
             # solutions at one R, with no interpolation between either engine's sparse points.
             near = _nearest_point(curves, r, a_)
@@ -230,12 +286,14 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
     """
     nm = {"R": "R", "Kc": "Kc", "Kn": "Kn", **(names or {})}
     tag = f"controlled {nm['Kc']}={chart.Kc:g}"
-    pts = []
+    pts, x_hopf = [], None
     if runner is not None and not runner.reason and chart.R0 is not None:
         x0 = curve.x[0]
+        if len(curve.x):
+            x_hopf = np.asarray(curve.x[int(np.argmin(np.abs(np.asarray(curve.other) - chart.Kc)))], dtype=float)
         try:
             pts = runner.hopf_curve(model, np.array(p, dtype=float), (np.zeros_like(x0) if not np.any(x0) else x0,
-                                    R_range[0]), chart.R0, "Kc", Kc_range, R_range)
+                                    R_range[0]), chart.R0, "Kc", Kc_range, R_range, x_hopf=x_hopf)
         except RuntimeError:
             pts = []
     rows = []
@@ -261,7 +319,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             q = with_parameters(p, Kc=chart.Kc, Kn=f0["Kn"])
             try:
                 folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, "Kn",
-                                          Kn_range, R_range, f0["R"])
+                                          Kn_range, R_range, f0["R"], x_hopf=x_hopf)
             except RuntimeError:
                 folds = []
         A = np.array(sorted(folds, key=lambda t: t[1])) if len(folds) > 3 else None
@@ -275,7 +333,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
                 q = with_parameters(p, Kc=chart.Kc, Kn=f["Kn"])
                 try:
                     theirs = runner.fold_at(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, R_range,
-                                            f["R"]).R
+                                            f["R"], x_hopf=x_hopf).R
                 except RuntimeError:
                     theirs = None
             rows.append(_row(context, f"{tag} fold-of-cycles curve", f"{nm['R']} of the fold at {nm['Kn']} = "

@@ -16,13 +16,14 @@ import os
 import shutil
 from pathlib import Path
 
+import numpy as np
 import sympy as sp
 
 from ...model.state_model import StateModel, per_model
 from ..cycles import SHRUNK
 from ...model.symbols import PARAMETER_NAMES, param, symbol
 
-__all__ = ["AUTO_LIB", "auto_available", "equations_file", "constants"]
+__all__ = ["AUTO_LIB", "auto_available", "equations_file", "constants", "mesh_intervals"]
 
 
 AUTO_LIB = Path(os.environ.get("CUTTERDYN_AUTO_LIB", "/usr/lib/auto-07p/lib"))
@@ -154,11 +155,12 @@ def _fnum(v: float) -> str:
 
 def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: int, ds: float, dsmax: float,
               isw: int = 1, thu: dict[int, float] | None = None, second: tuple[int, float, float] | None = None,
-              stop_at_hopf: bool = False) -> str:
+              stop_at_hopf: bool = False, ntst: int = 50, period_stop: float | None = None) -> str:
     """fort.2 in AUTO's ``key= value`` form (``isw= -1``: switch branches at a branch point;
     ``isw= 2`` with ``second`` = (PAR index, lo, hi): continue the special point in R and that
     parameter; ``thu``: weights of the states in the arclength, by 1-based index;
-    ``stop_at_hopf``: a cycle branch stops where its cycle shrinks back onto an equilibrium,
+    ``ntst``: the mesh intervals of a cycle; ``period_stop``: a cycle branch stops at that
+    period (PAR(11)); ``stop_at_hopf``: a cycle branch stops where its cycle shrinks back onto an equilibrium,
     PVLS's PAR(22) = 0, or where its amplitude passes the bound, PAR(23) = 0, as the shooting
     continuation's does; else AUTO follows a family that joins two Hopf points round and round
     to NMX)."""
@@ -167,13 +169,26 @@ def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: 
     stops = {1: [lo, hi]}
     if stop_at_hopf:
         icp, stops[22], stops[23] = icp + [22, 23], 0.0, 0.0
+    if period_stop is not None:
+        stops[11] = [float(period_stop)]
     if second is not None:
         icp = [1, second[0]] + ([11] if ips == 2 else []) + [20, 21]
         stops[second[0]] = [second[1], second[2]]
-    # NTST 50 mesh intervals of 4 collocation points: the folds agree with the shooting to
-    # 1e-10 as with 100, in four fifths of the time (AUTO adapts the mesh along the orbit).
-    return (f"NDIM= {ndim}, IPS= {ips}, IRS= {irs}, ILP= 1, ICP= {icp}, NTST= 50, NCOL= 4, IAD= 3, ISP= 2, "
+    # NTST 50 mesh intervals of 4 collocation points by default: on the paper's cycles the folds
+    # agree with the shooting to 1e-10 as with 100, in four fifths of the time (AUTO adapts the
+    # mesh along the orbit); slow cycles with fast stretches get more (:func:`mesh_intervals`).
+    return (f"NDIM= {ndim}, IPS= {ips}, IRS= {irs}, ILP= 1, ICP= {icp}, NTST= {int(ntst)}, NCOL= 4, IAD= 3, ISP= 2, "
             f"ISW= {isw}, IPLT= 0, NBC= 0, NINT= 0, NMX= {nmx}, RL0= {lo!r}, RL1= {hi!r}, A0= 0.0, A1= 1.0e+6, "
             f"NPR= 100000, MXBF= 0, IID= 0, ITMX= 8, ITNW= 7, NWTN= 3, JAC= 1, EPSL= 1e-08, EPSU= 1e-08, "
             f"EPSS= 1e-06, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
             f"THL= {{11: 0.0, 20: 0.0, 21: 0.0, 22: 0.0, 23: 0.0}}, THU= {thu or {}}, UZSTOP= {stops}\n")
+
+
+def mesh_intervals(rate_times_period: float, per_unit: float = 8.0, least: int = 50, most: int = 1600) -> int:
+    """NTST for a cycle whose fastest relative rate of change, max over the orbit and the states
+    of |f_i| / A_i (A_i the state's amplitude), times its period is ``rate_times_period``: about
+    ``per_unit`` mesh intervals per unit of that product (a sinusoid has 2π, which gives the
+    default 50), within [``least``, ``most``]. A slow cycle with fast stretches needs many more:
+    on the PI example's cycles of period 220–490 (product 50–150) AUTO's torus point moved by
+    1e-4 from 400 to 800 intervals and by 2e-8 from 800 to 1600."""
+    return int(np.clip(np.ceil(per_unit * rate_times_period), least, most))

@@ -18,7 +18,7 @@ import subprocess
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -26,7 +26,17 @@ from ...model.state_model import StateModel
 from .fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
 from .fortran import _LINK_OBJECTS, AUTO_LIB, _equations_source, _fnum, _par_index, auto_available, constants
 
-__all__ = ["AutoPicture", "AutoRunner"]
+__all__ = ["AutoPicture", "AutoRunner", "WINDOW"]
+
+#: A Hopf point AUTO's steps pass over is looked for again in a window of this fraction of R
+#: about it.
+WINDOW = 1e-3
+
+
+def _window_constants(n: int, R_h: float, thu: dict | None) -> str:
+    """fort.2 of an equilibrium run through the window about R_h in steps of 2e-5 R_h."""
+    return constants(n, 1, 0, (R_h * (1 - WINDOW), R_h * (1 + WINDOW)), 400, 2e-5 * abs(R_h), 2e-4 * abs(R_h),
+                     thu=thu)
 
 
 @dataclass
@@ -68,12 +78,24 @@ class AutoRunner:
 
     def picture(self, model: StateModel, p: np.ndarray, starts: list[tuple[np.ndarray, float, float]],
                 R_range: tuple[float, float], max_points: int = 800,
-                state_scale: np.ndarray | None = None, amplitude_max: float = np.inf) -> "AutoPicture":
+                state_scale: np.ndarray | None = None, amplitude_max: float = np.inf,
+                hopf: Sequence[tuple[np.ndarray, float]] = (), meshes: Mapping[float, Mapping] | None = None
+                ) -> "AutoPicture":
         """Equilibrium branches from each start (equilibrium, R, direction of R), the branches
         switched onto at their branch points (both directions), and the cycle branch from every
         Hopf point on any of them. ``state_scale``: the size of each state along the branches,
         so that AUTO's arclength steps R as finely on a branch of large currents as near zero;
-        ``amplitude_max``: a cycle branch stops where a state's amplitude passes it."""
+        ``amplitude_max``: a cycle branch stops where a state's amplitude passes it.
+
+        ``hopf``: Hopf points found by the other engine, (equilibrium, R). One AUTO's runs pass
+        over is looked for again by a run of short steps through a window of 1e-3 R about it
+        (AUTO's test function is the real part of the eigenvalue nearest the imaginary axis, so
+        a pair crossing fast while a slow pair lingers near the axis shows only in steps that
+        short). ``meshes``: for the cycles from the Hopf point at each R (by the nearest R), their
+        mesh intervals ``ntst`` (default 50) and ``scale``, the largest amplitude of each state on
+        the family, which weights the states in the arclength (so that a family whose current
+        swings by kA is not crossed in steps of 0.005 A), and optionally ``period_stop``, where
+        the family ends at a homoclinic orbit: AUTO stops at that period as the shooting did."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
@@ -112,6 +134,14 @@ class AutoRunner:
                             runs.append(r)
             if not runs:
                 raise RuntimeError("AUTO-07p failed on every equilibrium branch")
+            found = [q for b, _ in runs for q in b.points if q.type == 3]
+            for x_h, R_h in hopf:
+                if any(abs(q.R - R_h) <= 1e-4 * abs(R_h) and q.at_state(dict(enumerate(x_h))) for q in found):
+                    continue
+                self._start(d, (x_h, R_h * (1 - WINDOW)), p, amplitude_max)
+                local = run(_window_constants(n, R_h, thu), None)
+                if local is not None:
+                    runs.append(local)
             continued: list[AutoPoint] = []
             for branch, saved in runs:
                 pic.equilibria.append(branch)
@@ -124,7 +154,13 @@ class AutoRunner:
                             pic.cycles[hb.R] = pic.cycles[first.R]
                         continue
                     continued.append(hb)
-                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, 0.005, thu=thu, stop_at_hopf=True), saved)
+                    mesh = meshes[min(meshes, key=lambda r_: abs(r_ - hb.R))] if meshes else {}
+                    thu_c = thu
+                    if "scale" in mesh:
+                        thu_c = {i + 1: float(1.0 / max(v, 1e-12) ** 2) for i, v in enumerate(mesh["scale"])}
+                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, 0.005, thu=thu_c,
+                                      stop_at_hopf=True, ntst=mesh.get("ntst", 50),
+                                      period_stop=mesh.get("period_stop")), saved)
                     if r is not None:
                         pic.cycles[hb.R] = r[0]
             return pic
@@ -133,14 +169,14 @@ class AutoRunner:
 
     def hopf_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
                    other_range: tuple[float, float], R_range: tuple[float, float],
-                   max_points: int = 400) -> list[tuple[float, float]]:
+                   max_points: int = 400, x_hopf: np.ndarray | None = None) -> list[tuple[float, float]]:
         """AUTO's two-parameter continuation of the Hopf point nearest R0 in (R, ``other``), both
-        directions: the (R, other) pairs of the curve."""
+        directions: the (R, other) pairs of the curve (``x_hopf``: see :meth:`_hopf_label`)."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n, hb = self._hopf_label(model, p, d, start, R0, R_range)
+            n, hb = self._hopf_label(model, p, d, start, R0, R_range, x_hopf)
             shutil.copy(d / "fort.8", d / "start.8")
             k = _par_index(other, model.parameter_names)
             points = self._both_ways(d, lambda ds: constants(n, 1, hb.label, R_range, max_points, ds, 0.01, isw=2,
@@ -150,27 +186,27 @@ class AutoRunner:
             shutil.rmtree(d, ignore_errors=True)
 
     def fold_at(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float,
-                R_range: tuple[float, float], near_R: float) -> AutoPoint:
+                R_range: tuple[float, float], near_R: float, x_hopf: np.ndarray | None = None) -> AutoPoint:
         """AUTO's fold of cycles nearest ``near_R`` on the cycle branch from the Hopf point nearest
         R0, at the parameters ``p`` (a one-parameter run in R)."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            return self._fold_label(model, p, d, start, R0, R_range, near_R)[1]
+            return self._fold_label(model, p, d, start, R0, R_range, near_R, x_hopf)[1]
         finally:
             shutil.rmtree(d, ignore_errors=True)
 
     def fold_curve(self, model: StateModel, p: np.ndarray, start: tuple[np.ndarray, float], R0: float, other: str,
                    other_range: tuple[float, float], R_range: tuple[float, float], near_R: float,
-                   max_points: int = 120) -> list[tuple[float, float, float]]:
+                   max_points: int = 120, x_hopf: np.ndarray | None = None) -> list[tuple[float, float, float]]:
         """AUTO's two-parameter continuation of the fold of cycles nearest ``near_R`` on the cycle
         branch from the Hopf point nearest R0, in (R, ``other``): (R, other, period) of the curve."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
         try:
-            n, lpc = self._fold_label(model, p, d, start, R0, R_range, near_R)
+            n, lpc = self._fold_label(model, p, d, start, R0, R_range, near_R, x_hopf)
             k = _par_index(other, model.parameter_names)
             second = (k, other_range[0], other_range[1])
             # AUTO first generates the starting data of the fold's extended system and stops at
@@ -187,10 +223,11 @@ class AutoRunner:
             shutil.rmtree(d, ignore_errors=True)
 
     def _fold_label(self, model: StateModel, p: np.ndarray, d: Path, start: tuple[np.ndarray, float], R0: float,
-                    R_range: tuple[float, float], near_R: float) -> tuple[int, AutoPoint]:
+                    R_range: tuple[float, float], near_R: float, x_hopf: np.ndarray | None = None
+                    ) -> tuple[int, AutoPoint]:
         """Compile, follow the cycles from the Hopf point nearest R0 and return (n, the fold of
         cycles nearest ``near_R``); its solution is in ``d/fort.8``."""
-        n, hb = self._hopf_label(model, p, d, start, R0, R_range)
+        n, hb = self._hopf_label(model, p, d, start, R0, R_range, x_hopf)
         shutil.copy(d / "fort.8", d / "fort.3")
         (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0, stop_at_hopf=True))
         self._run(["./eqs.exe"], d)
@@ -214,14 +251,21 @@ class AutoRunner:
         return points
 
     def _hopf_label(self, model: StateModel, p: np.ndarray, d: Path, start: tuple[np.ndarray, float], R0: float,
-                    R_range: tuple[float, float]) -> tuple[int, AutoPoint]:
+                    R_range: tuple[float, float], x_hopf: np.ndarray | None = None) -> tuple[int, AutoPoint]:
         """Compile, follow the equilibria from ``start`` and return (n, the Hopf point nearest R0);
-        its solution is in ``d/fort.8``."""
+        its solution is in ``d/fort.8``. ``x_hopf``: the equilibrium at R0, from which a Hopf
+        point the run passes over is looked for again."""
         n = self._compile(model, d)
         self._start(d, start, p)
         (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
         self._run(["./eqs.exe"], d)
         hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
+        if not any(abs(q.R - R0) <= 1e-4 * abs(R0) for q in hbs) and x_hopf is not None:
+            # Passed over (see :meth:`picture`): looked for again in short steps about R0.
+            self._start(d, (x_hopf, R0 * (1 - WINDOW)), p)
+            (d / "fort.2").write_text(_window_constants(n, R0, None))
+            self._run(["./eqs.exe"], d)
+            hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
         if not hbs:
             raise RuntimeError("AUTO-07p found no Hopf point to continue")
         hb = min(hbs, key=lambda q: abs(q.R - R0))
