@@ -1,10 +1,12 @@
-"""Benchmark: cycle continuation, cutterdyn's shooting against AUTO-07p's collocation.
+"""Benchmark: the whole bifurcation picture, cutterdyn's shooting against AUTO-07p's collocation.
 
-For each configured system and gains of one scenario (default eig_T35, printed model),
-computes the cycle branches from the Hopf points of the branch through the analysed
-equilibrium with both engines, and prints milliseconds per cycle point for each
-(target: cutterdyn within 3x of AUTO), then times the whole continuation stage as the
-pipeline runs it (target: <= 15 s per scenario on 2 cores).
+For each configured system and gains of one scenario (default eig_T35, printed model), times
+the whole picture with each engine, as the pipeline runs it: every equilibrium branch, the
+cycles from every Hopf point to their ends, every special point located. The headline is the
+wall time of both (target: cutterdyn at most 1x AUTO), with how well the two agree: the
+cross-check's rows (every special point, the ends and points along each family) and the largest
+relative difference of the special points' R. Per-point times follow as a second line, then the
+whole continuation stage (target: <= 15 s per scenario on 2 cores).
 
     python benchmarks/bench_continuation.py [--scenario NAME] [--variant printed]
 """
@@ -14,12 +16,13 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from collections import Counter
 from pathlib import Path
-
-import numpy as np
 
 from cutterdyn.bifurcation.picture import bifurcation_picture
 from cutterdyn.bifurcation.auto.runner import AutoRunner
+from cutterdyn.bifurcation.crosscheck import auto_picture, crosscheck_rows, cycle_meshes
+from cutterdyn.bifurcation.shooting import ShootingProblem
 from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
 from cutterdyn.pipeline.config import load_config
 from cutterdyn.model.derivation.results import derive_all
@@ -30,6 +33,18 @@ from cutterdyn.stages.calibrate import run_calibration
 from cutterdyn.stages.continuation import run_continuation
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+class _Computed:
+    """A runner that hands the cross-check the AUTO picture already timed."""
+
+    reason = None
+
+    def __init__(self, pic):
+        self.pic = pic
+
+    def picture(self, *args, **kwargs):
+        return self.pic
 
 
 def main() -> None:
@@ -50,48 +65,56 @@ def main() -> None:
         R_range = tuple(cfg["stability"]["R_range"])
         runner = AutoRunner()
         print(f"scenario {args.scenario}, {args.variant} model, R in [{R_range[0]:g}, {R_range[1]:g}]")
-        print(f"{'system, gains':32s} {'engine':10s} {'branches':>8s} {'points':>7s} {'ms/point':>9s}")
-        totals = {"cutterdyn": [0.0, 0], "auto": [0.0, 0]}
+        print(f"{'system, gains':26s} {'cutterdyn [s]':>13s} {'AUTO [s]':>9s} {'ratio':>6s} {'points':>12s} "
+              f"{'cross-check':>22s} {'special R':>10s}")
+        wall = {"cutterdyn": 0.0, "auto": 0.0}
+        points = {"cutterdyn": 0, "auto": 0}
+        verdicts: Counter = Counter()
         for b in cfg["continuation"]["branches"]:
             system = b["system"]
             gains = {"Kc": float(b.get("Kc", 0)), "Kn": float(b.get("Kn", 0))} if system == "controlled" else {}
             m = models[(args.variant, system)]
             p = parameter_vector(params, **gains)
             lm, forms = linear_model(m), multilinear_forms(m)
+            label = f"{system} " + " ".join(f"{k}={v:g}" for k, v in gains.items())
             bifurcation_picture(lm, forms, p, R_range)  # compile and warm up, untimed
             t0 = time.perf_counter()
             pic = bifurcation_picture(lm, forms, p, R_range)
-            t_all = time.perf_counter() - t0
-            t0 = time.perf_counter()
-            from cutterdyn.bifurcation.picture import equilibrium_picture
-
-            equilibrium_picture(lm, p, R_range, forms)
-            t_cyc = t_all - (time.perf_counter() - t0)
-            n = sum(len(c.points) for c in pic.cycles)  # cycle points; the equilibria take milliseconds
-            label = f"{system} " + " ".join(f"{k}={v:g}" for k, v in gains.items())
-            print(f"{label:32s} {'cutterdyn':10s} {len(pic.cycles):8d} {n:7d} {1e3 * t_cyc / max(n, 1):9.2f}")
-            totals["cutterdyn"][0] += t_cyc
-            totals["cutterdyn"][1] += n
+            t_ours = time.perf_counter() - t0
+            n = sum(len(c.points) for c in pic.cycles) + sum(len(e.R) for e in pic.equilibria)
+            wall["cutterdyn"] += t_ours
+            points["cutterdyn"] += n
             if runner.reason:
-                print(f"{'':32s} {'auto':10s} skipped: {runner.reason}")
+                print(f"{label:26s} {t_ours:13.2f}  AUTO skipped: {runner.reason}")
                 continue
-            starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in pic.equilibria
-                      if b.origin.startswith("equilibrium found")]
+            meshes = cycle_meshes(pic, ShootingProblem(lm, p))  # AUTO's mesh and weights, from ours
+            auto_picture(runner, m, p, pic.equilibria, R_range, meshes=meshes)  # warm up (the compile)
             t0 = time.perf_counter()
-            auto = runner.picture(m, p, starts, R_range,
-                                  state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in pic.equilibria], axis=0))
+            auto = auto_picture(runner, m, p, pic.equilibria, R_range, meshes=meshes)
             t_auto = time.perf_counter() - t0
-            na = sum(len(c.points) for c in auto.cycles.values()) + sum(len(b.points) for b in auto.equilibria)
-            print(f"{'':32s} {'auto':10s} {len(auto.cycles):8d} {na:7d} {1e3 * t_auto / max(na, 1):9.2f}"
-                  "  (incl. compiling the equations file)")
-            totals["auto"][0] += t_auto
-            totals["auto"][1] += na
-        for k, (t, n) in totals.items():
-            if n:
-                print(f"all branches, {k}: {n} points, {1e3 * t / n:.2f} ms per point")
-        if totals["auto"][1] and totals["cutterdyn"][1]:
-            ratio = (totals["cutterdyn"][0] / totals["cutterdyn"][1]) / (totals["auto"][0] / totals["auto"][1])
-            print(f"cutterdyn / AUTO time per point: {ratio:.2f} (target <= 3)")
+            # A family AUTO reaches from two Hopf points is one branch under two keys: counted once.
+            na = sum(len(c.points) for c in {id(c): c for c in auto.cycles.values()}.values()) \
+                + sum(len(e.points) for e in auto.equilibria)
+            wall["auto"] += t_auto
+            points["auto"] += na
+            context = {"variant": args.variant, "system": system, "Kc": gains.get("Kc", 0.0),
+                       "Kn": gains.get("Kn", 0.0)}
+            rows = crosscheck_rows(pic, m, p, R_range, context, _Computed(auto))
+            verdicts.update(r["verdict"] for r in rows)
+            special = [r["rel_diff"] for r in rows if r["rel_diff"] is not None
+                       and r["quantity"].split(" ")[0] in ("HB", "LP", "BP", "LPC", "PD", "NS", "BPC")
+                       and " R at " in r["quantity"]]
+            worst = f"{max(special):.1e}" if special else "-"
+            counts = " ".join(f"{k} {v}" for k, v in sorted(Counter(r["verdict"] for r in rows).items()))
+            print(f"{label:26s} {t_ours:13.2f} {t_auto:9.2f} {t_ours / t_auto:6.2f} {n:5d} / {na:5d} {counts:>22s} "
+                  f"{worst:>10s}")
+        if wall["auto"]:
+            print(f"whole picture, all systems: cutterdyn {wall['cutterdyn']:.2f} s, AUTO-07p {wall['auto']:.2f} s, "
+                  f"ratio {wall['cutterdyn'] / wall['auto']:.2f} (target <= 1); cross-check "
+                  + ", ".join(f"{v} {k}" for k, v in sorted(verdicts.items())))
+            print(f"per point: cutterdyn {1e3 * wall['cutterdyn'] / max(points['cutterdyn'], 1):.2f} ms "
+                  f"({points['cutterdyn']} points), AUTO-07p {1e3 * wall['auto'] / max(points['auto'], 1):.2f} ms "
+                  f"({points['auto']} points)")
         sims = []
         t0 = time.perf_counter()
         run_continuation(models, params, cfg["run"]["variants"], cfg["continuation"], R_range, {}, sims,

@@ -149,15 +149,19 @@ def test_a_state_that_drifts_with_the_amplitude_does_not_make_the_steps_crawl(ba
 
 def test_auto_mesh_from_the_period_and_the_fastest_rate(base_parameters):
     """On the circle r^2 = R - 0.07, theta' = 2: each state changes at relative rate 2 over the
-    period pi, 2 pi in all, which gives 8 * 2 pi -> 51 mesh intervals; the scale is the radius."""
+    period pi, 2 pi in all, which with the stiffness 2 pi gives the least mesh, 50 intervals; the
+    scale is the radius."""
     lm = oscillator(param("R") - 0.07, -1, 0)
     br = branch_from_hopf(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), 0.07, 2.0, np.zeros(4),
                           R_range=(0.0, 0.4), settings=CycleSettings(), seed_amplitude=0.05)[0]
     pic = Picture(cycles=[br], origins={br.id: {"R": 0.07}})
     (mesh,) = cycle_meshes(pic, ShootingProblem(lm, parameter_vector(base_parameters))).values()
-    assert mesh["ntst"] == int(np.ceil(8 * 2 * np.pi)) and "period_stop" not in mesh
+    assert_allclose(mesh["rate_times_period"], 2 * np.pi, rtol=1e-3)
+    # Largest |eigenvalue| on the circle: 2 (the decaying alpha), times the period pi.
+    assert_allclose(mesh["stiffness"], 2 * np.pi, rtol=1e-6)
+    assert mesh["ntst"] == 50 and "period_stop" not in mesh
     assert_allclose(mesh["scale"][2:], np.sqrt(0.4 - 0.07), rtol=1e-6)
-    assert mesh_intervals(500 * 25) == 1600 and mesh_intervals(1.0) == 50
+    assert mesh_intervals(100.0) == 300 and mesh_intervals(1.0, 1e4) == 1000 and mesh_intervals(1e4) == 1600
 
 
 def saddle_loop():

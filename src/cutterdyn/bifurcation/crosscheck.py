@@ -76,14 +76,15 @@ def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibri
 def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float, dict]:
     """AUTO's mesh for the cycles from each of our Hopf points: ``ntst``
     (:func:`cutterdyn.bifurcation.auto.fortran.mesh_intervals`) from the largest period times
-    fastest relative rate, max |f_i| / A_i over the orbit, of ``samples`` orbits along the
-    branch (its last among them); ``scale``, each state's largest amplitude (or drift) on the
-    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period."""
+    fastest relative rate, max |f_i| / A_i over the orbit, and period times largest |eigenvalue|
+    of the Jacobian on it, of ``samples`` orbits along the branch (its last among them); ``scale``, each state's largest amplitude (or drift) on the
+    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period. Keyed by
+    the R of the family's Hopf point, and of the one it ends at."""
     out = {}
     for b in pic.cycles:
         pts = b.points
         picks = sorted({int(k) for k in np.linspace(0, len(pts) - 1, samples)})
-        worst = 0.0
+        worst, stiff = 0.0, 0.0
         for k in picks:
             pt = pts[k]
             try:
@@ -95,13 +96,19 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
             live = pt.amplitude > 1e-12
             if np.any(live):
                 worst = max(worst, pt.T * float(np.max(F[:, live] / pt.amplitude[live])))
+            lam = max(float(np.max(np.abs(np.linalg.eigvals(problem.lm.jacobian(x, q))))) for x in X[::40])
+            stiff = max(stiff, pt.T * lam)
         # A state's size on the family: its swing, or its drift from the first orbit where
         # that is larger (an integrator's mean), as the shooting continuation scales its steps.
         size = np.max([np.maximum(q.amplitude, np.abs(q.center - pts[0].center)) if q.center.size else q.amplitude
                        for q in pts], axis=0)
-        out[pic.origins[b.id]["R"]] = {"ntst": mesh_intervals(worst), "scale": size, "rate_times_period": worst}
+        mesh = {"ntst": mesh_intervals(worst, stiff), "scale": size, "rate_times_period": worst, "stiffness": stiff}
         if b.special and b.special[-1].type == "HOM":
-            out[pic.origins[b.id]["R"]]["period_stop"] = b.special[-1].period
+            mesh["period_stop"] = b.special[-1].period
+        # AUTO runs a family joining two Hopf points from both: the same mesh from either.
+        origin = pic.origins[b.id]
+        for R0 in [origin["R"]] + ([origin["ends_at"]["R"]] if "ends_at" in origin else []):
+            out[R0] = mesh
     return out
 
 

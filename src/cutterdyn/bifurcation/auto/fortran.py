@@ -153,6 +153,11 @@ def _fnum(v: float) -> str:
     return f"{float(v):.17e}".replace("e", "d")
 
 
+#: AUTO's relative tolerance in locating a special point, in its own step measure (1e-10 made
+#: its cycle runs five times longer without moving any located point by more than 1e-8).
+EPSS = 1e-6
+
+
 def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: int, ds: float, dsmax: float,
               isw: int = 1, thu: dict[int, float] | None = None, second: tuple[int, float, float] | None = None,
               stop_at_hopf: bool = False, ntst: int = 50, period_stop: float | None = None) -> str:
@@ -180,15 +185,20 @@ def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: 
     return (f"NDIM= {ndim}, IPS= {ips}, IRS= {irs}, ILP= 1, ICP= {icp}, NTST= {int(ntst)}, NCOL= 4, IAD= 3, ISP= 2, "
             f"ISW= {isw}, IPLT= 0, NBC= 0, NINT= 0, NMX= {nmx}, RL0= {lo!r}, RL1= {hi!r}, A0= 0.0, A1= 1.0e+6, "
             f"NPR= 100000, MXBF= 0, IID= 0, ITMX= 8, ITNW= 7, NWTN= 3, JAC= 1, EPSL= 1e-08, EPSU= 1e-08, "
-            f"EPSS= 1e-06, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
+            f"EPSS= {EPSS!r}, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
             f"THL= {{11: 0.0, 20: 0.0, 21: 0.0, 22: 0.0, 23: 0.0}}, THU= {thu or {}}, UZSTOP= {stops}\n")
 
 
-def mesh_intervals(rate_times_period: float, per_unit: float = 8.0, least: int = 50, most: int = 1600) -> int:
-    """NTST for a cycle whose fastest relative rate of change, max over the orbit and the states
-    of |f_i| / A_i (A_i the state's amplitude), times its period is ``rate_times_period``: about
-    ``per_unit`` mesh intervals per unit of that product (a sinusoid has 2π, which gives the
-    default 50), within [``least``, ``most``]. A slow cycle with fast stretches needs many more:
-    on the PI example's cycles of period 220–490 (product 50–150) AUTO's torus point moved by
-    1e-4 from 400 to 800 intervals and by 2e-8 from 800 to 1600."""
-    return int(np.clip(np.ceil(per_unit * rate_times_period), least, most))
+def mesh_intervals(rate_times_period: float, stiffness: float = 0.0, least: int = 50, most: int = 1600) -> int:
+    """NTST for a cycle from two measures, within [``least``, ``most``]:
+
+    - ``rate_times_period``: the fastest relative rate of change over the orbit, max of
+      |f_i| / A_i (A_i the state's amplitude), times the period; 3 intervals per unit (a
+      sinusoid has 2π; the paper's cycles, up to 18, agree with the shooting to 1e-10 at 50);
+    - ``stiffness``: the period times the largest |eigenvalue| of the Jacobian on the orbit;
+      10 sqrt of it. A slow cycle of a stiff system needs many more intervals than its rates say:
+      on the PI example's cycles of period 220–490 (stiffness about 10^4) AUTO's torus point
+      moved by 1e-4 from 400 to 800 intervals and by 2e-8 from 800 to 1600.
+    """
+    want = max(3.0 * rate_times_period, 10.0 * np.sqrt(max(stiffness, 0.0)))
+    return int(np.clip(np.ceil(want), least, most))

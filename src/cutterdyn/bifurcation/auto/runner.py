@@ -28,6 +28,9 @@ from .fortran import _LINK_OBJECTS, AUTO_LIB, _equations_source, _fnum, _par_ind
 
 __all__ = ["AutoPicture", "AutoRunner", "WINDOW"]
 
+#: The largest step of a cycle run, in AUTO's arclength of states weighted by their size on the
+#: family (``meshes``' scale): about 50 steps across a family where convergence is easy.
+CYCLE_DSMAX = 0.02
 #: A Hopf point AUTO's steps pass over is looked for again in a window of this fraction of R
 #: about it.
 WINDOW = 1e-3
@@ -93,8 +96,9 @@ class AutoRunner:
         a pair crossing fast while a slow pair lingers near the axis shows only in steps that
         short). ``meshes``: for the cycles from the Hopf point at each R (by the nearest R), their
         mesh intervals ``ntst`` (default 50) and ``scale``, the largest amplitude of each state on
-        the family, which weights the states in the arclength (so that a family whose current
-        swings by kA is not crossed in steps of 0.005 A), and optionally ``period_stop``, where
+        the family (floored at 1), which weights the states in the arclength (so that a family whose current
+        swings by kA is not crossed in steps of 0.005 A; a Hopf point not within 1e-4 of one of
+        them takes the defaults), and optionally ``period_stop``, where
         the family ends at a homoclinic orbit: AUTO stops at that period as the shooting did."""
         if self.reason:
             raise RuntimeError(self.reason)
@@ -154,11 +158,13 @@ class AutoRunner:
                             pic.cycles[hb.R] = pic.cycles[first.R]
                         continue
                     continued.append(hb)
-                    mesh = meshes[min(meshes, key=lambda r_: abs(r_ - hb.R))] if meshes else {}
+                    near = min(meshes, key=lambda r_: abs(r_ - hb.R)) if meshes else None
+                    mesh = meshes[near] if near is not None and abs(near - hb.R) <= 1e-4 * abs(hb.R) else {}
                     thu_c = thu
                     if "scale" in mesh:
-                        thu_c = {i + 1: float(1.0 / max(v, 1e-12) ** 2) for i, v in enumerate(mesh["scale"])}
-                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, 0.005, thu=thu_c,
+                        # As the equilibria's weights, with 1 as the floor of the scale.
+                        thu_c = {i + 1: float(1.0 / max(1.0, v) ** 2) for i, v in enumerate(mesh["scale"])}
+                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, CYCLE_DSMAX, thu=thu_c,
                                       stop_at_hopf=True, ntst=mesh.get("ntst", 50),
                                       period_stop=mesh.get("period_stop")), saved)
                     if r is not None:
