@@ -15,4 +15,4 @@ with one_line_errors():
                      snakemake.params.continuation, tuple(snakemake.params.R_range),
                      read_document(snakemake.input.normal_form, "normal_form"),
                      read_table(snakemake.input.simulations, "simulation_summary"),
-                     snakemake.params.out_dir, auto_runner=runner)
+                     snakemake.params.out_dir, auto_runner=runner, simulation=snakemake.params.simulation)

@@ -177,6 +177,39 @@ def _erratum_findings(data: Mapping) -> list[str]:
 _LIST_AT_MOST = 8
 
 
+def large_cycle_finding(folds: Mapping, variant: str, Kc: float, Kn: float, R0: float
+                        ) -> tuple[str, float, list] | None:
+    """What the completed family of cycles born at R0 (controlled system, these gains; an entry of
+    ``folds.json``) and the simulations started on it say about a stable large cycle: (a
+    sentence with ``{v}`` in place of its first probe's R, that R, its ``folds.json`` key path),
+    or None where there is no such family."""
+    said = {"decays": "decays to the equilibrium", "diverges": "diverges"}
+    for label, e in folds.items():
+        if not (e.get("variant") == variant and e.get("system") == "controlled" and float(e.get("Kc", -1)) == Kc
+                and float(e.get("Kn", -1)) == Kn):
+            continue
+        for bid, cyc in e["cycles"].items():
+            lc = e.get("large_cycle", {}).get(bid)
+            if lc is None or not lc["probes"] or abs(float(cyc["from_hopf"]["R"]) - R0) > 1e-6 * abs(R0):
+                continue
+            runs = []
+            for j, pr in enumerate(lc["probes"]):
+                r = "{v}" if j == 0 else format_number(pr["R"], 6)
+                what = (f"settles on a cycle of ω1 amplitude {format_number(pr['amplitude_omega1'], 3)} rad/s"
+                        if pr["outcome"] == "limit_cycle" else said.get(pr["outcome"], pr["note"]))
+                runs.append(f"at R = {r} {what}")
+            whole = "unstable along the whole family" if not lc["stable_anywhere"] else "stable on part of the family"
+            end = lc["edge"]
+            where = ("its fold of cycles" if end["type"] == "LPC" else "its end") + f" at R = {format_number(end['R'], 6)}"
+            verdict = ("so a stable large cycle exists" if lc["stable_large_cycle"]
+                       else "so no stable large cycle exists with these parameters")
+            note = end["note"].replace("{", "(").replace("}", ")")
+            text = (f"the cycles born at R0* = {format_number(R0, 5)} ({bid}) are {whole}, which reaches {where} "
+                    f"({note}); started on its largest cycle there, a simulation {' and '.join(runs)}, {verdict}")
+            return text, float(lc["probes"][0]["R"]), [label, "large_cycle", bid, "probes", 0, "R"]
+    return None
+
+
 def _chart_findings(data: Mapping) -> list[str]:
     """The controller-design findings: soft onset, bistable intervals at the configured y."""
     ax = data["charts"]["axes"]
@@ -209,7 +242,10 @@ def _chart_findings(data: Mapping) -> list[str]:
                                   f"{format_number(t1, 4)}] °C")
                     out.append(f"  At {y} = {k}: bistable for {where}.")
                 else:
-                    out.append(f"  At {y} = {k}: no {x} with a stable operating point and a stable cycle at once.")
+                    text = f"  At {y} = {k}: no {x} with a stable operating point and a stable cycle at once"
+                    found = (large_cycle_finding(data["continuation"]["folds"], v, float(Kc), float(k), c["R0"])
+                             if (x, y, at) == ("R", "Kn", "Kc") else None)
+                    out.append(text + (f"; {found[0].format(v=format_number(found[1], 6))}." if found else "."))
             counts = ", ".join(f"{n['agree']}/{n['checked']} {lab}" for lab, n in sorted(c["check_counts"].items()))
             if counts:
                 out.append(f"  Region labels confirmed by direct simulation: {counts}.")

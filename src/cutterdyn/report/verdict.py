@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from ..files import read_csv, read_json
-from .findings import format_number
+from .findings import format_number, large_cycle_finding
 
 __all__ = ["verdict_sentences", "resolve_number"]
 
@@ -143,6 +143,13 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
                 f"{format_number(c['at_Kn']['0.5']['bistable_R'][1], 6)} Ω.", c["at_Kn"]["0.5"]["bistable_R"][0], 6,
                 "#design", source=f"results/charts/{focus}/chart.json",
                 path=[printed, f"{chart_Kc:g}", "at_Kn", "0.5", "bistable_R", 0])
+        folds = results / "continuation" / focus / "folds.json"
+        if c and c.get("R0") is not None and not c.get("at_Kn", {}).get("0", {}).get("bistable", True) \
+                and folds.exists():
+            found = large_cycle_finding(read_json(folds), printed, float(chart_Kc), 0.0, c["R0"])
+            if found:
+                add("At Kn = 0 " + found[0] + ".", found[1], 6, "#continuation",
+                    source=f"results/continuation/{focus}/folds.json", path=found[2])
         if c and c.get("soft_onset"):
             add("The onset at R0* is soft (supercritical) only for Kn above the Bautin point, Kn = {v}.",
                 c["soft_onset"]["Kn"], 5, "#design", source=f"results/charts/{focus}/chart.json",

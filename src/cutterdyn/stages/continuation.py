@@ -9,6 +9,7 @@ from typing import Mapping, Sequence
 
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.cycles import CycleSettings
+from ..bifurcation.large_cycle import probe_large_cycles
 from ..bifurcation.picture import BRANCH_COLUMNS, bifurcation_picture, normal_form_overlay, simulated_cycles
 from ..bifurcation.points import SPECIAL_POINT_COLUMNS
 from ..figures.diagrams import plot_bifurcation_diagram
@@ -18,6 +19,7 @@ from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import multilinear_forms
 from ..parameters import parameter_vector
 from ..pipeline.selection import branch_gains, branch_tag
+from ..simulation.trajectories import SimulationSettings
 
 __all__ = ["run_continuation"]
 
@@ -25,19 +27,22 @@ __all__ = ["run_continuation"]
 def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float],
                      variants: Sequence[str], continuation: Mapping, R_range: tuple[float, float],
                      normal_forms: Mapping, simulations: Sequence[Mapping], out_dir: str | Path,
-                     auto_runner=None) -> None:
+                     auto_runner=None, simulation: Mapping | None = None) -> None:
     """The whole one-parameter bifurcation picture for every configured system and gains.
 
     Writes, in ``out_dir``: ``branch_Kc<Kc>_Kn<Kn>.csv`` (every equilibrium and cycle
     branch of every variant), ``special_points.csv``, ``folds.json`` (per system and gains:
-    each cycle branch's start, end and folds, and the bistable R intervals, where a stable
-    equilibrium and a stable cycle coexist), ``crosscheck.csv`` (against AUTO-07p when ``auto_runner`` is
+    each cycle branch's start, end and folds, the bistable R intervals, where a stable
+    equilibrium and a stable cycle coexist, and ``large_cycle``: simulations started on each
+    family's largest cycle on both sides of its fold or end, :func:`probe_large_cycles`, with
+    the ``simulation`` settings), ``crosscheck.csv`` (against AUTO-07p when ``auto_runner`` is
     given and AUTO is installed; ``not_run`` rows otherwise), ``diagram_<variant>.png/svg`` and
     ``diagram_headline.png/svg`` (both variants, two systems each).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     settings = CycleSettings.from_config(continuation)
+    sim = SimulationSettings.from_config(simulation)
     info, panels, special_rows, check_rows = {}, {v: [] for v in variants}, [], []
     for spec in continuation.get("branches", []):
         system = spec["system"]
@@ -48,12 +53,13 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             context = {"variant": v, "system": system, "Kc": Kc, "Kn": Kn}
             label = f"{v}, {system}" + (f", Kc={Kc:g}, Kn={Kn:g}" if system == "controlled" else "")
             pv = parameter_vector(params, **({"Kc": Kc, "Kn": Kn} if system == "controlled" else {}))
-            pic = bifurcation_picture(linear_model(m), multilinear_forms(m), pv, R_range, settings)
+            lm = linear_model(m)
+            pic = bifurcation_picture(lm, multilinear_forms(m), pv, R_range, settings)
             print(f"{label}: {len(pic.equilibria)} equilibrium and {len(pic.cycles)} cycle branches",
                   file=sys.stderr, flush=True)
             rows += pic.branch_rows(**context)
             special_rows += [sp.row(**context, engine="cutterdyn") for sp in pic.special_points]
-            info[label] = pic.folds_summary(**context)
+            info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, R_range, sim)}
             check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner,
                                           settings.amplitude_max)
             panel = pic.panel(label, v, system, Kn)
