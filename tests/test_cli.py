@@ -162,3 +162,15 @@ def test_a_range_over_decades_still_finds_the_crossing(capsys):
     assert [c["kind"] for c in narrow] == [c["kind"] for c in wide if 0.01 < c["R0"] < 0.2]
     for a, b in zip(narrow, [c for c in wide if 0.01 < c["R0"] < 0.2]):
         assert b["R0"] == pytest.approx(a["R0"], rel=1e-10)
+
+
+def test_chart_offers_no_dead_options(capsys):
+    """The chart has one engine and does not use Kn as a gain (it steps its y axis): neither
+    ``--engine`` nor ``--Kn`` is offered, and passing one is a usage error."""
+    with pytest.raises(SystemExit):
+        main(["chart", "--help"])
+    usage = capsys.readouterr().out
+    assert "--engine" not in usage and "--Kn" not in usage and "--y" in usage
+    with pytest.raises(SystemExit) as exc:
+        main(["chart"] + BASE[1:] + ["--system", "controlled", "--Kn", "1"])
+    assert exc.value.code == 2

@@ -3,12 +3,13 @@
 import copy
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 import yaml
 
-from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.pipeline.loader import ConfigError, check_finite, load_yaml
 from cutterdyn.pipeline.config import apply_overrides, load_config, validate_config
 from cutterdyn.cli import parse_assignment
 from cutterdyn.pipeline.scenarios import resolve_scenario
@@ -139,6 +140,38 @@ def test_missing_and_malformed_files(tmp_path):
     (tmp_path / "bad.yaml").write_text("run: [\n")
     with pytest.raises(ConfigError, match="is not valid YAML"):
         load_config(tmp_path / "bad.yaml")
+
+
+@pytest.mark.parametrize("where", ["scenarios", "calibrations", "cases"])
+def test_a_name_with_a_trailing_newline_is_refused(where):
+    """A name is matched whole: "$" alone would let a final newline through into folder and log names."""
+    cfg = copy.deepcopy(BASE)
+    if where == "scenarios":
+        cfg["scenarios"]["nl\n"] = {"base": "stated"}
+    elif where == "calibrations":
+        cfg["calibrations"]["nl\n"] = copy.deepcopy(next(iter(cfg["calibrations"].values())))
+    else:
+        cfg["simulation"]["cases"]["nl\n"] = copy.deepcopy(cfg["simulation"]["cases"]["fig3"])
+    with pytest.raises(ConfigError, match="nl"):
+        validate_config(cfg)
+
+
+def test_an_alias_bomb_is_refused_before_it_is_expanded(tmp_path):
+    """Nine levels of ten aliases (10^9 leaves) are one line naming the file, at once; a config
+    whose aliases share a node is checked visiting it once."""
+    lines = ["a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]"]
+    lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 9)]
+    (tmp_path / "bomb.yaml").write_text("\n".join(lines) + "\n")
+    t0 = time.perf_counter()
+    with pytest.raises(ConfigError, match=r"bomb.yaml.*expands to 1\.\d+e\+09 values through its YAML aliases"):
+        load_yaml(tmp_path / "bomb.yaml")
+    assert time.perf_counter() - t0 < 1.0
+    shared = [float("nan")]
+    deep = shared
+    for _ in range(40):  # 2^40 paths to one list
+        deep = [deep, deep]
+    with pytest.raises(ConfigError, match="must be a finite number"):
+        check_finite({"x": deep})
 
 
 @pytest.mark.parametrize("case", ["negative_resistance", "string_for_number", "missing_parameter_new_scenario",

@@ -2,6 +2,7 @@
 answer worked out by hand (a rank-one change of the Jacobian, l1's cubic term, a PI state)."""
 
 import copy
+import time
 
 import numpy as np
 import pytest
@@ -58,6 +59,25 @@ def test_a_bad_controller_law_is_a_config_error_naming_its_key(law, says, tmp_pa
     assert err.value.key == "scenarios.mine.controller.u_q"
     assert says in str(err.value)
     assert not (tmp_path / "cutterdyn_pwned").exists() and not __import__("os").path.exists("/tmp/cutterdyn_pwned")
+
+
+@pytest.mark.parametrize("law, says", [
+    ("(omega1 + 1)**100000", "power 100000"),           # sympy's expand grew past 1.5 GB
+    ("+".join(["omega1"] * 300000), "characters long"),   # a 2 MB sum: a RecursionError in ast.parse
+    ("(" * 300 + "omega1" + ")" * 300, "nests deeper"),
+    ("-" * 3000 + "omega1", "nests deeper"),
+    ("(Kc + omega1 + omega2 + alpha)**12 * (Kn + omega1 + omega2)**12", "expand to about"),
+    ("(Kc + 1)**100000 * omega1", "expand to about"),     # a power of parameters alone expands too
+])
+def test_an_expression_past_its_size_limits_is_refused_at_once(law, says):
+    """Each is refused by the config check (what ``snakemake -n`` runs) in well under a second,
+    in one line naming the key, showing a long expression abridged with its length."""
+    t0 = time.perf_counter()
+    with pytest.raises(ConfigError) as err:
+        validate_config(_config_with({"u_q": law}))
+    assert time.perf_counter() - t0 < 2.0
+    assert err.value.key == "scenarios.mine.controller.u_q" and says in str(err.value)
+    assert "\n" not in str(err.value) and len(str(err.value)) < 400
 
 
 @pytest.mark.parametrize("controller, load, key", [

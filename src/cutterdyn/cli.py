@@ -92,8 +92,6 @@ def build_parser() -> argparse.ArgumentParser:
     chart = sub.add_parser("chart", help="the controller design chart in (R, y), y = Kn by default: Bautin points "
                                           "and the fold-of-cycles curve")
     _common(chart)
-    chart.add_argument("--Kn", type=float, default=0.0, help="unused by the chart (accepted as by continue)")
-    chart.add_argument("--engine", choices=["cutterdyn"], default="cutterdyn", help="the chart's engine")
     chart.add_argument("--y", default="Kn", metavar="NAME",
                        help="the chart's second axis: any parameter, a law's gain among them (default Kn)")
     chart.add_argument("--y-range", nargs=2, type=float, default=[0.0, 12.0], metavar=("LO", "HI"),

@@ -131,7 +131,7 @@ def parse_laws(controller: Mapping | None, load: Any, key: str = "scenario") -> 
 
 
 def _check_new_name(name: str, key: str, taken: set[str]) -> None:
-    if not _NAME.match(name) or keyword.iskeyword(name):
+    if not _NAME.fullmatch(name) or keyword.iskeyword(name):
         raise LawError(key, name, "must be a name of letters, digits and _, starting with a letter")
     if name in taken:
         raise LawError(key, name, "is already a parameter or state of the model")

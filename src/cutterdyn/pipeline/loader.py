@@ -1,7 +1,8 @@
 """The config's YAML read strictly, and the one error type of a bad config value.
 
-A missing file, invalid YAML, a key given twice in one mapping, NaN or infinity anywhere:
-each is one :class:`ConfigError` line naming the file or the key.
+A missing file, invalid YAML, a key given twice in one mapping, aliases that expand past
+:data:`MAX_VALUES` values, NaN or infinity anywhere: each is one :class:`ConfigError` line
+naming the file or the key.
 """
 
 from __future__ import annotations
@@ -27,17 +28,44 @@ class ConfigError(ValueError):
 _MISSING = object()
 
 
-def check_finite(value: Any, key: str = "<config>") -> None:
+def check_finite(value: Any, key: str = "<config>", _seen: set | None = None) -> None:
     """Reject NaN and infinity anywhere in a config (YAML's .nan and .inf are floats, and a
-    JSON schema's number bounds do not catch them)."""
+    JSON schema's number bounds do not catch them). A mapping or list shared by YAML aliases is
+    visited once."""
+    seen = set() if _seen is None else _seen
+    if isinstance(value, (Mapping, list, tuple)):
+        if id(value) in seen:
+            return
+        seen.add(id(value))
     if isinstance(value, Mapping):
         for k, v in value.items():
-            check_finite(v, f"{key}.{k}" if key != "<config>" else str(k))
+            check_finite(v, f"{key}.{k}" if key != "<config>" else str(k), seen)
     elif isinstance(value, (list, tuple)):
         for i, v in enumerate(value):
-            check_finite(v, f"{key}[{i}]")
+            check_finite(v, f"{key}[{i}]", seen)
     elif isinstance(value, float) and not math.isfinite(value):
         raise ConfigError(key, value, "must be a finite number")
+
+
+#: The most values a config may hold once its YAML aliases are expanded.
+MAX_VALUES = 10**6
+
+
+def _expanded_size(node: yaml.Node, seen: dict) -> int:
+    """The number of values under ``node`` with every alias expanded, each shared node counted
+    once and multiplied by its uses (so that nine levels of ten aliases cost ninety visits)."""
+    key = id(node)
+    if key in seen:
+        return seen[key]
+    seen[key] = 1  # a recursive alias counts once
+    if isinstance(node, yaml.MappingNode):
+        total = 1 + sum(_expanded_size(k, seen) + _expanded_size(v, seen) for k, v in node.value)
+    elif isinstance(node, yaml.SequenceNode):
+        total = 1 + sum(_expanded_size(v, seen) for v in node.value)
+    else:
+        total = 1
+    seen[key] = total
+    return total
 
 
 # libyaml's parser where PyYAML has it: ten times faster, and parsing is most of a no-op run's config check
@@ -71,8 +99,22 @@ def load_yaml(path: str | Path) -> Any:
     except OSError as exc:
         raise ConfigError("config file", str(path), exc.strerror or "cannot be read") from None
     try:
-        return yaml.load(text, Loader=_StrictLoader)
+        loader = _StrictLoader(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                return None
+            size = _expanded_size(node, {})
+            if size > MAX_VALUES:
+                raise ConfigError("config file", str(path), f"expands to {size:.3g} values through its YAML aliases "
+                                  f"(more than {MAX_VALUES:g}): an alias bomb is refused before it is expanded")
+            return loader.construct_document(node)
+        finally:
+            loader.dispose()
     except ConfigError as exc:
+        if exc.key == "config file":
+            raise
+
         raise ConfigError(f"config file {path}: {exc.key}", _MISSING, exc.problem) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)

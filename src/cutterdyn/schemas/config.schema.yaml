@@ -29,7 +29,7 @@ $defs:
     description: >
       The paper's parameters, and (checked in cutterdyn.pipeline.scenarios) those the scenario's controller
       law adds, each a number.
-    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*(?!\\n)$"}
     additionalProperties: {$ref: "#/$defs/number"}
     properties:
       R: {$ref: "#/$defs/positive", description: "stator phase resistance [ohm]"}
@@ -97,7 +97,7 @@ properties:
   scenarios:
     type: object
     minProperties: 1
-    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}
     additionalProperties:
       type: object
       additionalProperties: false
@@ -120,12 +120,12 @@ properties:
               description: "the q-axis voltage, an expression in the states and parameters, e.g. Kc*omega1 + Kd*(omega1 - omega2)"
             parameters:
               type: object
-              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*(?!\\n)$"}
               additionalProperties: {type: number}
               description: the law's own parameters with their default values (scenarios and --set override them)
             states:
               type: object
-              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+              propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*(?!\\n)$"}
               additionalProperties: {type: string}
               description: the controller's own states, name to right-hand side (e.g. a PI integrator)
         load:
@@ -135,7 +135,7 @@ properties:
             an expression in the states and parameters; inherited through base
         provenance:
           type: object
-          propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+          propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*(?!\\n)$"}
           additionalProperties: {$ref: "#/$defs/provenance_entry"}
           properties:
             R: {$ref: "#/$defs/provenance_entry"}
@@ -164,7 +164,7 @@ properties:
             required: [R, L, H, K, J1, J2, psi_f, C, kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn]
   calibrations:
     type: object
-    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}
     description: >
       Fits of free parameters to the paper's reported numbers; each calibration is
       usable as a scenario by name (its base scenario with the fitted values).
@@ -298,7 +298,7 @@ properties:
           bisect: {type: integer, minimum: 0, maximum: 40, description: "bisections refining each change of a figure claim's verdict between grid points (default 8)"}
       cases:
         type: object
-        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}
         additionalProperties:
           type: object
           additionalProperties: false
