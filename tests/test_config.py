@@ -286,3 +286,28 @@ def test_a_chart_over_a_law_gain_is_accepted():
     cfg["scenarios"]["stated"]["controller"] = {"u_q": "Kc*omega1 + Kd*(omega1 - omega2)", "parameters": {"Kd": 0.0}}
     cfg["chart"] = {"x": "Kd", "y": "Kn", "at": "Kc", "at_values": [1.5], "x_range": [-0.1, 0.1]}
     assert validate_config(cfg)["chart"]["x"] == "Kd"
+
+
+@pytest.mark.parametrize("damage, says", [
+    (lambda d: d["claims"][3].__setitem__("measure", "no_such_measure"), "measure = 'no_such_measure'"),
+    (lambda d: d["claims"].append(dict(d["claims"][0])), "is the id of an earlier claim too"),
+])
+def test_damaged_claims_data_stop_the_workflow_in_one_line(damage, says, tmp_path):
+    """The package's claims file damaged (a copy of the package on the path): ``snakemake -n``
+    says so in one ``claims error:`` line naming the file, the claim and the field."""
+    import shutil
+
+    src = tmp_path / "src"
+    shutil.copytree(ROOT / "src" / "cutterdyn", src / "cutterdyn", ignore=shutil.ignore_patterns("__pycache__"))
+    claims = src / "cutterdyn" / "data" / "claims.yaml"
+    data = yaml.safe_load(claims.read_text())
+    damage(data)
+    claims.write_text(yaml.safe_dump(data))
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path / "wd"), "-n",
+         "--cores", "1"], capture_output=True, text=True, timeout=120,
+        env={**__import__("os").environ, "PYTHONPATH": str(src)})
+    assert proc.returncode != 0
+    lines = [l for l in proc.stderr.splitlines() if l.startswith("claims error:")]
+    assert len(lines) == 1 and str(claims) in lines[0] and says in lines[0], proc.stderr[-2000:]
+    assert "Traceback" not in proc.stderr + proc.stdout

@@ -3,6 +3,7 @@
 import sys
 from pathlib import Path
 
+from cutterdyn.claims.claims import ClaimsError
 from cutterdyn.pipeline.loader import ConfigError, load_yaml
 from cutterdyn.linear.settings import StabilitySettings
 from cutterdyn.pipeline.selection import branch_tag, chart_axes, claims_scenario, detail_scenarios, run_calibrations
@@ -17,7 +18,7 @@ try:
     for _file in workflow.configfiles:
         load_yaml(_file)
     CONFIG = validate_config(config)
-except ConfigError as _err:
+except (ConfigError, ClaimsError) as _err:  # a bad config value, or damaged claims data
     sys.stderr.write(f"{_err}\n")
     sys.exit(1)
 
