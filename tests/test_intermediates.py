@@ -99,6 +99,35 @@ def test_an_unusable_kernel_cache_warns_and_compiles_elsewhere(tmp_path, value):
     assert sorted(p.name for p in tmp_path.iterdir()) == (["a-file"] if "a-file" in value else [])
 
 
+@pytest.mark.parametrize("damage", ["scramble", "truncate"])
+def test_a_damaged_numba_cache_entry_is_removed_and_recompiled(tmp_path, damage):
+    """Scrambled or emptied *.nbi / *.nbc files: one warning line, the entries removed and the
+    kernel compiled afresh, with the same values; the next process finds the cache whole."""
+    env = dict(os.environ, CUTTERDYN_CACHE=str(tmp_path / "cache"))
+    code = ("from cutterdyn.model.derivation.results import build_state_model\n"
+            "from cutterdyn.simulation.kernels.compiled import compiled_rhs\n"
+            "import numpy as np\n"
+            "f = compiled_rhs(build_state_model('printed', 'controlled'))\n"
+            "p = np.full(16, 2.0); p[2] = 1.0  # H < L\n"
+            "out = np.empty(4); f(np.full(4, 0.3), p, out); print(repr(list(out)))\n")
+
+    def run():
+        return subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
+
+    first = run()
+    assert first.returncode == 0, first.stderr
+    entries = sorted((tmp_path / "cache" / "__pycache__").glob("*.nb[ic]"))
+    assert entries
+    for p in entries:
+        p.write_bytes(os.urandom(64) if damage == "scramble" else b"")
+    healed = run()
+    assert healed.returncode == 0 and "Traceback" not in healed.stderr, healed.stderr
+    assert [l for l in healed.stderr.splitlines() if l.startswith("warning: kernel cache")] != []
+    assert len(healed.stderr.strip().splitlines()) == 1 and healed.stdout == first.stdout
+    again = run()
+    assert again.stderr == "" and again.stdout == first.stdout
+
+
 def test_the_default_cache_follows_xdg_cache_home(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "CUTTERDYN_CACHE"}
     env["XDG_CACHE_HOME"] = str(tmp_path / "xdg")

@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import importlib.util
+import pickle
 import os
 import sys
 from importlib import resources
@@ -78,7 +79,21 @@ def _load_cached_module(text: str, prefix: str = "model"):
     module = importlib.util.module_from_spec(spec)
     # Registered before running it: numba's cache looks the module up by name.
     sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
+    try:
+        spec.loader.exec_module(module)
+    except (pickle.UnpicklingError, EOFError, ValueError, TypeError, AttributeError, ImportError, OSError) as exc:
+        # A damaged numba cache entry (a truncated or scrambled index or object file): removed,
+        # and the module compiled afresh.
+        stale = sorted((path.parent / "__pycache__").glob(f"{path.stem}.*.nb[ic]"))
+        if not stale:
+            raise
+        print(f"warning: kernel cache: {path.name}'s compiled entries are unusable ({type(exc).__name__}); "
+              f"removed {len(stale)} file(s) and compiling afresh", file=sys.stderr)
+        for p in stale:
+            p.unlink(missing_ok=True)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = module
+        spec.loader.exec_module(module)
     return module
 
 
