@@ -174,3 +174,17 @@ def test_chart_offers_no_dead_options(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["chart"] + BASE[1:] + ["--system", "controlled", "--Kn", "1"])
     assert exc.value.code == 2
+
+
+@pytest.mark.parametrize("extra, names", [
+    (["--system", "controlled", "--Kc", "1e308"], "Kc = 1e+308"),         # a LinAlgError traceback before
+    (["--system", "original", "--set", "J1=1e-300"], "J1 = 1e-300"),       # silent: no Hopf point, raw warnings
+    (["--system", "original", "--set", "J1=1e-22"], "J1 = 1e-22"),         # finite, but cond(J) past 1e12
+])
+def test_degenerate_numbers_give_one_line_naming_the_parameters(capfd, extra, names):
+    rc = main(["hopf", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
+               "--R-range", "0.01", "0.2"] + extra)
+    err = capfd.readouterr().err
+    assert rc == 1 and len(err.strip().splitlines()) == 1, err
+    assert names in err and ("no stability verdict" in err or "too inaccurate" in err)
+    assert "Warning" not in err and "Traceback" not in err

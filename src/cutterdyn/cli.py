@@ -318,17 +318,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     from .linear.equilibria import EquilibriumError
 
+    import numpy as np
+
+    commands = {"hopf": _hopf, "lyapunov": _lyapunov, "continue": _continue, "chart": _chart}
     try:
-        if args.command == "hopf":
-            out = _hopf(args)
-        elif args.command == "lyapunov":
-            out = _lyapunov(args)
-        elif args.command == "continue":
-            out = _continue(args)
-        elif args.command == "chart":
-            out = _chart(args)
-        else:  # pragma: no cover - argparse rejects unknown commands
-            raise AssertionError(args.command)
+        # numpy's raw overflow warnings stay off the terminal: what overflowed is reported, once,
+        # by the check that finds it (a DegenerateError's line).
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            out = commands[args.command](args)
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2

@@ -14,11 +14,16 @@ from ..parameters import with_parameters
 from .hurwitz import hurwitz_determinants_batch
 from .numeric import LinearModel
 
-__all__ = ["EquilibriumError", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R"]
+__all__ = ["EquilibriumError", "DegenerateError", "MAX_CONDITION", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R"]
 
 
 class EquilibriumError(RuntimeError):
     """No equilibrium was found in the searched region."""
+
+
+class DegenerateError(EquilibriumError):
+    """The linearization overflows or is too ill-conditioned for a stability verdict; the
+    message names the extreme parameters."""
 
 
 def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, float] = (-500.0, 500.0),
@@ -117,6 +122,34 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
             Xc[k] = xn
         X[i:j] = Xc
         x, R_prev, i = Xc[-1], R_values[j - 1], j
-    C = lm.charpoly_batch(X, P)
-    eig = np.linalg.eigvals(lm.jacobian_batch(X, P))
-    return RScan(R_values, X, C, hurwitz_determinants_batch(C), eig)
+    with np.errstate(all="ignore"):  # an overflow is reported below, in one line
+        C = lm.charpoly_batch(X, P)
+        J = lm.jacobian_batch(X, P)
+        bad = ~(np.all(np.isfinite(J), axis=(1, 2)) & np.all(np.isfinite(C), axis=1))
+        if bad.any():
+            k = int(np.argmax(bad))
+            raise DegenerateError(f"the Jacobian or its characteristic polynomial overflows at R = "
+                                  f"{R_values[k]:.6g} {_extreme(lm, p)}: no stability verdict is possible")
+        cond = np.linalg.cond(J)
+        if np.any(cond > MAX_CONDITION):
+            k = int(np.argmax(cond))
+            raise DegenerateError(f"the Jacobian's condition number is {cond[k]:.3g} at R = {R_values[k]:.6g} "
+                                  f"{_extreme(lm, p)}, past {MAX_CONDITION:g}: its eigenvalues are too "
+                                  "inaccurate for a stability verdict")
+        eig = np.linalg.eigvals(J)
+        H = hurwitz_determinants_batch(C)
+    return RScan(R_values, X, C, H, eig)
+
+
+#: A Jacobian whose condition number passes this gives no stability verdict: its eigenvalues'
+#: real parts are lost in rounding.
+MAX_CONDITION = 1e12
+
+
+def _extreme(lm: LinearModel, p: np.ndarray) -> str:
+    """The parameters whose size is extreme (beyond 1e30 or below 1e-30), as "with K = ...", or
+    "with these parameters"."""
+    names = lm.model.parameter_names
+    odd = [f"{n} = {v:.3g}" for n, v in zip(names, np.asarray(p, dtype=float))
+           if v != 0 and not 1e-30 <= abs(v) <= 1e30]
+    return "with " + (", ".join(odd) if odd else "these parameters")
