@@ -147,9 +147,9 @@ MAX_CONDITION = 1e12
 
 
 def _extreme(lm: LinearModel, p: np.ndarray) -> str:
-    """The parameters whose size is extreme (beyond 1e30 or below 1e-30), as "with K = ...", or
+    """The parameters whose size is extreme (beyond 1e12 or below 1e-12), as "with K = ...", or
     "with these parameters"."""
     names = lm.model.parameter_names
     odd = [f"{n} = {v:.3g}" for n, v in zip(names, np.asarray(p, dtype=float))
-           if v != 0 and not 1e-30 <= abs(v) <= 1e30]
+           if v != 0 and not 1e-12 <= abs(v) <= 1e12]
     return "with " + (", ".join(odd) if odd else "these parameters")
