@@ -53,7 +53,7 @@ def test_the_slurm_launcher_fits_the_profile_to_the_cluster(tmp_path, storage, p
     bin_ = tmp_path / "bin"
     bin_.mkdir()
     (bin_ / "scontrol").write_text(f"#!/bin/sh\necho 'AccountingStorageType   = {storage}'\n")
-    (bin_ / "snakemake").write_text("#!/bin/sh\necho \"$@\"\n")
+    (bin_ / "snakemake").write_text("#!/bin/sh\nprintf '%s ' \"$@\"\n")  # echo would eat a leading -n
     for f in bin_.iterdir():
         f.chmod(0o755)
     env = {**os.environ, "PATH": f"{bin_}:{Path(sys.executable).parent}:{os.environ['PATH']}",
@@ -64,7 +64,7 @@ def test_the_slurm_launcher_fits_the_profile_to_the_cluster(tmp_path, storage, p
         assert e in out, out
     for r in refuse:
         assert r not in out, out
-    assert "runtime=30" in out and "mem_mb=4000" in out and out.rstrip().endswith("-n")
+    assert "runtime=30" in out and "mem_mb=4000" in out and out.startswith("-n ")
 
 
 def test_the_provenance_records_the_executor_and_the_slurm_job_ids(tmp_path):
@@ -80,3 +80,39 @@ def test_the_provenance_records_the_executor_and_the_slurm_job_ids(tmp_path):
     assert rec["executor"] == "slurm" and rec["report_job"] == "21"
     assert rec["jobs"] == [{"job": "claims", "slurm_job_id": "20"}, {"job": "derive", "slurm_job_id": "3"},
                            {"job": "stability/stated", "slurm_job_id": "12"}]
+
+
+@pytest.mark.parametrize("scontrol, code, says", [
+    (None, 2, "scontrol not found: this machine is not a SLURM submit host"),
+    ("#!/bin/sh\necho 'slurm_load_ctl_conf error: Unable to contact slurm controller' >&2\nexit 1\n", 2,
+     "scontrol show config failed: slurm_load_ctl_conf error"),
+    ("#!/bin/sh\necho 'AccountingStorageType   = accounting_storage/none'\n", 0, None),
+])
+def test_the_slurm_launcher_takes_targets_anywhere_and_says_why_it_cannot_run(tmp_path, scontrol, code, says):
+    """Targets and options in any order reach snakemake before the resource list (a target after
+    it was read as a resource: a 54-line traceback); without a working scontrol, one line, exit 2
+    (127 or 1 in silence before)."""
+    import os
+
+    bin_ = tmp_path / "bin"
+    bin_.mkdir()
+    if scontrol is not None:
+        (bin_ / "scontrol").write_text(scontrol)
+    (bin_ / "snakemake").write_text("#!/bin/sh\nprintf '%s ' \"$@\"\n")  # echo would eat a leading -n
+    for f in bin_.iterdir():
+        f.chmod(0o755)
+    import shutil
+
+    # Only the tools the launcher uses (a real scontrol elsewhere on PATH is not seen).
+    for tool in ("bash", "dirname", "awk", "tr", "head", "basename"):
+        (bin_ / tool).symlink_to(shutil.which(tool))
+    env = {**os.environ, "PATH": f"{bin_}:{Path(sys.executable).parent}"}
+    proc = subprocess.run([str(PROFILE / "run"), "results/claims.csv", "-n"], env=env, capture_output=True, text=True,
+                          timeout=60)
+    assert proc.returncode == code, proc.stderr
+    if says:
+        assert proc.stderr.strip().splitlines() == [proc.stderr.strip()] and says in proc.stderr
+    else:
+        args = proc.stdout.split()
+        assert args[:2] == ["results/claims.csv", "-n"]
+        assert "results/claims.csv" not in args[args.index("--default-resources"):]
