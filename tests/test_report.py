@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import PIPELINE_CONFIG, snakemake
+from conftest import PIPELINE_CONFIG, ROOT, snakemake
 from cutterdyn.report.collect import _equation_rows
 from cutterdyn.report.equations import EquationError, render_equation
 
@@ -292,3 +292,22 @@ def test_the_provenance_lists_every_job_of_the_run(run_dir):
     root = run_dir / "results" / "benchmarks"
     written = {p.relative_to(root).with_suffix("").as_posix() for p in root.rglob("*.tsv")} - {"report"}
     assert written and written == listed, (written - listed, listed - written)
+
+
+def test_a_long_unbroken_word_wraps_and_stays_whole_in_the_pdf(tmp_path):
+    """A 20,000-character word in a paragraph, under the report's stylesheet: every character of
+    it is in the PDF's text (it ran off the page edge and was cut before), and the provenance's
+    config dump shows such a value abridged with its length."""
+    weasyprint = pytest.importorskip("weasyprint")
+    pypdf = pytest.importorskip("pypdf")
+    from cutterdyn.report.provenance import abridge_long_values
+
+    word = "".join("abcdefghij"[i % 10] for i in range(20000))
+    html = f"<html><body><h1>{word[:3000]}</h1><p>{word}</p></body></html>"
+    css = weasyprint.CSS(filename=str(ROOT / "report" / "style.css"))
+    weasyprint.HTML(string=html).write_pdf(tmp_path / "long.pdf", stylesheets=[css])
+    text = "".join(page.extract_text() for page in pypdf.PdfReader(tmp_path / "long.pdf").pages)
+    assert sum(text.count(c) for c in "abcdefghij") == 20000 + 3000  # none cut at the edge
+    shown = abridge_long_values({"title": word, "n": 1, "cases": [{"caption": word}]})
+    assert shown["title"].endswith("(20000 characters)") and len(shown["title"]) < 200
+    assert shown["cases"][0]["caption"] == shown["title"] and shown["n"] == 1

@@ -10,12 +10,12 @@ import subprocess
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
-from typing import Iterable, Mapping
+from typing import Any, Iterable, Mapping
 
 import yaml
 
 __all__ = ["config_hash", "git_revision", "package_versions", "rule_durations", "executor_record",
-           "collect_provenance"]
+           "collect_provenance", "abridge_long_values"]
 
 PACKAGES = ("cutterdyn", "sympy", "numpy", "scipy", "numba", "matplotlib", "pandas", "jinja2",
             "jsonschema", "snakemake", "weasyprint", "ziamath")
@@ -83,6 +83,18 @@ def executor_record(workdir: str | Path = ".", environ: Mapping[str, str] | None
             "jobs": [{"job": k, "slurm_job_id": v[1]} for k, v in sorted(newest.items())]}
 
 
+def abridge_long_values(value: Any, keep: int = 120) -> Any:
+    """A config with every string longer than ``keep`` characters shown as its start and its
+    length (the provenance prints the config whole; a 20,000-character title added 18 pages)."""
+    if isinstance(value, Mapping):
+        return {k: abridge_long_values(v, keep) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [abridge_long_values(v, keep) for v in value]
+    if isinstance(value, str) and len(value) > keep:
+        return f"{value[:keep]}... ({len(value)} characters)"
+    return value
+
+
 def collect_provenance(config: Mapping, project_dir: str | Path, benchmarks: Iterable[str | Path],
                        benchmark_root: str | Path) -> dict:
     """Everything the provenance section shows. The only place with timestamps."""
@@ -100,7 +112,7 @@ def collect_provenance(config: Mapping, project_dir: str | Path, benchmarks: Ite
         "git": git_revision(project_dir),
         "versions": package_versions(),
         "config_hash": config_hash(config),
-        "config_yaml": yaml.safe_dump(dict(config), sort_keys=True, allow_unicode=True),
+        "config_yaml": yaml.safe_dump(abridge_long_values(dict(config)), sort_keys=True, allow_unicode=True),
         "rendered": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC"),
         "durations": durations,
         "total_seconds": f"{total:.1f}",
