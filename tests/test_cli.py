@@ -162,3 +162,29 @@ def test_a_range_over_decades_still_finds_the_crossing(capsys):
     assert [c["kind"] for c in narrow] == [c["kind"] for c in wide if 0.01 < c["R0"] < 0.2]
     for a, b in zip(narrow, [c for c in wide if 0.01 < c["R0"] < 0.2]):
         assert b["R0"] == pytest.approx(a["R0"], rel=1e-10)
+
+
+def test_chart_offers_no_dead_options(capsys):
+    """The chart has one engine and does not use Kn as a gain (it steps its y axis): neither
+    ``--engine`` nor ``--Kn`` is offered, and passing one is a usage error."""
+    with pytest.raises(SystemExit):
+        main(["chart", "--help"])
+    usage = capsys.readouterr().out
+    assert "--engine" not in usage and "--Kn" not in usage and "--y" in usage
+    with pytest.raises(SystemExit) as exc:
+        main(["chart"] + BASE[1:] + ["--system", "controlled", "--Kn", "1"])
+    assert exc.value.code == 2
+
+
+@pytest.mark.parametrize("extra, names", [
+    (["--system", "controlled", "--Kc", "1e308"], "Kc = 1e+308"),         # a LinAlgError traceback before
+    (["--system", "original", "--set", "J1=1e-300"], "J1 = 1e-300"),       # silent: no Hopf point, raw warnings
+    (["--system", "original", "--set", "J1=1e-22"], "J1 = 1e-22"),         # finite, but cond(J) past 1e12
+])
+def test_degenerate_numbers_give_one_line_naming_the_parameters(capfd, extra, names):
+    rc = main(["hopf", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
+               "--R-range", "0.01", "0.2"] + extra)
+    err = capfd.readouterr().err
+    assert rc == 1 and len(err.strip().splitlines()) == 1, err
+    assert names in err and ("no stability verdict" in err or "too inaccurate" in err)
+    assert "Warning" not in err and "Traceback" not in err

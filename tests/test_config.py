@@ -3,12 +3,13 @@
 import copy
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
 import yaml
 
-from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.pipeline.loader import ConfigError, check_finite, load_yaml
 from cutterdyn.pipeline.config import apply_overrides, load_config, validate_config
 from cutterdyn.cli import parse_assignment
 from cutterdyn.pipeline.scenarios import resolve_scenario
@@ -141,6 +142,38 @@ def test_missing_and_malformed_files(tmp_path):
         load_config(tmp_path / "bad.yaml")
 
 
+@pytest.mark.parametrize("where", ["scenarios", "calibrations", "cases"])
+def test_a_name_with_a_trailing_newline_is_refused(where):
+    """A name is matched whole: "$" alone would let a final newline through into folder and log names."""
+    cfg = copy.deepcopy(BASE)
+    if where == "scenarios":
+        cfg["scenarios"]["nl\n"] = {"base": "stated"}
+    elif where == "calibrations":
+        cfg["calibrations"]["nl\n"] = copy.deepcopy(next(iter(cfg["calibrations"].values())))
+    else:
+        cfg["simulation"]["cases"]["nl\n"] = copy.deepcopy(cfg["simulation"]["cases"]["fig3"])
+    with pytest.raises(ConfigError, match="nl"):
+        validate_config(cfg)
+
+
+def test_an_alias_bomb_is_refused_before_it_is_expanded(tmp_path):
+    """Nine levels of ten aliases (10^9 leaves) are one line naming the file, at once; a config
+    whose aliases share a node is checked visiting it once."""
+    lines = ["a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]"]
+    lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 9)]
+    (tmp_path / "bomb.yaml").write_text("\n".join(lines) + "\n")
+    t0 = time.perf_counter()
+    with pytest.raises(ConfigError, match=r"bomb.yaml.*expands to 1\.\d+e\+09 values through its YAML aliases"):
+        load_yaml(tmp_path / "bomb.yaml")
+    assert time.perf_counter() - t0 < 1.0
+    shared = [float("nan")]
+    deep = shared
+    for _ in range(40):  # 2^40 paths to one list
+        deep = [deep, deep]
+    with pytest.raises(ConfigError, match="must be a finite number"):
+        check_finite({"x": deep})
+
+
 @pytest.mark.parametrize("case", ["negative_resistance", "string_for_number", "missing_parameter_new_scenario",
                                   "unknown_key", "unknown_scenario", "range_reversed", "nan_parameter",
                                   "huge_sweep"])
@@ -253,3 +286,28 @@ def test_a_chart_over_a_law_gain_is_accepted():
     cfg["scenarios"]["stated"]["controller"] = {"u_q": "Kc*omega1 + Kd*(omega1 - omega2)", "parameters": {"Kd": 0.0}}
     cfg["chart"] = {"x": "Kd", "y": "Kn", "at": "Kc", "at_values": [1.5], "x_range": [-0.1, 0.1]}
     assert validate_config(cfg)["chart"]["x"] == "Kd"
+
+
+@pytest.mark.parametrize("damage, says", [
+    (lambda d: d["claims"][3].__setitem__("measure", "no_such_measure"), "measure = 'no_such_measure'"),
+    (lambda d: d["claims"].append(dict(d["claims"][0])), "is the id of an earlier claim too"),
+])
+def test_damaged_claims_data_stop_the_workflow_in_one_line(damage, says, tmp_path):
+    """The package's claims file damaged (a copy of the package on the path): ``snakemake -n``
+    says so in one ``claims error:`` line naming the file, the claim and the field."""
+    import shutil
+
+    src = tmp_path / "src"
+    shutil.copytree(ROOT / "src" / "cutterdyn", src / "cutterdyn", ignore=shutil.ignore_patterns("__pycache__"))
+    claims = src / "cutterdyn" / "data" / "claims.yaml"
+    data = yaml.safe_load(claims.read_text())
+    damage(data)
+    claims.write_text(yaml.safe_dump(data))
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path / "wd"), "-n",
+         "--cores", "1"], capture_output=True, text=True, timeout=120,
+        env={**__import__("os").environ, "PYTHONPATH": str(src)})
+    assert proc.returncode != 0
+    lines = [l for l in proc.stderr.splitlines() if l.startswith("claims error:")]
+    assert len(lines) == 1 and str(claims) in lines[0] and says in lines[0], proc.stderr[-2000:]
+    assert "Traceback" not in proc.stderr + proc.stdout

@@ -92,8 +92,6 @@ def build_parser() -> argparse.ArgumentParser:
     chart = sub.add_parser("chart", help="the controller design chart in (R, y), y = Kn by default: Bautin points "
                                           "and the fold-of-cycles curve")
     _common(chart)
-    chart.add_argument("--Kn", type=float, default=0.0, help="unused by the chart (accepted as by continue)")
-    chart.add_argument("--engine", choices=["cutterdyn"], default="cutterdyn", help="the chart's engine")
     chart.add_argument("--y", default="Kn", metavar="NAME",
                        help="the chart's second axis: any parameter, a law's gain among them (default Kn)")
     chart.add_argument("--y-range", nargs=2, type=float, default=[0.0, 12.0], metavar=("LO", "HI"),
@@ -320,17 +318,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     from .linear.equilibria import EquilibriumError
 
+    import numpy as np
+
+    commands = {"hopf": _hopf, "lyapunov": _lyapunov, "continue": _continue, "chart": _chart}
     try:
-        if args.command == "hopf":
-            out = _hopf(args)
-        elif args.command == "lyapunov":
-            out = _lyapunov(args)
-        elif args.command == "continue":
-            out = _continue(args)
-        elif args.command == "chart":
-            out = _chart(args)
-        else:  # pragma: no cover - argparse rejects unknown commands
-            raise AssertionError(args.command)
+        # numpy's raw overflow warnings stay off the terminal: what overflowed is reported, once,
+        # by the check that finds it (a DegenerateError's line).
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            out = commands[args.command](args)
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
         return 2
