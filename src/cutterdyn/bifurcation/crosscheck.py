@@ -78,7 +78,8 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
     (:func:`cutterdyn.bifurcation.auto.fortran.mesh_intervals`) from the largest period times
     fastest relative rate, max |f_i| / A_i over the orbit, and period times largest |eigenvalue|
     of the Jacobian on it, of ``samples`` orbits along the branch (its last among them); ``scale``, each state's largest amplitude (or drift) on the
-    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period. Keyed by
+    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period; for a
+    stiff family (NTST over 100), ``dsmax``, AUTO's shorter largest step. Keyed by
     the R of the family's Hopf point, and of the one it ends at."""
     out = {}
     for b in pic.cycles:
@@ -103,6 +104,10 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
         size = np.max([np.maximum(q.amplitude, np.abs(q.center - pts[0].center)) if q.center.size else q.amplitude
                        for q in pts], axis=0)
         mesh = {"ntst": mesh_intervals(worst, stiff), "scale": size, "rate_times_period": worst, "stiffness": stiff}
+        if mesh["ntst"] > 100:
+            # A stiff family's multipliers span hundreds of decades: AUTO's torus and fold tests
+            # need short steps (the PI example's NS at R = 0.05224 was stepped over at 0.02).
+            mesh["dsmax"] = 0.005
         if b.special and b.special[-1].type == "HOM":
             mesh["period_stop"] = b.special[-1].period
         # AUTO runs a family joining two Hopf points from both: the same mesh from either.

@@ -42,7 +42,7 @@ def _claim(results: Path, claim: str, scenario: str, variant: str) -> dict | Non
 
 def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str], variants: Sequence[str],
                       chart_Kc: float | None = 1.5) -> list[dict]:
-    """The verdict sentences: ``{"text", "value", "digits", "source", ..., "anchor"}``, at most ten.
+    """The verdict sentences: ``{"text", "value", "digits", "source", ..., "anchor"}``, at most eleven.
 
     ``chart_Kc`` is the Kc of the paper's design chart in (R, Kn); None (a chart over other
     parameters) leaves the design chart's sentences out, and the Kn threshold is taken at 1.5.
@@ -166,7 +166,7 @@ def verdict_sentences(results: str | Path, focus: str, scenarios: Sequence[str],
                 source=f"results/stability/{focus}/critical_temperatures.csv",
                 where={"variant": printed, "system": "original", "kind": "hopf", "boundary": "true"},
                 column="T_crit")
-    return out[:10]
+    return out[:11]
 
 
 def _number(text: str) -> float | None:

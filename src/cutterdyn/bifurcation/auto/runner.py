@@ -99,7 +99,8 @@ class AutoRunner:
         the family (floored at 1), which weights the states in the arclength (so that a family whose current
         swings by kA is not crossed in steps of 0.005 A; a Hopf point not within 1e-4 of one of
         them takes the defaults), and optionally ``period_stop``, where
-        the family ends at a homoclinic orbit: AUTO stops at that period as the shooting did."""
+        the family ends at a homoclinic orbit: AUTO stops at that period as the shooting did; ``dsmax``,
+        the largest step (default :data:`CYCLE_DSMAX`)."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
@@ -164,7 +165,7 @@ class AutoRunner:
                     if "scale" in mesh:
                         # As the equilibria's weights, with 1 as the floor of the scale.
                         thu_c = {i + 1: float(1.0 / max(1.0, v) ** 2) for i, v in enumerate(mesh["scale"])}
-                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, CYCLE_DSMAX, thu=thu_c,
+                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, mesh.get("dsmax", CYCLE_DSMAX), thu=thu_c,
                                       stop_at_hopf=True, ntst=mesh.get("ntst", 50),
                                       period_stop=mesh.get("period_stop")), saved)
                     if r is not None:
