@@ -1,5 +1,6 @@
 """The bifurcation picture against analytic branches, a known fold, simulation and AUTO-07p."""
 
+import hashlib
 import json
 import re
 from pathlib import Path
@@ -311,6 +312,60 @@ def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_s
         crossings = find_crossings(LinearModel(m), parameter_vector(dict(P, Kc=Kc)), (0.01, 0.3), 400)[0]
         for R0 in (c.value for c in crossings if c.kind == "hopf"):
             assert min(abs(R - R0) for R in hopf[("one", Kc)]) <= 1e-5 * R0  # AUTO's tolerance
+
+
+@pytest.mark.parametrize("damage", ["truncate", "exit_zero", "no_checksum"])
+def test_a_damaged_cached_auto_executable_is_compiled_again(base_parameters, tmp_path, monkeypatch, capsys, damage):
+    """A truncated cached executable ("Exec format error"), one that exits 0 at once (its
+    checksum differs) or one without its checksum sidecar: one warning, compiled afresh, and
+    the same Hopf point as from a clean cache."""
+    if auto_available():
+        pytest.skip(auto_available())
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    p = parameter_vector(base_parameters)
+    monkeypatch.setenv("CUTTERDYN_CACHE", str(tmp_path / "cache"))
+
+    def hopf():
+        auto = AutoRunner().picture(lm.model, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
+        return [q.R for b in auto.equilibria for q in b.points if q.type == 3]
+
+    clean = hopf()
+    assert_allclose(clean, [0.07], rtol=1e-6)
+    (exe,) = (tmp_path / "cache").glob("auto_*.exe")
+    sidecar = exe.with_name(exe.name + ".sha256")
+    assert sidecar.read_text().strip() == hashlib.sha256(exe.read_bytes()).hexdigest()
+    if damage == "truncate":
+        exe.write_bytes(exe.read_bytes()[:100])
+    elif damage == "exit_zero":
+        exe.write_text("#!/bin/sh\nexit 0\n")
+    else:
+        sidecar.unlink()
+    capsys.readouterr()
+    assert hopf() == clean
+    warnings = [l for l in capsys.readouterr().err.splitlines() if l.startswith("warning: kernel cache")]
+    assert len(warnings) == 1 and "AUTO-07p executable" in warnings[0]
+    assert sidecar.read_text().strip() == hashlib.sha256(exe.read_bytes()).hexdigest()
+
+
+def test_auto_installed_but_failing_is_auto_failed_not_not_run(base_parameters, monkeypatch, capsys):
+    """Every AUTO run failing (here, its executable refusing to start even when compiled afresh):
+    each cross-check row is ``auto_failed`` and the log names AUTO's message."""
+    from cutterdyn.bifurcation.auto import runner as auto_runner
+
+    lm = oscillator(param("R") - 0.07, -1, 0)
+    p = parameter_vector(base_parameters)
+    pic = bifurcation_picture(lm, MultilinearForms(lm.model), p, (0.01, 0.3))
+    broken = AutoRunner()
+    broken.reason = ""
+    monkeypatch.setattr(auto_runner.AutoRunner, "_compile", lambda self, model, d, fresh=False: 4)
+    monkeypatch.setattr(auto_runner.AutoRunner, "_run", lambda self, cmd, cwd: (_ for _ in ()).throw(
+        auto_runner.AutoExecError("./eqs.exe cannot be run: Exec format error")))
+    monkeypatch.setattr(auto_runner.AutoRunner, "_model", None, raising=False)
+    rows = crosscheck_rows(pic, lm.model, p, (0.01, 0.3), {"variant": "derived", "system": "controlled", "Kc": 0.0,
+                                                          "Kn": 0.0}, broken)
+    assert rows and {r["verdict"] for r in rows} == {"auto_failed"}
+    err = capsys.readouterr().err
+    assert "AUTO-07p failed" in err and "Exec format error" in err
 
 
 class StoredAuto:

@@ -9,11 +9,13 @@ ours, our orbit at exactly that R (its amplitude and period), or, where R barely
 branch, R and the period at the same amplitude (R and the amplitude at the same period where the
 amplitude is not reached, as near a homoclinic end; R and the amplitude of both ends where both
 stop on the same bound).
-Without AUTO every row says ``not_run``.
+Without AUTO every row says ``not_run``; with AUTO installed but failing (its executable does
+not run, or writes nothing), ``auto_failed``, its message in the stage's log.
 """
 
 from __future__ import annotations
 
+import sys
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -23,7 +25,7 @@ from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from .auto.fort7 import AUTO_TYPES
 from .auto.fortran import mesh_intervals
-from .auto.runner import AutoPicture, AutoRunner
+from .auto.runner import AutoExecError, AutoPicture, AutoRunner
 from .cycles import CycleSettings
 from .shooting import ShootingProblem, orbit_at
 
@@ -39,8 +41,10 @@ TOLERANCES = {"R0": 1e-5, "omega0": 1e-5, "R": 1e-4, "amplitude": 1e-3, "period"
 def _row(context, branch, quantity, ours, theirs, tol_key):
     tol = TOLERANCES[tol_key]
     if theirs is None or not np.isfinite(theirs):
+        # AUTO installed but failing is no missing counterpart: the run's log has its message.
+        verdict = "auto_failed" if context.get("auto_failed") else "not_run"
         return {"variant": context["variant"], "branch": branch, "quantity": quantity, "cutterdyn": ours,
-                "auto": None, "rel_diff": None, "tolerance": tol, "verdict": "not_run"}
+                "auto": None, "rel_diff": None, "tolerance": tol, "verdict": verdict}
     rel = abs(ours - theirs) / max(abs(theirs), 1e-300)
     return {"variant": context["variant"], "branch": branch, "quantity": quantity, "cutterdyn": ours,
             "auto": theirs, "rel_diff": rel, "tolerance": tol, "verdict": "agree" if rel <= tol else "disagree"}
@@ -125,8 +129,10 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
         try:
             auto = auto_picture(runner, model, p, pic.equilibria, R_range, amplitude_max,
                                 meshes=cycle_meshes(pic, problem))
-        except RuntimeError:
+        except RuntimeError as exc:
             auto = AutoPicture()
+            context = {**context, "auto_failed": str(exc)}
+            print(f"AUTO-07p failed ({tag}): {exc}", file=sys.stderr, flush=True)
     rows = []
     # Equilibria: every Hopf, fold and branch point, against the same kind on any AUTO branch.
     for b in pic.equilibria:
@@ -301,6 +307,10 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
         try:
             pts = runner.hopf_curve(model, np.array(p, dtype=float), (np.zeros_like(x0) if not np.any(x0) else x0,
                                     R_range[0]), chart.R0, "Kc", Kc_range, R_range, x_hopf=x_hopf)
+        except AutoExecError as exc:  # the executable itself: no AUTO result anywhere
+            pts = []
+            context = {**context, "auto_failed": str(exc)}
+            print(f"AUTO-07p failed ({tag} Hopf curve): {exc}", file=sys.stderr, flush=True)
         except RuntimeError:
             pts = []
     rows = []

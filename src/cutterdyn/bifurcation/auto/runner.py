@@ -15,6 +15,7 @@ import hashlib
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,7 +27,15 @@ from ...model.state_model import StateModel
 from .fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
 from .fortran import _LINK_OBJECTS, AUTO_LIB, _equations_source, _fnum, _par_index, auto_available, constants
 
-__all__ = ["AutoPicture", "AutoRunner", "WINDOW"]
+__all__ = ["AutoPicture", "AutoRunner", "AutoExecError", "WINDOW"]
+
+
+class AutoExecError(RuntimeError):
+    """The AUTO-07p executable could not be started (damaged): compiled again once."""
+
+
+def _file_digest(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 #: The largest step of a cycle run, in AUTO's arclength of states weighted by their size on the
 #: family (``meshes``' scale): about 50 steps across a family where convergence is easy.
@@ -108,13 +117,16 @@ class AutoRunner:
             pic = AutoPicture()
             counter = iter(range(10**6))
 
+            errors: list[str] = []
+
             def run(text: str, restart: Path | None) -> tuple[AutoBranch, Path] | None:
                 (d / "fort.2").write_text(text)
                 if restart is not None:
                     shutil.copy(restart, d / "fort.3")
                 try:
-                    self._run(["./eqs.exe"], d)
-                except RuntimeError:
+                    self._exec(d)
+                except RuntimeError as exc:
+                    errors.append(str(exc))
                     return None
                 keep = d / f"run{next(counter)}.8"
                 shutil.copy(d / "fort.8", keep)
@@ -137,7 +149,8 @@ class AutoRunner:
                         if r is not None:
                             runs.append(r)
             if not runs:
-                raise RuntimeError("AUTO-07p failed on every equilibrium branch")
+                raise RuntimeError("AUTO-07p failed on every equilibrium branch"
+                                   + (f": {errors[-1]}" if errors else ""))
             found = [q for b, _ in runs for q in b.points if q.type == 3]
             for x_h, R_h in hopf:
                 if any(abs(q.R - R_h) <= 1e-4 * abs(R_h) and q.at_state(dict(enumerate(x_h))) for q in found):
@@ -219,7 +232,7 @@ class AutoRunner:
             # an EP label ("Generating starting data"); the continuation restarts from that label.
             shutil.copy(d / "fort.8", d / "fort.3")
             (d / "fort.2").write_text(constants(n, 2, lpc.label, R_range, 5, 1e-3, 0.05, isw=2, second=second))
-            self._run(["./eqs.exe"], d)
+            self._exec(d)
             ep = parse_fort7((d / "fort.7").read_text()).points[-1]
             shutil.copy(d / "fort.8", d / "start.8")
             points = self._both_ways(d, lambda ds: constants(n, 2, ep.label, R_range, max_points, ds, 0.5, isw=2,
@@ -236,7 +249,7 @@ class AutoRunner:
         n, hb = self._hopf_label(model, p, d, start, R0, R_range, x_hopf)
         shutil.copy(d / "fort.8", d / "fort.3")
         (d / "fort.2").write_text(constants(n, 2, hb.label, R_range, 800, 1e-3, 2.0, stop_at_hopf=True))
-        self._run(["./eqs.exe"], d)
+        self._exec(d)
         lpcs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 5]
         if not lpcs:
             raise RuntimeError("AUTO-07p found no fold of cycles on the branch")
@@ -250,7 +263,7 @@ class AutoRunner:
             shutil.copy(d / "start.8", d / "fort.3")
             (d / "fort.2").write_text(fort2(ds))
             try:
-                self._run(["./eqs.exe"], d)
+                self._exec(d)
             except RuntimeError:
                 continue
             points += parse_fort7((d / "fort.7").read_text()).points
@@ -264,13 +277,13 @@ class AutoRunner:
         n = self._compile(model, d)
         self._start(d, start, p)
         (d / "fort.2").write_text(constants(n, 1, 0, R_range, 2000, 1e-3, 0.005))
-        self._run(["./eqs.exe"], d)
+        self._exec(d)
         hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
         if not any(abs(q.R - R0) <= 1e-4 * abs(R0) for q in hbs) and x_hopf is not None:
             # Passed over (see :meth:`picture`): looked for again in short steps about R0.
             self._start(d, (x_hopf, R0 * (1 - WINDOW)), p)
             (d / "fort.2").write_text(_window_constants(n, R0, None))
-            self._run(["./eqs.exe"], d)
+            self._exec(d)
             hbs = [q for q in parse_fort7((d / "fort.7").read_text()).points if q.type == 3]
         if not hbs:
             raise RuntimeError("AUTO-07p found no Hopf point to continue")
@@ -280,32 +293,56 @@ class AutoRunner:
             raise RuntimeError(f"AUTO-07p found no Hopf point at R0 = {R0:.6g} (nearest {hb.R:.6g})")
         return n, hb
 
-    def _compile(self, model: StateModel, d: Path) -> int:
+    def _compile(self, model: StateModel, d: Path, fresh: bool = False) -> int:
         """Put the model's AUTO executable in ``d`` as ``eqs.exe``; the state dimension.
 
         The executable holds no parameter value, so it is compiled once per model and kept in
         the kernel cache (:func:`cutterdyn.simulation.kernels.compiled.cache_dir`), named by the hash of its source
         and of the compile and link commands: every later picture, gain, scenario and job of
-        the same model copies it."""
+        the same model copies it, after checking it against its checksum sidecar (one that
+        does not match, or ``fresh``, is compiled again)."""
         from ...simulation.kernels.compiled import cache_dir
 
+        self._model = model  # for :meth:`_exec`'s recompile
         source = _equations_source(model)
         compile_cmd = ["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"]
         link_cmd = ["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS]
         digest = hashlib.sha256("\n".join([source, *compile_cmd, *link_cmd]).encode()).hexdigest()[:20]
         cached = cache_dir() / f"auto_{digest}.exe"
-        if cached.exists():
-            shutil.copy2(cached, d / "eqs.exe")
-            return len(model.states)
+        sidecar = cached.with_name(cached.name + ".sha256")
+        if cached.exists() and not fresh:
+            if sidecar.exists() and sidecar.read_text().strip() == _file_digest(cached):
+                shutil.copy2(cached, d / "eqs.exe")
+                return len(model.states)
+            print(f"warning: kernel cache: the AUTO-07p executable {cached.name} does not match its checksum "
+                  f"({'missing' if not sidecar.exists() else 'differs'}); compiling it afresh", file=sys.stderr)
         (d / "eqs.f90").write_text(source)
         self._run(compile_cmd, d)
         self._run(link_cmd, d)
-        # Copied under a private name and renamed: two jobs compiling the same model at once
-        # both leave a whole executable.
-        tmp = cached.with_name(f"{cached.name}.{os.getpid()}.tmp")
-        shutil.copy2(d / "eqs.exe", tmp)
-        os.replace(tmp, cached)
+        # Copied under a private name and renamed, the checksum first: two jobs compiling the
+        # same model at once both leave a whole executable, and a reader never sees one
+        # without its checksum.
+        for target, write in ((sidecar, lambda t: t.write_text(_file_digest(d / "eqs.exe") + "\n")),
+                              (cached, lambda t: shutil.copy2(d / "eqs.exe", t))):
+            tmp = target.with_name(f"{target.name}.{os.getpid()}.tmp")
+            write(tmp)
+            os.replace(tmp, target)
         return len(model.states)
+
+    def _exec(self, d: Path) -> None:
+        """Run ``d/eqs.exe``; one that cannot even start (a damaged cached copy) is compiled
+        afresh, with a warning, and run again. A run that writes no ``fort.7`` and ``fort.8``
+        (a previous run's are removed first) is an error."""
+        for f in ("fort.7", "fort.8"):
+            (d / f).unlink(missing_ok=True)
+        try:
+            self._run(["./eqs.exe"], d)
+        except AutoExecError as exc:
+            print(f"warning: kernel cache: {exc}; compiling the AUTO-07p executable afresh", file=sys.stderr)
+            self._compile(self._model, d, fresh=True)
+            self._run(["./eqs.exe"], d)
+        if not (d / "fort.7").exists() or not (d / "fort.8").exists():
+            raise RuntimeError("AUTO-07p exited without writing its output (fort.7, fort.8)")
 
     @staticmethod
     def _start(d: Path, start: tuple[np.ndarray, float], p: np.ndarray, amplitude_max: float = np.inf) -> None:
@@ -325,5 +362,7 @@ class AutoRunner:
             r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout, env=env)
         except subprocess.TimeoutExpired as e:
             raise RuntimeError(f"{cmd[0]} timed out after {self.timeout:g} s") from e
+        except OSError as e:  # not an executable at all (a truncated file: "Exec format error")
+            raise AutoExecError(f"{cmd[0]} cannot be run: {e.strerror or e}") from e
         if r.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd[:2])} failed: {(r.stderr or r.stdout).strip()[-400:]}")
