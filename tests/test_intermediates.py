@@ -172,3 +172,52 @@ def test_an_unlocatable_root_is_reported_not_raised(monkeypatch):
                                   (0.03, 0.1), 100)
     assert crossings and {c.kind for c in crossings} == {"unresolved"}
     assert all(0.03 < c.value < 0.1 and np.isnan(c.omega0) for c in crossings)
+
+
+def test_a_full_disk_is_one_line_and_leaves_no_temporary_file(tmp_path, monkeypatch):
+    """ENOSPC while a result or a figure is written: a DiskFullError naming the file and the free
+    space, no '*.tmp' or '*.tmp.png' left behind (a 0-byte fig5_printed.png.tmp.png before), and
+    the file's earlier version kept."""
+    import errno
+
+    import matplotlib.pyplot as plt
+
+    from cutterdyn.files import DiskFullError, write_text
+    from cutterdyn.figures.style import save_figure
+
+    target = tmp_path / "table.csv"
+    write_text("a\n1\n", target)
+    real = Path.write_bytes
+
+    def full(self, data):
+        real(self, data[:0])  # the file is created, then the disk fills
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(Path, "write_bytes", full)
+    with pytest.raises(DiskFullError, match=r"disk full: .*table.csv cannot be written \(\d+ MB free\)"):
+        write_text("a\n2\n", target)
+    monkeypatch.undo()
+    assert target.read_text() == "a\n1\n"
+    fig = plt.figure(figsize=(3, 2))
+
+    def savefig(path, **kw):
+        Path(path).write_bytes(b"")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(fig, "savefig", savefig)
+    with pytest.raises(DiskFullError, match="fig5_printed.png cannot be written"):
+        save_figure(fig, [tmp_path / "fig5_printed.png"])
+    assert sorted(p.name for p in tmp_path.iterdir() if "tmp" in p.name) == []
+
+
+def test_too_little_disk_space_is_said_before_any_job(tmp_path):
+    """The start-up check: a need above the free space is one line with both figures."""
+    import shutil
+
+    from cutterdyn.pipeline.environment import check_disk_space, run_size_mb
+    from cutterdyn.pipeline.loader import ConfigError
+
+    free = shutil.disk_usage(tmp_path).free / 1e6
+    check_disk_space(tmp_path, min(run_size_mb(4), free / 2))
+    with pytest.raises(ConfigError, match=r"disk space: the run needs about \d+ MB in .*, \d+ MB free"):
+        check_disk_space(tmp_path, 2 * free)

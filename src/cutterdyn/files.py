@@ -13,7 +13,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["to_plain", "write_json", "read_json", "write_csv", "read_csv", "write_text", "write_bytes",
+__all__ = ["DiskFullError", "discard_partial", "raise_disk_error", "to_plain", "write_json", "read_json", "write_csv", "read_csv", "write_text", "write_bytes",
            "record_checksum", "verify_checksums", "verify_tree", "checksum_path"]
 
 
@@ -79,9 +79,38 @@ def write_bytes(data: bytes, path: str | Path) -> None:
     the checksum is recorded first, so that a file and its record never disagree unnoticed."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(data)
-    record_checksum(path, data)
-    os.replace(tmp, path)
+    try:
+        tmp.write_bytes(data)
+        record_checksum(path, data)
+        os.replace(tmp, path)
+    except OSError as exc:
+        discard_partial(tmp, checksum_path(path).with_name(checksum_path(path).name + ".tmp"))
+        raise_disk_error(exc, path)
+
+
+def discard_partial(*paths: str | Path) -> None:
+    """Remove what a failed write left (a temporary file, maybe empty), quietly."""
+    for p in paths:
+        try:
+            Path(p).unlink(missing_ok=True)
+        except OSError:
+            pass
+
+
+def raise_disk_error(exc: OSError, path: str | Path) -> None:
+    """Re-raise a failed write; a full disk as one line naming the file and the free space."""
+    import errno
+    import shutil
+
+    if exc.errno == errno.ENOSPC:
+        free = shutil.disk_usage(Path(path).parent).free / 1e6
+        raise DiskFullError(f"disk full: {path} cannot be written ({free:.0f} MB free); free some space and run "
+                            "again: finished results are kept") from None
+    raise exc
+
+
+class DiskFullError(OSError):
+    """A result could not be written for want of space; the message is one line naming it."""
 
 
 def write_text(text: str, path: str | Path) -> None:

@@ -9,6 +9,7 @@ from cutterdyn.linear.settings import StabilitySettings
 from cutterdyn.pipeline.selection import branch_tag, chart_axes, claims_scenario, detail_scenarios, run_calibrations
 from cutterdyn.pipeline.scenarios import scenario_laws, scenario_spec
 from cutterdyn.pipeline.config import validate_config
+from cutterdyn.pipeline.environment import check_disk_space, run_size_mb
 from cutterdyn.names import SYSTEMS, VARIANTS as MODEL_VARIANTS
 from cutterdyn.pipeline.sources import script_sources
 
@@ -24,6 +25,12 @@ except (ConfigError, ClaimsError) as _err:  # a bad config value, or damaged cla
 
 VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
+try:
+    # A full disk is said before any job, not by two empty job logs.
+    check_disk_space(Path.cwd(), run_size_mb(len(SCENARIOS)))
+except ConfigError as _err:
+    sys.stderr.write(f"{_err}\n")
+    sys.exit(1)
 # The scenarios whose design chart, chi sweep and basins are computed (run.detail).
 DETAIL_SCENARIOS = detail_scenarios(CONFIG)
 CALIBRATIONS = CONFIG.get("calibrations", {})

@@ -20,7 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from ..files import record_checksum  # noqa: E402
+from ..files import discard_partial, raise_disk_error, record_checksum  # noqa: E402
 
 __all__ = ["save_figure", "FigureLayoutError", "MIN_FONT_PT", "PRINT_WIDTH_IN", "HALF_WIDTH_IN", "DPI", "COLORS",
            "VARIANT_COLORS", "STABILITY_STYLE", "OUTCOME_COLORS", "REGION_COLORS", "wrap_title", "say", "plt"]
@@ -85,9 +85,14 @@ def save_figure(fig, paths: Sequence[str | Path], rect: tuple | None = None) -> 
         meta = {"Date": None} if p.suffix == ".svg" else {"Software": None}
         # Saved under a temporary name and renamed, so an interrupted run leaves no half figure.
         tmp = p.with_name(p.name + ".tmp" + p.suffix)
-        fig.savefig(tmp, dpi=DPI, metadata=meta)
-        record_checksum(p, tmp.read_bytes())
-        os.replace(tmp, p)
+        try:
+            fig.savefig(tmp, dpi=DPI, metadata=meta)
+            record_checksum(p, tmp.read_bytes())
+            os.replace(tmp, p)
+        except OSError as exc:  # a full disk: no empty temporary figure left behind
+            discard_partial(tmp)
+            plt.close(fig)
+            raise_disk_error(exc, p)
     plt.close(fig)
 
 

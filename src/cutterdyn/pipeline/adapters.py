@@ -7,6 +7,7 @@ from contextlib import contextmanager
 from typing import Iterator
 
 from ..claims.claims import ClaimsError
+from ..files import DiskFullError
 from ..intermediates import IntermediateError
 from ..model.expressions import LawError
 from .loader import ConfigError
@@ -17,10 +18,10 @@ __all__ = ["one_line_errors", "auto_runner"]
 @contextmanager
 def one_line_errors() -> Iterator[None]:
     """Run a stage adapter so that a damaged input file or a bad value ends it with its one
-    line on stderr (the rule's log) and exit status 1, never a traceback."""
+    line on stderr (the rule's log) and exit status 1, never a traceback; so does a full disk."""
     try:
         yield
-    except (IntermediateError, ConfigError, LawError, ClaimsError) as exc:
+    except (IntermediateError, ConfigError, LawError, ClaimsError, DiskFullError) as exc:
         print(str(exc), file=sys.stderr, flush=True)
         sys.exit(1)
 

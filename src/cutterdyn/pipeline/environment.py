@@ -25,6 +25,8 @@ from pathlib import Path
 from typing import Callable, Mapping
 
 __all__ = [
+    "check_disk_space",
+    "run_size_mb",
     "LOCKS",
     "SYSTEM_PACKAGES",
     "EnvironmentMismatch",
@@ -119,6 +121,25 @@ def system_package_versions(packages: tuple[str, ...] = SYSTEM_PACKAGES) -> dict
         except (OSError, subprocess.SubprocessError):
             out[p] = None
     return out
+
+
+def run_size_mb(n_scenarios: int) -> float:
+    """About how many MB a run's results and logs take: 20 MB, and 12 MB per run scenario (the
+    default config's four scenarios wrote 66 MB)."""
+    return 20.0 + 12.0 * n_scenarios
+
+
+def check_disk_space(folder: str | Path, need_mb: float) -> None:
+    """One line before any job where ``folder``'s disk has less free space than the run needs
+    (:class:`cutterdyn.pipeline.loader.ConfigError`, so the workflow stops as on a bad value)."""
+    import shutil
+
+    from .loader import _MISSING, ConfigError
+
+    free = shutil.disk_usage(Path(folder)).free / 1e6
+    if free < need_mb:
+        raise ConfigError(f"disk space: the run needs about {need_mb:.0f} MB in {Path(folder).resolve()}, "
+                          f"{free:.0f} MB free", _MISSING, "free some space, or run elsewhere (-d)")
 
 
 def update_locks(root: str | Path, upgrade: bool = False) -> list[Path]:
