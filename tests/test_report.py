@@ -311,3 +311,17 @@ def test_a_long_unbroken_word_wraps_and_stays_whole_in_the_pdf(tmp_path):
     shown = abridge_long_values({"title": word, "n": 1, "cases": [{"caption": word}]})
     assert shown["title"].endswith("(20000 characters)") and len(shown["title"]) < 200
     assert shown["cases"][0]["caption"] == shown["title"] and shown["n"] == 1
+
+
+def test_the_contents_number_the_sections_as_their_headings_do(run_dir):
+    """One numbering: the n-th entry of the contents' list is the section whose heading reads n."""
+    import re
+
+    html = (run_dir / "results" / "report" / "report.html").read_text()
+    toc = html[html.index('<nav class="toc">'):html.index("</nav>")]
+    main = toc[toc.index("<ol>"):toc.index("</ol>")]
+    ids = re.findall(r'href="#([\w-]+)"', main)
+    assert len(ids) >= 9
+    for n, id_ in enumerate(ids, start=1):
+        heading = re.search(rf'<h2 id="{id_}"[^>]*>([^<]*)</h2>', html)
+        assert heading and heading.group(1).startswith(f"{n}. "), (id_, heading and heading.group(1))
