@@ -265,8 +265,9 @@ def _steep(R: np.ndarray, A: np.ndarray, k: int, ratio: float = 0.1) -> bool:
 def _on_curves(curves: Sequence[tuple[np.ndarray, ...]], axis: int, value: float, near: int, target: float
                ) -> tuple[float | None, ...]:
     """The point of AUTO's curves (R, amplitude, period arrays) where coordinate ``axis`` equals
-    ``value``, by linear interpolation along each curve's segments (the squared amplitude where the
-    abscissa is R: it is nearly linear in R near a Hopf point); of several crossings, the one whose
+    ``value``, by interpolation along each curve's segments: linear where the abscissa is R (in the
+    squared amplitude: it is nearly linear in R near a Hopf point), quadratic through the next
+    point where it is the amplitude or the period; of several crossings, the one whose
     coordinate ``near`` is nearest ``target``. (None, None, None) where no curve reaches ``value``
     (an end within 1e-7 of it counts, as where both engines stop on a range's bound)."""
     best, best_d = (None, None, None), np.inf
@@ -278,12 +279,25 @@ def _on_curves(curves: Sequence[tuple[np.ndarray, ...]], axis: int, value: float
             if not (min(x0, x1) - tol <= value <= max(x0, x1) + tol):
                 continue
             w = 0.0 if x1 == x0 else float(np.clip((value - x0) / (x1 - x0), 0.0, 1.0))
+            # Against the amplitude or the period, a third point where the abscissa goes on the
+            # same way: quadratic interpolation (R is quadratic in the amplitude at a fold).
+            third = None
+            if axis != 0 and x1 != x0:
+                for j in (i + 2, i - 1):
+                    if 0 <= j < len(X) and (X[j] - (x1 if j > i else x0)) * (x1 - x0) * (1 if j > i else -1) > 0:
+                        third = j
+                        break
             point = []
             for c, Y in enumerate(cv):
                 if c == axis:
                     point.append(value)
                 elif c == 1 and axis == 0:
                     point.append(float(np.sqrt((1 - w) * Y[i] ** 2 + w * Y[i + 1] ** 2)))
+                elif third is not None:
+                    xs = (X[i], X[i + 1], X[third])
+                    ys = (Y[i], Y[i + 1], Y[third])
+                    point.append(float(sum(ys[a] * np.prod([(value - xs[b]) / (xs[a] - xs[b]) for b in range(3) if b != a])
+                                           for a in range(3))))
                 else:
                     point.append(float((1 - w) * Y[i] + w * Y[i + 1]))
             d = abs(point[near] - target)
