@@ -90,3 +90,11 @@ def test_each_file_draws_the_figure_once_and_the_layout_holds(tmp_path):
     ref.tight_layout()
     ref.savefig(tmp_path / "ref.png", dpi=120, metadata={"Software": None})
     assert (tmp_path / "f.png").read_bytes() == (tmp_path / "ref.png").read_bytes()
+
+
+def test_labels_of_marks_close_together_are_stacked_not_overprinted():
+    """Figs 9, 10 and 11 at nearly one point of the chart get three heights; a mark far away
+    keeps the base height."""
+    from cutterdyn.figures.chart import stacked_offsets
+
+    assert stacked_offsets([(0.50, 0.50), (0.52, 0.51), (0.55, 0.49), (0.95, 0.10)]) == [0.0, 8.0, 16.0, 0.0]

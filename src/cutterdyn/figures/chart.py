@@ -11,7 +11,18 @@ from matplotlib.ticker import MaxNLocator
 
 from .style import COLORS, PRINT_WIDTH_IN, REGION_COLORS, plt, save_figure, say
 
-__all__ = ["plot_design_chart"]
+__all__ = ["stacked_offsets"]
+
+
+def stacked_offsets(where: Sequence[tuple[float, float]], near_x: float = 0.15, near_y: float = 0.08,
+                    step: float = 8.0) -> list[float]:
+    """Vertical offsets [points] for labels at ``where`` (axes fractions), each raised by ``step``
+    for every earlier label within (``near_x``, ``near_y``) of it: labels of marks that lie close
+    together are stacked instead of printed over each other."""
+    out: list[float] = []
+    for i, (x, y) in enumerate(where):
+        out.append(step * sum(abs(x - px) < near_x and abs(y - py) < near_y for px, py in where[:i]))
+    return out
 
 
 def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x=None, xlabel: str | None = None,
@@ -68,10 +79,12 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
                     color=COLORS["lpc"], lw=1.2)
         for bt in chart["bautin"]:
             ax.plot(to_x(bt["R"]), bt["Kn"], "o", color="k", ms=5)
-        for label, R, k in marks:
-            if a <= R <= b:
-                ax.plot(to_x(R), k, "k*", ms=7)
-                ax.annotate(label, (to_x(R), k), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        shown = [(label, R, k) for label, R, k in marks if a <= R <= b]
+        span_x, span_y = (to_x(b) - to_x(a)) or 1.0, (edges[-1] - edges[0]) or 1.0
+        where = [((to_x(R) - to_x(a)) / span_x, (k - edges[0]) / span_y) for _, R, k in shown]
+        for (label, R, k), dy in zip(shown, stacked_offsets(where)):
+            ax.plot(to_x(R), k, "k*", ms=7)
+            ax.annotate(label, (to_x(R), k), fontsize=7, xytext=(3, 3 + dy), textcoords="offset points")
         ax.set_xlim(to_x(a), to_x(b))
         ax.xaxis.set_major_locator(MaxNLocator(5))  # a narrow zoom's long tick labels would overlap
         ax.set_ylim(edges[0], edges[-1])

@@ -19,8 +19,13 @@ __all__ = ["one_line_errors", "auto_runner"]
 def one_line_errors() -> Iterator[None]:
     """Run a stage adapter so that a damaged input file or a bad value ends it with its one
     line on stderr (the rule's log) and exit status 1, never a traceback; so does a full disk."""
+    import numpy as np
+
     try:
-        yield
+        # numpy's raw overflow warnings stay out of the logs: what overflowed is said, once, by
+        # the check that finds it (a degenerate linearization, a diverging trajectory).
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            yield
     except (IntermediateError, ConfigError, LawError, ClaimsError, DiskFullError) as exc:
         print(str(exc), file=sys.stderr, flush=True)
         sys.exit(1)
