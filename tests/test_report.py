@@ -325,3 +325,14 @@ def test_the_contents_number_the_sections_as_their_headings_do(run_dir):
     for n, id_ in enumerate(ids, start=1):
         heading = re.search(rf'<h2 id="{id_}"[^>]*>([^<]*)</h2>', html)
         assert heading and heading.group(1).startswith(f"{n}. "), (id_, heading and heading.group(1))
+
+
+def test_a_glyph_the_pdf_fonts_lack_is_shown_by_its_code_point(tmp_path):
+    """An emoji in a title: the HTML keeps it, the PDF shows "[U+1F600]" where it drew an empty box."""
+    pypdf = pytest.importorskip("pypdf")
+    pytest.importorskip("weasyprint")
+    from cutterdyn.report.render import render_pdf, visible_glyphs
+
+    assert visible_glyphs("drive \U0001F600 test é") == "drive [U+1F600] test é"
+    (tmp_path / "e.pdf").write_bytes(render_pdf("<html><body><h1>drive \U0001F600</h1></body></html>", tmp_path))
+    assert "[U+1F600]" in pypdf.PdfReader(tmp_path / "e.pdf").pages[0].extract_text()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Mapping
 
@@ -11,7 +12,7 @@ from markupsafe import Markup
 from ..files import write_bytes, write_text
 from .findings import format_number
 
-__all__ = ["render_html", "render_pdf", "write_report", "TEMPLATE"]
+__all__ = ["render_html", "render_pdf", "visible_glyphs", "write_report", "TEMPLATE"]
 
 TEMPLATE = "report.html.j2"
 _VERDICT_MARK = {"reproduced": "✓", "not_reproduced": "✗", "not_checkable": "?"}
@@ -50,11 +51,22 @@ def render_html(data: Mapping, template_dir: str | Path) -> str:
     return _environment(template_dir).get_template(TEMPLATE).render(**data)
 
 
+#: Characters beyond the Basic Multilingual Plane (emoji and the like): the report's fonts have
+#: no glyph for them, and WeasyPrint would draw an empty box.
+_ASTRAL = re.compile("[\U00010000-\U0010FFFF]")
+
+
+def visible_glyphs(html: str) -> str:
+    """``html`` with each character the PDF's fonts cannot draw replaced visibly, as ``[U+1F600]``."""
+    return _ASTRAL.sub(lambda m: f"[U+{ord(m.group()):04X}]", html)
+
+
 def render_pdf(html: str, base_url: str | Path) -> bytes:
-    """Typeset the report's HTML as PDF (print stylesheet of the same template)."""
+    """Typeset the report's HTML as PDF (print stylesheet of the same template); characters its
+    fonts lack are shown by their code point (:func:`visible_glyphs`)."""
     import weasyprint  # imported here: it loads pango, which only this step needs
 
-    return weasyprint.HTML(string=html, base_url=str(base_url)).write_pdf()
+    return weasyprint.HTML(string=visible_glyphs(html), base_url=str(base_url)).write_pdf()
 
 
 def write_report(data: Mapping, template_dir: str | Path, html_path: str | Path,
