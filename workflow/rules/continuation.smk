@@ -21,7 +21,7 @@ rule continuation:
     params:
         variants=VARIANTS,
         continuation=CONFIG.get("continuation", {}),
-        simulation=CONFIG.get("simulation", {}),
+        simulation=SIMULATION,
         R_range=STABILITY.R_range,
         out_dir=lambda wildcards: f"results/continuation/{wildcards.scenario}",
     priority: scenario_priority("continuation")

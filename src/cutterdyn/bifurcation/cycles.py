@@ -24,8 +24,9 @@ import numpy as np
 
 from ..names import STATE_UNITS
 from .continuation import Continuation, locate_zero, null_tangent
+from .cycle_ends import NEAR, PERIOD_GROWTH, SETTLED, CycleEnds
 from .points import SpecialPoint
-from .shooting import OrbitPoint, ShootingProblem, approach_to_equilibrium, orbit_at
+from .shooting import OrbitPoint, ShootingProblem
 
 __all__ = ["SHRANK_AT_START", "SHRUNK", "HOMOCLINIC", "NEAR", "SETTLED", "PERIOD_GROWTH", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles"]
 
@@ -37,12 +38,6 @@ SHRANK_AT_START = "incomplete: the cycle shrank back toward its Hopf point"
 SHRUNK = 1e-3
 #: How a branch that nears a homoclinic orbit ends (the END point's type is ``HOM``).
 HOMOCLINIC = "homoclinic orbit"
-#: An orbit within this fraction of its size from an equilibrium nears it.
-NEAR = 0.1
-#: R has settled on a homoclinic orbit when it changes by less than this, relatively, over a
-#: stretch of the branch where the period grows by the factor :data:`PERIOD_GROWTH`.
-SETTLED = 1e-9
-PERIOD_GROWTH = 1.1
 
 
 @dataclass(frozen=True)
@@ -85,7 +80,7 @@ class CycleBranch:
     complete: bool = True
 
 
-class CycleContinuation(Continuation):
+class CycleContinuation(CycleEnds, Continuation):
     """One direction of a branch of periodic orbits: the shooting system in u = (x0, T, R)
     (:class:`cutterdyn.bifurcation.shooting.ShootingProblem`), the test functions LPC, PD, NS
     and BPC of the nontrivial multipliers, and the ends of :func:`continue_cycles`.
@@ -279,77 +274,6 @@ class CycleContinuation(Continuation):
         if self.peak > 8 * self.first_peak and a < SHRUNK * self.peak and len(self.br.points) > 3:
             return "the cycle shrinks to an equilibrium: arrival at a Hopf point"
         return ""
-
-    def _period_grows_at_settled_R(self, pt: OrbitPoint) -> bool:
-        """Whether, over the branch's last points with R within :data:`SETTLED` of ``pt``'s, the
-        period has grown by :data:`PERIOD_GROWTH`: a period that grows at a fixed R is the
-        signature of an approach to a homoclinic orbit (R converges exponentially, the period
-        grows like its logarithm), which at double precision ends where R stops resolving."""
-        T_least = pt.T
-        for q in reversed(self.br.points):
-            if abs(q.R - pt.R) > SETTLED * abs(pt.R):
-                break
-            T_least = min(T_least, q.T)
-        return pt.T >= PERIOD_GROWTH * T_least
-
-    def _homoclinic(self, pt: OrbitPoint) -> bool:
-        """Whether the orbit passes within :data:`NEAR` of its size from an equilibrium (kept in
-        ``self.saddle``: the equilibrium and the distance)."""
-        self.saddle = approach_to_equilibrium(self.pr, pt, self.floor)
-        return self.saddle is not None and self.saddle[1] < NEAR
-
-    def _end_on_bound(self, pt: OrbitPoint) -> None:
-        """Move the branch's last orbit, just outside the R range, onto the bound it crossed:
-        located along the step like a test function's zero, then R pinned to the bound exactly
-        by Newton from there (from the last orbit itself where the location fails)."""
-        bound = self.R_range[0] if pt.R < self.R_range[0] else self.R_range[1]
-        side = 1.0 if bound == self.R_range[1] else -1.0
-        near = self._back_along_step(pt, lambda q: side * (q.R - bound))
-        try:
-            orb = orbit_at(self.pr, near if near is not None else pt, bound)
-        except RuntimeError:
-            return  # the last orbit stays where the step left the range
-        orb.tangent = (near if near is not None else pt).tangent
-        self.br.points[-1] = orb
-        self.u = np.concatenate([orb.x0, [orb.T, orb.R]])
-
-    def _end_on_amplitude(self, pt: OrbitPoint) -> OrbitPoint:
-        """Move the branch's last orbit, whose largest state amplitude passed the bound, back
-        along the step to where it equals the bound; the orbit there, or ``pt`` where the
-        location fails."""
-        bound = self.s.amplitude_max
-        orb = self._back_along_step(pt, lambda q: float(np.max(q.amplitude)) - bound)
-        return pt if orb is None else orb
-
-    def _back_along_step(self, pt: OrbitPoint, g) -> OrbitPoint | None:
-        """The orbit where ``g`` (negative inside, positive beyond a bound) is zero on the last
-        step, located as a test function's zero; the step's points beyond the bound (its end,
-        and points located inside it) are replaced by it. None where the location fails."""
-        u0, t0, ds, start = self.last_step
-        a0 = g(start)
-        if not a0 < 0:
-            return None
-        cache = {}
-
-        def at(s_):
-            res = self.newton(u0, t0, self.sc, s_)
-            if res is None:
-                return np.nan
-            cache[s_] = self.point(*res[:4], self.sc, t0)
-            return g(cache[s_])
-
-        s_zero = locate_zero(at, ds, a0, g(pt), s_tol=1e-10 * abs(ds))
-        at(s_zero)
-        orb = cache.get(s_zero)
-        if orb is None:
-            return None
-        k = next(i for i in range(len(self.br.points) - 1, -1, -1) if self.br.points[i] is start)
-        beyond = [q for q in self.br.points[k + 1:] if g(q) > 0]
-        self.br.points = [q for q in self.br.points if not any(q is b for b in beyond)] + [orb]
-        gone = {(float(q.R), float(q.T)) for q in beyond}
-        self.br.special = [sp for sp in self.br.special if (float(sp.R), float(sp.period)) not in gone]
-        self.u, self.t = np.concatenate([orb.x0, [orb.T, orb.R]]), orb.tangent
-        return orb
 
     def grow(self, step: float, new) -> float:
         iters = new[2]

@@ -178,7 +178,10 @@ class AutoRunner:
                     if "scale" in mesh:
                         # As the equilibria's weights, with 1 as the floor of the scale.
                         thu_c = {i + 1: float(1.0 / max(1.0, v) ** 2) for i, v in enumerate(mesh["scale"])}
-                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, mesh.get("dsmax", CYCLE_DSMAX), thu=thu_c,
+                    # CYCLE_DSMAX is a step in the arclength weighted by the family's size; without
+                    # those weights the arclength is in the states' own units: 0.005.
+                    dsmax = mesh.get("dsmax", CYCLE_DSMAX if "scale" in mesh else 0.005)
+                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, dsmax, thu=thu_c,
                                       stop_at_hopf=True, ntst=mesh.get("ntst", 50),
                                       period_stop=mesh.get("period_stop")), saved)
                     if r is not None:
