@@ -98,6 +98,17 @@ class _Curve:
         self.lm, self.p, self.s = lm, np.array(p, dtype=float), settings
         self.n = lm.n
         self.R_scale = R_scale
+        # A step evaluates D and the eigenvalues at its new point several times (tangent, tests,
+        # the stability guard, the record): each is kept for the last few points.
+        self._D: dict[bytes, np.ndarray] = {}
+        self._eig: dict[bytes, tuple] = {}
+
+    @staticmethod
+    def _remember(cache: dict, key: bytes, value):
+        if len(cache) >= 8:
+            cache.pop(next(iter(cache)))
+        cache[key] = value
+        return value
 
     def q(self, R: float) -> np.ndarray:
         return with_parameters(self.p, R=R)
@@ -106,8 +117,12 @@ class _Curve:
         return np.concatenate([1.0 + np.abs(u[:-1]), [self.R_scale]])
 
     def D(self, u: np.ndarray) -> np.ndarray:
+        key = u.tobytes()
+        if key in self._D:
+            return self._D[key].copy()
         q = self.q(u[-1])
-        return np.hstack([self.lm.jacobian(u[:-1], q), np.asarray(self.lm._fR(u[:-1], q), float).reshape(-1, 1)])
+        D = np.hstack([self.lm.jacobian(u[:-1], q), np.asarray(self.lm._fR(u[:-1], q), float).reshape(-1, 1)])
+        return self._remember(self._D, key, D).copy()
 
     def tangent(self, u: np.ndarray, sc: np.ndarray, orient: np.ndarray | None) -> np.ndarray:
         return null_tangent(self.D(u) * sc, orient)
@@ -137,9 +152,13 @@ class _Curve:
                 "HB": float(hurwitz_determinants(self.lm.charpoly(x, q))[self.n - 2]) if self.n >= 2 else 1.0}
 
     def stability(self, u: np.ndarray) -> tuple[int, float, np.ndarray]:
-        eig = np.linalg.eigvals(self.lm.jacobian(u[:-1], self.q(u[-1])))
-        scale = max(1.0, float(np.max(np.abs(eig))))
-        return int(np.sum(eig.real > 1e-10 * scale)), float(np.max(eig.real)), eig
+        key = u.tobytes()
+        if key not in self._eig:
+            eig = np.linalg.eigvals(self.D(u)[:, :-1])
+            scale = max(1.0, float(np.max(np.abs(eig))))
+            self._remember(self._eig, key, (int(np.sum(eig.real > 1e-10 * scale)), float(np.max(eig.real)), eig))
+        n_u, mre, eig = self._eig[key]
+        return n_u, mre, eig.copy()
 
     @staticmethod
     def real_unstable(eig: np.ndarray) -> int:
