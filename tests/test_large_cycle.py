@@ -15,7 +15,7 @@ from test_bifurcation import oscillator
 def _probe(lm, base_parameters, R_range):
     p = parameter_vector(base_parameters)
     pic = bifurcation_picture(lm, MultilinearForms(lm.model), p, R_range)
-    return pic, probe_large_cycles(pic, lm, p, R_range)
+    return pic, probe_large_cycles(pic, lm, p)
 
 
 def test_a_stable_family_has_a_stable_large_cycle_on_both_sides_of_its_end(base_parameters):

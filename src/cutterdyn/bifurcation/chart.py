@@ -43,7 +43,7 @@ from ..simulation.trajectories import SimulationSettings
 from .codim2 import continue_hopf_curve
 from .cycles import CycleSettings
 from .hopf_cycles import branch_from_hopf
-from .equilibria import EquilibriumSettings
+from .equilibria import EquilibriumSettings, equilibrium_at
 from .picture import cycle_spans, equilibrium_picture, flag_spans
 from .shooting import ShootingProblem, orbit_at
 
@@ -273,20 +273,9 @@ def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateMode
         if j in ck_K:
             for r in rows:
                 r["R_sample"] = 0.5 * (r["R_from"] + r["R_to"])
-                todo.append((r, starts, qk, _equilibrium_at(lm, eqk, qk, r["R_sample"])))
+                todo.append((r, starts, qk, equilibrium_at(lm, eqk, qk, r["R_sample"])))
     if todo:
         _check(todo, lm, model, settings, simulation, iw)
-
-
-def _equilibrium_at(lm: LinearModel, eq, q: np.ndarray, R: float) -> np.ndarray:
-    """The operating equilibrium at R, from the nearest point of its continued branch (the
-    origin where the branch is the origin: a PI loop's integrator state, say, is not)."""
-    x = np.asarray(eq.x[int(np.argmin(np.abs(np.asarray(eq.R) - R)))], dtype=float)
-    if not np.any(x):
-        return np.zeros(lm.n)
-    qp = with_parameters(q, R=R)
-    found = lm.newton(x, qp)
-    return x if found is None else found
 
 
 def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, simulation: SimulationSettings,

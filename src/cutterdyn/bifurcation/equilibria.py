@@ -30,7 +30,8 @@ from ..parameters import with_parameters
 from .continuation import Continuation, locate_zero, null_tangent
 from .points import SpecialPoint
 
-__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_curve", "POINT_FIELDS"]
+__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_curve", "equilibrium_at",
+           "POINT_FIELDS"]
 
 
 @dataclass(frozen=True)
@@ -372,3 +373,14 @@ def _switch_direction(curve: _Curve, w: np.ndarray, t: np.ndarray, sc: np.ndarra
     if best is None or np.linalg.norm(best) < 1e-6:
         return None
     return best / np.linalg.norm(best)
+
+
+def equilibrium_at(lm: LinearModel, eq: EquilibriumBranch, p: np.ndarray, R: float) -> np.ndarray:
+    """The equilibrium of branch ``eq`` at R (the other parameters ``p``), by Newton from its
+    nearest continued point (the origin where the branch is the origin: a PI loop's integrator
+    state, say, is not)."""
+    x = np.asarray(eq.x[int(np.argmin(np.abs(np.asarray(eq.R) - R)))], dtype=float)
+    if not np.any(x):
+        return np.zeros(lm.n)
+    found = lm.newton(x, with_parameters(p, R=R))
+    return x if found is None else found

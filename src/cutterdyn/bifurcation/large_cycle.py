@@ -22,6 +22,7 @@ from ..simulation.batch import integrate_batch
 from ..simulation.kernels.compiled import compiled_rhs
 from ..simulation.outcomes import classify_statistics
 from ..simulation.trajectories import SimulationSettings
+from .equilibria import equilibrium_at
 from .shooting import ShootingProblem, orbit_at
 
 __all__ = ["probe_large_cycles"]
@@ -33,7 +34,7 @@ OFFSET = 0.01
 LARGE = 0.5
 
 
-def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
+def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
                        simulation: SimulationSettings = SimulationSettings(), t_end: float = 600.0,
                        periods: int = 40) -> dict[str, dict]:
     """For each cycle branch of ``pic`` (a :class:`cutterdyn.bifurcation.picture.Picture`): its
@@ -76,7 +77,7 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray, R_range: tuple[float
             sizes.append(src)
             X0.append(x0)
             P.append(q)
-            Xeq.append(_operating_equilibrium(lm, eq, q, R))
+            Xeq.append(equilibrium_at(lm, eq, q, R))
         if probes:
             span = max(t_end, periods * max(q.T for q in sizes))
             # A cycle of kA in the current is no divergence: the bound grows with the family.
@@ -98,10 +99,3 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray, R_range: tuple[float
                      "probes": probes, "stable_anywhere": any(q.stable for q in b.points),
                      "stable_large_cycle": any(pr.get("large") for pr in probes)}
     return out
-
-
-def _operating_equilibrium(lm: LinearModel, eq, q: np.ndarray, R: float) -> np.ndarray:
-    """The equilibrium of branch ``eq`` at R, by Newton from its nearest continued point."""
-    x = np.asarray(eq.x[int(np.argmin(np.abs(np.asarray(eq.R) - R)))], dtype=float)
-    found = lm.newton(x, q)
-    return x if found is None else found

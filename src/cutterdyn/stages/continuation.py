@@ -59,7 +59,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
                   file=sys.stderr, flush=True)
             rows += pic.branch_rows(**context)
             special_rows += [sp.row(**context, engine="cutterdyn") for sp in pic.special_points]
-            info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, R_range, sim)}
+            info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, sim)}
             check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner,
                                           settings.amplitude_max)
             panel = pic.panel(label, v, system, Kn)

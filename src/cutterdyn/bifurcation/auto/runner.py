@@ -45,6 +45,11 @@ CYCLE_DSMAX = 0.02
 WINDOW = 1e-3
 
 
+def _arclength_weights(scale) -> dict[int, float]:
+    """THU: each state weighted in AUTO's arclength by 1 / its size squared, 1 the floor of the size."""
+    return {i + 1: float(1.0 / max(1.0, abs(v)) ** 2) for i, v in enumerate(scale)}
+
+
 def _window_constants(n: int, R_h: float, thu: dict | None) -> str:
     """fort.2 of an equilibrium run through the window about R_h in steps of 2e-5 R_h."""
     return constants(n, 1, 0, (R_h * (1 - WINDOW), R_h * (1 + WINDOW)), 400, 2e-5 * abs(R_h), 2e-4 * abs(R_h),
@@ -135,7 +140,7 @@ class AutoRunner:
 
             thu = None
             if state_scale is not None:
-                thu = {i + 1: float(1.0 / max(1.0, abs(v)) ** 2) for i, v in enumerate(state_scale)}
+                thu = _arclength_weights(state_scale)
             runs = []
             for x0, R0, direction in starts:
                 self._start(d, (x0, R0), p, amplitude_max)
@@ -176,8 +181,7 @@ class AutoRunner:
                     mesh = meshes[near] if near is not None and abs(near - hb.R) <= 1e-4 * abs(hb.R) else {}
                     thu_c = thu
                     if "scale" in mesh:
-                        # As the equilibria's weights, with 1 as the floor of the scale.
-                        thu_c = {i + 1: float(1.0 / max(1.0, v) ** 2) for i, v in enumerate(mesh["scale"])}
+                        thu_c = _arclength_weights(mesh["scale"])
                     # CYCLE_DSMAX is a step in the arclength weighted by the family's size; without
                     # those weights the arclength is in the states' own units: 0.005.
                     dsmax = mesh.get("dsmax", CYCLE_DSMAX if "scale" in mesh else 0.005)
