@@ -10,7 +10,7 @@ from numpy.testing import assert_allclose
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.linear.crossings import find_crossings, split_eigenvalues
 from cutterdyn.linear.equilibria import find_equilibria, scan_R
-from cutterdyn.linear.hurwitz import hurwitz_determinants, hurwitz_determinants_batch, hurwitz_matrix
+from cutterdyn.linear.hurwitz import hurwitz_determinant, hurwitz_determinants, hurwitz_determinants_batch, hurwitz_matrix
 from cutterdyn.parameters import parameter_vector
 from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
@@ -138,6 +138,33 @@ def test_batched_hurwitz_determinants_equal_the_one_at_a_time_route():
     rng = np.random.default_rng(3)
     P = rng.normal(size=(7, 5))
     assert_allclose(hurwitz_determinants_batch(P), [hurwitz_determinants(p) for p in P], rtol=1e-12, atol=1e-12)
+
+
+def test_one_hurwitz_minor_is_that_of_all_minors_bit_for_bit():
+    rng = np.random.default_rng(4)
+    for n in (2, 3, 5, 6):
+        p = rng.normal(size=n)
+        H = np.zeros((n, n))  # eq (21) entry by entry, the route hurwitz_matrix replaced
+        for i, j in itertools.product(range(1, n + 1), repeat=2):
+            if 0 <= 2 * i - j <= n:
+                H[i - 1, j - 1] = np.concatenate([[1.0], p])[2 * i - j]
+        assert np.array_equal(hurwitz_matrix(p), H)
+        assert [hurwitz_determinant(p, k) for k in range(1, n + 1)] == list(hurwitz_determinants(p))
+
+
+def test_scalar_evaluation_is_bit_for_bit_that_of_arrays(analytic, base_parameters, fitted_printed):
+    """rhs, Jacobian, ∂f/∂R and the charpoly evaluate on Python floats (faster): the same bits
+    as the lambdified expressions on numpy arrays, for the analytic model and for the paper's
+    (square roots, powers, quotients)."""
+    rng = np.random.default_rng(5)
+    lm_paper, p_paper = fitted_printed
+    for lm, p0 in ((analytic, parameter_vector(base_parameters)), (lm_paper, parameter_vector(p_paper))):
+        for _ in range(50):
+            x = rng.normal(scale=100.0, size=lm.n)
+            p = p0 * rng.uniform(0.5, 1.5, size=p0.size)
+            for fast, raw in ((lm.rhs, lm._f), (lm.jacobian, lm._J), (lm.rhs_R, lm._fR),
+                              (lm.charpoly, lm._charpoly)):
+                assert np.array_equal(fast(x, p), np.asarray(raw(x, p), dtype=float))
 
 
 def test_batched_scan_follows_the_branch_as_point_by_point_newton(fitted_printed):

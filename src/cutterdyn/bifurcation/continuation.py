@@ -164,7 +164,10 @@ class Continuation:
 
     def bordered(self, D: np.ndarray, t: np.ndarray, sc: np.ndarray) -> np.ndarray:
         """The bordered matrix of the corrector in scaled variables: ``[D sc; t]``."""
-        return np.vstack([D * sc, t])
+        M = np.empty((D.shape[0] + 1, D.shape[1]))
+        M[:-1] = D * sc
+        M[-1] = t
+        return M
 
     def admissible(self, v: np.ndarray) -> bool:
         """Whether a Newton iterate may go on (a period must stay positive, say)."""

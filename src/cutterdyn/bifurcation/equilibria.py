@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..linear.hurwitz import hurwitz_determinants
+from ..linear.hurwitz import hurwitz_determinant
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
 from ..parameters import with_parameters
@@ -120,10 +120,13 @@ class _Curve:
     def D(self, u: np.ndarray) -> np.ndarray:
         key = u.tobytes()
         if key in self._D:
-            return self._D[key].copy()
+            return self._D[key]
         q = self.q(u[-1])
-        D = np.hstack([self.lm.jacobian(u[:-1], q), np.asarray(self.lm._fR(u[:-1], q), float).reshape(-1, 1)])
-        return self._remember(self._D, key, D).copy()
+        D = np.empty((self.n, self.n + 1))
+        D[:, :-1] = self.lm.jacobian(u[:-1], q)
+        D[:, -1] = self.lm.rhs_R(u[:-1], q)
+        D.flags.writeable = False  # shared by every use at this point: none may change it
+        return self._remember(self._D, key, D)
 
     def tangent(self, u: np.ndarray, sc: np.ndarray, orient: np.ndarray | None) -> np.ndarray:
         return null_tangent(self.D(u) * sc, orient)
@@ -147,10 +150,12 @@ class _Curve:
 
     def tests(self, u: np.ndarray, t: np.ndarray, sc: np.ndarray) -> dict[str, float]:
         x, q = u[:-1], self.q(u[-1])
-        D = self.D(u) * sc
+        M = np.empty((self.n + 1, self.n + 1))
+        M[:-1] = self.D(u) * sc
+        M[-1] = t
         return {"LP": float(t[-1]),
-                "BP": float(np.linalg.det(np.vstack([D, t]))),
-                "HB": float(hurwitz_determinants(self.lm.charpoly(x, q))[self.n - 2]) if self.n >= 2 else 1.0}
+                "BP": float(np.linalg.det(M)),
+                "HB": hurwitz_determinant(self.lm.charpoly(x, q), self.n - 1) if self.n >= 2 else 1.0}
 
     def stability(self, u: np.ndarray) -> tuple[int, float, np.ndarray]:
         key = u.tobytes()

@@ -15,7 +15,7 @@ from ..model.relabel import exchange_parameters
 from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
-from .hurwitz import hurwitz_determinants
+from .hurwitz import hurwitz_determinant, hurwitz_determinants
 from .numeric import LinearModel, linear_model
 
 __all__ = ["split_eigenvalues", "Crossing", "find_crossings", "find_crossings_in"]
@@ -147,7 +147,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
         return x
 
     def delta_crit(R: float) -> float:
-        return float(hurwitz_determinants(lm.charpoly(eq_at(R), with_parameters(p, R=R)))[n - 2])
+        return hurwitz_determinant(lm.charpoly(eq_at(R), with_parameters(p, R=R)), n - 1)
 
     def p_last(R: float) -> float:
         return float(lm.charpoly(eq_at(R), with_parameters(p, R=R))[-1])

@@ -7,11 +7,12 @@ at a Hopf point, and p_n at a zero eigenvalue (the conditions of eqs (22) and (3
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Sequence
 
 import numpy as np
 
-__all__ = ["hurwitz_matrix", "hurwitz_determinants", "hurwitz_determinants_batch"]
+__all__ = ["hurwitz_matrix", "hurwitz_determinant", "hurwitz_determinants", "hurwitz_determinants_batch"]
 
 
 def hurwitz_matrix(p: Sequence[float]) -> np.ndarray:
@@ -20,14 +21,22 @@ def hurwitz_matrix(p: Sequence[float]) -> np.ndarray:
     Entry (i, j) (1-based) is ``p_{2i-j}`` with ``p_0 = 1`` and ``p_k = 0`` outside 0..n.
     """
     n = len(p)
-    a = np.concatenate([[1.0], np.asarray(p, dtype=float)])
-    H = np.zeros((n, n))
-    for i in range(1, n + 1):
-        for j in range(1, n + 1):
-            k = 2 * i - j
-            if 0 <= k <= n:
-                H[i - 1, j - 1] = a[k]
-    return H
+    a = np.concatenate([[1.0], np.asarray(p, dtype=float), [0.0]])  # index n + 1 holds the zeros
+    return a[_hurwitz_index(n)]
+
+
+@lru_cache(maxsize=None)
+def _hurwitz_index(n: int) -> np.ndarray:
+    """Index into ``(1, p_1, ..., p_n, 0)`` of each Hurwitz-matrix entry: 2i - j, or n + 1 outside 0..n."""
+    k = 2 * np.arange(1, n + 1)[:, None] - np.arange(1, n + 1)[None, :]
+    index = np.where((k >= 0) & (k <= n), k, n + 1)
+    index.flags.writeable = False  # cached: shared by every call
+    return index
+
+
+def hurwitz_determinant(p: Sequence[float], k: int) -> float:
+    """The leading principal minor Δ_k of the Hurwitz matrix alone (a test function needs one)."""
+    return float(np.linalg.det(hurwitz_matrix(p)[:k, :k]))
 
 
 def hurwitz_determinants(p: Sequence[float]) -> np.ndarray:
@@ -40,8 +49,6 @@ def hurwitz_determinants_batch(P: np.ndarray) -> np.ndarray:
     """:func:`hurwitz_determinants` of each row of ``P`` (shape (N, n)), in one pass per minor."""
     P = np.asarray(P, dtype=float)
     N, n = P.shape
-    a = np.concatenate([np.ones((N, 1)), P, np.zeros((N, 1))], axis=1)  # index n + 1 holds the zeros
-    k = 2 * np.arange(1, n + 1)[:, None] - np.arange(1, n + 1)[None, :]
-    k = np.where((k >= 0) & (k <= n), k, n + 1)
-    H = a[:, k]
+    a = np.concatenate([np.ones((N, 1)), P, np.zeros((N, 1))], axis=1)
+    H = a[:, _hurwitz_index(n)]
     return np.stack([np.linalg.det(H[:, :m, :m]) for m in range(1, n + 1)], axis=1)

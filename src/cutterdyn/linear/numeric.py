@@ -71,15 +71,19 @@ class LinearModel:
     # -- evaluation -----------------------------------------------------------------
     def rhs(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """f(x; p)."""
-        return np.asarray(self._f(x, p), dtype=float)
+        return np.asarray(self._f(*_scalars(x, p)), dtype=float)
+
+    def rhs_R(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """∂f/∂R at (x; p)."""
+        return np.asarray(self._fR(*_scalars(x, p)), dtype=float)
 
     def jacobian(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """∂f/∂x at (x; p)."""
-        return np.asarray(self._J(x, p), dtype=float)
+        return np.asarray(self._J(*_scalars(x, p)), dtype=float)
 
     def charpoly(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """p_1..p_n of det(λI - J) at (x; p), from the exact symbolic charpoly."""
-        return np.asarray(self._charpoly(x, p), dtype=float)
+        return np.asarray(self._charpoly(*_scalars(x, p)), dtype=float)
 
     # -- many points at once (rows of X and P) ----------------------------------------
     def _batch(self, fn, X: np.ndarray, P: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
@@ -148,7 +152,7 @@ class LinearModel:
         """dx_eq/dR = -J^{-1} ∂f/∂R (least squares where J is singular, i.e. at a static
         crossing, where the branch through a fixed equilibrium has ∂f/∂R = 0)."""
         J = self.jacobian(x, p)
-        fR = np.asarray(self._fR(x, p), dtype=float)
+        fR = self.rhs_R(x, p)
         return -np.linalg.lstsq(J, fR, rcond=None)[0]
 
     def jacobian_derivative(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -165,6 +169,14 @@ class LinearModel:
         v, u = vr[:, k], vl[:, k]  # u^H J = λ u^H
         dJ = self.jacobian_derivative(x, p)
         return complex(u.conj() @ dJ @ v / (u.conj() @ v))
+
+
+def _scalars(*arrays):
+    """Real 1-D arrays as lists of Python floats: the lambdified expressions then do scalar
+    arithmetic on floats, not on numpy scalars, bit for bit the same (IEEE double either way)
+    and two to three times faster; anything else (a batch, complex values) as given."""
+    return [a.tolist() if isinstance(a, np.ndarray) and a.ndim == 1 and a.dtype == np.float64 else a
+            for a in arrays]
 
 
 #: The :class:`LinearModel` of a model, built once per model object.
