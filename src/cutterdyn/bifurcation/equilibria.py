@@ -161,15 +161,15 @@ class _Curve:
         key = u.tobytes()
         if key not in self._eig:
             eig = np.linalg.eigvals(self.D(u)[:, :-1])
-            scale = max(1.0, float(np.max(np.abs(eig))))
-            self._remember(self._eig, key, (int(np.sum(eig.real > 1e-10 * scale)), float(np.max(eig.real)), eig))
+            scale = max(1.0, float(np.abs(eig).max()))
+            self._remember(self._eig, key, (int(np.count_nonzero(eig.real > 1e-10 * scale)), float(eig.real.max()), eig))
         n_u, mre, eig = self._eig[key]
         return n_u, mre, eig.copy()
 
     @staticmethod
     def real_unstable(eig: np.ndarray) -> int:
-        scale = max(1.0, float(np.max(np.abs(eig))))
-        return int(np.sum((eig.real > 1e-10 * scale) & (np.abs(eig.imag) <= 1e-9 * scale)))
+        scale = max(1.0, float(np.abs(eig).max()))
+        return int(np.count_nonzero((eig.real > 1e-10 * scale) & (np.abs(eig.imag) <= 1e-9 * scale)))
 
 
 def equilibrium_curve(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
@@ -229,7 +229,7 @@ class EquilibriumContinuation(Continuation):
         return c.lm.rhs(v[:-1], c.q(v[-1])), c.D(v)
 
     def converged(self, dv, F, sc) -> bool:
-        return bool(np.max(np.abs(dv / sc)) < self.curve.s.newton_tol)
+        return bool(np.abs(dv / sc).max() < self.curve.s.newton_tol)
 
     def solution(self, v, iterations):
         return v if np.all(np.isfinite(v)) else None

@@ -171,12 +171,15 @@ class LinearModel:
         return complex(u.conj() @ dJ @ v / (u.conj() @ v))
 
 
-def _scalars(*arrays):
+def _scalars(x, p) -> tuple:
     """Real 1-D arrays as lists of Python floats: the lambdified expressions then do scalar
     arithmetic on floats, not on numpy scalars, bit for bit the same (IEEE double either way)
     and two to three times faster; anything else (a batch, complex values) as given."""
-    return [a.tolist() if isinstance(a, np.ndarray) and a.ndim == 1 and a.dtype == np.float64 else a
-            for a in arrays]
+    return _floats(x), _floats(p)
+
+
+def _floats(a):
+    return a.tolist() if type(a) is np.ndarray and a.ndim == 1 and a.dtype.char == "d" else a
 
 
 #: The :class:`LinearModel` of a model, built once per model object.
