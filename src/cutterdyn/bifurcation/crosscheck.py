@@ -33,7 +33,7 @@ __all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "cycle_meshes", "crosscheck_row
 
 CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
 
-#: Relative tolerances: Hopf points to AUTO's location accuracy (EPSS = 1e-6 of the step),
+#: Relative tolerances: Hopf points to AUTO's location accuracy on cycles (EPSS = 1e-6 of the step),
 #: folds as the continuation issue asks, amplitudes and periods on the branches.
 TOLERANCES = {"R0": 1e-5, "omega0": 1e-5, "R": 1e-4, "amplitude": 1e-3, "period": 1e-4}
 

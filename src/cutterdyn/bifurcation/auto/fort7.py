@@ -89,6 +89,7 @@ def parse_fort7(text: str) -> AutoBranch:
 
 def _same_point(a: AutoPoint, b: AutoPoint) -> bool:
     """Whether two special points are one point found on two runs: R within 1e-4 and every
-    printed state component within 1e-3, relative. AUTO locates a point to EPSS (1e-6) in its
-    own step measure; one Hopf point met on two runs differs by up to 5e-6 in R."""
+    printed state component within 1e-3, relative. AUTO locates a point to EPSS (1e-8 on
+    equilibria, 1e-6 on cycles) in its own step measure; one Hopf point met on two runs
+    differed by up to 5e-6 in R at 1e-6."""
     return abs(a.R - b.R) <= 1e-4 * abs(b.R) and a.at_state(b.state())

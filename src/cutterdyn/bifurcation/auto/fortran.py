@@ -153,9 +153,11 @@ def _fnum(v: float) -> str:
     return f"{float(v):.17e}".replace("e", "d")
 
 
-#: AUTO's relative tolerance in locating a special point, in its own step measure (1e-10 made
-#: its cycle runs five times longer without moving any located point by more than 1e-8).
-EPSS = 1e-6
+#: AUTO's relative tolerance in locating a special point, in its own step measure. On equilibria
+#: 1e-8: every HB, LP and BP then agrees with ours to 4e-9 in R (at 1e-6, to 8e-7), at no
+#: measurable cost. On cycles 1e-6: 1e-8 there made the runs three times longer, and 1e-10
+#: five, without moving a located point by more than 1e-8.
+EPSS = {1: 1e-8, 2: 1e-6}
 
 
 def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: int, ds: float, dsmax: float,
@@ -185,7 +187,7 @@ def constants(ndim: int, ips: int, irs: int, R_range: tuple[float, float], nmx: 
     return (f"NDIM= {ndim}, IPS= {ips}, IRS= {irs}, ILP= 1, ICP= {icp}, NTST= {int(ntst)}, NCOL= 4, IAD= 3, ISP= 2, "
             f"ISW= {isw}, IPLT= 0, NBC= 0, NINT= 0, NMX= {nmx}, RL0= {lo!r}, RL1= {hi!r}, A0= 0.0, A1= 1.0e+6, "
             f"NPR= 100000, MXBF= 0, IID= 0, ITMX= 8, ITNW= 7, NWTN= 3, JAC= 1, EPSL= 1e-08, EPSU= 1e-08, "
-            f"EPSS= {EPSS!r}, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
+            f"EPSS= {EPSS[ips]!r}, DS= {ds!r}, DSMIN= 1e-07, DSMAX= {dsmax!r}, IADS= 1, NPAR= 50, "
             f"THL= {{11: 0.0, 20: 0.0, 21: 0.0, 22: 0.0, 23: 0.0}}, THU= {thu or {}}, UZSTOP= {stops}\n")
 
 
