@@ -58,8 +58,8 @@ def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", required=True, help="config YAML file")
     p.add_argument("--scenario", required=True, help="scenario or calibration name")
-    p.add_argument("--variant", required=True, choices=["derived", "printed"])
-    p.add_argument("--system", required=True, choices=["original", "controlled"])
+    p.add_argument("--variant", choices=["derived", "printed"], help="the paper's model: its variant (required for it)")
+    p.add_argument("--system", choices=["original", "controlled"], help="the paper's model: its system (required for it)")
     p.add_argument("--Kc", type=float, default=0.0, help="linear feedback gain (controlled system)")
     p.add_argument("--R-range", nargs=2, type=float, metavar=("LO", "HI"),
                    help="the R range (required, except by hopf --over)")
@@ -70,19 +70,24 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="results folder holding calibration fits (default ./results)")
 
 
+def _over(p: argparse.ArgumentParser, text: str) -> None:
+    p.add_argument("--over", metavar="NAME", default=None, help=text)
+    p.add_argument("--over-range", nargs=2, type=float, metavar=("LO", "HI"),
+                   help="the range of --over (required with it, and for a configured model)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser (exposed for tests and documentation)."""
     parser = argparse.ArgumentParser(prog="cutterdyn", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     hopf = sub.add_parser("hopf", help="crossings (Hopf and static) of the equilibrium in an R range")
     _common(hopf)
-    hopf.add_argument("--over", metavar="NAME", default="R",
-                      help="search over this parameter (a gain, a law's parameter) instead of R, "
-                           "in --over-range, at R = the scenario's (or --set R=...)")
-    hopf.add_argument("--over-range", nargs=2, type=float, metavar=("LO", "HI"),
-                      help="the range of --over (required with it)")
+    _over(hopf, "search over this parameter (a gain, a law's parameter) instead of R, in --over-range, at R = "
+                "the scenario's (or --set R=...); for a configured model, its continuation parameter by default")
     lyap = sub.add_parser("lyapunov", help="first Lyapunov coefficient l1 and the paper's Psi at each Hopf point")
     _common(lyap)
+    _over(lyap, "a configured model's scenario: the parameter continued (default: the scenario's "
+                "continuation_parameter), in --over-range")
     lyap.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
     cont = sub.add_parser("continue", help="every equilibrium and cycle branch in the R range, special points located")
     _common(cont)
@@ -113,6 +118,9 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
             raise ConfigError("--scenario", args.scenario,
                               f"is a calibration and {path} does not exist (run the pipeline first)")
         fit = json.loads(path.read_text())
+    for flag in ("variant", "system"):
+        if getattr(args, flag) is None:
+            raise ConfigError(f"--{flag}", None, f"is required for the paper's model (scenario {args.scenario!r})")
     spec = scenario_spec(config, args.scenario)
     params, _ = apply_fit(spec, fit)
     overrides = dict(parse_assignment(a, params) for a in args.set)
@@ -127,7 +135,7 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
         except ConfigError as exc:
             key = exc.key.replace("scenarios.cli.parameters.", "--set ")
             raise ConfigError(key, exc.value, exc.problem) from None
-    if args.R_range is None and getattr(args, "over", "R") == "R":
+    if args.R_range is None and getattr(args, "over", None) in (None, "R"):
         raise ConfigError("--R-range", None, "is required")
     for flag, value in (("--Kc", args.Kc), ("--Kn", getattr(args, "Kn", 0.0)), ("--R-range", args.R_range or [1.0]),
                         ("--y-range", getattr(args, "y_range", [0.0]))):
@@ -159,6 +167,51 @@ def _model(args: argparse.Namespace, system: str):
     return apply_laws(build_state_model(args.variant, "original"), laws, system)
 
 
+def _model_scenario(args: argparse.Namespace):
+    """The scenario of a configured model ``--scenario`` names, or None for the paper's: its
+    model (continued in ``--over``), parameter vector (``--set`` applied), seed and range."""
+    import numpy as np
+
+    from .pipeline.scenarios import is_model_scenario, resolve_model_scenario
+
+    config = load_config(args.config)
+    if not is_model_scenario(config, args.scenario):
+        return None
+    for flag in ("variant", "system", "R_range"):
+        if getattr(args, flag) is not None:
+            raise ConfigError("--" + flag.replace("_", "-"), getattr(args, flag),
+                              "is for the paper's model; scenario " + repr(args.scenario)
+                              + " is of a configured model (use --over and --over-range)")
+    if args.Kc:
+        raise ConfigError("--Kc", args.Kc, "is for the paper's model (set a configured model's gains with --set)")
+    sc = resolve_model_scenario(config, args.scenario, args.over)
+    p = np.array(sc.parameters, dtype=float)
+    for a in args.set:
+        name, value = parse_assignment(a, sc.model.parameter_names)
+        p[sc.model.parameter_names.index(name)] = value
+    if args.over_range is None:
+        raise ConfigError("--over-range", None, f"is required for a configured model (the range of "
+                                                f"{sc.continuation_parameter})")
+    lo, hi = args.over_range
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise ConfigError("--over-range", [lo, hi], "must be finite with LO < HI")
+    if not 10 <= args.n_grid <= 100000:
+        raise ConfigError("--n-grid", args.n_grid, "must be in 10..100000")
+    return sc, p, (lo, hi)
+
+
+def _model_crossings(sc, p: "np.ndarray", value_range: tuple[float, float], n_grid: int):
+    from .linear.crossings import find_crossings
+    from .linear.numeric import linear_model
+
+    return find_crossings(linear_model(sc.model), p, value_range, n_grid, x_start=sc.seed)[0]
+
+
+def _crossing_json(c) -> dict:
+    return {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
+            "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
+
+
 def _crossings(args: argparse.Namespace):
     from .linear.crossings import find_crossings
     from .linear.numeric import LinearModel
@@ -178,17 +231,27 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     from .nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
     from .parameters import with_parameters
 
-    model, p, crossings = _crossings(args)
+    configured = _model_scenario(args)
+    if configured is not None:
+        sc, p, value_range = configured
+        model, crossings = sc.model, _model_crossings(sc, p, value_range, args.n_grid)
+    else:
+        if args.over not in (None, "R"):
+            raise ConfigError("--over", args.over, "is for a configured model; the paper's is analysed in R")
+        model, p, crossings = _crossings(args)
     forms = MultilinearForms(model)
     out = []
     for c in crossings:
         if c.kind != "hopf":
             continue
-        q = with_parameters(p, R=c.value)
+        q = with_parameters(p, R=c.value)  # the continuation parameter: the model's first
         hc = hopf_coefficients(forms, np.array(c.equilibrium), q, c.omega0)
-        out.append({"R0": c.value, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
-                    "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability})
-    return {"hopf": out}
+        row = {"value": c.value, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
+               "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability}
+        if configured is None:
+            row["R0"] = row.pop("value")  # the paper's model keeps its name for it
+        out.append(row)
+    return {"hopf": out} if configured is None else {"parameter": model.parameter_names[0], "hopf": out}
 
 
 def _continue(args: argparse.Namespace) -> dict:
@@ -203,6 +266,7 @@ def _continue(args: argparse.Namespace) -> dict:
     from .nonlinear.lyapunov import MultilinearForms
     from .parameters import parameter_vector
 
+    _refuse_configured(args, "continue")
     params = _parameters(args)
     model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": args.Kn} if args.system == "controlled" else {}
@@ -235,6 +299,14 @@ def _continue(args: argparse.Namespace) -> dict:
     return {"special_points": points, "branches": branches}
 
 
+def _refuse_configured(args: argparse.Namespace, command: str) -> None:
+    from .pipeline.scenarios import is_model_scenario
+
+    if is_model_scenario(load_config(args.config), args.scenario):
+        raise ConfigError("--scenario", args.scenario, f"is of a configured model: {command} does not run on one "
+                                                       "yet (hopf and lyapunov do)")
+
+
 def _auto_end(branch) -> str:
     last = branch.points[-1] if branch.points else None
     if last is None:
@@ -252,6 +324,7 @@ def _chart(args: argparse.Namespace) -> dict:
     from .nonlinear.second_lyapunov import HigherForms
     from .parameters import parameter_vector
 
+    _refuse_configured(args, "chart")
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its gains)")
     lo, hi = args.y_range
@@ -296,14 +369,16 @@ def _hopf_over(args: argparse.Namespace) -> dict:
     model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
     crossings = find_crossings_in(model, parameter_vector(params, **gains), args.over, (lo, hi), args.n_grid)
-    return {"parameter": args.over, "crossings": [
-        {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
-         "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
-        for c in crossings]}
+    return {"parameter": args.over, "crossings": [_crossing_json(c) for c in crossings]}
 
 
 def _hopf(args: argparse.Namespace) -> dict:
-    if args.over != "R":
+    configured = _model_scenario(args)
+    if configured is not None:
+        sc, p, value_range = configured
+        return {"parameter": sc.continuation_parameter,
+                "crossings": [_crossing_json(c) for c in _model_crossings(sc, p, value_range, args.n_grid)]}
+    if args.over not in (None, "R"):
         return _hopf_over(args)
     _, _, crossings = _crossings(args)
     return {"crossings": [

@@ -7,7 +7,7 @@ from cutterdyn.claims.claims import ClaimsError
 from cutterdyn.pipeline.loader import ConfigError, load_yaml
 from cutterdyn.linear.settings import StabilitySettings
 from cutterdyn.pipeline.selection import branch_tag, chart_axes, claims_scenario, detail_scenarios, run_calibrations
-from cutterdyn.pipeline.scenarios import scenario_laws, scenario_spec
+from cutterdyn.pipeline.scenarios import is_model_scenario, scenario_laws, scenario_spec
 from cutterdyn.pipeline.config import validate_config
 from cutterdyn.pipeline.environment import check_disk_space, run_size_mb
 from cutterdyn.names import SYSTEMS, VARIANTS as MODEL_VARIANTS
@@ -25,6 +25,13 @@ except (ConfigError, ClaimsError) as _err:  # a bad config value, or damaged cla
 
 VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
+for _i, _name in enumerate(SCENARIOS):
+    if is_model_scenario(CONFIG, _name):
+        # The stages run on the paper's model only, so far: a configured model goes through the CLI.
+        sys.stderr.write(f"config error: run.scenarios[{_i}] = {_name!r}: is a scenario of a configured model, which "
+                         "the workflow does not run yet (analyse it with cutterdyn hopf|lyapunov --config ... "
+                         f"--scenario {_name} --over-range LO HI)\n")
+        sys.exit(1)
 try:
     # A full disk is said before any job, not by two empty job logs.
     check_disk_space(Path.cwd(), run_size_mb(len(SCENARIOS)))

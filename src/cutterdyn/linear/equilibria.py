@@ -32,7 +32,9 @@ def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, fl
 
     Starts lie along the speed axis (omega1 = omega2 = w for w in ``omega_range``; the
     other states 0), since at any equilibrium omega1 = omega2. Solutions are kept
-    inside the box ``|x_i| <= box`` and ``omega`` in range, and de-duplicated.
+    inside the box ``|x_i| <= box`` and ``omega`` in range, and de-duplicated. A model
+    without the paper's speeds (one the config gives by its equations) is started on the
+    diagonal instead, every state w, and its solutions kept inside the box.
 
     Returns
     -------
@@ -40,14 +42,15 @@ def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, fl
         Sorted by distance from the origin; empty if none was found.
     """
     names = lm.model.state_names
-    iw = [names.index(n) for n in ("omega1", "omega2")]
+    speeds = all(n in names for n in ("omega1", "omega2"))
+    iw = [names.index(n) for n in ("omega1", "omega2")] if speeds else list(range(lm.n))
     found: list[np.ndarray] = []
     lo, hi = omega_range
     for w in np.unique(np.concatenate([[0.0], np.linspace(lo, hi, n_starts)])):
         x0 = np.zeros(lm.n)
         x0[iw] = w
         x = lm.newton(x0, p)
-        if x is None or np.max(np.abs(x)) > box or not (lo - 1e-9 <= x[iw[0]] <= hi + 1e-9):
+        if x is None or np.max(np.abs(x)) > box or (speeds and not lo - 1e-9 <= x[iw[0]] <= hi + 1e-9):
             continue
         if all(np.max(np.abs(x - y)) > 1e-7 * (1 + np.max(np.abs(y))) for y in found):
             found.append(x)

@@ -13,7 +13,6 @@ import sympy as sp
 from scipy.optimize import root
 
 from ..model.state_model import StateModel, per_model
-from ..model.symbols import param
 
 __all__ = ["LinearModel", "linear_model"]
 
@@ -54,11 +53,11 @@ class LinearModel:
 
     @cached_property
     def _fR(self):
-        return self._lambdify(list(self.model.rhs.diff(param("R"))))
+        return self._lambdify(list(self.model.rhs.diff(self.model.parameters[0])))
 
     @cached_property
     def _JR(self):
-        return self._lambdify(self._jacobian_expr.diff(param("R")))
+        return self._lambdify(self._jacobian_expr.diff(self.model.parameters[0]))
 
     @cached_property
     def _Jx(self):
@@ -74,7 +73,7 @@ class LinearModel:
         return np.asarray(self._f(*_scalars(x, p)), dtype=float)
 
     def rhs_R(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
-        """∂f/∂R at (x; p)."""
+        """∂f/∂R at (x; p): in the continuation parameter, a model's first (R for the paper's)."""
         return np.asarray(self._fR(*_scalars(x, p)), dtype=float)
 
     def jacobian(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:

@@ -22,6 +22,7 @@ from .symbols import PARAMETER_NAMES, STATE_NAMES, symbol
 __all__ = [
     "VARIANTS",
     "SYSTEMS",
+    "CONFIGURED",
     "StateModel",
     "characteristic_coefficients",
     "save_model",
@@ -30,6 +31,9 @@ __all__ = [
 ]
 
 
+#: The system of a model the config gives by its own equations (its variant is its name).
+CONFIGURED = "configured"
+
 
 @dataclass(frozen=True)
 class StateModel:
@@ -37,8 +41,8 @@ class StateModel:
 
     Attributes
     ----------
-    variant : {"derived", "printed"}
-    system : {"original", "controlled"}
+    variant : {"derived", "printed"}, or a configured model's name
+    system : {"original", "controlled", "configured"}
     rhs : sympy.Matrix
         Column of right-hand sides, one per state.
     charpoly : tuple of sympy.Expr, optional
@@ -48,6 +52,9 @@ class StateModel:
         A controller law's own states (a PI integrator), after the system's states.
     extra_parameters : tuple of str
         A scenario's laws' own parameters, sorted, after the paper's parameters.
+    own_states, own_parameters : tuple of str
+        A model of the config's own (system :data:`CONFIGURED`, variant its name): its states
+        and parameters, in place of the paper's; its continuation parameter comes first.
     """
 
     variant: str
@@ -56,10 +63,14 @@ class StateModel:
     charpoly: tuple | None = field(default=None, compare=False)
     extra_states: tuple[str, ...] = ()
     extra_parameters: tuple[str, ...] = ()
+    own_states: tuple[str, ...] = ()
+    own_parameters: tuple[str, ...] = ()
 
     @property
     def state_names(self) -> tuple[str, ...]:
         """Names of the states, in order."""
+        if self.system == CONFIGURED:
+            return tuple(self.own_states)
         return STATE_NAMES[self.system] + tuple(self.extra_states)
 
     @property
@@ -69,7 +80,11 @@ class StateModel:
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
-        """Names of the parameters: :data:`cutterdyn.names.PARAMETER_NAMES`, then the laws' own."""
+        """Names of the parameters: :data:`cutterdyn.names.PARAMETER_NAMES`, then the laws' own
+        (a configured model's own, its continuation parameter first). The first is the one
+        every analysis continues in."""
+        if self.system == CONFIGURED:
+            return tuple(self.own_parameters)
         return PARAMETER_NAMES + tuple(self.extra_parameters)
 
     @property
@@ -115,6 +130,13 @@ class StateModel:
     @classmethod
     def from_dict(cls, data: dict) -> "StateModel":
         """Rebuild a model written by :meth:`to_dict`."""
+        if data["system"] == CONFIGURED:
+            rhs = sp.Matrix([_from_srepr(s) for s in data["rhs"]])
+            if rhs.shape[0] != len(data["states"]):
+                raise ValueError(f"{rhs.shape[0]} right-hand sides for {len(data['states'])} states")
+            cp = tuple(_from_srepr(s) for s in data["charpoly"]) if "charpoly" in data else None
+            return cls(variant=data["variant"], system=CONFIGURED, rhs=rhs, charpoly=cp,
+                       own_states=tuple(data["states"]), own_parameters=tuple(data["parameters"]))
         base = STATE_NAMES[data["system"]]
         if tuple(data["states"][:len(base)]) != base:
             raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")

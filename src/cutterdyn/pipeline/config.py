@@ -18,7 +18,7 @@ import yaml
 from ..linear.settings import StabilitySettings
 from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
-from .scenarios import _unknown_scenario, resolve_scenario, scenario_laws
+from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
 from .selection import branch_tag, chart_axes, claims_scenario
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
@@ -153,7 +153,10 @@ def validate_config(config: Mapping) -> dict:
         raise ConfigError("run.claims_scenario", cs, "must be one of run.scenarios ("
                           + ", ".join(config["run"]["scenarios"]) + ")")
     for name in scenarios:
-        resolve_scenario(config, name)  # inheritance cycles and L > H
+        if is_model_scenario(config, name):
+            resolve_model_scenario(config, name)  # the model's equations, its parameters and seed
+        else:
+            resolve_scenario(config, name)  # inheritance cycles and L > H
     for name, case in config.get("simulation", {}).get("cases", {}).items():
         x0 = case["x0"]
         n = len(STATE_NAMES[case["system"]])
@@ -211,6 +214,8 @@ def _check_chart(config: Mapping) -> None:
     chart = config.get("chart", {})
     x, y, at, _ = chart_axes(chart)
     focus = claims_scenario(config)
+    if is_model_scenario(config, focus):
+        return  # a configured model's chart is not computed yet (the CLI refuses it)
     known = list(PARAMETER_NAMES) + sorted(scenario_laws(config, focus).get("controller", {}).get("parameters", {}))
     for key, name in (("chart.x", x), ("chart.y", y), ("chart.at", at)):
         if name not in known:

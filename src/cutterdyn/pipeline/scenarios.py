@@ -12,7 +12,8 @@ from typing import Any, Mapping
 from ..names import PARAMETER_NAMES
 from .loader import _MISSING, ConfigError
 
-__all__ = ["Scenario", "resolve_scenario", "scenario_laws", "scenario_spec", "apply_fit"]
+__all__ = ["Scenario", "ModelScenario", "is_model_scenario", "resolve_scenario", "resolve_model_scenario",
+           "scenario_laws", "scenario_spec", "apply_fit"]
 
 
 @dataclass(frozen=True)
@@ -41,6 +42,92 @@ class Scenario:
     def vector(self) -> list[float]:
         """Parameter values in :data:`PARAMETER_NAMES` order."""
         return [self.parameters[n] for n in PARAMETER_NAMES]
+
+
+@dataclass(frozen=True)
+class ModelScenario:
+    """A scenario of a model the config gives by its equations (``model:``).
+
+    Attributes
+    ----------
+    name, title : str
+    model : StateModel
+        The configured model, its continuation parameter first.
+    parameters : numpy.ndarray
+        Its parameter vector, in the model's order: the model's defaults, the scenario's values.
+    seed : numpy.ndarray or None
+        ``equilibrium_seed``: a state near the operating equilibrium.
+    gains : tuple of str
+    """
+
+    name: str
+    title: str
+    model: Any
+    parameters: Any
+    seed: Any = None
+    gains: tuple[str, ...] = ()
+
+    @property
+    def continuation_parameter(self) -> str:
+        return self.model.parameter_names[0]
+
+
+def is_model_scenario(config: Mapping, name: str) -> bool:
+    """Whether the scenario ``name`` is of a model of ``models:`` (not the paper's)."""
+    return "model" in (config.get("scenarios", {}).get(name) or {})
+
+
+def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: str | None = None) -> ModelScenario:
+    """Resolve a scenario of a configured model: the model parsed with the scenario's
+    continuation parameter (or ``continuation_parameter``) first, its parameter vector and
+    equilibrium seed.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the key: an unknown model, a parameter or gain the model lacks, a
+        seed of the wrong length, keys of the paper's scenarios (base, controller, load), or
+        any error of the model's equations (:func:`cutterdyn.model.configured.configured_model`).
+    """
+    import numpy as np
+
+    from ..model.configured import configured_model, configured_parameters
+    from ..model.expressions import LawError
+
+    sc = config["scenarios"][name]
+    key = f"scenarios.{name}"
+    models = config.get("models") or {}
+    mname = sc["model"]
+    if mname not in models:
+        raise ConfigError(f"{key}.model", mname, "unknown model" + (
+            f" (defined: {', '.join(sorted(models))})" if models else " (the config has no models:)"))
+    for k in ("base", "controller", "load", "provenance"):
+        if k in sc:
+            raise ConfigError(f"{key}.{k}", _MISSING, "a scenario of a configured model has none (write laws into "
+                                                      "the model's equations; give all its values in parameters)")
+    spec = models[mname]
+    cp_key = f"{key}.continuation_parameter" if continuation_parameter is None else "--over"
+    cp = sc.get("continuation_parameter") if continuation_parameter is None else continuation_parameter
+    if cp is not None and cp not in (spec.get("parameters") or {}):
+        hint = difflib.get_close_matches(str(cp), list(spec.get("parameters") or {}), n=1)
+        raise ConfigError(cp_key, cp, f"is no parameter of model {mname!r}"
+                          + (f" (did you mean {hint[0]!r}?)" if hint else ""))
+    try:
+        model = configured_model(mname, spec, cp)
+        p = configured_parameters(model, spec["parameters"], sc.get("parameters") or {}, f"{key}.parameters")
+    except LawError as exc:
+        raise ConfigError(exc.key, exc.value, exc.problem) from None
+    for i, g in enumerate(sc.get("gains") or []):
+        if g not in model.parameter_names:
+            raise ConfigError(f"{key}.gains[{i}]", g, f"is no parameter of model {mname!r}")
+    seed = sc.get("equilibrium_seed")
+    if seed is not None:
+        if len(seed) != len(model.state_names):
+            raise ConfigError(f"{key}.equilibrium_seed", seed, f"model {mname!r} has {len(model.state_names)} states ("
+                              + ", ".join(model.state_names) + ")")
+        seed = np.array(seed, dtype=float)
+    return ModelScenario(name=name, title=sc.get("title", name), model=model, parameters=p, seed=seed,
+                         gains=tuple(sc.get("gains") or ()))
 
 
 def _is_number(x: Any) -> bool:

@@ -108,6 +108,22 @@ properties:
           type: string
           description: another scenario whose parameters this one starts from
         parameters: {$ref: "#/$defs/parameters"}
+        model:
+          type: string
+          description: >
+            a model of models: (absent: the paper's); the scenario's parameters then override
+            that model's defaults
+        continuation_parameter:
+          type: string
+          description: the parameter of the scenario's model continued (R for the paper's model)
+        equilibrium_seed:
+          type: array
+          items: {type: number}
+          description: a state near the operating equilibrium at the continuation range's lower end
+        gains:
+          type: array
+          items: {type: string}
+          description: the parameters a controller design chart may step
         controller:
           type: object
           additionalProperties: false
@@ -154,14 +170,39 @@ properties:
             u_q: {$ref: "#/$defs/provenance_entry"}
             Kc: {$ref: "#/$defs/provenance_entry"}
             Kn: {$ref: "#/$defs/provenance_entry"}
-      # A scenario that starts from no other must give every parameter.
+      # A scenario that starts from no other, and is of the paper's model, must give every parameter.
       if:
-        not: {required: [base]}
+        not:
+          anyOf: [{required: [base]}, {required: [model]}]
       then:
         required: [parameters]
         properties:
           parameters:
             required: [R, L, H, K, J1, J2, psi_f, C, kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn]
+  models:
+    type: object
+    description: >
+      Models of the config's own, by name, each given by its state equations (parsed safely by
+      cutterdyn.model.configured); a scenario names one with model:.
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*(?!\\n)$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [states, parameters, equations]
+      properties:
+        title: {type: string}
+        description: {type: string}
+        states:
+          type: array
+          minItems: 1
+          items: {type: string}
+        parameters:
+          type: object
+          minProperties: 1
+          additionalProperties: {type: number}
+        equations:
+          type: object
+          additionalProperties: {type: string}
   calibrations:
     type: object
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}

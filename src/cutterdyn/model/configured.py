@@ -1,0 +1,115 @@
+"""Models the config gives by their state equations: ``models.<name>`` with ``states``,
+``parameters`` (name to default value) and ``equations`` (state to right-hand side), e.g. the
+dimensionless PMSM of Li et al. (2002)::
+
+    models:
+      pmsm_li2002:
+        states: [i_d, i_q, omega]
+        parameters: {sigma: 5.46, gamma: 20.0, u_d: 0.0, u_q: 0.0, T_L: 0.0}
+        equations:
+          i_d: "-i_d + omega*i_q + u_d"
+          i_q: "-i_q - omega*i_d + gamma*omega + u_q"
+          omega: "sigma*(i_q - omega) - T_L"
+
+Each right-hand side goes through the laws' safe parser (:func:`parse_law_expression`: no code
+evaluated, size bounded, smooth in the states to third order). The model is a
+:class:`StateModel` of system :data:`CONFIGURED` whose first parameter is the one continued
+(a scenario's ``continuation_parameter``), so every analysis that continues a model's first
+parameter runs on it unchanged.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import numpy as np
+import sympy as sp
+
+from .expressions import FUNCTIONS, LawError, _NAME, parse_law_expression
+from .state_model import CONFIGURED, StateModel
+
+__all__ = ["configured_model", "configured_parameters"]
+
+
+def _names(value: Any, key: str, what: str) -> list[str]:
+    if not isinstance(value, list) or not value:
+        raise LawError(key, value, f"must be a non-empty list of {what} names")
+    for i, name in enumerate(value):
+        if not isinstance(name, str) or not _NAME.fullmatch(name) or name in FUNCTIONS:
+            raise LawError(f"{key}[{i}]", name, f"is not a {what} name (a letter, then letters, digits or _; "
+                                                "not a function's name)")
+    dup = next((n for n in value if value.count(n) > 1), None)
+    if dup is not None:
+        raise LawError(key, value, f"names {dup!r} twice")
+    return list(value)
+
+
+def configured_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
+                     key: str | None = None) -> StateModel:
+    """The state model ``models.<name>`` of a config, its continuation parameter first.
+
+    Parameters
+    ----------
+    name : str
+        The model's name (its :attr:`StateModel.variant`).
+    spec : mapping
+        ``states``, ``parameters`` and ``equations`` as the config gives them.
+    continuation_parameter : str, optional
+        The parameter put first (default: the first the config lists).
+    key : str, optional
+        The config key errors name (default ``models.<name>``).
+
+    Raises
+    ------
+    LawError
+        One line naming the key: an undeclared symbol, a state without an equation, an
+        equation for no state, a right-hand side that is not smooth in the states, a name
+        used as both a state and a parameter.
+    """
+    key = key or f"models.{name}"
+    if not isinstance(spec, Mapping):
+        raise LawError(key, spec, "must be a mapping with states, parameters and equations")
+    if "energies" in spec:
+        raise LawError(f"{key}.energies", "...", "models by their energies are not implemented yet: "
+                                                  "give the state equations (equations:)")
+    states = _names(spec.get("states"), f"{key}.states", "state")
+    params = spec.get("parameters")
+    if not isinstance(params, Mapping) or not params:
+        raise LawError(f"{key}.parameters", params, "must map each parameter name to its default value")
+    pnames = _names(list(params), f"{key}.parameters", "parameter")
+    for p, v in params.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            raise LawError(f"{key}.parameters.{p}", v, "must be a finite number")
+    both = sorted(set(states) & set(pnames))
+    if both:
+        raise LawError(f"{key}.parameters.{both[0]}", params[both[0]], "is also a state's name")
+    eqs = spec.get("equations")
+    if not isinstance(eqs, Mapping):
+        raise LawError(f"{key}.equations", eqs, "must map each state to its right-hand side")
+    for s in eqs:
+        if s not in states:
+            raise LawError(f"{key}.equations.{s}", eqs[s], "is an equation for no state (the states: "
+                                                           + ", ".join(states) + ")")
+    for s in states:
+        if s not in eqs:
+            raise LawError(f"{key}.equations", sorted(eqs), f"the state {s!r} has no equation")
+    cp = pnames[0] if continuation_parameter is None else continuation_parameter
+    if cp not in pnames:
+        raise LawError(f"{key}.parameters", pnames, f"has no parameter {cp!r} to continue in")
+    known = set(states) | set(pnames)
+    rhs = sp.Matrix([parse_law_expression(eqs[s], f"{key}.equations.{s}", known, tuple(states)) for s in states])
+    order = (cp, *[p for p in pnames if p != cp])
+    return StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
+                      own_parameters=order).with_charpoly()
+
+
+def configured_parameters(model: StateModel, defaults: Mapping[str, float], overrides: Mapping[str, float],
+                          key: str) -> np.ndarray:
+    """The parameter vector of a configured model, in its order: the model's defaults with a
+    scenario's overrides (an override of no parameter of the model is an error naming it)."""
+    for p, v in overrides.items():
+        if p not in model.parameter_names:
+            raise LawError(f"{key}.{p}", v, "is no parameter of the model (its parameters: "
+                                            + ", ".join(model.parameter_names) + ")")
+    values = {**defaults, **overrides}
+    return np.array([float(values[p]) for p in model.parameter_names])

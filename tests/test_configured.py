@@ -1,0 +1,156 @@
+"""Models the config gives by their equations, through the linear analysis and l1: against the
+analytic results of Li et al. (2002) and against the paper's built-in model written out as equations."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+import yaml
+from numpy.testing import assert_allclose
+
+from cutterdyn.cli import main
+from cutterdyn.linear.crossings import find_crossings
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.model.configured import configured_model, configured_parameters
+from cutterdyn.model.expressions import LawError
+from cutterdyn.names import PARAMETER_NAMES
+from cutterdyn.nonlinear.lyapunov import MultilinearForms, hopf_coefficients
+from cutterdyn.parameters import parameter_vector, with_parameters
+from cutterdyn.pipeline.config import load_config
+from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.pipeline.scenarios import resolve_model_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDY = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
+SIGMA = 5.46
+
+
+@pytest.fixture(scope="module")
+def li2002():
+    return load_config(STUDY)
+
+
+def test_li2002_origin_has_its_branch_point_at_gamma_1(li2002):
+    sc = resolve_model_scenario(li2002, "origin")
+    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, (0.5, 3.0), 200, x_start=sc.seed)
+    assert [c.kind for c in crossings] == ["static"]
+    assert_allclose(crossings[0].value, 1.0, rtol=1e-12)
+    assert crossings[0].loses_stability
+
+
+def test_li2002_hopf_point_and_frequency_are_the_analytic_ones_and_subcritical(li2002):
+    """At omega = sqrt(gamma - 1) the characteristic polynomial is lambda^3 + (sigma + 2) lambda^2 +
+    (sigma + gamma) lambda + 2 sigma (gamma - 1): a Hopf point where (sigma + 2)(sigma + gamma) =
+    2 sigma (gamma - 1), i.e. gamma_H = sigma (sigma + 4) / (sigma - 2), with omega0^2 = sigma + gamma_H."""
+    sc = resolve_model_scenario(li2002, "nontrivial")
+    lm = LinearModel(sc.model)
+    crossings, _ = find_crossings(lm, sc.parameters, (2.0, 20.0), 200, x_start=sc.seed)
+    hopf = [c for c in crossings if c.kind == "hopf"]
+    assert len(hopf) == 1
+    gamma_h = SIGMA * (SIGMA + 4) / (SIGMA - 2)
+    assert_allclose(hopf[0].value, gamma_h, rtol=1e-12)
+    assert_allclose(hopf[0].omega0, math.sqrt(SIGMA + gamma_h), rtol=1e-10)
+    w = math.sqrt(gamma_h - 1)
+    assert_allclose(hopf[0].equilibrium, [w * w, w, w], rtol=1e-10)
+    hc = hopf_coefficients(MultilinearForms(sc.model), np.array(hopf[0].equilibrium),
+                           with_parameters(sc.parameters, R=hopf[0].value), hopf[0].omega0)
+    assert hc.l1 > 0  # subcritical, as Li et al. find
+
+
+def test_the_papers_model_written_as_equations_gives_the_built_in_hopf_point():
+    """The generic route against the specific one: the printed controlled model's right-hand
+    sides as config strings, continued in R, give the built-in model's crossings exactly."""
+    from cutterdyn.model.derivation.results import derive_all
+
+    built_in = derive_all().models[("printed", "controlled")]
+    values = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175,
+                  kappa=0.0, gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=1.5, Kn=0.0)
+    spec = {"states": list(built_in.state_names), "parameters": values,
+            "equations": {s: sp.sstr(e) for s, e in zip(built_in.state_names, built_in.rhs)}}
+    model = configured_model("paper_printed", spec, "R")
+    assert model.parameter_names == PARAMETER_NAMES
+    p = configured_parameters(model, values, {}, "test")
+    assert_allclose(p, parameter_vector(values))
+    ours, _ = find_crossings(LinearModel(model), p, (0.01, 0.2), 200)
+    theirs, _ = find_crossings(LinearModel(built_in), parameter_vector(values), (0.01, 0.2), 200)
+    assert [c.kind for c in ours] == [c.kind for c in theirs] and ours
+    assert_allclose([c.value for c in ours], [c.value for c in theirs], rtol=1e-12)
+    assert_allclose([c.omega0 for c in ours], [c.omega0 for c in theirs], rtol=1e-12)
+
+
+LI = {"states": ["i_d", "i_q", "omega"], "parameters": {"sigma": 5.46, "gamma": 20.0},
+      "equations": {"i_d": "-i_d + omega*i_q", "i_q": "-i_q - omega*i_d + gamma*omega",
+                    "omega": "sigma*(i_q - omega)"}}
+
+
+@pytest.mark.parametrize("change, key, words", [
+    ({"equations": {**LI["equations"], "omega": "sigma*(i_q - omeg)"}}, "models.m.equations.omega", "unknown symbol 'omeg'"),
+    ({"equations": {k: v for k, v in LI["equations"].items() if k != "i_q"}}, "models.m.equations", "'i_q' has no equation"),
+    ({"equations": {**LI["equations"], "theta": "omega"}}, "models.m.equations.theta", "an equation for no state"),
+    ({"equations": {**LI["equations"], "omega": "sigma*(Abs(i_q) - omega)"}}, "models.m.equations.omega", "not smooth"),
+    ({"parameters": {"sigma": 5.46, "omega": 1.0}}, "models.m.parameters.omega", "also a state"),
+    ({"states": ["i_d", "i_q", "i_q"]}, "models.m.states", "twice"),
+])
+def test_bad_model_equations_are_one_line_naming_the_key(change, key, words):
+    with pytest.raises(LawError) as err:
+        configured_model("m", {**LI, **change}, "gamma")
+    assert err.value.key == key and words in str(err.value) and "\n" not in str(err.value)
+
+
+def _write(tmp_path, **scenario):
+    cfg = {"models": {"m": LI}, "scenarios": {"s": {"model": "m", **scenario}},
+           "run": {"scenarios": ["s"], "variants": ["derived"]}}
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+@pytest.mark.parametrize("scenario, key", [
+    ({"model": "n"}, "scenarios.s.model"),
+    ({"continuation_parameter": "gama"}, "scenarios.s.continuation_parameter"),
+    ({"parameters": {"beta": 1.0}}, "scenarios.s.parameters.beta"),
+    ({"equilibrium_seed": [0.0, 0.0]}, "scenarios.s.equilibrium_seed"),
+    ({"gains": ["Kn"]}, "scenarios.s.gains[0]"),
+    ({"load": "omega"}, "scenarios.s.load"),
+])
+def test_bad_study_scenarios_are_config_errors_naming_the_key(tmp_path, scenario, key):
+    with pytest.raises(ConfigError) as err:
+        load_config(_write(tmp_path, **scenario))
+    assert str(err.value).startswith(f"config error: {key}")
+
+
+def test_the_cli_analyses_a_configured_model_and_says_value(capsys):
+    assert main(["lyapunov", "--config", str(STUDY), "--scenario", "nontrivial", "--over-range", "2", "20"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["parameter"] == "gamma" and [h["criticality"] for h in out["hopf"]] == ["subcritical"]
+    assert_allclose(out["hopf"][0]["value"], SIGMA * (SIGMA + 4) / (SIGMA - 2), rtol=1e-12)
+    # Held at gamma = 14, sigma has no Hopf point (sigma^2 - 10 sigma + 28 > 0 for every sigma).
+    assert main(["hopf", "--config", str(STUDY), "--scenario", "nontrivial", "--over", "sigma",
+                 "--over-range", "3", "10", "--set", "gamma=14"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"parameter": "sigma", "crossings": []}
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["hopf", "--scenario", "nontrivial"], "--over-range"),
+    (["hopf", "--scenario", "nontrivial", "--over-range", "2", "20", "--variant", "printed"], "--variant"),
+    (["hopf", "--scenario", "nontrivial", "--over", "gama", "--over-range", "2", "20"], "--over"),
+    (["continue", "--scenario", "nontrivial", "--R-range", "0.01", "0.2"], "does not run on one yet"),
+])
+def test_the_cli_refuses_what_a_configured_model_cannot_take_in_one_line(capsys, argv, words):
+    assert main(argv[:1] + ["--config", str(STUDY)] + argv[1:]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and "\n" not in err
+
+
+def test_the_workflow_refuses_a_configured_scenario_in_one_line():
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(STUDY)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1
+    assert "run.scenarios[0] = 'origin': is a scenario of a configured model" in r.stderr
+    assert "Traceback" not in r.stderr
