@@ -200,7 +200,7 @@ def _model_scenario(args: argparse.Namespace):
     return sc, p, (lo, hi)
 
 
-def _model_crossings(sc, p: "np.ndarray", value_range: tuple[float, float], n_grid: int):
+def _model_crossings(sc, p, value_range: tuple[float, float], n_grid: int) -> list:
     from .linear.crossings import find_crossings
     from .linear.numeric import linear_model
 
