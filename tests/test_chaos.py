@@ -1,0 +1,44 @@
+"""The largest Lyapunov exponent against known values: the Lorenz attractor's, a stable
+equilibrium's (the largest real part of its eigenvalues), and the chaos Li et al. (2002) report."""
+
+import numpy as np
+from numpy.testing import assert_allclose
+
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.model.configured import configured_model, configured_parameters
+from cutterdyn.simulation.chaos import largest_lyapunov_exponent
+
+LORENZ = {"states": ["x", "y", "z"], "parameters": {"sigma": 10.0, "rho": 28.0, "beta": 8 / 3},
+          "equations": {"x": "sigma*(y - x)", "y": "x*(rho - z) - y", "z": "x*y - beta*z"}}
+LI = {"states": ["i_d", "i_q", "omega"], "parameters": {"sigma": 5.46, "gamma": 20.0},
+      "equations": {"i_d": "-i_d + omega*i_q", "i_q": "-i_q - omega*i_d + gamma*omega",
+                    "omega": "sigma*(i_q - omega)"}}
+
+
+def _system(spec, **values):
+    m = configured_model("m", spec)
+    return LinearModel(m), configured_parameters(m, spec["parameters"], values, "test")
+
+
+def test_the_lorenz_attractors_exponent_is_its_known_value():
+    """λ1 = 0.9056 at (10, 28, 8/3) (Sprott, Chaos and Time-Series Analysis, 2003)."""
+    lm, p = _system(LORENZ)
+    r = largest_lyapunov_exponent(lm, p, [1.0, 1.0, 1.0], 50.0, 300.0)
+    assert r.chaotic
+    assert abs(r.value - 0.9056) < max(3 * r.stderr, 0.02)
+
+
+def test_a_stable_equilibrium_has_the_largest_real_part_of_its_eigenvalues():
+    lm, p = _system(LI, gamma=10.0)
+    w = np.sqrt(9.0)
+    x_eq = np.array([w * w, w, w])
+    expected = np.max(np.linalg.eigvals(lm.jacobian(x_eq, p)).real)
+    r = largest_lyapunov_exponent(lm, p, [8.0, 3.0, 3.0], 50.0, 100.0)
+    assert not r.chaotic
+    assert_allclose(r.value, expected, rtol=2e-2)
+
+
+def test_li2002_is_chaotic_at_gamma_20():
+    lm, p = _system(LI)
+    r = largest_lyapunov_exponent(lm, p, [20.0, 0.01, 3.0], 50.0, 200.0)
+    assert r.chaotic and r.value > 3 * r.stderr
