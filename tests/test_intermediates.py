@@ -221,3 +221,10 @@ def test_too_little_disk_space_is_said_before_any_job(tmp_path):
     check_disk_space(tmp_path, min(run_size_mb(4), free / 2))
     with pytest.raises(ConfigError, match=r"disk space: the run needs about \d+ MB in .*, \d+ MB free"):
         check_disk_space(tmp_path, 2 * free)
+    # The rerun after a full disk keeps what is written: only the rest must fit.
+    (tmp_path / "results").mkdir()
+    with open(tmp_path / "results" / "written.csv", "wb") as fh:
+        fh.truncate(int(1.5 * free * 1e6))  # sparse: its size counts, it takes no space
+    check_disk_space(tmp_path, 2 * free)
+    with pytest.raises(ConfigError, match=r"needs about \d+ MB in .*, \d+ MB free \(\d+ of its \d+ MB are written"):
+        check_disk_space(tmp_path, 4 * free)

@@ -130,16 +130,24 @@ def run_size_mb(n_scenarios: int) -> float:
 
 
 def check_disk_space(folder: str | Path, need_mb: float) -> None:
-    """One line before any job where ``folder``'s disk has less free space than the run needs
-    (:class:`cutterdyn.pipeline.loader.ConfigError`, so the workflow stops as on a bad value)."""
+    """One line before any job where ``folder``'s disk has less free space than the run still
+    needs (:class:`cutterdyn.pipeline.loader.ConfigError`, so the workflow stops as on a bad value).
+
+    What the folder's ``results/`` and ``logs/`` hold already counts as written: the rerun
+    after a full disk, which keeps the finished results, needs only the rest."""
     import shutil
 
     from .loader import _MISSING, ConfigError
 
-    free = shutil.disk_usage(Path(folder)).free / 1e6
-    if free < need_mb:
-        raise ConfigError(f"disk space: the run needs about {need_mb:.0f} MB in {Path(folder).resolve()}, "
-                          f"{free:.0f} MB free", _MISSING, "free some space, or run elsewhere (-d)")
+    folder = Path(folder)
+    written = sum(p.stat().st_size for sub in ("results", "logs") if (folder / sub).is_dir()
+                  for p in (folder / sub).rglob("*") if p.is_file() and not p.is_symlink()) / 1e6
+    still = max(need_mb - written, 0.0)
+    free = shutil.disk_usage(folder).free / 1e6
+    if free < still:
+        done = f" ({written:.0f} of its {need_mb:.0f} MB are written already)" if written >= 1 else ""
+        raise ConfigError(f"disk space: the run needs about {still:.0f} MB in {folder.resolve()}, "
+                          f"{free:.0f} MB free{done}", _MISSING, "free some space, or run elsewhere (-d)")
 
 
 def update_locks(root: str | Path, upgrade: bool = False) -> list[Path]:
