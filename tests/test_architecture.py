@@ -28,7 +28,7 @@ LAYERS = [
     {"claims"},
     {"pipeline"},
     {"report"},
-    {"stages", "cli"},
+    {"stages", "cli", "cli_models"},
 ]
 
 

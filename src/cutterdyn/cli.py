@@ -12,47 +12,18 @@ the config, and exit status 2.
 from __future__ import annotations
 
 import argparse
-import difflib
 import json
 import math
 import sys
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Sequence
 
-from .names import PARAMETER_NAMES
 from .pipeline.config import R_WINDOW, apply_overrides, load_config
-from .pipeline.loader import _MISSING, ConfigError
+from .pipeline.loader import ConfigError
 from .pipeline.scenarios import apply_fit, scenario_spec
+from .cli_models import crossing_json, model_crossings, model_scenario, parse_assignment, refuse_configured
 
 __all__ = ["main", "build_parser", "parse_assignment"]
-
-
-def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple[str, float]:
-    """Parse ``NAME=VALUE`` from the command line into a parameter override.
-
-    ``names`` are the parameters that may be set: by default the paper's; a scenario's
-    laws add their own.
-
-    Raises
-    ------
-    ConfigError
-        For an unknown name or a value that is not a number.
-    """
-    if "=" not in text:
-        raise ConfigError("--set", text, "must be NAME=VALUE")
-    name, raw = (s.strip() for s in text.split("=", 1))
-    names = list(names)
-    if name not in names:
-        hint = difflib.get_close_matches(name, names, n=1)
-        raise ConfigError(f"--set {name}", _MISSING,
-                          "unknown parameter" + (f" (did you mean {hint[0]!r}?)" if hint else ""))
-    try:
-        value = float(raw)
-    except ValueError:
-        raise ConfigError(f"--set {name}", raw, "must be a number") from None
-    if not math.isfinite(value):
-        raise ConfigError(f"--set {name}", raw, "must be a finite number")
-    return name, value
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -167,51 +138,6 @@ def _model(args: argparse.Namespace, system: str):
     return apply_laws(build_state_model(args.variant, "original"), laws, system)
 
 
-def _model_scenario(args: argparse.Namespace):
-    """The scenario of a configured model ``--scenario`` names, or None for the paper's: its
-    model (continued in ``--over``), parameter vector (``--set`` applied), seed and range."""
-    import numpy as np
-
-    from .pipeline.scenarios import is_model_scenario, resolve_model_scenario
-
-    config = load_config(args.config)
-    if not is_model_scenario(config, args.scenario):
-        return None
-    for flag in ("variant", "system", "R_range"):
-        if getattr(args, flag) is not None:
-            raise ConfigError("--" + flag.replace("_", "-"), getattr(args, flag),
-                              "is for the paper's model; scenario " + repr(args.scenario)
-                              + " is of a configured model (use --over and --over-range)")
-    if args.Kc:
-        raise ConfigError("--Kc", args.Kc, "is for the paper's model (set a configured model's gains with --set)")
-    sc = resolve_model_scenario(config, args.scenario, args.over)
-    p = np.array(sc.parameters, dtype=float)
-    for a in args.set:
-        name, value = parse_assignment(a, sc.model.parameter_names)
-        p[sc.model.parameter_names.index(name)] = value
-    if args.over_range is None:
-        raise ConfigError("--over-range", None, f"is required for a configured model (the range of "
-                                                f"{sc.continuation_parameter})")
-    lo, hi = args.over_range
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise ConfigError("--over-range", [lo, hi], "must be finite with LO < HI")
-    if not 10 <= args.n_grid <= 100000:
-        raise ConfigError("--n-grid", args.n_grid, "must be in 10..100000")
-    return sc, p, (lo, hi)
-
-
-def _model_crossings(sc, p, value_range: tuple[float, float], n_grid: int) -> list:
-    from .linear.crossings import find_crossings
-    from .linear.numeric import linear_model
-
-    return find_crossings(linear_model(sc.model), p, value_range, n_grid, x_start=sc.seed)[0]
-
-
-def _crossing_json(c) -> dict:
-    return {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
-            "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
-
-
 def _crossings(args: argparse.Namespace):
     from .linear.crossings import find_crossings
     from .linear.numeric import LinearModel
@@ -231,10 +157,10 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     from .nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
     from .parameters import with_parameters
 
-    configured = _model_scenario(args)
+    configured = model_scenario(args)
     if configured is not None:
         sc, p, value_range = configured
-        model, crossings = sc.model, _model_crossings(sc, p, value_range, args.n_grid)
+        model, crossings = sc.model, model_crossings(sc, p, value_range, args.n_grid)
     else:
         if args.over not in (None, "R"):
             raise ConfigError("--over", args.over, "is for a configured model; the paper's is analysed in R")
@@ -266,7 +192,7 @@ def _continue(args: argparse.Namespace) -> dict:
     from .nonlinear.lyapunov import MultilinearForms
     from .parameters import parameter_vector
 
-    _refuse_configured(args, "continue")
+    refuse_configured(args, "continue")
     params = _parameters(args)
     model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": args.Kn} if args.system == "controlled" else {}
@@ -299,14 +225,6 @@ def _continue(args: argparse.Namespace) -> dict:
     return {"special_points": points, "branches": branches}
 
 
-def _refuse_configured(args: argparse.Namespace, command: str) -> None:
-    from .pipeline.scenarios import is_model_scenario
-
-    if is_model_scenario(load_config(args.config), args.scenario):
-        raise ConfigError("--scenario", args.scenario, f"is of a configured model: {command} does not run on one "
-                                                       "yet (hopf and lyapunov do)")
-
-
 def _auto_end(branch) -> str:
     last = branch.points[-1] if branch.points else None
     if last is None:
@@ -324,7 +242,7 @@ def _chart(args: argparse.Namespace) -> dict:
     from .nonlinear.second_lyapunov import HigherForms
     from .parameters import parameter_vector
 
-    _refuse_configured(args, "chart")
+    refuse_configured(args, "chart")
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its gains)")
     lo, hi = args.y_range
@@ -369,15 +287,15 @@ def _hopf_over(args: argparse.Namespace) -> dict:
     model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
     crossings = find_crossings_in(model, parameter_vector(params, **gains), args.over, (lo, hi), args.n_grid)
-    return {"parameter": args.over, "crossings": [_crossing_json(c) for c in crossings]}
+    return {"parameter": args.over, "crossings": [crossing_json(c) for c in crossings]}
 
 
 def _hopf(args: argparse.Namespace) -> dict:
-    configured = _model_scenario(args)
+    configured = model_scenario(args)
     if configured is not None:
         sc, p, value_range = configured
         return {"parameter": sc.continuation_parameter,
-                "crossings": [_crossing_json(c) for c in _model_crossings(sc, p, value_range, args.n_grid)]}
+                "crossings": [crossing_json(c) for c in model_crossings(sc, p, value_range, args.n_grid)]}
     if args.over not in (None, "R"):
         return _hopf_over(args)
     _, _, crossings = _crossings(args)
