@@ -137,7 +137,8 @@ def test_the_cli_analyses_a_configured_model_and_says_value(capsys):
     (["hopf", "--scenario", "nontrivial"], "--over-range"),
     (["hopf", "--scenario", "nontrivial", "--over-range", "2", "20", "--variant", "printed"], "--variant"),
     (["hopf", "--scenario", "nontrivial", "--over", "gama", "--over-range", "2", "20"], "--over"),
-    (["continue", "--scenario", "nontrivial", "--R-range", "0.01", "0.2"], "does not run on one yet"),
+    (["continue", "--scenario", "nontrivial", "--R-range", "0.01", "0.2"], "--R-range"),
+    (["chart", "--scenario", "nontrivial", "--R-range", "0.01", "0.2"], "does not run on one yet"),
 ])
 def test_the_cli_refuses_what_a_configured_model_cannot_take_in_one_line(capsys, argv, words):
     assert main(argv[:1] + ["--config", str(STUDY)] + argv[1:]) == 2
@@ -154,3 +155,32 @@ def test_the_workflow_refuses_a_configured_scenario_in_one_line():
     assert r.returncode == 1
     assert "run.scenarios[0] = 'origin': is a scenario of a configured model" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_continue_follows_a_configured_model_and_auto_finds_the_same_hopf_point(capsys):
+    """``cutterdyn continue`` on Li et al.'s model in gamma: the Hopf point of the nontrivial
+    equilibrium by both engines (AUTO's located to its EPSS, 1e-8), the cycles' amplitude in the
+    measured state omega, and the unstable family heading down in gamma from the subcritical point."""
+    from cutterdyn.bifurcation.auto.runner import AutoRunner
+
+    argv = ["continue", "--config", str(STUDY), "--scenario", "nontrivial", "--over-range", "2", "20"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert (out["parameter"], out["measured_state"]) == ("gamma", "omega")
+    gamma_h = SIGMA * (SIGMA + 4) / (SIGMA - 2)
+    hb = [p for p in out["special_points"] if p["type"] == "HB"]
+    assert len(hb) == 1 and abs(hb[0]["value"] - gamma_h) < 1e-10 * gamma_h
+    po = next(b for b in out["branches"] if b["branch"] == "PO1")
+    assert abs(po["from"] - gamma_h) < 1e-10 * gamma_h
+    if AutoRunner().reason:
+        pytest.skip(AutoRunner().reason)
+    assert main(argv + ["--engine", "auto"]) == 0
+    auto = json.loads(capsys.readouterr().out)
+    hb = [p for p in auto["special_points"] if p["type"] == "HB"]
+    assert len(hb) == 1 and abs(hb[0]["value"] - gamma_h) < 1e-8 * gamma_h
+
+
+def test_a_measured_state_that_is_no_state_is_one_line():
+    with pytest.raises(LawError) as err:
+        configured_model("m", {**LI, "measured_state": "theta"}, "gamma")
+    assert err.value.key == "models.m.measured_state" and "no state" in str(err.value)

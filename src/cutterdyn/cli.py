@@ -21,7 +21,8 @@ from typing import Sequence
 from .pipeline.config import R_WINDOW, apply_overrides, load_config
 from .pipeline.loader import ConfigError
 from .pipeline.scenarios import apply_fit, scenario_spec
-from .cli_models import crossing_json, model_crossings, model_scenario, parse_assignment, refuse_configured
+from .cli_models import (crossing_json, model_crossings, model_picture, model_scenario, parse_assignment,
+                         refuse_configured)
 
 __all__ = ["main", "build_parser", "parse_assignment"]
 
@@ -65,6 +66,8 @@ def build_parser() -> argparse.ArgumentParser:
     cont.add_argument("--Kn", type=float, default=0.0, help="cubic feedback gain (controlled system)")
     cont.add_argument("--engine", choices=["cutterdyn", "auto"], default="cutterdyn",
                       help="shooting continuation (default) or AUTO-07p's collocation")
+    _over(cont, "a configured model's scenario: the parameter continued (default: the scenario's "
+                "continuation_parameter), in --over-range")
     chart = sub.add_parser("chart", help="the controller design chart in (R, y), y = Kn by default: Bautin points "
                                           "and the fold-of-cycles curve")
     _common(chart)
@@ -192,7 +195,11 @@ def _continue(args: argparse.Namespace) -> dict:
     from .nonlinear.lyapunov import MultilinearForms
     from .parameters import parameter_vector
 
-    refuse_configured(args, "continue")
+    configured = model_scenario(args)
+    if configured is not None:
+        return model_picture(args.engine, *configured)
+    if args.over not in (None, "R"):
+        raise ConfigError("--over", args.over, "is for a configured model; the paper's is continued in R")
     params = _parameters(args)
     model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": args.Kn} if args.system == "controlled" else {}

@@ -14,7 +14,8 @@ from .names import PARAMETER_NAMES
 from .pipeline.config import load_config
 from .pipeline.loader import _MISSING, ConfigError
 
-__all__ = ["parse_assignment", "model_scenario", "model_crossings", "crossing_json", "refuse_configured"]
+__all__ = ["parse_assignment", "model_scenario", "model_crossings", "model_picture", "crossing_json",
+           "refuse_configured"]
 
 
 def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple[str, float]:
@@ -86,6 +87,59 @@ def model_crossings(sc, p, value_range: tuple[float, float], n_grid: int) -> lis
     return find_crossings(linear_model(sc.model), p, value_range, n_grid, x_start=sc.seed)[0]
 
 
+def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
+    """``cutterdyn continue`` on a configured model: every equilibrium branch (through the
+    seed's equilibrium, or every one found at both ends of the range) and every cycle branch
+    from its Hopf points, by the shooting continuation or AUTO-07p; values of the continuation
+    parameter under ``value``, amplitudes of the measured state under ``amplitude``."""
+    from .bifurcation.auto.fort7 import AUTO_TYPES
+    from .bifurcation.auto.runner import AutoRunner
+    from .bifurcation.crosscheck import auto_picture
+    from .bifurcation.picture import bifurcation_picture, equilibrium_picture
+    from .linear.equilibria import EquilibriumError
+    from .linear.numeric import linear_model
+    from .nonlinear.lyapunov import multilinear_forms
+    from .parameters import with_parameters
+
+    model = sc.model
+    lm, forms = linear_model(model), multilinear_forms(model)
+    seeds = None
+    if sc.seed is not None:
+        x = lm.newton(sc.seed, with_parameters(p, R=value_range[0]))
+        if x is None:
+            raise EquilibriumError(f"no equilibrium near the scenario's equilibrium_seed at "
+                                   f"{sc.continuation_parameter} = {value_range[0]:g}")
+        seeds = [x]
+    head = {"parameter": sc.continuation_parameter, "measured_state": model.measured_state}
+    if engine == "cutterdyn":
+        pic = bifurcation_picture(lm, forms, p, value_range, seeds=seeds)
+        points = [{"type": s.type, "value": s.R, "amplitude": s.amplitude_omega1, "period": s.period,
+                   "branch": s.branch} for s in pic.special_points if s.type != "END"]
+        branches = [{"branch": b.id, "from": None, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
+        branches += [{"branch": b.id, "from": pic.origins[b.id]["R"], "end": b.end, "n_points": len(b.points)}
+                     for b in pic.cycles]
+        return {**head, "special_points": points, "branches": branches}
+    runner = AutoRunner()
+    if runner.reason:
+        raise EquilibriumError(f"--engine auto: {runner.reason}")
+    eqs = equilibrium_picture(lm, p, value_range, forms, seeds=seeds)
+    if not eqs:
+        raise EquilibriumError(f"no equilibrium found in {sc.continuation_parameter} = "
+                               f"[{value_range[0]:g}, {value_range[1]:g}]")
+    # AUTO's equilibrium steps are set for the paper's R range, 0.19 wide: scaled to this one.
+    auto = auto_picture(runner, model, p, eqs, value_range, step=(value_range[1] - value_range[0]) / 0.19)
+    points, branches = [], []
+    for k, eq in enumerate(auto.equilibria, start=1):
+        points += [{"type": AUTO_TYPES[a.type], "value": a.R, "amplitude": a.amplitude_omega1, "period": a.period,
+                    "branch": f"EQ{k}"} for a in eq.points if a.type in (1, 2, 3) and (k == 1 or a.point > 1)]
+        branches.append({"branch": f"EQ{k}", "from": None, "n_points": len(eq.points)})
+    for k, (v0, br) in enumerate(sorted(auto.cycles.items()), start=1):
+        points += [{"type": AUTO_TYPES[a.type], "value": a.R, "amplitude": a.amplitude_omega1, "period": a.period,
+                    "branch": f"PO{k}"} for a in br.points if a.type in (5, 6, 7, 8)]
+        branches.append({"branch": f"PO{k}", "from": v0, "n_points": len(br.points)})
+    return {**head, "special_points": points, "branches": branches}
+
+
 def crossing_json(c) -> dict:
     """A crossing as ``cutterdyn hopf`` prints it, its parameter's value under ``value``."""
     return {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
@@ -98,6 +152,6 @@ def refuse_configured(args: argparse.Namespace, command: str) -> None:
 
     if is_model_scenario(load_config(args.config), args.scenario):
         raise ConfigError("--scenario", args.scenario, f"is of a configured model: {command} does not run on one "
-                                                       "yet (hopf and lyapunov do)")
+                                                       "yet (hopf, lyapunov and continue do)")
 
 

@@ -203,6 +203,9 @@ properties:
         equations:
           type: object
           additionalProperties: {type: string}
+        measured_state:
+          type: string
+          description: the state whose amplitude sizes a cycle (default, the first)
   calibrations:
     type: object
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}

@@ -162,7 +162,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     chart.R_grid = np.linspace(R_range[0], R_range[1], settings.n_x)
     folds_at: dict[float, list] = {}
     per_Kn = {}
-    iw = model.state_names.index("omega1")
+    iw = model.measured_index
     trivial = not np.any([np.any(x != 0) for x in eq1.x])
     for Kn in chart.Kn_grid:
         qk = with_parameters(q, Kn=Kn)

@@ -62,19 +62,19 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
 
 def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibria: Sequence,
                  R_range: tuple[float, float], amplitude_max: float = CycleSettings.amplitude_max,
-                 meshes: Mapping[float, Mapping] | None = None) -> AutoPicture:
+                 meshes: Mapping[float, Mapping] | None = None, step: float = 1.0) -> AutoPicture:
     """AUTO-07p's picture of the same system: started where each of our equilibrium branches was
     started from a found equilibrium (the others it reaches by switching at branch points, as we
     do), its arclength weighted by the size each state reaches on our branches, each of our Hopf
     points looked for again where AUTO's steps pass over it, its cycle branches stopped at the
     same amplitude bound as ours, with the mesh and state weights ``meshes`` (by Hopf point,
-    :func:`cycle_meshes`)."""
+    :func:`cycle_meshes`); ``step`` scales AUTO's equilibrium steps (:meth:`AutoRunner.picture`)."""
     starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in equilibria
               if b.origin.startswith("equilibrium found")]
     hopf = [(np.asarray(sp.x, dtype=float), sp.R) for b in equilibria for sp in b.special if sp.type == "HB"]
     return runner.picture(model, p, starts, R_range,
                           state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in equilibria], axis=0),
-                          amplitude_max=amplitude_max, hopf=hopf, meshes=meshes)
+                          amplitude_max=amplitude_max, hopf=hopf, meshes=meshes, step=step)
 
 
 def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float, dict]:
@@ -154,7 +154,7 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                 rows.append(_row(context, f"{tag} {b.id}", f"HB omega0 at {sp.R:.6g}", sp.data["omega0"], om,
                                  "omega0"))
     # Cycles: each branch against AUTO's branches of the same family, compared as curves.
-    iw = model.state_names.index("omega1")
+    iw = model.measured_index
     for b in pic.cycles:
         family = _family(auto, pic.origins[b.id])
         auto_special = [x for ab in family for x in ab.points if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]

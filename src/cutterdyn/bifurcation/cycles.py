@@ -255,7 +255,7 @@ class CycleContinuation(CycleEnds, Continuation):
         s = self.s
         if not self.R_range[0] <= pt.R <= self.R_range[1]:
             self._end_on_bound(pt)
-            return "left the R range"
+            return f"left the {self.pr.lm.model.parameter_names[0]} range"  # (the continuation parameter's)
         if float(np.max(pt.amplitude)) > s.amplitude_max:
             pt = self._end_on_amplitude(pt)
             k = int(np.argmax(pt.amplitude))

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..linear.hurwitz import hurwitz_determinant
 from ..linear.numeric import LinearModel
+from ..model.state_model import CONFIGURED
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
 from ..parameters import with_parameters
 from .continuation import Continuation, locate_zero, null_tangent
@@ -178,11 +179,14 @@ def equilibrium_curve(lm: LinearModel, p: np.ndarray, R_range: tuple[float, floa
     return _Curve(lm, p, R_scale=R_range[1] - R_range[0], settings=settings)
 
 
-def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings) -> str:
+def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings,
+                   names: tuple[str, str] = ("R", "speed")) -> str:
+    """Why ``u`` is outside the searched region ('' if it is not); ``names``: the continuation
+    parameter's and the measured state's (the paper's: R and the speed)."""
     if not R_range[0] <= u[-1] <= R_range[1]:
-        return "left the R range"
+        return f"left the {names[0]} range"
     if not s.omega_range[0] <= u[iw] <= s.omega_range[1]:
-        return "left the searched speed range"
+        return f"left the searched {names[1]} range"
     if np.max(np.abs(u[:-1])) > s.box:
         return "left the searched state box"
     return ""
@@ -304,8 +308,10 @@ class EquilibriumContinuation(Continuation):
         self._record(self.u)
 
     def end(self, new) -> str:
-        why = _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s)
-        if why == "left the R range":
+        model = self.curve.lm.model
+        names = ("R", "speed") if model.system != CONFIGURED else (model.parameter_names[0], model.measured_state)
+        why = _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s, names)
+        if not self.R_range[0] <= self.u[-1] <= self.R_range[1]:
             self._end_on_bound()
         return why
 

@@ -47,7 +47,7 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
     dlam = lm.eigenvalue_derivative(x_eq, q0, 1j * omega0)
     n = lm.n
     problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
-    iw = lm.model.state_names.index("omega1")
+    iw = lm.model.measured_index
     z = seed_amplitude / 2
     for _ in range(6):
         eta = -c1.real * z**2 / dlam.real if dlam.real != 0 else 0.0

@@ -48,7 +48,7 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
     where ``stable_large_cycle`` is whether any probe settles on a cycle of at least :data:`LARGE`
     of the largest amplitude.
     """
-    iw = lm.model.state_names.index("omega1")
+    iw = lm.model.measured_index
     out: dict[str, dict] = {}
     for b in pic.cycles:
         born = pic.origins.get(b.id, {}).get("hopf_branch")

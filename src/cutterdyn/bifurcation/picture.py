@@ -37,6 +37,7 @@ class Picture:
     cycles: list[CycleBranch] = field(default_factory=list)
     origins: dict = field(default_factory=dict)     # cycle branch id -> the Hopf point it starts at
     state_names: tuple = ()
+    measured_state: str = "omega1"  # the state the amplitudes are of (the model's measured_state)
 
     @property
     def special_points(self) -> list[SpecialPoint]:
@@ -45,7 +46,7 @@ class Picture:
 
     def branch_rows(self, **context) -> list[dict]:
         """Rows of the branch file: equilibria (amplitude 0) and cycles, with each cycle's start."""
-        iw = self.state_names.index("omega1")
+        iw = self.state_names.index(self.measured_state)
         rows = []
         for b in self.equilibria:
             for R, x, nu in zip(b.R, b.x, b.n_unstable):
@@ -74,7 +75,7 @@ class Picture:
     def panel(self, label: str, variant: str, system: str, Kn: float) -> dict:
         """This picture as a panel of :func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`:
         every branch's R, ω1 amplitude and stability, and the special points (no overlays yet)."""
-        iw = self.state_names.index("omega1")
+        iw = self.state_names.index(self.measured_state)
         return {"label": label, "variant": variant, "system": system, "Kn": Kn,
                 "branches": [{"kind": "equilibrium", "R": b.R, "amplitude": [0.0] * len(b.R),
                               "stable": [nu == 0 for nu in b.n_unstable]} for b in self.equilibria]
@@ -200,7 +201,7 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
     """
     lo, hi = R_range
     curve = equilibrium_curve(lm, p, R_range, settings)
-    iw = lm.model.state_names.index("omega1")
+    iw = lm.model.measured_index
     starts = []
     if seeds is not None:
         starts = [(np.asarray(x, float), lo) for x in seeds]
@@ -245,14 +246,16 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
 
 def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, R_range: tuple[float, float],
                         cycle_settings: CycleSettings = CycleSettings(),
-                        equilibrium_settings: EquilibriumSettings = EquilibriumSettings()) -> Picture:
+                        equilibrium_settings: EquilibriumSettings = EquilibriumSettings(),
+                        seeds: Sequence[np.ndarray] | None = None) -> Picture:
     """Equilibrium branches over ``R_range`` and the cycles from every Hopf point on them.
 
     Hopf points are continued boundary-first: those on the first branch (the one through
-    the analysed equilibrium) from the largest R down, then the others.
+    the analysed equilibrium) from the largest R down, then the others. ``seeds``: as
+    :func:`equilibrium_picture`'s (default, every equilibrium found at both ends).
     """
-    eqs = equilibrium_picture(lm, p, R_range, forms, equilibrium_settings)
-    pic = Picture(equilibria=eqs, state_names=lm.model.state_names)
+    eqs = equilibrium_picture(lm, p, R_range, forms, equilibrium_settings, seeds)
+    pic = Picture(equilibria=eqs, state_names=lm.model.state_names, measured_state=lm.model.measured_state)
     hopf = [sp for b in eqs for sp in b.special if sp.type == "HB"]
     order = sorted(hopf, key=lambda h: (h.branch != eqs[0].id if eqs else True, -h.R))
     covered: dict[int, str] = {}

@@ -1,5 +1,6 @@
 """Models the config gives by their state equations: ``models.<name>`` with ``states``,
-``parameters`` (name to default value) and ``equations`` (state to right-hand side), e.g. the
+``parameters`` (name to default value), ``equations`` (state to right-hand side) and optionally
+``measured_state`` (the state whose amplitude sizes a cycle; default the first), e.g. the
 dimensionless PMSM of Li et al. (2002)::
 
     models:
@@ -99,8 +100,12 @@ def configured_model(name: str, spec: Mapping, continuation_parameter: str | Non
     known = set(states) | set(pnames)
     rhs = sp.Matrix([parse_law_expression(eqs[s], f"{key}.equations.{s}", known, tuple(states)) for s in states])
     order = (cp, *[p for p in pnames if p != cp])
+    measured = spec.get("measured_state", states[0])
+    if measured not in states:
+        raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
+                       + ", ".join(states) + ")")
     return StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
-                      own_parameters=order).with_charpoly()
+                      own_parameters=order, own_measured=measured).with_charpoly()
 
 
 def configured_parameters(model: StateModel, defaults: Mapping[str, float], overrides: Mapping[str, float],

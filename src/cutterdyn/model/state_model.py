@@ -55,6 +55,8 @@ class StateModel:
     own_states, own_parameters : tuple of str
         A model of the config's own (system :data:`CONFIGURED`, variant its name): its states
         and parameters, in place of the paper's; its continuation parameter comes first.
+    own_measured : str
+        Its measured state (default: its first).
     """
 
     variant: str
@@ -65,6 +67,7 @@ class StateModel:
     extra_parameters: tuple[str, ...] = ()
     own_states: tuple[str, ...] = ()
     own_parameters: tuple[str, ...] = ()
+    own_measured: str = ""
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -72,6 +75,19 @@ class StateModel:
         if self.system == CONFIGURED:
             return tuple(self.own_states)
         return STATE_NAMES[self.system] + tuple(self.extra_states)
+
+    @property
+    def measured_state(self) -> str:
+        """The state whose amplitude a cycle's size is told by, and whose range bounds the
+        equilibrium search: the drive's speed ω1 for the paper's model."""
+        if self.system == CONFIGURED:
+            return self.own_measured or self.own_states[0]
+        return "omega1"
+
+    @property
+    def measured_index(self) -> int:
+        """The index of :attr:`measured_state` among the states."""
+        return self.state_names.index(self.measured_state)
 
     @property
     def states(self) -> list[sp.Symbol]:
@@ -125,6 +141,7 @@ class StateModel:
             "rhs": [sp.srepr(e) for e in self.rhs],
             "latex": [sp.latex(e) for e in self.rhs],
             **({"charpoly": [sp.srepr(c) for c in self.charpoly]} if self.charpoly is not None else {}),
+            **({"measured_state": self.own_measured} if self.own_measured else {}),
         }
 
     @classmethod
@@ -136,7 +153,8 @@ class StateModel:
                 raise ValueError(f"{rhs.shape[0]} right-hand sides for {len(data['states'])} states")
             cp = tuple(_from_srepr(s) for s in data["charpoly"]) if "charpoly" in data else None
             return cls(variant=data["variant"], system=CONFIGURED, rhs=rhs, charpoly=cp,
-                       own_states=tuple(data["states"]), own_parameters=tuple(data["parameters"]))
+                       own_states=tuple(data["states"]), own_parameters=tuple(data["parameters"]),
+                       own_measured=data.get("measured_state", ""))
         base = STATE_NAMES[data["system"]]
         if tuple(data["states"][:len(base)]) != base:
             raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")

@@ -14,6 +14,7 @@ models:
   pmsm_li2002:
     title: dimensionless PMSM (Li et al. 2002, eq 3)
     states: [i_d, i_q, omega]
+    measured_state: omega
     parameters: {sigma: 5.46, gamma: 20.0, u_d: 0.0, u_q: 0.0, T_L: 0.0}
     equations:
       i_d: "-i_d + omega*i_q + u_d"

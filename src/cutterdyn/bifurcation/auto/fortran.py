@@ -2,9 +2,10 @@
 exact Jacobian and dF/dR by sympy's Fortran printer) and the constants file ``fort.2`` (AUTO's
 ``key= value`` form); and whether the Debian package's objects and gfortran are there to link.
 
-Parameters: ``PAR(1)`` is R; the others sit at ``PAR(30 + i)`` in the model's parameter order
-(``PAR(11)`` is AUTO's period), and ``PAR(20)``/``PAR(21)`` receive the maximum and minimum of
-ω1 over the solution (PVLS), ``PAR(22)`` the amplitude less the fraction
+Parameters: ``PAR(1)`` is the continuation parameter, a model's first (R for the paper's); the
+others sit at ``PAR(30 + i)`` in the model's parameter order (``PAR(11)`` is AUTO's period), and
+``PAR(20)``/``PAR(21)`` receive the maximum and minimum of the measured state (ω1 for the paper's
+model) over the solution (PVLS), ``PAR(22)`` the amplitude less the fraction
 :data:`cutterdyn.bifurcation.cycles.SHRUNK` of the largest so far on the run (zero where a cycle
 shrinks back onto an equilibrium), and ``PAR(23)`` the amplitude bound ``PAR(24)`` (read by
 STPNT) less the largest state amplitude (zero where a cycle passes the bound).
@@ -19,9 +20,9 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from ...model.state_model import StateModel, per_model
+from ...model.state_model import CONFIGURED, StateModel, per_model
 from ..cycles import SHRUNK
-from ...model.symbols import PARAMETER_NAMES, param, symbol
+from ...model.symbols import PARAMETER_NAMES, symbol
 
 __all__ = ["AUTO_LIB", "auto_available", "equations_file", "constants", "mesh_intervals"]
 
@@ -45,9 +46,10 @@ def auto_available() -> str:
 
 
 def _par_index(name: str, names: tuple[str, ...] = PARAMETER_NAMES) -> int:
-    # R is AUTO's continuation parameter PAR(1); the others from PAR(30) on (NPAR= 50 holds
-    # the paper's sixteen and up to four of a scenario's laws' own).
-    return 1 if name == "R" else 30 + names.index(name)
+    # The continuation parameter, a model's first (R), is AUTO's PAR(1); the others from PAR(31)
+    # on (NPAR= 50 holds the paper's sixteen and up to four of a scenario's laws' own).
+    i = names.index(name)
+    return 1 if i == 0 else 30 + i
 
 
 def equations_file(model: StateModel) -> str:
@@ -59,6 +61,8 @@ def equations_file(model: StateModel) -> str:
     n = len(model.states)
     names_p = model.parameter_names
     if 30 + len(names_p) > 49:
+        if model.system == CONFIGURED:
+            raise ValueError(f"AUTO's PAR array (NPAR= 50) holds at most 20 parameters; this model has {len(names_p)}")
         raise ValueError(f"AUTO's PAR array (NPAR= 50) holds at most {49 - 30 - len(PARAMETER_NAMES) + 1} "
                          f"law parameters; this model has {len(names_p) - len(PARAMETER_NAMES)}")
     xs = {s: sp.Symbol(f"x_{i + 1}") for i, s in enumerate(model.states)}
@@ -78,9 +82,9 @@ def equations_file(model: StateModel) -> str:
     body.append("  IF (IJAC == 0) RETURN")
     body += [fc(rhs[i].diff(X[j]), f"DFDU({i + 1},{j + 1})") for i in range(n) for j in range(n)]
     body.append("  IF (IJAC == 1) RETURN")
-    R = ps[param("R")]
+    R = ps[model.parameters[0]]  # the continuation parameter
     body += [fc(rhs[i].diff(R), f"DFDP({i + 1},1)") for i in range(n)]
-    iw = model.state_names.index("omega1") + 1
+    iw = model.measured_index + 1
     start = ["  OPEN(UNIT=77, FILE='start.dat', STATUS='OLD')",
              "  READ(77,*) " + ", ".join(f"PAR({_par_index(k, names_p)})" for k in names_p),
              "  READ(77,*) PAR(1)", "  READ(77,*) (U(i), i=1,NDIM)", "  READ(77,*) PAR(24)", "  CLOSE(77)"]

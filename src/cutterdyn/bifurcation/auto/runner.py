@@ -96,8 +96,8 @@ class AutoRunner:
     def picture(self, model: StateModel, p: np.ndarray, starts: list[tuple[np.ndarray, float, float]],
                 R_range: tuple[float, float], max_points: int = 800,
                 state_scale: np.ndarray | None = None, amplitude_max: float = np.inf,
-                hopf: Sequence[tuple[np.ndarray, float]] = (), meshes: Mapping[float, Mapping] | None = None
-                ) -> "AutoPicture":
+                hopf: Sequence[tuple[np.ndarray, float]] = (), meshes: Mapping[float, Mapping] | None = None,
+                step: float = 1.0) -> "AutoPicture":
         """Equilibrium branches from each start (equilibrium, R, direction of R), the branches
         switched onto at their branch points (both directions), and the cycle branch from every
         Hopf point on any of them. ``state_scale``: the size of each state along the branches,
@@ -114,7 +114,8 @@ class AutoRunner:
         swings by kA is not crossed in steps of 0.005 A; a Hopf point not within 1e-4 of one of
         them takes the defaults), and optionally ``period_stop``, where
         the family ends at a homoclinic orbit: AUTO stops at that period as the shooting did; ``dsmax``,
-        the largest step (default :data:`CYCLE_DSMAX`)."""
+        the largest step (default :data:`CYCLE_DSMAX`). ``step`` scales the equilibrium runs' steps
+        (DS 1e-3, DSMAX 0.005, set for an R range 0.19 wide) to another range."""
         if self.reason:
             raise RuntimeError(self.reason)
         d = self._folder()
@@ -144,14 +145,15 @@ class AutoRunner:
             runs = []
             for x0, R0, direction in starts:
                 self._start(d, (x0, R0), p, amplitude_max)
-                first = run(constants(n, 1, 0, R_range, max_points, 1e-3 * (1 if direction >= 0 else -1), 0.005,
-                                      thu=thu), None)
+                first = run(constants(n, 1, 0, R_range, max_points, 1e-3 * step * (1 if direction >= 0 else -1),
+                                      0.005 * step, thu=thu), None)
                 if first is None:
                     continue
                 runs.append(first)
                 for bp in [q for q in first[0].points if q.type == 1]:
-                    for ds in (1e-3, -1e-3):
-                        r = run(constants(n, 1, bp.label, R_range, max_points, ds, 0.005, isw=-1, thu=thu), first[1])
+                    for ds in (1e-3 * step, -1e-3 * step):
+                        r = run(constants(n, 1, bp.label, R_range, max_points, ds, 0.005 * step, isw=-1, thu=thu),
+                                first[1])
                         if r is not None:
                             runs.append(r)
             if not runs:

@@ -22,7 +22,6 @@ import sympy as sp
 
 from ...files import write_text
 from ...model.state_model import StateModel, per_model
-from ...model.symbols import param
 
 __all__ = ["cache_dir", "compile_kernels", "compile_variational", "compile_rhs", "compiled_rhs", "compiled_variational"]
 
@@ -154,7 +153,7 @@ def compile_variational(model: StateModel) -> Callable:
     """
     n = len(model.states)
     J = model.jacobian()
-    fR = model.rhs.diff(param("R"))
+    fR = model.rhs.diff(model.parameters[0])  # the continuation parameter: R for the paper's model
     exprs = list(model.rhs) + [J[i, j] for i in range(n) for j in range(n)] + list(fR)
     subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c_"))
     lines = ["import math", "", "import numba", "import numpy as np", "", "",
