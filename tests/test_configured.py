@@ -184,3 +184,27 @@ def test_a_measured_state_that_is_no_state_is_one_line():
     with pytest.raises(LawError) as err:
         configured_model("m", {**LI, "measured_state": "theta"}, "gamma")
     assert err.value.key == "models.m.measured_state" and "no state" in str(err.value)
+
+
+def test_the_auto_cross_check_of_a_configured_model_agrees_at_its_hopf_point(li2002):
+    """The continuation's cross-check rows on Li et al.'s model: the Hopf point, its frequency
+    and the start of its cycle family agree with AUTO's (its steps scaled to the gamma range)."""
+    from cutterdyn.bifurcation.auto.runner import AutoRunner
+    from cutterdyn.bifurcation.crosscheck import crosscheck_rows
+    from cutterdyn.bifurcation.picture import bifurcation_picture
+    from cutterdyn.linear.numeric import linear_model
+    from cutterdyn.nonlinear.lyapunov import multilinear_forms
+
+    runner = AutoRunner()
+    if runner.reason:
+        pytest.skip(runner.reason)
+    sc = resolve_model_scenario(li2002, "nontrivial")
+    lm = linear_model(sc.model)
+    x = lm.newton(sc.seed, with_parameters(sc.parameters, R=2.0))
+    pic = bifurcation_picture(lm, multilinear_forms(sc.model), sc.parameters, (2.0, 20.0), seeds=[x])
+    rows = crosscheck_rows(pic, sc.model, sc.parameters, (2.0, 20.0), {"variant": "li", "system": "configured",
+                                                                        "Kc": 0.0, "Kn": 0.0}, runner, step=18 / 0.19)
+    hopf = [r for r in rows if r["quantity"].startswith("HB")]
+    assert len(hopf) == 2 and all(r["verdict"] == "agree" and r["rel_diff"] < 1e-8 for r in hopf)
+    start = [r for r in rows if r["branch"].endswith("PO1")][:2]
+    assert start and all(r["verdict"] == "agree" for r in start)

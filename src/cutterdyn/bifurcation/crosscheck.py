@@ -122,9 +122,10 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
 
 
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
-                    runner: AutoRunner | None, amplitude_max: float = CycleSettings.amplitude_max) -> list[dict]:
+                    runner: AutoRunner | None, amplitude_max: float = CycleSettings.amplitude_max,
+                    step: float = 1.0) -> list[dict]:
     """Cross-check rows for one system and gains (see the module docstring); ``amplitude_max``:
-    the bound at which ``pic``'s cycle branches stopped."""
+    the bound at which ``pic``'s cycle branches stopped; ``step``: :func:`auto_picture`'s."""
     tag = f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
     if not pic.equilibria:
         return []
@@ -133,7 +134,7 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
     if runner is not None and not runner.reason:
         try:
             auto = auto_picture(runner, model, p, pic.equilibria, R_range, amplitude_max,
-                                meshes=cycle_meshes(pic, problem))
+                                meshes=cycle_meshes(pic, problem), step=step)
         except RuntimeError as exc:
             auto = AutoPicture()
             context = {**context, "auto_failed": str(exc)}
