@@ -206,14 +206,17 @@ class EquilibriumContinuation(Continuation):
     max_iter = 20
 
     def __init__(self, curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: EquilibriumBranch, *,
-                 R_range: tuple[float, float], iw: int, forms: MultilinearForms | None, known_bp: list):
+                 R_range: tuple[float, float], iw: int, forms: MultilinearForms | None, known_bp: list,
+                 switch: bool = False):
         s = curve.s
         super().__init__(s.ds, s.ds_max, 1e-8, s.max_steps)
         self.curve, self.branch, self.R_range, self.iw, self.forms, self.known_bp = curve, branch, R_range, iw, forms, known_bp
         self.new_bps: list = []
         self.u = u0.copy()
         self.sc = curve.scale(self.u)
-        self.t = curve.tangent(self.u, self.sc, t0.copy())
+        # At a branch point the null space is two-dimensional and its SVD may return the known
+        # branch's tangent: a switch starts along the direction it was given.
+        self.t = t0 / np.linalg.norm(t0) if switch else curve.tangent(self.u, self.sc, t0.copy())
         self.tests_now = curve.tests(self.u, self.t, self.sc)
         self._record(self.u)
 

@@ -229,7 +229,7 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
         for sign in ((1.0,) if d is None else (1.0, -1.0)):
             h = EquilibriumBranch(id=b.id)
             new = EquilibriumContinuation(curve, u, sign * t, h, R_range=R_range, iw=iw, forms=forms,
-                                          known_bp=known_bp).run()
+                                          known_bp=known_bp, switch=d is not None).run()
             halves.append(h)
             queue += [(w, dd, o) for w, dd, o in new]
         # Both halves from a branch point: the backward one reversed, then the forward one.
