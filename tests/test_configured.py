@@ -146,14 +146,20 @@ def test_the_cli_refuses_what_a_configured_model_cannot_take_in_one_line(capsys,
     assert words in err and "\n" not in err
 
 
-def test_the_workflow_refuses_a_configured_scenario_in_one_line():
+def test_the_workflow_refuses_configured_scenarios_among_the_papers_in_one_line(tmp_path):
+    """A study runs on its own (tests/test_study.py); mixed with the paper's scenarios, a configured
+    one is refused before any job."""
     import subprocess
     import sys
 
-    r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(STUDY)], cwd=ROOT,
-                       capture_output=True, text=True, timeout=300)
+    cfg = yaml.safe_load(STUDY.read_text())
+    cfg["run"] = {"scenarios": ["stated", "origin"], "variants": ["derived"], "claims_scenario": "stated"}
+    mixed = tmp_path / "mixed.yaml"
+    mixed.write_text(yaml.safe_dump(cfg))
+    r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "-d", str(tmp_path), "-s", str(ROOT / "Snakefile"),
+                        "--configfile", str(mixed)], capture_output=True, text=True, timeout=300)
     assert r.returncode == 1
-    assert "run.scenarios[0] = 'origin': is a scenario of a configured model" in r.stderr
+    assert "run.scenarios[1] = 'origin': is a scenario of a configured model among the paper's" in r.stderr
     assert "Traceback" not in r.stderr
 
 

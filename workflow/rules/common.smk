@@ -27,10 +27,10 @@ VARIANTS = CONFIG["run"]["variants"]
 SCENARIOS = CONFIG["run"]["scenarios"]
 for _i, _name in enumerate(SCENARIOS):
     if is_model_scenario(CONFIG, _name):
-        # The stages run on the paper's model only, so far: a configured model goes through the CLI.
-        sys.stderr.write(f"config error: run.scenarios[{_i}] = {_name!r}: is a scenario of a configured model, which "
-                         "the workflow does not run yet (analyse it with cutterdyn hopf|lyapunov --config ... "
-                         f"--scenario {_name} --over-range LO HI)\n")
+        # The paper's stages run on the paper's model; a configured model's scenarios run as a study.
+        sys.stderr.write(f"config error: run.scenarios[{_i}] = {_name!r}: is a scenario of a configured model among "
+                         "the paper's: run the configured ones as a study of their own (a config whose run.scenarios "
+                         "are all of configured models)\n")
         sys.exit(1)
 try:
     # A full disk is said before any job, not by two empty job logs.

@@ -120,6 +120,9 @@ properties:
           type: array
           items: {type: number}
           description: a state near the operating equilibrium at the continuation range's lower end
+        range:
+          $ref: "#/$defs/range"
+          description: the range of the continuation parameter a study's stages analyse
         gains:
           type: array
           items: {type: string}
@@ -179,6 +182,31 @@ properties:
         properties:
           parameters:
             required: [R, L, H, K, J1, J2, psi_f, C, kappa, gamma, chi, T_L, u_d, u_q, Kc, Kn]
+  claims:
+    type: array
+    description: >
+      A study's claims (a config whose run.scenarios are of configured models), each judged against
+      what the study's stages compute (cutterdyn.claims.study); the paper's claims are the package's.
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, text, scenario, measure, value]
+      properties:
+        id: {type: string, pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]*(?!\\n)$"}
+        text: {type: string}
+        source: {type: string}
+        scenario: {type: string}
+        measure:
+          enum: [crossing, criticality, chaotic]
+          description: >
+            crossing: the value of the continuation parameter at a crossing of the given kind nearest
+            value; criticality: that of the Hopf point nearest at; chaotic: whether the motion from the
+            scenario's seed is chaotic (a positive largest Lyapunov exponent) with the parameter at
+            the value at
+        kind: {enum: [static, hopf]}
+        value: {type: [number, string, boolean]}
+        tolerance: {type: number, minimum: 0}
+        at: {type: number}
   models:
     type: object
     description: >

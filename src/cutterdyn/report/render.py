@@ -46,9 +46,10 @@ def _environment(template_dir: str | Path) -> jinja2.Environment:
     return env
 
 
-def render_html(data: Mapping, template_dir: str | Path) -> str:
-    """Render the report's HTML from the collected data (see :func:`collect_report`)."""
-    return _environment(template_dir).get_template(TEMPLATE).render(**data)
+def render_html(data: Mapping, template_dir: str | Path, template: str = TEMPLATE) -> str:
+    """Render the report's HTML from the collected data (see :func:`collect_report`); ``template``:
+    another of ``template_dir``'s (a study's report)."""
+    return _environment(template_dir).get_template(template).render(**data)
 
 
 #: Characters beyond the Basic Multilingual Plane (emoji and the like): the report's fonts have
@@ -70,9 +71,9 @@ def render_pdf(html: str, base_url: str | Path) -> bytes:
 
 
 def write_report(data: Mapping, template_dir: str | Path, html_path: str | Path,
-                 pdf_path: str | Path | None = None) -> None:
+                 pdf_path: str | Path | None = None, template: str = TEMPLATE) -> None:
     """Render and write ``report.html`` and, if asked, ``report.pdf`` (each atomically)."""
-    html = render_html(data, template_dir)
+    html = render_html(data, template_dir, template)
     write_text(html, html_path)
     if pdf_path is not None:
         write_bytes(render_pdf(html, template_dir), pdf_path)

@@ -5,10 +5,18 @@
 # omega = +-sqrt(gamma - 1) lose stability in a Hopf bifurcation at gamma_H = sigma (sigma + 4) /
 # (sigma - 2) = 14.9282, which is subcritical.
 #
+# The whole study, its claims judged and its report:
+#
+#   snakemake --cores 2 --configfile workflow/examples/pmsm_li2002/config.yaml
+#
+# or one analysis at a time:
+#
 #   cutterdyn hopf --config workflow/examples/pmsm_li2002/config.yaml --scenario origin --over-range 0.5 3
 #   cutterdyn lyapunov --config workflow/examples/pmsm_li2002/config.yaml --scenario nontrivial --over-range 2 20
 #
-# The workflow does not run a configured model's scenarios yet: this config is for the CLI.
+# The nontrivial scenario's range starts at gamma = 8: the unstable cycles born at the subcritical
+# Hopf point grow as gamma falls, toward a homoclinic orbit that AUTO-07p locates at gamma = 7.2695;
+# the shooting continuation cannot follow them that far yet (its multipliers pass 1e8 there).
 title: "Li et al. (2002): bifurcations of a PMSM"
 models:
   pmsm_li2002:
@@ -25,13 +33,46 @@ scenarios:
     title: the origin, continued in gamma
     model: pmsm_li2002
     continuation_parameter: gamma
+    range: [0.5, 3.0]
     equilibrium_seed: [0.0, 0.0, 0.0]
   nontrivial:
     title: the nontrivial equilibrium omega = +sqrt(gamma - 1), continued in gamma
     model: pmsm_li2002
     continuation_parameter: gamma
-    parameters: {gamma: 2.0}
-    equilibrium_seed: [1.0, 1.0, 1.0]
+    range: [8.0, 20.0]
+    parameters: {gamma: 8.0}
+    equilibrium_seed: [7.0, 2.6458, 2.6458]
+claims:
+  - id: li2002.origin_branch_point
+    text: "The origin has a branch point at gamma = 1 (a real eigenvalue crosses zero)."
+    source: "Li et al. 2002, sec. III"
+    scenario: origin
+    measure: crossing
+    kind: static
+    value: 1.0
+    tolerance: 1.0e-6
+  - id: li2002.hopf_point
+    text: "The nontrivial equilibria lose stability in a Hopf bifurcation at gamma_H = sigma (sigma + 4) / (sigma - 2) = 14.9282."
+    source: "Li et al. 2002, sec. III"
+    scenario: nontrivial
+    measure: crossing
+    kind: hopf
+    value: 14.9282
+    tolerance: 1.0e-4
+  - id: li2002.hopf_subcritical
+    text: "That Hopf bifurcation is subcritical."
+    source: "Li et al. 2002, sec. III"
+    scenario: nontrivial
+    measure: criticality
+    value: subcritical
+    at: 14.9282
+  - id: li2002.chaos_gamma20
+    text: "At gamma = 20 the motion is chaotic."
+    source: "Li et al. 2002, sec. IV"
+    scenario: nontrivial
+    measure: chaotic
+    value: true
+    at: 20.0
 run:
   scenarios: [origin, nontrivial]
   variants: [derived]

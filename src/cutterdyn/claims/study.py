@@ -1,0 +1,79 @@
+"""A study's claims, judged against its analysis: the claims of another paper of this kind,
+given in its config (``claims:``) and measured on its configured model's scenarios.
+
+Three measures, each on one scenario's analysis (:func:`cutterdyn.stages.study.analyse_scenario`):
+
+- ``crossing``: the continuation parameter's value at the crossing of ``kind`` (static or hopf)
+  nearest the claimed ``value``; reproduced within ``tolerance`` (absolute; default 1e-3 of the value);
+- ``criticality``: that of the Hopf point nearest ``at``; reproduced if it is the claimed one;
+- ``chaotic``: whether the motion from the scenario's seed at ``at`` is chaotic, a largest Lyapunov
+  exponent above three standard errors (:func:`cutterdyn.simulation.chaos.largest_lyapunov_exponent`).
+
+A claim whose measure finds nothing to compare (no crossing of the kind in the range) is
+``not_checkable``, with the reason.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim", "study_scenarios"]
+
+STUDY_CLAIM_COLUMNS = ("id", "scenario", "measure", "claimed", "computed", "tolerance", "verdict", "note")
+
+
+def study_scenarios(config: Mapping) -> list[str] | None:
+    """The run's scenarios when every one is of a configured model (a study), else None."""
+    names = list(config.get("run", {}).get("scenarios", []))
+    scenarios = config.get("scenarios", {})
+    if names and all("model" in (scenarios.get(n) or {}) for n in names):
+        return names
+    return None
+
+
+def _row(claim: Mapping, computed: Any, verdict: str, note: str, tolerance: Any = "") -> dict:
+    return {"id": claim["id"], "scenario": claim["scenario"], "measure": claim["measure"], "claimed": claim["value"],
+            "computed": computed, "tolerance": tolerance, "verdict": verdict, "note": note}
+
+
+def judge_study_claim(claim: Mapping, analysis: Mapping) -> dict:
+    """One claim's row of ``claims.csv``: the claimed and computed values and the verdict.
+
+    Parameters
+    ----------
+    claim : mapping
+        As the config gives it (``id``, ``scenario``, ``measure``, ``value``, ...).
+    analysis : mapping
+        The scenario's analysis (``crossings``, ``chaos``).
+    """
+    measure = claim["measure"]
+    name = analysis["parameter"]
+    if measure == "crossing":
+        kind = claim.get("kind", "hopf")
+        found = [c for c in analysis["crossings"] if c["kind"] == kind]
+        if not found:
+            return _row(claim, None, "not_checkable", f"no {kind} crossing in {name} = {analysis['range']}")
+        target = float(claim["value"])
+        c = min(found, key=lambda c: abs(c["value"] - target))
+        tol = float(claim.get("tolerance", 1e-3 * abs(target)))
+        ok = abs(c["value"] - target) <= tol
+        return _row(claim, c["value"], "reproduced" if ok else "not_reproduced",
+                    f"the {kind} crossing nearest {target:g} is at {name} = {c['value']:.10g}", tol)
+    if measure == "criticality":
+        found = [c for c in analysis["crossings"] if c["kind"] == "hopf" and c.get("criticality")]
+        if not found:
+            return _row(claim, None, "not_checkable", f"no Hopf point in {name} = {analysis['range']}")
+        at = float(claim.get("at", found[0]["value"]))
+        c = min(found, key=lambda c: abs(c["value"] - at))
+        ok = c["criticality"] == claim["value"]
+        return _row(claim, c["criticality"], "reproduced" if ok else "not_reproduced",
+                    f"l1 = {c['l1']:.6g} at {name} = {c['value']:.10g}")
+    if measure == "chaotic":
+        at = claim.get("at")
+        hit = next((e for e in analysis.get("chaos", []) if at is None or e["at"] == float(at)), None)
+        if hit is None:
+            return _row(claim, None, "not_checkable", f"no Lyapunov exponent computed at {name} = {at}")
+        ok = hit["chaotic"] == bool(claim["value"])
+        return _row(claim, hit["chaotic"], "reproduced" if ok else "not_reproduced",
+                    f"largest Lyapunov exponent {hit['exponent']:.4g} +- {hit['stderr']:.2g} at {name} = {hit['at']:g}")
+    raise ValueError(f"claims[{claim['id']}].measure = {measure!r}: unknown measure")

@@ -1,0 +1,155 @@
+"""The stages of a study (a config whose run scenarios are of configured models): each
+scenario's analysis over its range, the study's claims judged, and its report.
+
+The analysis of one scenario: every crossing of its equilibrium (from its seed) in the
+continuation parameter, with l1, Ψ and the criticality at each Hopf point (the paper's
+eqs (19)–(22) and (36), on the study's own model); the bifurcation picture (equilibrium and
+cycle branches, special points located) and its AUTO-07p cross-check; the largest Lyapunov
+exponent wherever one of the study's claims asks whether the motion is chaotic.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from ..bifurcation.auto.runner import AutoRunner
+from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
+from ..bifurcation.picture import bifurcation_picture
+from ..bifurcation.points import SPECIAL_POINT_COLUMNS
+from ..claims.study import STUDY_CLAIM_COLUMNS, judge_study_claim
+from ..files import write_csv, write_json
+from ..linear.crossings import find_crossings
+from ..linear.equilibria import EquilibriumError
+from ..linear.numeric import linear_model
+from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
+from ..parameters import with_parameters
+from ..pipeline.scenarios import resolve_model_scenario
+from ..report.equations import render_equation, state_equation
+from ..simulation.chaos import largest_lyapunov_exponent
+
+__all__ = ["analyse_scenario", "run_study_analysis", "run_study_claims", "study_report_data"]
+
+#: AUTO-07p's equilibrium steps are set for an R range 0.19 wide (the paper's): another range scales them.
+_AUTO_SPAN = 0.19
+
+
+def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto_runner: AutoRunner | None,
+                     n_grid: int = 400) -> tuple[dict, list[dict], list[dict]]:
+    """One scenario's analysis, its special points and its AUTO cross-check rows.
+
+    Returns
+    -------
+    analysis : dict
+        ``parameter``, ``range``, ``measured_state``, ``crossings`` (each with ``value``,
+        ``omega0``, ``kind`` and, at a Hopf point, ``l1``, ``psi``, ``criticality``),
+        ``branches`` (each branch's end) and ``chaos`` (the exponents the claims ask for).
+    special_points, crosscheck : lists of rows
+    """
+    sc = resolve_model_scenario(config, name)
+    if "range" not in config["scenarios"][name]:
+        from ..pipeline.loader import _MISSING, ConfigError
+
+        raise ConfigError(f"scenarios.{name}.range", _MISSING, "a study's scenario needs the range of its "
+                          f"continuation parameter {sc.continuation_parameter}")
+    lo, hi = (float(v) for v in config["scenarios"][name]["range"])
+    model, p = sc.model, sc.parameters
+    lm, forms = linear_model(model), multilinear_forms(model)
+    crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
+    rows = []
+    for c in crossings:
+        row = {"value": c.value, "omega0": c.omega0, "kind": c.kind, "loses_stability": c.loses_stability}
+        if c.kind == "hopf":
+            hc = hopf_coefficients(forms, np.array(c.equilibrium), with_parameters(p, R=c.value), c.omega0)
+            row.update(l1=hc.l1, psi=hc.psi, criticality=criticality(hc.l1, abs(hc.c1)))
+        rows.append(row)
+    seeds = None
+    if sc.seed is not None:
+        x = lm.newton(sc.seed, with_parameters(p, R=lo))
+        if x is None:
+            raise EquilibriumError(f"no equilibrium near scenarios.{name}.equilibrium_seed at "
+                                   f"{sc.continuation_parameter} = {lo:g}")
+        seeds = [x]
+    pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=seeds)
+    context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
+    special = [sp.row(**context) for sp in pic.special_points]
+    check = crosscheck_rows(pic, model, p, (lo, hi), context, auto_runner, step=(hi - lo) / _AUTO_SPAN)
+    chaos = []
+    for claim in claims:
+        if claim["scenario"] == name and claim["measure"] == "chaotic":
+            at = float(claim.get("at", lo))
+            start = sc.seed if sc.seed is not None else np.ones(lm.n)
+            le = largest_lyapunov_exponent(lm, with_parameters(p, R=at), start + 1e-3, 50.0, 200.0)
+            chaos.append({"at": at, "exponent": le.value, "stderr": le.stderr, "chaotic": le.chaotic})
+    analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
+                "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,
+                "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
+                + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles],
+                "chaos": chaos}
+    return analysis, special, check
+
+
+def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None) -> dict:
+    """:func:`analyse_scenario`, written: ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``."""
+    out_dir = Path(out_dir)
+    analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner)
+    write_csv(special, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
+    write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
+    write_json(analysis, out_dir / "analysis.json")
+    for b in analysis["branches"]:
+        print(f"{name}: {b['branch']} ends: {b['end']}")
+    return analysis
+
+
+def run_study_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping], out_csv: str | Path) -> list[dict]:
+    """Every study claim judged (:func:`judge_study_claim`), written to ``claims.csv``."""
+    rows = []
+    for claim in claims:
+        if claim["scenario"] not in analyses:
+            rows.append({"id": claim["id"], "scenario": claim["scenario"], "measure": claim["measure"],
+                         "claimed": claim["value"], "computed": None, "tolerance": "", "verdict": "not_checkable",
+                         "note": "the scenario is not among run.scenarios"})
+            continue
+        rows.append(judge_study_claim(claim, analyses[claim["scenario"]]))
+    write_csv(rows, STUDY_CLAIM_COLUMNS, out_csv)
+    return rows
+
+
+def _shown(value):
+    """A claims.csv cell as the report shows it: a number to 7 digits, enough to compare with a
+    claim's (the file keeps every digit)."""
+    if value in ("True", "False", "true", "false"):
+        return value.lower()
+    try:
+        return f"{float(value):.7g}"
+    except (TypeError, ValueError):
+        return value
+
+
+def study_report_data(config: Mapping, analyses: Mapping[str, Mapping], claims: Sequence[Mapping],
+                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]]) -> dict:
+    """What the study's report template shows: its title, models (equations in LaTeX), scenarios,
+    claims with verdicts, each scenario's analysis and its cross-check counts."""
+    import sympy as sp
+
+    models = []
+    for mname, spec in (config.get("models") or {}).items():
+        any_sc = next((n for n in analyses if config["scenarios"][n]["model"] == mname), None)
+        if any_sc is None:
+            continue
+        m = resolve_model_scenario(config, any_sc).model
+        models.append({"name": mname, "title": spec.get("title", mname), "parameters": spec["parameters"],
+                       "measured_state": m.measured_state,
+                       "equations": [{"state": s, "svg": render_equation(state_equation(s, sp.latex(e)))}
+                                     for s, e in zip(m.state_names, m.rhs)]})
+    texts = {c["id"]: c for c in claims}
+    counts = {n: {v: sum(1 for r in rs if r["verdict"] == v) for v in sorted({r["verdict"] for r in rs})}
+              for n, rs in crosschecks.items()}
+    return {"title": config.get("title", "cutterdyn study"), "models": models,
+            "claims": [{**r, "text": texts[r["id"]]["text"], "source": texts[r["id"]].get("source", ""),
+                        "claimed": _shown(r["claimed"]), "computed": _shown(r["computed"])} for r in rows],
+            "analyses": [analyses[n] for n in analyses], "crosscheck": counts,
+            "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
+                                                                                "not_checkable")}}

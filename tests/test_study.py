@@ -1,0 +1,90 @@
+"""A study of another paper by its configured model: its claims judged against analytic
+cases, and the whole study run by the workflow (Li et al. 2002: every claim reproduced, every
+cross-check row agreeing with AUTO-07p)."""
+
+import csv
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from cutterdyn.claims.study import judge_study_claim, study_scenarios
+from cutterdyn.stages.study import run_study_claims
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDY = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
+
+ANALYSIS = {"parameter": "gamma", "range": [2.0, 20.0],
+            "crossings": [{"value": 1.0, "kind": "static", "omega0": 0.0},
+                          {"value": 14.9282081, "kind": "hopf", "omega0": 4.5, "l1": 0.0013, "criticality": "subcritical"}],
+            "chaos": [{"at": 20.0, "exponent": 0.47, "stderr": 0.02, "chaotic": True}]}
+
+
+def _claim(**kw):
+    return {"id": "c", "text": "t", "scenario": "s", **kw}
+
+
+@pytest.mark.parametrize("claim, verdict", [
+    (_claim(measure="crossing", kind="hopf", value=14.9282, tolerance=1e-4), "reproduced"),
+    (_claim(measure="crossing", kind="hopf", value=14.9, tolerance=1e-4), "not_reproduced"),
+    (_claim(measure="crossing", kind="static", value=1.0), "reproduced"),
+    (_claim(measure="criticality", value="subcritical", at=14.93), "reproduced"),
+    (_claim(measure="criticality", value="supercritical", at=14.93), "not_reproduced"),
+    (_claim(measure="chaotic", value=True, at=20.0), "reproduced"),
+    (_claim(measure="chaotic", value=False, at=20.0), "not_reproduced"),
+    (_claim(measure="chaotic", value=True, at=10.0), "not_checkable"),
+])
+def test_each_measure_gives_the_verdict_its_numbers_say(claim, verdict):
+    assert judge_study_claim(claim, ANALYSIS)["verdict"] == verdict
+
+
+def test_a_claim_with_nothing_to_compare_is_not_checkable_and_says_why(tmp_path):
+    none = {**ANALYSIS, "crossings": [c for c in ANALYSIS["crossings"] if c["kind"] != "hopf"]}
+    row = judge_study_claim(_claim(measure="crossing", kind="hopf", value=14.9), none)
+    assert row["verdict"] == "not_checkable" and "no hopf crossing" in row["note"]
+    rows = run_study_claims([_claim(scenario="other", measure="crossing", value=1.0)], {"s": ANALYSIS},
+                            tmp_path / "claims.csv")
+    assert rows[0]["verdict"] == "not_checkable" and "not among run.scenarios" in rows[0]["note"]
+
+
+def test_a_config_is_a_study_only_when_every_run_scenario_is_of_a_configured_model():
+    cfg = yaml.safe_load(STUDY.read_text())
+    assert study_scenarios(cfg) == ["origin", "nontrivial"]
+    paper = yaml.safe_load((ROOT / "config.yaml").read_text())
+    assert study_scenarios(paper) is None
+
+
+def _snakemake(workdir, *extra):
+    return subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
+                           "--configfile", str(STUDY), *extra], capture_output=True, text=True, timeout=900)
+
+
+def test_the_li2002_study_runs_end_to_end_with_every_claim_reproduced(tmp_path):
+    r = _snakemake(tmp_path, "--cores", "2")
+    assert r.returncode == 0, r.stderr[-2000:]
+    claims = list(csv.DictReader((tmp_path / "results/study/claims.csv").open()))
+    assert [c["id"] for c in claims] == ["li2002.origin_branch_point", "li2002.hopf_point",
+                                         "li2002.hopf_subcritical", "li2002.chaos_gamma20"]
+    assert all(c["verdict"] == "reproduced" for c in claims)
+    for scenario in ("origin", "nontrivial"):
+        rows = list(csv.DictReader((tmp_path / f"results/study/{scenario}/crosscheck.csv").open()))
+        if shutil.which("gfortran") and Path("/usr/lib/auto-07p").is_dir():
+            assert rows and all(row["verdict"] == "agree" for row in rows)
+    html = (tmp_path / "results/study/report.html").read_text()
+    assert "Li et al. (2002)" in html and "coal" not in html.lower() and "cutter " not in html.lower()
+    assert (tmp_path / "results/study/report.pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):
+    cfg = yaml.safe_load(STUDY.read_text())
+    cfg["claims"][0]["scenario"] = "elsewhere"
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(cfg))
+    r = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(tmp_path),
+                        "--configfile", str(bad), "-n"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1
+    assert "claims[0].scenario = 'elsewhere': is not one of run.scenarios" in r.stderr
+    assert "Traceback" not in r.stderr

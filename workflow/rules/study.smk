@@ -1,0 +1,59 @@
+# A study's stages, in place of the paper's: each scenario's analysis, the claims judged, the report.
+
+
+rule study_analysis:
+    """One scenario of a configured model: crossings, l1, the bifurcation picture, AUTO's cross-check."""
+    input:
+        code=study_sources("study_analysis"),
+    output:
+        analysis="results/study/{scenario}/analysis.json",
+        special_points="results/study/{scenario}/special_points.csv",
+        crosscheck="results/study/{scenario}/crosscheck.csv",
+    params:
+        config=CONFIG,
+        out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
+    log:
+        "logs/study/{scenario}.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/study_analysis.py"
+
+
+rule study_claims:
+    """The study's claims, each judged against its scenario's analysis."""
+    input:
+        analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
+        code=study_sources("study_claims"),
+    output:
+        "results/study/claims.csv",
+    params:
+        claims=STUDY_CLAIMS,
+    log:
+        "logs/study/claims.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/study_claims.py"
+
+
+rule study_report:
+    """The study's report: its models, its claims with verdicts, each scenario's analysis."""
+    input:
+        claims="results/study/claims.csv",
+        analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
+        crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=SCENARIOS),
+        templates=Path(workflow.basedir) / "report" / "study.html.j2",
+        code=study_sources("study_report"),
+    output:
+        html="results/study/report.html",
+        pdf="results/study/report.pdf",
+    params:
+        config=CONFIG,
+        template_dir=Path(workflow.basedir) / "report",
+    log:
+        "logs/study/report.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/study_report.py"

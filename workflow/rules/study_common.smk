@@ -1,0 +1,38 @@
+# Helpers of a study's rules (study.smk): a config whose run.scenarios are all of models the config
+# gives by their equations (models:), with its own claims (claims:). The config is validated here,
+# before anything runs; a bad value stops the workflow with one line naming the key and the value.
+import sys
+from pathlib import Path
+
+from cutterdyn.pipeline.loader import ConfigError, load_yaml
+from cutterdyn.pipeline.config import validate_config
+from cutterdyn.pipeline.sources import script_sources
+
+try:
+    for _file in workflow.configfiles:
+        load_yaml(_file)
+    CONFIG = validate_config(config)
+except ConfigError as _err:
+    sys.stderr.write(f"{_err}\n")
+    sys.exit(1)
+
+SCENARIOS = CONFIG["run"]["scenarios"]
+STUDY_CLAIMS = CONFIG.get("claims", [])
+for _i, _claim in enumerate(STUDY_CLAIMS):
+    if _claim["scenario"] not in SCENARIOS:
+        sys.stderr.write(f"config error: claims[{_i}].scenario = {_claim['scenario']!r}: is not one of run.scenarios "
+                         f"({', '.join(SCENARIOS)})\n")
+        sys.exit(1)
+for _name in SCENARIOS:
+    if "range" not in CONFIG["scenarios"][_name]:
+        sys.stderr.write(f"config error: scenarios.{_name}.range: required: the range of the scenario's "
+                         "continuation parameter that the study analyses\n")
+        sys.exit(1)
+
+#: What a study's run makes (the Snakefile's rule all; an included file cannot name the default target).
+STUDY_TARGETS = ["results/study/claims.csv", "results/study/report.html", "results/study/report.pdf"]
+
+
+def study_sources(script):
+    """The package sources behind a study rule's adapter (changing them reruns the rule)."""
+    return script_sources(Path(workflow.basedir) / "workflow" / "scripts" / f"{script}.py")

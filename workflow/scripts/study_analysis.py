@@ -1,0 +1,11 @@
+"""Snakemake adapter: one scenario of a study's configured model analysed."""
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+sys.stdout = sys.stderr
+
+from cutterdyn.pipeline.adapters import auto_runner, one_line_errors
+from cutterdyn.stages.study import run_study_analysis
+
+with one_line_errors():
+    run_study_analysis(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir, auto_runner())

@@ -1,0 +1,12 @@
+"""Snakemake adapter: a study's claims judged."""
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+
+from cutterdyn.files import read_json
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.stages.study import run_study_claims
+
+with one_line_errors():
+    analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}
+    run_study_claims(snakemake.params.claims, analyses, snakemake.output[0])
