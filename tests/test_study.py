@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 from cutterdyn.claims.study import judge_study_claim, study_scenarios
-from cutterdyn.stages.study import run_study_claims
+from cutterdyn.stages.study_claims import run_study_claims
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"

@@ -4,7 +4,7 @@
 rule study_analysis:
     """One scenario of a configured model: crossings, l1, the bifurcation picture, AUTO's cross-check."""
     input:
-        code=study_sources("study_analysis"),
+        code=rule_sources("study_analysis"),
     output:
         analysis="results/study/{scenario}/analysis.json",
         special_points="results/study/{scenario}/special_points.csv",
@@ -24,7 +24,7 @@ rule study_claims:
     """The study's claims, each judged against its scenario's analysis."""
     input:
         analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
-        code=study_sources("study_claims"),
+        code=rule_sources("study_claims"),
     output:
         "results/study/claims.csv",
     params:
@@ -44,7 +44,7 @@ rule study_report:
         analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
         crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=SCENARIOS),
         templates=Path(workflow.basedir) / "report" / "study.html.j2",
-        code=study_sources("study_report"),
+        code=rule_sources("study_report"),
     output:
         html="results/study/report.html",
         pdf="results/study/report.pdf",

@@ -33,6 +33,6 @@ for _name in SCENARIOS:
 STUDY_TARGETS = ["results/study/claims.csv", "results/study/report.html", "results/study/report.pdf"]
 
 
-def study_sources(script):
+def rule_sources(script):
     """The package sources behind a study rule's adapter (changing them reruns the rule)."""
     return script_sources(Path(workflow.basedir) / "workflow" / "scripts" / f"{script}.py")

@@ -5,7 +5,7 @@ sys.stderr = open(snakemake.log[0], "w")
 sys.stdout = sys.stderr
 
 from cutterdyn.pipeline.adapters import auto_runner, one_line_errors
-from cutterdyn.stages.study import run_study_analysis
+from cutterdyn.stages.study_analysis import run_study_analysis
 
 with one_line_errors():
     run_study_analysis(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir, auto_runner())

@@ -5,7 +5,7 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.files import read_json
 from cutterdyn.pipeline.adapters import one_line_errors
-from cutterdyn.stages.study import run_study_claims
+from cutterdyn.stages.study_claims import run_study_claims
 
 with one_line_errors():
     analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}

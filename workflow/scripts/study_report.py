@@ -5,13 +5,10 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.files import read_csv, read_json
 from cutterdyn.pipeline.adapters import one_line_errors
-from cutterdyn.report.render import write_report
-from cutterdyn.stages.study import study_report_data
+from cutterdyn.stages.study_report import run_study_report
 
 with one_line_errors():
-    config = snakemake.params.config
     analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}
     checks = {a: read_csv(p) for a, p in zip(analyses, snakemake.input.crosschecks)}
-    data = study_report_data(config, analyses, config.get("claims", []), read_csv(snakemake.input.claims), checks)
-    write_report(data, snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf,
-                 template="study.html.j2")
+    run_study_report(snakemake.params.config, analyses, read_csv(snakemake.input.claims), checks,
+                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf)

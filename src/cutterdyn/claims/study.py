@@ -1,7 +1,7 @@
 """A study's claims, judged against its analysis: the claims of another paper of this kind,
 given in its config (``claims:``) and measured on its configured model's scenarios.
 
-Three measures, each on one scenario's analysis (:func:`cutterdyn.stages.study.analyse_scenario`):
+Three measures, each on one scenario's analysis (:func:`cutterdyn.stages.study_analysis.analyse_scenario`):
 
 - ``crossing``: the continuation parameter's value at the crossing of ``kind`` (static or hopf)
   nearest the claimed ``value``; reproduced within ``tolerance`` (absolute; default 1e-3 of the value);

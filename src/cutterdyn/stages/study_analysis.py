@@ -1,5 +1,5 @@
-"""The stages of a study (a config whose run scenarios are of configured models): each
-scenario's analysis over its range, the study's claims judged, and its report.
+"""A study's analysis of one scenario (a config whose run scenarios are of configured models;
+``study_claims`` judges its claims, ``study_report`` writes its report).
 
 The analysis of one scenario: every crossing of its equilibrium (from its seed) in the
 continuation parameter, with l1, Ψ and the criticality at each Hopf point (the paper's
@@ -19,7 +19,6 @@ from ..bifurcation.auto.runner import AutoRunner
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import SPECIAL_POINT_COLUMNS
-from ..claims.study import STUDY_CLAIM_COLUMNS, judge_study_claim
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.equilibria import EquilibriumError
@@ -27,10 +26,9 @@ from ..linear.numeric import linear_model
 from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
 from ..parameters import with_parameters
 from ..pipeline.scenarios import resolve_model_scenario
-from ..report.equations import render_equation, state_equation
 from ..simulation.chaos import largest_lyapunov_exponent
 
-__all__ = ["analyse_scenario", "run_study_analysis", "run_study_claims", "study_report_data"]
+__all__ = ["analyse_scenario", "run_study_analysis"]
 
 #: AUTO-07p's equilibrium steps are set for an R range 0.19 wide (the paper's): another range scales them.
 _AUTO_SPAN = 0.19
@@ -101,55 +99,3 @@ def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_run
     for b in analysis["branches"]:
         print(f"{name}: {b['branch']} ends: {b['end']}")
     return analysis
-
-
-def run_study_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping], out_csv: str | Path) -> list[dict]:
-    """Every study claim judged (:func:`judge_study_claim`), written to ``claims.csv``."""
-    rows = []
-    for claim in claims:
-        if claim["scenario"] not in analyses:
-            rows.append({"id": claim["id"], "scenario": claim["scenario"], "measure": claim["measure"],
-                         "claimed": claim["value"], "computed": None, "tolerance": "", "verdict": "not_checkable",
-                         "note": "the scenario is not among run.scenarios"})
-            continue
-        rows.append(judge_study_claim(claim, analyses[claim["scenario"]]))
-    write_csv(rows, STUDY_CLAIM_COLUMNS, out_csv)
-    return rows
-
-
-def _shown(value):
-    """A claims.csv cell as the report shows it: a number to 7 digits, enough to compare with a
-    claim's (the file keeps every digit)."""
-    if value in ("True", "False", "true", "false"):
-        return value.lower()
-    try:
-        return f"{float(value):.7g}"
-    except (TypeError, ValueError):
-        return value
-
-
-def study_report_data(config: Mapping, analyses: Mapping[str, Mapping], claims: Sequence[Mapping],
-                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]]) -> dict:
-    """What the study's report template shows: its title, models (equations in LaTeX), scenarios,
-    claims with verdicts, each scenario's analysis and its cross-check counts."""
-    import sympy as sp
-
-    models = []
-    for mname, spec in (config.get("models") or {}).items():
-        any_sc = next((n for n in analyses if config["scenarios"][n]["model"] == mname), None)
-        if any_sc is None:
-            continue
-        m = resolve_model_scenario(config, any_sc).model
-        models.append({"name": mname, "title": spec.get("title", mname), "parameters": spec["parameters"],
-                       "measured_state": m.measured_state,
-                       "equations": [{"state": s, "svg": render_equation(state_equation(s, sp.latex(e)))}
-                                     for s, e in zip(m.state_names, m.rhs)]})
-    texts = {c["id"]: c for c in claims}
-    counts = {n: {v: sum(1 for r in rs if r["verdict"] == v) for v in sorted({r["verdict"] for r in rs})}
-              for n, rs in crosschecks.items()}
-    return {"title": config.get("title", "cutterdyn study"), "models": models,
-            "claims": [{**r, "text": texts[r["id"]]["text"], "source": texts[r["id"]].get("source", ""),
-                        "claimed": _shown(r["claimed"]), "computed": _shown(r["computed"])} for r in rows],
-            "analyses": [analyses[n] for n in analyses], "crosscheck": counts,
-            "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
-                                                                                "not_checkable")}}

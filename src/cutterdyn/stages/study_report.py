@@ -1,0 +1,59 @@
+"""A study's report: its models (their equations typeset), its claims with their verdicts, each
+scenario's analysis and its AUTO-07p cross-check, in HTML and PDF (``report/study.html.j2``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+from ..pipeline.scenarios import resolve_model_scenario
+from ..report.equations import render_equation, state_equation
+from ..report.render import write_report
+
+__all__ = ["study_report_data", "run_study_report"]
+
+
+def _shown(value):
+    """A claims.csv cell as the report shows it: a number to 7 digits, enough to compare with a
+    claim's (the file keeps every digit)."""
+    if value in ("True", "False", "true", "false"):
+        return value.lower()
+    try:
+        return f"{float(value):.7g}"
+    except (TypeError, ValueError):
+        return value
+
+
+def study_report_data(config: Mapping, analyses: Mapping[str, Mapping], claims: Sequence[Mapping],
+                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]]) -> dict:
+    """What the study's report template shows: its title, models (equations in LaTeX), scenarios,
+    claims with verdicts, each scenario's analysis and its cross-check counts."""
+    import sympy as sp
+
+    models = []
+    for mname, spec in (config.get("models") or {}).items():
+        any_sc = next((n for n in analyses if config["scenarios"][n]["model"] == mname), None)
+        if any_sc is None:
+            continue
+        m = resolve_model_scenario(config, any_sc).model
+        models.append({"name": mname, "title": spec.get("title", mname), "parameters": spec["parameters"],
+                       "measured_state": m.measured_state,
+                       "equations": [{"state": s, "svg": render_equation(state_equation(s, sp.latex(e)))}
+                                     for s, e in zip(m.state_names, m.rhs)]})
+    texts = {c["id"]: c for c in claims}
+    counts = {n: {v: sum(1 for r in rs if r["verdict"] == v) for v in sorted({r["verdict"] for r in rs})}
+              for n, rs in crosschecks.items()}
+    return {"title": config.get("title", "cutterdyn study"), "models": models,
+            "claims": [{**r, "text": texts[r["id"]]["text"], "source": texts[r["id"]].get("source", ""),
+                        "claimed": _shown(r["claimed"]), "computed": _shown(r["computed"])} for r in rows],
+            "analyses": [analyses[n] for n in analyses], "crosscheck": counts,
+            "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
+                                                                                "not_checkable")}}
+
+
+def run_study_report(config: Mapping, analyses: Mapping[str, Mapping], rows: Sequence[Mapping],
+                     crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path, html: str | Path,
+                     pdf: str | Path) -> None:
+    """:func:`study_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
+    data = study_report_data(config, analyses, config.get("claims", []), rows, crosschecks)
+    write_report(data, template_dir, html, pdf, template="study.html.j2")
