@@ -214,3 +214,29 @@ def test_the_auto_cross_check_of_a_configured_model_agrees_at_its_hopf_point(li2
     assert len(hopf) == 2 and all(r["verdict"] == "agree" and r["rel_diff"] < 1e-8 for r in hopf)
     start = [r for r in rows if r["branch"].endswith("PO1")][:2]
     assert start and all(r["verdict"] == "agree" for r in start)
+
+
+def test_the_gear_drive_tends_to_the_papers_two_inertia_drive():
+    """Worked example 2 by its equations: the paper's printed controlled drive with a gear wheel
+    (Jg) and a second shaft (K2, C2) through a ratio n. As Jg -> 0 and K2 -> infinity with n = 1
+    (the fast mode damped at a ratio of 0.5) its Hopf point R0* tends to the paper model's, at the
+    same parameters; the static crossing, which the shaft does not move, stays where it is."""
+    from cutterdyn.model.derivation.results import derive_all
+
+    cfg = load_config(ROOT / "workflow" / "examples" / "gear_drive" / "config.yaml")
+    spec = cfg["models"]["gear_drive"]
+    base = {k: v for k, v in spec["parameters"].items() if k in PARAMETER_NAMES}
+    paper, _ = find_crossings(LinearModel(derive_all().models[("printed", "controlled")]),
+                              parameter_vector({**dict.fromkeys(PARAMETER_NAMES, 0.0), **base}), (0.01, 0.2), 200)
+    r_paper = max(c.value for c in paper if c.kind == "hopf")
+    static = [c.value for c in paper if c.kind == "static"]
+    errors = []
+    for eps in (1e-1, 1e-2, 1e-3):
+        jg, k2 = eps * base["J1"], base["K"] / eps
+        c2 = math.sqrt(k2 * jg * base["J2"] / (jg + base["J2"]))  # 2 * 0.5 * sqrt(K2 * reduced inertia)
+        model = configured_model("gear_drive", spec, "R")
+        p = configured_parameters(model, spec["parameters"], {"Jg": jg, "K2": k2, "C2": c2, "n": 1.0}, "test")
+        ours, _ = find_crossings(LinearModel(model), p, (0.01, 0.2), 200)
+        errors.append(abs(max(c.value for c in ours if c.kind == "hopf") - r_paper) / r_paper)
+        assert_allclose([c.value for c in ours if c.kind == "static"], static, rtol=1e-12)
+    assert errors[0] > errors[1] > errors[2] and errors[2] < 5e-3, errors

@@ -126,7 +126,8 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                     step: float = 1.0) -> list[dict]:
     """Cross-check rows for one system and gains (see the module docstring); ``amplitude_max``:
     the bound at which ``pic``'s cycle branches stopped; ``step``: :func:`auto_picture`'s."""
-    tag = f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
+    # A study's rows are tagged by its model's name; the paper's by the system and gains.
+    tag = context.get("tag") or f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
     if not pic.equilibria:
         return []
     auto = AutoPicture()

@@ -73,7 +73,8 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=seeds)
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     special = [sp.row(**context) for sp in pic.special_points]
-    check = crosscheck_rows(pic, model, p, (lo, hi), context, auto_runner, step=(hi - lo) / _AUTO_SPAN)
+    check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
+                            step=(hi - lo) / _AUTO_SPAN)
     chaos = []
     for claim in claims:
         if claim["scenario"] == name and claim["measure"] == "chaotic":
