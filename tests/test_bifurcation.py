@@ -360,7 +360,7 @@ def test_auto_installed_but_failing_is_auto_failed_not_not_run(base_parameters, 
     monkeypatch.setattr(auto_runner.AutoRunner, "_compile", lambda self, model, d, fresh=False: 4)
     monkeypatch.setattr(auto_runner.AutoRunner, "_run", lambda self, cmd, cwd: (_ for _ in ()).throw(
         auto_runner.AutoExecError("./eqs.exe cannot be run: Exec format error")))
-    monkeypatch.setattr(auto_runner.AutoRunner, "_model", None, raising=False)
+    monkeypatch.setattr(auto_runner.AutoRunner, "_build", lambda self, d, fresh=False: None)
     rows = crosscheck_rows(pic, lm.model, p, (0.01, 0.3), {"variant": "derived", "system": "controlled", "Kc": 0.0,
                                                           "Kn": 0.0}, broken)
     assert rows and {r["verdict"] for r in rows} == {"auto_failed"}

@@ -310,11 +310,18 @@ class AutoRunner:
         the kernel cache (:func:`cutterdyn.simulation.kernels.compiled.cache_dir`), named by the hash of its source
         and of the compile and link commands: every later picture, gain, scenario and job of
         the same model copies it, after checking it against its checksum sidecar (one that
-        does not match, or ``fresh``, is compiled again)."""
+        does not match, or ``fresh``, is compiled again). The source stays in ``d`` beside it
+        (``eqs.f90``), from which :meth:`_exec` compiles a copy that cannot start."""
+        (d / "eqs.f90").write_text(_equations_source(model))
+        self._build(d, fresh)
+        return len(model.states)
+
+    def _build(self, d: Path, fresh: bool = False) -> None:
+        """``d/eqs.exe`` from ``d/eqs.f90``: the cached executable of that source, or compiled
+        and linked (and cached, with its checksum) where there is none, it is damaged, or ``fresh``."""
         from ...simulation.kernels.compiled import cache_dir
 
-        self._model = model  # for :meth:`_exec`'s recompile
-        source = _equations_source(model)
+        source = (d / "eqs.f90").read_text()
         compile_cmd = ["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"]
         link_cmd = ["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS]
         digest = hashlib.sha256("\n".join([source, *compile_cmd, *link_cmd]).encode()).hexdigest()[:20]
@@ -323,10 +330,9 @@ class AutoRunner:
         if cached.exists() and not fresh:
             if sidecar.exists() and sidecar.read_text().strip() == _file_digest(cached):
                 shutil.copy2(cached, d / "eqs.exe")
-                return len(model.states)
+                return
             print(f"warning: kernel cache: the AUTO-07p executable {cached.name} does not match its checksum "
                   f"({'missing' if not sidecar.exists() else 'differs'}); compiling it afresh", file=sys.stderr)
-        (d / "eqs.f90").write_text(source)
         self._run(compile_cmd, d)
         self._run(link_cmd, d)
         # Copied under a private name and renamed, the checksum first: two jobs compiling the
@@ -337,7 +343,6 @@ class AutoRunner:
             tmp = target.with_name(f"{target.name}.{os.getpid()}.tmp")
             write(tmp)
             os.replace(tmp, target)
-        return len(model.states)
 
     def _exec(self, d: Path) -> None:
         """Run ``d/eqs.exe``; one that cannot even start (a damaged cached copy) is compiled
@@ -349,7 +354,7 @@ class AutoRunner:
             self._run(["./eqs.exe"], d)
         except AutoExecError as exc:
             print(f"warning: kernel cache: {exc}; compiling the AUTO-07p executable afresh", file=sys.stderr)
-            self._compile(self._model, d, fresh=True)
+            self._build(d, fresh=True)
             self._run(["./eqs.exe"], d)
         if not (d / "fort.7").exists() or not (d / "fort.8").exists():
             raise RuntimeError("AUTO-07p exited without writing its output (fort.7, fort.8)")
