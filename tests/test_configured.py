@@ -240,3 +240,14 @@ def test_the_gear_drive_tends_to_the_papers_two_inertia_drive():
         errors.append(abs(max(c.value for c in ours if c.kind == "hopf") - r_paper) / r_paper)
         assert_allclose([c.value for c in ours if c.kind == "static"], static, rtol=1e-12)
     assert errors[0] > errors[1] > errors[2] and errors[2] < 5e-3, errors
+
+
+def test_a_study_needs_no_model_variants_but_the_papers_run_does(tmp_path):
+    cfg = yaml.safe_load(STUDY.read_text())
+    assert "variants" not in cfg["run"] and load_config(STUDY)["run"]["scenarios"] == ["origin", "nontrivial"]
+    paper = yaml.safe_load((ROOT / "config.yaml").read_text())
+    del paper["run"]["variants"]
+    path = tmp_path / "paper.yaml"
+    path.write_text(yaml.safe_dump(paper))
+    with pytest.raises(ConfigError, match=r"^config error: run.variants: required"):
+        load_config(path)

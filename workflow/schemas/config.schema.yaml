@@ -62,7 +62,7 @@ properties:
   run:
     type: object
     additionalProperties: false
-    required: [scenarios, variants]
+    required: [scenarios]  # variants too, but for a study (checked in cutterdyn.pipeline.config)
     properties:
       scenarios:
         type: array

@@ -18,6 +18,7 @@ import yaml
 from ..linear.settings import StabilitySettings
 from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
+from ..claims.study import study_scenarios
 from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
 from .selection import branch_tag, chart_axes, claims_scenario
 
@@ -148,8 +149,11 @@ def validate_config(config: Mapping) -> dict:
         for name in config["run"]["scenarios"]:
             if name in calibrations and name not in run_cals:
                 raise ConfigError("run.calibrations", run_cals, f"must list {name!r}, which run.scenarios runs")
+    study = study_scenarios(config) is not None  # a study has no model variants and no paper claims
+    if not study and "variants" not in config["run"]:
+        raise ConfigError("run.variants", _MISSING, "required: the model variants every stage is run for")
     cs = config["run"].get("claims_scenario")
-    if cs is not None and cs not in config["run"]["scenarios"]:
+    if cs is not None and not study and cs not in config["run"]["scenarios"]:
         raise ConfigError("run.claims_scenario", cs, "must be one of run.scenarios ("
                           + ", ".join(config["run"]["scenarios"]) + ")")
     for name in scenarios:

@@ -51,5 +51,3 @@ scenarios:
     equilibrium_seed: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 run:
   scenarios: [gear]
-  variants: [printed]
-  claims_scenario: gear

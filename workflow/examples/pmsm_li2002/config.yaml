@@ -75,5 +75,3 @@ claims:
     at: 20.0
 run:
   scenarios: [origin, nontrivial]
-  variants: [derived]
-  claims_scenario: nontrivial
