@@ -13,7 +13,7 @@ report: "report/workflow.rst"
 
 # A study (every run scenario of a model the config gives by its equations) has stages of its
 # own; otherwise the paper's analysis runs.
-from cutterdyn.claims.study import study_scenarios
+from cutterdyn.pipeline.selection import study_scenarios
 
 if study_scenarios(config):
 

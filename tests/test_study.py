@@ -11,7 +11,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from cutterdyn.claims.study import judge_study_claim, study_scenarios
+from cutterdyn.claims.study import judge_study_claim
+from cutterdyn.pipeline.selection import study_scenarios
 from cutterdyn.stages.study_claims import run_study_claims
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -94,22 +94,15 @@ def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
     parameter under ``value``, amplitudes of the measured state under ``amplitude``."""
     from .bifurcation.auto.fort7 import AUTO_TYPES
     from .bifurcation.auto.runner import AutoRunner
-    from .bifurcation.crosscheck import auto_picture
+    from .bifurcation.crosscheck import auto_picture, auto_step
     from .bifurcation.picture import bifurcation_picture, equilibrium_picture
     from .linear.equilibria import EquilibriumError
     from .linear.numeric import linear_model
     from .nonlinear.lyapunov import multilinear_forms
-    from .parameters import with_parameters
 
     model = sc.model
     lm, forms = linear_model(model), multilinear_forms(model)
-    seeds = None
-    if sc.seed is not None:
-        x = lm.newton(sc.seed, with_parameters(p, R=value_range[0]))
-        if x is None:
-            raise EquilibriumError(f"no equilibrium near the scenario's equilibrium_seed at "
-                                   f"{sc.continuation_parameter} = {value_range[0]:g}")
-        seeds = [x]
+    seeds = sc.equilibrium_seeds(p, value_range[0])
     head = {"parameter": sc.continuation_parameter, "measured_state": model.measured_state}
     if engine == "cutterdyn":
         pic = bifurcation_picture(lm, forms, p, value_range, seeds=seeds)
@@ -126,8 +119,7 @@ def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
     if not eqs:
         raise EquilibriumError(f"no equilibrium found in {sc.continuation_parameter} = "
                                f"[{value_range[0]:g}, {value_range[1]:g}]")
-    # AUTO's equilibrium steps are set for the paper's R range, 0.19 wide: scaled to this one.
-    auto = auto_picture(runner, model, p, eqs, value_range, step=(value_range[1] - value_range[0]) / 0.19)
+    auto = auto_picture(runner, model, p, eqs, value_range, step=auto_step(value_range))
     points, branches = [], []
     for k, eq in enumerate(auto.equilibria, start=1):
         points += [{"type": AUTO_TYPES[a.type], "value": a.R, "amplitude": a.amplitude_omega1, "period": a.period,

@@ -29,7 +29,8 @@ from .auto.runner import AutoExecError, AutoPicture, AutoRunner
 from .cycles import CycleSettings
 from .shooting import ShootingProblem, orbit_at
 
-__all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "cycle_meshes", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
+__all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "auto_step", "cycle_meshes", "crosscheck_rows", "chart_crosscheck_rows",
+           "TOLERANCES"]
 
 CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
 
@@ -58,6 +59,16 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
         points = [a for a in points if a.at_state(at)]
     best = min(points, key=lambda a: abs(a.R - R)) if points else None
     return best if best is not None and abs(best.R - R) <= rel * abs(R) else None
+
+
+#: The width of the R range AUTO-07p's equilibrium steps are set for (the paper's, 0.01 to 0.2).
+AUTO_SPAN = 0.19
+
+
+def auto_step(value_range: tuple[float, float]) -> float:
+    """The scale of AUTO-07p's equilibrium steps (``auto_picture``'s ``step``) for a range of a
+    configured model's continuation parameter: its width in units of :data:`AUTO_SPAN`."""
+    return (value_range[1] - value_range[0]) / AUTO_SPAN
 
 
 def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibria: Sequence,

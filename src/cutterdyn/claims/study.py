@@ -17,18 +17,9 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim", "study_scenarios"]
+__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim"]
 
 STUDY_CLAIM_COLUMNS = ("id", "scenario", "measure", "claimed", "computed", "tolerance", "verdict", "note")
-
-
-def study_scenarios(config: Mapping) -> list[str] | None:
-    """The run's scenarios when every one is of a configured model (a study), else None."""
-    names = list(config.get("run", {}).get("scenarios", []))
-    scenarios = config.get("scenarios", {})
-    if names and all("model" in (scenarios.get(n) or {}) for n in names):
-        return names
-    return None
 
 
 def _row(claim: Mapping, computed: Any, verdict: str, note: str, tolerance: Any = "") -> dict:

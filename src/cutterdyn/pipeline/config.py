@@ -18,9 +18,8 @@ import yaml
 from ..linear.settings import StabilitySettings
 from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
-from ..claims.study import study_scenarios
 from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
-from .selection import branch_tag, chart_axes, claims_scenario
+from .selection import branch_tag, chart_axes, claims_scenario, study_scenarios
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
 

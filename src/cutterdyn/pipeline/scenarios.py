@@ -71,6 +71,27 @@ class ModelScenario:
     def continuation_parameter(self) -> str:
         return self.model.parameter_names[0]
 
+    def equilibrium_seeds(self, p, at: float) -> list | None:
+        """The equilibrium at the continuation parameter ``at``, by Newton from the seed, as the
+        seeds of the bifurcation picture (None without a seed: the multistart search decides).
+
+        Raises
+        ------
+        EquilibriumError
+            Where Newton from the seed finds none.
+        """
+        if self.seed is None:
+            return None
+        from ..linear.equilibria import EquilibriumError
+        from ..linear.numeric import linear_model
+        from ..parameters import with_parameters
+
+        x = linear_model(self.model).newton(self.seed, with_parameters(p, R=at))
+        if x is None:
+            raise EquilibriumError(f"no equilibrium near scenarios.{self.name}.equilibrium_seed at "
+                                   f"{self.continuation_parameter} = {at:g}")
+        return [x]
+
 
 def is_model_scenario(config: Mapping, name: str) -> bool:
     """Whether the scenario ``name`` is of a model of ``models:`` (not the paper's)."""

@@ -1,5 +1,6 @@
-"""What a run computes, from the config's ``run`` and ``chart`` sections: the report's scenario,
-the scenarios whose detailed stages run, the calibrations fitted, and the design chart's axes.
+"""What a run computes, from the config's ``run`` and ``chart`` sections: whether it is a study,
+the report's scenario, the scenarios whose detailed stages run, the calibrations fitted, and the
+design chart's axes.
 No sympy or numpy here: the workflow reads these when it builds its job graph.
 """
 
@@ -7,7 +8,8 @@ from __future__ import annotations
 
 from typing import Mapping
 
-__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "run_calibrations", "branch_gains", "branch_tag"]
+__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "run_calibrations", "branch_gains", "branch_tag",
+           "study_scenarios"]
 
 
 def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
@@ -51,3 +53,12 @@ def branch_tag(entry: Mapping) -> str:
     """The name of a branch's file, ``branch_<tag>.csv``: ``Kc<Kc>_Kn<Kn>`` of :func:`branch_gains`."""
     Kc, Kn = branch_gains(entry)
     return f"Kc{Kc:g}_Kn{Kn:g}"
+
+
+def study_scenarios(config: Mapping) -> list[str] | None:
+    """The run's scenarios when every one is of a configured model (a study), else None."""
+    names = list(config.get("run", {}).get("scenarios", []))
+    scenarios = config.get("scenarios", {})
+    if names and all("model" in (scenarios.get(n) or {}) for n in names):
+        return names
+    return None

@@ -16,12 +16,11 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..bifurcation.auto.runner import AutoRunner
-from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
+from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, auto_step, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import SPECIAL_POINT_COLUMNS
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
-from ..linear.equilibria import EquilibriumError
 from ..linear.numeric import linear_model
 from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
 from ..parameters import with_parameters
@@ -29,10 +28,6 @@ from ..pipeline.scenarios import resolve_model_scenario
 from ..simulation.chaos import largest_lyapunov_exponent
 
 __all__ = ["analyse_scenario", "run_study_analysis"]
-
-#: AUTO-07p's equilibrium steps are set for an R range 0.19 wide (the paper's): another range scales them.
-_AUTO_SPAN = 0.19
-
 
 def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto_runner: AutoRunner | None,
                      n_grid: int = 400) -> tuple[dict, list[dict], list[dict]]:
@@ -63,18 +58,11 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
             hc = hopf_coefficients(forms, np.array(c.equilibrium), with_parameters(p, R=c.value), c.omega0)
             row.update(l1=hc.l1, psi=hc.psi, criticality=criticality(hc.l1, abs(hc.c1)))
         rows.append(row)
-    seeds = None
-    if sc.seed is not None:
-        x = lm.newton(sc.seed, with_parameters(p, R=lo))
-        if x is None:
-            raise EquilibriumError(f"no equilibrium near scenarios.{name}.equilibrium_seed at "
-                                   f"{sc.continuation_parameter} = {lo:g}")
-        seeds = [x]
-    pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=seeds)
+    pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     special = [sp.row(**context) for sp in pic.special_points]
     check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
-                            step=(hi - lo) / _AUTO_SPAN)
+                            step=auto_step((lo, hi)))
     chaos = []
     for claim in claims:
         if claim["scenario"] == name and claim["measure"] == "chaotic":

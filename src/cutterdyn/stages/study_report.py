@@ -46,7 +46,7 @@ def study_report_data(config: Mapping, analyses: Mapping[str, Mapping], claims: 
     return {"title": config.get("title", "cutterdyn study"), "models": models,
             "claims": [{**r, "text": texts[r["id"]]["text"], "source": texts[r["id"]].get("source", ""),
                         "claimed": _shown(r["claimed"]), "computed": _shown(r["computed"])} for r in rows],
-            "analyses": [analyses[n] for n in analyses], "crosscheck": counts,
+            "analyses": list(analyses.values()), "crosscheck": counts,
             "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
                                                                                 "not_checkable")}}
 
