@@ -210,20 +210,25 @@ properties:
   models:
     type: object
     description: >
-      Models of the config's own, by name, each given by its state equations (parsed safely by
-      cutterdyn.model.configured); a scenario names one with model:.
+      Models of the config's own, by name, each given by its state equations (equations:, parsed
+      safely by cutterdyn.model.configured) or by its energies (energies:, derived by the
+      Lagrange-Maxwell equations in cutterdyn.model.derivation.energies); a scenario names one with
+      model:.
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*(?!\\n)$"}
     additionalProperties:
       type: object
       additionalProperties: false
-      required: [states, parameters, equations]
+      required: [states, parameters]
       properties:
         title: {type: string}
         description: {type: string}
         states:
-          type: array
+          type: [array, object]
+          minProperties: 1
           minItems: 1
-          items: {type: string}
+          description: >
+            by equations, the list of state names; by energies, each state to its expression in
+            the coordinates and rates (e.g. alpha: theta1 - theta2)
         parameters:
           type: object
           minProperties: 1
@@ -231,6 +236,42 @@ properties:
         equations:
           type: object
           additionalProperties: {type: string}
+        coordinates:
+          type: object
+          minProperties: 1
+          additionalProperties: {type: string}
+          description: by energies, each generalized coordinate to the name of its rate
+        energies:
+          type: object
+          additionalProperties: false
+          properties:
+            kinetic: {type: string}
+            potential: {type: string}
+            magnetic: {type: string, description: the magnetic co-energy}
+            dissipation: {type: string, description: the Rayleigh dissipation function}
+            forces:
+              type: object
+              additionalProperties: {type: string}
+              description: each coordinate's generalized force (0 where none is given)
+        transform:
+          type: object
+          additionalProperties: false
+          required: [rates, to]
+          description: >
+            new rates v' = T v of some rates: park (an angle, the power-invariant transform of
+            eq (16)) or matrix (rows of expressions); their equations premultiplied by T^-T
+          properties:
+            park: {type: string}
+            matrix:
+              type: array
+              items: {type: array, items: {type: [string, number]}}
+            rates: {type: array, items: {type: string}}
+            to: {type: array, items: {type: string}}
+            forces: {type: object, additionalProperties: {type: string}}
+            held:
+              type: array
+              items: {type: string}
+              description: new rates held at zero, their equations dropped
         measured_state:
           type: string
           description: the state whose amplitude sizes a cycle (default, the first)

@@ -1,4 +1,5 @@
-"""Models the config gives by their state equations: ``models.<name>`` with ``states``,
+"""Models the config gives by their state equations (or, delegated to
+:mod:`cutterdyn.model.derivation.energies`, by their energies): ``models.<name>`` with ``states``,
 ``parameters`` (name to default value), ``equations`` (state to right-hand side) and optionally
 ``measured_state`` (the state whose amplitude sizes a cycle; default the first), e.g. the
 dimensionless PMSM of Li et al. (2002)::
@@ -26,23 +27,11 @@ from typing import Any, Mapping
 import numpy as np
 import sympy as sp
 
-from .expressions import FUNCTIONS, LawError, _NAME, parse_law_expression
+from .expressions import LawError, parse_law_expression
+from .spec import check_names, check_parameters
 from .state_model import CONFIGURED, StateModel
 
 __all__ = ["configured_model", "configured_parameters"]
-
-
-def _names(value: Any, key: str, what: str) -> list[str]:
-    if not isinstance(value, list) or not value:
-        raise LawError(key, value, f"must be a non-empty list of {what} names")
-    for i, name in enumerate(value):
-        if not isinstance(name, str) or not _NAME.fullmatch(name) or name in FUNCTIONS:
-            raise LawError(f"{key}[{i}]", name, f"is not a {what} name (a letter, then letters, digits or _; "
-                                                "not a function's name)")
-    dup = next((n for n in value if value.count(n) > 1), None)
-    if dup is not None:
-        raise LawError(key, value, f"names {dup!r} twice")
-    return list(value)
 
 
 def configured_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
@@ -70,20 +59,15 @@ def configured_model(name: str, spec: Mapping, continuation_parameter: str | Non
     key = key or f"models.{name}"
     if not isinstance(spec, Mapping):
         raise LawError(key, spec, "must be a mapping with states, parameters and equations")
+    if ("energies" in spec) == ("equations" in spec):
+        raise LawError(key, sorted(spec), "must give the model by its equations (equations:) or by its energies "
+                                          "(energies:), one of the two")
     if "energies" in spec:
-        raise LawError(f"{key}.energies", "...", "models by their energies are not implemented yet: "
-                                                  "give the state equations (equations:)")
-    states = _names(spec.get("states"), f"{key}.states", "state")
-    params = spec.get("parameters")
-    if not isinstance(params, Mapping) or not params:
-        raise LawError(f"{key}.parameters", params, "must map each parameter name to its default value")
-    pnames = _names(list(params), f"{key}.parameters", "parameter")
-    for p, v in params.items():
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-            raise LawError(f"{key}.parameters.{p}", v, "must be a finite number")
-    both = sorted(set(states) & set(pnames))
-    if both:
-        raise LawError(f"{key}.parameters.{both[0]}", params[both[0]], "is also a state's name")
+        from .derivation.energies import derive_energies_model
+
+        return derive_energies_model(name, spec, continuation_parameter, key).model
+    states = check_names(spec.get("states"), f"{key}.states", "state")
+    pnames = check_parameters(spec.get("parameters"), f"{key}.parameters", dict.fromkeys(states, "a state"))
     eqs = spec.get("equations")
     if not isinstance(eqs, Mapping):
         raise LawError(f"{key}.equations", eqs, "must map each state to its right-hand side")

@@ -20,7 +20,7 @@ from sympy.parsing.sympy_parser import auto_number, parse_expr
 
 from .symbols import symbol as _symbol
 
-__all__ = ["FUNCTIONS", "LawError", "parse_law_expression"]
+__all__ = ["CONSTANTS", "FUNCTIONS", "LawError", "parse_law_expression"]
 
 
 #: The functions a law may call, by the name it uses.
@@ -29,6 +29,10 @@ FUNCTIONS: dict[str, Callable] = {
     "atan": sp.atan, "sinh": sp.sinh, "cosh": sp.cosh, "erf": sp.erf,
     "Min": sp.Min, "Max": sp.Max, "Abs": sp.Abs, "sign": sp.sign,
 }
+
+
+#: The named constants an expression may use (a declared name of the same spelling wins).
+CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi}
 
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")  # used with fullmatch: "$" would pass a final newline
@@ -156,7 +160,7 @@ def _check_syntax(text: str, key: str, names: set[str], states: tuple[str, ...] 
                 raise LawError(key, text, f"{node.func.id}() takes no keyword arguments")
             continue
         if isinstance(node, ast.Name):
-            if node.id not in names and node.id not in FUNCTIONS:
+            if node.id not in names and node.id not in FUNCTIONS and node.id not in CONSTANTS:
                 import difflib
 
                 hint = difflib.get_close_matches(node.id, sorted(names), n=1)
@@ -195,7 +199,7 @@ def parse_law_expression(text: Any, key: str, names: set[str], states: tuple[str
         raise LawError(key, text, "must be a non-empty expression in quotes")
     text = text.strip()
     _check_syntax(text, key, names, states)
-    local = {n: _symbol(n) for n in names}
+    local = {**CONSTANTS, **{n: _symbol(n) for n in names}}
     try:
         expr = parse_expr(text, local_dict=local, global_dict=dict(_PARSE_GLOBALS), transformations=(auto_number,))
     except Exception as exc:  # sympy's own evaluation errors (e.g. a wrong number of arguments)

@@ -1,0 +1,396 @@
+"""Models the config gives by their energies: the Lagrange–Maxwell equations (7) of any drive.
+
+``models.<name>`` with ``coordinates`` (each generalized coordinate to the name of its rate:
+an angle to its speed, a charge to its current), ``parameters``, ``energies`` (``kinetic`` E,
+``potential`` V, ``magnetic`` co-energy W, Rayleigh ``dissipation`` F, generalized ``forces`` Q
+by coordinate), an optional ``transform`` of some rates and the first-order ``states``::
+
+    d/dt(∂L/∂q̇_j) − ∂L/∂q_j + ∂F/∂q̇_j = Q_j,   L = E + W − V                     (7)
+
+The optional transform maps rates v to new rates v' = T v: ``park: <angle>`` for the
+power-invariant transform of eq (16), or ``matrix:`` for any invertible T (expressions in the
+coordinates and parameters). Its rows' equations are premultiplied by T^(−T), so that the new
+forces (``transform.forces``, by new rate) do the same work as the old: Q·v = Q'·v'. Rates in
+``transform.held`` are held at zero (a star connection's zero-sequence current, a current loop's
+d current); their equations are dropped, their forces being whatever holds them.
+
+The rows are then solved for the rates' derivatives through the mass matrix ∂²L/∂v², and each
+state (an expression in the coordinates and rates, e.g. an angle difference) gets its derivative,
+rewritten in the states. Every step is recorded, and the energy balance
+
+    dh/dt = Σ_j (Q_j − ∂F/∂q̇_j) q̇_j,   h = Σ_j q̇_j ∂L/∂q̇_j − L
+
+is audited on the state equations (the residual must vanish identically).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+
+from ..expressions import LawError, parse_law_expression
+from ..spec import check_names, check_parameters
+from ..state_model import CONFIGURED, StateModel
+from ..symbols import symbol, t
+from .lagrange_maxwell import apply_lagrange_maxwell
+from .park import park_matrix
+from .steps import DerivationStep
+
+__all__ = ["EnergiesModel", "derive_energies_model"]
+
+_ENERGIES = ("kinetic", "potential", "magnetic", "dissipation")
+
+
+@dataclass
+class EnergiesModel:
+    """A model derived from its energies.
+
+    Attributes
+    ----------
+    model : StateModel
+        The state equations, the continuation parameter first.
+    steps : list of DerivationStep
+        Every intermediate result, from the energies to the state equations.
+    balance_residual : sympy.Expr
+        dh/dt − Σ (Q − ∂F/∂q̇) q̇ along the state equations: 0 when the derivation holds.
+    """
+
+    model: StateModel
+    steps: list[DerivationStep]
+    balance_residual: sp.Expr
+
+
+def _simplify(expr: sp.Expr) -> sp.Expr:
+    """Expand, and cancel the angles a rotating transform removes (as for eq (17)).
+
+    Sums of angles are expanded; each angle's sin and cos become two symbols s, c and every s**k
+    is reduced by s**2 = 1 − c**2: a polynomial identity in sin and cos then cancels exactly, far
+    faster than ``trigsimp`` (which the derivation of eq (17) uses on its fixed five rows).
+    """
+    expr = sp.expand(expr)
+    if not expr.has(sp.sin, sp.cos):
+        return expr
+    expr = sp.expand(sp.expand_trig(expr))
+    angles = {f.args[0] for f in expr.atoms(sp.sin, sp.cos)}
+    back = {}
+    for th in sorted(angles, key=sp.default_sort_key):
+        s_, c_ = sp.Dummy("s"), sp.Dummy("c")
+        expr = expr.xreplace({sp.sin(th): s_, sp.cos(th): c_})
+        expr = sp.expand(expr.replace(lambda e: e.is_Pow and e.base == s_ and e.exp.is_Integer and e.exp >= 2,
+                                      lambda e: s_ ** (e.exp % 2) * (1 - c_**2) ** (e.exp // 2)))
+        back.update({s_: sp.sin(th), c_: sp.cos(th)})
+    return expr.xreplace(back)
+
+
+def _is_zero(expr: sp.Expr, names: Sequence[sp.Symbol]) -> bool:
+    expr = sp.cancel(sp.together(_simplify(expr)))
+    if expr == 0:
+        return True
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        vals = {s: sp.Float(rng.uniform(0.5, 2.0)) for s in expr.free_symbols}
+        if abs(complex(expr.xreplace(vals).evalf())) > 1e-9:
+            return False
+    return True
+
+
+def _mapping(value: Any, key: str, what: str) -> Mapping:
+    if not isinstance(value, Mapping) or not value:
+        raise LawError(key, value, f"must be a mapping {what}")
+    return value
+
+
+def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
+                          key: str | None = None) -> EnergiesModel:
+    """Derive the state model ``models.<name>`` from its energies, with every step.
+
+    Parameters
+    ----------
+    name : str
+        The model's name.
+    spec : mapping
+        ``coordinates``, ``parameters``, ``energies``, ``states`` and optionally ``transform``
+        and ``measured_state``, as the config gives them.
+    continuation_parameter : str, optional
+        The parameter put first (default: the first the config lists).
+    key : str, optional
+        The config key errors name (default ``models.<name>``).
+
+    Raises
+    ------
+    LawError
+        One line naming the key: an undeclared symbol, a force on no coordinate, a transform
+        that is not invertible or not square, energies whose mass matrix is singular, states
+        that do not determine the coordinates and rates the equations depend on.
+    """
+    key = key or f"models.{name}"
+    coords_spec = _mapping(spec.get("coordinates"), f"{key}.coordinates",
+                           "of each generalized coordinate to the name of its rate, e.g. {theta1: omega1}")
+    coords = check_names(list(coords_spec), f"{key}.coordinates", "coordinate")
+    rates = check_names([coords_spec[c] for c in coords], f"{key}.coordinates", "rate")
+    taken = {**dict.fromkeys(coords, "a coordinate"), **dict.fromkeys(rates, "a rate")}
+    both = next((r for r in rates if r in coords), None)
+    if both is not None:
+        raise LawError(f"{key}.coordinates", both, "names both a coordinate and a rate")
+    tr = spec.get("transform")
+    tr = {} if tr is None else _mapping(tr, f"{key}.transform", "with park: or matrix:, rates: and to:")
+    new_rates = check_names(tr.get("to"), f"{key}.transform.to", "rate") if tr else []
+    for i, r in enumerate(new_rates):
+        if r in taken:
+            raise LawError(f"{key}.transform.to[{i}]", r, f"is already {taken[r]}'s name")
+    taken.update(dict.fromkeys(new_rates, "a new rate"))
+    pnames = check_parameters(spec.get("parameters"), f"{key}.parameters", taken)
+    cp = pnames[0] if continuation_parameter is None else continuation_parameter
+    if cp not in pnames:
+        raise LawError(f"{key}.parameters", pnames, f"has no parameter {cp!r} to continue in")
+
+    # Coordinates and rates are dummies inside, so a state may share a rate's name (omega1: omega1).
+    dummy = {n: sp.Dummy(n, real=True) for n in (*coords, *rates, *new_rates)}
+    inside = {symbol(n): d for n, d in dummy.items()}
+    q_sym = {c: dummy[c] for c in coords}
+    v_sym = {c: dummy[r] for c, r in zip(coords, rates)}
+    rate_of = dict(zip(rates, coords))
+    base_names = set(coords) | set(rates) | set(pnames)
+    smooth_in = tuple(coords) + tuple(rates)
+
+    en = _mapping(spec.get("energies"), f"{key}.energies", "with kinetic, potential, magnetic, dissipation, forces")
+    for k in en:
+        if k not in (*_ENERGIES, "forces"):
+            raise LawError(f"{key}.energies.{k}", en[k], "is no part of the energies (kinetic, potential, magnetic, "
+                                                         "dissipation, forces)")
+    parts = {k: parse_law_expression(en[k], f"{key}.energies.{k}", base_names, smooth_in).xreplace(inside)
+             if k in en else sp.Integer(0) for k in _ENERGIES}
+    if parts["kinetic"] == 0 and parts["magnetic"] == 0:
+        raise LawError(f"{key}.energies", sorted(en), "needs a kinetic or a magnetic energy (no rate has inertia)")
+
+    # The transform: which old rates, the new ones, T and its inverse.
+    old = []
+    if tr:
+        old = check_names(tr.get("rates"), f"{key}.transform.rates", "rate")
+        for i, r in enumerate(old):
+            if r not in rate_of:
+                raise LawError(f"{key}.transform.rates[{i}]", r, "is no coordinate's rate (the rates: "
+                               + ", ".join(rates) + ")")
+        if len(new_rates) != len(old):
+            raise LawError(f"{key}.transform.to", new_rates, f"must name {len(old)} new rates, one per rate "
+                                                              "transformed")
+        T = _transform_matrix(tr, f"{key}.transform", len(old), set(coords) | set(pnames), coords).xreplace(inside)
+    forces_spec = en.get("forces") or {}
+    if not isinstance(forces_spec, Mapping):
+        raise LawError(f"{key}.energies.forces", forces_spec, "must map coordinates to their generalized forces")
+    transformed = {rate_of[r] for r in old}
+    for c in forces_spec:
+        if c not in coords:
+            raise LawError(f"{key}.energies.forces.{c}", forces_spec[c], "is a force on no coordinate (the "
+                           "coordinates: " + ", ".join(coords) + ")")
+        if c in transformed:
+            raise LawError(f"{key}.energies.forces.{c}", forces_spec[c], "acts on a transformed rate: give it in "
+                                                                         "transform.forces, by new rate")
+    forces = {c: parse_law_expression(v, f"{key}.energies.forces.{c}", base_names, smooth_in).xreplace(inside)
+              for c, v in forces_spec.items()}
+
+    # Lagrange–Maxwell, eq (7), in the coordinates as functions of time.
+    qf = {c: sp.Function(c, real=True)(t) for c in coords}
+    to_time = {**{q_sym[c]: qf[c] for c in coords}, **{v_sym[c]: qf[c].diff(t) for c in coords}}
+    lag = parts["kinetic"] + parts["magnetic"] - parts["potential"]
+    lm = apply_lagrange_maxwell(lag.xreplace(to_time), parts["dissipation"].xreplace(to_time),
+                                [qf[c] for c in coords],
+                                [forces.get(c, sp.Integer(0)).xreplace(to_time) for c in coords], t)
+    acc = {c: sp.Symbol(f"d{coords_spec[c]}", real=True) for c in coords}  # dv/dt
+
+    def to_symbols(expr: sp.Expr) -> sp.Expr:
+        expr = expr.subs({qf[c].diff(t, 2): acc[c] for c in coords})
+        expr = expr.subs({qf[c].diff(t): v_sym[c] for c in coords})
+        return expr.subs({qf[c]: q_sym[c] for c in coords})
+
+    steps = [DerivationStep(f"energy.{k}", f"{k.capitalize()} energy" if k != "dissipation"
+                            else "Dissipation function F", parts[k]) for k in _ENERGIES if parts[k] != 0]
+    steps.append(DerivationStep("lagrangian", "Lagrangian L = E + W − V", lag))
+    rows = {}
+    for c, ce in zip(coords, lm):
+        rows[c] = to_symbols(ce.residual)
+        steps.append(DerivationStep(f"lm.{c}.equation", f"Lagrange–Maxwell equation (7) for q = {c}",
+                                    sp.Eq(to_symbols(ce.ddt_dL_dqdot - ce.dL_dq + ce.dF_dqdot),
+                                          to_symbols(ce.force))))
+
+    # The rates after the transform, and their derivatives.
+    rate_syms = {c: v_sym[c] for c in coords if c not in transformed}
+    acc_syms = {c: acc[c] for c in coords if c not in transformed}
+    held = []
+    if tr:
+        held = tr.get("held") or []
+        held = check_names(held, f"{key}.transform.held", "rate") if held else []
+        for i, r in enumerate(held):
+            if r not in new_rates:
+                raise LawError(f"{key}.transform.held[{i}]", r, "is no new rate of the transform (the new rates: "
+                               + ", ".join(new_rates) + ")")
+        new_v = sp.Matrix([dummy[r] for r in new_rates])
+        new_a = sp.Matrix([sp.Symbol(f"d{r}", real=True) for r in new_rates])
+        Tinv = T.T if all(_is_zero(e, ()) for e in (T * T.T - sp.eye(len(old)))) else sp.simplify(T.inv())
+        dTinv = sum((Tinv.diff(q_sym[c]) * v_sym[c] for c in coords), sp.zeros(len(old)))
+        v_old = Tinv * new_v
+        a_old = Tinv * new_a + dTinv * new_v
+        old_c = [rate_of[r] for r in old]
+        subs = {**{acc[c]: a for c, a in zip(old_c, a_old)}, **{v_sym[c]: v for c, v in zip(old_c, v_old)}}
+        kept = [c for c in coords if c not in transformed]
+        new_rows = Tinv.T * sp.Matrix([rows[c].subs(subs, simultaneous=True) for c in old_c])
+        tf = tr.get("forces") or {}
+        if not isinstance(tf, Mapping):
+            raise LawError(f"{key}.transform.forces", tf, "must map new rates to their generalized forces")
+        for r in tf:
+            if r not in new_rates:
+                raise LawError(f"{key}.transform.forces.{r}", tf[r], "is a force on no new rate (the new rates: "
+                               + ", ".join(new_rates) + ")")
+            if r in held:
+                raise LawError(f"{key}.transform.forces.{r}", tf[r], "acts on a held rate, whose force is whatever "
+                                                                     "holds it: leave it out")
+        names = base_names | set(new_rates)
+        new_forces = [parse_law_expression(tf[r], f"{key}.transform.forces.{r}", names, smooth_in + tuple(new_rates))
+                      .xreplace(inside) if r in tf else sp.Integer(0) for r in new_rates]
+        hold = {**{dummy[r]: 0 for r in held}, **{a: 0 for a, r in zip(new_a, new_rates) if r in held}}
+        rows = {c: _simplify(rows[c].subs(subs, simultaneous=True).subs(hold)) for c in kept}
+        for j, r in enumerate(new_rates):
+            if r not in held:
+                rows[r] = _simplify((new_rows[j] - new_forces[j]).subs(hold))
+        steps.append(DerivationStep("transform.matrix", "The transform of the rates, v' = T v", T))
+        for r in new_rates:
+            if r in rows:
+                steps.append(DerivationStep(f"transform.{r}", f"Transformed equation for {r}", sp.Eq(rows[r], 0)))
+        for j, r in enumerate(new_rates):
+            if r not in held:
+                rate_syms[r] = new_v[j]
+                acc_syms[r] = new_a[j]
+    else:
+        rows = {c: _simplify(rows[c]) for c in coords}
+        subs, hold, new_forces, new_v = {}, {}, [], []
+
+    # Solve for the rates' derivatives through the mass matrix.
+    order = list(rows)
+    A = [acc_syms[c] for c in order]
+    res = sp.Matrix([rows[c] for c in order])
+    M = res.jacobian(A)
+    if M.has(*A):
+        raise LawError(f"{key}.energies", "...", "give equations that are not linear in the rates' derivatives "
+                                                 "(an energy is not quadratic in the rates)")
+    rest = sp.expand(res - M * sp.Matrix(A))
+    rate_name = {c: (coords_spec[c] if c in coords_spec else c) for c in order}
+    for j, c in enumerate(order):
+        if all(e == 0 for e in M.row(j)) and all(e == 0 for e in M.col(j)):
+            raise LawError(f"{key}.energies", "...", f"give a singular mass matrix: the rate {rate_name[c]} has no "
+                                                     "inertia (no term in its square in the kinetic or magnetic "
+                                                     "energy)")
+    detM = sp.factor(sp.cancel(M.det()))
+    if detM == 0:
+        raise LawError(f"{key}.energies", "...", "give a singular mass matrix (det ∂²L/∂v² = 0 for the rates "
+                                                 + ", ".join(rate_name[c] for c in order) + ")")
+    steps.append(DerivationStep("mass_matrix", "Mass matrix ∂²L/∂v²", M))
+    sol = M.LUsolve(-rest)
+    dv = {c: sp.cancel(sp.together(_simplify(sol[j]))) for j, c in enumerate(order)}
+
+    # States: their derivatives, rewritten in the states.
+    st_spec = _mapping(spec.get("states"), f"{key}.states", "of each state to its expression in the coordinates "
+                                                            "and rates, e.g. {alpha: theta1 - theta2, omega1: omega1}")
+    states = check_names(list(st_spec), f"{key}.states", "state")
+    for s in states:
+        if s in pnames:
+            raise LawError(f"{key}.states.{s}", st_spec[s], "is also a parameter's name")
+    free = [q_sym[c] for c in coords] + list(rate_syms.values())
+    allowed = {s.name for s in free} | set(pnames)
+    phi = {s: parse_law_expression(str(st_spec[s]), f"{key}.states.{s}", allowed, ()).xreplace(inside)
+           for s in states}
+    # A transformed coordinate's rate is its row of T^-1 v' (a charge's, if a state uses it).
+    qdot = {q_sym[c]: (v_sym[c].subs(subs).subs(hold) if c in transformed else v_sym[c]) for c in coords}
+    adot = {rate_syms[c]: dv[c] for c in order}
+    held_syms = {dummy[r]: 0 for r in held}
+    xdot = {}
+    for s in states:
+        e = phi[s].subs(held_syms)
+        xdot[s] = sum(e.diff(q) * qd for q, qd in qdot.items()) + sum(e.diff(v) * a for v, a in adot.items())
+    x_sym = {s: symbol(s) for s in states}
+    used = sorted(set().union(*(xdot[s].free_symbols for s in states), *(e.free_symbols for e in phi.values()))
+                  & set(free), key=str)
+    inverse = _invert_states(phi, x_sym, used, f"{key}.states", held_syms)
+    rhs = []
+    for s in states:
+        e = _simplify(sp.expand(xdot[s].xreplace(inverse)))
+        left = sorted(e.free_symbols & set(free), key=str)
+        if left:
+            raise LawError(f"{key}.states", sorted(st_spec), f"do not determine {left[0].name}, on which the equation of "
+                                                             f"{s} depends: add it as a state, or a difference of it")
+        rhs.append(_collect(e, [x_sym[k] for k in states]))
+    rhs = sp.Matrix(rhs)
+    steps.append(DerivationStep("state_equations", "State equations in (" + ", ".join(states) + ")",
+                                sp.Eq(sp.Matrix([sp.Symbol(r"\dot{" + sp.latex(x_sym[s]) + "}") for s in states]),
+                                      rhs, evaluate=False)))
+
+    residual = _balance_residual(lag, parts["dissipation"], forces, coords, transformed, q_sym, v_sym, subs,
+                                 hold, new_forces, new_v, new_rates, held, qdot, adot, inverse)
+    steps.append(DerivationStep("energy_balance", "Energy balance: dh/dt − Σ (Q − ∂F/∂v) v along the state "
+                                                  "equations", sp.Eq(residual, 0)))
+    measured = spec.get("measured_state", states[0])
+    if measured not in states:
+        raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
+                       + ", ".join(states) + ")")
+    model = StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
+                       own_parameters=(cp, *[p for p in pnames if p != cp]), own_measured=measured)
+    return EnergiesModel(model=model.with_charpoly(), steps=steps, balance_residual=residual)
+
+
+def _transform_matrix(tr: Mapping, key: str, n: int, names: set[str], coords: Sequence[str]) -> sp.Matrix:
+    """T of ``transform``: ``park: <angle>`` (eq (16)) or ``matrix:`` (n×n, invertible)."""
+    if ("park" in tr) == ("matrix" in tr):
+        raise LawError(key, sorted(tr), "must give one of park: (an angle) and matrix: (rows of expressions)")
+    if "park" in tr:
+        if tr["park"] not in coords:
+            raise LawError(f"{key}.park", tr["park"], "is no coordinate (the coordinates: " + ", ".join(coords) + ")")
+        if n != 3:
+            raise LawError(f"{key}.rates", n, "the Park transform takes three rates (a, b, c)")
+        return park_matrix(symbol(tr["park"]))
+    rows = tr["matrix"]
+    if not isinstance(rows, list) or len(rows) != n or any(not isinstance(r, list) or len(r) != n for r in rows):
+        raise LawError(f"{key}.matrix", rows, f"must be {n} rows of {n} expressions (one per rate transformed)")
+    T = sp.Matrix([[parse_law_expression(str(e), f"{key}.matrix[{i}][{j}]", names, tuple(coords))
+                    for j, e in enumerate(r)] for i, r in enumerate(rows)])
+    det = sp.simplify(T.det())
+    if det == 0:
+        raise LawError(f"{key}.matrix", rows, "is not invertible (its determinant is identically 0)")
+    return T
+
+
+def _invert_states(phi: Mapping[str, sp.Expr], x_sym: Mapping[str, sp.Symbol], used: Sequence[sp.Symbol],
+                   key: str, held: Mapping) -> dict:
+    """Solve x = φ(q, v) for the coordinates and rates the equations use."""
+    if not used:
+        return {}
+    eqs = [x_sym[s] - phi[s].subs(held) for s in phi]
+    sol = sp.solve(eqs, list(used), dict=True)
+    if len(sol) != 1:
+        raise LawError(key, sorted(phi), "do not determine the coordinates and rates "
+                       + ", ".join(u.name for u in used) + (" uniquely" if sol else " (they are inconsistent)"))
+    return sol[0]
+
+
+def _collect(expr: sp.Expr, gens: Sequence[sp.Symbol]) -> sp.Expr:
+    # One factored coefficient per monomial in the states: the readable form of eq (17).
+    expr = sp.expand(sp.cancel(expr)) if not expr.is_polynomial(*gens) else sp.expand(expr)
+    terms = sp.collect(expr, list(gens), evaluate=False)
+    return sp.Add(*[sp.factor(c) * m for m, c in terms.items()])
+
+
+def _balance_residual(lag, diss, forces, coords, transformed, q_sym, v_sym, subs, hold, new_forces, new_v,
+                      new_rates, held, qdot, adot, inverse) -> sp.Expr:
+    """dh/dt − P along the state equations, h = Σ v ∂L/∂v − L, P = Σ (Q − ∂F/∂v) v."""
+    h = sum(v_sym[c] * lag.diff(v_sym[c]) for c in coords) - lag
+    power = sum((forces.get(c, 0) - diss.diff(v_sym[c])) * v_sym[c] for c in coords if c not in transformed)
+    power -= sum(diss.diff(v_sym[c]) * v_sym[c] for c in coords if c in transformed)
+    power += sum(f * v for f, v, r in zip(new_forces, new_v, new_rates) if r not in held)
+    # Rates: old to new, the held ones to 0; accelerations do not enter h or P.
+    v_subs = {k: v for k, v in subs.items() if k in set(v_sym.values())}
+    h = _simplify(h.subs(v_subs, simultaneous=True).subs(hold))
+    power = _simplify(power.subs(v_subs, simultaneous=True).subs(hold))
+    dh = sum(h.diff(q) * qd for q, qd in qdot.items()) + sum(h.diff(v) * a for v, a in adot.items())
+    residual = sp.cancel(sp.together(_simplify((dh - power).xreplace(inverse))))
+    return residual

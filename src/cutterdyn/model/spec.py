@@ -1,0 +1,40 @@
+"""Checks of the names and values a config's model gives (``models.<name>``), shared by the
+models given by their equations and by their energies."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import numpy as np
+
+from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
+
+__all__ = ["check_names", "check_parameters"]
+
+
+def check_names(value: Any, key: str, what: str) -> list[str]:
+    """``value`` as a non-empty list of distinct names, each a letter, then letters, digits or _."""
+    if not isinstance(value, list) or not value:
+        raise LawError(key, value, f"must be a non-empty list of {what} names")
+    for i, name in enumerate(value):
+        if not isinstance(name, str) or not _NAME.fullmatch(name) or name in FUNCTIONS or name in CONSTANTS:
+            raise LawError(f"{key}[{i}]", name, f"is not a {what} name (a letter, then letters, digits or _; "
+                                                "not a function's or a constant's name)")
+    dup = next((n for n in value if value.count(n) > 1), None)
+    if dup is not None:
+        raise LawError(key, value, f"names {dup!r} twice")
+    return list(value)
+
+
+def check_parameters(params: Any, key: str, taken: Mapping[str, str] | None = None) -> list[str]:
+    """The parameter names of ``params`` (name to a finite number), none of them a name in
+    ``taken`` (name to what it already names, e.g. ``"a state"``)."""
+    if not isinstance(params, Mapping) or not params:
+        raise LawError(key, params, "must map each parameter name to its default value")
+    names = check_names(list(params), key, "parameter")
+    for p, v in params.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            raise LawError(f"{key}.{p}", v, "must be a finite number")
+        if taken and p in taken:
+            raise LawError(f"{key}.{p}", v, f"is also {taken[p]}'s name")
+    return names
