@@ -1,4 +1,21 @@
-# A study's stages, in place of the paper's: each scenario's analysis, the claims judged, the report.
+# A study's stages, in place of the paper's: each model's derivation record, each scenario's
+# analysis, the claims judged, the report.
+
+
+rule study_model:
+    """One model of the study as the analysis uses it: by energies, every step of its derivation."""
+    input:
+        code=rule_sources("study_model"),
+    output:
+        "results/study/models/{model}.json",
+    params:
+        config=CONFIG,
+    log:
+        "logs/study/model_{model}.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/study_model.py"
 
 
 rule study_analysis:
@@ -41,6 +58,7 @@ rule study_report:
     """The study's report: its models, its claims with verdicts, each scenario's analysis."""
     input:
         claims="results/study/claims.csv",
+        models=expand("results/study/models/{model}.json", model=MODELS),
         analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
         crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=SCENARIOS),
         templates=Path(workflow.basedir) / "report" / "study.html.j2",

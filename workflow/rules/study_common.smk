@@ -1,5 +1,5 @@
 # Helpers of a study's rules (study.smk): a config whose run.scenarios are all of models the config
-# gives by their equations (models:), with its own claims (claims:). The config is validated here,
+# gives by their equations or energies (models:), with its own claims (claims:). The config is validated here,
 # before anything runs; a bad value stops the workflow with one line naming the key and the value.
 import sys
 from pathlib import Path
@@ -17,6 +17,7 @@ except ConfigError as _err:
     sys.exit(1)
 
 SCENARIOS = CONFIG["run"]["scenarios"]
+MODELS = sorted({CONFIG["scenarios"][_name]["model"] for _name in SCENARIOS})
 STUDY_CLAIMS = CONFIG.get("claims", [])
 for _i, _claim in enumerate(STUDY_CLAIMS):
     if _claim["scenario"] not in SCENARIOS:

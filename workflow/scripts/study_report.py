@@ -8,7 +8,8 @@ from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.stages.study_report import run_study_report
 
 with one_line_errors():
+    records = {r["model"]: r for r in map(read_json, snakemake.input.models)}
     analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}
     checks = {a: read_csv(p) for a, p in zip(analyses, snakemake.input.crosschecks)}
-    run_study_report(snakemake.params.config, analyses, read_csv(snakemake.input.claims), checks,
+    run_study_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
                      snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf)

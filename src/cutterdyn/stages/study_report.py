@@ -6,7 +6,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from ..pipeline.scenarios import resolve_model_scenario
 from ..report.equations import render_equation, state_equation
 from ..report.render import write_report
 
@@ -24,22 +23,23 @@ def _shown(value):
         return value
 
 
-def study_report_data(config: Mapping, analyses: Mapping[str, Mapping], claims: Sequence[Mapping],
-                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]]) -> dict:
-    """What the study's report template shows: its title, models (equations in LaTeX), scenarios,
-    claims with verdicts, each scenario's analysis and its cross-check counts."""
-    import sympy as sp
-
+def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
+                      claims: Sequence[Mapping], rows: Sequence[Mapping],
+                      crosschecks: Mapping[str, Sequence[Mapping]]) -> dict:
+    """What the study's report template shows: its title, models (equations in LaTeX, and by
+    energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
+    and its cross-check counts. ``records`` are the models' records (``study_model``), by name."""
     models = []
-    for mname, spec in (config.get("models") or {}).items():
-        any_sc = next((n for n in analyses if config["scenarios"][n]["model"] == mname), None)
-        if any_sc is None:
-            continue
-        m = resolve_model_scenario(config, any_sc).model
+    for mname, record in records.items():
+        spec = config["models"][mname]
+        sm = record["state_model"]
         models.append({"name": mname, "title": spec.get("title", mname), "parameters": spec["parameters"],
-                       "measured_state": m.measured_state,
-                       "equations": [{"state": s, "svg": render_equation(state_equation(s, sp.latex(e)))}
-                                     for s, e in zip(m.state_names, m.rhs)]})
+                       "measured_state": sm.get("measured_state", sm["states"][0]), "form": record["form"],
+                       "equations": [{"state": s, "svg": render_equation(state_equation(s, tex))}
+                                     for s, tex in zip(sm["states"], sm["latex"])],
+                       "steps": [{"key": st["key"], "title": st["title"], "svg": render_equation(st["latex"], 11.0)}
+                                 for st in record["steps"] if st["key"] != "state_equations"],
+                       "balanced": record["balanced"], "balance_residual": record["balance_residual"]})
     texts = {c["id"]: c for c in claims}
     counts = {n: {v: sum(1 for r in rs if r["verdict"] == v) for v in sorted({r["verdict"] for r in rs})}
               for n, rs in crosschecks.items()}
@@ -51,9 +51,9 @@ def study_report_data(config: Mapping, analyses: Mapping[str, Mapping], claims: 
                                                                                 "not_checkable")}}
 
 
-def run_study_report(config: Mapping, analyses: Mapping[str, Mapping], rows: Sequence[Mapping],
-                     crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path, html: str | Path,
-                     pdf: str | Path) -> None:
+def run_study_report(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
+                     rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path,
+                     html: str | Path, pdf: str | Path) -> None:
     """:func:`study_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
-    data = study_report_data(config, analyses, config.get("claims", []), rows, crosschecks)
+    data = study_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks)
     write_report(data, template_dir, html, pdf, template="study.html.j2")
