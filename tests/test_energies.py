@@ -181,3 +181,23 @@ def test_bad_energies_are_one_line_naming_the_key(change, key, words):
     with pytest.raises(LawError) as err:
         configured_model("m", _broken(change), "c")
     assert err.value.key == key and words in str(err.value) and "\n" not in str(err.value), str(err.value)
+
+
+def test_a_studys_model_record_holds_every_step_and_the_balance():
+    import json
+
+    from cutterdyn.model.state_model import StateModel
+    from cutterdyn.stages.study_model import model_record
+
+    cfg = load_config(GEAR)
+    record = json.loads(json.dumps(model_record(cfg, "gear_drive_energies")))
+    assert record["form"] == "energies" and record["balanced"] is True and record["balance_residual"] == "0"
+    keys = [s["key"] for s in record["steps"]]
+    assert keys[:5] == ["energy.kinetic", "energy.potential", "energy.magnetic", "energy.dissipation", "lagrangian"]
+    assert [k for k in keys if k.startswith("lm.")] == [f"lm.{c}.equation" for c in cfg["models"][
+        "gear_drive_energies"]["coordinates"]]
+    rebuilt = StateModel.from_dict(record["state_model"])
+    direct = derive_energies_model("gear_drive_energies", cfg["models"]["gear_drive_energies"]).model
+    assert rebuilt.rhs == direct.rhs
+    by_equations = model_record(cfg, "gear_drive")
+    assert by_equations["form"] == "equations" and by_equations["steps"] == []

@@ -11,6 +11,8 @@ paper
     The paper's printed equations, transcribed.
 laws
     A scenario's controller and load laws applied to a model.
+configured, spec
+    Models a config gives by their equations (or energies), and the checks of their names.
 audit
     Each printed equation against the derivation.
 derivation

@@ -8,6 +8,8 @@ pmsm
     Energies and dissipation of the PMSM + elastic shaft, and the three-phase model.
 park
     The power-invariant transform of eq (16) and the dq model.
+energies
+    Any model the config gives by its energies, derived by the same equations (7).
 results
     Run the whole derivation and write its steps.
 steps

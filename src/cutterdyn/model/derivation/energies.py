@@ -42,6 +42,13 @@ from .steps import DerivationStep
 __all__ = ["EnergiesModel", "derive_energies_model"]
 
 _ENERGIES = ("kinetic", "potential", "magnetic", "dissipation")
+_TITLES = {"kinetic": "Kinetic energy E", "potential": "Potential energy V", "magnetic": "Magnetic co-energy W",
+           "dissipation": "Rayleigh dissipation function F"}
+
+
+def _rate_of_change(rate: str) -> sp.Dummy:
+    # A dummy typeset as the rate with a dot, as the steps show it.
+    return sp.Dummy(r"\dot{%s}" % sp.latex(symbol(rate)), real=True)
 
 
 @dataclass
@@ -199,15 +206,14 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     lm = apply_lagrange_maxwell(lag.xreplace(to_time), parts["dissipation"].xreplace(to_time),
                                 [qf[c] for c in coords],
                                 [forces.get(c, sp.Integer(0)).xreplace(to_time) for c in coords], t)
-    acc = {c: sp.Symbol(f"d{coords_spec[c]}", real=True) for c in coords}  # dv/dt
+    acc = {c: _rate_of_change(coords_spec[c]) for c in coords}
 
     def to_symbols(expr: sp.Expr) -> sp.Expr:
         expr = expr.subs({qf[c].diff(t, 2): acc[c] for c in coords})
         expr = expr.subs({qf[c].diff(t): v_sym[c] for c in coords})
         return expr.subs({qf[c]: q_sym[c] for c in coords})
 
-    steps = [DerivationStep(f"energy.{k}", f"{k.capitalize()} energy" if k != "dissipation"
-                            else "Dissipation function F", parts[k]) for k in _ENERGIES if parts[k] != 0]
+    steps = [DerivationStep(f"energy.{k}", _TITLES[k], parts[k]) for k in _ENERGIES if parts[k] != 0]
     steps.append(DerivationStep("lagrangian", "Lagrangian L = E + W − V", lag))
     rows = {}
     for c, ce in zip(coords, lm):
@@ -228,7 +234,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
                 raise LawError(f"{key}.transform.held[{i}]", r, "is no new rate of the transform (the new rates: "
                                + ", ".join(new_rates) + ")")
         new_v = sp.Matrix([dummy[r] for r in new_rates])
-        new_a = sp.Matrix([sp.Symbol(f"d{r}", real=True) for r in new_rates])
+        new_a = sp.Matrix([_rate_of_change(r) for r in new_rates])
         Tinv = T.T if all(_is_zero(e, ()) for e in (T * T.T - sp.eye(len(old)))) else sp.simplify(T.inv())
         dTinv = sum((Tinv.diff(q_sym[c]) * v_sym[c] for c in coords), sp.zeros(len(old)))
         v_old = Tinv * new_v
@@ -329,7 +335,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     residual = _balance_residual(lag, parts["dissipation"], forces, coords, transformed, q_sym, v_sym, subs,
                                  hold, new_forces, new_v, new_rates, held, qdot, adot, inverse)
     steps.append(DerivationStep("energy_balance", "Energy balance: dh/dt − Σ (Q − ∂F/∂v) v along the state "
-                                                  "equations", sp.Eq(residual, 0)))
+                                                  "equations", sp.Eq(residual, 0, evaluate=False)))
     measured = spec.get("measured_state", states[0])
     if measured not in states:
         raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
