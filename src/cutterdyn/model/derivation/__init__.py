@@ -10,6 +10,8 @@ park
     The power-invariant transform of eq (16) and the dq model.
 energies
     Any model the config gives by its energies, derived by the same equations (7).
+rate_transform
+    The transform of a model's rates (Park's, or any invertible matrix) and the angle it removes.
 results
     Run the whole derivation and write its steps.
 steps

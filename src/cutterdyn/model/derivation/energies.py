@@ -28,7 +28,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
-import numpy as np
 import sympy as sp
 
 from ..expressions import LawError, parse_law_expression
@@ -36,7 +35,7 @@ from ..spec import check_names, check_parameters
 from ..state_model import CONFIGURED, StateModel
 from ..symbols import symbol, t
 from .lagrange_maxwell import apply_lagrange_maxwell
-from .park import park_matrix
+from .rate_transform import cancel_angles, inverse_of, transform_matrix
 from .steps import DerivationStep
 
 __all__ = ["EnergiesModel", "derive_energies_model"]
@@ -68,40 +67,6 @@ class EnergiesModel:
     model: StateModel
     steps: list[DerivationStep]
     balance_residual: sp.Expr
-
-
-def _simplify(expr: sp.Expr) -> sp.Expr:
-    """Expand, and cancel the angles a rotating transform removes (as for eq (17)).
-
-    Sums of angles are expanded; each angle's sin and cos become two symbols s, c and every s**k
-    is reduced by s**2 = 1 − c**2: a polynomial identity in sin and cos then cancels exactly, far
-    faster than ``trigsimp`` (which the derivation of eq (17) uses on its fixed five rows).
-    """
-    expr = sp.expand(expr)
-    if not expr.has(sp.sin, sp.cos):
-        return expr
-    expr = sp.expand(sp.expand_trig(expr))
-    angles = {f.args[0] for f in expr.atoms(sp.sin, sp.cos)}
-    back = {}
-    for th in sorted(angles, key=sp.default_sort_key):
-        s_, c_ = sp.Dummy("s"), sp.Dummy("c")
-        expr = expr.xreplace({sp.sin(th): s_, sp.cos(th): c_})
-        expr = sp.expand(expr.replace(lambda e: e.is_Pow and e.base == s_ and e.exp.is_Integer and e.exp >= 2,
-                                      lambda e: s_ ** (e.exp % 2) * (1 - c_**2) ** (e.exp // 2)))
-        back.update({s_: sp.sin(th), c_: sp.cos(th)})
-    return expr.xreplace(back)
-
-
-def _is_zero(expr: sp.Expr, names: Sequence[sp.Symbol]) -> bool:
-    expr = sp.cancel(sp.together(_simplify(expr)))
-    if expr == 0:
-        return True
-    rng = np.random.default_rng(0)
-    for _ in range(3):
-        vals = {s: sp.Float(rng.uniform(0.5, 2.0)) for s in expr.free_symbols}
-        if abs(complex(expr.xreplace(vals).evalf())) > 1e-9:
-            return False
-    return True
 
 
 def _mapping(value: Any, key: str, what: str) -> Mapping:
@@ -184,7 +149,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         if len(new_rates) != len(old):
             raise LawError(f"{key}.transform.to", new_rates, f"must name {len(old)} new rates, one per rate "
                                                               "transformed")
-        T = _transform_matrix(tr, f"{key}.transform", len(old), set(coords) | set(pnames), coords).xreplace(inside)
+        T = transform_matrix(tr, f"{key}.transform", len(old), coords, spec["parameters"]).xreplace(inside)
     forces_spec = en.get("forces") or {}
     if not isinstance(forces_spec, Mapping):
         raise LawError(f"{key}.energies.forces", forces_spec, "must map coordinates to their generalized forces")
@@ -235,7 +200,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
                                + ", ".join(new_rates) + ")")
         new_v = sp.Matrix([dummy[r] for r in new_rates])
         new_a = sp.Matrix([_rate_of_change(r) for r in new_rates])
-        Tinv = T.T if all(_is_zero(e, ()) for e in (T * T.T - sp.eye(len(old)))) else sp.simplify(T.inv())
+        Tinv = inverse_of(T)
         dTinv = sum((Tinv.diff(q_sym[c]) * v_sym[c] for c in coords), sp.zeros(len(old)))
         v_old = Tinv * new_v
         a_old = Tinv * new_a + dTinv * new_v
@@ -257,10 +222,10 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         new_forces = [parse_law_expression(tf[r], f"{key}.transform.forces.{r}", names, smooth_in + tuple(new_rates))
                       .xreplace(inside) if r in tf else sp.Integer(0) for r in new_rates]
         hold = {**{dummy[r]: 0 for r in held}, **{a: 0 for a, r in zip(new_a, new_rates) if r in held}}
-        rows = {c: _simplify(rows[c].subs(subs, simultaneous=True).subs(hold)) for c in kept}
+        rows = {c: cancel_angles(rows[c].subs(subs, simultaneous=True).subs(hold)) for c in kept}
         for j, r in enumerate(new_rates):
             if r not in held:
-                rows[r] = _simplify((new_rows[j] - new_forces[j]).subs(hold))
+                rows[r] = cancel_angles((new_rows[j] - new_forces[j]).subs(hold))
         steps.append(DerivationStep("transform.matrix", "The transform of the rates, v' = T v", T))
         for r in new_rates:
             if r in rows:
@@ -270,7 +235,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
                 rate_syms[r] = new_v[j]
                 acc_syms[r] = new_a[j]
     else:
-        rows = {c: _simplify(rows[c]) for c in coords}
+        rows = {c: cancel_angles(rows[c]) for c in coords}
         subs, hold, new_forces, new_v = {}, {}, [], []
 
     # Solve for the rates' derivatives through the mass matrix.
@@ -294,7 +259,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
                                                  + ", ".join(rate_name[c] for c in order) + ")")
     steps.append(DerivationStep("mass_matrix", "Mass matrix ∂²L/∂v²", M))
     sol = M.LUsolve(-rest)
-    dv = {c: sp.cancel(sp.together(_simplify(sol[j]))) for j, c in enumerate(order)}
+    dv = {c: sp.cancel(sp.together(cancel_angles(sol[j]))) for j, c in enumerate(order)}
 
     # States: their derivatives, rewritten in the states.
     st_spec = _mapping(spec.get("states"), f"{key}.states", "of each state to its expression in the coordinates "
@@ -321,7 +286,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     inverse = _invert_states(phi, x_sym, used, f"{key}.states", held_syms)
     rhs = []
     for s in states:
-        e = _simplify(sp.expand(xdot[s].xreplace(inverse)))
+        e = cancel_angles(sp.expand(xdot[s].xreplace(inverse)))
         left = sorted(e.free_symbols & set(free), key=str)
         if left:
             raise LawError(f"{key}.states", sorted(st_spec), f"do not determine {left[0].name}, on which the equation of "
@@ -343,27 +308,6 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     model = StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
                        own_parameters=(cp, *[p for p in pnames if p != cp]), own_measured=measured)
     return EnergiesModel(model=model.with_charpoly(), steps=steps, balance_residual=residual)
-
-
-def _transform_matrix(tr: Mapping, key: str, n: int, names: set[str], coords: Sequence[str]) -> sp.Matrix:
-    """T of ``transform``: ``park: <angle>`` (eq (16)) or ``matrix:`` (n×n, invertible)."""
-    if ("park" in tr) == ("matrix" in tr):
-        raise LawError(key, sorted(tr), "must give one of park: (an angle) and matrix: (rows of expressions)")
-    if "park" in tr:
-        if tr["park"] not in coords:
-            raise LawError(f"{key}.park", tr["park"], "is no coordinate (the coordinates: " + ", ".join(coords) + ")")
-        if n != 3:
-            raise LawError(f"{key}.rates", n, "the Park transform takes three rates (a, b, c)")
-        return park_matrix(symbol(tr["park"]))
-    rows = tr["matrix"]
-    if not isinstance(rows, list) or len(rows) != n or any(not isinstance(r, list) or len(r) != n for r in rows):
-        raise LawError(f"{key}.matrix", rows, f"must be {n} rows of {n} expressions (one per rate transformed)")
-    T = sp.Matrix([[parse_law_expression(str(e), f"{key}.matrix[{i}][{j}]", names, tuple(coords))
-                    for j, e in enumerate(r)] for i, r in enumerate(rows)])
-    det = sp.simplify(T.det())
-    if det == 0:
-        raise LawError(f"{key}.matrix", rows, "is not invertible (its determinant is identically 0)")
-    return T
 
 
 def _invert_states(phi: Mapping[str, sp.Expr], x_sym: Mapping[str, sp.Symbol], used: Sequence[sp.Symbol],
@@ -395,8 +339,8 @@ def _balance_residual(lag, diss, forces, coords, transformed, q_sym, v_sym, subs
     power += sum(f * v for f, v, r in zip(new_forces, new_v, new_rates) if r not in held)
     # Rates: old to new, the held ones to 0; accelerations do not enter h or P.
     v_subs = {k: v for k, v in subs.items() if k in set(v_sym.values())}
-    h = _simplify(h.subs(v_subs, simultaneous=True).subs(hold))
-    power = _simplify(power.subs(v_subs, simultaneous=True).subs(hold))
+    h = cancel_angles(h.subs(v_subs, simultaneous=True).subs(hold))
+    power = cancel_angles(power.subs(v_subs, simultaneous=True).subs(hold))
     dh = sum(h.diff(q) * qd for q, qd in qdot.items()) + sum(h.diff(v) * a for v, a in adot.items())
-    residual = sp.cancel(sp.together(_simplify((dh - power).xreplace(inverse))))
+    residual = sp.cancel(sp.together(cancel_angles((dh - power).xreplace(inverse))))
     return residual
