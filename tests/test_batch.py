@@ -121,3 +121,24 @@ def test_compile_kernels_fills_the_cache_the_jobs_load_from(tmp_path):
             f"{modules['shooting']}.shoot"} <= compiled
     for name in modules.values():
         assert (tmp_path / f"{name}.py").is_file()
+
+
+def test_states_and_parameters_named_as_the_kernels_own_variables_compile_and_agree():
+    """A configured model may name a state x or out, or a parameter p or c_0: the generated
+    kernels rename them, and give what the model's lambdified equations give."""
+    from cutterdyn.model.configured import configured_model, configured_parameters
+    from cutterdyn.simulation.kernels.compiled import compile_rhs, compile_variational
+
+    spec = {"states": ["x", "out", "J"], "parameters": {"p": 0.7, "c_0": 2.0, "lambda_": 0.3},
+            "equations": {"x": "-p*x + out*J", "out": "c_0*x - out - x*J", "J": "x*out - lambda_*J"}}
+    m = configured_model("m", spec)
+    p = configured_parameters(m, spec["parameters"], {}, "test")
+    x = np.array([0.3, -1.2, 2.5])
+    out = np.empty(3)
+    compile_rhs(m)(x, p, out)
+    assert_allclose(out, m.lambdify()(x, p), rtol=1e-14)
+    y = np.concatenate([x, np.eye(3).ravel(), np.zeros(3)])
+    dy = np.empty(y.size)
+    compile_variational(m)(y, p, dy)
+    J = np.array(m.jacobian().subs(dict(zip(m.states, x))).subs(dict(zip(m.parameters, p))), dtype=float)
+    assert_allclose(dy[3:12].reshape(3, 3), J, rtol=1e-14)

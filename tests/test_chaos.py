@@ -42,3 +42,34 @@ def test_li2002_is_chaotic_at_gamma_20():
     lm, p = _system(LI)
     r = largest_lyapunov_exponent(lm, p, [20.0, 0.01, 3.0], 50.0, 200.0)
     assert r.chaotic and r.value > 3 * r.stderr
+
+
+VAN_DER_POL = {"states": ["x", "y"], "parameters": {"mu": 1.0},
+               "equations": {"x": "y", "y": "mu*(1 - x**2)*y - x"}}
+
+
+def _case(spec, x_eq, dx0, t_end, chaos_test=True):
+    from cutterdyn.simulation.cases import run_case
+    from cutterdyn.simulation.trajectories import SimulationSettings
+
+    m = configured_model("m", spec)
+    p = configured_parameters(m, spec["parameters"], {}, "test")
+    settings = SimulationSettings(h=0.002, bound=1e3, chaos_test=chaos_test)
+    return run_case(m, p, np.array(x_eq, float), np.array(dx0, float), t_end, settings)[1]
+
+
+def test_the_classifier_says_chaotic_for_the_lorenz_attractor_and_not_without_the_test():
+    out = _case(LORENZ, [0.0, 0.0, 0.0], [1.0, 1.0, 1.0], 200.0)
+    assert out.outcome == "chaotic" and out.lyapunov > 3 * out.lyapunov_stderr
+    assert abs(out.lyapunov - 0.9056) < max(3 * out.lyapunov_stderr, 0.05)
+    plain = _case(LORENZ, [0.0, 0.0, 0.0], [1.0, 1.0, 1.0], 200.0, chaos_test=False)
+    assert plain.outcome != "chaotic" and plain.lyapunov is None
+
+
+def test_a_stable_limit_cycle_stays_a_limit_cycle_with_an_exponent_near_zero():
+    """Van der Pol (mu = 1): the cycle of amplitude 2.0086 in x; its largest exponent is 0 (the
+    phase direction), within its error."""
+    out = _case(VAN_DER_POL, [0.0, 0.0], [0.1, 0.0], 200.0)
+    assert out.outcome == "limit_cycle"
+    assert_allclose(out.amplitude["x"], 2.0086, rtol=2e-3)
+    assert abs(out.lyapunov) < max(3 * out.lyapunov_stderr, 1e-2)

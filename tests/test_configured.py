@@ -93,6 +93,7 @@ LI = {"states": ["i_d", "i_q", "omega"], "parameters": {"sigma": 5.46, "gamma": 
     ({"equations": {**LI["equations"], "omega": "sigma*(Abs(i_q) - omega)"}}, "models.m.equations.omega", "not smooth"),
     ({"parameters": {"sigma": 5.46, "omega": 1.0}}, "models.m.parameters.omega", "also a state"),
     ({"states": ["i_d", "i_q", "i_q"]}, "models.m.states", "twice"),
+    ({"states": ["i_d", "i_q", "lambda"]}, "models.m.states[2]", "Python keyword"),
 ])
 def test_bad_model_equations_are_one_line_naming_the_key(change, key, words):
     with pytest.raises(LawError) as err:

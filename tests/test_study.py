@@ -20,8 +20,9 @@ STUDY = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
 
 ANALYSIS = {"parameter": "gamma", "range": [2.0, 20.0],
             "crossings": [{"value": 1.0, "kind": "static", "omega0": 0.0},
-                          {"value": 14.9282081, "kind": "hopf", "omega0": 4.5, "l1": 0.0013, "criticality": "subcritical"}],
-            "chaos": [{"at": 20.0, "exponent": 0.47, "stderr": 0.02, "chaotic": True}]}
+                          {"value": 14.9282081, "kind": "hopf", "omega0": 4.5, "l1": 0.0013, "criticality": "subcritical"}]}
+CASES = {"a20": {"case": "a20", "parameter": "gamma", "at": 20.0, "outcome": "chaotic",
+                 "note": "largest Lyapunov exponent 0.47 ± 0.02, positive: chaotic"}}
 
 
 def _claim(**kw):
@@ -34,12 +35,12 @@ def _claim(**kw):
     (_claim(measure="crossing", kind="static", value=1.0), "reproduced"),
     (_claim(measure="criticality", value="subcritical", at=14.93), "reproduced"),
     (_claim(measure="criticality", value="supercritical", at=14.93), "not_reproduced"),
-    (_claim(measure="chaotic", value=True, at=20.0), "reproduced"),
-    (_claim(measure="chaotic", value=False, at=20.0), "not_reproduced"),
-    (_claim(measure="chaotic", value=True, at=10.0), "not_checkable"),
+    (_claim(measure="outcome", case="a20", value="chaotic"), "reproduced"),
+    (_claim(measure="outcome", case="a20", value="limit_cycle"), "not_reproduced"),
+    (_claim(measure="outcome", case="a10", value="chaotic"), "not_checkable"),
 ])
 def test_each_measure_gives_the_verdict_its_numbers_say(claim, verdict):
-    assert judge_study_claim(claim, ANALYSIS)["verdict"] == verdict
+    assert judge_study_claim(claim, ANALYSIS, CASES)["verdict"] == verdict
 
 
 def test_a_claim_with_nothing_to_compare_is_not_checkable_and_says_why(tmp_path):
@@ -77,6 +78,9 @@ def test_the_li2002_study_runs_end_to_end_with_every_claim_reproduced(tmp_path):
     html = (tmp_path / "results/study/report.html").read_text()
     assert "Li et al. (2002)" in html and "coal" not in html.lower() and "cutter " not in html.lower()
     assert (tmp_path / "results/study/report.pdf").read_bytes().startswith(b"%PDF")
+    case = yaml.safe_load((tmp_path / "results/study/cases/attractor_gamma20.json").read_text())
+    assert case["outcome"] == "chaotic" and case["lyapunov_exponent"] > 3 * case["lyapunov_stderr"]
+    assert "The simulated cases" in html and "attractor_gamma20" in html
 
 
 def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):

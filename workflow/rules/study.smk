@@ -37,10 +37,30 @@ rule study_analysis:
         "../scripts/study_analysis.py"
 
 
+rule study_case:
+    """One simulated case: a trajectory from the scenario's equilibrium, classified (chaos among the outcomes)."""
+    input:
+        code=rule_sources("study_case"),
+    output:
+        summary="results/study/cases/{case}.json",
+        trajectory="results/study/cases/{case}.csv",
+        figure="results/study/cases/{case}.png",
+    params:
+        config=CONFIG,
+        out_dir="results/study/cases",
+    log:
+        "logs/study/case_{case}.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/study_case.py"
+
+
 rule study_claims:
     """The study's claims, each judged against its scenario's analysis."""
     input:
         analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
+        cases=expand("results/study/cases/{case}.json", case=CASES),
         code=rule_sources("study_claims"),
     output:
         "results/study/claims.csv",
@@ -61,6 +81,8 @@ rule study_report:
         models=expand("results/study/models/{model}.json", model=MODELS),
         analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
         crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=SCENARIOS),
+        cases=expand("results/study/cases/{case}.json", case=CASES),
+        figures=expand("results/study/cases/{case}.png", case=CASES),
         templates=Path(workflow.basedir) / "report" / "study.html.j2",
         code=rule_sources("study_report"),
     output:

@@ -19,6 +19,17 @@ except ConfigError as _err:
 SCENARIOS = CONFIG["run"]["scenarios"]
 MODELS = sorted({CONFIG["scenarios"][_name]["model"] for _name in SCENARIOS})
 STUDY_CLAIMS = CONFIG.get("claims", [])
+CASES = sorted(CONFIG.get("cases") or {})
+for _case, _spec in (CONFIG.get("cases") or {}).items():
+    if _spec["scenario"] not in SCENARIOS:
+        sys.stderr.write(f"config error: cases.{_case}.scenario = {_spec['scenario']!r}: is not one of run.scenarios "
+                         f"({', '.join(SCENARIOS)})\n")
+        sys.exit(1)
+for _i, _claim in enumerate(STUDY_CLAIMS):
+    if _claim["measure"] == "outcome" and _claim.get("case") not in CASES:
+        sys.stderr.write(f"config error: claims[{_i}].case = {_claim.get('case')!r}: an outcome claim names one of "
+                         f"the cases ({', '.join(CASES) or 'the config has none'})\n")
+        sys.exit(1)
 for _i, _claim in enumerate(STUDY_CLAIMS):
     if _claim["scenario"] not in SCENARIOS:
         sys.stderr.write(f"config error: claims[{_i}].scenario = {_claim['scenario']!r}: is not one of run.scenarios "

@@ -197,16 +197,44 @@ properties:
         source: {type: string}
         scenario: {type: string}
         measure:
-          enum: [crossing, criticality, chaotic]
+          enum: [crossing, criticality, outcome]
           description: >
             crossing: the value of the continuation parameter at a crossing of the given kind nearest
-            value; criticality: that of the Hopf point nearest at; chaotic: whether the motion from the
-            scenario's seed is chaotic (a positive largest Lyapunov exponent) with the parameter at
-            the value at
+            value; criticality: that of the Hopf point nearest at; outcome: the classified outcome of
+            the simulated case named by case (decays, limit_cycle, diverges, chaotic by a positive
+            largest Lyapunov exponent, other)
+        case: {type: string}
         kind: {enum: [static, hopf]}
         value: {type: [number, string, boolean]}
         tolerance: {type: number, minimum: 0}
         at: {type: number}
+  cases:
+    type: object
+    description: >
+      A study's simulated cases, by name: each a trajectory of a run scenario's model with its
+      continuation parameter at at, from the deviation x0 of the scenario's equilibrium there,
+      classified (chaos among the outcomes) and drawn in the report (cutterdyn.stages.study_case).
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [scenario, at, x0]
+      properties:
+        title: {type: string}
+        caption: {type: string}
+        scenario: {type: string}
+        at: {type: number}
+        x0:
+          type: [number, array]
+          items: {type: number}
+          description: the initial deviation from the scenario's equilibrium at at (a number for every state)
+        t_end: {type: number, exclusiveMinimum: 0}
+        phase:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: string}
+          description: the two states of the phase portrait (default, the first two)
   models:
     type: object
     description: >
@@ -401,6 +429,12 @@ properties:
       window: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       cycle_tol: {$ref: "#/$defs/positive"}
       decay_tol: {$ref: "#/$defs/positive"}
+      chaos_test:
+        type: boolean
+        description: >
+          test every oscillating trajectory for chaos, by its largest Lyapunov exponent from the
+          variational equations (outcome chaotic; the summary gets lyapunov_exponent and its
+          standard error); off by default, for the exponent's cost
       chi_sweep:
         type: object
         additionalProperties: false

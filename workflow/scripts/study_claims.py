@@ -9,4 +9,5 @@ from cutterdyn.stages.study_claims import run_study_claims
 
 with one_line_errors():
     analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}
-    run_study_claims(snakemake.params.claims, analyses, snakemake.output[0])
+    cases = {c["case"]: c for c in map(read_json, snakemake.input.cases)}
+    run_study_claims(snakemake.params.claims, analyses, snakemake.output[0], cases)

@@ -11,5 +11,6 @@ with one_line_errors():
     records = {r["model"]: r for r in map(read_json, snakemake.input.models)}
     analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}
     checks = {a: read_csv(p) for a, p in zip(analyses, snakemake.input.crosschecks)}
+    cases = [(read_json(j), f) for j, f in zip(snakemake.input.cases, snakemake.input.figures)]
     run_study_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
-                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf)
+                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases)

@@ -1,13 +1,15 @@
 """A study's claims, judged against its analysis: the claims of another paper of this kind,
 given in its config (``claims:``) and measured on its configured model's scenarios.
 
-Three measures, each on one scenario's analysis (:func:`cutterdyn.stages.study_analysis.analyse_scenario`):
+Three measures, two on one scenario's analysis (:func:`cutterdyn.stages.study_analysis.analyse_scenario`)
+and one on a simulated case (:func:`cutterdyn.stages.study_case.simulate_study_case`):
 
 - ``crossing``: the continuation parameter's value at the crossing of ``kind`` (static or hopf)
   nearest the claimed ``value``; reproduced within ``tolerance`` (absolute; default 1e-3 of the value);
 - ``criticality``: that of the Hopf point nearest ``at``; reproduced if it is the claimed one;
-- ``chaotic``: whether the motion from the scenario's seed at ``at`` is chaotic, a largest Lyapunov
-  exponent above three standard errors (:func:`cutterdyn.simulation.chaos.largest_lyapunov_exponent`).
+- ``outcome``: the classified outcome of the simulated ``case`` (``decays``, ``limit_cycle``,
+  ``diverges``, ``chaotic`` where its largest Lyapunov exponent is above three standard errors,
+  ``other``); reproduced if it is the claimed one.
 
 A claim whose measure finds nothing to compare (no crossing of the kind in the range) is
 ``not_checkable``, with the reason.
@@ -27,7 +29,7 @@ def _row(claim: Mapping, computed: Any, verdict: str, note: str, tolerance: Any 
             "computed": computed, "tolerance": tolerance, "verdict": verdict, "note": note}
 
 
-def judge_study_claim(claim: Mapping, analysis: Mapping) -> dict:
+def judge_study_claim(claim: Mapping, analysis: Mapping, cases: Mapping[str, Mapping] | None = None) -> dict:
     """One claim's row of ``claims.csv``: the claimed and computed values and the verdict.
 
     Parameters
@@ -35,7 +37,9 @@ def judge_study_claim(claim: Mapping, analysis: Mapping) -> dict:
     claim : mapping
         As the config gives it (``id``, ``scenario``, ``measure``, ``value``, ...).
     analysis : mapping
-        The scenario's analysis (``crossings``, ``chaos``).
+        The scenario's analysis (``crossings``).
+    cases : mapping, optional
+        The study's simulated cases' summaries, by name.
     """
     measure = claim["measure"]
     name = analysis["parameter"]
@@ -59,12 +63,11 @@ def judge_study_claim(claim: Mapping, analysis: Mapping) -> dict:
         ok = c["criticality"] == claim["value"]
         return _row(claim, c["criticality"], "reproduced" if ok else "not_reproduced",
                     f"l1 = {c['l1']:.6g} at {name} = {c['value']:.10g}")
-    if measure == "chaotic":
-        at = claim.get("at")
-        hit = next((e for e in analysis.get("chaos", []) if at is None or e["at"] == float(at)), None)
-        if hit is None:
-            return _row(claim, None, "not_checkable", f"no Lyapunov exponent computed at {name} = {at}")
-        ok = hit["chaotic"] == bool(claim["value"])
-        return _row(claim, hit["chaotic"], "reproduced" if ok else "not_reproduced",
-                    f"largest Lyapunov exponent {hit['exponent']:.4g} +- {hit['stderr']:.2g} at {name} = {hit['at']:g}")
+    if measure == "outcome":
+        case = (cases or {}).get(claim.get("case"))
+        if case is None:
+            return _row(claim, None, "not_checkable", f"no simulated case {claim.get('case')!r}")
+        ok = case["outcome"] == claim["value"]
+        return _row(claim, case["outcome"], "reproduced" if ok else "not_reproduced",
+                    f"case {case['case']} at {case['parameter']} = {case['at']:g}: {case['note']}")
     raise ValueError(f"claims[{claim['id']}].measure = {measure!r}: unknown measure")

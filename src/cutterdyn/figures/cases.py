@@ -9,7 +9,7 @@ import numpy as np
 
 from .style import PRINT_WIDTH_IN, plt, save_figure, wrap_title
 
-__all__ = ["plot_case"]
+__all__ = ["plot_case", "plot_study_case"]
 
 
 _LABELS = {"I_d": r"$\Delta I_d$", "I_q": r"$\Delta I_q$", "alpha": r"$\Delta\alpha$",
@@ -37,4 +37,23 @@ def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: 
     save_figure(fig, paths)
 
 
-__all__.append("plot_case")
+
+def plot_study_case(t: np.ndarray, x: np.ndarray, state_names: Sequence[str], measured: str,
+                    phase: Sequence[str], title: str, outcome: str, paths: Sequence[str | Path]) -> None:
+    """A study's case, in its model's own states: (a) the time history of the measured state;
+    (b) the phase portrait of the two states ``phase``."""
+    import sympy as sp  # the states' names typeset as sympy prints them
+
+    names = list(state_names)
+    tex = {s: "$" + sp.latex(sp.Symbol(s)) + "$" for s in names}
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(PRINT_WIDTH_IN, 2.6))
+    ax1.plot(t, x[names.index(measured)], lw=0.6)
+    ax1.set_xlabel("time $t$")
+    ax1.set_ylabel(tex[measured])
+    ax1.set_title("(a) time history")
+    ax2.plot(x[names.index(phase[0])], x[names.index(phase[1])], lw=0.4)
+    ax2.set_xlabel(tex[phase[0]])
+    ax2.set_ylabel(tex[phase[1]])
+    ax2.set_title("(b) phase portrait")
+    fig.suptitle(wrap_title(f"{title} — outcome: {outcome}", PRINT_WIDTH_IN))
+    save_figure(fig, paths)

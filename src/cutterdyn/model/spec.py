@@ -3,6 +3,7 @@ models given by their equations and by their energies."""
 
 from __future__ import annotations
 
+import keyword
 from typing import Any, Mapping
 
 import numpy as np
@@ -17,9 +18,10 @@ def check_names(value: Any, key: str, what: str) -> list[str]:
     if not isinstance(value, list) or not value:
         raise LawError(key, value, f"must be a non-empty list of {what} names")
     for i, name in enumerate(value):
-        if not isinstance(name, str) or not _NAME.fullmatch(name) or name in FUNCTIONS or name in CONSTANTS:
+        if (not isinstance(name, str) or not _NAME.fullmatch(name) or name in FUNCTIONS or name in CONSTANTS
+                or keyword.iskeyword(name)):
             raise LawError(f"{key}[{i}]", name, f"is not a {what} name (a letter, then letters, digits or _; "
-                                                "not a function's or a constant's name)")
+                                                "not a function's, a constant's or a Python keyword)")
     dup = next((n for n in value if value.count(n) > 1), None)
     if dup is not None:
         raise LawError(key, value, f"names {dup!r} twice")

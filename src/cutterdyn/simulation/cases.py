@@ -15,14 +15,17 @@ from ..model.state_model import StateModel
 from ..parameters import parameter_vector
 from .batch import integrate_trajectory, stable_step
 from .kernels.compiled import compiled_rhs
+from .chaos import classify_chaos
 from .outcomes import Outcome, classify, envelope_rate
 from .trajectories import SimulationSettings, Trajectory
 
-__all__ = ["Case", "build_cases", "CaseRunner", "SUMMARY_COLUMNS", "trajectory_rows"]
+__all__ = ["Case", "build_cases", "CaseRunner", "SUMMARY_COLUMNS", "CHAOS_COLUMNS", "run_case", "trajectory_rows"]
 
 SUMMARY_COLUMNS = ("case", "figure", "variant", "system", "R", "Kc", "Kn", "outcome", "amplitude_omega1",
                    "period", "t_diverge", "envelope_rate", "amplitude_I_q", "amplitude_alpha", "amplitude_omega2",
                    "note")
+#: The summary's columns where the chaos test is on (``simulation.chaos_test``).
+CHAOS_COLUMNS = ("lyapunov_exponent", "lyapunov_stderr")
 
 
 @dataclass(frozen=True)
@@ -105,12 +108,9 @@ class CaseRunner:
         key = (variant, name, scale)
         if key not in self._runs:
             case = self.cases[name]
-            model = self.models[(variant, case.system)]
-            p, x_eq = self.vector(case), self.equilibrium(variant, case)
-            h = stable_step(linear_model(model).jacobian(x_eq, p), self.settings.h)
-            traj = integrate_trajectory(compiled_rhs(model), x_eq + np.array(case.x0) * scale, p, x_eq,
-                                        case.t_end, h, self.settings.bound, self.settings.n_out)
-            self._runs[key] = (traj, classify(traj, self.models[(variant, case.system)].state_names, self.settings))
+            self._runs[key] = run_case(self.models[(variant, case.system)], self.vector(case),
+                                       self.equilibrium(variant, case), np.array(case.x0) * scale, case.t_end,
+                                       self.settings)
         return self._runs[key]
 
     def summary_row(self, variant: str, name: str) -> dict:
@@ -121,7 +121,23 @@ class CaseRunner:
                "t_diverge": out.t_diverge, "envelope_rate": envelope_rate(traj, self.settings), "note": out.note}
         for s in ("I_q", "alpha", "omega1", "omega2"):
             row[f"amplitude_{s}"] = out.amplitude.get(s) if out.outcome == "limit_cycle" else None
+        if self.settings.chaos_test:
+            row.update(lyapunov_exponent=out.lyapunov, lyapunov_stderr=out.lyapunov_stderr)
         return row
+
+
+def run_case(model: StateModel, p: np.ndarray, x_eq: np.ndarray, dx0: np.ndarray, t_end: float,
+             settings: SimulationSettings) -> tuple[Trajectory, Outcome]:
+    """Simulate one trajectory from ``x_eq + dx0`` (the compiled fixed-step RK4 integrator, its
+    step kept stable near the equilibrium) and classify it, by its ``measured_state``; with
+    ``settings.chaos_test``, an oscillating one is tested for chaos over its last half."""
+    lm = linear_model(model)
+    h = stable_step(lm.jacobian(x_eq, p), settings.h)
+    traj = integrate_trajectory(compiled_rhs(model), x_eq + dx0, p, x_eq, t_end, h, settings.bound, settings.n_out)
+    out = classify(traj, model.state_names, settings, model.measured_state)
+    if settings.chaos_test:
+        out = classify_chaos(out, lm, p, x_eq + traj.dx[:, -1], t_end / 2)
+    return traj, out
 
 
 def trajectory_rows(traj: Trajectory, state_names: Sequence[str], variant: str) -> list[dict]:

@@ -12,14 +12,15 @@ Jacobian's eigenvalues, on a stable cycle 0: both negative or zero within their 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..linear.numeric import LinearModel
+from .outcomes import Outcome
 
-__all__ = ["LyapunovExponent", "largest_lyapunov_exponent"]
+__all__ = ["LyapunovExponent", "largest_lyapunov_exponent", "classify_chaos"]
 
 
 @dataclass(frozen=True)
@@ -98,3 +99,23 @@ def largest_lyapunov_exponent(lm: LinearModel, p: np.ndarray, x0: np.ndarray, t_
     stderr = float(blocks.std(ddof=1) / np.sqrt(n_blocks))
     return LyapunovExponent(value=value, stderr=stderr, n_blocks=n_blocks,
                             chaotic=bool(value > z * stderr and value > floor))
+
+
+def classify_chaos(outcome: Outcome, lm: LinearModel, p: np.ndarray, x_end: np.ndarray, t_span: float,
+                   n_intervals: int = 200) -> Outcome:
+    """``chaotic`` where a bounded trajectory's largest Lyapunov exponent is positive beyond its error.
+
+    A decaying or diverging trajectory keeps its outcome. One that oscillates (``limit_cycle``
+    or ``other``: an amplitude steady between two windows does not tell a cycle from a strange
+    attractor) gets λ1 from its end state ``x_end`` over ``t_span`` in ``n_intervals``
+    renormalisation intervals, and becomes ``chaotic`` where :func:`largest_lyapunov_exponent`
+    says so; λ1 and its error go into the outcome either way.
+    """
+    if outcome.outcome not in ("limit_cycle", "other"):
+        return outcome
+    le = largest_lyapunov_exponent(lm, p, x_end, 0.0, t_span, tau=t_span / n_intervals)
+    note = f"largest Lyapunov exponent {le.value:.3g} ± {le.stderr:.2g}"
+    if le.chaotic:
+        return replace(outcome, outcome="chaotic", period=None, lyapunov=le.value,
+                       lyapunov_stderr=le.stderr, note=note + ", positive: chaotic")
+    return replace(outcome, lyapunov=le.value, lyapunov_stderr=le.stderr, note=f"{outcome.note}; {note}")

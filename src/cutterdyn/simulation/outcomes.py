@@ -1,6 +1,7 @@
 """The automatic classification of a trajectory's outcome: ``decays``, ``limit_cycle`` (amplitude
 of each state and period, after transients), ``diverges`` or ``other``, from statistics of its
-last two windows (the rule every integrator shares).
+last two windows (the rule every integrator shares); ``chaotic`` where the largest Lyapunov
+exponent is positive beyond its error (:func:`cutterdyn.simulation.chaos.classify_chaos`).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from .trajectories import SimulationSettings, Trajectory
 __all__ = ["OUTCOMES", "Outcome", "classify_statistics", "classify", "envelope_rate"]
 
 
-OUTCOMES = ("decays", "limit_cycle", "diverges", "other")
+OUTCOMES = ("decays", "limit_cycle", "diverges", "chaotic", "other")
 
 
 @dataclass
@@ -27,6 +28,8 @@ class Outcome:
     period: float | None = None
     t_diverge: float | None = None
     note: str = ""
+    lyapunov: float | None = None        # the largest Lyapunov exponent, where it was computed
+    lyapunov_stderr: float | None = None
 
 
 def _period(t: np.ndarray, y: np.ndarray) -> float | None:
@@ -44,8 +47,8 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
     """The classification rule, on window statistics (shared by every integrator).
 
     ``r1``, ``r2``: largest deviation in the last-but-one and last window; ``amp1``,
-    ``amp2``: largest half peak-to-peak oscillation there; ``amp_w1``: that of omega1
-    in the last window; ``period`` from omega1's crossings (None if too few).
+    ``amp2``: largest half peak-to-peak oscillation there; ``amp_w1``: that of the measured
+    state in the last window; ``period`` from its crossings (None if too few).
     The deviation has decayed when it ends below ``decay_tol`` of its start or is still
     shrinking; a cycle when the oscillation is steady to ``cycle_tol``; anything else
     (growing without reaching the bound, settling away from the equilibrium) is
@@ -67,9 +70,10 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
     return "other", f"growing without reaching the bound (last/previous window {r2 / r1:.3g})"
 
 
-def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings) -> Outcome:
+def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings,
+             measured: str = "omega1") -> Outcome:
     """Classify a trajectory: ``decays``, ``limit_cycle``, ``diverges`` or ``other``
-    (see :func:`classify_statistics` for the rule)."""
+    (see :func:`classify_statistics` for the rule); the period is that of ``measured``."""
     if traj.t_diverge is not None:
         outcome, note = classify_statistics(traj.t_diverge, 0, 0, 0, 0, 0, 0, None, settings)
         return Outcome(outcome, t_diverge=traj.t_diverge, note=note)
@@ -79,11 +83,11 @@ def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationS
     w1, w2 = slice(n - 2 * w, n - w), slice(n - w, n)
     amp = {name: float(0.5 * (dx[i, w2].max() - dx[i, w2].min())) for i, name in enumerate(state_names)}
     amp1 = max(0.5 * (dx[i, w1].max() - dx[i, w1].min()) for i in range(dx.shape[0]))
-    iw = list(state_names).index("omega1")
+    iw = list(state_names).index(measured)
     period = _period(t[w2], dx[iw, w2])
     outcome, note = classify_statistics(None, float(np.max(np.abs(dx[:, 0]))), float(np.max(np.abs(dx[:, w1]))),
                                         float(np.max(np.abs(dx[:, w2]))), float(amp1), max(amp.values()),
-                                        amp["omega1"], period, settings)
+                                        amp[measured], period, settings)
     return Outcome(outcome, amplitude=amp, period=period, note=note)
 
 

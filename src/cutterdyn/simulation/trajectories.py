@@ -27,12 +27,14 @@ class SimulationSettings:
     cycle_tol: float = 0.02       # relative change of amplitude between windows for a cycle
     decay_tol: float = 0.05       # final deviation / initial below which it has decayed
     max_step: float = np.inf
+    chaos_test: bool = False      # test oscillating trajectories for chaos (the largest Lyapunov exponent)
 
     @classmethod
     def from_config(cls, section: Mapping | None) -> "SimulationSettings":
         s = dict(section or {})
         keys = {"bound", "h", "rtol", "atol", "n_out", "window", "cycle_tol", "decay_tol"}
-        return cls(**{k: (int(v) if k == "n_out" else float(v)) for k, v in s.items() if k in keys})
+        kw = {k: (int(v) if k == "n_out" else float(v)) for k, v in s.items() if k in keys}
+        return cls(**kw, chaos_test=bool(s.get("chaos_test", False)))
 
 
 @dataclass

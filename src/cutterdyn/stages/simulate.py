@@ -12,7 +12,7 @@ from ..claims.measures import claim_values
 from ..files import write_csv
 from ..model.state_model import StateModel
 from ..names import STATE_NAMES
-from ..simulation.cases import SUMMARY_COLUMNS, CaseRunner, build_cases, trajectory_rows
+from ..simulation.cases import CHAOS_COLUMNS, SUMMARY_COLUMNS, CaseRunner, build_cases, trajectory_rows
 from ..simulation.trajectories import SimulationSettings
 
 __all__ = ["run_simulations", "model_cases"]
@@ -47,7 +47,7 @@ def run_simulations(models: Mapping[tuple[str, str], StateModel], params: Mappin
             rows += trajectory_rows(traj, names, v)
             summary.append(runner.summary_row(v, name))
         write_csv(rows, ["variant", "t", *names], out_dir / f"{name}.csv")
-    write_csv(summary, SUMMARY_COLUMNS, out_dir / "summary.csv")
+    write_csv(summary, SUMMARY_COLUMNS + (CHAOS_COLUMNS if runner.settings.chaos_test else ()), out_dir / "summary.csv")
     subject = simulation_measures.SimulationClaims(runner, normal_forms or {})
     write_claim_values(claim_values(load_claims(), "simulation", subject, variants, skip=subject.unconfigured),
                        out_dir / "claim_values.json")

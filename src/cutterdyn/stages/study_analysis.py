@@ -4,8 +4,8 @@
 The analysis of one scenario: every crossing of its equilibrium (from its seed) in the
 continuation parameter, with l1, Ψ and the criticality at each Hopf point (the paper's
 eqs (19)–(22) and (36), on the study's own model); the bifurcation picture (equilibrium and
-cycle branches, special points located) and its AUTO-07p cross-check; the largest Lyapunov
-exponent wherever one of the study's claims asks whether the motion is chaotic.
+cycle branches, special points located) and its AUTO-07p cross-check. Chaos is a simulated
+case's outcome (``study_case``).
 """
 
 from __future__ import annotations
@@ -25,7 +25,6 @@ from ..linear.numeric import linear_model
 from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
 from ..parameters import with_parameters
 from ..pipeline.scenarios import resolve_model_scenario
-from ..simulation.chaos import largest_lyapunov_exponent
 
 __all__ = ["analyse_scenario", "run_study_analysis"]
 
@@ -38,7 +37,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     analysis : dict
         ``parameter``, ``range``, ``measured_state``, ``crossings`` (each with ``value``,
         ``omega0``, ``kind`` and, at a Hopf point, ``l1``, ``psi``, ``criticality``),
-        ``branches`` (each branch's end) and ``chaos`` (the exponents the claims ask for).
+        ``branches`` (each branch's end).
     special_points, crosscheck : lists of rows
     """
     sc = resolve_model_scenario(config, name)
@@ -63,18 +62,10 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     special = [sp.row(**context) for sp in pic.special_points]
     check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
                             step=auto_step((lo, hi)))
-    chaos = []
-    for claim in claims:
-        if claim["scenario"] == name and claim["measure"] == "chaotic":
-            at = float(claim.get("at", lo))
-            start = sc.seed if sc.seed is not None else np.ones(lm.n)
-            le = largest_lyapunov_exponent(lm, with_parameters(p, R=at), start + 1e-3, 50.0, 200.0)
-            chaos.append({"at": at, "exponent": le.value, "stderr": le.stderr, "chaotic": le.chaotic})
     analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
                 "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
-                + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles],
-                "chaos": chaos}
+                + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles]}
     return analysis, special, check
 
 

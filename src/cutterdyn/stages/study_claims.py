@@ -12,8 +12,10 @@ from ..files import write_csv
 __all__ = ["run_study_claims"]
 
 
-def run_study_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping], out_csv: str | Path) -> list[dict]:
-    """Every study claim judged (:func:`judge_study_claim`), written to ``claims.csv``."""
+def run_study_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping], out_csv: str | Path,
+                     cases: Mapping[str, Mapping] | None = None) -> list[dict]:
+    """Every study claim judged (:func:`judge_study_claim`) against the analyses and the simulated
+    cases' summaries, written to ``claims.csv``."""
     rows = []
     for claim in claims:
         if claim["scenario"] not in analyses:
@@ -21,6 +23,6 @@ def run_study_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping],
                          "claimed": claim["value"], "computed": None, "tolerance": "", "verdict": "not_checkable",
                          "note": "the scenario is not among run.scenarios"})
             continue
-        rows.append(judge_study_claim(claim, analyses[claim["scenario"]]))
+        rows.append(judge_study_claim(claim, analyses[claim["scenario"]], cases))
     write_csv(rows, STUDY_CLAIM_COLUMNS, out_csv)
     return rows

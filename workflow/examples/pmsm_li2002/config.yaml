@@ -70,8 +70,17 @@ claims:
     text: "At gamma = 20 the motion is chaotic."
     source: "Li et al. 2002, sec. IV"
     scenario: nontrivial
-    measure: chaotic
-    value: true
+    measure: outcome
+    case: attractor_gamma20
+    value: chaotic
+cases:
+  attractor_gamma20:
+    title: the motion at gamma = 20
+    caption: "From a unit deviation of the nontrivial equilibrium: the strange attractor of Li et al.'s sec. IV."
+    scenario: nontrivial
     at: 20.0
+    x0: [1.0, 1.0, 1.0]
+    t_end: 200.0
+    phase: [i_q, omega]
 run:
   scenarios: [origin, nontrivial]

@@ -11,7 +11,9 @@ from __future__ import annotations
 import functools
 import hashlib
 import importlib.util
+import keyword
 import pickle
+import re
 import os
 import sys
 from importlib import resources
@@ -137,9 +139,23 @@ def _on_first_call(bind: Callable[[], Callable]) -> Callable:
 _SIGNATURE = '"void(float64[::1], float64[::1], float64[::1])"'
 
 
-def _assignments(model: StateModel) -> list[str]:
-    return ([f"    {s} = x[{i}]" for i, s in enumerate(model.states)]
-            + [f"    {s} = p[{i}]" for i, s in enumerate(model.parameters)])
+#: The generated code's own names (and Python's keywords), which a model's state or parameter may
+#: not take there: a state named x would overwrite the state vector x.
+_RESERVED = frozenset({"x", "p", "out", "y", "J", "fR", "acc", "a", "i", "j", "k", "np", "math", "numba", "range",
+                       "rhs", "variational", "shoot", "_shoot"}) | frozenset(keyword.kwlist)
+_GENERATED = re.compile(r"(c_|fR)[0-9]+")
+
+
+def _renamed(model: StateModel) -> dict:
+    """The model's symbols that clash with the generated code's names, each to one that cannot
+    (a leading underscore, which no config name has); empty for the paper's model."""
+    return {s: sp.Symbol("_" + s.name) for s in (*model.states, *model.parameters)
+            if s.name in _RESERVED or _GENERATED.fullmatch(s.name)}
+
+
+def _assignments(model: StateModel, renamed: dict) -> list[str]:
+    return ([f"    {renamed.get(s, s)} = x[{i}]" for i, s in enumerate(model.states)]
+            + [f"    {renamed.get(s, s)} = p[{i}]" for i, s in enumerate(model.parameters)])
 
 
 def compile_variational(model: StateModel) -> Callable:
@@ -154,11 +170,12 @@ def compile_variational(model: StateModel) -> Callable:
     n = len(model.states)
     J = model.jacobian()
     fR = model.rhs.diff(model.parameters[0])  # the continuation parameter: R for the paper's model
-    exprs = list(model.rhs) + [J[i, j] for i in range(n) for j in range(n)] + list(fR)
+    renamed = _renamed(model)
+    exprs = [e.xreplace(renamed) for e in (*model.rhs, *(J[i, j] for i in range(n) for j in range(n)), *fR)]
     subs, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c_"))
     lines = ["import math", "", "import numba", "import numpy as np", "", "",
              f"@numba.njit({_SIGNATURE}, cache=True)", "def variational(y, p, out):", "    x = y"]
-    lines += _assignments(model)
+    lines += _assignments(model, renamed)
     lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
     lines += [f"    out[{i}] = {sp.pycode(reduced[i])}" for i in range(n)]
     lines.append(f"    J = np.empty(({n}, {n}))")
@@ -202,9 +219,10 @@ def compile_rhs(model: StateModel) -> Callable:
     integration kernels of ``_integrators.py`` (compiled once for every model, with
     this function as their argument) as ``.integrate`` and ``.trajectory``.
     """
-    subs, exprs = sp.cse(list(model.rhs), symbols=sp.numbered_symbols("c_"))
+    renamed = _renamed(model)
+    subs, exprs = sp.cse([e.xreplace(renamed) for e in model.rhs], symbols=sp.numbered_symbols("c_"))
     lines = [f"@numba.njit({_SIGNATURE}, cache=True)", "def rhs(x, p, out):"]
-    lines += _assignments(model)
+    lines += _assignments(model, renamed)
     lines += [f"    {s} = {sp.pycode(e)}" for s, e in subs]
     lines += [f"    out[{i}] = {sp.pycode(e)}" for i, e in enumerate(exprs)]
     src = "\n".join(lines) + "\n"
