@@ -252,3 +252,27 @@ def test_a_study_needs_no_model_variants_but_the_papers_run_does(tmp_path):
     path.write_text(yaml.safe_dump(paper))
     with pytest.raises(ConfigError, match=r"^config error: run.variants: required"):
         load_config(path)
+
+
+def test_the_chart_of_a_configured_model_puts_its_bautin_point_where_l1_vanishes(capsys):
+    """The design chart over a configured model's (R, Kn), Kc held: its Bautin point, located on
+    the Hopf curve by the codimension-two continuation, against the root of l1(Kn) at the Hopf
+    point, which Kn (a cubic gain at the origin) does not move: l1 is affine in Kn there."""
+    gear = ROOT / "workflow" / "examples" / "gear_drive" / "config.yaml"
+    assert main(["chart", "--config", str(gear), "--scenario", "gear_energies", "--over-range", "0.01", "0.2",
+                 "--y", "Kn", "--y-range", "-0.2", "0.1", "--n-y", "2", "--held", "Kc"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["parameter"] == "R" and out["y"] == "Kn" and out["held"] == {"Kc": 1.5}
+    (b,) = out["bautin"]
+    sc = resolve_model_scenario(load_config(gear), "gear_energies")
+    forms, lm = MultilinearForms(sc.model), LinearModel(sc.model)
+    crossing = [c for c in find_crossings(lm, sc.parameters, (0.01, 0.2), 200, x_start=sc.seed)[0] if c.kind == "hopf"][0]
+    names = sc.model.parameter_names
+    l1 = []
+    for kn in (-0.1, 0.1):
+        p = np.array(sc.parameters)
+        p[names.index("Kn")], p[0] = kn, crossing.value
+        l1.append(hopf_coefficients(forms, np.array(crossing.equilibrium), p, crossing.omega0).l1)
+    root = -0.1 + 0.2 * l1[0] / (l1[0] - l1[1])
+    assert_allclose(b["Kn"], root, rtol=1e-6)
+    assert_allclose(b["R"], crossing.value, rtol=1e-9)

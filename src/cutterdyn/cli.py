@@ -21,8 +21,8 @@ from typing import Sequence
 from .pipeline.config import R_WINDOW, apply_overrides, load_config
 from .pipeline.loader import ConfigError
 from .pipeline.scenarios import apply_fit, scenario_spec
-from .cli_models import (crossing_json, model_crossings, model_picture, model_scenario, parse_assignment,
-                         refuse_configured)
+from .cli_models import (crossing_json, model_chart, model_crossings, model_picture, model_scenario,
+                         parse_assignment)
 
 __all__ = ["main", "build_parser", "parse_assignment"]
 
@@ -76,6 +76,11 @@ def build_parser() -> argparse.ArgumentParser:
     chart.add_argument("--y-range", nargs=2, type=float, default=[0.0, 12.0], metavar=("LO", "HI"),
                        help="the window of --y (default 0 12)")
     chart.add_argument("--n-y", type=int, default=17, help="--y grid points of the fold-of-cycles curve (default 17)")
+    _over(chart, "a configured model's scenario: the chart's first axis, continued (default: the scenario's "
+                 "continuation_parameter), in --over-range")
+    chart.add_argument("--held", metavar="NAME", default=None,
+                       help="a configured model's scenario: the parameter held at its value in the place of the "
+                            "paper's Kc (default: its first other parameter)")
     return parser
 
 
@@ -249,7 +254,17 @@ def _chart(args: argparse.Namespace) -> dict:
     from .nonlinear.second_lyapunov import HigherForms
     from .parameters import parameter_vector
 
-    refuse_configured(args, "chart")
+    configured = model_scenario(args)
+    if configured is not None:
+        sc, p, value_range = configured
+        lo, hi = args.y_range
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise ConfigError("--y-range", [lo, hi], "must be finite with LO < HI")
+        if not 2 <= args.n_y <= 400:
+            raise ConfigError("--n-y", args.n_y, "must be in 2..400")
+        return model_chart(sc, p, value_range, args.y, (lo, hi), args.n_y, args.held)
+    if args.held is not None:
+        raise ConfigError("--held", args.held, "is for a configured model (the paper's chart holds Kc: --Kc)")
     if args.system != "controlled":
         raise ConfigError("--system", args.system, "the design chart is of the controlled system (its gains)")
     lo, hi = args.y_range

@@ -15,7 +15,7 @@ from .pipeline.config import load_config
 from .pipeline.loader import _MISSING, ConfigError
 
 __all__ = ["parse_assignment", "model_scenario", "model_crossings", "model_picture", "crossing_json",
-           "refuse_configured"]
+           "model_chart"]
 
 
 def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple[str, float]:
@@ -132,18 +132,38 @@ def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
     return {**head, "special_points": points, "branches": branches}
 
 
+def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[float, float], n_y: int,
+                held: str | None) -> dict:
+    """``cutterdyn chart`` on a configured model: the design chart in (its continuation parameter,
+    ``y``) with ``held`` at its value; Bautin points and the fold-of-cycles curve, by name."""
+    from .bifurcation.chart import ChartSettings, design_chart
+    from .linear.numeric import LinearModel
+    from .model.relabel import place_parameters
+    from .nonlinear.lyapunov import MultilinearForms
+    from .nonlinear.second_lyapunov import HigherForms
+
+    names = sc.model.parameter_names
+    x = names[0]
+    if y not in names or y == x:
+        raise ConfigError("--y", y, f"must be a parameter of model {sc.model.variant!r} other than {x} (one of "
+                          + ", ".join(n for n in names if n != x) + ")")
+    if sc.gains and y not in sc.gains:
+        raise ConfigError("--y", y, f"is not one of scenario {sc.name!r}'s gains ({', '.join(sc.gains)})")
+    held = held or next((n for n in names if n not in (x, y)), None)
+    if held is None or held not in names or held in (x, y):
+        raise ConfigError("--held", held, f"must be a parameter of model {sc.model.variant!r} other than {x} and {y}")
+    model, q = place_parameters(sc.model, p, {"R": x, "Kn": y, "Kc": held})
+    value = float(p[names.index(held)])
+    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model), q, value,
+                      tuple(x_range), ChartSettings(y_range=tuple(y_range), n_y=n_y, check_n_y=0))
+    return {"parameter": x, "y": y, "held": {held: value}, "measured_state": sc.model.measured_state,
+            "hopf": {"value": ch.R0, "omega0": ch.omega0} if ch.R0 is not None else None,
+            "bautin": [{x: b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]} for b in ch.bautin],
+            "lpc_curve": [{y: f["Kn"], x: f["R"], "amplitude": f["amplitude_omega1"], "period": f["period"]}
+                          for f in ch.lpc]}
+
+
 def crossing_json(c) -> dict:
     """A crossing as ``cutterdyn hopf`` prints it, its parameter's value under ``value``."""
     return {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
             "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
-
-
-def refuse_configured(args: argparse.Namespace, command: str) -> None:
-    """One line where a command that runs on the paper's model only is given a configured one."""
-    from .pipeline.scenarios import is_model_scenario
-
-    if is_model_scenario(load_config(args.config), args.scenario):
-        raise ConfigError("--scenario", args.scenario, f"is of a configured model: {command} does not run on one "
-                                                       "yet (hopf, lyapunov and continue do)")
-
-

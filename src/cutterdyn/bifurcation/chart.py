@@ -32,7 +32,6 @@ import numpy as np
 
 from ..linear.numeric import LinearModel
 from ..model.state_model import StateModel
-from ..model.symbols import PARAMETER_INDEX
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.second_lyapunov import HigherForms
 from ..parameters import with_parameters
@@ -129,9 +128,10 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     pad = (hi - lo) / 12.0                # the Hopf curve is followed a little beyond the range
     # The Hopf points are found first at the scenario's Kn (a law's gain at its value), else at
     # Kn = 0, else at the range's foot.
-    Kn0 = float(p[PARAMETER_INDEX["Kn"]])
+    names = model.parameter_names  # the places R, Kn and Kc (a relabelled model's axes)
+    Kn0 = float(p[names.index("Kn")])
     chart.y_start = Kn0 if lo <= Kn0 <= hi else 0.0 if lo <= 0.0 <= hi else lo
-    q = with_parameters(p, Kc=Kc, Kn=chart.y_start)
+    q = with_parameters(p, names, Kc=Kc, Kn=chart.y_start)
     eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
     if not eqs:
         return chart
@@ -143,7 +143,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     chart.R0, chart.omega0 = h0.R, h0.data["omega0"]
     chart.other_lines = [("HB", s.R) for s in hopf[1:]] + [("BP", s.R) for s in eq1.special if s.type == "BP"]
     # The Bautin point: the Hopf point continued in (R, Kn), l1 along it, its zero located.
-    q0 = with_parameters(q, R=h0.R)
+    q0 = with_parameters(q, names, R=h0.R)
     curve = continue_hopf_curve(model, lm, forms, q0, "Kn", h0.x, h0.data["omega0"], R_range,
                                 (lo - pad, hi + pad), higher=higher)
     Kn_c, l1_c = np.array(curve.other), np.array(curve.l1)
@@ -165,7 +165,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     iw = model.measured_index
     trivial = not np.any([np.any(x != 0) for x in eq1.x])
     for Kn in chart.Kn_grid:
-        qk = with_parameters(q, Kn=Kn)
+        qk = with_parameters(q, names, Kn=Kn)
         # Away from the origin Kn enters the linearization, and a moving Hopf line is found anew.
         eqk = eq1 if trivial and not moves else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
         hopf_k = sorted([s for s in eqk.special if s.type == "HB"], key=lambda s: -s.R) if moves else hopf
@@ -176,7 +176,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
         eq_osc = []
         cyc_stable, starts, folds = [], [], []
         for h in hopf_k:
-            qh = with_parameters(qk, R=h.R)
+            qh = with_parameters(qk, names, R=h.R)
             br, _ = branch_from_hopf(lm, forms, qh, h.R, h.data["omega0"], h.x, R_range=R_range,
                                      settings=cycle_settings, seed_amplitude=_seed(forms, h, qh, chart.bautin))
             cyc_stable += cycle_spans(br, h.R)
@@ -284,7 +284,7 @@ def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, si
     of the continuation where there is one, else the paper's 0.7 in every state)."""
     X0, P, Xeq, meta = [], [], [], []
     for row, starts, qk, x_eq in todo:
-        qp = with_parameters(qk, R=row["R_sample"])
+        qp = with_parameters(qk, model.parameter_names, R=row["R_sample"])
         big = x_eq + 0.7
         for br in starts:
             pts = [pt for pt in br.points if pt.stable]

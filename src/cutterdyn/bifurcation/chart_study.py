@@ -85,7 +85,7 @@ def held_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearForms,
     """The Hopf curve in (x, held) through the chart's Hopf point at one held value, l1 along it at
     the chart's first y; with the parameters at its start, its rows (``hopf_curve_<variant>.csv``,
     in the chart's places) and the Bautin points on it."""
-    q = with_parameters(p, R=chart.R0, Kc=held, Kn=chart.y_start)
+    q = with_parameters(p, model.parameter_names, R=chart.R0, Kc=held, Kn=chart.y_start)
     x = nearest_equilibrium(lm, q)
     if x is None:
         raise EquilibriumError("no operating equilibrium at the chart's Hopf point")

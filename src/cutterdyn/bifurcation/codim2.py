@@ -22,7 +22,6 @@ import sympy as sp
 
 from ..linear.numeric import LinearModel
 from ..model.state_model import StateModel
-from ..model.symbols import PARAMETER_INDEX, param
 from ..nonlinear.lyapunov import MultilinearForms, critical_vectors, first_lyapunov
 from ..nonlinear.second_lyapunov import HigherForms, second_lyapunov
 from .continuation import Continuation, locate_zero, null_tangent
@@ -56,6 +55,12 @@ class HopfCurve:
     end: str = ""
 
 
+def _places(model: StateModel, other: str) -> tuple[int, int]:
+    """The places of R (the continued parameter) and ``other`` in the model's parameter vector."""
+    names = list(model.parameter_names)
+    return names.index("R"), names.index(other)
+
+
 class _HopfSystem:
     """The Hopf defining system of one model with R and ``other`` free, and its exact Jacobian."""
 
@@ -63,12 +68,12 @@ class _HopfSystem:
         x, ps = model.states, model.parameters
         self.n = n = len(x)
         self.lm, self.p = lm, np.array(p, dtype=float)
-        self.iR, self.iO = PARAMETER_INDEX["R"], PARAMETER_INDEX[other]
+        self.iR, self.iO = _places(model, other)
         J = model.jacobian()
         # J v is linear in v: its derivatives, taken at a symbolic v, serve both v_r and v_i.
         vr = sp.symbols(f"vr0:{n}", real=True)
         Jvr = J * sp.Matrix(vr)
-        pars = [param("R"), param(other)]
+        pars = [ps[self.iR], ps[self.iO]]
         f = model.rhs
         self._fx = sp.lambdify([x, ps], f.jacobian(x))
         self._fp = sp.lambdify([x, ps], f.jacobian(pars))
@@ -216,7 +221,7 @@ def continue_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearFo
     # A fixed normalization vector, not orthogonal to v: c.v = 1 fixes v's length and phase.
     sysm = _HopfSystem(model, lm, q0, other, vq.real + vq.imag)
     vq = vq / complex(sysm.c @ vq)
-    iR, iO = PARAMETER_INDEX["R"], PARAMETER_INDEX[other]
+    iR, iO = _places(model, other)
     u0 = np.concatenate([x0, vq.real, vq.imag, [omega0, q0[iR], q0[iO]]])
     scale = np.concatenate([1.0 + np.abs(u0[:-2]), [R_range[1] - R_range[0], other_range[1] - other_range[0]]])
     t_start = null_tangent(sysm.DF(u0) * scale, None, normalize=False)

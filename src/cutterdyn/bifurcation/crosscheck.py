@@ -365,7 +365,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
         folds = []
         if runner is not None and not runner.reason:
             f0 = chart.lpc[0]
-            q = with_parameters(p, Kc=chart.Kc, Kn=f0["Kn"])
+            q = with_parameters(p, model.parameter_names, Kc=chart.Kc, Kn=f0["Kn"])
             try:
                 folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, "Kn",
                                           Kn_range, R_range, f0["R"], x_hopf=x_hopf)
@@ -379,7 +379,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             elif runner is not None and not runner.reason:
                 # Beyond AUTO's curve (it creeps toward a Bautin point in small steps): AUTO
                 # restarted at this fold's Kn, its own fold of cycles there.
-                q = with_parameters(p, Kc=chart.Kc, Kn=f["Kn"])
+                q = with_parameters(p, model.parameter_names, Kc=chart.Kc, Kn=f["Kn"])
                 try:
                     theirs = runner.fold_at(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, R_range,
                                             f["R"], x_hopf=x_hopf).R

@@ -11,7 +11,7 @@ import numpy as np
 
 from .state_model import StateModel, per_model
 
-__all__ = ["exchange_parameters", "relabel_parameters"]
+__all__ = ["exchange_parameters", "relabel_parameters", "place_parameters"]
 
 
 _exchanged = per_model(lambda model: {})  # each model's exchanged copies, by the pair
@@ -70,3 +70,36 @@ def relabel_parameters(model: StateModel, p: np.ndarray,
             m, q = exchange_parameters(m, q, place, where)
             held[place], held[where] = held[where], held[place]
     return m, q
+
+
+def place_parameters(model: StateModel, p: np.ndarray, places: Mapping[str, str]) -> tuple[StateModel, np.ndarray]:
+    """The model with parameter ``places[s]`` standing in the place named ``s`` (R, Kn, Kc).
+
+    A model that has parameters of those names (the paper's) exchanges them
+    (:func:`relabel_parameters`); a model the config gives, which has its own names, is renamed
+    instead: ``places[s]`` becomes ``s`` (and a parameter of its own named ``s`` but standing in
+    no place, ``_s``), its vector unchanged. Either way a stage written over the places runs
+    over the chosen parameters.
+    """
+    from dataclasses import replace
+
+    from .symbols import symbol
+
+    names = list(model.parameter_names)
+    if all(s in names for s in places):
+        return relabel_parameters(model, p, places)
+    chosen = list(places.values())
+    for n in chosen:
+        if n not in names:
+            raise ValueError(f"{n!r} is not a parameter of the model")
+    if len(set(chosen)) != len(chosen):
+        raise ValueError(f"the parameters {chosen} are not distinct")
+    if "R" in places and places["R"] != names[0]:
+        raise ValueError(f"the continued parameter {places['R']!r} must come first (it is {names[0]!r})")
+    back = {v: k for k, v in places.items()}
+    new = [back.get(n, "_" + n if n in places else n) for n in names]
+    rename = {symbol(a): symbol(b) for a, b in zip(names, new) if a != b}
+    cp = model.characteristic_coefficients()
+    renamed = replace(model, rhs=model.rhs.xreplace(rename), charpoly=tuple(c.xreplace(rename) for c in cp),
+                      own_parameters=tuple(new))
+    return renamed, np.array(p, dtype=float)

@@ -24,7 +24,7 @@ x = z q + z̄ q̄, q = u + i v (``cutterdyn.nonlinear.lyapunov.first_lyapunov`` 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 import sympy as sp
@@ -33,7 +33,7 @@ from ..model.state_model import StateModel
 from ..model.symbols import param, symbol
 
 __all__ = ["NormalForm", "NormalFormError", "transformation_matrix", "block_form", "derive_normal_form",
-           "predicted_amplitude"]
+           "predicted_amplitude", "normal_form_at"]
 
 
 
@@ -167,7 +167,7 @@ class NormalForm:
 
 
 def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: np.ndarray,
-                       omega0: float) -> NormalForm:
+                       omega0: float, keep: Sequence[str] = ("Kn", "chi")) -> NormalForm:
     """Carry out the multiple-scales and harmonic-balance procedure at a Hopf point.
 
     Parameters
@@ -176,23 +176,27 @@ def derive_normal_form(model: StateModel, x0: np.ndarray, params: dict, dA_dR: n
     x0 : array
         The equilibrium at R0.
     params : dict
-        Parameters at R0 (Kn and chi are kept symbolic).
+        Parameters at R0 (those of ``keep`` the model has are kept symbolic).
     dA_dR : array
         Total derivative of the Jacobian along the equilibrium branch.
     omega0 : float
+    keep : sequence of str
+        Parameters kept as symbols, so that a and b are exact in them: the paper's Kn and chi by
+        default; none for a model the config gives.
     """
-    Kn, chi = param("Kn"), param("chi")
-    keep = {Kn, chi}
+    keep = {symbol(k) for k in keep if k in model.parameter_names}
     n = len(model.states)
     subs = {symbol(k): sp.Float(v, 17) for k, v in params.items() if symbol(k) not in keep}
     f = model.rhs.subs(subs)
-    A_num = np.array(model.jacobian().subs(subs).subs(dict(zip(model.states, x0))).subs({Kn: 0, chi: 0}),
+    A_num = np.array(model.jacobian().subs(subs).subs(dict(zip(model.states, x0))).subs(dict.fromkeys(keep, 0)),
                      dtype=float)
     # The Jacobian at x0 must not depend on Kn, chi (true at an equilibrium with
     # omega2 = 0, where chi omega2^2 and Kn omega1^3 have no linear part).
     A_sym = model.jacobian().subs(subs).subs(dict(zip(model.states, x0)))
     if A_sym.free_symbols & keep:
-        raise NormalFormError("the Jacobian at the equilibrium depends on Kn or chi: no polynomial normal form")
+        raise NormalFormError("the Jacobian at the equilibrium depends on "
+                              + " or ".join(sorted(str(k) for k in A_sym.free_symbols & keep))
+                              + ": no polynomial normal form")
     T, eig = transformation_matrix(A_num, omega0)
     Tinv = np.linalg.inv(T)
     # The ansatz needs J in exact block form; T^{-1} A T equals it up to roundoff,
@@ -304,3 +308,43 @@ def predicted_amplitude(summary: Mapping, R, Kn: float, chi: float):
     r2 = -summary["delta_r"] * (np.asarray(R, dtype=float) - summary["R0"]) / a
     amp = np.where(r2 > 0, np.sqrt(np.abs(r2)), np.nan) * summary["omega1_per_unit_r"]
     return float(amp) if amp.ndim == 0 else amp
+
+
+def normal_form_at(model: StateModel, lm, forms, x0: np.ndarray, p: np.ndarray, omega0: float,
+                   cycles: Sequence = ()) -> dict:
+    """A model's normal form at one Hopf point, all parameters numeric, with its two checks.
+
+    The cubic coefficients a, b against Kuznetsov's c1 in the normalization of T (a = Re(c1)/4,
+    b = Im(c1)/4, :func:`cutterdyn.nonlinear.lyapunov.first_lyapunov`); and, where a cycle branch
+    of ``cycles`` (:class:`cutterdyn.bifurcation.cycles.CycleBranch`) starts at this Hopf point,
+    the amplitude of the model's measured state that eq (63) predicts at the branch's first
+    point at least 1 % of its R span from the Hopf point, against the continued cycle's.
+    """
+    from .lyapunov import first_lyapunov
+
+    names = model.parameter_names
+    nf = derive_normal_form(model, x0, dict(zip(names, map(float, p))), lm.jacobian_derivative(x0, p), omega0,
+                            keep=())
+    q = nf.T[:, 0] + 1j * nf.T[:, 1]
+    Tinv = np.linalg.inv(nf.T)
+    pvec = np.conj((Tinv[0] - 1j * Tinv[1]) / 2)  # <p, q> = 1 with x = z q + c.c., z = (y1 - i y2) / 2
+    c1 = first_lyapunov(*forms.at(x0, p), omega0, q, pvec)
+    im = model.measured_index
+    out = {"delta_r": nf.delta_r, "delta_theta": nf.delta_theta, "a": float(nf.a), "b": float(nf.b),
+           "a_from_c1": c1.real / 4, "b_from_c1": c1.imag / 4, "measured_per_unit_r": nf.state_amplitude(im),
+           "block_deviation": nf.block_deviation, "cycle_check": None}
+    R0 = float(p[0])
+    for br in cycles:
+        pts = br.points
+        if not pts or abs(pts[0].R - R0) > 1e-6 * (1 + abs(R0)):
+            continue
+        span = max(abs(pt.R - R0) for pt in pts)
+        pt = next((pt for pt in pts if abs(pt.R - R0) >= 0.01 * span), None)
+        if pt is None or span == 0:
+            continue
+        r2 = -nf.delta_r * (pt.R - R0) / float(nf.a)
+        predicted = float(np.sqrt(r2)) * out["measured_per_unit_r"] if r2 > 0 else None
+        out["cycle_check"] = {"branch": br.id, "R": pt.R, "continued": float(pt.amplitude[im]),
+                              "predicted": predicted}
+        break
+    return out

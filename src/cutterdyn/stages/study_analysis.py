@@ -3,7 +3,8 @@
 
 The analysis of one scenario: every crossing of its equilibrium (from its seed) in the
 continuation parameter, with l1, Ψ and the criticality at each Hopf point (the paper's
-eqs (19)–(22) and (36), on the study's own model); the bifurcation picture (equilibrium and
+eqs (19)–(22) and (36), on the study's own model) and the third-order normal form there
+(eqs (33)–(63), checked against c1 and against the continued cycles); the bifurcation picture (equilibrium and
 cycle branches, special points located) and its AUTO-07p cross-check. Chaos is a simulated
 case's outcome (``study_case``).
 """
@@ -23,6 +24,7 @@ from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
 from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
+from ..nonlinear.normal_form import normal_form_at
 from ..parameters import with_parameters
 from ..pipeline.scenarios import resolve_model_scenario
 
@@ -58,6 +60,10 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
             row.update(l1=hc.l1, psi=hc.psi, criticality=criticality(hc.l1, abs(hc.c1)))
         rows.append(row)
     pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
+    for c, row in zip(crossings, rows):
+        if c.kind == "hopf":
+            row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
+                                                with_parameters(p, R=c.value), c.omega0, pic.cycles)
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     special = [sp.row(**context) for sp in pic.special_points]
     check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,

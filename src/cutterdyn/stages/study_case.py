@@ -71,9 +71,9 @@ def run_study_case(config: Mapping, name: str, out_dir: str | Path) -> dict:
     out_dir = Path(out_dir)
     summary, rows, plot = simulate_study_case(config, name)
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
-    sc_param = f"{summary['parameter']} = {summary['at']:g}"
-    plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"],
-                    f"{summary['title']} ({sc_param})", summary["outcome"], [out_dir / f"{name}.png"])
+    title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")
+    plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], title,
+                    summary["outcome"], [out_dir / f"{name}.png"])
     write_json(summary, out_dir / f"{name}.json")
     print(f"{name}: {summary['outcome']} ({summary['note']})")
     return summary

@@ -112,5 +112,22 @@ scenarios:
     continuation_parameter: R
     range: [0.01, 0.2]
     equilibrium_seed: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+cases:
+  inside_unstable_cycle:
+    title: the gear drive by its energies at R = 0.05, a speed deviation of 2 rad/s
+    caption: "Above the subcritical Hopf point the equilibrium is stable, inside the unstable cycle born there: the deviation decays."
+    scenario: gear_energies
+    at: 0.05
+    x0: [0.0, 0.0, 0.0, 2.0, 0.0, 0.0]
+    t_end: 150.0
+    phase: [alpha1, omega1]
+  outside_unstable_cycle:
+    title: the gear drive by its energies at R = 0.05, a speed deviation of 5 rad/s
+    caption: "The same drive from outside the unstable cycle: the oscillation grows past the bound, a hard onset."
+    scenario: gear_energies
+    at: 0.05
+    x0: [0.0, 0.0, 0.0, 5.0, 0.0, 0.0]
+    t_end: 150.0
+    phase: [alpha1, omega1]
 run:
   scenarios: [gear, gear_energies]
