@@ -276,3 +276,22 @@ def test_the_chart_of_a_configured_model_puts_its_bautin_point_where_l1_vanishes
     root = -0.1 + 0.2 * l1[0] / (l1[0] - l1[1])
     assert_allclose(b["Kn"], root, rtol=1e-6)
     assert_allclose(b["R"], crossing.value, rtol=1e-9)
+
+
+def test_the_normal_form_of_a_configured_model_agrees_with_c1_transversality_and_the_cycles(li2002):
+    """Li et al.'s Hopf point: the multiple-scales normal form (eqs (33)-(63), every number the
+    model's) against Kuznetsov's c1 in the same normalization, its linear term against the
+    crossing's dRe, and its predicted cycle against the continued one near the Hopf point."""
+    from cutterdyn.stages.study_analysis import analyse_scenario
+
+    analysis, _, _ = analyse_scenario(li2002, "nontrivial", [], None)
+    (hopf,) = [c for c in analysis["crossings"] if c["kind"] == "hopf"]
+    nf = hopf["normal_form"]
+    assert_allclose([nf["a"], nf["b"]], [nf["a_from_c1"], nf["b_from_c1"]], rtol=1e-10)
+    sc = resolve_model_scenario(li2002, "nontrivial")
+    (c,) = [c for c in find_crossings(LinearModel(sc.model), sc.parameters, (8.0, 20.0), 200, x_start=sc.seed)[0]
+            if c.kind == "hopf"]
+    assert_allclose(nf["delta_r"], c.dRe, rtol=1e-8)
+    check = nf["cycle_check"]
+    assert check is not None and check["R"] < hopf["value"]  # subcritical: the cycles lie below
+    assert_allclose(check["predicted"], check["continued"], rtol=2e-2)

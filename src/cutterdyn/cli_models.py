@@ -136,27 +136,13 @@ def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[floa
                 held: str | None) -> dict:
     """``cutterdyn chart`` on a configured model: the design chart in (its continuation parameter,
     ``y``) with ``held`` at its value; Bautin points and the fold-of-cycles curve, by name."""
-    from .bifurcation.chart import ChartSettings, design_chart
-    from .linear.numeric import LinearModel
-    from .model.relabel import place_parameters
-    from .nonlinear.lyapunov import MultilinearForms
-    from .nonlinear.second_lyapunov import HigherForms
+    from .bifurcation.chart import ChartSettings
+    from .bifurcation.chart_study import chart_over
 
-    names = sc.model.parameter_names
-    x = names[0]
-    if y not in names or y == x:
-        raise ConfigError("--y", y, f"must be a parameter of model {sc.model.variant!r} other than {x} (one of "
-                          + ", ".join(n for n in names if n != x) + ")")
-    if sc.gains and y not in sc.gains:
-        raise ConfigError("--y", y, f"is not one of scenario {sc.name!r}'s gains ({', '.join(sc.gains)})")
-    held = held or next((n for n in names if n not in (x, y)), None)
-    if held is None or held not in names or held in (x, y):
-        raise ConfigError("--held", held, f"must be a parameter of model {sc.model.variant!r} other than {x} and {y}")
-    model, q = place_parameters(sc.model, p, {"R": x, "Kn": y, "Kc": held})
-    value = float(p[names.index(held)])
-    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model), q, value,
-                      tuple(x_range), ChartSettings(y_range=tuple(y_range), n_y=n_y, check_n_y=0))
-    return {"parameter": x, "y": y, "held": {held: value}, "measured_state": sc.model.measured_state,
+    x, held = sc.chart_axes(y, held, "--y", "--held")
+    ch = chart_over(sc.model, p, x_range, y, held, ChartSettings(y_range=tuple(y_range), n_y=n_y, check_n_y=0))
+    return {"parameter": x, "y": y, "held": {held: float(p[sc.model.parameter_names.index(held)])},
+            "measured_state": sc.model.measured_state,
             "hopf": {"value": ch.R0, "omega0": ch.omega0} if ch.R0 is not None else None,
             "bautin": [{x: b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]} for b in ch.bautin],
             "lpc_curve": [{y: f["Kn"], x: f["R"], "amplitude": f["amplitude_omega1"], "period": f["period"]}

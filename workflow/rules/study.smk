@@ -37,6 +37,24 @@ rule study_analysis:
         "../scripts/study_analysis.py"
 
 
+rule study_chart:
+    """A scenario's design chart over (its continuation parameter, chart.y), chart.held at its value."""
+    input:
+        code=rule_sources("study_chart"),
+    output:
+        record="results/study/{scenario}/chart.json",
+        figure="results/study/{scenario}/chart.png",
+    params:
+        config=CONFIG,
+        out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
+    log:
+        "logs/study/chart_{scenario}.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/study_chart.py"
+
+
 rule study_case:
     """One simulated case: a trajectory from the scenario's equilibrium, classified (chaos among the outcomes)."""
     input:
@@ -83,6 +101,8 @@ rule study_report:
         crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=SCENARIOS),
         cases=expand("results/study/cases/{case}.json", case=CASES),
         figures=expand("results/study/cases/{case}.png", case=CASES),
+        charts=expand("results/study/{scenario}/chart.json", scenario=CHARTS),
+        chart_figures=expand("results/study/{scenario}/chart.png", scenario=CHARTS),
         templates=Path(workflow.basedir) / "report" / "study.html.j2",
         code=rule_sources("study_report"),
     output:

@@ -20,6 +20,7 @@ SCENARIOS = CONFIG["run"]["scenarios"]
 MODELS = sorted({CONFIG["scenarios"][_name]["model"] for _name in SCENARIOS})
 STUDY_CLAIMS = CONFIG.get("claims", [])
 CASES = sorted(CONFIG.get("cases") or {})
+CHARTS = [_name for _name in SCENARIOS if "chart" in CONFIG["scenarios"][_name]]
 for _case, _spec in (CONFIG.get("cases") or {}).items():
     if _spec["scenario"] not in SCENARIOS:
         sys.stderr.write(f"config error: cases.{_case}.scenario = {_spec['scenario']!r}: is not one of run.scenarios "

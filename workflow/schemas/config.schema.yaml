@@ -127,6 +127,21 @@ properties:
           type: array
           items: {type: string}
           description: the parameters a controller design chart may step
+        chart:
+          type: object
+          additionalProperties: false
+          required: [y, y_range]
+          description: >
+            a study scenario's design chart over (its continuation parameter, y), held at its
+            value (default, the model's first other parameter)
+          properties:
+            y: {type: string}
+            y_range: {$ref: "#/$defs/range"}
+            held: {type: string}
+            n_y: {type: integer, minimum: 2, maximum: 400}
+            n_x: {type: integer, minimum: 10, maximum: 2000}
+            check_n_y: {type: integer, minimum: 0, maximum: 50}
+            t_end: {type: number, exclusiveMinimum: 0}
         controller:
           type: object
           additionalProperties: false

@@ -12,5 +12,6 @@ with one_line_errors():
     analyses = {a["scenario"]: a for a in map(read_json, snakemake.input.analyses)}
     checks = {a: read_csv(p) for a, p in zip(analyses, snakemake.input.crosschecks)}
     cases = [(read_json(j), f) for j, f in zip(snakemake.input.cases, snakemake.input.figures)]
+    charts = [(read_json(j), f) for j, f in zip(snakemake.input.charts, snakemake.input.chart_figures)]
     run_study_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
-                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases)
+                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases, charts)

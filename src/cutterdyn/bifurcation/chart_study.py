@@ -20,10 +20,10 @@ from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.second_lyapunov import HigherForms
 from ..parameters import with_parameters
-from .chart import DesignChart
+from .chart import ChartSettings, DesignChart, design_chart
 from .codim2 import HopfCurve, continue_hopf_curve
 
-__all__ = ["ChartAxes", "held_hopf_curve", "held_value_summary", "chart_plot_data", "axis_label"]
+__all__ = ["ChartAxes", "held_hopf_curve", "held_value_summary", "chart_plot_data", "axis_label", "chart_over"]
 
 
 @dataclass(frozen=True)
@@ -131,3 +131,19 @@ def axis_label(name: str) -> str:
     if len(name) > 1 and name[0] == "K":
         return f"${name[0]}_{name[1:]}$" if len(name) == 2 else f"${name[0]}_{{{name[1:]}}}$"
     return name
+
+
+def chart_over(model: StateModel, p: np.ndarray, x_range: tuple[float, float], y: str, held: str,
+               settings: ChartSettings) -> DesignChart:
+    """The design chart of any model over (its first parameter, ``y``), ``held`` at its value in p.
+
+    The three parameters are put in the chart's places R, Kn and Kc
+    (:func:`cutterdyn.model.relabel.place_parameters`); the chart's results stay in those places,
+    which :class:`ChartAxes` names back.
+    """
+    from ..model.relabel import place_parameters
+
+    names = model.parameter_names
+    placed, q = place_parameters(model, p, {"R": names[0], "Kn": y, "Kc": held})
+    return design_chart(placed, LinearModel(placed), MultilinearForms(placed), HigherForms(placed), q,
+                        float(p[list(names).index(held)]), tuple(x_range), settings)

@@ -334,17 +334,15 @@ def normal_form_at(model: StateModel, lm, forms, x0: np.ndarray, p: np.ndarray, 
            "a_from_c1": c1.real / 4, "b_from_c1": c1.imag / 4, "measured_per_unit_r": nf.state_amplitude(im),
            "block_deviation": nf.block_deviation, "cycle_check": None}
     R0 = float(p[0])
-    for br in cycles:
-        pts = br.points
-        if not pts or abs(pts[0].R - R0) > 1e-6 * (1 + abs(R0)):
-            continue
-        span = max(abs(pt.R - R0) for pt in pts)
-        pt = next((pt for pt in pts if abs(pt.R - R0) >= 0.01 * span), None)
-        if pt is None or span == 0:
-            continue
-        r2 = -nf.delta_r * (pt.R - R0) / float(nf.a)
-        predicted = float(np.sqrt(r2)) * out["measured_per_unit_r"] if r2 > 0 else None
-        out["cycle_check"] = {"branch": br.id, "R": pt.R, "continued": float(pt.amplitude[im]),
-                              "predicted": predicted}
-        break
+    # The branch born here: the one whose first orbit (the small seed cycle) is nearest R0.
+    born = [br for br in cycles if br.points]
+    br = min(born, key=lambda b: abs(b.points[0].R - R0), default=None)
+    if br is not None:
+        span = max(abs(pt.R - R0) for pt in br.points)
+        if abs(br.points[0].R - R0) <= 0.05 * span:
+            pt = next((pt for pt in br.points if abs(pt.R - R0) >= 0.01 * span), None)
+            r2 = -nf.delta_r * (pt.R - R0) / float(nf.a) if pt is not None else -1.0
+            out["cycle_check"] = None if pt is None else {
+                "branch": br.id, "R": pt.R, "continued": float(pt.amplitude[im]),
+                "predicted": float(np.sqrt(r2)) * out["measured_per_unit_r"] if r2 > 0 else None}
     return out

@@ -71,6 +71,23 @@ class ModelScenario:
     def continuation_parameter(self) -> str:
         return self.model.parameter_names[0]
 
+    def chart_axes(self, y: str, held: str | None, y_key: str, held_key: str) -> tuple[str, str]:
+        """The design chart's axes: the continuation parameter, and the held parameter (``held``,
+        or the model's first other than those two); ``y`` one of the gains where the scenario
+        names them. Errors name ``y_key`` and ``held_key``."""
+        names = self.model.parameter_names
+        x = names[0]
+        if y not in names or y == x:
+            raise ConfigError(y_key, y, f"must be a parameter of model {self.model.variant!r} other than {x} "
+                              "(one of " + ", ".join(n for n in names if n != x) + ")")
+        if self.gains and y not in self.gains:
+            raise ConfigError(y_key, y, f"is not one of scenario {self.name!r}'s gains ({', '.join(self.gains)})")
+        held = held or next((n for n in names if n not in (x, y)), None)
+        if held is None or held not in names or held in (x, y):
+            raise ConfigError(held_key, held, f"must be a parameter of model {self.model.variant!r} other than "
+                                              f"{x} and {y}")
+        return x, held
+
     def equilibrium_seeds(self, p, at: float) -> list | None:
         """The equilibrium at the continuation parameter ``at``, by Newton from the seed, as the
         seeds of the bifurcation picture (None without a seed: the multistart search decides).

@@ -27,11 +27,12 @@ def _shown(value):
 def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
                       claims: Sequence[Mapping], rows: Sequence[Mapping],
                       crosschecks: Mapping[str, Sequence[Mapping]],
-                      cases: Sequence[tuple[Mapping, str | Path]] = ()) -> dict:
+                      cases: Sequence[tuple[Mapping, str | Path]] = (),
+                      charts: Sequence[tuple[Mapping, str | Path]] = ()) -> dict:
     """What the study's report template shows: its title, models (equations in LaTeX, and by
     energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
-    and its cross-check counts, and its simulated cases. ``records`` are the models' records
-    (``study_model``), by name; ``cases`` each case's summary with its figure's path."""
+    and its cross-check counts, its simulated cases and design charts. ``records`` are the models'
+    records (``study_model``), by name; ``cases`` and ``charts`` each record with its figure's path."""
     models = []
     for mname, record in records.items():
         spec = config["models"][mname]
@@ -51,13 +52,17 @@ def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                         "claimed": _shown(r["claimed"]), "computed": _shown(r["computed"])} for r in rows],
             "analyses": list(analyses.values()), "crosscheck": counts,
             "cases": [{**c, "figure": figure(path, f"case {c['case']}: {c['outcome']}")} for c, path in cases],
+            "charts": {c["scenario"]: {**c, "figure": figure(path, f"design chart of {c['scenario']}")}
+                       for c, path in charts},
             "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
                                                                                 "not_checkable")}}
 
 
 def run_study_report(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path,
-                     html: str | Path, pdf: str | Path, cases: Sequence[tuple[Mapping, str | Path]] = ()) -> None:
+                     html: str | Path, pdf: str | Path, cases: Sequence[tuple[Mapping, str | Path]] = (),
+                     charts: Sequence[tuple[Mapping, str | Path]] = ()) -> None:
     """:func:`study_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
-    data = study_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases)
+    data = study_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
+                             charts)
     write_report(data, template_dir, html, pdf, template="study.html.j2")

@@ -112,6 +112,9 @@ scenarios:
     continuation_parameter: R
     range: [0.01, 0.2]
     equilibrium_seed: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    gains: [Kc, Kn]
+    # The controller design chart in (R, Kn), Kc held: where the cubic gain makes the onset soft.
+    chart: {y: Kn, y_range: [-0.2, 0.1], n_y: 9, held: Kc}
 cases:
   inside_unstable_cycle:
     title: the gear drive by its energies at R = 0.05, a speed deviation of 2 rad/s

@@ -1,0 +1,54 @@
+"""A study scenario's design chart (``chart:`` in the scenario): the chart of
+:mod:`cutterdyn.bifurcation.chart` over (its continuation parameter, ``y``), ``held`` at its value;
+its regions, Bautin points and fold-of-cycles curve named after the scenario's parameters
+(``chart.json``), and drawn (``chart.png``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping
+
+from ..bifurcation.chart import ChartSettings
+from ..bifurcation.chart_study import axis_label, chart_over, chart_plot_data
+from ..figures.chart import plot_design_chart
+from ..files import write_json
+from ..pipeline.loader import ConfigError
+from ..pipeline.scenarios import resolve_model_scenario
+
+__all__ = ["study_chart", "run_study_chart"]
+
+
+def study_chart(config: Mapping, name: str) -> tuple[dict, dict]:
+    """The chart of scenario ``name``: its JSON record and what its figure draws."""
+    spec = config["scenarios"][name]
+    section = spec["chart"]
+    key = f"scenarios.{name}.chart"
+    sc = resolve_model_scenario(config, name)
+    x, held = sc.chart_axes(section["y"], section.get("held"), f"{key}.y", f"{key}.held")
+    y = section["y"]
+    lo, hi = (float(v) for v in section["y_range"])
+    if not lo < hi:
+        raise ConfigError(f"{key}.y_range", section["y_range"], "must satisfy LO < HI")
+    x_range = tuple(float(v) for v in spec["range"])
+    settings = ChartSettings.from_config({"check_n_y": 0, **section})
+    ch = chart_over(sc.model, sc.parameters, x_range, y, held, settings)
+    names = {"R": x, "Kn": y, "Kc": held}
+    rename = lambda rows: [{names.get(k, k): v for k, v in r.items()} for r in rows]  # noqa: E731
+    record = {"scenario": name, "x": x, "y": y, "held": {held: float(sc.parameters[sc.model.parameter_names.index(held)])},
+              "hopf": None if ch.R0 is None else {x: ch.R0, "omega0": ch.omega0},
+              "bautin": rename(ch.bautin), "fold_of_cycles": rename(ch.lpc), "regions": rename(ch.regions),
+              "y_grid": ch.Kn_grid.tolist()}
+    return record, chart_plot_data(ch, x_range)
+
+
+def run_study_chart(config: Mapping, name: str, out_dir: str | Path) -> dict:
+    """:func:`study_chart`, written: ``chart.json`` and ``chart.png``."""
+    out_dir = Path(out_dir)
+    record, plot = study_chart(config, name)
+    title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
+    plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]))
+    write_json(record, out_dir / "chart.json")
+    for b in record["bautin"]:
+        print(f"{name}: Bautin point at {record['x']} = {b[record['x']]:.10g}, {record['y']} = {b[record['y']]:.10g}")
+    return record

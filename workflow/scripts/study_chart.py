@@ -1,0 +1,11 @@
+"""Snakemake adapter: a study scenario's design chart."""
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")
+sys.stdout = sys.stderr
+
+from cutterdyn.pipeline.adapters import one_line_errors
+from cutterdyn.stages.study_chart import run_study_chart
+
+with one_line_errors():
+    run_study_chart(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir)
