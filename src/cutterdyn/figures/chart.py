@@ -26,7 +26,8 @@ def stacked_offsets(where: Sequence[tuple[float, float]], near_x: float = 0.15, 
 
 
 def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x=None, xlabel: str | None = None,
-                      marks: Sequence[tuple[str, float, float]] = (), ylabel: str = r"$K_n$") -> None:
+                      marks: Sequence[tuple[str, float, float]] = (), ylabel: str = r"$K_n$",
+                      mark_label: str | None = "paper's case") -> None:
     """The controller design chart: regions over (R, Kn), or over (winding temperature, Kn)
     with ``to_x`` mapping R to the temperature, in the whole window and zoomed on R0*.
 
@@ -40,6 +41,8 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
         axis labels.
     marks : sequence of (label, R, Kn)
         The paper's cases.
+    mark_label : str or None
+        The marks' legend entry (None: none, for a chart that marks no case).
     """
     relabelled = xlabel is not None and to_x is None   # another parameter than R on the x axis
     to_x = to_x or (lambda r: r)
@@ -99,8 +102,9 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
     handles += [plt.Line2D([], [], color=COLORS["hopf"], label="Hopf"),
                 plt.Line2D([], [], color=COLORS["static"], ls="--", label="static crossing (BP)"),
                 plt.Line2D([], [], color=COLORS["lpc"], label="fold of cycles (LPC)"),
-                plt.Line2D([], [], color="k", marker="o", ls="", label="Bautin point"),
-                plt.Line2D([], [], color="k", marker="*", ls="", label="paper's case")]
+                plt.Line2D([], [], color="k", marker="o", ls="", label="Bautin point")]
+    if mark_label is not None:
+        handles.append(plt.Line2D([], [], color="k", marker="*", ls="", label=mark_label))
     fig.legend(handles=handles, loc="lower center", ncol=3, frameon=False)
     fig.suptitle(title)
     save_figure(fig, paths, rect=(0, 0.2, 1, 1))

@@ -47,7 +47,8 @@ def run_study_chart(config: Mapping, name: str, out_dir: str | Path) -> dict:
     out_dir = Path(out_dir)
     record, plot = study_chart(config, name)
     title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
-    plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]))
+    plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
+                      mark_label=None)
     write_json(record, out_dir / "chart.json")
     for b in record["bautin"]:
         print(f"{name}: Bautin point at {record['x']} = {b[record['x']]:.10g}, {record['y']} = {b[record['y']]:.10g}")
