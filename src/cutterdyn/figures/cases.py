@@ -41,7 +41,7 @@ def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: 
 def plot_study_case(t: np.ndarray, x: np.ndarray, state_names: Sequence[str], measured: str,
                     phase: Sequence[str], title: str, outcome: str, paths: Sequence[str | Path]) -> None:
     """A study's case, in its model's own states: (a) the time history of the measured state;
-    (b) the phase portrait of the two states ``phase``."""
+    (b) the phase portrait of the two states ``phase`` over the second half of the time."""
     import sympy as sp  # the states' names typeset as sympy prints them
 
     names = list(state_names)
@@ -51,9 +51,11 @@ def plot_study_case(t: np.ndarray, x: np.ndarray, state_names: Sequence[str], me
     ax1.set_xlabel("time $t$")
     ax1.set_ylabel(tex[measured])
     ax1.set_title("(a) time history")
-    ax2.plot(x[names.index(phase[0])], x[names.index(phase[1])], lw=0.4)
+    # The last half: the motion it settles into, not the transient that leads there.
+    half = slice(len(t) // 2, None)
+    ax2.plot(x[names.index(phase[0]), half], x[names.index(phase[1]), half], lw=0.4)
     ax2.set_xlabel(tex[phase[0]])
     ax2.set_ylabel(tex[phase[1]])
-    ax2.set_title("(b) phase portrait")
+    ax2.set_title("(b) phase portrait, second half")
     fig.suptitle(wrap_title(f"{title} — outcome: {outcome}", PRINT_WIDTH_IN))
     save_figure(fig, paths)

@@ -244,6 +244,7 @@ properties:
           items: {type: number}
           description: the initial deviation from the scenario's equilibrium at at (a number for every state)
         t_end: {type: number, exclusiveMinimum: 0}
+        n_out: {type: integer, minimum: 100, maximum: 200000, description: samples of the trajectory (default simulation.n_out)}
         phase:
           type: array
           minItems: 2

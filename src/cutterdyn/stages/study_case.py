@@ -54,6 +54,8 @@ def simulate_study_case(config: Mapping, name: str) -> tuple[dict, list[dict], d
     if x_eq is None:
         raise ConfigError(f"{key}.at", at, f"the model has no equilibrium there to start from")
     settings = replace(SimulationSettings.from_config(config.get("simulation")), chaos_test=True)
+    if "n_out" in case:
+        settings = replace(settings, n_out=int(case["n_out"]))
     t_end = float(case.get("t_end", 200.0))
     traj, out = run_case(model, p, x_eq, dx0, t_end, settings)
     summary = {"case": name, "scenario": case["scenario"], "parameter": sc.continuation_parameter, "at": at,

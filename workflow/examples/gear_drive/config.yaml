@@ -123,6 +123,7 @@ cases:
     at: 0.05
     x0: [0.0, 0.0, 0.0, 2.0, 0.0, 0.0]
     t_end: 150.0
+    n_out: 20000
     phase: [alpha1, omega1]
   outside_unstable_cycle:
     title: the gear drive by its energies at R = 0.05, a speed deviation of 5 rad/s
@@ -131,6 +132,7 @@ cases:
     at: 0.05
     x0: [0.0, 0.0, 0.0, 5.0, 0.0, 0.0]
     t_end: 150.0
+    n_out: 20000
     phase: [alpha1, omega1]
 run:
   scenarios: [gear, gear_energies]
