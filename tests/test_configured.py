@@ -139,7 +139,9 @@ def test_the_cli_analyses_a_configured_model_and_says_value(capsys):
     (["hopf", "--scenario", "nontrivial", "--over-range", "2", "20", "--variant", "printed"], "--variant"),
     (["hopf", "--scenario", "nontrivial", "--over", "gama", "--over-range", "2", "20"], "--over"),
     (["continue", "--scenario", "nontrivial", "--R-range", "0.01", "0.2"], "--R-range"),
-    (["chart", "--scenario", "nontrivial", "--R-range", "0.01", "0.2"], "does not run on one yet"),
+    (["chart", "--scenario", "nontrivial", "--over-range", "8", "20", "--y", "gamma"], "config error: --y = 'gamma'"),
+    (["chart", "--scenario", "nontrivial", "--over-range", "8", "20", "--y", "sigma", "--held", "sigma"],
+     "config error: --held = 'sigma'"),
 ])
 def test_the_cli_refuses_what_a_configured_model_cannot_take_in_one_line(capsys, argv, words):
     assert main(argv[:1] + ["--config", str(STUDY)] + argv[1:]) == 2

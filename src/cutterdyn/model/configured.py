@@ -22,14 +22,14 @@ parameter runs on it unchanged.
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from typing import Mapping
 
 import numpy as np
 import sympy as sp
 
 from .expressions import LawError, parse_law_expression
-from .spec import check_names, check_parameters
-from .state_model import CONFIGURED, StateModel
+from .spec import check_names, check_parameters, configured_state_model
+from .state_model import StateModel
 
 __all__ = ["configured_model", "configured_parameters"]
 
@@ -83,13 +83,7 @@ def configured_model(name: str, spec: Mapping, continuation_parameter: str | Non
         raise LawError(f"{key}.parameters", pnames, f"has no parameter {cp!r} to continue in")
     known = set(states) | set(pnames)
     rhs = sp.Matrix([parse_law_expression(eqs[s], f"{key}.equations.{s}", known, tuple(states)) for s in states])
-    order = (cp, *[p for p in pnames if p != cp])
-    measured = spec.get("measured_state", states[0])
-    if measured not in states:
-        raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
-                       + ", ".join(states) + ")")
-    return StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
-                      own_parameters=order, own_measured=measured).with_charpoly()
+    return configured_state_model(name, spec, key, rhs, states, pnames, cp)
 
 
 def configured_parameters(model: StateModel, defaults: Mapping[str, float], overrides: Mapping[str, float],

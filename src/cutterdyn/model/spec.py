@@ -9,8 +9,9 @@ from typing import Any, Mapping
 import numpy as np
 
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
+from .state_model import CONFIGURED, StateModel
 
-__all__ = ["check_names", "check_parameters"]
+__all__ = ["check_names", "check_parameters", "configured_state_model"]
 
 
 def check_names(value: Any, key: str, what: str) -> list[str]:
@@ -40,3 +41,16 @@ def check_parameters(params: Any, key: str, taken: Mapping[str, str] | None = No
         if taken and p in taken:
             raise LawError(f"{key}.{p}", v, f"is also {taken[p]}'s name")
     return names
+
+
+def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list[str], parameters: list[str],
+                           continued: str) -> StateModel:
+    """The :class:`StateModel` of a config's model: its continued parameter first, its
+    ``measured_state`` (default its first state) checked, its characteristic polynomial formed."""
+    measured = spec.get("measured_state", states[0])
+    if measured not in states:
+        raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
+                       + ", ".join(states) + ")")
+    order = (continued, *[p for p in parameters if p != continued])
+    return StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
+                      own_parameters=order, own_measured=measured).with_charpoly()

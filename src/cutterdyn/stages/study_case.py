@@ -52,7 +52,7 @@ def simulate_study_case(config: Mapping, name: str) -> tuple[dict, list[dict], d
     lm = linear_model(model)
     x_eq = sc.equilibrium_seeds(p, at)[0] if sc.seed is not None else nearest_equilibrium(lm, p)
     if x_eq is None:
-        raise ConfigError(f"{key}.at", at, f"the model has no equilibrium there to start from")
+        raise ConfigError(f"{key}.at", at, "the model has no equilibrium there to start from")
     settings = replace(SimulationSettings.from_config(config.get("simulation")), chaos_test=True)
     if "n_out" in case:
         settings = replace(settings, n_out=int(case["n_out"]))

@@ -35,7 +35,8 @@ def study_chart(config: Mapping, name: str) -> tuple[dict, dict]:
     ch = chart_over(sc.model, sc.parameters, x_range, y, held, settings)
     names = {"R": x, "Kn": y, "Kc": held}
     rename = lambda rows: [{names.get(k, k): v for k, v in r.items()} for r in rows]  # noqa: E731
-    record = {"scenario": name, "x": x, "y": y, "held": {held: float(sc.parameters[sc.model.parameter_names.index(held)])},
+    value = float(sc.parameters[sc.model.parameter_names.index(held)])
+    record = {"scenario": name, "x": x, "y": y, "held": {held: value},
               "hopf": None if ch.R0 is None else {x: ch.R0, "omega0": ch.omega0},
               "bautin": rename(ch.bautin), "fold_of_cycles": rename(ch.lpc), "regions": rename(ch.regions),
               "y_grid": ch.Kn_grid.tolist()}

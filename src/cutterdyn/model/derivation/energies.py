@@ -31,8 +31,8 @@ from typing import Any, Mapping, Sequence
 import sympy as sp
 
 from ..expressions import LawError, parse_law_expression
-from ..spec import check_names, check_parameters
-from ..state_model import CONFIGURED, StateModel
+from ..spec import check_names, check_parameters, configured_state_model
+from ..state_model import StateModel
 from ..symbols import symbol, t
 from .lagrange_maxwell import apply_lagrange_maxwell
 from .rate_transform import cancel_angles, inverse_of, transform_matrix
@@ -289,8 +289,9 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         e = cancel_angles(sp.expand(xdot[s].xreplace(inverse)))
         left = sorted(e.free_symbols & set(free), key=str)
         if left:
-            raise LawError(f"{key}.states", sorted(st_spec), f"do not determine {left[0].name}, on which the equation of "
-                                                             f"{s} depends: add it as a state, or a difference of it")
+            raise LawError(f"{key}.states", sorted(st_spec), f"do not determine {left[0].name}, on which the "
+                                                             f"equation of {s} depends: add it as a state, or a "
+                                                             "difference of it")
         rhs.append(_collect(e, [x_sym[k] for k in states]))
     rhs = sp.Matrix(rhs)
     steps.append(DerivationStep("state_equations", "State equations in (" + ", ".join(states) + ")",
@@ -301,13 +302,8 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
                                  hold, new_forces, new_v, new_rates, held, qdot, adot, inverse)
     steps.append(DerivationStep("energy_balance", "Energy balance: dh/dt − Σ (Q − ∂F/∂v) v along the state "
                                                   "equations", sp.Eq(residual, 0, evaluate=False)))
-    measured = spec.get("measured_state", states[0])
-    if measured not in states:
-        raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
-                       + ", ".join(states) + ")")
-    model = StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
-                       own_parameters=(cp, *[p for p in pnames if p != cp]), own_measured=measured)
-    return EnergiesModel(model=model.with_charpoly(), steps=steps, balance_residual=residual)
+    model = configured_state_model(name, spec, key, rhs, states, pnames, cp)
+    return EnergiesModel(model=model, steps=steps, balance_residual=residual)
 
 
 def _invert_states(phi: Mapping[str, sp.Expr], x_sym: Mapping[str, sp.Symbol], used: Sequence[sp.Symbol],
