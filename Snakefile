@@ -39,6 +39,7 @@ else:
     include: "workflow/rules/continuation.smk"
     include: "workflow/rules/chart.smk"
     include: "workflow/rules/sweeps.smk"
+    include: "workflow/rules/uncertainty.smk"
     include: "workflow/rules/claims.smk"
     include: "workflow/rules/report_inputs.smk"
     include: "workflow/rules/report.smk"
@@ -60,3 +61,4 @@ else:
             expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=DETAIL_SCENARIOS, variant=VARIANTS),
             expand("results/basins/{scenario}/basin_{variant}.json", scenario=DETAIL_SCENARIOS, variant=VARIANTS),
             "results/calibration/comparison.csv" if RUN_CALIBRATIONS else [],
+            expand("results/uncertainty/{scenario}/summary.json", scenario=UNCERTAINTY_SCENARIOS),

@@ -185,3 +185,24 @@ chart: {x: R, y: Kn, at: Kc, at_values: [1.5], y_range: [0.0, 12.0], n_y: 17, ch
 # The paper's bistable case (Fig. 4 vs Fig. 5: R = 0.094, initial deviation 0.1 vs 0.7):
 # which initial conditions decay, on a slice through the equilibrium.
 basins: {case: fig5, n: 31, extent: 1.0, rtol: 1.0e-7, paper_ic: [0.1, 0.7]}
+
+# How robust the verdicts are to what the paper leaves out. For the report's scenario, the
+# calibration eig_T35: C, gamma, K, J1 and J2 jointly from the fit's own linearized covariance
+# (its Jacobian, one target tolerance per residual), chi log-uniformly over two decades about the
+# chosen 10 (the paper never gives it). kappa and T_L stay 0: the paper analyses the origin, which
+# only kappa + T_L = 0 keeps an equilibrium. n is the Sobol' design's base size: the design holds
+# n (D + 2) samples for D inputs (here 128 x 8 = 1024), split into `chunks` jobs; the seed fixes the
+# scrambled sequence, so reruns and any chunk count give the same samples.
+uncertainty:
+  n: 128
+  chunks: 4
+  seed: 1
+  scenarios:
+    eig_T35:
+      parameters:
+        C: {from_fit: eig_T35}
+        gamma: {from_fit: eig_T35}
+        K: {from_fit: eig_T35}
+        J1: {from_fit: eig_T35}
+        J2: {from_fit: eig_T35}
+        chi: {log_uniform: [1.0, 100.0]}

@@ -125,3 +125,27 @@ def basin_branch(wildcards):
     """The continued branch whose cycles the basin map overlays (the basin case's system and gains)."""
     case = CONFIG["simulation"]["cases"][CONFIG["basins"]["case"]]
     return f"results/continuation/{wildcards.scenario}/branch_{branch_tag(case)}.csv"
+
+
+# The uncertainty stage (config uncertainty:): which run scenarios it samples, in how many chunks.
+UNCERTAINTY = CONFIG.get("uncertainty") or {}
+UNCERTAINTY_SCENARIOS = [n for n in (UNCERTAINTY.get("scenarios") or {}) if n in SCENARIOS]
+
+
+def uncertainty_variant(wildcards):
+    """The model variant a scenario's samples are of: its own (a calibration's), else the first run's."""
+    spec = UNCERTAINTY["scenarios"][wildcards.scenario]
+    return spec.get("variant") or CALIBRATIONS.get(wildcards.scenario, {}).get("variant") or VARIANTS[0]
+
+
+def uncertainty_chunks(wildcards):
+    """The chunk files of a scenario's samples."""
+    return expand("results/uncertainty/{scenario}/chunks/{chunk}.csv", scenario=wildcards.scenario,
+                  chunk=range(int(UNCERTAINTY["chunks"])))
+
+
+def uncertainty_fits(wildcards):
+    """The fits a scenario's from_fit distributions read."""
+    spec = UNCERTAINTY["scenarios"][wildcards.scenario]
+    cals = sorted({d["from_fit"] for d in spec["parameters"].values() if isinstance(d, dict) and "from_fit" in d})
+    return [FIT_PATTERN.format(calibration=c, variant=CALIBRATIONS[c]["variant"]) for c in cals]

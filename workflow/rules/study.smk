@@ -65,7 +65,7 @@ rule study_case:
         figure="results/study/cases/{case}.png",
     params:
         config=CONFIG,
-        out_dir="results/study/cases",
+        out_dir=lambda wildcards: "results/study/cases",
     log:
         "logs/study/case_{case}.log",
     conda:

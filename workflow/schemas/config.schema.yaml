@@ -223,6 +223,36 @@ properties:
         value: {type: [number, string, boolean]}
         tolerance: {type: number, minimum: 0}
         at: {type: number}
+  uncertainty:
+    type: object
+    additionalProperties: false
+    required: [n, chunks, scenarios]
+    description: >
+      Sampled parameters of run scenarios (cutterdyn.uncertainty): each sample's linear and l1
+      claims judged, the verdict probabilities and Sobol' indices (SALib) over a scrambled
+      Sobol' design of n (D + 2) samples, in chunks jobs.
+    properties:
+      n: {type: integer, minimum: 8, maximum: 1048576, description: "the Sobol' base size (a power of 2)"}
+      chunks: {type: integer, minimum: 1, maximum: 10000}
+      seed: {type: integer, minimum: 0}
+      scenarios:
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [parameters]
+          properties:
+            variant: {enum: [derived, printed]}
+            parameters:
+              type: object
+              minProperties: 1
+              additionalProperties:
+                type: object
+                minProperties: 1
+                maxProperties: 1
+                description: >
+                  one of {uniform: [lo, hi]}, {normal: [mean, sd]}, {log_uniform: [lo, hi]},
+                  {tolerance: r} (within ±r of the scenario's value) or {from_fit: calibration}
   cases:
     type: object
     description: >

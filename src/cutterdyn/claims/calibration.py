@@ -253,6 +253,9 @@ def _conditioning(residuals, u: np.ndarray, names: list[str], lo: np.ndarray, hi
     weak = [{"singular_value": float(sval), "direction": dict(zip(names, np.round(v, 6).tolist()))}
             for sval, v in zip(sv, vt) if sval * pinned_below < 1.0]
     pinned = [n for n in names if sd[n] is not None and sd[n] < pinned_below]
+    # The linearized covariance of the relative parameter changes, one tolerance per residual
+    # (V^T S^-2 V); None where a direction is not seen at all. The uncertainty stage samples it.
+    cov = None if np.any(zero) else (vt.T / sv**2) @ vt
     return {
         "singular_values": [float(s) for s in sv],
         "condition_number": float(sv[0] / sv[-1]) if sv[-1] > 0 else None,
@@ -263,6 +266,7 @@ def _conditioning(residuals, u: np.ndarray, names: list[str], lo: np.ndarray, hi
         "pinned_if_relative_sd_below": pinned_below,
         "n_targets": int(r0.size),
         "n_free": k,
+        "relative_covariance": None if cov is None else {"names": names, "matrix": cov.tolist()},
     }
 
 

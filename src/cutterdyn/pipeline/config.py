@@ -189,7 +189,45 @@ def validate_config(config: Mapping) -> dict:
         _check_range("stability.map.Kc_range", stab["map"]["Kc_range"])
     _check_gain_search(config)
     _check_chart(config)
+    _check_uncertainty(config)
     return config
+
+
+def _check_uncertainty(config: Mapping) -> None:
+    """The uncertainty section: a power-of-2 base size and, for each run scenario it samples, its
+    parameters and each distribution (a fitted parameter's ``from_fit`` naming a calibration
+    that fits it)."""
+    from ..uncertainty.sampling import SamplingError, parse_distribution
+
+    u = config.get("uncertainty")
+    if not u or study_scenarios(config) is not None:  # a study's scenarios are not sampled (yet)
+        return
+    n = int(u["n"])
+    if n & (n - 1):
+        raise ConfigError("uncertainty.n", u["n"], "must be a power of 2 (the Sobol' design's base size)")
+    calibrations = config.get("calibrations", {})
+    for name, spec in u["scenarios"].items():
+        key = f"uncertainty.scenarios.{name}"
+        if name not in config["run"]["scenarios"]:
+            continue  # sampled only when run
+        params = resolve_scenario(config, calibrations[name]["base"] if name in calibrations else name).parameters
+        for p, d in spec["parameters"].items():
+            pkey = f"{key}.parameters.{p}"
+            if p not in params:
+                raise ConfigError(pkey, d, "is no parameter of the scenario")
+            if "from_fit" in d:
+                cal = d["from_fit"]
+                if cal not in calibrations:
+                    raise ConfigError(f"{pkey}.from_fit", cal, "unknown calibration"
+                                      + (f" (defined: {', '.join(sorted(calibrations))})" if calibrations else ""))
+                if p not in calibrations[cal].get("free", {}):
+                    raise ConfigError(f"{pkey}.from_fit", cal, f"does not fit {p} (it fits "
+                                      + ", ".join(sorted(calibrations[cal].get("free", {}))) + ")")
+                continue
+            try:
+                parse_distribution(p, d, float(params[p]), pkey)
+            except SamplingError as exc:
+                raise ConfigError(exc.key, exc.value, exc.problem) from None
 
 
 def _check_gain_search(config: Mapping) -> None:

@@ -1,0 +1,111 @@
+"""Samples in chunks, each sample's verdicts, the verdict probabilities and the Sobol' indices.
+
+The design's rows are numbered; chunk k of K holds rows ``k::K``, so the union of the chunks is
+the design whatever K, and the gathered file sorted by row is byte-identical for every K. Each
+sample's claims are judged by the claims' own rule (:func:`cutterdyn.claims.claims.judge_claim`);
+P(reproduced) gets a Wilson 95 % interval; the first-order and total Sobol' indices of each
+measure are SALib's (Saltelli's estimators, over the design's rows in order).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+from ..claims.claims import Claim, judge_claim
+from .measures import criticality_at
+from .sampling import Distribution
+
+__all__ = ["UncertaintyClaim", "chunk_rows", "claim_value", "verdict_rows", "sensitivity_rows", "wilson_interval",
+           "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS"]
+
+VERDICT_COLUMNS = ("claim", "measure", "paper_value", "tolerance", "n_samples", "n_reproduced", "p_reproduced",
+                   "p_low", "p_high", "base_verdict", "flips", "note")
+SENSITIVITY_COLUMNS = ("measure", "parameter", "S1", "S1_conf", "ST", "ST_conf", "n_valid")
+
+
+@dataclass(frozen=True)
+class UncertaintyClaim:
+    """A claim whose measure a sample gives: its sample column (or a criticality at Kn)."""
+
+    claim: Claim
+    column: str
+    Kn: float | None = None   # a criticality claim: at this Kn
+
+
+def claim_value(c: UncertaintyClaim, row: Mapping) -> dict:
+    """The claim's value in one sample, as a stage reports it to :func:`judge_claim`."""
+    if c.Kn is not None:
+        value = criticality_at(row, c.Kn)
+        return {"absent": True, "note": "no boundary Hopf point"} if value is None else {"value": value}
+    x = float(row[c.column])
+    return {"absent": True, "note": "no boundary Hopf point"} if not math.isfinite(x) else {"value": x}
+
+
+def chunk_rows(design: np.ndarray, names: Sequence[str], chunk: int, chunks: int,
+               evaluate: Callable[[dict], dict]) -> list[dict]:
+    """The rows ``chunk::chunks`` of the design, each with its inputs, the parameters they map
+    to, and its measures (``evaluate``)."""
+    rows = []
+    for i in range(chunk, design.shape[0], chunks):
+        inputs = dict(zip(names, map(float, design[i])))
+        rows.append({"sample": i, **inputs, **evaluate(inputs)})
+    return rows
+
+
+def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """The Wilson score interval of a binomial proportion k / n (95 % by default)."""
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = k / n
+    d = 1 + z * z / n
+    mid = (p + z * z / (2 * n)) / d
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return (max(0.0, mid - half), min(1.0, mid + half))
+
+
+def verdict_rows(claims: Sequence[UncertaintyClaim], rows: Sequence[Mapping], base: Mapping) -> list[dict]:
+    """One row per claim: P(reproduced) over the samples with its 95 % interval, the verdict at the
+    scenario's own parameters (``base``, a sample's measures there) and whether any sample flips it."""
+    out = []
+    for c in claims:
+        verdicts = [judge_claim(c.claim, claim_value(c, r))[1] for r in rows]
+        base_verdict = judge_claim(c.claim, claim_value(c, base))[1]
+        k = sum(v == "reproduced" for v in verdicts)
+        lo, hi = wilson_interval(k, len(verdicts))
+        flips = sum(v != base_verdict for v in verdicts)
+        out.append({"claim": c.claim.id, "measure": c.column if c.Kn is None else f"criticality at Kn = {c.Kn:g}",
+                    "paper_value": c.claim.paper_text(), "tolerance": c.claim.tolerance_text(),
+                    "n_samples": len(verdicts), "n_reproduced": k, "p_reproduced": k / len(verdicts) if verdicts else None,
+                    "p_low": lo, "p_high": hi, "base_verdict": base_verdict, "flips": flips > 0,
+                    "note": f"{flips} of {len(verdicts)} samples give another verdict than the scenario's own"})
+    return out
+
+
+def sensitivity_rows(dists: Sequence[Distribution], rows: Sequence[Mapping], measures: Sequence[str],
+                     seed: int) -> list[dict]:
+    """First-order and total Sobol' indices (SALib) of each measure over the design's rows.
+
+    A measure absent in some samples (no Hopf point there) has no indices: Saltelli's estimators
+    need every row of the design; its rows say how many were valid.
+    """
+    from SALib.analyze import sobol
+
+    problem = {"num_vars": len(dists), "names": [d.name for d in dists], "bounds": [[0.0, 1.0]] * len(dists)}
+    ordered = sorted(rows, key=lambda r: r["sample"])
+    out = []
+    for m in measures:
+        y = np.array([float(r[m]) for r in ordered])
+        valid = int(np.isfinite(y).sum())
+        if valid < y.size or np.ptp(y) == 0:
+            out += [{"measure": m, "parameter": d.name, "S1": None, "S1_conf": None, "ST": None, "ST_conf": None,
+                     "n_valid": valid} for d in dists]
+            continue
+        res = sobol.analyze(problem, y, calc_second_order=False, print_to_console=False, seed=int(seed))
+        out += [{"measure": m, "parameter": d.name, "S1": float(res["S1"][j]), "S1_conf": float(res["S1_conf"][j]),
+                 "ST": float(res["ST"][j]), "ST_conf": float(res["ST_conf"][j]), "n_valid": valid}
+                for j, d in enumerate(dists)]
+    return out

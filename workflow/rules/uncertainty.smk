@@ -1,0 +1,55 @@
+# How robust each verdict is to what the paper leaves out: the config's uncertainty section's
+# samples in chunks (one job each: the SLURM profile spreads them), gathered into the verdict
+# probabilities, the Sobol' indices and the figures.
+
+
+rule uncertainty_chunk:
+    """One chunk of a scenario's Sobol' design: each sample's Hopf points, l1 and Kn threshold."""
+    input:
+        models=scenario_models,
+        parameters="results/stability/{scenario}/parameters.json",
+        fits=uncertainty_fits,
+        code=rule_sources("uncertainty_chunk"),
+    output:
+        "results/uncertainty/{scenario}/chunks/{chunk}.csv",
+    params:
+        uncertainty=CONFIG.get("uncertainty", {}),
+        variant=uncertainty_variant,
+        R_range=STABILITY.R_range,
+        temperature=CONFIG.get("temperature", {}),
+    # A failed chunk is retried alone; the others are kept.
+    retries: 1
+    log:
+        "logs/uncertainty/{scenario}/chunk_{chunk}.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/uncertainty_chunk.py"
+
+
+rule uncertainty:
+    """A scenario's samples gathered: verdict probabilities, Sobol' indices, figures."""
+    input:
+        chunks=uncertainty_chunks,
+        models=scenario_models,
+        parameters="results/stability/{scenario}/parameters.json",
+        fits=uncertainty_fits,
+        code=rule_sources("uncertainty"),
+    output:
+        samples="results/uncertainty/{scenario}/samples.csv",
+        verdicts="results/uncertainty/{scenario}/verdicts.csv",
+        sensitivity="results/uncertainty/{scenario}/sensitivity.csv",
+        summary="results/uncertainty/{scenario}/summary.json",
+        figures=expand("results/uncertainty/{{scenario}}/{name}.png", name=["verdicts", "tornado"]),
+    params:
+        uncertainty=CONFIG.get("uncertainty", {}),
+        variant=uncertainty_variant,
+        R_range=STABILITY.R_range,
+        temperature=CONFIG.get("temperature", {}),
+        out_dir=lambda wildcards: f"results/uncertainty/{wildcards.scenario}",
+    log:
+        "logs/uncertainty/{scenario}/gather.log",
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/uncertainty.py"
