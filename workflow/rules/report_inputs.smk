@@ -20,6 +20,7 @@ def report_results():
         "sweeps": expand(rules.chi_sweep.output, scenario=focus, variant=VARIANTS),
         "basins": expand(rules.basins.output, scenario=focus, variant=VARIANTS),
         "laws": [f"results/laws/{s}/laws.json" for s in SCENARIOS if s in LAW_SETS],
+        "uncertainty": expand(rules.uncertainty.output, scenario=[focus] if focus in UNCERTAINTY_SCENARIOS else []),
     }
 
 

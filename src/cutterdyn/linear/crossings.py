@@ -101,7 +101,8 @@ class Crossing:
 
 
 def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float], n_grid: int = 400,
-                   x_start: np.ndarray | None = None) -> tuple[list[Crossing], RScan]:
+                   x_start: np.ndarray | None = None, kinds: tuple[str, ...] = ("hopf", "static")
+                   ) -> tuple[list[Crossing], RScan]:
     """Locate every crossing of the imaginary axis by the spectrum in an R range.
 
     Sign changes of Δ_{n-1}(R) (a pair λ_i + λ_j = 0, by Orlando's formula) and of
@@ -119,6 +120,8 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     n_grid : int
     x_start : array, optional
         Equilibrium guess at the lower end; by default the one nearest the origin.
+    kinds : tuple of str
+        The kinds located (a caller that needs the Hopf points only skips the static ones).
 
     Returns
     -------
@@ -154,6 +157,8 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
 
     crossings = []
     for kind, fun, series in (("hopf", delta_crit, scan.delta[:, n - 2]), ("static", p_last, scan.p[:, -1])):
+        if kind not in kinds:
+            continue
         s = np.sign(series)
         # Brackets between successive grid points with a sign: a root exactly on a grid point
         # (Δ = 0 there) is bracketed by its two neighbours, not lost between two half-cells.

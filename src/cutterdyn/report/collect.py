@@ -214,6 +214,36 @@ def _charts(results: Path, focus: str, variants: Sequence[str], chart: Mapping) 
             "bautin": {v: read_json(d / f"bautin_{v}.json") for v in variants}}
 
 
+def _uncertainty(results: Path, focus: str) -> dict | None:
+    """The report's scenario's robustness (``results/uncertainty/<focus>/``), if it was sampled:
+    its summary, figures and the sentences the verdict and its section say."""
+    base = results / "uncertainty" / focus
+    if not (base / "summary.json").exists():
+        return None
+    s = read_json(base / "summary.json")
+    n = s["n_samples"]
+    keep = [v for v in s["verdicts"] if not v["flips"]]
+    r0 = next(iter(s["most_sensitive"].items()), None)
+
+    def pct(x):
+        return f"{100 * x:.3g} %"
+
+    parts = [f"over {n} samples of what the paper leaves open, {len(keep)} of {len(s['verdicts'])} verdicts hold in "
+             "every sample"]
+    flipping = sorted((v for v in s["verdicts"] if v["flips"]), key=lambda v: v["p_reproduced"])
+    if flipping:
+        v = flipping[0]
+        parts.append(f"the {v['claim']} verdict ({v['base_verdict'].replace('_', ' ')} at the scenario's own values) "
+                     f"is reproduced in {pct(v['p_reproduced'])} of them (95 %: {pct(v['p_low'])}–{pct(v['p_high'])})")
+    if r0:
+        m, best = r0
+        parts.append(f"{m} is most sensitive to {best['parameter']} (S_T = {best['ST']:.2f})")
+    sentence = "Robustness: " + "; ".join(parts) + "."
+    return {"summary": s, "sentence": sentence,
+            "figures": [figure(base / "verdicts.png", "verdict probabilities"),
+                        figure(base / "tornado.png", "total Sobol' indices")]}
+
+
 def _derivation(results: Path) -> dict:
     d = results / "derivation"
     return {
@@ -283,6 +313,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
         "continuation": _continuation(results, focus, variants),
         "charts": _charts(results, focus, variants, config.get("chart", {})),
         "provenance": dict(provenance or {}),
+        "uncertainty": _uncertainty(results, focus),
     }
     data["erratum"] = collect_erratum(results, data, claims)
     axes = data["charts"]["axes"]

@@ -27,7 +27,7 @@ from ..linear.crossings import find_crossings
 from ..linear.hurwitz import hurwitz_determinant
 from ..linear.numeric import LinearModel
 from ..linear.temperature import CopperLaw
-from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
+from ..nonlinear.lyapunov import MultilinearForms, criticality, first_lyapunov
 from ..parameters import parameter_vector, with_parameters
 
 __all__ = ["SampleSettings", "HopfPoint", "boundary_hopf", "measure_sample", "MEASURES"]
@@ -109,7 +109,7 @@ def boundary_hopf(lm: LinearModel, p: np.ndarray, guess: HopfPoint | None, R_ran
                     break
         except ArithmeticError:
             pass
-    crossings, _ = find_crossings(lm, p, R_range, n_grid)
+    crossings, _ = find_crossings(lm, p, R_range, n_grid, kinds=("hopf",))
     cands = [c for c in crossings if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
     if not cands:
         return None
@@ -141,8 +141,9 @@ def measure_sample(lms: Mapping[str, LinearModel], forms: MultilinearForms, para
     if h is None:
         out.update(l1_Kn0=nan, l1_dKn=nan, kn_threshold=nan)
         return out, found
-    l1 = [hopf_coefficients(forms, h.x, parameter_vector(params, R=h.R0, Kc=settings.Kc_nf, Kn=kn), h.omega0).l1
-          for kn in (0.0, 1.0)]
+    # l1 = Re(c1)/ω0 (eq (36)'s Kuznetsov coefficient; the paper's Ψ is not needed here).
+    l1 = [first_lyapunov(*forms.at(h.x, parameter_vector(params, R=h.R0, Kc=settings.Kc_nf, Kn=kn)), h.omega0).real
+          / h.omega0 for kn in (0.0, 1.0)]
     out["l1_Kn0"], out["l1_dKn"] = l1[0], l1[1] - l1[0]
     out["kn_threshold"] = -l1[0] / (l1[1] - l1[0]) if l1[1] != l1[0] else nan
     return out, found

@@ -1,0 +1,69 @@
+"""Benchmark: the uncertainty stage's cost per sample, and what N = 10^6 would take on a cluster.
+
+Times the per-sample measures (four boundary Hopf points, l1 at two Kn, the Kn threshold, the
+critical temperature) over the config's design for one scenario (default: the first the config's
+uncertainty section samples), after the one-off set-up (models, lambdified forms), on one core.
+Target: <= 5 ms per sample. It then projects a run of N = 10^6 samples on 100 nodes of 2 cores
+(one chunk per core, the set-up paid once per chunk) and the default run's chunks on 2 cores.
+
+    python benchmarks/bench_uncertainty.py [--config config.yaml] [--results results] [--samples 400]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+from cutterdyn.model.derivation.results import build_state_model
+from cutterdyn.pipeline.config import load_config
+from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
+from cutterdyn.stages.uncertainty import _setup
+from cutterdyn.uncertainty.sampling import sobol_design
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default="config.yaml")
+    ap.add_argument("--results", default="results", help="where the calibrations' fit.json files are")
+    ap.add_argument("--scenario", default=None)
+    ap.add_argument("--samples", type=int, default=400, help="samples timed (the design's first)")
+    args = ap.parse_args()
+    cfg = load_config(args.config)
+    section = cfg["uncertainty"]
+    name = args.scenario or next(iter(section["scenarios"]))
+    cals = cfg.get("calibrations", {})
+    variant = section["scenarios"][name].get("variant") or cals.get(name, {}).get("variant") or "derived"
+    fits = {}
+    for c in cals:
+        path = Path(args.results) / "calibration" / c / cals[c]["variant"] / "fit.json"
+        if path.exists():
+            fits[c] = json.loads(path.read_text())
+    params, _ = apply_fit(scenario_spec(cfg, name), fits.get(name))
+    t0 = time.perf_counter()
+    models = {s: build_state_model(variant, s) for s in ("original", "controlled")}
+    dists, _, _, _, evaluate = _setup(models, params, section, name, cfg["stability"]["R_range"],
+                                      cfg.get("temperature"), fits)
+    setup = time.perf_counter() - t0
+    design = sobol_design(dists, int(section["n"]), int(section.get("seed", 0)))
+    names = [d.name for d in dists]
+    k = min(args.samples, design.shape[0])
+    t0 = time.perf_counter()
+    for i in range(k):
+        evaluate(dict(zip(names, map(float, design[i]))))
+    per = (time.perf_counter() - t0) / k
+    n_design = design.shape[0]
+    chunks = int(section["chunks"])
+    print(f"scenario {name} ({variant} model), {len(dists)} inputs, design of {n_design} samples")
+    print(f"set-up (models, forms, the base's Hopf points): {setup:.2f} s, paid once per chunk job")
+    print(f"cost per sample: {per * 1e3:.2f} ms over {k} samples (target <= 5 ms)")
+    cpu = n_design * per + chunks * setup
+    print(f"default run: {n_design} samples in {chunks} chunks: {cpu:.1f} s of CPU, about {cpu / 2:.1f} s on 2 cores")
+    big, cores = 10**6, 100 * 2
+    print(f"N = 10^6 samples on 100 nodes of 2 cores ({cores} chunks): about "
+          f"{(big * per / cores + setup) / 60:.1f} min ({big * per / 3600:.1f} CPU-hours)")
+
+
+if __name__ == "__main__":
+    main()

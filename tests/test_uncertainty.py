@@ -1,0 +1,125 @@
+"""The uncertainty stage: SALib's Sobol' indices against the Ishigami function's analytic ones,
+verdict probabilities against a claim that holds on exactly half of a box, the same samples
+whatever the chunk count, and the config's bad distributions as one-line errors."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from numpy.testing import assert_allclose
+
+from cutterdyn.claims.claims import Claim
+from cutterdyn.pipeline.config import load_config
+from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.uncertainty.analysis import UncertaintyClaim, sensitivity_rows, verdict_rows, wilson_interval
+from cutterdyn.uncertainty.sampling import Distribution, fit_modes, parse_distribution, sobol_design
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_sobol_indices_of_the_ishigami_function_are_its_analytic_ones():
+    """Ishigami (a = 7, b = 0.1) on [-pi, pi]^3: S1 = (0.3139, 0.4424, 0), ST = (0.5576, 0.4424, 0.2437)."""
+    a, b = 7.0, 0.1
+    dists = [Distribution(f"x{i}", "uniform", -math.pi, math.pi) for i in (1, 2, 3)]
+    X = sobol_design(dists, 4096, seed=3)
+    y = np.sin(X[:, 0]) + a * np.sin(X[:, 1]) ** 2 + b * X[:, 2] ** 4 * np.sin(X[:, 0])
+    rows = [{"sample": i, "y": float(v)} for i, v in enumerate(y)]
+    V = a**2 / 8 + b * math.pi**4 / 5 + b**2 * math.pi**8 / 18 + 0.5
+    V1, V2, VT3 = 0.5 * (1 + b * math.pi**4 / 5) ** 2, a**2 / 8, 8 * b**2 * math.pi**8 / 225
+    s = {r["parameter"]: r for r in sensitivity_rows(dists, rows, ["y"], seed=3)}
+    assert_allclose([s[f"x{i}"]["S1"] for i in (1, 2, 3)], [V1 / V, V2 / V, 0.0], atol=0.02)
+    assert_allclose([s[f"x{i}"]["ST"] for i in (1, 2, 3)], [(V1 + VT3) / V, V2 / V, VT3 / V], atol=0.02)
+
+
+def test_a_claim_that_holds_on_half_a_box_is_reproduced_with_probability_one_half():
+    """|x| <= 0.5 on x ~ U[-1, 1]: P = 1/2 exactly, inside the Wilson interval of the estimate."""
+    claim = Claim(id="half", section=3, source="test", quantity="x", kind="number", stage="stability",
+                  paper_value=0.0, tolerance={"abs": 0.5})
+    d = [Distribution("x", "uniform", -1.0, 1.0), Distribution("z", "uniform", 0.0, 1.0)]
+    X = sobol_design(d, 1024, seed=5)
+    rows = [{"sample": i, "x": float(x)} for i, x in enumerate(X[:, 0])]
+    (row,) = verdict_rows([UncertaintyClaim(claim, "x")], rows, {"x": 0.9})
+    assert row["n_samples"] == 4096 and row["p_low"] <= 0.5 <= row["p_high"]
+    assert abs(row["p_reproduced"] - 0.5) < 5e-3
+    assert row["base_verdict"] == "not_reproduced" and row["flips"]
+    lo, hi = wilson_interval(50, 100)
+    assert_allclose([lo, hi], [0.4038, 0.5962], atol=1e-4)  # the textbook value for 50 of 100
+
+
+def test_distributions_map_the_unit_interval_as_their_quantiles():
+    u = np.array([0.0, 0.25, 0.5, 1.0])
+    assert_allclose(parse_distribution("c", {"tolerance": 0.1}, 20.0, "k").quantile(u), [18.0, 19.0, 20.0, 22.0])
+    assert_allclose(parse_distribution("c", {"log_uniform": [1.0, 100.0]}, 1.0, "k").quantile(u), [1.0, 10 ** 0.5, 10.0, 100.0])
+    n = parse_distribution("c", {"normal": [3.0, 2.0]}, 1.0, "k").quantile(np.array([0.5, 0.8413447460685429]))
+    assert_allclose(n, [3.0, 5.0], rtol=1e-9)
+
+
+def test_a_fits_modes_reproduce_its_covariance():
+    """from_fit: the principal directions of the fit's relative covariance, as independent unit
+    normals, give back that covariance."""
+    cov = np.array([[4e-4, 1e-4], [1e-4, 1e-4]])
+    fit = {"fitted": {"C": -10.0, "K": 4000.0},
+           "conditioning": {"relative_covariance": {"names": ["C", "K"], "matrix": cov.tolist()}}}
+    m = fit_modes("cal", ["C", "K"], fit, "k")
+    assert_allclose(m.directions @ m.directions.T, cov, rtol=1e-12, atol=1e-18)
+    xi = np.random.default_rng(0).standard_normal((20000, 2))
+    rel = np.array([[m.values(x)["C"] / -10.0 - 1, m.values(x)["K"] / 4000.0 - 1] for x in xi[:2000]])
+    assert_allclose(np.cov(rel.T), cov, rtol=0.15)
+    assert [d.name for d in m.inputs] == ["cal mode 1 (C)", "cal mode 2 (K)"]
+
+
+PARAMS = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, psi_f=3.8, C=156.175, kappa=0.0,
+              gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
+
+
+def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path):
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.stages.uncertainty import run_uncertainty, run_uncertainty_chunk
+
+    models = {s: build_state_model("printed", s) for s in ("original", "controlled")}
+    texts = []
+    for chunks in (1, 3, 8):
+        section = {"n": 8, "chunks": chunks, "seed": 2, "scenarios": {"s": {"parameters": {
+            "C": {"tolerance": 0.05}, "chi": {"log_uniform": [1.0, 100.0]}}}}}
+        out = tmp_path / f"k{chunks}"
+        out.mkdir()
+        files = [out / f"chunk{k}.csv" for k in range(chunks)]
+        for k, f in enumerate(files):
+            run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f)
+        summary = run_uncertainty(models, PARAMS, section, "s", files, (0.01, 0.2), {"R_ref": 0.05}, {}, out)
+        assert summary["n_samples"] == 32
+        texts.append(tuple((out / n).read_bytes() for n in ("samples.csv", "verdicts.csv", "sensitivity.csv")))
+    assert texts[0] == texts[1] == texts[2]
+    rows = (tmp_path / "k1" / "samples.csv").read_text().splitlines()
+    assert rows[0].startswith("sample,C,chi,R0_original") and len(rows) == 33
+
+
+def _config(tmp_path, **change):
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["uncertainty"] = {**cfg["uncertainty"], **change}
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+@pytest.mark.parametrize("change, key", [
+    ({"n": 100}, "uncertainty.n"),
+    ({"scenarios": {"eig_T35": {"parameters": {"chi": {"log_uniform": [0.0, 100.0]}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.chi.log_uniform"),
+    ({"scenarios": {"eig_T35": {"parameters": {"chi": {"uniform": [5.0, 1.0]}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.chi.uniform"),
+    ({"scenarios": {"eig_T35": {"parameters": {"chi": {"from_fit": "eig_T35"}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.chi.from_fit"),
+    ({"scenarios": {"eig_T35": {"parameters": {"C": {"from_fit": "nope"}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.C.from_fit"),
+    ({"scenarios": {"eig_T35": {"parameters": {"chii": {"tolerance": 0.1}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.chii"),
+    ({"scenarios": {"eig_T35": {"parameters": {"chi": {"beta": [1, 2]}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.chi"),
+])
+def test_bad_uncertainty_settings_are_one_line_config_errors(tmp_path, change, key):
+    with pytest.raises(ConfigError) as err:
+        load_config(_config(tmp_path, **change))
+    assert str(err.value).startswith(f"config error: {key}") and "\n" not in str(err.value), str(err.value)
