@@ -26,3 +26,13 @@ simulation:
   chi_sweep: {range: [-50.0, 50.0], n: 5}
 basins: {n: 7}
 chart: {n_y: 9, check_n_y: 3, t_end: 300.0}
+# The uncertainty stage's rules, small: 8 x 4 = 32 samples in 3 chunks (eig_mechanical's fit
+# leaves a direction undetermined, so its fitted C gets a tolerance here, not from_fit).
+uncertainty:
+  n: 8
+  chunks: 3
+  scenarios:
+    eig_mechanical:
+      parameters:
+        C: {tolerance: 0.05}
+        chi: {log_uniform: [1.0, 100.0]}

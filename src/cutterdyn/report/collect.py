@@ -223,7 +223,9 @@ def _uncertainty(results: Path, focus: str) -> dict | None:
     s = read_json(base / "summary.json")
     n = s["n_samples"]
     keep = [v for v in s["verdicts"] if not v["flips"]]
-    r0 = next(iter(s["most_sensitive"].items()), None)
+    # A measure's own indices first (R0, ω0, ...), else those of a verdict's indicator.
+    ranked = sorted(s["most_sensitive"].items(), key=lambda kv: kv[0].startswith("reproduced:"))
+    r0 = ranked[0] if ranked else None
 
     def pct(x):
         return f"{100 * x:.3g} %"
@@ -237,7 +239,8 @@ def _uncertainty(results: Path, focus: str) -> dict | None:
                      f"is reproduced in {pct(v['p_reproduced'])} of them (95 %: {pct(v['p_low'])}–{pct(v['p_high'])})")
     if r0:
         m, best = r0
-        parts.append(f"{m} is most sensitive to {best['parameter']} (S_T = {best['ST']:.2f})")
+        what = f"the {m.split(':', 1)[1]} verdict" if m.startswith("reproduced:") else m
+        parts.append(f"{what} is most sensitive to {best['parameter']} (S_T = {best['ST']:.2f})")
     sentence = "Robustness: " + "; ".join(parts) + "."
     return {"summary": s, "sentence": sentence,
             "figures": [figure(base / "verdicts.png", "verdict probabilities"),

@@ -130,7 +130,10 @@ def run_uncertainty(models: Mapping[str, StateModel], params: Mapping[str, float
     for c in claims:
         for r in rows:
             r[f"reproduced:{c.claim.id}"] = float(judge_claim(c.claim, claim_value(c, r))[1] == "reproduced")
-    measures = [f"R0_Kc{settings.Kc_nf:g}", f"omega0_Kc{settings.Kc_nf:g}", "kn_threshold", "l1_Kn0",
+    # The paper's R0 and ω0 (the original system's, in every sample), the controlled system's at
+    # the nonlinear claims' Kc, its Kn threshold and l1, then each claim's verdict indicator.
+    kc = f"Kc{settings.Kc_nf:g}"
+    measures = ["R0_original", "omega0_original", f"R0_{kc}", f"omega0_{kc}", "kn_threshold", "l1_Kn0",
                 *[f"reproduced:{c.claim.id}" for c in claims]]
     sens = sensitivity_rows(dists, rows, measures, int(section.get("seed", 0)))
     write_csv(sens, SENSITIVITY_COLUMNS, out_dir / "sensitivity.csv")
@@ -141,7 +144,8 @@ def run_uncertainty(models: Mapping[str, StateModel], params: Mapping[str, float
     write_json(summary, out_dir / "summary.json")
     plot_verdict_probabilities(verdicts, f"Verdict probabilities over {len(rows)} samples ({name})",
                                [out_dir / "verdicts.png"])
-    plot_tornado(sens, measures[:4], f"Total Sobol' indices ({name})", [out_dir / "tornado.png"])
+    plot_tornado(sens, ["R0_original", "omega0_original", "kn_threshold", "l1_Kn0"], f"Total Sobol' indices ({name})",
+                 [out_dir / "tornado.png"])
     return summary
 
 
