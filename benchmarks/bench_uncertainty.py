@@ -19,7 +19,7 @@ from pathlib import Path
 from cutterdyn.model.derivation.results import build_state_model
 from cutterdyn.pipeline.config import load_config
 from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
-from cutterdyn.stages.uncertainty import _setup
+from cutterdyn.stages.uncertainty_chunk import scenario_plan
 from cutterdyn.uncertainty.sampling import sobol_design
 
 
@@ -43,8 +43,8 @@ def main() -> None:
     params, _ = apply_fit(scenario_spec(cfg, name), fits.get(name))
     t0 = time.perf_counter()
     models = {s: build_state_model(variant, s) for s in ("original", "controlled")}
-    dists, _, _, _, evaluate = _setup(models, params, section, name, cfg["stability"]["R_range"],
-                                      cfg.get("temperature"), fits)
+    plan = scenario_plan(models, params, section, name, cfg["stability"]["R_range"], cfg.get("temperature"), fits)
+    dists, evaluate = plan.inputs, plan.evaluate
     setup = time.perf_counter() - t0
     design = sobol_design(dists, int(section["n"]), int(section.get("seed", 0)))
     names = [d.name for d in dists]

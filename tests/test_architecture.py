@@ -26,6 +26,7 @@ LAYERS = [
     {"simulation"},
     {"bifurcation"},
     {"claims"},
+    {"uncertainty"},      # samples the claims' measures
     {"pipeline"},
     {"report"},
     {"stages", "cli", "cli_models"},

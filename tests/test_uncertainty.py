@@ -76,7 +76,8 @@ PARAMS = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, p
 
 def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path):
     from cutterdyn.model.derivation.results import build_state_model
-    from cutterdyn.stages.uncertainty import run_uncertainty, run_uncertainty_chunk
+    from cutterdyn.stages.uncertainty import run_uncertainty
+    from cutterdyn.stages.uncertainty_chunk import run_uncertainty_chunk
 
     models = {s: build_state_model("printed", s) for s in ("original", "controlled")}
     texts = []

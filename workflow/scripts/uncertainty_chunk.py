@@ -7,7 +7,7 @@ from cutterdyn.files import read_json
 from cutterdyn.intermediates import read_document
 from cutterdyn.model.state_model import load_model
 from cutterdyn.pipeline.adapters import one_line_errors
-from cutterdyn.stages.uncertainty import run_uncertainty_chunk
+from cutterdyn.stages.uncertainty_chunk import run_uncertainty_chunk
 
 with one_line_errors():
     p = snakemake.params

@@ -1,0 +1,44 @@
+"""One chunk of a scenario's uncertainty samples (rule ``uncertainty_chunk``): rows ``chunk::chunks``
+of its Sobol' design, measured (:mod:`cutterdyn.uncertainty.plan`), written as CSV."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+from ..claims.claims import load_claims
+from ..files import write_csv
+from ..model.state_model import StateModel
+from ..pipeline.loader import ConfigError
+from ..uncertainty.analysis import chunk_rows
+from ..uncertainty.plan import SamplingPlan, plan_sampling
+from ..uncertainty.sampling import SamplingError, sobol_design
+
+__all__ = ["scenario_plan", "run_uncertainty_chunk", "measured_columns"]
+
+
+def scenario_plan(models: Mapping[str, StateModel], params: Mapping[str, float], section: Mapping, name: str,
+                  R_range: Sequence[float], temperature: Mapping | None, fits: Mapping[str, Mapping]) -> SamplingPlan:
+    """The plan of scenario ``name`` of the config's uncertainty ``section`` (errors: one line)."""
+    try:
+        return plan_sampling(models, params, section["scenarios"][name], f"uncertainty.scenarios.{name}",
+                             load_claims(), R_range, temperature, fits)
+    except SamplingError as exc:
+        raise ConfigError(exc.key, exc.value, exc.problem) from None
+
+
+def measured_columns(rows: Sequence[Mapping], names: Sequence[str]) -> list[str]:
+    """A sample row's columns after its inputs: the parameters they give, then the measures."""
+    return [k for k in (rows[0] if rows else {}) if k not in ("sample", *names)]
+
+
+def run_uncertainty_chunk(models: Mapping[str, StateModel], params: Mapping[str, float], section: Mapping, name: str,
+                          chunk: int, R_range: Sequence[float], temperature: Mapping | None, fits: Mapping[str, Mapping],
+                          out: str | Path) -> int:
+    """Rows ``chunk::chunks`` of the scenario's design, measured, written to ``out`` (CSV)."""
+    plan = scenario_plan(models, params, section, name, R_range, temperature, fits)
+    design = sobol_design(plan.inputs, int(section["n"]), int(section.get("seed", 0)))
+    names = [d.name for d in plan.inputs]
+    rows = chunk_rows(design, names, int(chunk), int(section["chunks"]), plan.evaluate)
+    write_csv(rows, ("sample", *names, *measured_columns(rows, names)), out)
+    return len(rows)

@@ -1,0 +1,99 @@
+"""The sampling plan of one scenario: its design's inputs (each parameter's distribution, a fit's
+principal directions), the claims a sample judges, where the measures are taken, and the
+measuring of one row of inputs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Mapping, Sequence
+
+from ..claims.claims import Claim
+from ..linear.numeric import LinearModel
+from ..linear.temperature import CopperLaw
+from ..model.state_model import StateModel
+from ..nonlinear.lyapunov import MultilinearForms
+from .analysis import UncertaintyClaim
+from .measures import SampleSettings, measure_sample
+from .sampling import Distribution, SamplingError, fit_modes, parse_distribution
+
+__all__ = ["SamplingPlan", "uncertainty_claims", "plan_sampling"]
+
+
+@dataclass
+class SamplingPlan:
+    """What one scenario's samples need.
+
+    Attributes
+    ----------
+    inputs : list of Distribution
+        The design's inputs, in its column order.
+    claims : list of UncertaintyClaim
+    settings : SampleSettings
+    base : dict
+        The measures at the scenario's own parameters.
+    evaluate : callable
+        A row of inputs to the parameters they give and the sample's measures.
+    """
+
+    inputs: list[Distribution]
+    claims: list[UncertaintyClaim]
+    settings: SampleSettings
+    base: dict
+    evaluate: Callable[[dict], dict]
+
+
+def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
+    """The claims whose measure one sample gives: the boundary Hopf points, the Kn threshold and
+    the criticality of the controlled system at a claimed Kn."""
+    out = []
+    for c in claims:
+        at = c.at or {}
+        if c.measure == "hopf_point" and at.get("system") == "original":
+            out.append(UncertaintyClaim(c, "R0_original"))
+        elif c.measure == "hopf_point" and at.get("system") == "controlled":
+            out.append(UncertaintyClaim(c, f"R0_Kc{float(at['Kc']):g}"))
+        elif c.measure == "nf_kn_threshold":
+            out.append(UncertaintyClaim(c, "kn_threshold"))
+        elif c.measure == "criticality" and at.get("system") == "controlled" and "Kn" in at:
+            out.append(UncertaintyClaim(c, "l1", Kn=float(at["Kn"])))
+    return out
+
+
+def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float], spec: Mapping, key: str,
+                  claims: Sequence[Claim], R_range: Sequence[float], temperature: Mapping | None,
+                  fits: Mapping[str, Mapping]) -> SamplingPlan:
+    """The plan of one scenario (``spec``: its entry of ``uncertainty.scenarios``, named by ``key``).
+
+    Raises
+    ------
+    SamplingError
+        A parameter the scenario lacks, a bad distribution, a fit that cannot give one.
+    """
+    dists, joint = [], {}
+    pkey = f"{key}.parameters"
+    for p, d in spec["parameters"].items():
+        if p not in params:
+            raise SamplingError(f"{pkey}.{p}", d, "is no parameter of the scenario")
+        if isinstance(d, Mapping) and set(d) == {"from_fit"}:
+            joint.setdefault(str(d["from_fit"]), []).append(p)
+        else:
+            dists.append(parse_distribution(p, d, float(params[p]), f"{pkey}.{p}"))
+    modes = [fit_modes(cal, names, fits[cal], pkey) for cal, names in joint.items()]
+    judged = uncertainty_claims(claims)
+    kcs = tuple(sorted({float(c.claim.at["Kc"]) for c in judged if "Kc" in (c.claim.at or {})}))
+    Kc_nf = next((float(c.claim.at["Kc"]) for c in judged if c.column in ("kn_threshold", "l1")), kcs[-1])
+    law = CopperLaw.from_config(temperature) if temperature else None
+    settings = SampleSettings(Kc_values=kcs, Kc_nf=Kc_nf, R_range=tuple(map(float, R_range)), law=law)
+    lms = {s: LinearModel(models[s]) for s in ("original", "controlled")}
+    forms = MultilinearForms(models["controlled"])
+    base, guesses = measure_sample(lms, forms, params, settings, {})
+
+    def evaluate(row: dict) -> dict:
+        values = {d.name: row[d.name] for d in dists}
+        for m in modes:
+            values.update(m.values([row[d.name] for d in m.inputs]))
+        mapped = {k: v for k, v in values.items() if k not in row}
+        return {**mapped, **measure_sample(lms, forms, {**params, **values}, settings, guesses)[0]}
+
+    return SamplingPlan(dists + [d for m in modes for d in m.inputs], judged, settings, base, evaluate)
