@@ -124,3 +124,35 @@ def test_bad_uncertainty_settings_are_one_line_config_errors(tmp_path, change, k
     with pytest.raises(ConfigError) as err:
         load_config(_config(tmp_path, **change))
     assert str(err.value).startswith(f"config error: {key}") and "\n" not in str(err.value), str(err.value)
+
+
+def test_one_samples_measures_agree_with_the_stability_and_nonlinear_stages_routes():
+    """The per-sample route (secant on Δ, c1 in T's coordinates) against the stages' own: the
+    boundary Hopf point by the bracketing search, and a, b of eq (59) by the sympy multiple-scales
+    normal form, with the Kn threshold where a vanishes."""
+    import sympy as sp
+
+    from cutterdyn.linear.crossings import find_crossings
+    from cutterdyn.linear.numeric import LinearModel
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.model.symbols import param
+    from cutterdyn.nonlinear.lyapunov import MultilinearForms
+    from cutterdyn.nonlinear.normal_form import derive_normal_form
+    from cutterdyn.parameters import parameter_vector
+    from cutterdyn.uncertainty.measures import SampleSettings, measure_sample
+
+    lms = {s: LinearModel(build_state_model("printed", s)) for s in ("original", "controlled")}
+    settings = SampleSettings(Kc_values=(1.5,), Kc_nf=1.5, R_range=(0.01, 0.2))
+    out, _ = measure_sample(lms, MultilinearForms(lms["controlled"].model), PARAMS, settings, {})
+    p = parameter_vector(PARAMS, Kc=1.5)
+    (h,) = [c for c in find_crossings(lms["controlled"], p, (0.01, 0.2), 400)[0]
+            if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
+    assert_allclose([out["R0_Kc1.5"], out["omega0_Kc1.5"]], [h.value, h.omega0], rtol=1e-10)
+    at = dict(PARAMS, R=h.value, Kc=1.5)
+    dA = lms["controlled"].jacobian_derivative(np.zeros(4), parameter_vector(at))
+    nf = derive_normal_form(lms["controlled"].model, np.zeros(4), at, dA, h.omega0)
+    Kn, chi = param("Kn"), param("chi")
+    a, b = (e.subs(chi, PARAMS["chi"]) for e in (nf.a, nf.b))
+    assert_allclose([out["nf_a_0"], out["nf_a_Kn"], out["nf_b_0"], out["nf_b_Kn"]],
+                    [float(a.subs(Kn, 0)), float(a.diff(Kn)), float(b.subs(Kn, 0)), float(b.diff(Kn))], rtol=1e-8)
+    assert_allclose(out["kn_threshold"], float(sp.solve(a, Kn)[0]), rtol=1e-8)

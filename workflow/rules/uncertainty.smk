@@ -21,6 +21,8 @@ rule uncertainty_chunk:
     retries: 1
     log:
         "logs/uncertainty/{scenario}/chunk_{chunk}.log",
+    benchmark:
+        "results/benchmarks/uncertainty/{scenario}/chunk_{chunk}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -49,6 +51,8 @@ rule uncertainty:
         out_dir=lambda wildcards: f"results/uncertainty/{wildcards.scenario}",
     log:
         "logs/uncertainty/{scenario}/gather.log",
+    benchmark:
+        "results/benchmarks/uncertainty/{scenario}/gather.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:

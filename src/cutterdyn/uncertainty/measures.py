@@ -10,8 +10,9 @@ At each sample, for the original system and the controlled one at each Kc:
 - ω0 there, and the critical winding temperature of R0* (the copper law);
 - at the controlled system's R0*(Kc) of the nonlinear claims, Kuznetsov's l1 (eq (36)) at Kn = 0
   and Kn = 1: at the origin, where the paper analyses it, Kn enters no linear part, and l1 is
-  affine in it; hence l1 at every claimed Kn, the criticality there, and the Kn threshold where
-  l1 = 0 (eqs (61), (62)).
+  affine in it; hence l1 at every claimed Kn, the criticality there, the Kn threshold where
+  l1 = 0 (eqs (61), (62)), and the normal form's cubic coefficients a = Re(c1)/4, b = Im(c1)/4
+  (eq (59), constant and Kn-slope), c1 in the coordinates of its T (eq (35)).
 
 One sample costs a few milliseconds (``benchmarks/bench_uncertainty.py``).
 """
@@ -28,13 +29,14 @@ from ..linear.hurwitz import hurwitz_determinant
 from ..linear.numeric import LinearModel
 from ..linear.temperature import CopperLaw
 from ..nonlinear.lyapunov import MultilinearForms, criticality, first_lyapunov
+from ..nonlinear.normal_form import transformation_matrix
 from ..parameters import parameter_vector, with_parameters
 
 __all__ = ["SampleSettings", "HopfPoint", "boundary_hopf", "measure_sample", "MEASURES"]
 
 #: What each sample records (columns of ``samples.csv`` after the inputs).
 MEASURES = ("R0_original", "omega0_original", "R0_Kc", "omega0_Kc", "T_crit", "l1_Kn0", "l1_dKn",
-            "kn_threshold")
+            "kn_threshold", "nf_a_0", "nf_a_Kn", "nf_b_0", "nf_b_Kn")
 
 
 @dataclass(frozen=True)
@@ -139,13 +141,23 @@ def measure_sample(lms: Mapping[str, LinearModel], forms: MultilinearForms, para
     h = found.get(("controlled", settings.Kc_nf))
     out["T_crit"] = settings.law.temperature(h.R0) if h and settings.law else nan
     if h is None:
-        out.update(l1_Kn0=nan, l1_dKn=nan, kn_threshold=nan)
+        out.update(l1_Kn0=nan, l1_dKn=nan, kn_threshold=nan, nf_a_0=nan, nf_a_Kn=nan, nf_b_0=nan, nf_b_Kn=nan)
         return out, found
-    # l1 = Re(c1)/ω0 (eq (36)'s Kuznetsov coefficient; the paper's Ψ is not needed here).
-    l1 = [first_lyapunov(*forms.at(h.x, parameter_vector(params, R=h.R0, Kc=settings.Kc_nf, Kn=kn)), h.omega0).real
-          / h.omega0 for kn in (0.0, 1.0)]
+    # c1 in the normal form's coordinates (T of eq (35), LAPACK-normalized: |q| = 1, so that
+    # l1 = Re(c1)/ω0 is Kuznetsov's, and a = Re(c1)/4, b = Im(c1)/4 are eq (59)'s coefficients).
+    forms0 = forms.at(h.x, parameter_vector(params, R=h.R0, Kc=settings.Kc_nf, Kn=0.0))
+    T, _ = transformation_matrix(forms0[0], h.omega0)
+    q = T[:, 0] + 1j * T[:, 1]
+    Tinv = np.linalg.inv(T)
+    pvec = np.conj((Tinv[0] - 1j * Tinv[1]) / 2)  # <p, q> = 1 with x = z q + c.c., z = (y1 - i y2)/2
+    c1 = [first_lyapunov(*forms0, h.omega0, q, pvec),
+          first_lyapunov(*forms.at(h.x, parameter_vector(params, R=h.R0, Kc=settings.Kc_nf, Kn=1.0)), h.omega0,
+                         q, pvec)]
+    l1 = [c.real / h.omega0 for c in c1]
     out["l1_Kn0"], out["l1_dKn"] = l1[0], l1[1] - l1[0]
     out["kn_threshold"] = -l1[0] / (l1[1] - l1[0]) if l1[1] != l1[0] else nan
+    out.update(nf_a_0=c1[0].real / 4, nf_a_Kn=(c1[1] - c1[0]).real / 4, nf_b_0=c1[0].imag / 4,
+               nf_b_Kn=(c1[1] - c1[0]).imag / 4)
     return out, found
 
 

@@ -44,8 +44,8 @@ class SamplingPlan:
 
 
 def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
-    """The claims whose measure one sample gives: the boundary Hopf points, the Kn threshold and
-    the criticality of the controlled system at a claimed Kn."""
+    """The claims whose measure one sample gives: the boundary Hopf points, the Kn threshold, the
+    normal form's coefficients and the criticality of the controlled system at a claimed Kn."""
     out = []
     for c in claims:
         at = c.at or {}
@@ -55,6 +55,8 @@ def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
             out.append(UncertaintyClaim(c, f"R0_Kc{float(at['Kc']):g}"))
         elif c.measure == "nf_kn_threshold":
             out.append(UncertaintyClaim(c, "kn_threshold"))
+        elif c.measure == "nf_coefficient":
+            out.append(UncertaintyClaim(c, f"nf_{at['coefficient']}_{'Kn' if at['term'] == 'Kn' else '0'}"))
         elif c.measure == "criticality" and at.get("system") == "controlled" and "Kn" in at:
             out.append(UncertaintyClaim(c, "l1", Kn=float(at["Kn"])))
     return out
@@ -82,7 +84,8 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
     modes = [fit_modes(cal, names, fits[cal], pkey) for cal, names in joint.items()]
     judged = uncertainty_claims(claims)
     kcs = tuple(sorted({float(c.claim.at["Kc"]) for c in judged if "Kc" in (c.claim.at or {})}))
-    Kc_nf = next((float(c.claim.at["Kc"]) for c in judged if c.column in ("kn_threshold", "l1")), kcs[-1])
+    nonlinear = [c for c in judged if c.column in ("kn_threshold", "l1") or c.column.startswith("nf_")]
+    Kc_nf = float(nonlinear[0].claim.at["Kc"]) if nonlinear else kcs[-1]
     law = CopperLaw.from_config(temperature) if temperature else None
     settings = SampleSettings(Kc_values=kcs, Kc_nf=Kc_nf, R_range=tuple(map(float, R_range)), law=law)
     lms = {s: LinearModel(models[s]) for s in ("original", "controlled")}
