@@ -35,9 +35,13 @@ def plot_verdict_probabilities(verdicts: Sequence[Mapping], title: str, paths: S
 def plot_tornado(sens: Sequence[Mapping], measures: Sequence[str], title: str, paths: Sequence[str | Path]) -> None:
     """The total Sobol' index of each parameter for each measure, largest first (measures that
     some samples lack have none, and say so)."""
-    fig, axes = plt.subplots(1, len(measures), figsize=(PRINT_WIDTH_IN, 0.9 + 0.25 * max(
-        1, len({r["parameter"] for r in sens}))), squeeze=False)
-    for ax, m in zip(axes[0], measures):
+    cols = 2
+    rows_n = (len(measures) + cols - 1) // cols
+    n_par = max(1, len({r["parameter"] for r in sens}))
+    fig, axes = plt.subplots(rows_n, cols, figsize=(PRINT_WIDTH_IN, rows_n * (0.7 + 0.22 * n_par)), squeeze=False)
+    for ax in axes.flat[len(measures):]:
+        ax.axis("off")
+    for ax, m in zip(axes.flat, measures):
         rows = [r for r in sens if r["measure"] == m]
         ax.set_title(m.replace("reproduced:", "verdict: "), fontsize=7)
         if not rows or rows[0]["ST"] is None:
