@@ -156,3 +156,31 @@ def test_one_samples_measures_agree_with_the_stability_and_nonlinear_stages_rout
     assert_allclose([out["nf_a_0"], out["nf_a_Kn"], out["nf_b_0"], out["nf_b_Kn"]],
                     [float(a.subs(Kn, 0)), float(a.diff(Kn)), float(b.subs(Kn, 0)), float(b.diff(Kn))], rtol=1e-8)
     assert_allclose(out["kn_threshold"], float(sp.solve(a, Kn)[0]), rtol=1e-8)
+
+
+def test_the_reports_robustness_sentence_is_built_from_the_results(tmp_path):
+    """The headline: the reproduced verdict least often reproduced over the samples, and the measure
+    with the largest total index, all read from the stage's summary."""
+    import json
+
+    from cutterdyn.figures.style import plt
+    from cutterdyn.report.collect import _uncertainty
+
+    d = tmp_path / "uncertainty" / "s"
+    d.mkdir(parents=True)
+    v = lambda c, p, base, flips: {"claim": c, "p_reproduced": p, "p_low": p / 2, "p_high": min(1, 2 * p),  # noqa: E731
+                                   "base_verdict": base, "flips": flips}
+    summary = {"n_samples": 64, "verdicts": [v("A", 1.0, "reproduced", False), v("B", 0.25, "reproduced", True),
+                                             v("C", 0.01, "not_reproduced", True)],
+               "most_sensitive": {"reproduced:B": {"parameter": "K", "ST": 0.5},
+                                  "R0_original": {"parameter": "C", "ST": 0.875}}}
+    (d / "summary.json").write_text(json.dumps(summary))
+    for name in ("verdicts", "tornado"):
+        fig, _ = plt.subplots(figsize=(2, 1))
+        fig.savefig(d / f"{name}.png", dpi=50)
+        plt.close(fig)
+    s = _uncertainty(tmp_path, "s")["sentence"]
+    assert "over 64 samples" in s and "1 of 3 verdicts hold in every sample" in s
+    assert "the B verdict (reproduced at the scenario's own values) is reproduced in 25 %" in s
+    assert "R0_original is most sensitive to C (S_T = 0.88)" in s
+    assert _uncertainty(tmp_path, "other") is None

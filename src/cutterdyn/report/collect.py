@@ -232,9 +232,13 @@ def _uncertainty(results: Path, focus: str) -> dict | None:
 
     parts = [f"over {n} samples of what the paper leaves open, {len(keep)} of {len(s['verdicts'])} verdicts hold in "
              "every sample"]
-    flipping = sorted((v for v in s["verdicts"] if v["flips"]), key=lambda v: v["p_reproduced"])
-    if flipping:
-        v = flipping[0]
+    # The headline: the reproduced verdict least often reproduced over the samples, else the verdict
+    # most often turned.
+    flipping = [v for v in s["verdicts"] if v["flips"]]
+    held = sorted((v for v in flipping if v["base_verdict"] == "reproduced"), key=lambda v: v["p_reproduced"])
+    turned = sorted(flipping, key=lambda v: -v["p_reproduced"])
+    if held or turned:
+        v = (held or turned)[0]
         parts.append(f"the {v['claim']} verdict ({v['base_verdict'].replace('_', ' ')} at the scenario's own values) "
                      f"is reproduced in {pct(v['p_reproduced'])} of them (95 %: {pct(v['p_low'])}–{pct(v['p_high'])})")
     if r0:
