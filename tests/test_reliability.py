@@ -56,7 +56,17 @@ def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
         if proc.poll() is None:
             os.killpg(proc.pid, sig)
             stops.append(f"{signal.Signals(sig).name} at {_n_files(tmp_path)} of {n_total} files")
-        proc.wait(timeout=120)
+        try:
+            # A job inside one long compiled call sees SIGINT only when the call returns.
+            proc.wait(timeout=300)
+        except subprocess.TimeoutExpired:
+            left = subprocess.run(["ps", "-o", "pid,etime,args", "-g", str(proc.pid)], capture_output=True,
+                                  text=True).stdout
+            logs = sorted((tmp_path / ".snakemake" / "log").glob("*.log"))
+            tail = logs[-1].read_text()[-3000:] if logs else ""
+            os.killpg(proc.pid, signal.SIGKILL)
+            pytest.fail(f"the run did not stop within 300 s of {stops[-1]}; its processes:\n{left}\n"
+                        f"its log's end:\n{tail}")
     assert len(stops) == 3, f"the run finished before every signal was sent: {stops}"
     assert snakemake(tmp_path, "--unlock").returncode == 0
     # No rule may leave a half-written output behind for a later rule to trust: every
