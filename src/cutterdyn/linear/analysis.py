@@ -13,7 +13,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from ..parameters import parameter_vector
-from .crossings import Crossing, find_crossings, split_eigenvalues
+from .crossings import Crossing, boundary_crossing, find_crossings, split_eigenvalues
 from .equilibria import find_equilibria, nearest_equilibrium
 from .numeric import LinearModel
 from .settings import StabilitySettings
@@ -76,9 +76,7 @@ class StabilityAnalysis:
         """The Hopf point bounding the stable region from below, as in the paper:
         the largest R0 at which a pair crosses with every other eigenvalue stable and
         the equilibrium stable for R > R0 (d Re λ/dR < 0)."""
-        cands = [c for c in self.crossings(variant, system, Kc)
-                 if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
-        return max(cands, key=lambda c: c.value) if cands else None
+        return boundary_crossing(self.crossings(variant, system, Kc))
 
     def absence(self, variant: str, system: str, Kc: float | None) -> str:
         """Why there is no boundary Hopf point: the crossings the R range holds, if any."""

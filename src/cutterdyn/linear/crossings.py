@@ -7,6 +7,7 @@ eigenvectors and the conditions of eqs (22)/(32).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 from scipy.optimize import brentq
@@ -18,7 +19,7 @@ from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
 from .hurwitz import hurwitz_determinant, hurwitz_determinants
 from .numeric import LinearModel, linear_model
 
-__all__ = ["split_eigenvalues", "Crossing", "find_crossings", "find_crossings_in"]
+__all__ = ["split_eigenvalues", "Crossing", "find_crossings", "find_crossings_in", "boundary_crossing"]
 
 
 def _without_pair(eig: np.ndarray, k: int) -> np.ndarray:
@@ -176,6 +177,14 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
             if c is not None:
                 crossings.append(c)
     return sorted(crossings, key=lambda c: c.value), scan
+
+
+def boundary_crossing(crossings: Sequence[Crossing]) -> Crossing | None:
+    """The Hopf point bounding the stable region from below, as in the paper: the largest R0 at
+    which a pair crosses with every other eigenvalue stable and the equilibrium stable for
+    R > R0 (d Re λ/dR < 0); None if there is none."""
+    cands = [c for c in crossings if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
+    return max(cands, key=lambda c: c.value) if cands else None
 
 
 def _unresolved(a: float, b: float, x: np.ndarray, n: int) -> Crossing:

@@ -8,11 +8,11 @@ import csv
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from ..claims.claims import judge_claim
 from ..files import write_csv, write_json
 from ..model.state_model import StateModel
 from ..pipeline.loader import ConfigError
-from ..uncertainty.analysis import SENSITIVITY_COLUMNS, VERDICT_COLUMNS, claim_value, sensitivity_rows, verdict_rows
+from ..uncertainty.analysis import (SENSITIVITY_COLUMNS, VERDICT_COLUMNS, sample_verdicts, sensitivity_rows,
+                                    verdict_rows)
 from .uncertainty_chunk import measured_columns, scenario_plan
 
 __all__ = ["run_uncertainty"]
@@ -43,13 +43,14 @@ def run_uncertainty(models: Mapping[str, StateModel], params: Mapping[str, float
                           f"{n_design} samples: rerun the uncertainty_chunk jobs")
     names = [d.name for d in dists]
     write_csv(rows, ("sample", *names, *measured_columns(rows, names)), out_dir / "samples.csv")
-    verdicts = verdict_rows(claims, rows, base_out)
+    each = sample_verdicts(claims, rows)
+    verdicts = verdict_rows(claims, rows, base_out, each)
     write_csv(verdicts, VERDICT_COLUMNS, out_dir / "verdicts.csv")
     # The indicator of each claim's verdict as a measure too: always defined, where a quantity
     # (a Hopf point that some samples lack) is not.
-    for c in claims:
-        for r in rows:
-            r[f"reproduced:{c.claim.id}"] = float(judge_claim(c.claim, claim_value(c, r))[1] == "reproduced")
+    for cid, vs in each.items():
+        for r, v in zip(rows, vs):
+            r[f"reproduced:{cid}"] = float(v == "reproduced")
     # The paper's R0 and ω0 (the original system's, in every sample), the controlled system's at
     # the nonlinear claims' Kc, its Kn threshold and l1, then each claim's verdict indicator.
     kc = f"Kc{settings.Kc_nf:g}"

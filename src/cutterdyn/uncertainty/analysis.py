@@ -19,8 +19,8 @@ from ..claims.claims import Claim, judge_claim
 from .measures import criticality_at
 from .sampling import Distribution
 
-__all__ = ["UncertaintyClaim", "chunk_rows", "claim_value", "verdict_rows", "sensitivity_rows", "wilson_interval",
-           "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS"]
+__all__ = ["UncertaintyClaim", "chunk_rows", "claim_value", "sample_verdicts", "verdict_rows", "sensitivity_rows",
+           "wilson_interval", "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS"]
 
 VERDICT_COLUMNS = ("claim", "measure", "paper_value", "tolerance", "n_samples", "n_reproduced", "p_reproduced",
                    "p_low", "p_high", "base_verdict", "flips", "note")
@@ -67,12 +67,20 @@ def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float
     return (max(0.0, mid - half), min(1.0, mid + half))
 
 
-def verdict_rows(claims: Sequence[UncertaintyClaim], rows: Sequence[Mapping], base: Mapping) -> list[dict]:
+def sample_verdicts(claims: Sequence[UncertaintyClaim], rows: Sequence[Mapping]) -> dict[str, list[str]]:
+    """Each claim's verdict in each sample, by claim id, in the rows' order."""
+    return {c.claim.id: [judge_claim(c.claim, claim_value(c, r))[1] for r in rows] for c in claims}
+
+
+def verdict_rows(claims: Sequence[UncertaintyClaim], rows: Sequence[Mapping], base: Mapping,
+                 verdicts: Mapping[str, Sequence[str]] | None = None) -> list[dict]:
     """One row per claim: P(reproduced) over the samples with its 95 % interval, the verdict at the
-    scenario's own parameters (``base``, a sample's measures there) and whether any sample flips it."""
+    scenario's own parameters (``base``, a sample's measures there) and whether any sample flips it.
+    ``verdicts``: :func:`sample_verdicts` of the rows, where the caller has them already."""
+    verdicts_of = verdicts if verdicts is not None else sample_verdicts(claims, rows)
     out = []
     for c in claims:
-        verdicts = [judge_claim(c.claim, claim_value(c, r))[1] for r in rows]
+        verdicts = verdicts_of[c.claim.id]
         base_verdict = judge_claim(c.claim, claim_value(c, base))[1]
         k = sum(v == "reproduced" for v in verdicts)
         lo, hi = wilson_interval(k, len(verdicts))

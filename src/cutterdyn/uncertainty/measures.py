@@ -24,7 +24,7 @@ from typing import Mapping
 
 import numpy as np
 
-from ..linear.crossings import find_crossings
+from ..linear.crossings import boundary_crossing, find_crossings
 from ..linear.hurwitz import hurwitz_determinant
 from ..linear.numeric import LinearModel
 from ..linear.temperature import CopperLaw
@@ -111,11 +111,9 @@ def boundary_hopf(lm: LinearModel, p: np.ndarray, guess: HopfPoint | None, R_ran
                     break
         except ArithmeticError:
             pass
-    crossings, _ = find_crossings(lm, p, R_range, n_grid, kinds=("hopf",))
-    cands = [c for c in crossings if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
-    if not cands:
+    c = boundary_crossing(find_crossings(lm, p, R_range, n_grid, kinds=("hopf",))[0])
+    if c is None:
         return None
-    c = max(cands, key=lambda c: c.value)
     return HopfPoint(c.value, c.omega0, np.array(c.equilibrium), float(np.sign(c.dDelta) * np.sign(c.dRe)) or 1.0)
 
 
