@@ -20,6 +20,7 @@ from cutterdyn.model.derivation.results import build_state_model
 from cutterdyn.pipeline.config import load_config
 from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
 from cutterdyn.stages.uncertainty_chunk import scenario_plan
+from cutterdyn.uncertainty.analysis import BLOCK
 from cutterdyn.uncertainty.sampling import sobol_design
 
 
@@ -28,7 +29,7 @@ def main() -> None:
     ap.add_argument("--config", default="config.yaml")
     ap.add_argument("--results", default="results", help="where the calibrations' fit.json files are")
     ap.add_argument("--scenario", default=None)
-    ap.add_argument("--samples", type=int, default=400, help="samples timed (the design's first)")
+    ap.add_argument("--samples", type=int, default=384, help="samples timed (the design's first)")
     args = ap.parse_args()
     cfg = load_config(args.config)
     section = cfg["uncertainty"]
@@ -50,8 +51,8 @@ def main() -> None:
     names = [d.name for d in dists]
     k = min(args.samples, design.shape[0])
     t0 = time.perf_counter()
-    for i in range(k):
-        evaluate(dict(zip(names, map(float, design[i]))))
+    for start in range(0, k, BLOCK):  # in the chunks' blocks
+        evaluate([dict(zip(names, map(float, design[i]))) for i in range(start, min(start + BLOCK, k))])
     per = (time.perf_counter() - t0) / k
     n_design = design.shape[0]
     chunks = int(section["chunks"])

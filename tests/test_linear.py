@@ -10,7 +10,8 @@ from numpy.testing import assert_allclose
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.linear.crossings import find_crossings, split_eigenvalues
 from cutterdyn.linear.equilibria import find_equilibria, scan_R
-from cutterdyn.linear.hurwitz import hurwitz_determinant, hurwitz_determinants, hurwitz_determinants_batch, hurwitz_matrix
+from cutterdyn.linear.hurwitz import (bialternate_product, hurwitz_determinant, hurwitz_determinants,
+                                     hurwitz_determinants_batch, hurwitz_matrix, orlando_determinant)
 from cutterdyn.parameters import parameter_vector
 from cutterdyn.model.state_model import StateModel
 from cutterdyn.model.symbols import param, state
@@ -204,3 +205,24 @@ def test_exchanging_two_parameters_renames_them_exactly_and_once_per_model(base_
     assert find_crossings_in(m, p, "Kc", (0.0, 1.0)) == []
     back = find_crossings_in(swapped, q, "Kc", (0.01, 0.3))
     assert_allclose(sorted(c.value for c in back), [RC, RS], rtol=1e-9)
+
+
+def test_the_bialternate_product_has_the_pair_sums_and_gives_the_hurwitz_minor():
+    """2A ⊙ I against its defining property (eigenvalues λ_i + λ_j, i < j), and Orlando's
+    Δ_{n-1} from A against the Hurwitz minor of A's characteristic polynomial, for n = 2..6."""
+    rng = np.random.default_rng(7)
+    for n in range(2, 7):
+        A = rng.normal(size=(3, n, n))
+        B = bialternate_product(A)
+        for a, b in zip(A, B):
+            lam = np.linalg.eigvals(a)
+            sums = [lam[i] + lam[j] for i in range(n) for j in range(i)]
+            mu = np.linalg.eigvals(b)
+            # Each pair sum is an eigenvalue (matched one to one: equal real parts defeat sorting).
+            left = list(mu)
+            for z in sums:
+                k = int(np.argmin(np.abs(np.array(left) - z)))
+                assert abs(left.pop(k) - z) < 1e-9
+            p = np.poly(a)[1:]
+            assert_allclose(orlando_determinant(a), hurwitz_determinant(p, n - 1), rtol=1e-9, atol=1e-12)
+        assert_allclose(orlando_determinant(A), [orlando_determinant(a) for a in A], rtol=1e-14)

@@ -74,11 +74,16 @@ PARAMS = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, p
               gamma=-266.288, chi=10.0, T_L=0.0, u_d=0.0, u_q=0.0, Kc=0.0, Kn=0.0)
 
 
-def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path):
+@pytest.mark.parametrize("block", [4, 64])
+def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path, monkeypatch, block):
+    """Byte-identical files for 1, 3 and 8 chunks, with blocks small enough (4 rows) that every
+    chunk holds some, and as large as the pipeline's (64)."""
     from cutterdyn.model.derivation.results import build_state_model
     from cutterdyn.stages.uncertainty import run_uncertainty
     from cutterdyn.stages.uncertainty_chunk import run_uncertainty_chunk
+    from cutterdyn.uncertainty import analysis
 
+    monkeypatch.setattr(analysis, "BLOCK", block)
     models = {s: build_state_model("printed", s) for s in ("original", "controlled")}
     texts = []
     for chunks in (1, 3, 8):
@@ -87,14 +92,36 @@ def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path):
         out = tmp_path / f"k{chunks}"
         out.mkdir()
         files = [out / f"chunk{k}.csv" for k in range(chunks)]
-        for k, f in enumerate(files):
-            run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f)
+        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f)
+                 for k, f in enumerate(files)]
+        assert sum(sizes) == 32 and (block > 4 or min(sizes) > 0)
         summary = run_uncertainty(models, PARAMS, section, "s", files, (0.01, 0.2), {"R_ref": 0.05}, {}, out)
         assert summary["n_samples"] == 32
         texts.append(tuple((out / n).read_bytes() for n in ("samples.csv", "verdicts.csv", "sensitivity.csv")))
     assert texts[0] == texts[1] == texts[2]
     rows = (tmp_path / "k1" / "samples.csv").read_text().splitlines()
     assert rows[0].startswith("sample,C,chi,R0_original") and len(rows) == 33
+
+
+def test_a_samples_measures_do_not_depend_on_the_samples_beside_it():
+    """Rows measured one at a time and all in one block: the same numbers (the block's vectorized
+    steps act row by row)."""
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.stages.uncertainty_chunk import scenario_plan
+    from cutterdyn.uncertainty.sampling import sobol_design
+
+    models = {s: build_state_model("printed", s) for s in ("original", "controlled")}
+    section = {"n": 4, "chunks": 1, "seed": 5, "scenarios": {"s": {"parameters": {
+        "C": {"tolerance": 0.3}, "J1": {"tolerance": 0.2}, "chi": {"log_uniform": [1.0, 100.0]}}}}}
+    plan = scenario_plan(models, PARAMS, section, "s", (0.01, 0.2), {"R_ref": 0.05}, {})
+    names = [d.name for d in plan.inputs]
+    rows = [dict(zip(names, map(float, x))) for x in sobol_design(plan.inputs, 4, 5)]
+    together = plan.evaluate(rows)
+    alone = [plan.evaluate([r])[0] for r in rows]
+    assert any(np.isnan(r["R0_Kc1.5"]) for r in alone) and not all(np.isnan(r["R0_Kc1.5"]) for r in alone)
+    keys = list(together[0])
+    assert_allclose([[r[k] for k in keys] for r in together], [[r[k] for k in keys] for r in alone],
+                    rtol=1e-13, equal_nan=True)
 
 
 def _config(tmp_path, **change):
@@ -139,11 +166,11 @@ def test_one_samples_measures_agree_with_the_stability_and_nonlinear_stages_rout
     from cutterdyn.nonlinear.lyapunov import MultilinearForms
     from cutterdyn.nonlinear.normal_form import derive_normal_form
     from cutterdyn.parameters import parameter_vector
-    from cutterdyn.uncertainty.measures import SampleSettings, measure_sample
+    from cutterdyn.uncertainty.measures import SampleSettings, measure_samples
 
     lms = {s: LinearModel(build_state_model("printed", s)) for s in ("original", "controlled")}
     settings = SampleSettings(Kc_values=(1.5,), Kc_nf=1.5, R_range=(0.01, 0.2))
-    out, _ = measure_sample(lms, MultilinearForms(lms["controlled"].model), PARAMS, settings, {})
+    (out,), _ = measure_samples(lms, MultilinearForms(lms["controlled"].model), [PARAMS], settings, {})
     p = parameter_vector(PARAMS, Kc=1.5)
     (h,) = [c for c in find_crossings(lms["controlled"], p, (0.01, 0.2), 400)[0]
             if c.kind == "hopf" and c.loses_stability and c.dRe < 0]
@@ -184,3 +211,27 @@ def test_the_reports_robustness_sentence_is_built_from_the_results(tmp_path):
     assert "the B verdict (reproduced at the scenario's own values) is reproduced in 25 %" in s
     assert "R0_original is most sensitive to C (S_T = 0.88)" in s
     assert _uncertainty(tmp_path, "other") is None
+
+
+def test_the_batched_secant_finds_each_rows_boundary_hopf_point_as_the_bracketing_search_does():
+    """Rows of perturbed parameters located together from the base's point, against
+    :func:`find_crossings` on a fine grid row by row: the same boundary Hopf point to 1e-10, and
+    None where a real eigenvalue crossing above it leaves none (here most rows at high C)."""
+    from cutterdyn.linear.crossings import boundary_crossing, find_crossings
+    from cutterdyn.linear.numeric import LinearModel
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.parameters import parameter_vector
+    from cutterdyn.uncertainty.measures import boundary_hopf
+
+    lm = LinearModel(build_state_model("printed", "controlled"))
+    rng = np.random.default_rng(3)
+    rows = [dict(PARAMS, C=PARAMS["C"] * f, J1=PARAMS["J1"] * g) for f, g in rng.uniform(0.5, 3.0, (12, 2))]
+    P = np.array([parameter_vector(r, Kc=1.5, Kn=0.0) for r in rows])
+    (base,) = boundary_hopf(lm, parameter_vector(PARAMS, Kc=1.5, Kn=0.0)[None], None, (0.01, 0.2))
+    got = boundary_hopf(lm, P, base, (0.01, 0.2))
+    want = [boundary_crossing(find_crossings(lm, p, (0.01, 0.2), 400, kinds=("hopf",))[0]) for p in P]
+    assert [g is None for g in got] == [w is None for w in want]
+    assert any(w is None for w in want) and any(w is not None for w in want)
+    pairs = [(g, w) for g, w in zip(got, want) if w is not None]
+    assert_allclose([g.R0 for g, _ in pairs], [w.value for _, w in pairs], rtol=1e-10)
+    assert_allclose([g.omega0 for g, _ in pairs], [w.omega0 for _, w in pairs], rtol=1e-10)

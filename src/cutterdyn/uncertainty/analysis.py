@@ -1,7 +1,9 @@
 """Samples in chunks, each sample's verdicts, the verdict probabilities and the Sobol' indices.
 
-The design's rows are numbered; chunk k of K holds rows ``k::K``, so the union of the chunks is
-the design whatever K, and the gathered file sorted by row is byte-identical for every K. Each
+The design's rows are numbered and measured in blocks of :data:`BLOCK` consecutive rows (their
+Hopf points located together); chunk k of K holds blocks ``k::K``, so the union of the chunks is
+the design whatever K, every row is measured beside the same rows, and the gathered file sorted
+by row is byte-identical for every K. Each
 sample's claims are judged by the claims' own rule (:func:`cutterdyn.claims.claims.judge_claim`);
 P(reproduced) gets a Wilson 95 % interval; the first-order and total Sobol' indices of each
 measure are SALib's (Saltelli's estimators, over the design's rows in order).
@@ -19,8 +21,13 @@ from ..claims.claims import Claim, judge_claim
 from .measures import criticality_at
 from .sampling import Distribution
 
-__all__ = ["UncertaintyClaim", "chunk_rows", "claim_value", "sample_verdicts", "verdict_rows", "sensitivity_rows",
+__all__ = ["BLOCK", "UncertaintyClaim", "chunk_rows", "claim_value", "sample_verdicts", "verdict_rows", "sensitivity_rows",
            "wilson_interval", "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS"]
+
+#: Rows measured together. A row's numbers depend on its own parameters but in rare batch effects
+#: (a singular Jacobian ends a batched Newton step for the whole block); fixed blocks keep them
+#: identical to the last bit whatever the chunk count.
+BLOCK = 64
 
 VERDICT_COLUMNS = ("claim", "measure", "paper_value", "tolerance", "n_samples", "n_reproduced", "p_reproduced",
                    "p_low", "p_high", "base_verdict", "flips", "note")
@@ -46,13 +53,14 @@ def claim_value(c: UncertaintyClaim, row: Mapping) -> dict:
 
 
 def chunk_rows(design: np.ndarray, names: Sequence[str], chunk: int, chunks: int,
-               evaluate: Callable[[dict], dict]) -> list[dict]:
-    """The rows ``chunk::chunks`` of the design, each with its inputs, the parameters they map
-    to, and its measures (``evaluate``)."""
+               evaluate: Callable[[Sequence[dict]], list[dict]]) -> list[dict]:
+    """The rows of blocks ``chunk::chunks`` of the design, each with its inputs, the parameters
+    they map to, and its measures (``evaluate``, called on one block at a time)."""
     rows = []
-    for i in range(chunk, design.shape[0], chunks):
-        inputs = dict(zip(names, map(float, design[i])))
-        rows.append({"sample": i, **inputs, **evaluate(inputs)})
+    for start in range(chunk * BLOCK, design.shape[0], chunks * BLOCK):
+        stop = min(start + BLOCK, design.shape[0])
+        inputs = [dict(zip(names, map(float, design[i]))) for i in range(start, stop)]
+        rows += [{"sample": i, **x, **y} for i, x, y in zip(range(start, stop), inputs, evaluate(inputs))]
     return rows
 
 

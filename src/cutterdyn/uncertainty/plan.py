@@ -14,7 +14,7 @@ from ..linear.temperature import CopperLaw
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import MultilinearForms
 from .analysis import UncertaintyClaim
-from .measures import SampleSettings, measure_sample
+from .measures import SampleSettings, measure_samples
 from .sampling import Distribution, SamplingError, fit_modes, parse_distribution
 
 __all__ = ["SamplingPlan", "uncertainty_claims", "plan_sampling"]
@@ -33,14 +33,14 @@ class SamplingPlan:
     base : dict
         The measures at the scenario's own parameters.
     evaluate : callable
-        A row of inputs to the parameters they give and the sample's measures.
+        Rows of inputs to, for each, the parameters they give and the sample's measures.
     """
 
     inputs: list[Distribution]
     claims: list[UncertaintyClaim]
     settings: SampleSettings
     base: dict
-    evaluate: Callable[[dict], dict]
+    evaluate: Callable[[Sequence[dict]], list[dict]]
 
 
 def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
@@ -90,13 +90,17 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
     settings = SampleSettings(Kc_values=kcs, Kc_nf=Kc_nf, R_range=tuple(map(float, R_range)), law=law)
     lms = {s: LinearModel(models[s]) for s in ("original", "controlled")}
     forms = MultilinearForms(models["controlled"])
-    base, guesses = measure_sample(lms, forms, params, settings, {})
+    base, guesses = measure_samples(lms, forms, [params], settings, {})
 
-    def evaluate(row: dict) -> dict:
-        values = {d.name: row[d.name] for d in dists}
-        for m in modes:
-            values.update(m.values([row[d.name] for d in m.inputs]))
-        mapped = {k: v for k, v in values.items() if k not in row}
-        return {**mapped, **measure_sample(lms, forms, {**params, **values}, settings, guesses)[0]}
+    def evaluate(rows: Sequence[dict]) -> list[dict]:
+        mapped = []
+        for row in rows:
+            values = {d.name: row[d.name] for d in dists}
+            for m in modes:
+                values.update(m.values([row[d.name] for d in m.inputs]))
+            mapped.append(values)
+        measured, _ = measure_samples(lms, forms, [{**params, **v} for v in mapped], settings, guesses[0])
+        return [{**{k: v for k, v in values.items() if k not in row}, **out}
+                for row, values, out in zip(rows, mapped, measured)]
 
-    return SamplingPlan(dists + [d for m in modes for d in m.inputs], judged, settings, base, evaluate)
+    return SamplingPlan(dists + [d for m in modes for d in m.inputs], judged, settings, base[0], evaluate)
