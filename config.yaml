@@ -197,6 +197,9 @@ uncertainty:
   n: 128
   chunks: 4
   seed: 1
+  # The bistable interval at each configured Kn (nonlinear.Kn), from the first fold of cycles:
+  # its own, smaller design (a fold search costs tens of milliseconds a sample).
+  bistable: {n: 32, Kn: [0.0, 0.5, 10.0]}
   scenarios:
     eig_T35:
       parameters:

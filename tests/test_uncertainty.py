@@ -87,17 +87,23 @@ def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path, monkeypatch
     models = {s: build_state_model("printed", s) for s in ("original", "controlled")}
     texts = []
     for chunks in (1, 3, 8):
-        section = {"n": 8, "chunks": chunks, "seed": 2, "scenarios": {"s": {"parameters": {
-            "C": {"tolerance": 0.05}, "chi": {"log_uniform": [1.0, 100.0]}}}}}
+        section = {"n": 8, "chunks": chunks, "seed": 2, "bistable": {"n": 4, "Kn": [0.5]},
+                   "scenarios": {"s": {"parameters": {"C": {"tolerance": 0.05}, "chi": {"log_uniform": [1.0, 100.0]}}}}}
         out = tmp_path / f"k{chunks}"
         out.mkdir()
         files = [out / f"chunk{k}.csv" for k in range(chunks)]
         sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f)
                  for k, f in enumerate(files)]
         assert sum(sizes) == 32 and (block > 4 or min(sizes) > 0)
-        summary = run_uncertainty(models, PARAMS, section, "s", files, (0.01, 0.2), {"R_ref": 0.05}, {}, out)
-        assert summary["n_samples"] == 32
-        texts.append(tuple((out / n).read_bytes() for n in ("samples.csv", "verdicts.csv", "sensitivity.csv")))
+        bistable = [out / f"bistable{k}.csv" for k in range(chunks)]
+        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f,
+                                       design="bistable") for k, f in enumerate(bistable)]
+        assert sum(sizes) == 16
+        summary = run_uncertainty(models, PARAMS, section, "s", files, (0.01, 0.2), {"R_ref": 0.05}, {}, out,
+                                  bistable)
+        assert summary["n_samples"] == 32 and summary["bistable"]["n_samples"] == 16
+        texts.append(tuple((out / n).read_bytes() for n in ("samples.csv", "verdicts.csv", "sensitivity.csv",
+                                                            "bistable.csv")))
     assert texts[0] == texts[1] == texts[2]
     rows = (tmp_path / "k1" / "samples.csv").read_text().splitlines()
     assert rows[0].startswith("sample,C,chi,R0_original") and len(rows) == 33
@@ -124,6 +130,26 @@ def test_a_samples_measures_do_not_depend_on_the_samples_beside_it():
                     rtol=1e-13, equal_nan=True)
 
 
+def test_bistable_probability_over_temperature_is_the_share_of_intervals_holding_it():
+    """Samples with known bistable intervals: P(T) is the share of the resolved samples whose
+    interval holds T (an unresolved one is left out, a non-bistable one counts as not bistable);
+    the summary's P with its Wilson interval and the widths' quantiles."""
+    from cutterdyn.linear.temperature import CopperLaw
+    from cutterdyn.uncertainty.analysis import bistable_probability, bistable_summary, wilson_interval
+
+    law = CopperLaw(R_ref=0.05)
+    # Intervals in R: (0.050, 0.052), (0.051, 0.053), none, unresolved.
+    rows = [{"R_fold_Kn1": 0.052, "bistable_width_Kn1": 0.002}, {"R_fold_Kn1": 0.053, "bistable_width_Kn1": 0.002},
+            {"R_fold_Kn1": float("nan"), "bistable_width_Kn1": 0.0},
+            {"R_fold_Kn1": float("nan"), "bistable_width_Kn1": float("nan")}]
+    T = np.array([law.temperature(R) for R in (0.0495, 0.0505, 0.0515, 0.0525, 0.0535)])
+    assert_allclose(bistable_probability(rows, 1.0, law.temperature, T), [0, 1 / 3, 2 / 3, 1 / 3, 0])
+    (s,) = bistable_summary(rows, [1.0])
+    assert (s["n_resolved"], s["n_bistable"]) == (3, 2)
+    assert_allclose([s["p_bistable"], s["p_low"], s["p_high"]], [2 / 3, *wilson_interval(2, 3)])
+    assert_allclose([s["width_median"], s["width_p95"]], [0.002, 0.002])
+
+
 def _config(tmp_path, **change):
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     cfg["uncertainty"] = {**cfg["uncertainty"], **change}
@@ -134,6 +160,7 @@ def _config(tmp_path, **change):
 
 @pytest.mark.parametrize("change, key", [
     ({"n": 100}, "uncertainty.n"),
+    ({"bistable": {"n": 24, "Kn": [0.5]}}, "uncertainty.bistable.n"),
     ({"scenarios": {"eig_T35": {"parameters": {"chi": {"log_uniform": [0.0, 100.0]}}}}},
      "uncertainty.scenarios.eig_T35.parameters.chi.log_uniform"),
     ({"scenarios": {"eig_T35": {"parameters": {"chi": {"uniform": [5.0, 1.0]}}}}},

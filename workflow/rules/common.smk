@@ -144,6 +144,19 @@ def uncertainty_chunks(wildcards):
                   chunk=range(int(UNCERTAINTY["chunks"])))
 
 
+def uncertainty_bistable_chunks(wildcards):
+    """The chunk files of a scenario's bistable design (none where uncertainty.bistable is absent)."""
+    if not UNCERTAINTY.get("bistable"):
+        return []
+    return expand("results/uncertainty/{scenario}/chunks/bistable_{chunk}.csv", scenario=wildcards.scenario,
+                  chunk=range(int(UNCERTAINTY["chunks"])))
+
+
+# The gathered stage's figures and, where uncertainty.bistable is configured, its design's files.
+UNCERTAINTY_OUTPUTS = ["verdicts.png", "tornado.png"] + (["bistability.png", "bistable.csv"]
+                                                         if UNCERTAINTY.get("bistable") else [])
+
+
 def uncertainty_fits(wildcards):
     """The fits a scenario's from_fit distributions read."""
     spec = UNCERTAINTY["scenarios"][wildcards.scenario]

@@ -3,6 +3,10 @@
 # probabilities, the Sobol' indices and the figures.
 
 
+wildcard_constraints:
+    chunk=r"\d+",
+
+
 rule uncertainty_chunk:
     """One chunk of a scenario's Sobol' design: each sample's Hopf points, l1 and Kn threshold."""
     input:
@@ -17,6 +21,7 @@ rule uncertainty_chunk:
         variant=uncertainty_variant,
         R_range=STABILITY.R_range,
         temperature=CONFIG.get("temperature", {}),
+        design="main",
     # A failed chunk is retried alone; the others are kept.
     retries: 1
     log:
@@ -29,10 +34,38 @@ rule uncertainty_chunk:
         "../scripts/uncertainty_chunk.py"
 
 
+rule uncertainty_bistable_chunk:
+    """One chunk of a scenario's smaller Sobol' design of the bistable intervals (uncertainty.bistable):
+    each sample's measures and the first fold of the cycles at each Kn."""
+    input:
+        models=scenario_models,
+        parameters="results/stability/{scenario}/parameters.json",
+        fits=uncertainty_fits,
+        code=rule_sources("uncertainty_chunk"),
+    output:
+        "results/uncertainty/{scenario}/chunks/bistable_{chunk}.csv",
+    params:
+        uncertainty=CONFIG.get("uncertainty", {}),
+        variant=uncertainty_variant,
+        R_range=STABILITY.R_range,
+        temperature=CONFIG.get("temperature", {}),
+        design="bistable",
+    retries: 1
+    log:
+        "logs/uncertainty/{scenario}/bistable_chunk_{chunk}.log",
+    benchmark:
+        "results/benchmarks/uncertainty/{scenario}/bistable_chunk_{chunk}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/uncertainty_chunk.py"
+
+
 rule uncertainty:
     """A scenario's samples gathered: verdict probabilities, Sobol' indices, figures."""
     input:
         chunks=uncertainty_chunks,
+        bistable=uncertainty_bistable_chunks,
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         fits=uncertainty_fits,
@@ -42,7 +75,7 @@ rule uncertainty:
         verdicts="results/uncertainty/{scenario}/verdicts.csv",
         sensitivity="results/uncertainty/{scenario}/sensitivity.csv",
         summary="results/uncertainty/{scenario}/summary.json",
-        figures=expand("results/uncertainty/{{scenario}}/{name}.png", name=["verdicts", "tornado"]),
+        files=expand("results/uncertainty/{{scenario}}/{name}", name=UNCERTAINTY_OUTPUTS),
     params:
         uncertainty=CONFIG.get("uncertainty", {}),
         variant=uncertainty_variant,

@@ -235,6 +235,22 @@ properties:
       n: {type: integer, minimum: 8, maximum: 1048576, description: "the Sobol' base size (a power of 2)"}
       chunks: {type: integer, minimum: 1, maximum: 10000}
       seed: {type: integer, minimum: 0}
+      bistable:
+        type: object
+        additionalProperties: false
+        required: [n, Kn]
+        description: >
+          The bistable interval R0* < R < R_LPC at each Kn (the controlled system at the nonlinear
+          claims' Kc), from the first fold of the cycles born at the boundary Hopf point, over a
+          second, smaller Sobol' design of n (D + 2) samples (a fold costs tens of milliseconds a
+          sample, the other measures a few): P(bistable), the widths' Sobol' indices, and
+          P(bistable) over the winding temperature.
+        properties:
+          n: {type: integer, minimum: 2, maximum: 1048576, description: "the bistable design's Sobol' base size (a power of 2)"}
+          Kn:
+            type: array
+            minItems: 1
+            items: {type: number}
       scenarios:
         type: object
         additionalProperties:

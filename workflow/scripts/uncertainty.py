@@ -14,4 +14,5 @@ with one_line_errors():
     models = {m.system: m for m in map(load_model, snakemake.input.models) if m.variant == p.variant}
     fits = {f["name"]: f for f in map(read_json, snakemake.input.fits)}
     run_uncertainty(models, read_document(snakemake.input.parameters, "parameters")["parameters"], p.uncertainty,
-                    snakemake.wildcards.scenario, snakemake.input.chunks, p.R_range, p.temperature, fits, p.out_dir)
+                    snakemake.wildcards.scenario, snakemake.input.chunks, p.R_range, p.temperature, fits, p.out_dir,
+                    snakemake.input.bistable)

@@ -323,7 +323,7 @@ class CycleContinuation(CycleEnds, Continuation):
 def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray, *, R_range: tuple[float, float],
                     settings: CycleSettings, hopf_period: float, branch_id: str = "PO1",
                     amplitude_floor: np.ndarray | None = None, i_omega1: int = 0,
-                    must_grow: bool = False) -> CycleBranch:
+                    must_grow: bool = False, kind: type[CycleContinuation] | None = None) -> CycleBranch:
     """Follow a branch of periodic orbits from a converged orbit ``first`` along ``t0``.
 
     The branch ends, in order of the checks: on leaving the R range (on the bound); at the
@@ -333,12 +333,13 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
     an orbit); at the period bound; when the cycle shrinks back to an equilibrium (arrival at a
     Hopf point); or, as ``incomplete``, at ``max_steps`` or when the step size underflows. With ``must_grow`` (a branch leaving its
     Hopf point), also as :data:`SHRANK_AT_START` when the amplitude falls to half the first
-    orbit's before ever exceeding it: the branch is heading back into its Hopf point.
+    orbit's before ever exceeding it: the branch is heading back into its Hopf point. ``kind``: a
+    subclass of :class:`CycleContinuation` to follow it with (its own tests and ends).
     """
     n = problem.n
     floor = amplitude_floor if amplitude_floor is not None else np.full(n, 1e-9)
-    cont = CycleContinuation(problem, first, t0, R_range=R_range, settings=settings, hopf_period=hopf_period,
-                             branch_id=branch_id, floor=floor, i_omega1=i_omega1, must_grow=must_grow)
+    cont = (kind or CycleContinuation)(problem, first, t0, R_range=R_range, settings=settings, hopf_period=hopf_period,
+                                       branch_id=branch_id, floor=floor, i_omega1=i_omega1, must_grow=must_grow)
     # The tangent depends on the phase condition's reference: take it with this
     # continuation's (the first orbit itself), oriented like t0.
     sc = cont.scale(first)

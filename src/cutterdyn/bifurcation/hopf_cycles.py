@@ -18,7 +18,7 @@ from .cycles import SHRANK_AT_START, CycleBranch, CycleSettings, continue_cycles
 from .points import SpecialPoint
 from .shooting import OrbitPoint, ShootingProblem, _newton_step
 
-__all__ = ["branch_from_hopf"]
+__all__ = ["branch_from_hopf", "first_cycle", "start_direction"]
 
 
 def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
@@ -40,14 +40,52 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
     close to it); the first point keeps the amplitude along the seed direction and
     solves for R.
     """
-    q0 = with_parameters(p, R=R0)
+    problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
+    first, seed, _ = first_cycle(lm, forms, problem, R0, omega0, x_eq, seed_amplitude)
+    iw = lm.model.measured_index
+    z = seed["amplitude"] / 2
+    if first is None:
+        br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
+        br.special.append(SpecialPoint("END", branch_id, R0, note=br.end))
+        return br, seed
+    floor, t = start_direction(first, x_eq, R0)
+    br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
+                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+    if br.end == SHRANK_AT_START:
+        # The offset test misjudged the way up the branch (it did on the derived controlled
+        # model, eig_T35, Kn = 0.5, at R0 = 0.025918: 400 steps crawling on vanishing cycles).
+        br = continue_cycles(problem, first, -t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
+                             branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+    if z < seed_amplitude / 2:
+        _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
+    return br, seed
+
+
+def start_direction(first: OrbitPoint, x_eq: np.ndarray, R0: float) -> tuple[np.ndarray, np.ndarray]:
+    """The amplitude floor of a branch's steps and its first tangent, heading away from the Hopf
+    point (the amplitude grows along the branch's start)."""
+    n = first.x0.size
+    # A state that does not swing on the first cycle but is offset from the equilibrium (a mean
+    # pushed by the square of the others) is floored by that offset.
+    floor = 1e-3 * np.maximum(np.maximum(first.amplitude, np.abs(first.center - x_eq)), 1e-12)
+    sc = np.concatenate([np.maximum(first.amplitude, floor), [first.T, R0]])
+    t = first.tangent
+    d = np.concatenate([(first.x0 - x_eq) / sc[:n], [0.0, 0.0]])
+    return floor, (-t if t @ d < 0 else t)
+
+
+def first_cycle(lm: LinearModel, forms, problem: ShootingProblem, R0: float, omega0: float, x_eq: np.ndarray,
+                seed_amplitude: float = 1.0) -> tuple[OrbitPoint | None, dict, np.ndarray]:
+    """The first cycle of the branch born at a Hopf point: the normal form's seed of amplitude
+    2|z| = ``seed_amplitude``, scaled down by 4 (up to 5 times) until Newton, with that
+    amplitude pinned, converges close to it. Returns the cycle (None if none converged), the
+    seed's numbers and the critical eigenvector q."""
+    q0 = with_parameters(problem.p, R=R0)
     A, H2, H3 = forms.at(x_eq, q0)
     qv, _ = critical_vectors(A, omega0)
     c1 = first_lyapunov(A, H2, H3, omega0)
     dlam = lm.eigenvalue_derivative(x_eq, q0, 1j * omega0)
     n = lm.n
-    problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
-    iw = lm.model.measured_index
     z = seed_amplitude / 2
     for _ in range(6):
         eta = -c1.real * z**2 / dlam.real if dlam.real != 0 else 0.0
@@ -60,29 +98,7 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
         z /= 4
     seed = {"R": R0 + eta, "T": T0, "amplitude": 2 * z, "c1": [c1.real, c1.imag],
             "dlambda_dR": [dlam.real, dlam.imag]}
-    if first is None:
-        br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
-        br.special.append(SpecialPoint("END", branch_id, R0, note=br.end))
-        return br, seed
-    # A state that does not swing on the first cycle but is offset from the equilibrium (a mean
-    # pushed by the square of the others) is floored by that offset.
-    floor = 1e-3 * np.maximum(np.maximum(first.amplitude, np.abs(first.center - x_eq)), 1e-12)
-    sc = np.concatenate([np.maximum(first.amplitude, floor), [first.T, R0]])
-    t = first.tangent
-    # Head away from the Hopf point: the amplitude grows along the branch's start.
-    d = np.concatenate([(first.x0 - x_eq) / sc[:n], [0.0, 0.0]])
-    if t @ d < 0:
-        t = -t
-    br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
-                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
-    if br.end == SHRANK_AT_START:
-        # The offset test misjudged the way up the branch (it did on the derived controlled
-        # model, eig_T35, Kn = 0.5, at R0 = 0.025918: 400 steps crawling on vanishing cycles).
-        br = continue_cycles(problem, first, -t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
-                             branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
-    if z < seed_amplitude / 2:
-        _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
-    return br, seed
+    return first, seed, qv
 
 
 def _first_point(problem: ShootingProblem, x0: np.ndarray, T0: float, R0: float, x_eq: np.ndarray,

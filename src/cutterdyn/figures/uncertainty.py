@@ -56,3 +56,27 @@ def plot_tornado(sens: Sequence[Mapping], measures: Sequence[str], title: str, p
         ax.set_xlabel("$S_T$")
     fig.suptitle(title)
     save_figure(fig, paths)
+
+
+def plot_bistability(T: np.ndarray, curves: Mapping[str, np.ndarray], base: Mapping[str, tuple[float, float] | None],
+                     title: str, paths: Sequence[str | Path]) -> None:
+    """P(bistable) over the winding temperature, one curve per Kn (``curves``, by label), the
+    scenario's own bistable interval shaded where it has one (``base``, by label)."""
+    fig, ax = plt.subplots(figsize=(PRINT_WIDTH_IN, 2.6))
+    for k, (label, p) in enumerate(curves.items()):
+        color = f"C{k}"
+        ax.plot(T, p, color=color, lw=1.2, label=label)
+        iv = base.get(label)
+        if iv:
+            ax.axvspan(iv[0], iv[1], color=color, alpha=0.15, lw=0)
+    if not any(np.nanmax(p) > 0 for p in curves.values() if np.any(np.isfinite(p))):
+        say(ax, "no sample is bistable at any of these Kn")
+    ax.set_xlabel("winding temperature [°C] (copper law)")
+    ax.set_ylabel("P(bistable)")
+    ax.set_ylim(0, 1.02)
+    ax.legend(fontsize=7, frameon=False)
+    ax.set_title(wrap_title(title, PRINT_WIDTH_IN * 0.9))
+    save_figure(fig, paths)
+
+
+__all__ += ["plot_bistability"]

@@ -246,9 +246,13 @@ def _uncertainty(results: Path, focus: str) -> dict | None:
         what = f"the {m.split(':', 1)[1]} verdict" if m.startswith("reproduced:") else m
         parts.append(f"{what} is most sensitive to {best['parameter']} (S_T = {best['ST']:.2f})")
     sentence = "Robustness: " + "; ".join(parts) + "."
+    bistable = s.get("bistable")
     return {"summary": s, "sentence": sentence,
             "figures": [figure(base / "verdicts.png", "verdict probabilities"),
-                        figure(base / "tornado.png", "total Sobol' indices")]}
+                        figure(base / "tornado.png", "total Sobol' indices")],
+            "bistable": bistable,
+            "bistable_figure": figure(base / "bistability.png", "P(bistable) over the winding temperature")
+            if bistable and (base / "bistability.png").exists() else None}
 
 
 def _derivation(results: Path) -> dict:

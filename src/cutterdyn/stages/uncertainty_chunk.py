@@ -1,5 +1,7 @@
-"""One chunk of a scenario's uncertainty samples (rule ``uncertainty_chunk``): rows ``chunk::chunks``
-of its Sobol' design, measured (:mod:`cutterdyn.uncertainty.plan`), written as CSV."""
+"""One chunk of a scenario's uncertainty samples (rules ``uncertainty_chunk`` and
+``uncertainty_bistable_chunk``): blocks ``chunk::chunks`` of its Sobol' design, or of the smaller
+design of the bistable intervals (``uncertainty.bistable``), measured
+(:mod:`cutterdyn.uncertainty.plan`), written as CSV."""
 
 from __future__ import annotations
 
@@ -14,7 +16,7 @@ from ..uncertainty.analysis import chunk_rows
 from ..uncertainty.plan import SamplingPlan, plan_sampling
 from ..uncertainty.sampling import SamplingError, sobol_design
 
-__all__ = ["scenario_plan", "run_uncertainty_chunk", "measured_columns"]
+__all__ = ["scenario_plan", "run_uncertainty_chunk", "measured_columns", "bistable_Kn", "design_size"]
 
 
 def scenario_plan(models: Mapping[str, StateModel], params: Mapping[str, float], section: Mapping, name: str,
@@ -22,9 +24,19 @@ def scenario_plan(models: Mapping[str, StateModel], params: Mapping[str, float],
     """The plan of scenario ``name`` of the config's uncertainty ``section`` (errors: one line)."""
     try:
         return plan_sampling(models, params, section["scenarios"][name], f"uncertainty.scenarios.{name}",
-                             load_claims(), R_range, temperature, fits)
+                             load_claims(), R_range, temperature, fits, bistable_Kn(section))
     except SamplingError as exc:
         raise ConfigError(exc.key, exc.value, exc.problem) from None
+
+
+def bistable_Kn(section: Mapping) -> list[float]:
+    """The Kn values of the bistable intervals (none where the section has no ``bistable``)."""
+    return [float(k) for k in (section.get("bistable") or {}).get("Kn", [])]
+
+
+def design_size(section: Mapping, design: str) -> int:
+    """The Sobol' base size of the ``main`` design or of the ``bistable`` one."""
+    return int(section["n"] if design == "main" else section["bistable"]["n"])
 
 
 def measured_columns(rows: Sequence[Mapping], names: Sequence[str]) -> list[str]:
@@ -34,11 +46,13 @@ def measured_columns(rows: Sequence[Mapping], names: Sequence[str]) -> list[str]
 
 def run_uncertainty_chunk(models: Mapping[str, StateModel], params: Mapping[str, float], section: Mapping, name: str,
                           chunk: int, R_range: Sequence[float], temperature: Mapping | None, fits: Mapping[str, Mapping],
-                          out: str | Path) -> int:
-    """Rows ``chunk::chunks`` of the scenario's design, measured, written to ``out`` (CSV)."""
+                          out: str | Path, design: str = "main") -> int:
+    """Blocks ``chunk::chunks`` of the scenario's ``main`` design (or its ``bistable`` one, with
+    the bistable intervals too), measured, written to ``out`` (CSV)."""
     plan = scenario_plan(models, params, section, name, R_range, temperature, fits)
-    design = sobol_design(plan.inputs, int(section["n"]), int(section.get("seed", 0)))
+    matrix = sobol_design(plan.inputs, design_size(section, design), int(section.get("seed", 0)))
     names = [d.name for d in plan.inputs]
-    rows = chunk_rows(design, names, int(chunk), int(section["chunks"]), plan.evaluate)
+    rows = chunk_rows(matrix, names, int(chunk), int(section["chunks"]),
+                      lambda block: plan.evaluate(block, bistable=design == "bistable"))
     write_csv(rows, ("sample", *names, *measured_columns(rows, names)), out)
     return len(rows)

@@ -22,7 +22,8 @@ from .measures import criticality_at
 from .sampling import Distribution
 
 __all__ = ["BLOCK", "UncertaintyClaim", "chunk_rows", "claim_value", "sample_verdicts", "verdict_rows", "sensitivity_rows",
-           "wilson_interval", "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS"]
+           "wilson_interval", "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS",
+           "bistable_summary", "bistable_probability"]
 
 #: Rows measured together. A row's numbers depend on its own parameters but in rare batch effects
 #: (a singular Jacobian ends a batched Newton step for the whole block); fixed blocks keep them
@@ -125,3 +126,44 @@ def sensitivity_rows(dists: Sequence[Distribution], rows: Sequence[Mapping], mea
                  "ST": float(res["ST"][j]), "ST_conf": float(res["ST_conf"][j]), "n_valid": valid}
                 for j, d in enumerate(dists)]
     return out
+
+
+def bistable_summary(rows: Sequence[Mapping], Kn_values: Sequence[float]) -> list[dict]:
+    """Per Kn: the samples whose bistable interval was resolved, how many are bistable
+    (P with its Wilson 95 % interval), and the width's median and 95th percentile among those."""
+    from .measures import bistable_columns
+
+    out = []
+    for Kn in Kn_values:
+        _, c_width = bistable_columns(Kn)
+        w = np.array([float(r[c_width]) for r in rows])
+        ok = w[np.isfinite(w)]
+        k = int(np.sum(ok > 0))
+        lo, hi = wilson_interval(k, ok.size)
+        pos = ok[ok > 0]
+        out.append({"Kn": float(Kn), "n_samples": len(rows), "n_resolved": int(ok.size), "n_bistable": k,
+                    "p_bistable": k / ok.size if ok.size else None, "p_low": lo, "p_high": hi,
+                    "width_median": float(np.median(pos)) if pos.size else None,
+                    "width_p95": float(np.quantile(pos, 0.95)) if pos.size else None})
+    return out
+
+
+def bistable_probability(rows: Sequence[Mapping], Kn: float, temperature: Callable[[float], float],
+                         T: np.ndarray) -> np.ndarray:
+    """P(bistable) at each winding temperature of ``T``: the share of the resolved samples whose
+    bistable interval R0* < R < R_LPC, mapped by ``temperature`` (the copper law, increasing in
+    R), holds it."""
+    from .measures import bistable_columns
+
+    c_fold, c_width = bistable_columns(Kn)
+    inside = np.zeros(T.size)
+    n = 0
+    for r in rows:
+        w = float(r[c_width])
+        if not math.isfinite(w):
+            continue
+        n += 1
+        if w > 0:
+            t0, t1 = temperature(float(r[c_fold]) - w), temperature(float(r[c_fold]))
+            inside += (T > t0) & (T < t1)
+    return inside / n if n else np.full(T.size, np.nan)

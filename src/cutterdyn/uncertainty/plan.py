@@ -14,7 +14,7 @@ from ..linear.temperature import CopperLaw
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import MultilinearForms
 from .analysis import UncertaintyClaim
-from .measures import SampleSettings, measure_samples
+from .measures import SampleSettings, measure_bistability, measure_samples
 from .sampling import Distribution, SamplingError, fit_modes, parse_distribution
 
 __all__ = ["SamplingPlan", "uncertainty_claims", "plan_sampling"]
@@ -33,14 +33,15 @@ class SamplingPlan:
     base : dict
         The measures at the scenario's own parameters.
     evaluate : callable
-        Rows of inputs to, for each, the parameters they give and the sample's measures.
+        Rows of inputs to, for each, the parameters they give and the sample's measures; with
+        ``bistable=True`` also its bistable intervals (:func:`measure_bistability`).
     """
 
     inputs: list[Distribution]
     claims: list[UncertaintyClaim]
     settings: SampleSettings
     base: dict
-    evaluate: Callable[[Sequence[dict]], list[dict]]
+    evaluate: Callable[..., list[dict]]
 
 
 def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
@@ -64,8 +65,11 @@ def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
 
 def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float], spec: Mapping, key: str,
                   claims: Sequence[Claim], R_range: Sequence[float], temperature: Mapping | None,
-                  fits: Mapping[str, Mapping]) -> SamplingPlan:
+                  fits: Mapping[str, Mapping], Kn_bistable: Sequence[float] = ()) -> SamplingPlan:
     """The plan of one scenario (``spec``: its entry of ``uncertainty.scenarios``, named by ``key``).
+
+    ``Kn_bistable``: the Kn values of the bistable intervals; the base sample's are measured
+    too where it has some.
 
     Raises
     ------
@@ -87,19 +91,26 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
     nonlinear = [c for c in judged if c.column in ("kn_threshold", "l1") or c.column.startswith("nf_")]
     Kc_nf = float(nonlinear[0].claim.at["Kc"]) if nonlinear else kcs[-1]
     law = CopperLaw.from_config(temperature) if temperature else None
-    settings = SampleSettings(Kc_values=kcs, Kc_nf=Kc_nf, R_range=tuple(map(float, R_range)), law=law)
+    settings = SampleSettings(Kc_values=kcs, Kc_nf=Kc_nf, R_range=tuple(map(float, R_range)), law=law,
+                              Kn_bistable=tuple(float(k) for k in Kn_bistable))
     lms = {s: LinearModel(models[s]) for s in ("original", "controlled")}
     forms = MultilinearForms(models["controlled"])
     base, guesses = measure_samples(lms, forms, [params], settings, {})
+    if settings.Kn_bistable:
+        base[0].update(measure_bistability(lms["controlled"], forms, [params], settings, guesses)[0])
 
-    def evaluate(rows: Sequence[dict]) -> list[dict]:
+    def evaluate(rows: Sequence[dict], bistable: bool = False) -> list[dict]:
         mapped = []
         for row in rows:
             values = {d.name: row[d.name] for d in dists}
             for m in modes:
                 values.update(m.values([row[d.name] for d in m.inputs]))
             mapped.append(values)
-        measured, _ = measure_samples(lms, forms, [{**params, **v} for v in mapped], settings, guesses[0])
+        points = [{**params, **v} for v in mapped]
+        measured, found = measure_samples(lms, forms, points, settings, guesses[0])
+        if bistable:
+            for out, extra in zip(measured, measure_bistability(lms["controlled"], forms, points, settings, found)):
+                out.update(extra)
         return [{**{k: v for k, v in values.items() if k not in row}, **out}
                 for row, values, out in zip(rows, mapped, measured)]
 
