@@ -191,14 +191,16 @@ basins: {case: fig5, n: 31, extent: 1.0, rtol: 1.0e-7, paper_ic: [0.1, 0.7]}
 # (its Jacobian, one target tolerance per residual), chi log-uniformly over two decades about the
 # chosen 10 (the paper never gives it). kappa and T_L stay 0: the paper analyses the origin, which
 # only kappa + T_L = 0 keeps an equilibrium. n is the Sobol' design's base size: the design holds
-# n (D + 2) samples for D inputs (here 128 x 8 = 1024), split into `chunks` jobs; the seed fixes the
-# scrambled sequence, so reruns and any chunk count give the same samples.
+# n (D + 2) samples for D inputs (here 128 x 8 = 1024), split into `chunks` jobs (2, one per core
+# here; as many as a cluster has cores on SLURM); the seed fixes the scrambled sequence, so reruns
+# and any chunk count give the same samples.
 uncertainty:
   n: 128
-  chunks: 4
+  chunks: 2
   seed: 1
   # The bistable interval at each configured Kn (nonlinear.Kn), from the first fold of cycles:
-  # its own, smaller design (a fold search costs tens of milliseconds a sample).
+  # its own, smaller design of 32 x 8 = 256 samples (a fold search costs tens of milliseconds a
+  # sample, the other measures a few), in the same chunk jobs.
   bistable: {n: 32, Kn: [0.0, 0.5, 10.0]}
   scenarios:
     eig_T35:

@@ -3,8 +3,10 @@
 Times the per-sample measures (four boundary Hopf points, l1 at two Kn, the Kn threshold, the
 critical temperature) over the config's design for one scenario (default: the first the config's
 uncertainty section samples), after the one-off set-up (models, lambdified forms), on one core.
-Target: <= 5 ms per sample. It then projects a run of N = 10^6 samples on 100 nodes of 2 cores
-(one chunk per core, the set-up paid once per chunk) and the default run's chunks on 2 cores.
+Target: <= 5 ms per sample. Where the section has a bistable design, it also times a bistable
+sample (those measures and the first fold of cycles at each Kn). It then projects a run of
+N = 10^6 samples on 100 nodes of 2 cores (one chunk per core, the set-up paid once per chunk) and
+the default run's chunks on 2 cores.
 
     python benchmarks/bench_uncertainty.py [--config config.yaml] [--results results] [--samples 400]
 """
@@ -30,6 +32,7 @@ def main() -> None:
     ap.add_argument("--results", default="results", help="where the calibrations' fit.json files are")
     ap.add_argument("--scenario", default=None)
     ap.add_argument("--samples", type=int, default=384, help="samples timed (the design's first)")
+    ap.add_argument("--bistable-samples", type=int, default=32, help="bistable samples timed (that design's first)")
     args = ap.parse_args()
     cfg = load_config(args.config)
     section = cfg["uncertainty"]
@@ -56,11 +59,24 @@ def main() -> None:
     per = (time.perf_counter() - t0) / k
     n_design = design.shape[0]
     chunks = int(section["chunks"])
+    bistable = section.get("bistable")
+    per_b = 0.0
+    if bistable:
+        b_design = sobol_design(dists, int(bistable["n"]), int(section.get("seed", 0)))
+        kb = min(args.bistable_samples, b_design.shape[0])
+        t0 = time.perf_counter()
+        evaluate([dict(zip(names, map(float, b_design[i]))) for i in range(kb)], bistable=True)
+        per_b = (time.perf_counter() - t0) / kb
+        n_b = b_design.shape[0]
     print(f"scenario {name} ({variant} model), {len(dists)} inputs, design of {n_design} samples")
     print(f"set-up (models, forms, the base's Hopf points): {setup:.2f} s, paid once per chunk job")
     print(f"cost per sample: {per * 1e3:.2f} ms over {k} samples (target <= 5 ms)")
-    cpu = n_design * per + chunks * setup
-    print(f"default run: {n_design} samples in {chunks} chunks: {cpu:.1f} s of CPU, about {cpu / 2:.1f} s on 2 cores")
+    if bistable:
+        print(f"cost per bistable sample (Kn = {', '.join(f'{k:g}' for k in bistable['Kn'])}): {per_b * 1e3:.1f} ms "
+              f"over {kb} samples")
+    cpu = n_design * per + chunks * setup + (n_b * per_b + chunks * setup if bistable else 0.0)
+    print(f"default run: {n_design} samples" + (f" and {n_b} bistable samples" if bistable else "")
+          + f" in {chunks} chunks each: {cpu:.1f} s of CPU, about {cpu / 2:.1f} s on 2 cores")
     big, cores = 10**6, 100 * 2
     print(f"N = 10^6 samples on 100 nodes of 2 cores ({cores} chunks): about "
           f"{(big * per / cores + setup) / 60:.1f} min ({big * per / 3600:.1f} CPU-hours)")

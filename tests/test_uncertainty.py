@@ -92,13 +92,10 @@ def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path, monkeypatch
         out = tmp_path / f"k{chunks}"
         out.mkdir()
         files = [out / f"chunk{k}.csv" for k in range(chunks)]
-        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f)
-                 for k, f in enumerate(files)]
-        assert sum(sizes) == 32 and (block > 4 or min(sizes) > 0)
         bistable = [out / f"bistable{k}.csv" for k in range(chunks)]
-        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f,
-                                       design="bistable") for k, f in enumerate(bistable)]
-        assert sum(sizes) == 16
+        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f, g)
+                 for k, (f, g) in enumerate(zip(files, bistable))]
+        assert sum(sizes) == 32 + 16 and (block > 4 or min(sizes) > 0)
         summary = run_uncertainty(models, PARAMS, section, "s", files, (0.01, 0.2), {"R_ref": 0.05}, {}, out,
                                   bistable)
         assert summary["n_samples"] == 32 and summary["bistable"]["n_samples"] == 16

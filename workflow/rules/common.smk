@@ -152,6 +152,8 @@ def uncertainty_bistable_chunks(wildcards):
                   chunk=range(int(UNCERTAINTY["chunks"])))
 
 
+UNCERTAINTY_BISTABLE_CHUNK = ({"bistable": "results/uncertainty/{scenario}/chunks/bistable_{chunk}.csv"}
+                              if UNCERTAINTY.get("bistable") else {})
 # The gathered stage's figures and, where uncertainty.bistable is configured, its design's files.
 UNCERTAINTY_OUTPUTS = ["verdicts.png", "tornado.png"] + (["bistability.png", "bistable.csv"]
                                                          if UNCERTAINTY.get("bistable") else [])

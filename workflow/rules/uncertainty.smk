@@ -8,53 +8,28 @@ wildcard_constraints:
 
 
 rule uncertainty_chunk:
-    """One chunk of a scenario's Sobol' design: each sample's Hopf points, l1 and Kn threshold."""
+    """One chunk of a scenario's Sobol' designs: each sample's Hopf points, l1 and Kn threshold, and
+    in the bistable design's its bistable intervals."""
     input:
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         fits=uncertainty_fits,
         code=rule_sources("uncertainty_chunk"),
     output:
-        "results/uncertainty/{scenario}/chunks/{chunk}.csv",
+        main="results/uncertainty/{scenario}/chunks/{chunk}.csv",
+        # The bistable design's blocks of this chunk, where uncertainty.bistable is configured.
+        **UNCERTAINTY_BISTABLE_CHUNK,
     params:
         uncertainty=CONFIG.get("uncertainty", {}),
         variant=uncertainty_variant,
         R_range=STABILITY.R_range,
         temperature=CONFIG.get("temperature", {}),
-        design="main",
     # A failed chunk is retried alone; the others are kept.
     retries: 1
     log:
         "logs/uncertainty/{scenario}/chunk_{chunk}.log",
     benchmark:
         "results/benchmarks/uncertainty/{scenario}/chunk_{chunk}.tsv"
-    conda:
-        "../envs/cutterdyn.yaml"
-    script:
-        "../scripts/uncertainty_chunk.py"
-
-
-rule uncertainty_bistable_chunk:
-    """One chunk of a scenario's smaller Sobol' design of the bistable intervals (uncertainty.bistable):
-    each sample's measures and the first fold of the cycles at each Kn."""
-    input:
-        models=scenario_models,
-        parameters="results/stability/{scenario}/parameters.json",
-        fits=uncertainty_fits,
-        code=rule_sources("uncertainty_chunk"),
-    output:
-        "results/uncertainty/{scenario}/chunks/bistable_{chunk}.csv",
-    params:
-        uncertainty=CONFIG.get("uncertainty", {}),
-        variant=uncertainty_variant,
-        R_range=STABILITY.R_range,
-        temperature=CONFIG.get("temperature", {}),
-        design="bistable",
-    retries: 1
-    log:
-        "logs/uncertainty/{scenario}/bistable_chunk_{chunk}.log",
-    benchmark:
-        "results/benchmarks/uncertainty/{scenario}/bistable_chunk_{chunk}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:

@@ -91,9 +91,9 @@ def _gather_bistable(plan, section: Mapping, name: str, files: Sequence[str | Pa
     from ..uncertainty.analysis import bistable_probability, bistable_summary
     from ..uncertainty.measures import bistable_columns
 
-    dists, settings, base = plan.inputs, plan.settings, plan.base
+    dists, settings, base = plan.inputs, plan.settings, plan.base_bistable()
     names = [d.name for d in dists]
-    rows = _gathered(files, design_size(section, "bistable") * (len(dists) + 2), name, "uncertainty_bistable_chunk")
+    rows = _gathered(files, design_size(section, "bistable") * (len(dists) + 2), name, "uncertainty_chunk")
     write_csv(rows, ("sample", *names, *measured_columns(rows, names)), out_dir / "bistable.csv")
     widths = [bistable_columns(k)[1] for k in settings.Kn_bistable]
     sens += sensitivity_rows(dists, rows, widths, int(section.get("seed", 0)))

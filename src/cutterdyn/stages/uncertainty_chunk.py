@@ -1,7 +1,6 @@
-"""One chunk of a scenario's uncertainty samples (rules ``uncertainty_chunk`` and
-``uncertainty_bistable_chunk``): blocks ``chunk::chunks`` of its Sobol' design, or of the smaller
-design of the bistable intervals (``uncertainty.bistable``), measured
-(:mod:`cutterdyn.uncertainty.plan`), written as CSV."""
+"""One chunk of a scenario's uncertainty samples (rule ``uncertainty_chunk``): blocks
+``chunk::chunks`` of its Sobol' design and of the smaller design of the bistable intervals
+(``uncertainty.bistable``), measured (:mod:`cutterdyn.uncertainty.plan`), written as CSV."""
 
 from __future__ import annotations
 
@@ -46,13 +45,19 @@ def measured_columns(rows: Sequence[Mapping], names: Sequence[str]) -> list[str]
 
 def run_uncertainty_chunk(models: Mapping[str, StateModel], params: Mapping[str, float], section: Mapping, name: str,
                           chunk: int, R_range: Sequence[float], temperature: Mapping | None, fits: Mapping[str, Mapping],
-                          out: str | Path, design: str = "main") -> int:
-    """Blocks ``chunk::chunks`` of the scenario's ``main`` design (or its ``bistable`` one, with
-    the bistable intervals too), measured, written to ``out`` (CSV)."""
+                          out: str | Path, bistable_out: str | Path | None = None) -> int:
+    """Blocks ``chunk::chunks`` of the scenario's design, measured, written to ``out`` (CSV), and,
+    given ``bistable_out``, those of its bistable design with the bistable intervals too: one
+    job's set-up (the models' numeric forms, the base sample) serves both. Returns the rows."""
     plan = scenario_plan(models, params, section, name, R_range, temperature, fits)
-    matrix = sobol_design(plan.inputs, design_size(section, design), int(section.get("seed", 0)))
     names = [d.name for d in plan.inputs]
-    rows = chunk_rows(matrix, names, int(chunk), int(section["chunks"]),
-                      lambda block: plan.evaluate(block, bistable=design == "bistable"))
-    write_csv(rows, ("sample", *names, *measured_columns(rows, names)), out)
-    return len(rows)
+    count = 0
+    for design, path in (("main", out), ("bistable", bistable_out)):
+        if path is None:
+            continue
+        matrix = sobol_design(plan.inputs, design_size(section, design), int(section.get("seed", 0)))
+        rows = chunk_rows(matrix, names, int(chunk), int(section["chunks"]),
+                          lambda block, d=design: plan.evaluate(block, bistable=d == "bistable"))
+        write_csv(rows, ("sample", *names, *measured_columns(rows, names)), path)
+        count += len(rows)
+    return count

@@ -5,6 +5,7 @@ measuring of one row of inputs.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
 
@@ -35,6 +36,9 @@ class SamplingPlan:
     evaluate : callable
         Rows of inputs to, for each, the parameters they give and the sample's measures; with
         ``bistable=True`` also its bistable intervals (:func:`measure_bistability`).
+    base_bistable : callable
+        The bistable intervals at the scenario's own parameters (measured when first asked: a
+        chunk of the main design never needs them).
     """
 
     inputs: list[Distribution]
@@ -42,6 +46,7 @@ class SamplingPlan:
     settings: SampleSettings
     base: dict
     evaluate: Callable[..., list[dict]]
+    base_bistable: Callable[[], dict]
 
 
 def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
@@ -68,8 +73,7 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
                   fits: Mapping[str, Mapping], Kn_bistable: Sequence[float] = ()) -> SamplingPlan:
     """The plan of one scenario (``spec``: its entry of ``uncertainty.scenarios``, named by ``key``).
 
-    ``Kn_bistable``: the Kn values of the bistable intervals; the base sample's are measured
-    too where it has some.
+    ``Kn_bistable``: the Kn values of the bistable intervals.
 
     Raises
     ------
@@ -96,8 +100,10 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
     lms = {s: LinearModel(models[s]) for s in ("original", "controlled")}
     forms = MultilinearForms(models["controlled"])
     base, guesses = measure_samples(lms, forms, [params], settings, {})
-    if settings.Kn_bistable:
-        base[0].update(measure_bistability(lms["controlled"], forms, [params], settings, guesses)[0])
+
+    @functools.cache
+    def base_bistable() -> dict:
+        return measure_bistability(lms["controlled"], forms, [params], settings, guesses)[0]
 
     def evaluate(rows: Sequence[dict], bistable: bool = False) -> list[dict]:
         mapped = []
@@ -114,4 +120,5 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
         return [{**{k: v for k, v in values.items() if k not in row}, **out}
                 for row, values, out in zip(rows, mapped, measured)]
 
-    return SamplingPlan(dists + [d for m in modes for d in m.inputs], judged, settings, base[0], evaluate)
+    return SamplingPlan(dists + [d for m in modes for d in m.inputs], judged, settings, base[0], evaluate,
+                        base_bistable)
