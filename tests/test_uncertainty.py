@@ -93,8 +93,8 @@ def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path, monkeypatch
         out.mkdir()
         files = [out / f"chunk{k}.csv" for k in range(chunks)]
         bistable = [out / f"bistable{k}.csv" for k in range(chunks)]
-        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, f, g)
-                 for k, (f, g) in enumerate(zip(files, bistable))]
+        sizes = [run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {},
+                                       {"main": f, "bistable": g}) for k, (f, g) in enumerate(zip(files, bistable))]
         assert sum(sizes) == 32 + 16 and (block > 4 or min(sizes) > 0)
         summary = run_uncertainty(models, PARAMS, section, "s", files, (0.01, 0.2), {"R_ref": 0.05}, {}, out,
                                   bistable)
@@ -235,6 +235,14 @@ def test_the_reports_robustness_sentence_is_built_from_the_results(tmp_path):
     assert "the B verdict (reproduced at the scenario's own values) is reproduced in 25 %" in s
     assert "R0_original is most sensitive to C (S_T = 0.88)" in s
     assert _uncertainty(tmp_path, "other") is None
+    # With a bistable design: the Kn where bistability is likeliest, and the scenario's own interval.
+    k = lambda Kn, p, base: {"Kn": Kn, "p_bistable": p, "p_low": p / 2, "p_high": min(1, 2 * p),  # noqa: E731
+                             "base_R": base}
+    summary["bistable"] = {"n_samples": 32, "per_Kn": [k(0.0, 0.0, None), k(0.5, 0.375, [0.0565, 0.05654])]}
+    (d / "summary.json").write_text(json.dumps(summary))
+    s = _uncertainty(tmp_path, "s")["sentence"]
+    assert ("at Kn = 0.5 the onset is bistable in 37.5 % of 32 samples (95 %: 18.8 %–75 %); the scenario itself "
+            "is, for R in 0.0565–0.05654 Ω") in s
 
 
 def test_the_batched_secant_finds_each_rows_boundary_hopf_point_as_the_bracketing_search_does():
@@ -259,3 +267,46 @@ def test_the_batched_secant_finds_each_rows_boundary_hopf_point_as_the_bracketin
     pairs = [(g, w) for g, w in zip(got, want) if w is not None]
     assert_allclose([g.R0 for g, _ in pairs], [w.value for _, w in pairs], rtol=1e-10)
     assert_allclose([g.omega0 for g, _ in pairs], [w.omega0 for _, w in pairs], rtol=1e-10)
+
+
+def test_the_figure_case_design_judges_each_figure_claim_as_the_simulation_stage_does(tmp_path):
+    """Opt-in figure claims: at the scenario's own values every case's outcome by the batched
+    route the samples use equals the simulation stage's (fixed-step RK4 trajectories, CaseRunner),
+    and each figure claim gets a verdict row over the figure-case design, its P within [0, 1] and
+    counted from the samples' holds."""
+    import csv
+
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.pipeline.config import load_config
+    from cutterdyn.simulation.cases import CaseRunner
+    from cutterdyn.simulation.trajectories import SimulationSettings
+    from cutterdyn.stages.simulate import model_cases
+    from cutterdyn.stages.uncertainty import run_uncertainty
+    from cutterdyn.stages.uncertainty_chunk import run_uncertainty_chunk, scenario_plan
+
+    simulation = load_config(ROOT / "config.yaml")["simulation"]
+    models = {s: build_state_model("printed", s) for s in ("original", "controlled")}
+    section = {"n": 8, "chunks": 2, "seed": 2, "figure_cases": {"n": 2},
+               "scenarios": {"s": {"parameters": {"C": {"tolerance": 0.05}, "chi": {"log_uniform": [5.0, 20.0]}}}}}
+    plan = scenario_plan(models, PARAMS, section, "s", (0.01, 0.2), {"R_ref": 0.05}, {}, simulation)
+    assert plan.figure_claims
+    keyed = {("printed", s): m for s, m in models.items()}
+    runner = CaseRunner(keyed, PARAMS, model_cases(keyed, simulation), SimulationSettings.from_config(simulation))
+    from cutterdyn.simulation.chi_sweep import case_outcomes_at
+
+    for name, case in runner.cases.items():
+        (batched,) = case_outcomes_at(keyed, [PARAMS], case, "printed", runner.settings, 1e-7)
+        assert batched[0] == runner.run("printed", name)[1].outcome, name
+    outs = [{"main": tmp_path / f"{k}.csv", "figure_cases": tmp_path / f"f{k}.csv"} for k in range(2)]
+    for k, o in enumerate(outs):
+        run_uncertainty_chunk(models, PARAMS, section, "s", k, (0.01, 0.2), {"R_ref": 0.05}, {}, o, simulation)
+    run_uncertainty(models, PARAMS, section, "s", [o["main"] for o in outs], (0.01, 0.2), {"R_ref": 0.05}, {},
+                    tmp_path, (), [o["figure_cases"] for o in outs], simulation)
+    samples = list(csv.DictReader(open(tmp_path / "figure_cases.csv")))
+    assert len(samples) == 2 * 4
+    rows = {r["claim"]: r for r in csv.DictReader(open(tmp_path / "verdicts.csv"))}
+    for c in plan.figure_claims:
+        r = rows[c.id]
+        k = sum(float(s[f"holds:{c.id}"]) == 1.0 for s in samples)
+        assert int(r["n_samples"]) == 8 and int(r["n_reproduced"]) == k
+        assert float(r["p_low"]) <= k / 8 <= float(r["p_high"])

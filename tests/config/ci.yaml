@@ -27,10 +27,13 @@ simulation:
 basins: {n: 7}
 chart: {n_y: 9, check_n_y: 3, t_end: 300.0}
 # The uncertainty stage's rules, small: 8 x 4 = 32 samples in 3 chunks (eig_mechanical's fit
-# leaves a direction undetermined, so its fitted C gets a tolerance here, not from_fit).
+# leaves a direction undetermined, so its fitted C gets a tolerance here, not from_fit), the
+# bistable intervals over 4 x 4 = 16 samples and the opt-in figure claims over 2 x 4 = 8.
 uncertainty:
   n: 8
   chunks: 3
+  bistable: {n: 4, Kn: [0.0, 0.5]}
+  figure_cases: {n: 2}
   scenarios:
     eig_mechanical:
       parameters:

@@ -144,19 +144,26 @@ def uncertainty_chunks(wildcards):
                   chunk=range(int(UNCERTAINTY["chunks"])))
 
 
-def uncertainty_bistable_chunks(wildcards):
-    """The chunk files of a scenario's bistable design (none where uncertainty.bistable is absent)."""
-    if not UNCERTAINTY.get("bistable"):
-        return []
-    return expand("results/uncertainty/{scenario}/chunks/bistable_{chunk}.csv", scenario=wildcards.scenario,
-                  chunk=range(int(UNCERTAINTY["chunks"])))
+def uncertainty_design_chunks(design):
+    """The chunk files of a scenario's smaller design ``design`` (bistable, figure_cases): an input
+    function, empty where the uncertainty section does not configure that design."""
+
+    def chunks(wildcards):
+        if not UNCERTAINTY.get(design):
+            return []
+        return expand("results/uncertainty/{scenario}/chunks/{design}_{chunk}.csv", scenario=wildcards.scenario,
+                      design=design, chunk=range(int(UNCERTAINTY["chunks"])))
+
+    return chunks
 
 
-UNCERTAINTY_BISTABLE_CHUNK = ({"bistable": "results/uncertainty/{scenario}/chunks/bistable_{chunk}.csv"}
-                              if UNCERTAINTY.get("bistable") else {})
-# The gathered stage's figures and, where uncertainty.bistable is configured, its design's files.
-UNCERTAINTY_OUTPUTS = ["verdicts.png", "tornado.png"] + (["bistability.png", "bistable.csv"]
-                                                         if UNCERTAINTY.get("bistable") else [])
+# A chunk job's outputs beyond the main design's: each smaller design's blocks, where configured.
+UNCERTAINTY_DESIGN_CHUNKS = {d: f"results/uncertainty/{{scenario}}/chunks/{d}_{{chunk}}.csv"
+                             for d in ("bistable", "figure_cases") if UNCERTAINTY.get(d)}
+# The gathered stage's figures and each smaller design's files, where configured.
+UNCERTAINTY_OUTPUTS = (["verdicts.png", "tornado.png"]
+                       + (["bistability.png", "bistable.csv"] if UNCERTAINTY.get("bistable") else [])
+                       + (["figure_cases.csv"] if UNCERTAINTY.get("figure_cases") else []))
 
 
 def uncertainty_fits(wildcards):

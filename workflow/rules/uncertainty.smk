@@ -8,8 +8,8 @@ wildcard_constraints:
 
 
 rule uncertainty_chunk:
-    """One chunk of a scenario's Sobol' designs: each sample's Hopf points, l1 and Kn threshold, and
-    in the bistable design's its bistable intervals."""
+    """One chunk of a scenario's Sobol' designs: each sample's Hopf points, l1 and Kn threshold; in
+    the bistable design's also its bistable intervals, in the figure-case design's its figure claims."""
     input:
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
@@ -17,13 +17,14 @@ rule uncertainty_chunk:
         code=rule_sources("uncertainty_chunk"),
     output:
         main="results/uncertainty/{scenario}/chunks/{chunk}.csv",
-        # The bistable design's blocks of this chunk, where uncertainty.bistable is configured.
-        **UNCERTAINTY_BISTABLE_CHUNK,
+        # The smaller designs' blocks of this chunk (bistable, figure_cases), where configured.
+        **UNCERTAINTY_DESIGN_CHUNKS,
     params:
         uncertainty=CONFIG.get("uncertainty", {}),
         variant=uncertainty_variant,
         R_range=STABILITY.R_range,
         temperature=CONFIG.get("temperature", {}),
+        simulation=CONFIG.get("simulation", {}),
     # A failed chunk is retried alone; the others are kept.
     retries: 1
     log:
@@ -40,7 +41,8 @@ rule uncertainty:
     """A scenario's samples gathered: verdict probabilities, Sobol' indices, figures."""
     input:
         chunks=uncertainty_chunks,
-        bistable=uncertainty_bistable_chunks,
+        bistable=uncertainty_design_chunks("bistable"),
+        figure_cases=uncertainty_design_chunks("figure_cases"),
         models=scenario_models,
         parameters="results/stability/{scenario}/parameters.json",
         fits=uncertainty_fits,
@@ -56,6 +58,7 @@ rule uncertainty:
         variant=uncertainty_variant,
         R_range=STABILITY.R_range,
         temperature=CONFIG.get("temperature", {}),
+        simulation=CONFIG.get("simulation", {}),
         out_dir=lambda wildcards: f"results/uncertainty/{wildcards.scenario}",
     log:
         "logs/uncertainty/{scenario}/gather.log",

@@ -15,4 +15,4 @@ with one_line_errors():
     fits = {f["name"]: f for f in map(read_json, snakemake.input.fits)}
     run_uncertainty(models, read_document(snakemake.input.parameters, "parameters")["parameters"], p.uncertainty,
                     snakemake.wildcards.scenario, snakemake.input.chunks, p.R_range, p.temperature, fits, p.out_dir,
-                    snakemake.input.bistable)
+                    snakemake.input.bistable, snakemake.input.figure_cases, p.simulation)

@@ -15,4 +15,4 @@ with one_line_errors():
     fits = {f["name"]: f for f in map(read_json, snakemake.input.fits)}
     run_uncertainty_chunk(models, read_document(snakemake.input.parameters, "parameters")["parameters"], p.uncertainty,
                           snakemake.wildcards.scenario, int(snakemake.wildcards.chunk), p.R_range, p.temperature, fits,
-                          snakemake.output.main, snakemake.output.get("bistable"))
+                          dict(snakemake.output.items()), p.simulation)

@@ -205,11 +205,12 @@ def _check_uncertainty(config: Mapping) -> None:
     n = int(u["n"])
     if n & (n - 1):
         raise ConfigError("uncertainty.n", u["n"], "must be a power of 2 (the Sobol' design's base size)")
-    if u.get("bistable"):
-        nb = int(u["bistable"]["n"])
-        if nb & (nb - 1):
-            raise ConfigError("uncertainty.bistable.n", u["bistable"]["n"],
-                              "must be a power of 2 (the bistable design's Sobol' base size)")
+    for design in ("bistable", "figure_cases"):
+        if u.get(design):
+            nb = int(u[design]["n"])
+            if nb & (nb - 1):
+                raise ConfigError(f"uncertainty.{design}.n", u[design]["n"],
+                                  f"must be a power of 2 (the {design} design's Sobol' base size)")
     calibrations = config.get("calibrations", {})
     for name, spec in u["scenarios"].items():
         key = f"uncertainty.scenarios.{name}"

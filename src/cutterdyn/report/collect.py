@@ -245,8 +245,15 @@ def _uncertainty(results: Path, focus: str) -> dict | None:
         m, best = r0
         what = f"the {m.split(':', 1)[1]} verdict" if m.startswith("reproduced:") else m
         parts.append(f"{what} is most sensitive to {best['parameter']} (S_T = {best['ST']:.2f})")
-    sentence = "Robustness: " + "; ".join(parts) + "."
     bistable = s.get("bistable")
+    if bistable:
+        # The Kn at which bistability is likeliest, with the scenario's own interval there.
+        top = max(bistable["per_Kn"], key=lambda k: k["p_bistable"] or 0.0)
+        own = (f"; the scenario itself is, for R in {top['base_R'][0]:.6g}–{top['base_R'][1]:.6g} Ω"
+               if top["base_R"] else "; the scenario itself is not")
+        parts.append(f"at Kn = {top['Kn']:g} the onset is bistable in {pct(top['p_bistable'] or 0.0)} of "
+                     f"{bistable['n_samples']} samples (95 %: {pct(top['p_low'])}–{pct(top['p_high'])}){own}")
+    sentence = "Robustness: " + "; ".join(parts) + "."
     return {"summary": s, "sentence": sentence,
             "figures": [figure(base / "verdicts.png", "verdict probabilities"),
                         figure(base / "tornado.png", "total Sobol' indices")],

@@ -251,6 +251,16 @@ properties:
             type: array
             minItems: 1
             items: {type: number}
+      figure_cases:
+        type: object
+        additionalProperties: false
+        required: [n]
+        description: >
+          Opt-in: every figure claim judged at each sample of a third, smaller Sobol' design of
+          n (D + 2) samples, its cases simulated as one batch per case (the chi sweep's route):
+          a few seconds of simulated drive per case and sample.
+        properties:
+          n: {type: integer, minimum: 2, maximum: 1048576, description: "the figure-case design's Sobol' base size (a power of 2)"}
       scenarios:
         type: object
         additionalProperties:

@@ -1,6 +1,7 @@
-"""A figure case over a grid of the unstated friction coefficient χ: every χ integrated as one
-batch by the compiled Dormand–Prince integrator and classified by the same rule as the single
-simulations (:mod:`cutterdyn.claims.figure_sweep` judges the figure claims on them).
+"""A figure case over a grid of the unstated friction coefficient χ, or at any set of parameter
+points (an uncertainty design's): every point integrated as one batch by the compiled
+Dormand–Prince integrator and classified by the same rule as the single simulations
+(:mod:`cutterdyn.claims.figure_sweep` judges the figure claims on them).
 """
 
 from __future__ import annotations
@@ -19,18 +20,24 @@ from .kernels.compiled import compiled_rhs
 from .outcomes import classify_statistics
 from .trajectories import SimulationSettings
 
-__all__ = ["case_outcomes"]
+__all__ = ["case_outcomes", "case_outcomes_at"]
 
 
 def case_outcomes(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], case: Case,
                   variant: str, chi_values: Sequence[float], settings: SimulationSettings,
                   rtol: float) -> list[tuple[str, float, str]]:
     """(outcome, omega1 amplitude or nan, note) of one case at each chi, integrated as one batch."""
-    chi_values = np.asarray(chi_values, dtype=float)
+    return case_outcomes_at(models, [{**params, "chi": float(c)} for c in chi_values], case, variant, settings, rtol)
+
+
+def case_outcomes_at(models: Mapping[tuple[str, str], StateModel], points: Sequence[Mapping[str, float]], case: Case,
+                     variant: str, settings: SimulationSettings, rtol: float) -> list[tuple[str, float, str]]:
+    """(outcome, omega1 amplitude or nan, note) of one case at each parameter point (the case's
+    R and gains set), integrated as one batch."""
     key = (variant, case.system)
     lm = linear_model(models[key])
     over = {"R": case.R} | ({"Kc": case.Kc, "Kn": case.Kn} if case.system == "controlled" else {})
-    P = np.array([parameter_vector(params, chi=float(c), **over) for c in chi_values])
+    P = np.array([parameter_vector(q, **over) for q in points])
     Xeq = []
     for p in P:
         x = nearest_equilibrium(lm, p)
@@ -40,7 +47,7 @@ def case_outcomes(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     iw = models[key].state_names.index("omega1")
     st = integrate_batch(compiled_rhs(models[key]), X0, P, Xeq, case.t_end, settings.bound, settings.window, iw, rtol)
     res = []
-    for k in range(len(chi_values)):
+    for k in range(len(points)):
         if not np.all(np.isfinite(Xeq[k])):
             res.append(("other", float("nan"), "no equilibrium"))
             continue

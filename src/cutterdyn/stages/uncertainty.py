@@ -11,8 +11,8 @@ from typing import Mapping, Sequence
 from ..files import write_csv, write_json
 from ..model.state_model import StateModel
 from ..pipeline.loader import ConfigError
-from ..uncertainty.analysis import (SENSITIVITY_COLUMNS, VERDICT_COLUMNS, sample_verdicts, sensitivity_rows,
-                                    verdict_rows)
+from ..uncertainty.analysis import (SENSITIVITY_COLUMNS, VERDICT_COLUMNS, figure_verdict_rows, sample_verdicts,
+                                    sensitivity_rows, verdict_rows)
 from .uncertainty_chunk import design_size, measured_columns, scenario_plan
 
 __all__ = ["run_uncertainty"]
@@ -28,20 +28,28 @@ def _read_rows(paths: Sequence[str | Path]) -> list[dict]:
 
 def run_uncertainty(models: Mapping[str, StateModel], params: Mapping[str, float], section: Mapping, name: str,
                     chunk_files: Sequence[str | Path], R_range: Sequence[float], temperature: Mapping | None,
-                    fits: Mapping[str, Mapping], out_dir: str | Path, bistable_files: Sequence[str | Path] = ()) -> dict:
+                    fits: Mapping[str, Mapping], out_dir: str | Path, bistable_files: Sequence[str | Path] = (),
+                    figure_files: Sequence[str | Path] = (), simulation: Mapping | None = None) -> dict:
     """The chunks gathered: ``samples.csv``, ``verdicts.csv``, ``sensitivity.csv``,
     ``summary.json`` and the figures (``verdicts.png``, ``tornado.png``); with the bistable
-    design's chunks (``bistable_files``), also ``bistable.csv`` and ``bistability.png``."""
+    design's chunks (``bistable_files``), also ``bistable.csv`` and ``bistability.png``; with the
+    figure-case design's (``figure_files``; ``simulation`` the config's section), also
+    ``figure_cases.csv`` and the figure claims' rows of ``verdicts.csv``."""
     from ..figures.uncertainty import plot_tornado, plot_verdict_probabilities
 
     out_dir = Path(out_dir)
-    plan = scenario_plan(models, params, section, name, R_range, temperature, fits)
+    plan = scenario_plan(models, params, section, name, R_range, temperature, fits, simulation)
     dists, claims, settings, base_out = plan.inputs, plan.claims, plan.settings, plan.base
     rows = _gathered(chunk_files, int(section["n"]) * (len(dists) + 2), name, "uncertainty_chunk")
     names = [d.name for d in dists]
     write_csv(rows, ("sample", *names, *measured_columns(rows, names)), out_dir / "samples.csv")
     each = sample_verdicts(claims, rows)
     verdicts = verdict_rows(claims, rows, base_out, each)
+    if figure_files:
+        figure_rows = _gathered(figure_files, design_size(section, "figure_cases") * (len(dists) + 2), name,
+                                "uncertainty_chunk")
+        write_csv(figure_rows, ("sample", *names, *measured_columns(figure_rows, names)), out_dir / "figure_cases.csv")
+        verdicts += figure_verdict_rows(plan.figure_claims, figure_rows, plan.base_figures())
     write_csv(verdicts, VERDICT_COLUMNS, out_dir / "verdicts.csv")
     # The indicator of each claim's verdict as a measure too: always defined, where a quantity
     # (a Hopf point that some samples lack) is not.
@@ -89,7 +97,7 @@ def _gather_bistable(plan, section: Mapping, name: str, files: Sequence[str | Pa
 
     from ..figures.uncertainty import plot_bistability
     from ..uncertainty.analysis import bistable_probability, bistable_summary
-    from ..uncertainty.measures import bistable_columns
+    from ..uncertainty.costly_measures import bistable_columns
 
     dists, settings, base = plan.inputs, plan.settings, plan.base_bistable()
     names = [d.name for d in dists]

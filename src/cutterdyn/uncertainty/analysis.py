@@ -23,7 +23,7 @@ from .sampling import Distribution
 
 __all__ = ["BLOCK", "UncertaintyClaim", "chunk_rows", "claim_value", "sample_verdicts", "verdict_rows", "sensitivity_rows",
            "wilson_interval", "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS",
-           "bistable_summary", "bistable_probability"]
+           "bistable_summary", "bistable_probability", "figure_verdict_rows"]
 
 #: Rows measured together. A row's numbers depend on its own parameters but in rare batch effects
 #: (a singular Jacobian ends a batched Newton step for the whole block); fixed blocks keep them
@@ -131,7 +131,7 @@ def sensitivity_rows(dists: Sequence[Distribution], rows: Sequence[Mapping], mea
 def bistable_summary(rows: Sequence[Mapping], Kn_values: Sequence[float]) -> list[dict]:
     """Per Kn: the samples whose bistable interval was resolved, how many are bistable
     (P with its Wilson 95 % interval), and the width's median and 95th percentile among those."""
-    from .measures import bistable_columns
+    from .costly_measures import bistable_columns
 
     out = []
     for Kn in Kn_values:
@@ -153,7 +153,7 @@ def bistable_probability(rows: Sequence[Mapping], Kn: float, temperature: Callab
     """P(bistable) at each winding temperature of ``T``: the share of the resolved samples whose
     bistable interval R0* < R < R_LPC, mapped by ``temperature`` (the copper law, increasing in
     R), holds it."""
-    from .measures import bistable_columns
+    from .costly_measures import bistable_columns
 
     c_fold, c_width = bistable_columns(Kn)
     inside = np.zeros(T.size)
@@ -167,3 +167,24 @@ def bistable_probability(rows: Sequence[Mapping], Kn: float, temperature: Callab
             t0, t1 = temperature(float(r[c_fold]) - w), temperature(float(r[c_fold]))
             inside += (T > t0) & (T < t1)
     return inside / n if n else np.full(T.size, np.nan)
+
+
+def figure_verdict_rows(claims: Sequence[Claim], rows: Sequence[Mapping], base: Mapping) -> list[dict]:
+    """Rows of ``verdicts.csv`` for the figure claims over the figure-case design: a sample's
+    verdict is ``reproduced`` where the claim holds on its simulated cases (``holds:<claim>``)."""
+    from ..claims.figure_sweep import figure_claim_cases
+
+    out = []
+    for c in claims:
+        holds = [float(r[f"holds:{c.id}"]) == 1.0 for r in rows]
+        own = float(base[f"holds:{c.id}"]) == 1.0
+        k = sum(holds)
+        lo, hi = wilson_interval(k, len(holds))
+        flips = sum(h != own for h in holds)
+        out.append({"claim": c.id, "measure": "figure case " + ", ".join(figure_claim_cases(c)),
+                    "paper_value": c.paper_text(), "tolerance": c.tolerance_text(), "n_samples": len(holds),
+                    "n_reproduced": k, "p_reproduced": k / len(holds) if holds else None, "p_low": lo, "p_high": hi,
+                    "base_verdict": "reproduced" if own else "not_reproduced", "flips": flips > 0,
+                    "note": f"{flips} of {len(holds)} samples of the figure-case design give another verdict than "
+                            "the scenario's own (its cases simulated by the chi sweep's batched route)"})
+    return out

@@ -26,7 +26,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..bifurcation.cycles import CycleSettings
-from ..bifurcation.first_fold import FOLD_SETTINGS, find_first_fold
+from ..bifurcation.first_fold import FOLD_SETTINGS
 from ..linear.crossings import boundary_crossing, find_crossings
 from ..linear.hurwitz import orlando_determinant
 from ..linear.numeric import LinearModel
@@ -298,45 +298,6 @@ def _normal_form(forms: MultilinearForms, params: Mapping[str, float], Kc: float
             "nf_b_0": c1[0].imag / 4, "nf_b_Kn": (c1[1] - c1[0]).imag / 4}
 
 
-def bistable_columns(Kn: float) -> tuple[str, str]:
-    """The columns of the fold's R and the bistable width at ``Kn``."""
-    return f"R_fold_Kn{Kn:g}", f"bistable_width_Kn{Kn:g}"
-
-
-def measure_bistability(lm: LinearModel, forms: MultilinearForms, params: Sequence[Mapping[str, float]],
-                        settings: SampleSettings, found: Sequence[Mapping]) -> list[dict]:
-    """The bistable interval R0* < R < R_LPC of each sample at each of ``settings.Kn_bistable``.
-
-    At the controlled system's boundary Hopf point at the nonlinear claims' Kc (``found``, from
-    :func:`measure_samples`), the first fold of its cycles (:func:`find_first_fold`; ``lm`` and
-    ``forms`` the controlled system's). ``R_fold``: the fold's R (nan where there is none);
-    the width R_LPC - R0* where the cycles past the fold are stable, else 0; 0 where the onset
-    is supercritical (the cycles lie where the equilibrium is unstable) and where there is no
-    boundary Hopf point (no cycles are born at the stability boundary); nan where the search
-    did not resolve the branch (it did not converge or ran out of steps).
-    """
-    nan = float("nan")
-    out = []
-    for q, f in zip(params, found):
-        h = f.get(("controlled", settings.Kc_nf))
-        row = {}
-        for Kn in settings.Kn_bistable:
-            c_fold, c_width = bistable_columns(Kn)
-            if h is None:
-                row[c_fold], row[c_width] = nan, 0.0
-                continue
-            ff = find_first_fold(lm, forms, parameter_vector(q, Kc=settings.Kc_nf, Kn=Kn), h.R0, h.omega0, h.x,
-                                 settings.R_range, settings.fold)
-            if ff.end == "fold":
-                row[c_fold], row[c_width] = ff.R, max(ff.R - h.R0, 0.0) if ff.stable_beyond else 0.0
-            elif ff.end == "not converged":
-                row[c_fold], row[c_width] = nan, nan
-            else:
-                row[c_fold], row[c_width] = nan, 0.0
-        out.append(row)
-    return out
-
-
 def l1_at(row: Mapping, Kn: float) -> float:
     """l1 at the gain Kn from a sample's affine l1 (exact at the origin)."""
     return float(row["l1_Kn0"]) + Kn * float(row["l1_dKn"])
@@ -348,4 +309,4 @@ def criticality_at(row: Mapping, Kn: float) -> str | None:
     return None if not np.isfinite(l1) else criticality(l1, 1.0)
 
 
-__all__ += ["l1_at", "criticality_at", "bistable_columns", "measure_bistability"]
+__all__ += ["l1_at", "criticality_at"]

@@ -15,7 +15,8 @@ from ..linear.temperature import CopperLaw
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import MultilinearForms
 from .analysis import UncertaintyClaim
-from .measures import SampleSettings, measure_bistability, measure_samples
+from .costly_measures import FigureCases, measure_bistability
+from .measures import SampleSettings, measure_samples
 from .sampling import Distribution, SamplingError, fit_modes, parse_distribution
 
 __all__ = ["SamplingPlan", "uncertainty_claims", "plan_sampling"]
@@ -35,10 +36,13 @@ class SamplingPlan:
         The measures at the scenario's own parameters.
     evaluate : callable
         Rows of inputs to, for each, the parameters they give and the sample's measures; with
-        ``bistable=True`` also its bistable intervals (:func:`measure_bistability`).
-    base_bistable : callable
-        The bistable intervals at the scenario's own parameters (measured when first asked: a
-        chunk of the main design never needs them).
+        ``bistable=True`` also its bistable intervals (:func:`measure_bistability`), with
+        ``figures=True`` its figure claims (:func:`measure_figure_cases`).
+    base_bistable, base_figures : callable
+        Those at the scenario's own parameters (measured when first asked: a chunk of the main
+        design never needs them).
+    figure_claims : list of Claim
+        The figure claims a sample of the figure-case design judges.
     """
 
     inputs: list[Distribution]
@@ -47,6 +51,8 @@ class SamplingPlan:
     base: dict
     evaluate: Callable[..., list[dict]]
     base_bistable: Callable[[], dict]
+    base_figures: Callable[[], dict]
+    figure_claims: list[Claim]
 
 
 def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
@@ -70,10 +76,12 @@ def uncertainty_claims(claims: Sequence[Claim]) -> list[UncertaintyClaim]:
 
 def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float], spec: Mapping, key: str,
                   claims: Sequence[Claim], R_range: Sequence[float], temperature: Mapping | None,
-                  fits: Mapping[str, Mapping], Kn_bistable: Sequence[float] = ()) -> SamplingPlan:
+                  fits: Mapping[str, Mapping], Kn_bistable: Sequence[float] = (),
+                  figure_cases: FigureCases | None = None) -> SamplingPlan:
     """The plan of one scenario (``spec``: its entry of ``uncertainty.scenarios``, named by ``key``).
 
-    ``Kn_bistable``: the Kn values of the bistable intervals.
+    ``Kn_bistable``: the Kn values of the bistable intervals; ``figure_cases``: what the figure
+    claims need (none: a sample judges none).
 
     Raises
     ------
@@ -105,7 +113,11 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
     def base_bistable() -> dict:
         return measure_bistability(lms["controlled"], forms, [params], settings, guesses)[0]
 
-    def evaluate(rows: Sequence[dict], bistable: bool = False) -> list[dict]:
+    @functools.cache
+    def base_figures() -> dict:
+        return figure_cases.measure([params])[0] if figure_cases else {}
+
+    def evaluate(rows: Sequence[dict], bistable: bool = False, figures: bool = False) -> list[dict]:
         mapped = []
         for row in rows:
             values = {d.name: row[d.name] for d in dists}
@@ -117,8 +129,11 @@ def plan_sampling(models: Mapping[str, StateModel], params: Mapping[str, float],
         if bistable:
             for out, extra in zip(measured, measure_bistability(lms["controlled"], forms, points, settings, found)):
                 out.update(extra)
+        if figures and figure_cases:
+            for out, extra in zip(measured, figure_cases.measure(points)):
+                out.update(extra)
         return [{**{k: v for k, v in values.items() if k not in row}, **out}
                 for row, values, out in zip(rows, mapped, measured)]
 
     return SamplingPlan(dists + [d for m in modes for d in m.inputs], judged, settings, base[0], evaluate,
-                        base_bistable)
+                        base_bistable, base_figures, list(figure_cases.claims) if figure_cases else [])
