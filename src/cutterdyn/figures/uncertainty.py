@@ -46,7 +46,7 @@ def plot_tornado(sens: Sequence[Mapping], measures: Sequence[str], title: str, p
         ax.set_title(m.replace("reproduced:", "verdict: "), fontsize=7)
         if not rows or rows[0]["ST"] is None:
             ax.axis("off")
-            say(ax, f"no indices: {rows[0]['n_valid'] if rows else 0} valid samples")
+            say(ax, f"no indices: {rows[0]['note'] if rows else 'no samples'}")
             continue
         rows = sorted(rows, key=lambda r: r["ST"])
         ax.barh(range(len(rows)), [max(r["ST"], 0.0) for r in rows], xerr=[r["ST_conf"] for r in rows],

@@ -32,7 +32,7 @@ BLOCK = 64
 
 VERDICT_COLUMNS = ("claim", "measure", "paper_value", "tolerance", "n_samples", "n_reproduced", "p_reproduced",
                    "p_low", "p_high", "base_verdict", "flips", "note")
-SENSITIVITY_COLUMNS = ("measure", "parameter", "S1", "S1_conf", "ST", "ST_conf", "n_valid")
+SENSITIVITY_COLUMNS = ("measure", "parameter", "S1", "S1_conf", "ST", "ST_conf", "n_valid", "note")
 
 
 @dataclass(frozen=True)
@@ -107,7 +107,8 @@ def sensitivity_rows(dists: Sequence[Distribution], rows: Sequence[Mapping], mea
     """First-order and total Sobol' indices (SALib) of each measure over the design's rows.
 
     A measure absent in some samples (no Hopf point there) has no indices: Saltelli's estimators
-    need every row of the design; its rows say how many were valid.
+    need every row of the design; its rows say how many were valid. Nor has one that is the same
+    in every sample (a bistable width of 0); the note says which.
     """
     from SALib.analyze import sobol
 
@@ -118,12 +119,14 @@ def sensitivity_rows(dists: Sequence[Distribution], rows: Sequence[Mapping], mea
         y = np.array([float(r[m]) for r in ordered])
         valid = int(np.isfinite(y).sum())
         if valid < y.size or np.ptp(y) == 0:
+            note = (f"absent in {y.size - valid} of {y.size} samples" if valid < y.size
+                    else f"the same in every sample ({y[0]:g})")
             out += [{"measure": m, "parameter": d.name, "S1": None, "S1_conf": None, "ST": None, "ST_conf": None,
-                     "n_valid": valid} for d in dists]
+                     "n_valid": valid, "note": note} for d in dists]
             continue
         res = sobol.analyze(problem, y, calc_second_order=False, print_to_console=False, seed=int(seed))
         out += [{"measure": m, "parameter": d.name, "S1": float(res["S1"][j]), "S1_conf": float(res["S1_conf"][j]),
-                 "ST": float(res["ST"][j]), "ST_conf": float(res["ST_conf"][j]), "n_valid": valid}
+                 "ST": float(res["ST"][j]), "ST_conf": float(res["ST_conf"][j]), "n_valid": valid, "note": ""}
                 for j, d in enumerate(dists)]
     return out
 
