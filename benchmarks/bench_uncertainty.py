@@ -64,6 +64,7 @@ def main() -> None:
     if bistable:
         b_design = sobol_design(dists, int(bistable["n"]), int(section.get("seed", 0)))
         kb = min(args.bistable_samples, b_design.shape[0])
+        plan.base_bistable()  # the shooting kernel loaded, once per chunk job, outside the timing
         t0 = time.perf_counter()
         evaluate([dict(zip(names, map(float, b_design[i]))) for i in range(kb)], bistable=True)
         per_b = (time.perf_counter() - t0) / kb
@@ -74,9 +75,9 @@ def main() -> None:
     if bistable:
         print(f"cost per bistable sample (Kn = {', '.join(f'{k:g}' for k in bistable['Kn'])}): {per_b * 1e3:.1f} ms "
               f"over {kb} samples")
-    cpu = n_design * per + chunks * setup + (n_b * per_b + chunks * setup if bistable else 0.0)
+    cpu = n_design * per + chunks * setup + (n_b * per_b if bistable else 0.0)
     print(f"default run: {n_design} samples" + (f" and {n_b} bistable samples" if bistable else "")
-          + f" in {chunks} chunks each: {cpu:.1f} s of CPU, about {cpu / 2:.1f} s on 2 cores")
+          + f" in {chunks} chunk jobs: {cpu:.1f} s of CPU, about {cpu / 2:.1f} s on 2 cores")
     big, cores = 10**6, 100 * 2
     print(f"N = 10^6 samples on 100 nodes of 2 cores ({cores} chunks): about "
           f"{(big * per / cores + setup) / 60:.1f} min ({big * per / 3600:.1f} CPU-hours)")
