@@ -27,6 +27,9 @@ rule uncertainty_chunk:
         simulation=CONFIG.get("simulation", {}),
     # A failed chunk is retried alone; the others are kept.
     retries: 1
+    # Unprioritized, the chunks ran last and their gather held up the report (357 s against 298 s
+    # without the stage, in one pair of cold runs).
+    priority: PRIORITY["uncertainty_chunk"]
     log:
         "logs/uncertainty/{scenario}/chunk_{chunk}.log",
     benchmark:
@@ -60,6 +63,7 @@ rule uncertainty:
         temperature=CONFIG.get("temperature", {}),
         simulation=CONFIG.get("simulation", {}),
         out_dir=lambda wildcards: f"results/uncertainty/{wildcards.scenario}",
+    priority: PRIORITY["uncertainty"]
     log:
         "logs/uncertainty/{scenario}/gather.log",
     benchmark:
