@@ -13,6 +13,7 @@ from ..model.state_model import StateModel
 from ..pipeline.loader import ConfigError
 from ..uncertainty.analysis import (SENSITIVITY_COLUMNS, VERDICT_COLUMNS, figure_verdict_rows, sample_verdicts,
                                     sensitivity_rows, verdict_rows)
+from ..uncertainty.costly_measures import bistable_columns
 from .uncertainty_chunk import design_size, measured_columns, scenario_plan
 
 __all__ = ["run_uncertainty"]
@@ -75,7 +76,7 @@ def run_uncertainty(models: Mapping[str, StateModel], params: Mapping[str, float
     plot_verdict_probabilities(verdicts, f"Verdict probabilities over {len(rows)} samples ({name})",
                                [out_dir / "verdicts.png"])
     plot_tornado(sens, ["R0_original", "omega0_original", "kn_threshold", "l1_Kn0",
-                        *[f"bistable_width_Kn{k:g}" for k in settings.Kn_bistable if bistable_files]],
+                        *[bistable_columns(k)[1] for k in settings.Kn_bistable if bistable_files]],
                  f"Total Sobol' indices ({name})", [out_dir / "tornado.png"])
     return summary
 
@@ -97,7 +98,6 @@ def _gather_bistable(plan, section: Mapping, name: str, files: Sequence[str | Pa
 
     from ..figures.uncertainty import plot_bistability
     from ..uncertainty.analysis import bistable_probability, bistable_summary
-    from ..uncertainty.costly_measures import bistable_columns
 
     dists, settings, base = plan.inputs, plan.settings, plan.base_bistable()
     names = [d.name for d in dists]

@@ -87,19 +87,23 @@ def verdict_rows(claims: Sequence[UncertaintyClaim], rows: Sequence[Mapping], ba
     scenario's own parameters (``base``, a sample's measures there) and whether any sample flips it.
     ``verdicts``: :func:`sample_verdicts` of the rows, where the caller has them already."""
     verdicts_of = verdicts if verdicts is not None else sample_verdicts(claims, rows)
-    out = []
-    for c in claims:
-        verdicts = verdicts_of[c.claim.id]
-        base_verdict = judge_claim(c.claim, claim_value(c, base))[1]
-        k = sum(v == "reproduced" for v in verdicts)
-        lo, hi = wilson_interval(k, len(verdicts))
-        flips = sum(v != base_verdict for v in verdicts)
-        out.append({"claim": c.claim.id, "measure": c.column if c.Kn is None else f"criticality at Kn = {c.Kn:g}",
-                    "paper_value": c.claim.paper_text(), "tolerance": c.claim.tolerance_text(),
-                    "n_samples": len(verdicts), "n_reproduced": k, "p_reproduced": k / len(verdicts) if verdicts else None,
-                    "p_low": lo, "p_high": hi, "base_verdict": base_verdict, "flips": flips > 0,
-                    "note": f"{flips} of {len(verdicts)} samples give another verdict than the scenario's own"})
-    return out
+    return [_verdict_row(c.claim, c.column if c.Kn is None else f"criticality at Kn = {c.Kn:g}",
+                         verdicts_of[c.claim.id], judge_claim(c.claim, claim_value(c, base))[1])
+            for c in claims]
+
+
+def _verdict_row(claim: Claim, measure: str, verdicts: Sequence[str], base_verdict: str, design: str = "",
+                 how: str = "") -> dict:
+    """One row of ``verdicts.csv``: P(reproduced) over the samples' ``verdicts``, its Wilson
+    interval, and how many samples (of ``design``, said so) turn the scenario's own verdict."""
+    k = sum(v == "reproduced" for v in verdicts)
+    lo, hi = wilson_interval(k, len(verdicts))
+    flips = sum(v != base_verdict for v in verdicts)
+    return {"claim": claim.id, "measure": measure, "paper_value": claim.paper_text(),
+            "tolerance": claim.tolerance_text(), "n_samples": len(verdicts), "n_reproduced": k,
+            "p_reproduced": k / len(verdicts) if verdicts else None, "p_low": lo, "p_high": hi,
+            "base_verdict": base_verdict, "flips": flips > 0,
+            "note": f"{flips} of {len(verdicts)} samples{design} give another verdict than the scenario's own{how}"}
 
 
 def sensitivity_rows(dists: Sequence[Distribution], rows: Sequence[Mapping], measures: Sequence[str],
@@ -177,17 +181,10 @@ def figure_verdict_rows(claims: Sequence[Claim], rows: Sequence[Mapping], base: 
     verdict is ``reproduced`` where the claim holds on its simulated cases (``holds:<claim>``)."""
     from ..claims.figure_sweep import figure_claim_cases
 
-    out = []
-    for c in claims:
-        holds = [float(r[f"holds:{c.id}"]) == 1.0 for r in rows]
-        own = float(base[f"holds:{c.id}"]) == 1.0
-        k = sum(holds)
-        lo, hi = wilson_interval(k, len(holds))
-        flips = sum(h != own for h in holds)
-        out.append({"claim": c.id, "measure": "figure case " + ", ".join(figure_claim_cases(c)),
-                    "paper_value": c.paper_text(), "tolerance": c.tolerance_text(), "n_samples": len(holds),
-                    "n_reproduced": k, "p_reproduced": k / len(holds) if holds else None, "p_low": lo, "p_high": hi,
-                    "base_verdict": "reproduced" if own else "not_reproduced", "flips": flips > 0,
-                    "note": f"{flips} of {len(holds)} samples of the figure-case design give another verdict than "
-                            "the scenario's own (its cases simulated by the chi sweep's batched route)"})
-    return out
+    def verdict(holds: float) -> str:
+        return "reproduced" if float(holds) == 1.0 else "not_reproduced"
+
+    return [_verdict_row(c, "figure case " + ", ".join(figure_claim_cases(c)),
+                         [verdict(r[f"holds:{c.id}"]) for r in rows], verdict(base[f"holds:{c.id}"]),
+                         " of the figure-case design", " (its cases simulated by the chi sweep's batched route)")
+            for c in claims]

@@ -88,9 +88,10 @@ def boundary_hopf(lm: LinearModel, P: np.ndarray, guess: HopfPoint | None, R_ran
     All rows at once: the secant steps on Δ_{n-1}(R) from ``guess`` (the base sample's point)
     are taken together, each equilibrium refined by :meth:`LinearModel.newton_batch` and each
     Δ_{n-1} by Orlando's formula from the Jacobian (:func:`orlando_determinant`: the Hurwitz
-    minor of the stability stage, by another route). A row whose secant does not end on a boundary
-    point is searched alone by :func:`find_crossings` over ``R_range`` (a grid of ``n_grid``).
-    A row's result depends on its own parameters only.
+    minor of the stability stage, by another route). Rows whose secant does not end on a boundary
+    point are searched over ``R_range`` on a grid of ``n_grid``, together (:func:`_search_batch`),
+    and a row whose equilibrium is lost there alone by :func:`find_crossings`. A row's result
+    depends on its own parameters only.
     """
     P = np.atleast_2d(np.asarray(P, dtype=float))
     m, n = P.shape[0], lm.n
@@ -101,13 +102,9 @@ def boundary_hopf(lm: LinearModel, P: np.ndarray, guess: HopfPoint | None, R_ran
         ok = np.ones(m, dtype=bool)
 
         def delta(R: np.ndarray, rows: np.ndarray) -> np.ndarray:
-            Q = P[rows].copy()
-            Q[:, _R] = R
-            Y, done = lm.newton_batch(X[rows], Q)
+            d, Y, done = _delta_at(lm, P[rows], R, X[rows])
             X[rows] = np.where(done[:, None], Y, X[rows])
             ok[rows] &= done
-            with np.errstate(all="ignore"):
-                d = orlando_determinant(lm.jacobian_batch(X[rows], Q))
             return np.where(done, d, np.nan)
 
         every = np.arange(m)
@@ -170,6 +167,18 @@ def boundary_hopf(lm: LinearModel, P: np.ndarray, guess: HopfPoint | None, R_ran
     return out
 
 
+def _delta_at(lm: LinearModel, P: np.ndarray, R: np.ndarray, X: np.ndarray
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Δ_{n-1} at R (one per row of ``P``), by Orlando's formula from the Jacobian at the
+    equilibrium Newton refines from ``X``: (Δ_{n-1}, the equilibria, which converged)."""
+    Q = P.copy()
+    Q[:, _R] = R
+    Y, done = lm.newton_batch(X, Q)
+    with np.errstate(all="ignore"):
+        d = orlando_determinant(lm.jacobian_batch(Y, Q))
+    return d, Y, done
+
+
 def _search_batch(lm: LinearModel, P: np.ndarray, X0: np.ndarray, R_range: tuple[float, float], n_grid: int,
                   max_iter: int = 100) -> tuple[list[HopfPoint | None], np.ndarray]:
     """The boundary Hopf point of each row by a grid of Δ_{n-1}(R) and the Illinois method, all
@@ -189,17 +198,8 @@ def _search_batch(lm: LinearModel, P: np.ndarray, X0: np.ndarray, R_range: tuple
     Xg = np.empty((n_grid, m, n))
     D = np.empty((n_grid, m))
 
-    def delta(R: np.ndarray, Xs: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        Q = P[rows].copy()
-        Q[:, _R] = R
-        Y, done = lm.newton_batch(Xs, Q)
-        with np.errstate(all="ignore"):
-            d = orlando_determinant(lm.jacobian_batch(Y, Q))
-        return d, Y, done
-
-    every = np.arange(m)
     for j, R in enumerate(grid):
-        D[j], X, done = delta(np.full(m, R), X, every)
+        D[j], X, done = _delta_at(lm, P, np.full(m, R), X)
         ok &= done
         Xg[j] = X
     out: list[HopfPoint | None] = [None] * m
@@ -216,7 +216,7 @@ def _search_batch(lm: LinearModel, P: np.ndarray, X0: np.ndarray, R_range: tuple
             if k.size == 0:
                 break
             c = (a[k] * fb[k] - b[k] * fa[k]) / (fb[k] - fa[k])
-            fc, Y, done = delta(c, Xb[k], ii[k])
+            fc, Y, done = _delta_at(lm, P[ii[k]], c, Xb[k])
             Xb[k] = np.where(done[:, None], Y, Xb[k])
             lost = ~done | ~np.isfinite(fc)
             ok[ii[k[lost]]] = False
