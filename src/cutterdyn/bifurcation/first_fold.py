@@ -13,7 +13,8 @@ fold only, at thousands of parameter points. Here the same engine follows the sa
 the same seed (:func:`cutterdyn.bifurcation.hopf_cycles.first_cycle`), watching the fold's test
 function alone and ending at the first fold (:class:`FirstFoldContinuation`), with settings
 for speed (:data:`FOLD_SETTINGS`: integration to 1e-8, long steps). The branch's other ends
-(the R range, the amplitude and period bounds, a homoclinic orbit) end the search with no fold.
+(the R range, the amplitude and period bounds, a homoclinic orbit) end the search with no fold;
+a bound ends it at the first step past it, unlocated.
 A test checks the fold against the engine's at its default settings.
 """
 
@@ -78,6 +79,14 @@ class FirstFoldContinuation(CycleContinuation):
     def end(self, new) -> str:
         if any(sp.type == "LPC" for sp in self.br.special):
             return FOLD
+        # Past a bound with no fold in the step (the step's tests ran before this), the search
+        # is over: where the branch crosses the bound, which the engine locates along the step
+        # (a third of a search that ends there), does not change the outcome.
+        _, pt, _ = new
+        if not self.R_range[0] <= pt.R <= self.R_range[1]:
+            return f"left the {self.pr.lm.model.parameter_names[0]} range"
+        if float(np.max(pt.amplitude)) > self.s.amplitude_max:
+            return "amplitude bound reached"
         return super().end(new)
 
 
