@@ -116,3 +116,20 @@ def test_the_slurm_launcher_takes_targets_anywhere_and_says_why_it_cannot_run(tm
         args = proc.stdout.split()
         assert args[:2] == ["results/claims.csv", "-n"]
         assert "results/claims.csv" not in args[args.index("--default-resources"):]
+
+
+def test_the_main_process_checks_the_config_without_the_numeric_libraries():
+    """What every run's main process does before any job (the rules' own imports, the config
+    check with the default config's uncertainty section, the start-up checks) loads none of the
+    heavy numeric libraries: they would cost every run, a no-change rerun included, seconds."""
+    imports = sorted({line.strip() for f in [ROOT / "Snakefile", *sorted((ROOT / "workflow" / "rules").glob("*.smk"))]
+                      for line in f.read_text().splitlines() if line.startswith("from cutterdyn")})
+    assert any("validate_config" in line for line in imports) and any("verify_tree" in line for line in imports)
+    heavy = ("scipy.stats", "scipy.optimize", "sympy", "matplotlib", "pandas", "numba")
+    code = "\n".join(["import sys", *imports,
+                      f"cfg = validate_config(load_yaml({str(ROOT / 'config.yaml')!r}))",
+                      "assert cfg['uncertainty']['scenarios']",
+                      f"print(' '.join(m for m in {heavy!r} if m in sys.modules))"])
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip() == "", f"the main process loads {proc.stdout.strip()}"

@@ -13,7 +13,6 @@ from dataclasses import dataclass
 from typing import Mapping
 
 import numpy as np
-from scipy import stats
 
 __all__ = ["Distribution", "SamplingError", "parse_distribution", "sobol_design", "KINDS"]
 
@@ -40,6 +39,10 @@ class Distribution:
     def quantile(self, u: np.ndarray) -> np.ndarray:
         """The values at probabilities ``u`` (the inverse of the cumulative distribution)."""
         if self.kind == "normal":
+            # Imported here: the config check parses distributions in Snakemake's main process,
+            # where scipy.stats would cost every run, a no-change one included, seconds.
+            from scipy import stats
+
             # Sobol' points may be exactly 0: clipped half a point inside, not to minus infinity.
             return stats.norm.ppf(np.clip(u, 1e-12, 1 - 1e-12), loc=self.a, scale=self.b)
         if self.kind == "log_uniform":
