@@ -198,10 +198,10 @@ uncertainty:
   n: 128
   chunks: 2
   seed: 1
-  # The bistable interval at each configured Kn (nonlinear.Kn), from the first fold of cycles:
-  # its own, smaller design of 32 x 8 = 256 samples (a fold search costs tens of milliseconds a
-  # sample, the other measures a few), in the same chunk jobs.
-  bistable: {n: 32, Kn: [0.0, 0.5, 10.0]}
+  # The bistable interval at each Kn of nonlinear.Kn (or of its own Kn: [...]), from the first
+  # fold of cycles: its own, smaller design of 32 x 8 = 256 samples (a fold search costs tens of
+  # milliseconds a sample, the other measures a few), in the same chunk jobs.
+  bistable: {n: 32}
   scenarios:
     eig_T35:
       parameters:

@@ -177,6 +177,20 @@ def test_bad_uncertainty_settings_are_one_line_config_errors(tmp_path, change, k
     assert str(err.value).startswith(f"config error: {key}") and "\n" not in str(err.value), str(err.value)
 
 
+def test_bistable_Kn_defaults_to_the_nonlinear_claims_gains(tmp_path):
+    """Without its own Kn the bistable design takes nonlinear.Kn; its own Kn is kept; without
+    either, a one-line error naming the key."""
+    cfg = load_config(_config(tmp_path, bistable={"n": 4}))
+    assert cfg["uncertainty"]["bistable"]["Kn"] == cfg["nonlinear"]["Kn"] and cfg["nonlinear"]["Kn"]
+    assert load_config(_config(tmp_path, bistable={"n": 4, "Kn": [0.5]}))["uncertainty"]["bistable"]["Kn"] == [0.5]
+    raw = yaml.safe_load(_config(tmp_path, bistable={"n": 4}).read_text())
+    del raw["nonlinear"]["Kn"]
+    (tmp_path / "d.yaml").write_text(yaml.safe_dump(raw))
+    with pytest.raises(ConfigError) as err:
+        load_config(tmp_path / "d.yaml")
+    assert str(err.value).startswith("config error: uncertainty.bistable.Kn"), str(err.value)
+
+
 def test_one_samples_measures_agree_with_the_stability_and_nonlinear_stages_routes():
     """The per-sample route (secant on Δ, c1 in T's coordinates) against the stages' own: the
     boundary Hopf point by the bracketing search, and a, b of eq (59) by the sympy multiple-scales

@@ -238,9 +238,9 @@ properties:
       bistable:
         type: object
         additionalProperties: false
-        required: [n, Kn]
+        required: [n]
         description: >
-          The bistable interval R0* < R < R_LPC at each Kn (the controlled system at the nonlinear
+          The bistable interval R0* < R < R_LPC at each Kn (default: nonlinear.Kn) (the controlled system at the nonlinear
           claims' Kc), from the first fold of the cycles born at the boundary Hopf point, over a
           second, smaller Sobol' design of n (D + 2) samples (a fold costs tens of milliseconds a
           sample, the other measures a few): P(bistable), the widths' Sobol' indices, and
@@ -251,6 +251,7 @@ properties:
             type: array
             minItems: 1
             items: {type: number}
+            description: "the cubic gains of the intervals (default: nonlinear.Kn, the nonlinear claims' gains)"
       figure_cases:
         type: object
         additionalProperties: false

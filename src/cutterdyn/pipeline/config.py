@@ -190,7 +190,19 @@ def validate_config(config: Mapping) -> dict:
     _check_gain_search(config)
     _check_chart(config)
     _check_uncertainty(config)
+    _default_bistable_Kn(config)
     return config
+
+
+def _default_bistable_Kn(config: dict) -> None:
+    """``uncertainty.bistable.Kn`` defaults to ``nonlinear.Kn``: the bistable intervals at the
+    cubic gains the nonlinear claims analyse."""
+    b = (config.get("uncertainty") or {}).get("bistable")
+    if b and "Kn" not in b:
+        Kn = config.get("nonlinear", {}).get("Kn")
+        if not Kn:
+            raise ConfigError("uncertainty.bistable.Kn", _MISSING, "required where nonlinear.Kn is not set")
+        b["Kn"] = list(Kn)
 
 
 def _check_uncertainty(config: Mapping) -> None:
