@@ -11,6 +11,10 @@ import pytest
 from cutterdyn.intermediates import IntermediateError, read_document, read_table
 from cutterdyn.files import read_json, verify_tree, write_csv, write_json
 
+# The session's one small pipeline run (conftest.pipeline_run) is made once per worker: its
+# users share one (pytest -n 2 --dist loadgroup).
+pytestmark = pytest.mark.xdist_group("pipeline_run")
+
 HOPF = ("variant", "system", "Kc", "R0", "omega0", "kind", "boundary")
 
 

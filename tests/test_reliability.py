@@ -14,6 +14,10 @@ import pytest
 
 from conftest import snakemake
 
+# The session's one small pipeline run (conftest.pipeline_run) is made once per worker: its
+# users share one (pytest -n 2 --dist loadgroup).
+pytestmark = pytest.mark.xdist_group("pipeline_run")
+
 # Timings differ run to run by nature; the report carries the render time (provenance).
 _VOLATILE = ("results/benchmarks/", "results/report/")
 

@@ -14,6 +14,10 @@ from conftest import PIPELINE_CONFIG, ROOT, snakemake
 from cutterdyn.report.collect import _equation_rows
 from cutterdyn.report.equations import EquationError, render_equation
 
+# The session's one small pipeline run (conftest.pipeline_run) is made once per worker: its
+# users share one (pytest -n 2 --dist loadgroup).
+pytestmark = pytest.mark.xdist_group("pipeline_run")
+
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 
