@@ -101,6 +101,11 @@ def reference_seconds() -> float:
     return time.perf_counter() - t
 
 
+def bench_name(benchmark: str) -> str:
+    """A job's name as ``rule_durations`` gives it: its benchmark file under results/benchmarks."""
+    return str(Path(benchmark).relative_to("results/benchmarks").with_suffix(""))
+
+
 def measure(label: str, root: Path, workdir: Path, cores: int, extra: list[str], warm_cache: bool) -> Measurement:
     """A cold run of the pipeline at ``root`` in the empty ``workdir``, then a no-change rerun."""
     env = dict(os.environ)
@@ -115,8 +120,7 @@ def measure(label: str, root: Path, workdir: Path, cores: int, extra: list[str],
     bench = workdir / "results" / "benchmarks"
     rows = [(r["job"], float(r["seconds"])) for r in rule_durations(bench.rglob("*.tsv"), bench)]
     jobs = parse_jobs(log)
-    by_bench = {str(Path(d["benchmark"]).relative_to("results/benchmarks").with_suffix("")): j
-                for j, d in jobs.items() if d["benchmark"]}
+    by_bench = {bench_name(d["benchmark"]): j for j, d in jobs.items() if d["benchmark"]}
     critical, path = critical_path(jobs, {by_bench[name]: s for name, s in rows if name in by_bench})
     return Measurement(label, full, noop, reference, rows, jobs, critical, path)
 
@@ -141,8 +145,7 @@ def print_detail(m: Measurement, cores: int) -> None:
     seconds = {name: s for name, s in m.rows}
     print(f"\ncritical path: {m.critical:.1f} s of job time")
     for j in m.path:
-        stem = m.jobs[j]["benchmark"]
-        name = str(Path(stem).relative_to("results/benchmarks").with_suffix("")) if stem else ""
+        name = bench_name(m.jobs[j]["benchmark"]) if m.jobs[j]["benchmark"] else ""
         print(f"  {seconds.get(name, 0.0):7.2f} s  {m.jobs[j]['rule']}" + (f"  ({name})" if name else ""))
     print("\njobs, slowest first")
     for name, s in sorted(m.rows, key=lambda r: -r[1]):

@@ -2,8 +2,9 @@
 # after its job on the longest path to the report ("bottom level" list scheduling): the
 # calibration, then the scenarios' chains (stability, nonlinear, simulation, continuation),
 # the report's scenario's first, then the long leaves (design chart, typesetting, the
-# uncertainty chunks and their gather), the short ones last. Left to itself Snakemake's greedy scheduler ran the other scenarios' chains
-# last, one job after another, with a core idle before the report.
+# uncertainty chunks and their gather), the short ones last. Left to itself Snakemake's greedy
+# scheduler ran the other scenarios' chains last, one job after another, with a core idle
+# before the report.
 FOCUS = claims_scenario(CONFIG)
 PRIORITY = {"compile_kernels": 9, "calibrate": 9, "chain": (8, 6), "continuation": (7, 4), "chart": 5, "typeset": 5,
             "uncertainty_chunk": 5, "uncertainty": 4, "basins": 3, "case_figures": 3, "chi_sweep": 2}

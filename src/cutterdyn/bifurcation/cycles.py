@@ -92,6 +92,8 @@ class CycleContinuation(CycleEnds, Continuation):
 
     tests = ("LPC", "PD", "NS", "BPC")
     rcond = 1e-10    # truncated SVD: directions the residual barely sees get no noise-driven step
+    #: Move the last orbit onto a bound (of R, of the amplitude) it crossed inside the last step.
+    locate_bounds = True
 
     def __init__(self, problem: ShootingProblem, first: OrbitPoint, t: np.ndarray, *, R_range: tuple[float, float],
                  settings: CycleSettings, hopf_period: float, branch_id: str, floor: np.ndarray, i_omega1: int,
@@ -254,10 +256,12 @@ class CycleContinuation(CycleEnds, Continuation):
         _, pt, _ = new
         s = self.s
         if not self.R_range[0] <= pt.R <= self.R_range[1]:
-            self._end_on_bound(pt)
+            if self.locate_bounds:
+                self._end_on_bound(pt)
             return f"left the {self.pr.lm.model.parameter_names[0]} range"  # (the continuation parameter's)
         if float(np.max(pt.amplitude)) > s.amplitude_max:
-            pt = self._end_on_amplitude(pt)
+            if self.locate_bounds:
+                pt = self._end_on_amplitude(pt)
             k = int(np.argmax(pt.amplitude))
             name = self.pr.lm.model.state_names[k]
             unit = f" {STATE_UNITS[name]}" if name in STATE_UNITS else ""

@@ -75,18 +75,14 @@ class FirstFoldContinuation(CycleContinuation):
     """The cycle continuation with the fold's test function alone, ending at the first fold."""
 
     tests = ("LPC",)
+    # Past a bound with no fold in the step (the step's tests ran before its end), the search is
+    # over: where the branch crosses the bound, which the engine locates along the step (a third
+    # of a search that ends there), does not change the outcome.
+    locate_bounds = False
 
     def end(self, new) -> str:
         if any(sp.type == "LPC" for sp in self.br.special):
             return FOLD
-        # Past a bound with no fold in the step (the step's tests ran before this), the search
-        # is over: where the branch crosses the bound, which the engine locates along the step
-        # (a third of a search that ends there), does not change the outcome.
-        _, pt, _ = new
-        if not self.R_range[0] <= pt.R <= self.R_range[1]:
-            return f"left the {self.pr.lm.model.parameter_names[0]} range"
-        if float(np.max(pt.amplitude)) > self.s.amplitude_max:
-            return "amplitude bound reached"
         return super().end(new)
 
 
