@@ -1,6 +1,7 @@
 """Damaged intermediate files, changed results and an unusable kernel cache: one clear line each."""
 
 import os
+import random
 import subprocess
 import sys
 from pathlib import Path
@@ -122,14 +123,32 @@ def test_a_damaged_numba_cache_entry_is_removed_and_recompiled(tmp_path, damage)
     assert first.returncode == 0, first.stderr
     entries = sorted((tmp_path / "cache" / "__pycache__").glob("*.nb[ic]"))
     assert entries
-    for p in entries:
-        p.write_bytes(os.urandom(64) if damage == "scramble" else b"")
+    for i, p in enumerate(entries):  # seeded, so a failure reproduces
+        p.write_bytes(random.Random(13 + i).randbytes(64) if damage == "scramble" else b"")
     healed = run()
     assert healed.returncode == 0 and "Traceback" not in healed.stderr, healed.stderr
     assert [l for l in healed.stderr.splitlines() if l.startswith("warning: kernel cache")] != []
     assert len(healed.stderr.strip().splitlines()) == 1 and healed.stdout == first.stdout
     again = run()
     assert again.stderr == "" and again.stdout == first.stdout
+
+
+def test_any_unpickling_failure_of_a_scrambled_entry_is_healed(tmp_path, monkeypatch, capsys):
+    """Unpickling random bytes raises nearly anything: these seeds' bytes raise MemoryError or
+    UnpicklingError or load as a foreign version (numba recompiles); each is healed in-process."""
+    monkeypatch.setenv("CUTTERDYN_CACHE", str(tmp_path / "cache"))
+    import cutterdyn.simulation.kernels.compiled as C
+
+    monkeypatch.setattr(C, "_FALLBACK", [])
+    text = "import numba\n\n@numba.njit('float64(float64)', cache=True)\ndef f(x):\n    return 2.0 * x + 1.0\n"
+    assert C._load_cached_module(text, prefix="probe").f(1.0) == 3.0
+    pycache = C.cache_dir() / "__pycache__"
+    for seed in (0, 1, 13, 86, 147, 234):  # 13, 86, 147, 234: MemoryError in numba 0.68's index load
+        rng = random.Random(seed)
+        for p in sorted(pycache.glob("probe_*.nb[ic]")):
+            p.write_bytes(rng.randbytes(64))
+        assert C._load_cached_module(text, prefix="probe").f(1.0) == 3.0, seed
+    assert "Traceback" not in capsys.readouterr().err
 
 
 def test_the_default_cache_follows_xdg_cache_home(tmp_path):

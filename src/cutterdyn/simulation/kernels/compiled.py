@@ -12,7 +12,6 @@ import functools
 import hashlib
 import importlib.util
 import keyword
-import pickle
 import re
 import os
 import sys
@@ -82,9 +81,11 @@ def _load_cached_module(text: str, prefix: str = "model"):
     sys.modules[spec.name] = module
     try:
         spec.loader.exec_module(module)
-    except (pickle.UnpicklingError, EOFError, ValueError, TypeError, AttributeError, ImportError, OSError) as exc:
+    except Exception as exc:  # noqa: BLE001 - see below
         # A damaged numba cache entry (a truncated or scrambled index or object file): removed,
-        # and the module compiled afresh.
+        # and the module compiled afresh. Unpickling arbitrary bytes can raise nearly anything
+        # (UnpicklingError, EOFError, MemoryError, SystemError, KeyError ...), so any failure
+        # while entries exist counts; a failure that is not the cache's recurs below and is raised.
         stale = sorted((path.parent / "__pycache__").glob(f"{path.stem}.*.nb[ic]"))
         if not stale:
             raise
