@@ -81,7 +81,7 @@ def _load_cached_module(text: str, prefix: str = "model"):
     sys.modules[spec.name] = module
     try:
         spec.loader.exec_module(module)
-    except Exception as exc:  # noqa: BLE001 - see below
+    except Exception as exc:
         # A damaged numba cache entry (a truncated or scrambled index or object file): removed,
         # and the module compiled afresh. Unpickling arbitrary bytes can raise nearly anything
         # (UnpicklingError, EOFError, MemoryError, SystemError, KeyError ...), so any failure
