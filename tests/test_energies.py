@@ -8,7 +8,6 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
-from numpy.testing import assert_allclose
 
 from cutterdyn.linear.crossings import find_crossings
 from cutterdyn.linear.numeric import LinearModel
