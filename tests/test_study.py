@@ -93,3 +93,44 @@ def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):
     assert r.returncode == 1
     assert "claims[0].scenario = 'elsewhere': is not one of run.scenarios" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("study, scenario, continued", [
+    ("gear_drive", "gear", None), ("gear_drive", "gear_energies", None), ("gear_drive", "gear_energies", "K"),
+    ("pmsm_li2002", "nontrivial", None)])
+def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp_path, study, scenario, continued):
+    """A study's later jobs take the model from its record (study_model) instead of parsing or
+    deriving it again: the same equations, characteristic coefficients, parameter order (the
+    continued parameter first) and parameter vector as resolved from the config alone."""
+    from numpy.testing import assert_array_equal
+
+    from cutterdyn.pipeline.config import load_config
+    from cutterdyn.pipeline.scenarios import resolve_model_scenario
+    from cutterdyn.stages.study_model import load_study_model, run_study_model
+
+    cfg = load_config(ROOT / "workflow" / "examples" / study / "config.yaml")
+    name = cfg["scenarios"][scenario]["model"]
+    run_study_model(cfg, name, tmp_path / f"{name}.json")
+    record = load_study_model(tmp_path / f"{name}.json")
+    direct = resolve_model_scenario(cfg, scenario, continued)
+    given = resolve_model_scenario(cfg, scenario, continued, model=record)
+    assert given.model.parameter_names == direct.model.parameter_names
+    if continued is not None:
+        assert direct.model.parameter_names[0] == continued
+    assert given.model.rhs == direct.model.rhs and given.model.charpoly == direct.model.charpoly
+    assert given.model == direct.model
+    assert_array_equal(given.parameters, direct.parameters)
+
+
+def test_a_damaged_study_model_record_is_one_line(tmp_path):
+    from cutterdyn.intermediates import IntermediateError
+    from cutterdyn.stages.study_model import load_study_model
+
+    bad = tmp_path / "m.json"
+    bad.write_text('{"model": "m", "form": "equations", "state_model": {"variant": "m"}, "steps": [], '
+                   '"balance_residual": null, "balanced": null}')
+    with pytest.raises(IntermediateError, match="m.json: is not a state model"):
+        load_study_model(bad)
+    bad.write_text('{"model": "m"}')
+    with pytest.raises(IntermediateError, match="lacks the key"):
+        load_study_model(bad)

@@ -54,6 +54,8 @@ DOCUMENTS: dict[str, tuple[str, ...]] = {
     "normal_form": (),
     "claim_values": (),
     "model": ("variant", "system", "states", "parameters", "rhs"),
+    # A study's model record (cutterdyn.stages.study_model).
+    "study_model": ("model", "form", "state_model", "steps", "balance_residual", "balanced"),
 }
 
 

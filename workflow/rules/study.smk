@@ -3,7 +3,8 @@
 
 
 rule study_model:
-    """One model of the study as the analysis uses it: by energies, every step of its derivation."""
+    """One model of the study as the analysis uses it (the later jobs read it, none derives it again):
+    by energies, every step of its derivation."""
     input:
         code=rule_sources("study_model"),
     output:
@@ -21,6 +22,7 @@ rule study_model:
 rule study_analysis:
     """One scenario of a configured model: crossings, l1, the bifurcation picture, AUTO's cross-check."""
     input:
+        model=scenario_model_record,
         code=rule_sources("study_analysis"),
     output:
         analysis="results/study/{scenario}/analysis.json",
@@ -40,6 +42,7 @@ rule study_analysis:
 rule study_chart:
     """A scenario's design chart over (its continuation parameter, chart.y), chart.held at its value."""
     input:
+        model=scenario_model_record,
         code=rule_sources("study_chart"),
     output:
         record="results/study/{scenario}/chart.json",
@@ -58,6 +61,7 @@ rule study_chart:
 rule study_case:
     """One simulated case: a trajectory from the scenario's equilibrium, classified (chaos among the outcomes)."""
     input:
+        model=scenario_model_record,
         code=rule_sources("study_case"),
     output:
         summary="results/study/cases/{case}.json",

@@ -46,6 +46,12 @@ for _name in SCENARIOS:
 STUDY_TARGETS = ["results/study/claims.csv", "results/study/report.html", "results/study/report.pdf"]
 
 
+def scenario_model_record(wildcards):
+    """The model record (study_model's) of a scenario's model, or of a case's scenario's."""
+    scenario = CONFIG["cases"][wildcards.case]["scenario"] if hasattr(wildcards, "case") else wildcards.scenario
+    return f"results/study/models/{CONFIG['scenarios'][scenario]['model']}.json"
+
+
 def rule_sources(script):
     """The package sources behind a study rule's adapter (changing them reruns the rule)."""
     return script_sources(Path(workflow.basedir) / "workflow" / "scripts" / f"{script}.py")

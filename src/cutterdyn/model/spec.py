@@ -4,6 +4,7 @@ models given by their equations and by their energies."""
 from __future__ import annotations
 
 import keyword
+from dataclasses import replace
 from typing import Any, Mapping
 
 import numpy as np
@@ -11,7 +12,7 @@ import numpy as np
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
 from .state_model import CONFIGURED, StateModel
 
-__all__ = ["check_names", "check_parameters", "configured_state_model"]
+__all__ = ["check_names", "check_parameters", "configured_state_model", "continued_first"]
 
 
 def check_names(value: Any, key: str, what: str) -> list[str]:
@@ -51,6 +52,19 @@ def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list
     if measured not in states:
         raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
                        + ", ".join(states) + ")")
-    order = (continued, *[p for p in parameters if p != continued])
     return StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
-                      own_parameters=order, own_measured=measured).with_charpoly()
+                      own_parameters=_continued_order(parameters, continued), own_measured=measured).with_charpoly()
+
+
+def _continued_order(parameters, continued: str) -> tuple[str, ...]:
+    return (continued, *[p for p in parameters if p != continued])
+
+
+def continued_first(model: StateModel, continued: str) -> StateModel:
+    """A configured model with the parameter ``continued`` put first (the one every analysis
+    continues in), the others in their order: the model :func:`configured_state_model` builds
+    from the same equations with ``continued`` (its characteristic coefficients do not depend
+    on the order, so they are kept)."""
+    if continued not in model.own_parameters:
+        raise ValueError(f"model {model.variant!r} has no parameter {continued!r}")
+    return replace(model, own_parameters=_continued_order(model.own_parameters, continued))

@@ -27,6 +27,7 @@ __all__ = [
     "characteristic_coefficients",
     "save_model",
     "load_model",
+    "model_from_document",
     "per_model",
 ]
 
@@ -217,12 +218,21 @@ def save_model(model: StateModel, path: str | Path) -> None:
 
 def load_model(path: str | Path) -> StateModel:
     """Read a model written by :func:`save_model` (checked: a damaged file is one line naming it)."""
-    from ..intermediates import IntermediateError, read_document
+    from ..intermediates import read_document
 
-    data = read_document(path, "model")
+    return model_from_document(read_document(path, "model"), path)
+
+
+def model_from_document(data: dict, path: str | Path) -> StateModel:
+    """The model of :meth:`StateModel.to_dict`'s ``data``, read from the file ``path``; one
+    that is not a state model is an :class:`~cutterdyn.intermediates.IntermediateError` naming it."""
+    from ..intermediates import IntermediateError
+
     try:
+        if not isinstance(data, dict):
+            raise TypeError(f"a JSON object is needed, not {type(data).__name__}")
         return StateModel.from_dict(data)
-    except (ValueError, TypeError, SyntaxError, sp.SympifyError) as exc:
+    except (ValueError, TypeError, KeyError, SyntaxError, sp.SympifyError) as exc:
         raise IntermediateError(path, f"is not a state model ({exc})") from None
 
 

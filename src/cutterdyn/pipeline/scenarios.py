@@ -7,10 +7,13 @@ from __future__ import annotations
 import copy
 import difflib
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 from ..names import PARAMETER_NAMES
 from .loader import _MISSING, ConfigError
+
+if TYPE_CHECKING:  # the main process's config check imports this module: no sympy there
+    from ..model.state_model import StateModel
 
 __all__ = ["Scenario", "ModelScenario", "is_model_scenario", "resolve_scenario", "resolve_model_scenario",
            "scenario_laws", "scenario_spec", "apply_fit"]
@@ -115,10 +118,15 @@ def is_model_scenario(config: Mapping, name: str) -> bool:
     return "model" in (config.get("scenarios", {}).get(name) or {})
 
 
-def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: str | None = None) -> ModelScenario:
+def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: str | None = None,
+                           model: StateModel | None = None) -> ModelScenario:
     """Resolve a scenario of a configured model: the model parsed with the scenario's
     continuation parameter (or ``continuation_parameter``) first, its parameter vector and
     equilibrium seed.
+
+    ``model``: the scenario's model already built from the config (a study's model record,
+    :func:`cutterdyn.stages.study_model.load_study_model`), which is then not parsed or
+    derived again; the continuation parameter is put first in it.
 
     Raises
     ------
@@ -130,6 +138,7 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
     import numpy as np
 
     from ..model.configured import configured_model, configured_parameters
+    from ..model.spec import continued_first
     from ..model.expressions import LawError
 
     sc = config["scenarios"][name]
@@ -151,7 +160,12 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
         raise ConfigError(cp_key, cp, f"is no parameter of model {mname!r}"
                           + (f" (did you mean {hint[0]!r}?)" if hint else ""))
     try:
-        model = configured_model(mname, spec, cp)
+        if model is None:
+            model = configured_model(mname, spec, cp)
+        else:
+            if model.variant != mname:
+                raise ValueError(f"the model given for scenario {name!r} is {model.variant!r}, not {mname!r}")
+            model = continued_first(model, cp or model.own_parameters[0])
         p = configured_parameters(model, spec["parameters"], sc.get("parameters") or {}, f"{key}.parameters")
     except LawError as exc:
         raise ConfigError(exc.key, exc.value, exc.problem) from None

@@ -23,6 +23,7 @@ from ..bifurcation.points import SPECIAL_POINT_COLUMNS
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
+from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
 from ..nonlinear.normal_form import normal_form_at
 from ..parameters import with_parameters
@@ -31,8 +32,10 @@ from ..pipeline.scenarios import resolve_model_scenario
 __all__ = ["analyse_scenario", "run_study_analysis"]
 
 def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto_runner: AutoRunner | None,
-                     n_grid: int = 400) -> tuple[dict, list[dict], list[dict]]:
+                     n_grid: int = 400, model: StateModel | None = None) -> tuple[dict, list[dict], list[dict]]:
     """One scenario's analysis, its special points and its AUTO cross-check rows.
+
+    ``model``: the scenario's model already built (its study record), else built from the config.
 
     Returns
     -------
@@ -42,7 +45,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
         ``branches`` (each branch's end).
     special_points, crosscheck : lists of rows
     """
-    sc = resolve_model_scenario(config, name)
+    sc = resolve_model_scenario(config, name, model=model)
     if "range" not in config["scenarios"][name]:
         from ..pipeline.loader import _MISSING, ConfigError
 
@@ -75,10 +78,11 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     return analysis, special, check
 
 
-def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None) -> dict:
+def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
+                       model: StateModel | None = None) -> dict:
     """:func:`analyse_scenario`, written: ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``."""
     out_dir = Path(out_dir)
-    analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner)
+    analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner, model=model)
     write_csv(special, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
     write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(analysis, out_dir / "analysis.json")

@@ -16,6 +16,7 @@ from ..figures.cases import plot_study_case
 from ..files import write_csv, write_json
 from ..linear.equilibria import nearest_equilibrium
 from ..linear.numeric import linear_model
+from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
@@ -25,8 +26,10 @@ from ..simulation.trajectories import SimulationSettings
 __all__ = ["simulate_study_case", "run_study_case"]
 
 
-def simulate_study_case(config: Mapping, name: str) -> tuple[dict, list[dict], dict]:
+def simulate_study_case(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, list[dict], dict]:
     """One case simulated: its summary, its trajectory's rows and what its figure needs.
+
+    ``model``: the case's scenario's model already built (its study record), else built from the config.
 
     Raises
     ------
@@ -36,7 +39,7 @@ def simulate_study_case(config: Mapping, name: str) -> tuple[dict, list[dict], d
     """
     case = config["cases"][name]
     key = f"cases.{name}"
-    sc = resolve_model_scenario(config, case["scenario"])
+    sc = resolve_model_scenario(config, case["scenario"], model=model)
     model, states = sc.model, sc.model.state_names
     at = float(case["at"])
     p = with_parameters(sc.parameters, R=at)
@@ -68,10 +71,10 @@ def simulate_study_case(config: Mapping, name: str) -> tuple[dict, list[dict], d
     return summary, trajectory_rows(traj, states, model.variant), plot
 
 
-def run_study_case(config: Mapping, name: str, out_dir: str | Path) -> dict:
+def run_study_case(config: Mapping, name: str, out_dir: str | Path, model: StateModel | None = None) -> dict:
     """:func:`simulate_study_case`, written: ``<case>.json``, ``<case>.csv`` and ``<case>.png``."""
     out_dir = Path(out_dir)
-    summary, rows, plot = simulate_study_case(config, name)
+    summary, rows, plot = simulate_study_case(config, name, model)
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
     title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")
     plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], title,

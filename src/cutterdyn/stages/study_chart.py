@@ -13,18 +13,21 @@ from ..bifurcation.chart import ChartSettings
 from ..bifurcation.chart_study import axis_label, chart_over, chart_plot_data
 from ..figures.chart import plot_design_chart
 from ..files import write_json
+from ..model.state_model import StateModel
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
 
 __all__ = ["study_chart", "run_study_chart"]
 
 
-def study_chart(config: Mapping, name: str) -> tuple[dict, dict]:
-    """The chart of scenario ``name``: its JSON record and what its figure draws."""
+def study_chart(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, dict]:
+    """The chart of scenario ``name``: its JSON record and what its figure draws.
+
+    ``model``: the scenario's model already built (its study record), else built from the config."""
     spec = config["scenarios"][name]
     section = spec["chart"]
     key = f"scenarios.{name}.chart"
-    sc = resolve_model_scenario(config, name)
+    sc = resolve_model_scenario(config, name, model=model)
     x, held = sc.chart_axes(section["y"], section.get("held"), f"{key}.y", f"{key}.held")
     y = section["y"]
     lo, hi = (float(v) for v in section["y_range"])
@@ -43,10 +46,10 @@ def study_chart(config: Mapping, name: str) -> tuple[dict, dict]:
     return record, chart_plot_data(ch, x_range)
 
 
-def run_study_chart(config: Mapping, name: str, out_dir: str | Path) -> dict:
+def run_study_chart(config: Mapping, name: str, out_dir: str | Path, model: StateModel | None = None) -> dict:
     """:func:`study_chart`, written: ``chart.json`` and ``chart.png``."""
     out_dir = Path(out_dir)
-    record, plot = study_chart(config, name)
+    record, plot = study_chart(config, name, model)
     title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
     plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
                       mark_label=None)
