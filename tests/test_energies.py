@@ -204,3 +204,19 @@ def test_a_studys_model_record_holds_every_step_and_the_balance():
     assert rebuilt.rhs == direct.rhs
     by_equations = model_record(cfg, "gear_drive")
     assert by_equations["form"] == "equations" and by_equations["steps"] == []
+
+
+def test_a_derivations_exported_steps_are_the_same_in_every_run():
+    """sympy numbers a process's Dummies from a random start: the exported steps renumber them
+    1, 2, ... in the order they were made, so a second derivation (fresh Dummies, higher
+    indices) writes the same sources, which still rebuild each step with one Dummy per symbol."""
+    from cutterdyn.model.derivation.steps import export_steps
+
+    first = export_steps(derive_energies_model("two", TWO_MASS, "c").steps)
+    second = export_steps(derive_energies_model("two", TWO_MASS, "c").steps)
+    assert "Dummy(" in "".join(s["srepr"] for s in first)
+    assert first == second
+    names = {}
+    for s in first:
+        for d in sp.sympify(s["srepr"]).atoms(sp.Dummy):
+            assert names.setdefault(d.dummy_index, d.name) == d.name

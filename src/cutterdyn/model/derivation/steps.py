@@ -55,9 +55,25 @@ def export_steps(steps: list[DerivationStep]) -> list[dict[str, Any]]:
     -------
     list of dict
         Keys ``key``, ``title``, ``latex``, ``srepr``; ``sympy.sympify(srepr)``
-        rebuilds the object exactly.
+        rebuilds the object exactly, its Dummies (if any) numbered 1, 2, ... so that every
+        run writes the same text.
     """
+    exprs = _numbered_dummies([s.expr for s in steps])
     return [
-        {"key": s.key, "title": s.title, "latex": to_latex(s.expr), "srepr": sp.srepr(s.expr)}
-        for s in steps
+        {"key": s.key, "title": s.title, "latex": to_latex(s.expr), "srepr": sp.srepr(e)}
+        for s, e in zip(steps, exprs)
     ]
+
+
+def _numbered_dummies(exprs: list[sp.Basic]) -> list[sp.Basic]:
+    """``exprs`` with each Dummy renumbered 1, 2, ... in the order the derivation made them.
+
+    sympy starts a process's Dummy indices at a random number, and ``srepr`` prints them:
+    without this, a derivation that uses Dummies (a model by its energies) would write a
+    different file on every run. The same Dummy keeps one number across all the steps."""
+    dummies = sorted(set().union(*(e.atoms(sp.Dummy) for e in exprs)), key=lambda d: d.dummy_index)
+    if not dummies:
+        return exprs
+    # The assumptions as given (what srepr prints), not every one they imply.
+    renamed = {d: sp.Dummy(d.name, dummy_index=k, **d._assumptions_orig) for k, d in enumerate(dummies, 1)}
+    return [e.xreplace(renamed) for e in exprs]
