@@ -104,14 +104,15 @@ def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp
     continued parameter first) and parameter vector as resolved from the config alone."""
     from numpy.testing import assert_array_equal
 
+    from cutterdyn.model.state_model import load_model_record
     from cutterdyn.pipeline.config import load_config
     from cutterdyn.pipeline.scenarios import resolve_model_scenario
-    from cutterdyn.stages.study_model import load_study_model, run_study_model
+    from cutterdyn.stages.study_model import run_study_model
 
     cfg = load_config(ROOT / "workflow" / "examples" / study / "config.yaml")
     name = cfg["scenarios"][scenario]["model"]
     run_study_model(cfg, name, tmp_path / f"{name}.json")
-    record = load_study_model(tmp_path / f"{name}.json")
+    record = load_model_record(tmp_path / f"{name}.json")
     direct = resolve_model_scenario(cfg, scenario, continued)
     given = resolve_model_scenario(cfg, scenario, continued, model=record)
     assert given.model.parameter_names == direct.model.parameter_names
@@ -124,13 +125,13 @@ def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp
 
 def test_a_damaged_study_model_record_is_one_line(tmp_path):
     from cutterdyn.intermediates import IntermediateError
-    from cutterdyn.stages.study_model import load_study_model
+    from cutterdyn.model.state_model import load_model_record
 
     bad = tmp_path / "m.json"
     bad.write_text('{"model": "m", "form": "equations", "state_model": {"variant": "m"}, "steps": [], '
                    '"balance_residual": null, "balanced": null}')
     with pytest.raises(IntermediateError, match="m.json: is not a state model"):
-        load_study_model(bad)
+        load_model_record(bad)
     bad.write_text('{"model": "m"}')
     with pytest.raises(IntermediateError, match="lacks the key"):
-        load_study_model(bad)
+        load_model_record(bad)

@@ -6,8 +6,7 @@ sys.stdout = sys.stderr
 
 from cutterdyn.pipeline.adapters import auto_runner, one_line_errors
 from cutterdyn.stages.study_analysis import run_study_analysis
-from cutterdyn.stages.study_model import load_study_model
 
 with one_line_errors():
     run_study_analysis(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir, auto_runner(),
-                       load_study_model(snakemake.input.model))
+                       snakemake.input.model)

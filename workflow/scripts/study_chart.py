@@ -6,8 +6,7 @@ sys.stdout = sys.stderr
 
 from cutterdyn.pipeline.adapters import one_line_errors
 from cutterdyn.stages.study_chart import run_study_chart
-from cutterdyn.stages.study_model import load_study_model
 
 with one_line_errors():
     run_study_chart(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir,
-                    load_study_model(snakemake.input.model))
+                    snakemake.input.model)

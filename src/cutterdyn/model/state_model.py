@@ -27,7 +27,7 @@ __all__ = [
     "characteristic_coefficients",
     "save_model",
     "load_model",
-    "model_from_document",
+    "load_model_record",
     "per_model",
 ]
 
@@ -220,10 +220,19 @@ def load_model(path: str | Path) -> StateModel:
     """Read a model written by :func:`save_model` (checked: a damaged file is one line naming it)."""
     from ..intermediates import read_document
 
-    return model_from_document(read_document(path, "model"), path)
+    return _model_from_document(read_document(path, "model"), path)
 
 
-def model_from_document(data: dict, path: str | Path) -> StateModel:
+def load_model_record(path: str | Path) -> StateModel:
+    """The state model of a study's model record (rule ``study_model``: the model with its
+    derivation), which the study's later jobs analyse, so that none parses or derives the
+    model again (by energies, seconds of sympy). Checked as :func:`load_model` is."""
+    from ..intermediates import read_document
+
+    return _model_from_document(read_document(path, "study_model")["state_model"], path)
+
+
+def _model_from_document(data: dict, path: str | Path) -> StateModel:
     """The model of :meth:`StateModel.to_dict`'s ``data``, read from the file ``path``; one
     that is not a state model is an :class:`~cutterdyn.intermediates.IntermediateError` naming it."""
     from ..intermediates import IntermediateError

@@ -125,7 +125,7 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
     equilibrium seed.
 
     ``model``: the scenario's model already built from the config (a study's model record,
-    :func:`cutterdyn.stages.study_model.load_study_model`), which is then not parsed or
+    :func:`cutterdyn.model.state_model.load_model_record`), which is then not parsed or
     derived again; the continuation parameter is put first in it.
 
     Raises

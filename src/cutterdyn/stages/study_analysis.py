@@ -23,7 +23,7 @@ from ..bifurcation.points import SPECIAL_POINT_COLUMNS
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
-from ..model.state_model import StateModel
+from ..model.state_model import StateModel, load_model_record
 from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
 from ..nonlinear.normal_form import normal_form_at
 from ..parameters import with_parameters
@@ -79,9 +79,11 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
 
 
 def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
-                       model: StateModel | None = None) -> dict:
-    """:func:`analyse_scenario`, written: ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``."""
+                       model_record: str | Path | None = None) -> dict:
+    """:func:`analyse_scenario`, written: ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``;
+    the model read from its record (``study_model``'s) where one is given."""
     out_dir = Path(out_dir)
+    model = load_model_record(model_record) if model_record is not None else None
     analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner, model=model)
     write_csv(special, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
     write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")

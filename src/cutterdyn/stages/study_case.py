@@ -16,7 +16,7 @@ from ..figures.cases import plot_study_case
 from ..files import write_csv, write_json
 from ..linear.equilibria import nearest_equilibrium
 from ..linear.numeric import linear_model
-from ..model.state_model import StateModel
+from ..model.state_model import StateModel, load_model_record
 from ..parameters import with_parameters
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
@@ -71,9 +71,11 @@ def simulate_study_case(config: Mapping, name: str, model: StateModel | None = N
     return summary, trajectory_rows(traj, states, model.variant), plot
 
 
-def run_study_case(config: Mapping, name: str, out_dir: str | Path, model: StateModel | None = None) -> dict:
-    """:func:`simulate_study_case`, written: ``<case>.json``, ``<case>.csv`` and ``<case>.png``."""
+def run_study_case(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path | None = None) -> dict:
+    """:func:`simulate_study_case`, written: ``<case>.json``, ``<case>.csv`` and ``<case>.png``;
+    the model read from its record (``study_model``'s) where one is given."""
     out_dir = Path(out_dir)
+    model = load_model_record(model_record) if model_record is not None else None
     summary, rows, plot = simulate_study_case(config, name, model)
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
     title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")

@@ -13,7 +13,7 @@ from ..bifurcation.chart import ChartSettings
 from ..bifurcation.chart_study import axis_label, chart_over, chart_plot_data
 from ..figures.chart import plot_design_chart
 from ..files import write_json
-from ..model.state_model import StateModel
+from ..model.state_model import StateModel, load_model_record
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
 
@@ -46,10 +46,11 @@ def study_chart(config: Mapping, name: str, model: StateModel | None = None) -> 
     return record, chart_plot_data(ch, x_range)
 
 
-def run_study_chart(config: Mapping, name: str, out_dir: str | Path, model: StateModel | None = None) -> dict:
-    """:func:`study_chart`, written: ``chart.json`` and ``chart.png``."""
+def run_study_chart(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path | None = None) -> dict:
+    """:func:`study_chart`, written: ``chart.json`` and ``chart.png``; the model read from its
+    record (``study_model``'s) where one is given."""
     out_dir = Path(out_dir)
-    record, plot = study_chart(config, name, model)
+    record, plot = study_chart(config, name, load_model_record(model_record) if model_record is not None else None)
     title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
     plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
                       mark_label=None)

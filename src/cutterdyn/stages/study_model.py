@@ -12,15 +12,13 @@ from pathlib import Path
 from typing import Mapping
 
 from ..files import write_json
-from ..intermediates import read_document
 from ..model.configured import configured_model
 from ..model.derivation.energies import derive_energies_model
 from ..model.derivation.steps import export_steps
 from ..model.expressions import LawError
-from ..model.state_model import StateModel, model_from_document
 from ..pipeline.loader import ConfigError
 
-__all__ = ["load_study_model", "model_record", "run_study_model"]
+__all__ = ["model_record", "run_study_model"]
 
 
 def model_record(config: Mapping, name: str) -> dict:
@@ -53,9 +51,3 @@ def run_study_model(config: Mapping, name: str, out: str | Path) -> dict:
         print(f"{name}: {len(record['steps'])} derivation steps; energy balance residual "
               f"{record['balance_residual']}")
     return record
-
-
-def load_study_model(path: str | Path) -> StateModel:
-    """The state model of a record :func:`run_study_model` wrote: what the study's later jobs
-    analyse, so that none parses or derives the model again (by energies, seconds of sympy)."""
-    return model_from_document(read_document(path, "study_model")["state_model"], path)
