@@ -162,10 +162,10 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
     try:
         if model is None:
             model = configured_model(mname, spec, cp)
-        else:
-            if model.variant != mname:
-                raise ValueError(f"the model given for scenario {name!r} is {model.variant!r}, not {mname!r}")
-            model = continued_first(model, cp or model.own_parameters[0])
+        elif model.variant != mname:
+            raise ValueError(f"the model given for scenario {name!r} is {model.variant!r}, not {mname!r}")
+        elif cp is not None:  # else the record's own order: the config's, as configured_model gives
+            model = continued_first(model, cp)
         p = configured_parameters(model, spec["parameters"], sc.get("parameters") or {}, f"{key}.parameters")
     except LawError as exc:
         raise ConfigError(exc.key, exc.value, exc.problem) from None

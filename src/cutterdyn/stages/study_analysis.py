@@ -79,12 +79,12 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
 
 
 def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
-                       model_record: str | Path | None = None) -> dict:
-    """:func:`analyse_scenario`, written: ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``;
-    the model read from its record (``study_model``'s) where one is given."""
+                       model_record: str | Path) -> dict:
+    """:func:`analyse_scenario` of the model in its record (``study_model``'s), written:
+    ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``."""
     out_dir = Path(out_dir)
-    model = load_model_record(model_record) if model_record is not None else None
-    analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner, model=model)
+    analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner,
+                                                model=load_model_record(model_record))
     write_csv(special, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
     write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(analysis, out_dir / "analysis.json")

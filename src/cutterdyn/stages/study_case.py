@@ -71,12 +71,11 @@ def simulate_study_case(config: Mapping, name: str, model: StateModel | None = N
     return summary, trajectory_rows(traj, states, model.variant), plot
 
 
-def run_study_case(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path | None = None) -> dict:
-    """:func:`simulate_study_case`, written: ``<case>.json``, ``<case>.csv`` and ``<case>.png``;
-    the model read from its record (``study_model``'s) where one is given."""
+def run_study_case(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path) -> dict:
+    """:func:`simulate_study_case` of the model in its record (``study_model``'s), written:
+    ``<case>.json``, ``<case>.csv`` and ``<case>.png``."""
     out_dir = Path(out_dir)
-    model = load_model_record(model_record) if model_record is not None else None
-    summary, rows, plot = simulate_study_case(config, name, model)
+    summary, rows, plot = simulate_study_case(config, name, load_model_record(model_record))
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
     title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")
     plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], title,

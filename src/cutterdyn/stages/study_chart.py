@@ -46,11 +46,11 @@ def study_chart(config: Mapping, name: str, model: StateModel | None = None) -> 
     return record, chart_plot_data(ch, x_range)
 
 
-def run_study_chart(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path | None = None) -> dict:
-    """:func:`study_chart`, written: ``chart.json`` and ``chart.png``; the model read from its
-    record (``study_model``'s) where one is given."""
+def run_study_chart(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path) -> dict:
+    """:func:`study_chart` of the model in its record (``study_model``'s), written: ``chart.json``
+    and ``chart.png``."""
     out_dir = Path(out_dir)
-    record, plot = study_chart(config, name, load_model_record(model_record) if model_record is not None else None)
+    record, plot = study_chart(config, name, load_model_record(model_record))
     title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
     plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
                       mark_label=None)
