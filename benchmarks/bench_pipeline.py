@@ -3,7 +3,8 @@
 Prints the wall time of both, each stage's share of the job-seconds (from Snakemake's
 benchmark files), the lower bounds that the jobs' own times set (the critical path: the chain
 of jobs, each waiting on the one before for an input, whose job times add up to the most; and
-the job-seconds over the cores) and the machine's speed (a fixed Python loop). Targets
+the job-seconds over the cores), the machine's speed (a fixed Python loop) and how much of its
+cores' work it does at once (the loop in one process, then in one per core). Targets
 (issue 35): cold run <= 60 s on 2 cores with a cold kernel cache, no-change rerun <= 2 s.
 
 With ``--baseline COMMIT`` it runs that commit, from a clean clone of this repository, side
@@ -90,15 +91,36 @@ def critical_path(jobs: dict[str, dict], seconds: dict[str, float]) -> tuple[flo
     return max((longest(j) for j in jobs), default=(0.0, []))
 
 
+#: A fixed pure-Python loop (30 million additions), printing its own time.
+_LOOP = "import time\nt = time.perf_counter()\ns = 0\nfor i in range(30_000_000):\n    s += i\nprint(time.perf_counter() - t)"
+
+
+def _reference_loops(k: int) -> list[float]:
+    """The reference loop's time in each of ``k`` processes started at once."""
+    procs = [subprocess.Popen([sys.executable, "-c", _LOOP], stdout=subprocess.PIPE, text=True) for _ in range(k)]
+    return [float(p.communicate()[0]) for p in procs]
+
+
 def reference_seconds() -> float:
-    """A fixed pure-Python loop (30 million additions): the machine's speed at the time of the
-    run, so that runs on different machines, or on one shared machine at different times, can
-    be set side by side."""
-    t = time.perf_counter()
-    s = 0
-    for i in range(30_000_000):
-        s += i
-    return time.perf_counter() - t
+    """The reference loop's time alone: the machine's speed at the time of the run, so that runs
+    on different machines, or on one shared machine at different times, can be set side by side."""
+    return _reference_loops(1)[0]
+
+
+def parallel_reference(cores: int) -> tuple[float, float]:
+    """The reference loop run alone, then in ``cores`` processes at once: (alone, the mean at
+    once). ``cores * alone / at_once`` is the work the cores do together, in cores: 2 on two
+    real cores, less where they share a physical core or the machine's other tenants."""
+    return reference_seconds(), statistics.mean(_reference_loops(cores))
+
+
+def print_parallelism(cores: int) -> float:
+    """Print how much of ``cores`` cores' work the machine does at once; return it (in cores)."""
+    alone, together = parallel_reference(cores)
+    effective = cores * alone / together
+    print(f"machine parallelism: the reference loop takes {alone:.2f} s alone, {together:.2f} s in each of "
+          f"{cores} processes at once: the {cores} cores do the work of {effective:.2f}")
+    return effective
 
 
 def bench_name(benchmark: str) -> str:
@@ -125,12 +147,20 @@ def measure(label: str, root: Path, workdir: Path, cores: int, extra: list[str],
     return Measurement(label, full, noop, reference, rows, jobs, critical, path)
 
 
-def print_bounds(m: Measurement, cores: int) -> None:
-    """The lower bounds the jobs' own times set on the run's wall time."""
+def print_bounds(m: Measurement, cores: int, effective: float | None = None) -> None:
+    """The lower bounds the jobs' own times set on the run's wall time; with the machine's
+    ``effective`` parallelism (:func:`print_parallelism`), also the job-seconds as the jobs
+    would take them on ``cores`` real cores."""
     report = dict(m.rows).get("report", 0.0)
     print(f"  sum of job times: {m.job_seconds:.1f} s over {len(m.rows)} jobs; over {cores} cores: "
           f"{m.job_seconds / cores:.1f} s; with the report after every other job, alone: "
           f"{report + (m.job_seconds - report) / cores:.1f} s")
+    if effective is not None and effective < cores:
+        # Nearly every job of a cold run shares the machine with another: each runs at
+        # effective / cores of its speed alone.
+        alone = m.job_seconds * effective / cores
+        print(f"  the jobs share the {cores} cores nearly throughout: alone, they would take about "
+              f"{alone:.1f} job-seconds, {alone / cores:.1f} s over {cores} real cores")
     print(f"  critical path: {m.critical:.1f} s of job time")
 
 
@@ -176,9 +206,10 @@ def main() -> None:
         m = measure("this tree", ROOT, top, args.cores, extra, args.warm_cache)
         print(f"workdir: {top}")
         print(f"machine reference (30M-iteration Python loop): {m.reference:.2f} s")
+        effective = print_parallelism(args.cores)
         print(f"full pipeline, {args.cores} cores, from empty, {cache} kernel cache: {m.full:.1f} s")
         print(f"no-change rerun: {m.noop:.1f} s")
-        print_bounds(m, args.cores)
+        print_bounds(m, args.cores, effective)
         print_detail(m, args.cores)
         return
 
@@ -186,6 +217,7 @@ def main() -> None:
                             capture_output=True, text=True).stdout.strip()
     roots = {f"baseline {commit}": clone(commit, top / "baseline"), "this tree": ROOT}
     results: dict[str, list[Measurement]] = defaultdict(list)
+    effective = print_parallelism(args.cores)
     for i in range(args.repeat):
         order = list(roots) if i % 2 == 0 else list(roots)[::-1]
         for label in order:
@@ -193,7 +225,7 @@ def main() -> None:
             results[label].append(m)
             print(f"pair {i + 1}, {label}: {m.full:.1f} s cold ({cache} kernel cache), no-change rerun {m.noop:.1f} s, "
                   f"machine reference {m.reference:.2f} s", flush=True)
-            print_bounds(m, args.cores)
+            print_bounds(m, args.cores, effective)
     print(f"\nworkdir: {top}")
     print(f"{args.repeat} pairs, {args.cores} cores, alternating")
     medians = {}
