@@ -16,6 +16,7 @@ gather job (Sobol' indices, figures) is not in that figure: ``bench_pipeline.py`
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import subprocess
 import sys
@@ -61,7 +62,9 @@ def main() -> None:
     plan = scenario_plan(models, params, section, name, cfg["stability"]["R_range"], cfg.get("temperature"), fits)
     dists, evaluate = plan.inputs, plan.evaluate
     setup = time.perf_counter() - t0
-    design = sobol_design(dists, int(section["n"]), int(section.get("seed", 0)))  # SALib imported here
+    # sobol_design imports SALib's sampler on its first call: imported first, so that the designs'
+    # timing is their own (the import is in a chunk job's start-up, startup_seconds).
+    importlib.import_module("SALib.sample.sobol")
     t0 = time.perf_counter()
     design = sobol_design(dists, int(section["n"]), int(section.get("seed", 0)))
     designs = time.perf_counter() - t0
