@@ -114,11 +114,12 @@ def test_compile_kernels_fills_the_cache_the_jobs_load_from(tmp_path):
     code = "import json; from cutterdyn.simulation.kernels.compiled import compile_kernels; print(json.dumps(compile_kernels()))"
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     modules = json.loads(proc.stdout)
-    assert set(modules) == {"kernels", "shooting"}
+    assert set(modules) == {"kernels", "shooting", "collocation"}
     compiled = {p.name.split(".")[0] + "." + p.name.split(".")[1].split("-")[0]
                 for p in (tmp_path / "__pycache__").glob("*.nbi")}
     assert {f"{modules['kernels']}.trajectory", f"{modules['kernels']}.integrate_adaptive",
-            f"{modules['shooting']}.shoot"} <= compiled
+            f"{modules['shooting']}.shoot", f"{modules['collocation']}.assemble",
+            f"{modules['collocation']}.condense", f"{modules['collocation']}.cyclic_factor"} <= compiled
     for name in modules.values():
         assert (tmp_path / f"{name}.py").is_file()
 

@@ -58,6 +58,14 @@ class CycleSettings:
     newton_tol: float = 1e-9
     rtol: float = 1e-10
     atol: float = 1e-12
+    engine: str = "collocation"  # or "shooting"
+    ntst: int = 40              # collocation: mesh intervals
+    ncol: int = 4               # collocation: Gauss points per interval (the polynomials' degree)
+    adapt: int = 3              # collocation: the mesh is adapted every this many steps (0: never)
+    ntst_max: int = 640         # collocation: the mesh is refined (doubled) up to this many intervals
+    max_branches: int = 24      # collocation: cycle branches of one picture, switched ones included
+    precision: float = 1e-7     # collocation: ... where the trivial multiplier's error passes this
+    precision_max: float = 1e-3  # collocation: a special point is confirmed only on orbits resolved to this
 
     @classmethod
     def from_config(cls, section: dict | None) -> "CycleSettings":
@@ -65,7 +73,8 @@ class CycleSettings:
         s = dict(section or {})
         kw = {k: type(getattr(cls, k))(s[k]) for k in ("ds", "ds_max", "max_steps", "amplitude_max",
                                                          "period_max_factor", "homoclinic_factor", "max_turn",
-                                                         "max_jump") if k in s}
+                                                         "max_jump", "engine", "ntst", "ncol", "adapt", "ntst_max",
+                                                         "precision", "precision_max", "max_branches") if k in s}
         return cls(**kw)
 
 
@@ -78,6 +87,9 @@ class CycleBranch:
     special: list[SpecialPoint] = field(default_factory=list)
     end: str = ""
     complete: bool = True
+    #: (special point, orbit state) of each BPC and PD located by collocation, where other
+    #: families branch off (:mod:`cutterdyn.bifurcation.cycle_switching`)
+    switches: list = field(default_factory=list)
 
 
 class CycleContinuation(CycleEnds, Continuation):

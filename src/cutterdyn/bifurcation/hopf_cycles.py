@@ -13,12 +13,14 @@ import numpy as np
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import critical_vectors, first_lyapunov
 from ..parameters import with_parameters
+from .collocation import CollocationProblem, constant_orbit
 from .continuation import null_tangent
 from .cycles import SHRANK_AT_START, CycleBranch, CycleSettings, continue_cycles
+from .orbit_continuation import OrbitContinuation, OrbitState
 from .points import SpecialPoint
 from .shooting import OrbitPoint, ShootingProblem, _newton_step
 
-__all__ = ["branch_from_hopf", "first_cycle", "start_direction"]
+__all__ = ["branch_from_hopf", "cycles_from_hopf", "hopf_eigenvector", "first_cycle", "start_direction"]
 
 
 def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
@@ -32,14 +34,25 @@ def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
 def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: float, x_eq: np.ndarray, *,
                      R_range: tuple[float, float], settings: CycleSettings, branch_id: str = "PO1",
                      seed_amplitude: float = 1.0) -> tuple[CycleBranch, dict]:
-    """Continue the cycles born at a Hopf point, starting from the normal-form prediction.
+    """Continue the cycles born at a Hopf point: by collocation from the critical eigenvector
+    (:func:`cutterdyn.bifurcation.orbit_continuation.cycles_from_hopf`, ``settings.engine``
+    "collocation", the default), or by single shooting from the normal-form prediction ("shooting").
 
+    For shooting:
     With x = z q + c.c. (|q| = 1) and d Re λ/dR = δ, the first Lyapunov coefficient gives
     the cycle of |z| at R = R0 + η, η = -Re(c1) |z|^2 / δ. The seed is that cycle with
     amplitude 2|z| = ``seed_amplitude`` (scaled down until the first point converges
     close to it); the first point keeps the amplitude along the seed direction and
     solves for R.
     """
+    if settings.engine == "collocation":
+        br = cycles_from_hopf(CollocationProblem(lm, p), x_eq, R0, omega0, lam_range=R_range, settings=settings,
+                              branch_id=branch_id, measured=lm.model.measured_index)
+        first = br.points[0] if br.points else None
+        seed = {"engine": "collocation", "ntst": settings.ntst, "ncol": settings.ncol}
+        if first is not None:
+            seed.update(R=first.R, T=first.T, amplitude=float(first.amplitude[lm.model.measured_index]))
+        return br, seed
     problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
     first, seed, _ = first_cycle(lm, forms, problem, R0, omega0, x_eq, seed_amplitude)
     iw = lm.model.measured_index
@@ -132,3 +145,63 @@ def _first_point(problem: ShootingProblem, x0: np.ndarray, T0: float, R0: float,
     pt = problem.orbit_point(u, Phi, ext)
     pt.tangent = null_tangent(D * np.concatenate([np.maximum(pt.amplitude, 1e-12), [pt.T, abs(pt.R)]]), None)
     return pt
+
+
+def hopf_eigenvector(A: np.ndarray, omega0: float) -> np.ndarray:
+    """The eigenvector of ``A`` for the eigenvalue nearest i ω0, its largest component 1."""
+    w, V = np.linalg.eig(A)
+    q = V[:, int(np.argmin(np.abs(w - 1j * omega0)))]
+    return q / q[int(np.argmax(np.abs(q)))]
+
+
+def cycles_from_hopf(problem: CollocationProblem, x_eq: np.ndarray, lam0: float, omega0: float, *,
+                     lam_range: tuple[float, float], settings, branch_id: str = "PO1", measured: int = 0,
+                     amplitude: float | None = None):
+    """The branch of cycles born at the Hopf point (x_eq, λ0) with frequency ω0, by collocation.
+
+    The first cycle has ``amplitude`` (default a thousandth of the equilibrium's largest state, or
+    1e-3 at the origin) along the critical eigenvector; the branch is followed from there to its end
+    (:class:`OrbitContinuation`). Returns a :class:`cutterdyn.bifurcation.cycles.CycleBranch`."""
+    x_eq = np.asarray(x_eq, dtype=float)
+    q = hopf_eigenvector(problem.lm.jacobian(x_eq, problem.params(lam0)), omega0)
+    T0 = 2 * np.pi / omega0
+    hopf = OrbitState(constant_orbit(x_eq, T0, lam0, settings.ntst, settings.ncol), np.zeros(0),
+                      np.zeros(0, dtype=complex), 1.0 + 0j, 0)
+    cont = OrbitContinuation(problem, hopf, lam_range=lam_range, settings=settings, ref_period=T0,
+                             branch_id=branch_id, measured=measured, start_center=x_eq)
+    size = float(np.max(np.abs(x_eq)))
+    a0 = amplitude if amplitude is not None else 1e-3 * (size if size > 1e-12 else 1.0)  # (the origin in rounding)
+    if not _leave_hopf(cont, q, a0):
+        br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
+        br.special.append(SpecialPoint("END", branch_id, lam0, note=br.end))
+        return br
+    return cont.run()
+
+
+def _leave_hopf(cont: OrbitContinuation, q: np.ndarray, amplitude: float) -> bool:
+    """From the Hopf point that is the continuation's current (constant) orbit, the first cycle: the
+    critical eigenvector ``q`` (largest component 1) times ``amplitude`` added over one period,
+    Newton with that projection held and λ free (near a Hopf point λ is well determined by the
+    amplitude, not the amplitude by λ), scaled down by 4 (up to 5 times) until it converges close to
+    it. The branch then starts there, its tangent toward growing amplitude. False where none
+    converged."""
+    hopf = cont.cur
+    orb = hopf.orbit
+    nodes = (orb.tau[:-1, None] + orb.h[:, None] * (np.arange(orb.m) / orb.m)[None, :]).ravel()
+    phi = np.real(q[None, :] * np.exp(2j * np.pi * nodes)[:, None])
+    t = np.concatenate([phi.ravel(), [0.0, 0.0]])
+    # The phase against the eigenvector's rotation: the Hopf point's constant orbit has no derivative.
+    ref = cont.pr.phase_reference(orb, phi)
+    for _ in range(6):
+        cont.S = np.maximum(amplitude * np.abs(q), 1e-3 * amplitude)
+        pin = np.concatenate([cont.pr.weighted(orb, phi, 1.0 / cont.S ** 2).ravel(), [0.0, 0.0]])
+        pin /= float(pin @ t)
+        first = cont.correct(OrbitState(orb, t, hopf.multipliers, hopf.trivial, 0), amplitude, pin=pin, ref=ref)
+        if first is not None:
+            first.point = cont.point_of(first)
+            size = float(first.point.amplitude @ np.abs(q)) / float(np.abs(q) @ np.abs(q))
+            if abs(size - amplitude) < 0.5 * amplitude:
+                cont.restart(first)
+                return True
+        amplitude /= 4
+    return False

@@ -17,6 +17,8 @@ from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.normal_form import predicted_amplitude
 from ..parameters import with_parameters
+from .collocation import CollocationProblem
+from .cycle_switching import bpc_direction, doubled_start, follow_switch
 from .cycles import CycleBranch, CycleSettings
 from .hopf_cycles import branch_from_hopf
 from .equilibria import POINT_FIELDS, EquilibriumBranch, EquilibriumContinuation, EquilibriumSettings, equilibrium_curve
@@ -152,19 +154,23 @@ def bistable_intervals(pic: "Picture") -> list[tuple[float, float]]:
     return out
 
 
-def _arrival(br: CycleBranch, hopf: list[SpecialPoint]) -> SpecialPoint | None:
-    """The Hopf point a branch ended on, if it ended by shrinking onto one."""
+def _arrival(br: CycleBranch, hopf: list[SpecialPoint], R_range: tuple[float, float]) -> SpecialPoint | None:
+    """The Hopf point a branch ended on, if it ended by shrinking onto one (within 2 % in R, or in a
+    hundredth of the range at R = 0, and in the period)."""
     if not br.end.startswith("the cycle shrinks") or not br.points:
         return None
     last = br.points[-1]
-    near = [h for h in hopf if abs(h.R - last.R) < 0.02 * abs(h.R) and abs(h.period - last.T) < 0.02 * h.period]
+    near = [h for h in hopf if abs(h.R - last.R) < 0.02 * max(abs(h.R), 0.01 * (R_range[1] - R_range[0]))
+            and abs(h.period - last.T) < 0.02 * h.period]
     return min(near, key=lambda h: abs(h.R - last.R) + np.max(np.abs(h.x - last.x0)) * 1e-9) if near else None
 
 
-def _name_saddle(br: CycleBranch, eqs: list[EquilibriumBranch], lm: LinearModel, p: np.ndarray) -> None:
-    """Name, in a homoclinic end's note, the equilibrium branch the orbit returns to, with the
-    equilibrium's eigenvalue signature (a saddle: ``n_unstable`` of them in the right half plane)."""
-    end = br.special[-1]
+def _name_saddle(br: CycleBranch, eqs: list[EquilibriumBranch], lm: LinearModel, p: np.ndarray,
+                 end: SpecialPoint | None = None) -> None:
+    """Name, in a homoclinic end's note (the branch's last, or ``end``), the equilibrium branch the
+    orbit returns to, with the equilibrium's eigenvalue signature (a saddle: ``n_unstable`` of them in
+    the right half plane)."""
+    end = br.special[-1] if end is None else end
     x_eq, R = np.array(end.data["equilibrium"]), end.R
     on = next((b.id for b in eqs if b.contains(x_eq, R, tol=1e-6)), None)
     lam = np.linalg.eigvals(lm.jacobian(x_eq, with_parameters(p, R=R)))
@@ -172,6 +178,7 @@ def _name_saddle(br: CycleBranch, eqs: list[EquilibriumBranch], lm: LinearModel,
     end.data["equilibrium_branch"] = on
     where = f"the equilibrium on {on}" if on else "an equilibrium on no computed branch"
     br.end = br.end.replace("from an equilibrium", f"from {where} ({kind})")
+    end.note = end.note.replace("from an equilibrium", f"from {where} ({kind})")
 
 
 def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
@@ -266,7 +273,7 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         q = with_parameters(p, R=h.R)
         br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
                                     settings=cycle_settings, branch_id=bid)
-        arrived = _arrival(br, [x for x in hopf if x is not h])
+        arrived = _arrival(br, [x for x in hopf if x is not h], R_range)
         if arrived is not None and id(arrived) in covered:
             # This family was followed already, from the point it arrives at: keep that one.
             pic.origins[covered[id(arrived)]].setdefault("also_reaches", []).append({"hopf_branch": h.branch, "R": h.R})
@@ -284,4 +291,49 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         elif br.special[-1].type == "HOM":
             _name_saddle(br, eqs, lm, p)
         br.special[-1].note = br.end
+    if cycle_settings.engine == "collocation":
+        switch_cycle_branches(pic, lm, p, R_range, cycle_settings, eqs)
     return pic
+
+
+def switch_cycle_branches(pic: Picture, lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
+                          settings: CycleSettings, eqs: list[EquilibriumBranch]) -> None:
+    """Follow the families that branch off the picture's cycle branches: the other family through
+    each branch point of cycles (both ways), the doubled family from each period doubling (and
+    theirs in turn, a cascade), up to ``settings.max_branches`` cycle branches. A point met again
+    (the crossing of two families already followed, a doubled family's return) is not followed
+    twice."""
+    problem = CollocationProblem(lm, p)
+    iw = lm.model.measured_index
+    seen: list[tuple[str, float, float]] = []
+
+    def known(sp: SpecialPoint) -> bool:
+        return any(t == sp.type and abs(R - sp.R) <= 1e-6 * max(abs(R), 1e-12)
+                   and min(abs(T - sp.period), abs(T - 2 * sp.period), abs(2 * T - sp.period)) <= 1e-4 * T
+                   for t, R, T in seen)
+
+    queue = [(b.id, sp, st) for b in pic.cycles for sp, st in b.switches]
+    while queue and len(pic.cycles) < settings.max_branches:
+        parent, sp, st = queue.pop(0)
+        if known(sp):
+            continue
+        seen.append((sp.type, sp.R, sp.period))
+        bid = f"PO{len(pic.cycles) + 1}"
+        if sp.type == "BPC":
+            z = bpc_direction(st)
+            if z is None:
+                continue
+            br = follow_switch(problem, st, z, both_ways=True, lam_range=R_range, settings=settings, branch_id=bid,
+                               measured=iw, avoid=st.t)
+        else:
+            start = doubled_start(st)
+            br = follow_switch(problem, start, start.t, both_ways=False, lam_range=R_range, settings=settings,
+                               branch_id=bid, measured=iw)
+        # Where the new branch meets this point again (its own start) it is no new one.
+        br.switches = [(q, s_) for q, s_ in br.switches if not known(q)]
+        pic.cycles.append(br)
+        pic.origins[bid] = {"switch": sp.type, "from_branch": parent, "R": sp.R, "period": sp.period}
+        for end in (x for x in br.special if x.type in ("END", "HOM")):
+            if end.type == "HOM":
+                _name_saddle(br, eqs, lm, p, end)
+        queue += [(bid, q, s_) for q, s_ in br.switches]

@@ -478,7 +478,15 @@ properties:
       amplitude_max: {$ref: "#/$defs/positive", description: largest state amplitude at which a branch stops}
       ds_max: {$ref: "#/$defs/positive", description: "largest cycle step, in scaled arclength"}
       period_max_factor: {$ref: "#/$defs/positive", description: "period bound in multiples of the Hopf period"}
-      homoclinic_factor: {$ref: "#/$defs/positive", description: "a branch whose period passes this many Hopf periods and grows by 10 % while R settles to 1e-9, the orbit near an equilibrium, ends at a homoclinic orbit (HOM)"}
+      homoclinic_factor: {$ref: "#/$defs/positive", description: "a branch whose period passes this many Hopf periods and doubles while R stays within 1e-4 of the range (collocation; shooting: grows by 10 % while R settles to 1e-9), the orbit near a saddle equilibrium, ends at a homoclinic orbit (HOM)"}
+      engine: {enum: [collocation, shooting], description: "how cycles are continued: orthogonal collocation (the default) or single shooting"}
+      ntst: {type: integer, minimum: 4, maximum: 10000, description: "collocation: mesh intervals of each cycle (AUTO's NTST)"}
+      ncol: {type: integer, minimum: 2, maximum: 7, description: "collocation: Gauss points per interval, the polynomials' degree (AUTO's NCOL)"}
+      adapt: {type: integer, minimum: 0, maximum: 1000, description: "collocation: the mesh is adapted every this many steps, 0 never (AUTO's IAD)"}
+      ntst_max: {type: integer, minimum: 4, maximum: 100000, description: "collocation: the mesh is doubled, up to this many intervals, where the trivial multiplier's error passes precision"}
+      precision: {$ref: "#/$defs/positive", description: "collocation: the trivial multiplier's error past which the mesh is doubled"}
+      precision_max: {$ref: "#/$defs/positive", description: "collocation: a special point is reported only on an orbit whose trivial multiplier is this close to 1"}
+      max_branches: {type: integer, minimum: 1, maximum: 1000, description: "collocation: cycle branches of one picture, those switched onto at branch points and period doublings included"}
       branches:
         type: array
         items:

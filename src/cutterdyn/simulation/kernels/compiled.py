@@ -24,12 +24,14 @@ import sympy as sp
 from ...files import write_text
 from ...model.state_model import StateModel, per_model
 
-__all__ = ["cache_dir", "compile_kernels", "compile_variational", "compile_rhs", "compiled_rhs", "compiled_variational"]
+__all__ = ["cache_dir", "compile_kernels", "compile_variational", "compile_rhs", "compiled_rhs", "compiled_variational",
+           "collocation_kernels"]
 
 
 #: The model-independent kernel templates' sources, by name (the prefix of their cached module).
 _TEMPLATES = {"kernels": (resources.files("cutterdyn.simulation.kernels") / "_integrators.py").read_text(),
-              "shooting": (resources.files("cutterdyn.simulation.kernels") / "_shooting.py").read_text()}
+              "shooting": (resources.files("cutterdyn.simulation.kernels") / "_shooting.py").read_text(),
+              "collocation": (resources.files("cutterdyn.simulation.kernels") / "_collocation.py").read_text()}
 
 
 _FALLBACK: list[Path] = []  # the private folder used once the cache proved unusable
@@ -97,6 +99,11 @@ def _load_cached_module(text: str, prefix: str = "model"):
         sys.modules[spec.name] = module
         spec.loader.exec_module(module)
     return module
+
+
+def collocation_kernels():
+    """The model-independent collocation kernels (``assemble``, ``condense``), compiled or loaded."""
+    return _kernels("collocation")
 
 
 @functools.cache

@@ -1,0 +1,385 @@
+"""Branches of periodic orbits by collocation (:mod:`cutterdyn.bifurcation.collocation`): pseudo-
+arclength steps on the collocation system, the mesh adapted every few steps, the Floquet
+multipliers of every orbit (:mod:`cutterdyn.bifurcation.floquet`), the special points located
+and confirmed, and every branch followed to an end of a named kind.
+
+A step from the orbit u along the tangent t (unit in the weighted norm below) solves
+
+    F(v) = 0  (collocation and phase, the phase against the current orbit),
+    <v - u, t> = ds,
+
+by Newton's method on the bordered Jacobian, condensed onto the mesh points
+(:mod:`cutterdyn.bifurcation.condensation`); the tangent at the new point is the
+bordered system's solution for the unit right-hand side. The inner product is
+``∫ (x - x̂)ᵀ W (x - x̂) dτ + θ² (λ - λ̂)²`` (the period has weight 0, AUTO's ``THL(11) = 0``), W the
+inverse squares of each state's size on the branch (its amplitude, its mean's drift from the start,
+1e-5 of its largest amplitude so far), θ the inverse width of the parameter range: a step is
+a relative change of the orbit, so a branch grows from a Hopf point by orders of magnitude in a few
+dozen steps.
+
+Test functions between accepted points, each located along the step by regula falsi
+(:func:`cutterdyn.bifurcation.continuation.locate_zero`) and kept only where the located orbit
+confirms it:
+
+- LPC: the λ component of the tangent (confirmed: λ inside the range, an extremum of λ);
+- PD: Re Π (μ_i + 1) (confirmed: a real multiplier at -1);
+- NS: Re Π_{i<j} (μ_i μ_j - 1) (confirmed: a complex pair on the unit circle);
+- BPC: t_λ Re Π (μ_i - 1): at a fold both factors vanish together and the product keeps its sign,
+  at a branch point only the second (confirmed: a multiplier at +1 where the bordered Jacobian is
+  singular).
+
+Each branch ends in one of the kinds of :mod:`cutterdyn.bifurcation.orbit_ends`; ``incomplete`` only
+where the corrector fails at the smallest step or the step budget is spent, which the note says.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .collocation import CollocationProblem, Orbit
+from .condensation import CondensedJacobian, LocalCondensation
+from .continuation import Continuation, locate_zero
+from .floquet import floquet_multipliers
+from .orbit_ends import OrbitEnds
+from .points import SpecialPoint
+from .shooting import OrbitPoint
+
+__all__ = ["OrbitState", "OrbitContinuation", "orbit_point", "tests_of"]
+
+
+@dataclass
+class OrbitState:
+    """A converged orbit with what the steps and tests need; its multipliers computed when first
+    asked for (a fold's location and a bound's need none)."""
+
+    orbit: Orbit
+    t: np.ndarray               # tangent (nodes, T, λ), unit in the step's norm
+    _multipliers: np.ndarray | None  # nontrivial
+    _trivial: complex | None    # the trivial multiplier as computed (its distance from 1: the precision)
+    iterations: int
+    jac: CondensedJacobian | None = None  # the bordered Jacobian at the orbit, factored
+    point: OrbitPoint | None = None
+    flow: np.ndarray | None = None  # f at the mesh points (the trivial multiplier's direction)
+
+    @property
+    def multipliers(self) -> np.ndarray:
+        if self._multipliers is None:
+            self._multipliers, self._trivial = floquet_multipliers(self.jac.transfers(), self.flow)
+        return self._multipliers
+
+    @property
+    def trivial(self) -> complex:
+        self.multipliers
+        return self._trivial
+
+    @property
+    def gain(self) -> float:
+        """The bordered Jacobian's inverse on a fixed random vector, its size: it grows without bound
+        at a branch point, where that matrix is singular (not at a fold); 0 for an orbit just moved
+        onto a new mesh, which has none yet."""
+        if self.jac is None:
+            return 0.0
+        probe = np.random.default_rng(self.t.size).standard_normal(self.t.size)
+        return float(np.max(np.abs(self.jac.solve(probe))))
+
+
+def tests_of(state: OrbitState) -> dict[str, float]:
+    """The test functions of LPC, PD, NS and BPC at a converged orbit."""
+    mu = state.multipliers
+    ns = 1.0 + 0j
+    for i in range(mu.size):
+        for j in range(i + 1, mu.size):
+            ns *= mu[i] * mu[j] - 1.0
+    t_lam = float(state.t[-1])
+    return {"LPC": t_lam, "PD": float(np.real(np.prod(mu + 1.0))), "NS": float(np.real(ns)),
+            "BPC": t_lam * float(np.real(np.prod(mu - 1.0)))}
+
+
+def orbit_point(state: OrbitState, measured: int) -> OrbitPoint:
+    """The :class:`OrbitPoint` of a converged orbit (its start, period, λ, multipliers, amplitudes)."""
+    orb = state.orbit
+    lo, hi = orb.extrema()
+    pt = OrbitPoint(x0=orb.X[0].copy(), T=orb.T, R=orb.lam, multipliers=state.multipliers,
+                    amplitude=0.5 * (hi - lo), center=0.5 * (hi + lo), tangent=state.t[-1:].copy())
+    pt.profile = orb
+    pt.precision = float(abs(state.trivial - 1.0))
+    return pt
+
+
+class OrbitContinuation(OrbitEnds, Continuation):
+    """One direction of a branch of periodic orbits by collocation (see the module docstring).
+
+    Parameters
+    ----------
+    problem : CollocationProblem
+    first : OrbitState
+        The converged first orbit and its tangent.
+    lam_range : (float, float)
+    settings : CycleSettings
+    ref_period : float
+        The period the homoclinic and period bounds count in (the Hopf period).
+    branch_id : str
+    measured : int
+        The state whose amplitude the special points carry.
+    start_center : array
+        Where the branch starts (the Hopf point's equilibrium): a mean drifting from it sizes a state.
+    hopf_start : bool
+        The branch leaves a Hopf point (it must not end by shrinking back onto it).
+    """
+
+    tests = ("LPC", "PD", "NS", "BPC")
+
+    def __init__(self, problem: CollocationProblem, first: OrbitState, *, lam_range: tuple[float, float],
+                 settings, ref_period: float, branch_id: str, measured: int, start_center: np.ndarray,
+                 hopf_start: bool = True):
+        super().__init__(settings.ds, settings.ds_max, settings.ds_min, settings.max_steps)
+        self.pr, self.s, self.n = problem, settings, problem.n
+        self.lam_range, self.ref_period, self.iw = lam_range, ref_period, measured
+        self.lam_scale = max(abs(lam_range[1] - lam_range[0]), 1e-12)
+        self.start_center = np.asarray(start_center, dtype=float)
+        self.hopf_start = hopf_start
+        from .cycles import CycleBranch
+
+        self.br = CycleBranch(id=branch_id)
+        self.cur = first
+        first.point = orbit_point(first, measured)
+        self.peak_all = first.point.amplitude.copy()
+        self.peak = self.first_peak = float(first.point.amplitude[measured])
+        self.br.points.append(first.point)
+        self.steps_since_adapt = 0
+        self.S = self.scale(first.point)
+        self.switches: list = []
+
+    def point_of(self, st: OrbitState) -> OrbitPoint:
+        """The branch's record of a converged orbit."""
+        return orbit_point(st, self.iw)
+
+    # -- the metric -------------------------------------------------------------------------
+    def scale(self, pt: OrbitPoint) -> np.ndarray:
+        """Each state's size on the branch: its amplitude, its mean's drift from the start, and
+        1e-5 of its largest amplitude so far; a state that never swings (one held at 0 on an invariant
+        plane, say) a millionth of the largest. A cycle shrinking toward a Hopf point (below a tenth
+        of the branch's peak) is sized by its own swing alone, or the steps, sized by the
+        equilibrium's drift, jump past its arrival."""
+        size = pt.amplitude
+        if float(pt.amplitude[self.iw]) >= 0.1 * getattr(self, "peak", 0.0):
+            size = np.maximum(size, np.abs(pt.center - self.start_center))
+        size = np.maximum(size, 1e-5 * self.peak_all)
+        return np.maximum(size, 1e-6 * float(np.max(size)) + 1e-300)
+
+    def _row(self, orbit: Orbit, t: np.ndarray) -> np.ndarray:
+        """The arclength row r with <a, t> = r · a."""
+        nX = orbit.X.size
+        r = np.empty(nX + 2)
+        r[:nX] = self.pr.weighted(orbit, t[:nX].reshape(orbit.X.shape), 1.0 / self.S ** 2).ravel()
+        r[nX] = 0.0
+        r[nX + 1] = t[nX + 1] / self.lam_scale ** 2
+        return r
+
+    def _normalize(self, orbit: Orbit, t: np.ndarray) -> np.ndarray:
+        return t / np.sqrt(max(float(self._row(orbit, t) @ t), 1e-300))
+
+    # -- the corrector ------------------------------------------------------------------------
+    def correct(self, base: OrbitState, s: float, pin: np.ndarray | None = None,
+                ref: np.ndarray | None = None) -> OrbitState | None:
+        """The orbit at arclength ``s`` from ``base`` along its tangent (or, with ``pin``, on the
+        hyperplane ``pin · (v - u) = s``), by Newton on the bordered system, the phase against
+        ``base`` (or against the derivative weights ``ref``); None where it fails."""
+        orb0 = base.orbit
+        u0 = orb0.vector()
+        t0 = base.t
+        r = self._row(orb0, t0) if pin is None else pin
+        ref = self.pr.phase_reference(orb0) if ref is None else ref
+        v = u0 + s * t0
+        nX = u0.size - 2
+        # Converged when the step is below the tolerance of each state's size, or of 1e-4 of its
+        # magnitude (a cycle of 1e-4 of its mean is resolved to rounding, not to 1e-9 of its swing).
+        size = np.maximum(self.S, 1e-4 * np.max(np.abs(orb0.X), axis=0))
+        scale = np.concatenate([np.tile(size, orb0.X.shape[0]), [orb0.T, self.lam_scale]])
+        e = np.zeros(nX + 2)
+        e[-1] = 1.0
+        phase = self.pr.phase_row(orb0, ref)
+        last_err = np.inf
+        for it in range(1, self.s.max_iter + 1):
+            orb = orb0.with_vector(v)
+            got = self.pr.system(orb, ref)
+            if got is None:
+                return None
+            F, parts = got
+            try:
+                jac = CondensedJacobian(LocalCondensation(parts, orb.m), phase, r)
+            except (RuntimeError, np.linalg.LinAlgError):
+                return None
+            dv = jac.solve(-np.append(F, r @ (v - u0) - s))
+            if not np.all(np.isfinite(dv)):
+                return None
+            v = v + dv
+            if not v[nX] > 0:
+                return None
+            err = float(np.max(np.abs(dv) / scale))
+            # Converged, or stalled at rounding (a step no smaller than a quarter of the last,
+            # below 1e-6 of the sizes: the noise of a well-conditioned solve).
+            if err < self.s.newton_tol or (it >= 2 and err < 1e-6 and err >= 0.25 * last_err):
+                break
+            last_err = err
+        else:
+            return None
+        orb = orb0.with_vector(v)
+        # The last Jacobian (a step of less than the tolerance away) gives the tangent and the
+        # multipliers.
+        t = jac.solve(e)
+        t = self._normalize(orb, t)
+        if t @ r < 0:
+            t = -t
+        flow = self.pr.lm.rhs_batch(orb.X[::orb.m], np.broadcast_to(self.pr.params(orb.lam), (orb.N, self.pr.p.size)))
+        return OrbitState(orb, t, None, None, it, jac=jac, flow=np.asarray(flow))
+
+    def restart(self, first: OrbitState) -> None:
+        """Start the branch afresh at ``first`` (a converged orbit with its tangent)."""
+        first.point = first.point or self.point_of(first)
+        self.cur = first
+        self.peak_all = first.point.amplitude.copy()
+        self.peak = self.first_peak = float(first.point.amplitude[self.iw])
+        self.br.points = [first.point]
+        self.S = self.scale(first.point)
+        first.t = self._normalize(first.orbit, first.t)
+
+    # -- the steps ------------------------------------------------------------------------------
+    def _adapt(self) -> None:
+        """Move the current orbit and its tangent onto an adapted mesh, twice as fine where the
+        trivial multiplier's error passes ``precision`` (up to ``ntst_max`` intervals). As AUTO
+        does, the interpolated orbit is the next step's start, not corrected first: the step's
+        corrector solves on the new mesh. Its tests stay those of the orbit on the old mesh."""
+        cur, s = self.cur, self.s
+        N = cur.orbit.N
+        if abs(cur.trivial - 1.0) > s.precision and 2 * N <= s.ntst_max:
+            N *= 2
+        orb, (tX,) = cur.orbit.adapted(self.S, (cur.t[:-2].reshape(cur.orbit.X.shape),), N)
+        t = np.concatenate([tX.ravel(), cur.t[-2:]])
+        self.cur = OrbitState(orb, self._normalize(orb, t), cur.multipliers, cur.trivial, 0, point=cur.point)
+
+    def step(self, ds: float):
+        self.S = self.scale(self.cur.point)
+        if self.s.adapt and self.steps_since_adapt >= self.s.adapt:
+            self._adapt()
+            self.steps_since_adapt = 0
+        self.cur.t = self._normalize(self.cur.orbit, self.cur.t)
+        new = self.correct(self.cur, ds)
+        if new is None:
+            return None
+        turn = float(np.arccos(np.clip(self._row(new.orbit, self.cur.t) @ new.t, -1.0, 1.0)))
+        if turn > self.s.max_turn and ds > self.s.ds_min:
+            return None  # the tangent turned too far in one step: retry smaller
+        b, a = tests_of(self.cur), tests_of(new)
+        if b["LPC"] * a["LPC"] < 0 and b["BPC"] * a["BPC"] < 0 and ds > 16 * self.s.ds_min:
+            # A fold and a branch point in one step (a multiplier through 1 twice): split the step
+            # until each is alone in its own, where the BPC test's zero is the branch point's.
+            return None
+        new.point = orbit_point(new, self.iw)
+        self.last_ds = ds
+        return new
+
+    def test_values(self, new) -> dict:
+        st = self.cur if new is None else new
+        return tests_of(st)
+
+    def changes(self, kind: str, before: dict, after: dict) -> bool:
+        # On a branch vertical in λ (a linear centre's family, a degenerate Hopf point's start) the
+        # tangent's λ component is rounding: its sign changes are no folds, nor branch points.
+        if kind in ("LPC", "BPC") and max(abs(before["LPC"]), abs(after["LPC"])) < 1e-9 * self.lam_scale:
+            return False
+        return before[kind] * after[kind] < 0
+
+    def locate(self, kind: str, new: OrbitState, ds: float, before: float, after: float):
+        """A confirmed special point inside the step: (the point, its state, its arclength), or None."""
+        if not self.hopf_start and len(self.br.points) == 1:
+            return None  # the first step from a branch point: its tests start at a zero
+        base = self.cur
+        cache: dict[float, OrbitState] = {}
+
+        def at(s_: float) -> float:
+            st = self.correct(base, s_)
+            if st is None:
+                return np.nan
+            cache[s_] = st
+            return float(st.t[-1]) if kind == "LPC" else tests_of(st)[kind]  # (a fold's needs no multipliers)
+
+        s_zero = locate_zero(at, ds, before, after, s_tol=1e-10 * ds)
+        if s_zero not in cache:
+            at(s_zero)
+        st = cache.get(s_zero)
+        if st is None and cache:
+            # The corrector is singular at a branch point itself: the located orbit nearest it.
+            st = min(cache.values(), key=lambda c: abs(tests_of(c)[kind]))
+        if st is None:
+            return None
+        st.point = orbit_point(st, self.iw)
+        note = self._confirm(kind, st, base, new)
+        if not note:
+            return None
+        mu = st.multipliers
+        data = {"multipliers": [[float(m.real), float(m.imag)] for m in mu], "precision": st.point.precision}
+        sp = SpecialPoint(kind, self.br.id, st.orbit.lam, float(st.point.amplitude[self.iw]), st.orbit.T,
+                          x=st.orbit.X[0].copy(), note=note, data=data)
+        return sp, st, s_zero
+
+    def _confirm(self, kind: str, st: OrbitState, base: OrbitState, new: OrbitState) -> str:
+        """The special point's note where the located orbit confirms it, else ''."""
+        lo, hi = self.lam_range
+        lam = st.orbit.lam
+        if not lo <= lam <= hi:
+            return ""
+        mu = st.multipliers
+        if st.point.precision > self.s.precision_max:
+            return ""  # the orbit is not resolved well enough on its mesh to tell
+        tol = max(1e-3, 10 * st.point.precision)
+        if kind == "LPC":
+            # A fold: λ is an extremum between the step's ends, and moves off it by more than
+            # rounding (not a sign of the tangent's λ component flipping where λ stands still).
+            d0, d1 = lam - base.orbit.lam, lam - new.orbit.lam
+            extremum = d0 * d1 >= 0 and max(abs(d0), abs(d1)) > 1e-12 * (abs(lam) + self.lam_scale)
+            return "fold of cycles" if extremum else ""
+        if kind == "PD":
+            real = mu[np.abs(mu.imag) <= 1e-8 * np.maximum(1.0, np.abs(mu))]
+            return "period doubling: a multiplier at -1" if real.size and np.min(np.abs(real + 1.0)) < tol else ""
+        if kind == "BPC":
+            # A multiplier at +1 where the bordered Jacobian is singular (its inverse's gain ten times
+            # the step ends'): at a fold the matrix is regular, and a multiplier at 1 there,
+            # misplaced by the discretization, is no branch point.
+            singular = st.gain > 10.0 * max(base.gain, new.gain)
+            at_one = mu.size and np.min(np.abs(mu - 1.0)) < tol
+            return "branch point of cycles: a second multiplier at +1" if singular and at_one else ""
+        pair = mu[(np.abs(mu.imag) > 1e-6) & (np.abs(np.abs(mu) - 1.0) < tol)]
+        if not pair.size:
+            return ""  # a real pair with mu_i mu_j = 1 (a neutral saddle cycle): no torus
+        m = pair[0]
+        return f"Neimark-Sacker (torus): multipliers {m.real:.6g} +/- {abs(m.imag):.6g}i"
+
+    def accept(self, new: OrbitState, hits: list) -> None:
+        self.prev = self.cur
+        for sp, st, _ in sorted(hits, key=lambda h: h[2]):
+            self.br.special.append(sp)
+            st.point.special = True
+            self.br.points.append(st.point)
+            if sp.type in ("BPC", "PD"):
+                self.switches.append((sp, st))  # where other families of cycles branch off
+        self.br.points.append(new.point)
+        self.cur = new
+        self.steps_since_adapt += 1
+        self.peak_all = np.maximum(self.peak_all, new.point.amplitude)
+
+    # -- the ends --------------------------------------------------------------------------------
+    def grow(self, step: float, new: OrbitState) -> float:
+        if new.iterations <= 3:
+            return min(step * 1.5, self.s.ds_max)
+        if new.iterations >= self.s.max_iter - 2:
+            return max(step / 1.5, self.s.ds_min)
+        return step
+
+    def exhausted(self, attempts: int) -> bool:
+        return len(self.br.points) >= self.max_steps
+
+    def underflow_note(self) -> str:
+        return "incomplete: step size underflow (the corrector failed at the smallest step)"

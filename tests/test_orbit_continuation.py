@@ -1,0 +1,85 @@
+"""Branches of cycles by collocation against closed forms: special points where they are known
+exactly, the branches switched at them, and the ends a branch reaches."""
+
+import numpy as np
+from numpy.testing import assert_allclose
+
+from cutterdyn.bifurcation.cycles import CycleSettings
+from cutterdyn.bifurcation.picture import bifurcation_picture
+from cutterdyn.linear.numeric import LinearModel
+from cutterdyn.model.configured import configured_model
+from cutterdyn.nonlinear.lyapunov import MultilinearForms
+
+
+def _picture(states, equations, lam_range, settings=CycleSettings(), **parameters):
+    spec = {"states": states, "parameters": {"lam": lam_range[0], **parameters},
+            "equations": dict(zip(states, equations))}
+    model = configured_model("t", spec)
+    lm = LinearModel(model)
+    p = np.array([lam_range[0], *parameters.values()])
+    return bifurcation_picture(lm, MultilinearForms(model), p, lam_range, settings, seeds=[np.zeros(len(states))])
+
+
+def _points(branch, kind):
+    return [sp for sp in branch.special if sp.type == kind]
+
+
+def test_a_pitchfork_of_cycles_is_located_and_the_other_family_followed():
+    """The circle r^2 = lam of (x, y); z' = z (r^2 - 1/2) - z^3 is transversally unstable past
+    lam = 1/2, where the cycles with z^2 = lam - 1/2 branch off: a BPC at 1/2 exactly, period 2 pi."""
+    pic = _picture(["x", "y", "z"], ["x*(lam - x**2 - y**2) - y", "x + y*(lam - x**2 - y**2)",
+                                    "z*(x**2 + y**2 - 0.5) - z**3"], (-0.2, 1.0))
+    first, other = pic.cycles
+    (bpc,) = _points(first, "BPC")
+    assert_allclose([bpc.R, bpc.period], [0.5, 2 * np.pi], rtol=1e-8)
+    assert not _points(first, "LPC") and not _points(first, "PD")
+    assert pic.origins[other.id] == {"switch": "BPC", "from_branch": first.id, "R": bpc.R, "period": bpc.period}
+    # The new family, both ways from the branch point: z on its cycles is z^2 = lam - 1/2, constant.
+    zs = np.array([pt.center[2] for pt in other.points])
+    lam = np.array([pt.R for pt in other.points])
+    assert zs.min() < -0.5 and zs.max() > 0.5
+    assert_allclose(zs ** 2, lam - 0.5, atol=1e-7)
+    assert other.complete and all(sp.type == "END" for sp in other.special)
+    assert all(pt.stable for pt in other.points if pt.R > 0.51)
+    assert not any(pt.stable for pt in first.points if pt.R > 0.51)
+
+
+def test_a_period_doubling_is_located_and_the_doubled_family_followed():
+    """A cycle whose transverse plane turns half a revolution per period (a Möbius band): in the
+    turning frame its transverse exponents are lam +- sqrt(r^2 - 1/4), r^2 = lam + 1 on the cycle,
+    and the multipliers -exp(2 pi (lam +- ...)): one passes -1 at lam = -1/2 exactly."""
+    pic = _picture(["x", "y", "u", "v"],
+                   ["x*(lam + 1 - x**2 - y**2) - y", "x + y*(lam + 1 - x**2 - y**2)",
+                    "(lam + x)*u + y*v - (u**2 + v**2)*u", "y*u + (lam - x)*v - (u**2 + v**2)*v"], (-1.5, 0.0))
+    first, doubled = pic.cycles
+    (pd,) = _points(first, "PD")
+    assert_allclose([pd.R, pd.period], [-0.5, 2 * np.pi], rtol=1e-8)
+    assert pic.origins[doubled.id]["switch"] == "PD"
+    assert not [sp for sp in doubled.special if sp.type != "END"]
+    assert_allclose([pt.T for pt in doubled.points], 4 * np.pi, rtol=1e-8)
+    grown = [pt for pt in doubled.points if pt.R > -0.45]
+    assert grown and all(pt.amplitude[2] > 0.05 and pt.stable for pt in grown)
+    assert doubled.special[-1].note == "left the lam range"
+
+
+def test_a_family_joining_two_hopf_points_ends_on_the_second():
+    """r^2 = lam (1 - lam): born at lam = 0, it shrinks back to an equilibrium at lam = 1, the
+    branch that point would start; the picture follows it once."""
+    pic = _picture(["x", "y"], ["x*(lam*(1 - lam) - x**2 - y**2) - 2*y", "2*x + y*(lam*(1 - lam) - x**2 - y**2)"],
+                   (-0.5, 1.5))
+    (br,) = pic.cycles
+    assert br.end.startswith("arrival at the Hopf point") and br.complete
+    assert_allclose(sorted([pic.origins[br.id]["R"], pic.origins[br.id]["ends_at"]["R"]]), [0.0, 1.0], atol=1e-12)
+    assert_allclose(br.points[-1].R, pic.origins[br.id]["ends_at"]["R"], atol=1e-5)
+    for pt in br.points:
+        assert_allclose(pt.amplitude[0] ** 2, pt.R * (1 - pt.R), atol=1e-8)
+
+
+def test_a_linear_centre_gets_no_special_points():
+    """At lam = 1 every circle is a cycle, lam fixed along the family: the tangent's lam component is
+    rounding, which is no fold nor branch point (it gave 8 LPC and 2 BPC)."""
+    pic = _picture(["x", "y"], ["(lam - 1)*x - 2*y", "2*x + (lam - 1)*y"], (0.5, 2.1), CycleSettings(amplitude_max=10.0))
+    (br,) = pic.cycles
+    assert [sp.type for sp in br.special] == ["END"]
+    assert br.end.startswith("amplitude bound reached")
+    assert_allclose([pt.R for pt in br.points], 1.0, atol=1e-9)
