@@ -16,7 +16,8 @@ from __future__ import annotations
 import numpy as np
 
 from .cycles import CycleBranch
-from .orbit_continuation import OrbitContinuation, OrbitState, orbit_point
+from .orbit_continuation import OrbitContinuation
+from .orbit_state import OrbitState, orbit_point
 
 __all__ = ["bpc_direction", "doubled_start", "follow_switch"]
 
@@ -34,26 +35,31 @@ def bpc_direction(st: OrbitState) -> np.ndarray | None:
     return z
 
 
-def doubled_start(st: OrbitState) -> OrbitState:
-    """The orbit of a period doubling traversed twice (period 2T, 2N intervals), with the direction
-    of the doubled family born there."""
+def doubled_start(st: OrbitState, ntst_max: int) -> OrbitState:
+    """The orbit of a period doubling traversed twice (period 2T, 2N intervals, or ``ntst_max`` on a
+    mesh adapted to it where 2N passes that), with the direction of the doubled family born there."""
     v = st.jac.antiperiodic_mode()
-    t = np.concatenate([np.vstack([v, -v]).ravel(), [0.0, 0.0]])
-    return OrbitState(st.orbit.doubled(), t, st.multipliers ** 2, st.trivial ** 2, 0)
+    orb, V = st.orbit.doubled(), np.vstack([v, -v])
+    if orb.N > ntst_max:
+        orb, (V,) = orb.adapted(np.maximum(orb.amplitude(), 1e-12), (V,), ntst_max)
+    t = np.concatenate([V.ravel(), [0.0, 0.0]])
+    return OrbitState(orb, t, st.multipliers ** 2, st.trivial ** 2, 0)
 
 
 def follow_switch(problem, start: OrbitState, direction: np.ndarray, *, both_ways: bool, lam_range, settings,
-                  branch_id: str, measured: int, avoid: np.ndarray | None = None) -> CycleBranch:
+                  branch_id: str, measured: int, ref_period: float, avoid: np.ndarray | None = None) -> CycleBranch:
     """The family through ``start`` followed along ``direction`` (and its opposite, ``both_ways``) as
     one branch, the opposite half's points reversed before the other's; ``avoid``, the tangent of the
     branch it crosses, is projected out of the direction in the new branch's metric, so that the
-    arclength hyperplane of the first step is parallel to that branch and meets only the new one.
+    arclength hyperplane of the first step is parallel to that branch and meets only the new one;
+    ``ref_period``, the period the new branch's period and homoclinic bounds count in (that of the
+    Hopf point its family tree grew from, so that a cascade ends at the picture's period bound).
     The branch points and period doublings located on it are in its ``switches``."""
     halves = []
     for sign in ((1.0, -1.0) if both_ways else (1.0,)):
         first = OrbitState(start.orbit, sign * direction, start.multipliers, start.trivial, 0)
         pt = orbit_point(first, measured)
-        cont = OrbitContinuation(problem, first, lam_range=lam_range, settings=settings, ref_period=start.orbit.T,
+        cont = OrbitContinuation(problem, first, lam_range=lam_range, settings=settings, ref_period=ref_period,
                                  branch_id=branch_id, measured=measured, start_center=pt.center, hopf_start=False)
         d = sign * direction
         if avoid is not None:

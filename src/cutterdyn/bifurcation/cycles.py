@@ -63,7 +63,8 @@ class CycleSettings:
     ncol: int = 4               # collocation: Gauss points per interval (the polynomials' degree)
     adapt: int = 3              # collocation: the mesh is adapted every this many steps (0: never)
     ntst_max: int = 640         # collocation: the mesh is refined (doubled) up to this many intervals
-    max_branches: int = 24      # collocation: cycle branches of one picture, switched ones included
+    max_branches: int = 8       # collocation: cycle branches of one picture, switched ones included
+    switches_per_branch: int = 1  # collocation: the branch points and period doublings followed, per branch
     precision: float = 1e-7     # collocation: ... where the trivial multiplier's error passes this
     precision_max: float = 1e-3  # collocation: a special point is confirmed only on orbits resolved to this
 
@@ -74,7 +75,8 @@ class CycleSettings:
         kw = {k: type(getattr(cls, k))(s[k]) for k in ("ds", "ds_max", "max_steps", "amplitude_max",
                                                          "period_max_factor", "homoclinic_factor", "max_turn",
                                                          "max_jump", "engine", "ntst", "ncol", "adapt", "ntst_max",
-                                                         "precision", "precision_max", "max_branches") if k in s}
+                                                         "precision", "precision_max", "max_branches", "switches_per_branch")
+              if k in s}
         return cls(**kw)
 
 

@@ -23,16 +23,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..linear.hurwitz import hurwitz_determinant
 from ..linear.numeric import LinearModel
 from ..model.state_model import CONFIGURED
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
 from ..parameters import with_parameters
-from .continuation import Continuation, locate_zero, null_tangent
+from .continuation import Continuation, locate_zero
+from .equilibrium_curve import _Curve
 from .points import SpecialPoint
 
-__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_curve", "equilibrium_at",
-           "POINT_FIELDS"]
+__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_at", "POINT_FIELDS"]
 
 
 @dataclass(frozen=True)
@@ -93,92 +92,6 @@ class EquilibriumBranch:
 POINT_FIELDS = ("R", "x", "n_unstable", "n_real_unstable", "max_re", "at_special")
 
 
-class _Curve:
-    """f(x; R) = 0 of one model at fixed other parameters, in scaled variables."""
-
-    def __init__(self, lm: LinearModel, p: np.ndarray, R_scale: float, settings: EquilibriumSettings):
-        self.lm, self.p, self.s = lm, np.array(p, dtype=float), settings
-        self.n = lm.n
-        self.R_scale = R_scale
-        # A step evaluates D and the eigenvalues at its new point several times (tangent, tests,
-        # the stability guard, the record): each is kept for the last few points.
-        self._D: dict[bytes, np.ndarray] = {}
-        self._eig: dict[bytes, tuple] = {}
-
-    @staticmethod
-    def _remember(cache: dict, key: bytes, value):
-        if len(cache) >= 8:
-            cache.pop(next(iter(cache)))
-        cache[key] = value
-        return value
-
-    def q(self, R: float) -> np.ndarray:
-        return with_parameters(self.p, R=R)
-
-    def scale(self, u: np.ndarray) -> np.ndarray:
-        return np.concatenate([1.0 + np.abs(u[:-1]), [self.R_scale]])
-
-    def D(self, u: np.ndarray) -> np.ndarray:
-        key = u.tobytes()
-        if key in self._D:
-            return self._D[key]
-        q = self.q(u[-1])
-        D = np.empty((self.n, self.n + 1))
-        D[:, :-1] = self.lm.jacobian(u[:-1], q)
-        D[:, -1] = self.lm.rhs_R(u[:-1], q)
-        D.flags.writeable = False  # shared by every use at this point: none may change it
-        return self._remember(self._D, key, D)
-
-    def tangent(self, u: np.ndarray, sc: np.ndarray, orient: np.ndarray | None) -> np.ndarray:
-        return null_tangent(self.D(u) * sc, orient)
-
-    def correct_between(self, u: np.ndarray, v: np.ndarray, sc: np.ndarray, theta: float) -> np.ndarray | None:
-        """The branch point between two close points ``u``, ``v`` whose component of largest
-        scaled change is ``theta`` of the way from u to v. Fixing that component (never R
-        at a fold, and on a branch through a crossing, a value the other branch does not
-        take) keeps the corrector on this branch where an arclength hyperplane, in which R
-        counts little, could meet the other one."""
-        k = int(np.argmax(np.abs(v - u) / sc))
-        free = [i for i in range(u.size) if i != k]
-        w = u + theta * (v - u)
-        for _ in range(30):
-            F = self.lm.rhs(w[:-1], self.q(w[-1]))
-            dw = np.linalg.lstsq(self.D(w)[:, free], -F, rcond=None)[0]
-            w[free] += dw
-            if np.max(np.abs(dw / sc[free])) < self.s.newton_tol:
-                return w if np.all(np.isfinite(w)) else None
-        return None
-
-    def tests(self, u: np.ndarray, t: np.ndarray, sc: np.ndarray) -> dict[str, float]:
-        x, q = u[:-1], self.q(u[-1])
-        M = np.empty((self.n + 1, self.n + 1))
-        M[:-1] = self.D(u) * sc
-        M[-1] = t
-        return {"LP": float(t[-1]),
-                "BP": float(np.linalg.det(M)),
-                "HB": hurwitz_determinant(self.lm.charpoly(x, q), self.n - 1) if self.n >= 2 else 1.0}
-
-    def stability(self, u: np.ndarray) -> tuple[int, float, np.ndarray]:
-        key = u.tobytes()
-        if key not in self._eig:
-            eig = np.linalg.eigvals(self.D(u)[:, :-1])
-            scale = max(1.0, float(np.abs(eig).max()))
-            self._remember(self._eig, key, (int(np.count_nonzero(eig.real > 1e-10 * scale)), float(eig.real.max()), eig))
-        n_u, mre, eig = self._eig[key]
-        return n_u, mre, eig.copy()
-
-    @staticmethod
-    def real_unstable(eig: np.ndarray) -> int:
-        scale = max(1.0, float(np.abs(eig).max()))
-        return int(np.count_nonzero((eig.real > 1e-10 * scale) & (np.abs(eig.imag) <= 1e-9 * scale)))
-
-
-def equilibrium_curve(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
-                      settings: EquilibriumSettings) -> _Curve:
-    """The defining system f(x; R) = 0 of one model over an R range, for :class:`EquilibriumContinuation`."""
-    return _Curve(lm, p, R_scale=R_range[1] - R_range[0], settings=settings)
-
-
 def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings,
                    names: tuple[str, str] = ("R", "speed")) -> str:
     """Why ``u`` is outside the searched region ('' if it is not); ``names``: the continuation
@@ -204,6 +117,13 @@ class EquilibriumContinuation(Continuation):
 
     tests = ("LP", "BP", "HB")
     max_iter = 20
+
+    def changes(self, kind: str, before: dict, after: dict) -> bool:
+        # On a branch vertical in R (a line of equilibria) or one that nears a bound of R only at
+        # infinity, the tangent's R component is rounding: its sign changes are no folds.
+        if kind == "LP" and max(abs(before["LP"]), abs(after["LP"])) < 1e-9:
+            return False
+        return super().changes(kind, before, after)
 
     def __init__(self, curve: _Curve, u0: np.ndarray, t0: np.ndarray, branch: EquilibriumBranch, *,
                  R_range: tuple[float, float], iw: int, forms: MultilinearForms | None, known_bp: list,
@@ -270,18 +190,37 @@ class EquilibriumContinuation(Continuation):
         c, u, t, sc = self.curve, self.u, self.t, self.sc
         v, t_new, _ = new
 
+        def point(theta):
+            # Near a branch point the corrector can land on the other branch (where that branch takes
+            # the fixed component's value along all of it: a branch vertical in that state): such a
+            # point is no point of this step; the next component is fixed instead.
+            for rank in range(2):
+                w = c.correct_between(u, v, sc, theta, rank)
+                if w is not None and _within(w, u, v, t, t_new, sc):
+                    return w
+            return None
+
+        seen: list[tuple[float, np.ndarray]] = []
+
         def at(theta):
-            w = c.correct_between(u, v, sc, theta)
-            # Near a branch point the corrector can land on the other branch: such a
-            # point is no point of this step, and the root finder bisects instead.
-            if w is None or not _within(w, u, v, t, t_new, sc):
-                return np.nan
-            return c.tests(w, c.tangent(w, sc, t), sc)[kind]
+            w = point(theta)
+            if w is None:
+                return np.nan  # the root finder bisects instead
+            value = c.tests(w, c.tangent(w, sc, t), sc)[kind]
+            seen.append((abs(value), w))
+            return value
 
         theta = locate_zero(at, 1.0, before, after, s_tol=1e-13)
-        w = c.correct_between(u, v, sc, theta)
-        if w is None or not _within(w, u, v, t, t_new, sc) or not self.R_range[0] <= w[-1] <= self.R_range[1]:
+        w = point(theta)
+        if w is None and seen:
+            # At a branch point itself Newton may take either branch: this one's located point nearest it.
+            w = min(seen, key=lambda e: e[0])[1]
+        if w is None or not self.R_range[0] <= w[-1] <= self.R_range[1]:
             return None  # (a point beyond the range's bound, where the branch ends, is none of its points)
+        if kind == "LP":
+            d0, d1 = w[-1] - u[-1], w[-1] - v[-1]
+            if d0 * d1 < 0 or max(abs(d0), abs(d1)) <= 1e-12 * (abs(w[-1]) + c.R_scale):
+                return None  # R is no extremum there above rounding: no fold
         pt = _classify(c, w, kind, self.branch.id, self.forms)
         if pt is None:
             return None
@@ -326,9 +265,12 @@ class EquilibriumContinuation(Continuation):
         bound = lo if self.u[-1] < lo else hi
         R0, R1 = b.R[-2], b.R[-1]
         theta = (bound - R0) / (R1 - R0) if R1 != R0 else 1.0
-        x = c.lm.newton(b.x[-2] + theta * (b.x[-1] - b.x[-2]), c.q(bound))
-        if x is None:
-            return  # the last point stays where the step left the range
+        chord = b.x[-2] + theta * (b.x[-1] - b.x[-2])
+        x = c.lm.newton(chord, c.q(bound))
+        if x is None or np.max(np.abs(x - chord) / (np.abs(b.x[-1] - b.x[-2]) + 1e-9 * (1 + np.abs(chord)))) > 2:
+            # (no equilibrium of this branch on the bound: Newton went to another branch's, or none, as
+            # where the branch nears the bound only at infinity): the last point stays where it left.
+            return
         for name in POINT_FIELDS:
             getattr(b, name).pop()
         self.u = np.concatenate([x, [bound]])

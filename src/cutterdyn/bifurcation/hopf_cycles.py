@@ -16,7 +16,8 @@ from ..parameters import with_parameters
 from .collocation import CollocationProblem, constant_orbit
 from .continuation import null_tangent
 from .cycles import SHRANK_AT_START, CycleBranch, CycleSettings, continue_cycles
-from .orbit_continuation import OrbitContinuation, OrbitState
+from .orbit_continuation import OrbitContinuation
+from .orbit_state import OrbitState
 from .points import SpecialPoint
 from .shooting import OrbitPoint, ShootingProblem, _newton_step
 

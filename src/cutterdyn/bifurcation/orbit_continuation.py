@@ -34,78 +34,17 @@ where the corrector fails at the smallest step or the step budget is spent, whic
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from .collocation import CollocationProblem, Orbit
 from .condensation import CondensedJacobian, LocalCondensation
 from .continuation import Continuation, locate_zero
-from .floquet import floquet_multipliers
 from .orbit_ends import OrbitEnds
+from .orbit_state import OrbitState, orbit_point, tests_of
 from .points import SpecialPoint
 from .shooting import OrbitPoint
 
-__all__ = ["OrbitState", "OrbitContinuation", "orbit_point", "tests_of"]
-
-
-@dataclass
-class OrbitState:
-    """A converged orbit with what the steps and tests need; its multipliers computed when first
-    asked for (a fold's location and a bound's need none)."""
-
-    orbit: Orbit
-    t: np.ndarray               # tangent (nodes, T, λ), unit in the step's norm
-    _multipliers: np.ndarray | None  # nontrivial
-    _trivial: complex | None    # the trivial multiplier as computed (its distance from 1: the precision)
-    iterations: int
-    jac: CondensedJacobian | None = None  # the bordered Jacobian at the orbit, factored
-    point: OrbitPoint | None = None
-    flow: np.ndarray | None = None  # f at the mesh points (the trivial multiplier's direction)
-
-    @property
-    def multipliers(self) -> np.ndarray:
-        if self._multipliers is None:
-            self._multipliers, self._trivial = floquet_multipliers(self.jac.transfers(), self.flow)
-        return self._multipliers
-
-    @property
-    def trivial(self) -> complex:
-        self.multipliers
-        return self._trivial
-
-    @property
-    def gain(self) -> float:
-        """The bordered Jacobian's inverse on a fixed random vector, its size: it grows without bound
-        at a branch point, where that matrix is singular (not at a fold); 0 for an orbit just moved
-        onto a new mesh, which has none yet."""
-        if self.jac is None:
-            return 0.0
-        probe = np.random.default_rng(self.t.size).standard_normal(self.t.size)
-        return float(np.max(np.abs(self.jac.solve(probe))))
-
-
-def tests_of(state: OrbitState) -> dict[str, float]:
-    """The test functions of LPC, PD, NS and BPC at a converged orbit."""
-    mu = state.multipliers
-    ns = 1.0 + 0j
-    for i in range(mu.size):
-        for j in range(i + 1, mu.size):
-            ns *= mu[i] * mu[j] - 1.0
-    t_lam = float(state.t[-1])
-    return {"LPC": t_lam, "PD": float(np.real(np.prod(mu + 1.0))), "NS": float(np.real(ns)),
-            "BPC": t_lam * float(np.real(np.prod(mu - 1.0)))}
-
-
-def orbit_point(state: OrbitState, measured: int) -> OrbitPoint:
-    """The :class:`OrbitPoint` of a converged orbit (its start, period, λ, multipliers, amplitudes)."""
-    orb = state.orbit
-    lo, hi = orb.extrema()
-    pt = OrbitPoint(x0=orb.X[0].copy(), T=orb.T, R=orb.lam, multipliers=state.multipliers,
-                    amplitude=0.5 * (hi - lo), center=0.5 * (hi + lo), tangent=state.t[-1:].copy())
-    pt.profile = orb
-    pt.precision = float(abs(state.trivial - 1.0))
-    return pt
+__all__ = ["OrbitContinuation"]
 
 
 class OrbitContinuation(OrbitEnds, Continuation):
@@ -247,6 +186,21 @@ class OrbitContinuation(OrbitEnds, Continuation):
         first.t = self._normalize(first.orbit, first.t)
 
     # -- the steps ------------------------------------------------------------------------------
+    def _resolved(self, st: OrbitState) -> OrbitState:
+        """``st``, or where its trivial multiplier's error passes ``precision``, the same orbit on an
+        adapted mesh of twice as many intervals, corrected there: a special point is located on a
+        mesh that resolves it (the branch's own steps refine theirs at the next adaptation)."""
+        s = self.s
+        if abs(st.trivial - 1.0) <= s.precision or 2 * st.orbit.N > s.ntst_max:
+            return st
+        orb, (tX,) = st.orbit.adapted(self.S, (st.t[:-2].reshape(st.orbit.X.shape),), 2 * st.orbit.N)
+        moved = OrbitState(orb, self._normalize(orb, np.concatenate([tX.ravel(), st.t[-2:]])), None, None, 0)
+        fine = self.correct(moved, 0.0)
+        if fine is None:
+            return st
+        fine.t = moved.t
+        return fine
+
     def _adapt(self) -> None:
         """Move the current orbit and its tangent onto an adapted mesh, twice as fine where the
         trivial multiplier's error passes ``precision`` (up to ``ntst_max`` intervals). As AUTO
@@ -273,9 +227,11 @@ class OrbitContinuation(OrbitEnds, Continuation):
         if turn > self.s.max_turn and ds > self.s.ds_min:
             return None  # the tangent turned too far in one step: retry smaller
         b, a = tests_of(self.cur), tests_of(new)
-        if b["LPC"] * a["LPC"] < 0 and b["BPC"] * a["BPC"] < 0 and ds > 16 * self.s.ds_min:
-            # A fold and a branch point in one step (a multiplier through 1 twice): split the step
-            # until each is alone in its own, where the BPC test's zero is the branch point's.
+        if b["BPC"] * a["BPC"] < 0 and (ds > 0.01 or (b["LPC"] * a["LPC"] < 0 and ds > 16 * self.s.ds_min)):
+            # A branch point inside a long step, where the arclength plane meets the other family too
+            # and the corrector may land on it while the point is located; or a fold and a branch
+            # point in one step (a multiplier through 1 twice): split the step until each is alone in
+            # a short one.
             return None
         new.point = orbit_point(new, self.iw)
         self.last_ds = ds
@@ -296,7 +252,7 @@ class OrbitContinuation(OrbitEnds, Continuation):
         """A confirmed special point inside the step: (the point, its state, its arclength), or None."""
         if not self.hopf_start and len(self.br.points) == 1:
             return None  # the first step from a branch point: its tests start at a zero
-        base = self.cur
+        base = self._resolved(self.cur)
         cache: dict[float, OrbitState] = {}
 
         def at(s_: float) -> float:
@@ -306,7 +262,9 @@ class OrbitContinuation(OrbitEnds, Continuation):
             cache[s_] = st
             return float(st.t[-1]) if kind == "LPC" else tests_of(st)[kind]  # (a fold's needs no multipliers)
 
-        s_zero = locate_zero(at, ds, before, after, s_tol=1e-10 * ds)
+        # A branch point's own orbit is where the corrector's matrix is singular: located to 1e-7 of the
+        # step (Newton converges there), the others to rounding.
+        s_zero = locate_zero(at, ds, before, after, s_tol=(1e-7 if kind == "BPC" else 1e-10) * ds)
         if s_zero not in cache:
             at(s_zero)
         st = cache.get(s_zero)
@@ -319,6 +277,10 @@ class OrbitContinuation(OrbitEnds, Continuation):
         note = self._confirm(kind, st, base, new)
         if not note:
             return None
+        if kind == "BPC":
+            # There the bordered Jacobian is singular and its solution, the tangent, is the other
+            # family's direction: the branch's own is its regular neighbour's (on the same mesh).
+            st.t = base.t.copy()
         mu = st.multipliers
         data = {"multipliers": [[float(m.real), float(m.imag)] for m in mu], "precision": st.point.precision}
         sp = SpecialPoint(kind, self.br.id, st.orbit.lam, float(st.point.amplitude[self.iw]), st.orbit.T,

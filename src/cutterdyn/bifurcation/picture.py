@@ -21,7 +21,8 @@ from .collocation import CollocationProblem
 from .cycle_switching import bpc_direction, doubled_start, follow_switch
 from .cycles import CycleBranch, CycleSettings
 from .hopf_cycles import branch_from_hopf
-from .equilibria import POINT_FIELDS, EquilibriumBranch, EquilibriumContinuation, EquilibriumSettings, equilibrium_curve
+from .equilibria import POINT_FIELDS, EquilibriumBranch, EquilibriumContinuation, EquilibriumSettings
+from .equilibrium_curve import equilibrium_curve
 from .points import SpecialPoint
 
 __all__ = ["Picture", "equilibrium_picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals", "flag_spans", "union_spans",
@@ -312,28 +313,58 @@ def switch_cycle_branches(pic: Picture, lm: LinearModel, p: np.ndarray, R_range:
                    and min(abs(T - sp.period), abs(T - 2 * sp.period), abs(2 * T - sp.period)) <= 1e-4 * T
                    for t, R, T in seen)
 
-    queue = [(b.id, sp, st) for b in pic.cycles for sp, st in b.switches]
+    def crossing(sp: SpecialPoint) -> bool:
+        """A BPC two computed branches pass: the crossing of families both followed already."""
+        return sp.type == "BPC" and sum(any(q.type == "BPC" and abs(q.R - sp.R) <= 1e-6 * max(abs(sp.R), 1e-12)
+                                            and abs(q.period - sp.period) <= 1e-4 * sp.period for q in b.special)
+                                        for b in pic.cycles) >= 2
+
+    # The first switch points along each branch, at most switches_per_branch of them: near a
+    # homoclinic orbit a branch has infinitely many (each fold's neighbour), each a family of its own;
+    # the first period doubling of each doubled family in turn is a cascade.
+    queue = [(b.id, sp, st) for b in pic.cycles for sp, st in b.switches[:settings.switches_per_branch]]
     while queue and len(pic.cycles) < settings.max_branches:
         parent, sp, st = queue.pop(0)
-        if known(sp):
+        if known(sp) or crossing(sp):
             continue
         seen.append((sp.type, sp.R, sp.period))
         bid = f"PO{len(pic.cycles) + 1}"
+        root = pic.origins[parent]
+        while "switch" in root:
+            root = pic.origins[root["from_branch"]]
+        ref_period = 2 * np.pi / root["omega0"]
         if sp.type == "BPC":
             z = bpc_direction(st)
             if z is None:
                 continue
             br = follow_switch(problem, st, z, both_ways=True, lam_range=R_range, settings=settings, branch_id=bid,
-                               measured=iw, avoid=st.t)
+                               measured=iw, ref_period=ref_period, avoid=st.t)
         else:
-            start = doubled_start(st)
+            start = doubled_start(st, settings.ntst_max)
             br = follow_switch(problem, start, start.t, both_ways=False, lam_range=R_range, settings=settings,
-                               branch_id=bid, measured=iw)
+                               branch_id=bid, measured=iw, ref_period=ref_period)
         # Where the new branch meets this point again (its own start) it is no new one.
         br.switches = [(q, s_) for q, s_ in br.switches if not known(q)]
+        if len(br.points) < 3 or _retraces(br, pic.cycles):
+            continue  # the switch found no family but the known ones
         pic.cycles.append(br)
         pic.origins[bid] = {"switch": sp.type, "from_branch": parent, "R": sp.R, "period": sp.period}
         for end in (x for x in br.special if x.type in ("END", "HOM")):
             if end.type == "HOM":
                 _name_saddle(br, eqs, lm, p, end)
-        queue += [(bid, q, s_) for q, s_ in br.switches]
+        queue += [(bid, q, s_) for q, s_ in br.switches[:settings.switches_per_branch]]
+
+
+def _retraces(br: CycleBranch, others: list[CycleBranch], tol: float = 1e-6) -> bool:
+    """Whether a switched branch's points away from its start (a quarter and three quarters along
+    it) lie on a known branch (the same parameter, period, amplitudes and mid-ranges to ``tol``): a
+    switch that fell back onto a known family."""
+    probes = [br.points[len(br.points) // 4], br.points[(3 * len(br.points)) // 4]]
+
+    def on(q, b):
+        size = 1e-4 * max(float(np.max(q.amplitude)), 1e-12)
+        return any(abs(pt.R - q.R) <= tol * max(abs(q.R), 1e-12) and abs(pt.T - q.T) <= tol * q.T
+                   and np.allclose(pt.amplitude, q.amplitude, rtol=1e-4, atol=size)
+                   and np.allclose(pt.center, q.center, rtol=1e-4, atol=size) for pt in b.points)
+
+    return any(all(on(q, b) for q in probes) for b in others)

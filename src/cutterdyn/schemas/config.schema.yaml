@@ -487,6 +487,7 @@ properties:
       precision: {$ref: "#/$defs/positive", description: "collocation: the trivial multiplier's error past which the mesh is doubled"}
       precision_max: {$ref: "#/$defs/positive", description: "collocation: a special point is reported only on an orbit whose trivial multiplier is this close to 1"}
       max_branches: {type: integer, minimum: 1, maximum: 1000, description: "collocation: cycle branches of one picture, those switched onto at branch points and period doublings included"}
+      switches_per_branch: {type: integer, minimum: 0, maximum: 1000, description: "collocation: the first this many branch points and period doublings of each cycle branch are followed onto the families there (0: none)"}
       branches:
         type: array
         items:
