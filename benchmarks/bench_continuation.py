@@ -21,7 +21,8 @@ from pathlib import Path
 
 from cutterdyn.bifurcation.picture import bifurcation_picture
 from cutterdyn.bifurcation.auto.runner import AutoRunner
-from cutterdyn.bifurcation.crosscheck import auto_picture, crosscheck_rows, cycle_meshes
+from cutterdyn.bifurcation.auto_drive import auto_picture, cycle_meshes
+from cutterdyn.bifurcation.crosscheck import crosscheck_rows
 from cutterdyn.bifurcation.shooting import ShootingProblem
 from cutterdyn.pipeline.scenarios import apply_fit, scenario_spec
 from cutterdyn.pipeline.config import load_config
@@ -93,7 +94,7 @@ def main() -> None:
             auto = auto_picture(runner, m, p, pic.equilibria, R_range, meshes=meshes)
             t_auto = time.perf_counter() - t0
             # A family AUTO reaches from two Hopf points is one branch under two keys: counted once.
-            na = sum(len(c.points) for c in {id(c): c for c in auto.cycles.values()}.values()) \
+            na = sum(len(c.points) for c in (c for _, c in auto.cycle_branches())) \
                 + sum(len(e.points) for e in auto.equilibria)
             wall["auto"] += t_auto
             points["auto"] += na

@@ -12,13 +12,15 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
 from cutterdyn.simulation.kernels.compiled import compile_variational
-from cutterdyn.bifurcation.cycles import SHRUNK, CycleSettings
+from cutterdyn.bifurcation.cycles import CycleSettings
 from cutterdyn.bifurcation.hopf_cycles import branch_from_hopf
 from cutterdyn.bifurcation.shooting import ShootingProblem, orbit_at
 from cutterdyn.bifurcation.picture import Picture, bifurcation_picture, equilibrium_picture
-from cutterdyn.bifurcation.crosscheck import auto_picture, crosscheck_rows, cycle_meshes
+from cutterdyn.bifurcation.auto_drive import auto_picture, cycle_meshes
+from cutterdyn.bifurcation.crosscheck import crosscheck_rows
 from cutterdyn.bifurcation.auto.fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
-from cutterdyn.bifurcation.auto.runner import AutoPicture, AutoRunner
+from cutterdyn.bifurcation.auto.picture import DEGENERATE, AutoPicture
+from cutterdyn.bifurcation.auto.runner import AutoRunner
 from cutterdyn.bifurcation.auto.fortran import auto_available, mesh_intervals
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.linear.crossings import find_crossings
@@ -382,7 +384,7 @@ class StoredAuto:
         for c in data["cycles"]:
             b = pts(c["points"])
             for R in c["R"]:
-                self.pic.cycles[R] = b
+                self.pic.cycles.append((AutoPoint(0, 0, 3, 0, {"PAR(1)": R}, False), b))
 
     def picture(self, *args, **kwargs) -> AutoPicture:
         return self.pic
@@ -420,7 +422,7 @@ def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
     ours = [s for s in pic.cycles[0].special if s.type == "LPC"]
     auto = AutoRunner().picture(m, p, [(np.zeros(4), 0.01, 1.0)], (0.01, 0.3))
     hb = max((q for q in auto.equilibria[0].points if q.type == 3), key=lambda q: q.R)
-    theirs = [q for q in auto.cycles[hb.R].points if q.type == 5]
+    theirs = [q for q in auto.cycles_from(hb.R).points if q.type == 5]
     assert ours and theirs
     assert_allclose(ours[0].R, theirs[0].R, rtol=1e-4)
     assert_allclose(ours[0].amplitude_omega1, theirs[0].amplitude_omega1, rtol=1e-3)
@@ -430,8 +432,9 @@ def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
 def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(base_parameters, derivation):
     """The printed controlled model at Kn = 0.5: the cycles born at R0 = 0.0565 fold twice and
     shrink onto the Hopf point of the other equilibrium branch (R = 0.05597); AUTO's run stops
-    there (a UZ point at PAR(22) = 0, :data:`SHRUNK` of its largest amplitude), as the shooting
-    branch does, not after NMX = 3200 points round the family again."""
+    there (a UZ point at PAR(22) = 0, SHRUNK of its largest amplitude, or where its
+    Fourier coefficient changes sign, :func:`cut_at_hopf`), as the shooting
+    branch does, not round the family again to NMX (its two folds would repeat)."""
     m = derivation.models[("printed", "controlled")]
     P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
              psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
@@ -440,9 +443,9 @@ def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(base_p
     auto = auto_picture(AutoRunner(), m, p, ours.equilibria, (0.01, 0.3))
     pts = auto.cycles_from(0.0565, 1e-4).points
     amp = np.array([q.amplitude_omega1 for q in pts])
-    assert len(pts) < 1000 and abs(pts[-1].type) == 4
-    assert_allclose(amp[-1], SHRUNK * amp.max(), rtol=1e-3)
-    assert_allclose(pts[-1].R, 0.055973, rtol=1e-5)  # SHRUNK of the peak amplitude: at the Hopf point
+    assert abs(pts[-1].type) == 4
+    assert amp[-1] < DEGENERATE * amp.max()  # stopped at SHRUNK, or cut where it passes through
+    assert_allclose(pts[-1].R, 0.055973, rtol=1e-5)  # at the Hopf point
     assert sorted(round(q.R, 4) for q in pts if q.type == 5) == [0.0207, 0.0565]
     br = next(b for b in ours.cycles if abs(ours.origins[b.id]["R"] - 0.0565) < 1e-4)
     assert br.end.startswith("arrival at the Hopf point of EQ2") and abs(br.points[-1].R - pts[-1].R) < 1e-6

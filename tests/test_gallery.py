@@ -9,6 +9,8 @@ from pathlib import Path
 
 import pytest
 
+from cutterdyn.bifurcation.auto.fortran import auto_available
+
 sys.path.insert(0, str(Path(__file__).parent / "gallery"))
 import compare as gallery  # noqa: E402
 
@@ -36,3 +38,69 @@ def test_the_comparison_catches_a_missing_and_a_spurious_point():
     assert ("equilibrium", "LP", 0.2) in result.missing
     assert [e[1:3] for e in result.extra] == [("LPC", pic.cycles[0].special[0].R)]
     assert not result.ends[0][-1]
+
+
+AUTO_REASON = auto_available()
+
+
+@pytest.mark.skipif(bool(AUTO_REASON), reason=AUTO_REASON or "AUTO available")
+@pytest.mark.parametrize("demo", ["abc", "lrz", "plp", "ppp", "pp3"])
+def test_autos_driver_gives_the_demos_points_and_ends(demo):
+    """AUTO-07p through cutterdyn's driver (what ``--engine auto`` and the cross-check run) on the
+    demos whose families end at Hopf points or a homoclinic orbit: every reference point, no point
+    the reference lacks (the fold and branch point AUTO reports beside each Hopf point, where the
+    cycle vanishes, cleared), each family ended where the reference's does (abc's and pp3's at the
+    other Hopf point, not round the family to NMX; lrz's at the period bound near its homoclinic)."""
+    auto = gallery.auto_picture(demo)[1]()
+    result = gallery.compare_auto(demo, auto, REFERENCE[demo])
+    assert not auto.errors, auto.errors
+    assert not result.missing, result.missing
+    assert not result.extra, result.extra
+    assert result.ends and all(e[-1] for e in result.ends), result.ends
+
+
+@pytest.mark.skipif(bool(AUTO_REASON), reason=AUTO_REASON or "AUTO available")
+def test_autos_driver_keeps_the_two_symmetric_hopf_points_of_lorenz_apart():
+    """Lorenz's C+ and C- lose stability at the same rho: two Hopf points, two cycle branches, each
+    found from its own equilibrium's state."""
+    eqs, run = gallery.auto_picture("lrz")
+    auto = run()
+    (h1, b1), (h2, b2) = auto.cycle_branches()
+    assert b1 is not b2 and abs(h1.R - h2.R) < 1e-9 * h1.R
+    hb = [sp for b in eqs for sp in b.special if sp.type == "HB"]
+    assert len(hb) == 2
+    for sp in hb:
+        mine = auto.cycles_from(sp.R, 1e-6, dict(enumerate(sp.x)))
+        other = b2 if mine is b1 else b1
+        x0 = dict(enumerate(sp.x))
+        own = h1 if mine is b1 else h2
+        assert own.at_state(x0) and not (h2 if mine is b1 else h1).at_state(x0)
+        assert other is not mine
+
+
+@pytest.mark.skipif(bool(AUTO_REASON), reason=AUTO_REASON or "AUTO available")
+def test_a_failed_auto_run_is_named_not_a_silent_partial_result(monkeypatch, capsys):
+    """One AUTO run failing (the cycle runs timing out): the picture names it, the cross-check's
+    rows without a counterpart are ``auto_failed``, and ``cutterdyn continue --engine auto`` says
+    so in one line and exits non-zero, instead of printing the branches that did run."""
+    from cutterdyn.bifurcation.auto import executable
+    from cutterdyn.cli import main
+
+    real = executable.AutoExecutable._exec
+
+    def timing_out(self, d):
+        if "IPS= 2" in (d / "fort.2").read_text():
+            raise RuntimeError(f"./eqs.exe timed out after {self.timeout:g} s")
+        real(self, d)
+
+    monkeypatch.setattr(executable.AutoExecutable, "_exec", timing_out)
+    auto = gallery.auto_picture("abc")[1]()
+    assert auto.equilibria and not auto.cycles
+    assert len(auto.errors) == 4 and auto.errors[0].startswith("cycles from the Hopf point at 0.204185: ")
+    code = main(["continue", "--config", str(gallery.HERE / "abc.yaml"), "--scenario", "abc", "--over-range", "0", "0.4",
+                 "--engine", "auto"])
+    captured = capsys.readouterr()
+    assert code == 1 and captured.out == ""
+    (line,) = captured.err.strip().splitlines()
+    assert line.startswith("no result: AUTO-07p failed: cycles from the Hopf point at 0.204185: ./eqs.exe timed out")
+    assert line.endswith("(and 3 more of its runs)")

@@ -190,9 +190,8 @@ def _lyapunov(args: argparse.Namespace) -> dict:
 
 def _continue(args: argparse.Namespace) -> dict:
     """The special points and branches of ``cutterdyn continue``."""
-    from .bifurcation.auto.fort7 import AUTO_TYPES
     from .bifurcation.auto.runner import AutoRunner
-    from .bifurcation.crosscheck import auto_picture
+    from .bifurcation.auto_drive import auto_failures, auto_picture, auto_rows
     from .bifurcation.picture import equilibrium_picture
     from .bifurcation.picture import bifurcation_picture
     from .linear.equilibria import EquilibriumError
@@ -225,24 +224,9 @@ def _continue(args: argparse.Namespace) -> dict:
     if not eqs:
         raise EquilibriumError(f"no equilibrium found in R = [{R_range[0]:g}, {R_range[1]:g}]")
     auto = auto_picture(runner, model, p, eqs, R_range)
-    points, branches = [], []
-    for k, eq in enumerate(auto.equilibria, start=1):
-        points += [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1, "period": a.period,
-                    "branch": f"EQ{k}"} for a in eq.points if a.type in (1, 2, 3) and (k == 1 or a.point > 1)]
-        branches.append({"branch": f"EQ{k}", "from": None, "end": "AUTO: " + _auto_end(eq), "n_points": len(eq.points)})
-    for k, (R0, br) in enumerate(sorted(auto.cycles.items()), start=1):
-        points += [{"type": AUTO_TYPES[a.type], "R": a.R, "amplitude_omega1": a.amplitude_omega1,
-                    "period": a.period, "branch": f"PO{k}"} for a in br.points if a.type in (5, 6, 7, 8)]
-        branches.append({"branch": f"PO{k}", "from": R0, "end": "AUTO: " + _auto_end(br), "n_points": len(br.points)})
+    auto_failures(auto)
+    points, branches = auto_rows(auto)
     return {"special_points": points, "branches": branches}
-
-
-def _auto_end(branch) -> str:
-    last = branch.points[-1] if branch.points else None
-    if last is None:
-        return "no points"
-    return {-4: "user stop (the R range)", 4: "user stop (the R range)", 9: "end of the branch (NMX or a bound)"}.get(
-        last.type, f"type {last.type}")
 
 
 def _chart(args: argparse.Namespace) -> dict:

@@ -90,11 +90,10 @@ def model_crossings(sc, p, value_range: tuple[float, float], n_grid: int) -> lis
 def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
     """``cutterdyn continue`` on a configured model: every equilibrium branch (through the
     seed's equilibrium, or every one found at both ends of the range) and every cycle branch
-    from its Hopf points, by the shooting continuation or AUTO-07p; values of the continuation
+    from its Hopf points, by the own engine or AUTO-07p; values of the continuation
     parameter under ``value``, amplitudes of the measured state under ``amplitude``."""
-    from .bifurcation.auto.fort7 import AUTO_TYPES
     from .bifurcation.auto.runner import AutoRunner
-    from .bifurcation.crosscheck import auto_picture, auto_step
+    from .bifurcation.auto_drive import auto_failures, auto_picture, auto_rows, auto_step
     from .bifurcation.picture import bifurcation_picture, equilibrium_picture
     from .linear.equilibria import EquilibriumError
     from .linear.numeric import linear_model
@@ -120,15 +119,8 @@ def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
         raise EquilibriumError(f"no equilibrium found in {sc.continuation_parameter} = "
                                f"[{value_range[0]:g}, {value_range[1]:g}]")
     auto = auto_picture(runner, model, p, eqs, value_range, step=auto_step(value_range))
-    points, branches = [], []
-    for k, eq in enumerate(auto.equilibria, start=1):
-        points += [{"type": AUTO_TYPES[a.type], "value": a.R, "amplitude": a.amplitude_omega1, "period": a.period,
-                    "branch": f"EQ{k}"} for a in eq.points if a.type in (1, 2, 3) and (k == 1 or a.point > 1)]
-        branches.append({"branch": f"EQ{k}", "from": None, "n_points": len(eq.points)})
-    for k, (v0, br) in enumerate(sorted(auto.cycles.items()), start=1):
-        points += [{"type": AUTO_TYPES[a.type], "value": a.R, "amplitude": a.amplitude_omega1, "period": a.period,
-                    "branch": f"PO{k}"} for a in br.points if a.type in (5, 6, 7, 8)]
-        branches.append({"branch": f"PO{k}", "from": v0, "n_points": len(br.points)})
+    auto_failures(auto)
+    points, branches = auto_rows(auto, value="value", amplitude="amplitude")
     return {**head, "special_points": points, "branches": branches}
 
 

@@ -9,7 +9,7 @@ import json
 from pathlib import Path
 
 from cutterdyn.bifurcation.auto.runner import AutoRunner
-from cutterdyn.bifurcation.crosscheck import auto_picture
+from cutterdyn.bifurcation.auto_drive import auto_picture
 from cutterdyn.bifurcation.picture import equilibrium_picture
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.model.derivation.results import derive_all
@@ -40,12 +40,14 @@ def main() -> None:
     data = {"parameters": EIG_T35, "R_range": [0.01, 0.2],
             "equilibria": [_points(b) for b in auto.equilibria],
             "cycles": []}
-    for R, b in auto.cycles.items():  # a branch met from two Hopf points is stored once
-        same = next((c for c in data["cycles"] if auto.cycles[c["R"][0]] is b), None)
+    stored: list = []  # a branch met from two Hopf points is stored once
+    for hb, b in auto.cycles:
+        same = next((c for c, o in stored if o is b), None)
         if same is not None:
-            same["R"].append(R)
+            same["R"].append(hb.R)
         else:
-            data["cycles"].append({"R": [R], "points": _points(b)})
+            stored.append(({"R": [hb.R], "points": _points(b)}, b))
+            data["cycles"].append(stored[-1][0])
     out = Path(__file__).with_name("auto_picture_printed_Kn0.json")
     out.write_text(json.dumps(data, separators=(",", ":")) + "\n")
     print(out, out.stat().st_size, "bytes")

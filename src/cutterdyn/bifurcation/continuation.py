@@ -36,22 +36,28 @@ def null_tangent(M: np.ndarray, orient: np.ndarray | None = None, normalize: boo
 
 
 def locate_zero(test: Callable[[float], float], s1: float, psi0: float, psi1: float, s_tol: float,
-                max_iter: int = 60) -> float:
+                max_iter: int = 60, step_tol: float | None = None) -> float:
     """The zero of ``test(s)`` on ``(0, s1)``, where ``test(0) = psi0`` and ``test(s1) = psi1``
     have opposite signs (Illinois regula falsi; bisection where the secant stalls).
 
     ``test(s)`` is the test function at the point a step's corrector gives at ``s`` along the
     step (nan where there is none: the point is then moved toward the step's start). Returns
-    the ``s`` of the zero, bracketed to ``s_tol``.
+    the ``s`` of the zero, bracketed to ``s_tol``, or, with ``step_tol``, where two successive
+    estimates are that close (the secant's superlinear convergence: AUTO's criterion, about half
+    the evaluations of bracketing a fold of cycles to 1e-10 of the step).
     """
     a, b, fa, fb = 0.0, s1, psi0, psi1
     side = 0
+    last = None
     for _ in range(max_iter):
         if abs(b - a) <= s_tol:
             break
         s = (a * fb - b * fa) / (fb - fa) if fb != fa else 0.5 * (a + b)
         if not (min(a, b) < s < max(a, b)):
             s = 0.5 * (a + b)
+        if step_tol is not None and last is not None and abs(s - last) <= step_tol:
+            return s
+        last = s
         fs = test(s)
         for _ in range(8):  # no branch point there: move toward the earlier end, which is
             if np.isfinite(fs):

@@ -1,4 +1,4 @@
-"""The cross-check of the shooting continuation against AUTO-07p's collocation.
+"""The cross-check of our continuation (collocation or shooting) against AUTO-07p's collocation.
 
 For every equilibrium branch (AUTO follows the one through the analysed equilibrium and
 switches at its branch points) and every cycle branch, compares the Hopf points (R0, ω0),
@@ -10,7 +10,9 @@ branch, R and the period at the same amplitude (R and the amplitude at the same 
 amplitude is not reached, as near a homoclinic end; R and the amplitude of both ends where both
 stop on the same bound).
 Without AUTO every row says ``not_run``; with AUTO installed but failing (its executable does
-not run, or writes nothing), ``auto_failed``, its message in the stage's log.
+not run, or writes nothing), ``auto_failed``, its message in the stage's log; where only some of
+AUTO's runs fail (one cycle run times out), the rows without a counterpart are ``auto_failed``
+and the log names each failed run.
 """
 
 from __future__ import annotations
@@ -24,13 +26,13 @@ from ..linear.numeric import linear_model
 from ..model.state_model import StateModel
 from ..parameters import with_parameters
 from .auto.fort7 import AUTO_TYPES
-from .auto.fortran import mesh_intervals
-from .auto.runner import AutoExecError, AutoPicture, AutoRunner
+from .auto.picture import AutoPicture
+from .auto.runner import AutoExecError, AutoRunner
+from .auto_drive import auto_picture, cycle_meshes
 from .cycles import CycleSettings
 from .shooting import ShootingProblem, orbit_at
 
-__all__ = ["CROSSCHECK_COLUMNS", "auto_picture", "auto_step", "cycle_meshes", "crosscheck_rows", "chart_crosscheck_rows",
-           "TOLERANCES"]
+__all__ = ["CROSSCHECK_COLUMNS", "crosscheck_rows", "chart_crosscheck_rows", "TOLERANCES"]
 
 CROSSCHECK_COLUMNS = ("variant", "branch", "quantity", "cutterdyn", "auto", "rel_diff", "tolerance", "verdict")
 
@@ -61,82 +63,11 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
     return best if best is not None and abs(best.R - R) <= rel * abs(R) else None
 
 
-#: The width of the R range AUTO-07p's equilibrium steps are set for (the paper's, 0.01 to 0.2).
-AUTO_SPAN = 0.19
-
-
-def auto_step(value_range: tuple[float, float]) -> float:
-    """The scale of AUTO-07p's equilibrium steps (``auto_picture``'s ``step``) for a range of a
-    configured model's continuation parameter: its width in units of :data:`AUTO_SPAN`."""
-    return (value_range[1] - value_range[0]) / AUTO_SPAN
-
-
-def auto_picture(runner: AutoRunner, model: StateModel, p: np.ndarray, equilibria: Sequence,
-                 R_range: tuple[float, float], amplitude_max: float = CycleSettings.amplitude_max,
-                 meshes: Mapping[float, Mapping] | None = None, step: float = 1.0) -> AutoPicture:
-    """AUTO-07p's picture of the same system: started where each of our equilibrium branches was
-    started from a found equilibrium (the others it reaches by switching at branch points, as we
-    do), its arclength weighted by the size each state reaches on our branches, each of our Hopf
-    points looked for again where AUTO's steps pass over it, its cycle branches stopped at the
-    same amplitude bound as ours, with the mesh and state weights ``meshes`` (by Hopf point,
-    :func:`cycle_meshes`); ``step`` scales AUTO's equilibrium steps (:meth:`AutoRunner.picture`)."""
-    starts = [(b.x[0], b.R[0], 1.0 if b.R[0] <= R_range[0] else -1.0) for b in equilibria
-              if b.origin.startswith("equilibrium found")]
-    hopf = [(np.asarray(sp.x, dtype=float), sp.R) for b in equilibria for sp in b.special if sp.type == "HB"]
-    return runner.picture(model, p, starts, R_range,
-                          state_scale=np.max([np.max(np.abs(b.x), axis=0) for b in equilibria], axis=0),
-                          amplitude_max=amplitude_max, hopf=hopf, meshes=meshes, step=step)
-
-
-def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float, dict]:
-    """AUTO's mesh for the cycles from each of our Hopf points: ``ntst``
-    (:func:`cutterdyn.bifurcation.auto.fortran.mesh_intervals`) from the largest period times
-    fastest relative rate, max |f_i| / A_i over the orbit, and period times largest |eigenvalue|
-    of the Jacobian on it, of ``samples`` orbits along the branch (its last among them); ``scale``, each state's largest amplitude (or drift) on the
-    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period; for a
-    stiff family (NTST over 100), ``dsmax``, AUTO's shorter largest step. Keyed by
-    the R of the family's Hopf point, and of the one it ends at."""
-    out = {}
-    for b in pic.cycles:
-        pts = b.points
-        picks = sorted({int(k) for k in np.linspace(0, len(pts) - 1, samples)})
-        worst, stiff = 0.0, 0.0
-        for k in picks:
-            pt = pts[k]
-            try:
-                X = problem.samples(pt.x0, pt.T, pt.R, 400)
-            except RuntimeError:
-                continue
-            q = problem._p(pt.R)
-            F = np.abs(np.array([problem.f(x, q) for x in X]))
-            live = pt.amplitude > 1e-12
-            if np.any(live):
-                worst = max(worst, pt.T * float(np.max(F[:, live] / pt.amplitude[live])))
-            lam = max(float(np.max(np.abs(np.linalg.eigvals(problem.lm.jacobian(x, q))))) for x in X[::40])
-            stiff = max(stiff, pt.T * lam)
-        # A state's size on the family: its swing, or its drift from the first orbit where
-        # that is larger (an integrator's mean), as the shooting continuation scales its steps.
-        size = np.max([np.maximum(q.amplitude, np.abs(q.center - pts[0].center)) if q.center.size else q.amplitude
-                       for q in pts], axis=0)
-        mesh = {"ntst": mesh_intervals(worst, stiff), "scale": size, "rate_times_period": worst, "stiffness": stiff}
-        if mesh["ntst"] > 100:
-            # A stiff family's multipliers span hundreds of decades: AUTO's torus and fold tests
-            # need short steps (the PI example's NS at R = 0.05224 was stepped over at 0.02).
-            mesh["dsmax"] = 0.005
-        if b.special and b.special[-1].type == "HOM":
-            mesh["period_stop"] = b.special[-1].period
-        # AUTO runs a family joining two Hopf points from both: the same mesh from either.
-        origin = pic.origins[b.id]
-        for R0 in [origin["R"]] + ([origin["ends_at"]["R"]] if "ends_at" in origin else []):
-            out[R0] = mesh
-    return out
-
-
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
-                    runner: AutoRunner | None, amplitude_max: float = CycleSettings.amplitude_max,
+                    runner: AutoRunner | None, settings: CycleSettings = CycleSettings(),
                     step: float = 1.0) -> list[dict]:
-    """Cross-check rows for one system and gains (see the module docstring); ``amplitude_max``:
-    the bound at which ``pic``'s cycle branches stopped; ``step``: :func:`auto_picture`'s."""
+    """Cross-check rows for one system and gains (see the module docstring); ``settings``: those
+    ``pic``'s cycle branches were continued with (their bounds); ``step``: :func:`auto_picture`'s."""
     # A study's rows are tagged by its model's name; the paper's by the system and gains.
     tag = context.get("tag") or f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
     if not pic.equilibria:
@@ -145,12 +76,17 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
     problem = ShootingProblem(linear_model(model), p)
     if runner is not None and not runner.reason:
         try:
-            auto = auto_picture(runner, model, p, pic.equilibria, R_range, amplitude_max,
+            auto = auto_picture(runner, model, p, pic.equilibria, R_range, settings,
                                 meshes=cycle_meshes(pic, problem), step=step)
         except RuntimeError as exc:
             auto = AutoPicture()
             context = {**context, "auto_failed": str(exc)}
             print(f"AUTO-07p failed ({tag}): {exc}", file=sys.stderr, flush=True)
+        if auto.errors:
+            # A run that failed leaves its branch out: a point without a counterpart may be on it.
+            context = {**context, "auto_failed": "; ".join(auto.errors)}
+            for e in auto.errors:
+                print(f"AUTO-07p failed ({tag}): {e}", file=sys.stderr, flush=True)
     rows = []
     # Equilibria: every Hopf, fold and branch point, against the same kind on any AUTO branch.
     for b in pic.equilibria:
@@ -162,14 +98,14 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
             key = "R0" if sp.type == "HB" else "R"
             rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} R at {sp.R:.6g}", sp.R, a.R if a else None, key))
             if sp.type == "HB":
-                ac = auto.cycles_from(a.R) if a is not None else None
+                ac = auto.cycles_from(a.R, x=a.state()) if a is not None else None
                 om = 2 * np.pi / ac.points[0].period if ac is not None and ac.points else None
                 rows.append(_row(context, f"{tag} {b.id}", f"HB omega0 at {sp.R:.6g}", sp.data["omega0"], om,
                                  "omega0"))
     # Cycles: each branch against AUTO's branches of the same family, compared as curves.
     iw = model.measured_index
     for b in pic.cycles:
-        family = _family(auto, pic.origins[b.id])
+        family = _family(auto, pic.origins[b.id], b.points[0].center if b.points and b.points[0].center.size else None)
         auto_special = [x for ab in family for x in ab.points if AUTO_TYPES.get(x.type) in ("LPC", "PD", "NS", "BPC")]
         for sp in [s_ for s_ in b.special if s_.type in ("LPC", "PD", "NS", "BPC")]:
             # The same kind of point, near in R and in amplitude (AUTO may flag a point at a
@@ -238,13 +174,14 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
     return rows
 
 
-def _family(auto: AutoPicture, origin: Mapping) -> list:
-    """AUTO's cycle branches of a family of ours: those from its Hopf point and, where ours ends on
-    another Hopf point, from that one (a family joining two Hopf points, run from both ends)."""
-    ends = [origin["R"]] + ([origin["ends_at"]["R"]] if "ends_at" in origin else [])
+def _family(auto: AutoPicture, origin: Mapping, x0: np.ndarray | None = None) -> list:
+    """AUTO's cycle branches of a family of ours: those from its Hopf point (of two at one R, the
+    one nearest ``x0``, our branch's first orbit's centre) and, where ours ends on another Hopf
+    point, from that one (a family joining two Hopf points, run from both ends)."""
+    ends = [(origin["R"], x0)] + ([(origin["ends_at"]["R"], None)] if "ends_at" in origin else [])
     out = []
-    for R0 in ends:
-        ab = auto.cycles_from(R0, 1e-4)
+    for R0, x in ends:
+        ab = auto.cycles_from(R0, 1e-4, None if x is None else dict(enumerate(x)))
         if ab is not None and all(ab is not o for o in out):
             out.append(ab)
     return out

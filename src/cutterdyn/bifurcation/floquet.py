@@ -1,5 +1,5 @@
-"""Floquet multipliers from the collocation system, by condensation and a periodic Schur
-decomposition, the trivial multiplier deflated by the flow direction.
+"""Floquet multipliers from the collocation system, by condensation and the lifted periodic
+eigenproblem, the trivial multiplier deflated by the flow direction.
 
 Each mesh interval's collocation rows (T and λ fixed), their interior nodes eliminated
 (:mod:`cutterdyn.bifurcation.condensation`), leave ``A_j x_j + B_j x_{j+1} = 0``, the transfer

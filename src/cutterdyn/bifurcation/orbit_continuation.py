@@ -264,7 +264,11 @@ class OrbitContinuation(OrbitEnds, Continuation):
 
         # A branch point's own orbit is where the corrector's matrix is singular: located to 1e-7 of the
         # step (Newton converges there), the others to rounding.
-        s_zero = locate_zero(at, ds, before, after, s_tol=(1e-7 if kind == "BPC" else 1e-10) * ds)
+        # Two estimates within 1e-7 of the step end it: the test functions' own noise, from the
+        # corrector's tolerance, is about 1e-9 of their swing across a step, and a fold's λ is
+        # extremal there (its error second order in s).
+        s_zero = locate_zero(at, ds, before, after, s_tol=(1e-7 if kind == "BPC" else 1e-10) * ds,
+                             step_tol=1e-7 * ds)
         if s_zero not in cache:
             at(s_zero)
         st = cache.get(s_zero)

@@ -60,8 +60,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             rows += pic.branch_rows(**context)
             special_rows += [sp.row(**context, engine="cutterdyn") for sp in pic.special_points]
             info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, sim)}
-            check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner,
-                                          settings.amplitude_max)
+            check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner, settings)
             panel = pic.panel(label, v, system, Kn)
             panel["simulated"] = simulated_cycles(simulations, v, system, Kc, Kn)
             panel["normal_form"] = normal_form_overlay(normal_forms.get(v) or {}, params["chi"], system, Kc, Kn,

@@ -17,7 +17,8 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..bifurcation.auto.runner import AutoRunner
-from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, auto_step, crosscheck_rows
+from ..bifurcation.auto_drive import auto_step
+from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import SPECIAL_POINT_COLUMNS
 from ..files import write_csv, write_json

@@ -11,35 +11,32 @@ continuations of Hopf points and folds of cycles; and parses ``fort.7``
 
 from __future__ import annotations
 
-import hashlib
-import os
 import shutil
-import subprocess
-import sys
-import tempfile
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
 from ...model.state_model import StateModel
+from .executable import AutoExecError, AutoExecutable
 from .fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
-from .fortran import _LINK_OBJECTS, AUTO_LIB, _equations_source, _fnum, _par_index, auto_available, constants
+from .fortran import _par_index, constants
+from .picture import AutoPicture, cut_at_hopf, cut_at_period, demote_degenerate
 
-__all__ = ["AutoPicture", "AutoRunner", "AutoExecError", "WINDOW"]
+__all__ = ["AutoRunner", "AutoExecError", "WINDOW"]
 
-
-class AutoExecError(RuntimeError):
-    """The AUTO-07p executable could not be started (damaged): compiled again once."""
-
-
-def _file_digest(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 #: The largest step of a cycle run, in AUTO's arclength of states weighted by their size on the
 #: family (``meshes``' scale): about 50 steps across a family where convergence is easy.
 CYCLE_DSMAX = 0.02
+#: The largest step of a cycle run whose family's size is not known: chu's folds of cycles at
+#: 10.9022 and 11.1208, beside period doublings, were located 2e-5 off (their periods 4e-3) at
+#: 0.005, to 1e-8 at 0.002.
+UNSCALED_DSMAX = 0.002
+#: A cycle run takes at most this many times the equilibrium runs' points.
+CYCLE_POINTS = 12
+#: At most this many equilibrium runs in one picture (starts and switches at branch points).
+MAX_EQUILIBRIUM_RUNS = 24
 #: A Hopf point AUTO's steps pass over is looked for again in a window of this fraction of R
 #: about it.
 WINDOW = 1e-3
@@ -56,55 +53,32 @@ def _window_constants(n: int, R_h: float, thu: dict | None) -> str:
                      thu=thu)
 
 
-@dataclass
-class AutoPicture:
-    """What one :meth:`AutoRunner.picture` computes."""
+class AutoRunner(AutoExecutable):
+    """Compile a model's equations once, then run equilibrium and cycle continuations in R
+    (its parameters :class:`cutterdyn.bifurcation.auto.executable.AutoExecutable`'s)."""
 
-    equilibria: list[AutoBranch] = field(default_factory=list)   # the first is through the start
-    cycles: dict[float, AutoBranch] = field(default_factory=dict)  # by the R of their Hopf point
-
-    def cycles_from(self, R: float, rel: float = 1e-6) -> AutoBranch | None:
-        """The cycle branch from the Hopf point at R (within ``rel``), or None."""
-        k = min(self.cycles, key=lambda r: abs(r - R)) if self.cycles else None
-        return self.cycles[k] if k is not None and abs(k - R) <= rel * abs(R) else None
-
-    def points(self, *types: int) -> list[AutoPoint]:
-        """The special points of the given AUTO type codes on every equilibrium branch."""
-        return [q for b in self.equilibria for q in b.points if q.type in types]
-
-
-class AutoRunner:
-    """Compile a model's equations once, then run equilibrium and cycle continuations in R.
-
-    Parameters
-    ----------
-    workdir : path, optional
-        Where the equations, executable and fort.* files go (default: a fresh temporary folder).
-    timeout : float
-        Seconds one AUTO run may take.
-    """
-
-    def __init__(self, workdir: str | Path | None = None, timeout: float = 120.0):
-        self.reason = auto_available()
-        self.workdir = Path(workdir) if workdir else None
-        self.timeout = timeout
-
-    def _folder(self) -> Path:
-        d = Path(tempfile.mkdtemp(prefix="cutterdyn-auto-", dir=self.workdir))
-        return d
 
     def picture(self, model: StateModel, p: np.ndarray, starts: list[tuple[np.ndarray, float, float]],
                 R_range: tuple[float, float], max_points: int = 800,
-                state_scale: np.ndarray | None = None, amplitude_max: float = np.inf,
-                hopf: Sequence[tuple[np.ndarray, float]] = (), meshes: Mapping[float, Mapping] | None = None,
+                state_scale: np.ndarray | None = None, state_max: np.ndarray | None = None,
+                amplitude_max: float = np.inf,
+                period_max_factor: float = np.inf, max_branches: int = 0, switches_per_branch: int = 0,
+                hopf: Sequence[tuple[np.ndarray, float, np.ndarray]] = (), meshes: Mapping[float, Mapping] | None = None,
                 step: float = 1.0) -> "AutoPicture":
         """Equilibrium branches from each start (equilibrium, R, direction of R), the branches
         switched onto at their branch points (both directions), and the cycle branch from every
-        Hopf point on any of them. ``state_scale``: the size of each state along the branches,
-        so that AUTO's arclength steps R as finely on a branch of large currents as near zero;
-        ``amplitude_max``: a cycle branch stops where a state's amplitude passes it.
+        Hopf point on any of them. ``state_scale``: the typical size of each state along the
+        branches, so that AUTO's arclength steps R as finely on a branch of large currents as near
+        zero; ``state_max``: the largest, twice whose norm bounds the equilibrium runs' (A1),
+        and by which the states of a cycle run without ``meshes`` are weighted;
+        ``amplitude_max``: a cycle branch stops where a state's amplitude passes it;
+        ``period_max_factor``: where its period passes that multiple of its Hopf period.
+        ``switches_per_branch``: at the first so many period doublings and branch points of each
+        cycle branch, the doubled family (or the other one, both ways) is followed too, while
+        there are fewer than ``max_branches`` cycle branches (the own engine's budget).
 
-        ``hopf``: Hopf points found by the other engine, (equilibrium, R). One AUTO's runs pass
+        ``hopf``: Hopf points found by the other engine, (equilibrium, R, the equilibrium at
+        R (1 - :data:`WINDOW`), from which AUTO starts without correcting it). One AUTO's runs pass
         over is looked for again by a run of short steps through a window of 1e-3 R about it
         (AUTO's test function is the real part of the eigenvalue nearest the imaginary axis, so
         a pair crossing fast while a slow pair lingers near the axis shows only in steps that
@@ -126,48 +100,62 @@ class AutoRunner:
 
             errors: list[str] = []
 
-            def run(text: str, restart: Path | None) -> tuple[AutoBranch, Path] | None:
+            def run(text: str, restart: Path | None, what: str) -> tuple[AutoBranch, Path] | None:
+                # A failed run loses its branch, not the picture: it is named in ``errors``.
                 (d / "fort.2").write_text(text)
                 if restart is not None:
                     shutil.copy(restart, d / "fort.3")
                 try:
                     self._exec(d)
                 except RuntimeError as exc:
-                    errors.append(str(exc))
+                    errors.append(f"{what}: {' '.join(str(exc).split())}")
                     return None
                 keep = d / f"run{next(counter)}.8"
                 shutil.copy(d / "fort.8", keep)
                 return parse_fort7((d / "fort.7").read_text()), keep
 
-            thu = None
-            if state_scale is not None:
-                thu = _arclength_weights(state_scale)
+            thu = None if state_scale is None else _arclength_weights(state_scale)
+            # A branch whose states run off to infinity as R tends to a bound it never reaches
+            # (pp2's fish below zero, R ~ 1e-300 and exp(-5 fish) overflowing) ends where its
+            # norm is twice the largest of ours, not after NMX steps of overflow.
+            norm_max = 1.0e6 if state_max is None else 2.0 * (1.0 + float(np.linalg.norm(state_max)))
+            thu_cycles = thu
             runs = []
             for x0, R0, direction in starts:
-                self._start(d, (x0, R0), p, amplitude_max)
+                self._start(d, (x0, R0), p, amplitude_max, period_max_factor)
                 first = run(constants(n, 1, 0, R_range, max_points, 1e-3 * step * (1 if direction >= 0 else -1),
-                                      0.005 * step, thu=thu), None)
-                if first is None:
-                    continue
-                runs.append(first)
-                for bp in [q for q in first[0].points if q.type == 1]:
+                                      0.005 * step, thu=thu, norm_max=norm_max), None, f"equilibria from {R0:.6g}")
+                if first is not None:
+                    runs.append(first)
+            # Every branch point on every branch is switched at once, both ways (pp2's
+            # transcritical point 0.8219 lies on the branch switched onto at 0.6).
+            switched: list[AutoPoint] = []
+            k = 0
+            while k < len(runs) and len(runs) < MAX_EQUILIBRIUM_RUNS:
+                branch, saved = runs[k]
+                k += 1
+                for bp in [q for q in branch.points if q.type == 1]:
+                    if any(_same_point(bp, q) for q in switched):
+                        continue
+                    switched.append(bp)
                     for ds in (1e-3 * step, -1e-3 * step):
-                        r = run(constants(n, 1, bp.label, R_range, max_points, ds, 0.005 * step, isw=-1, thu=thu),
-                                first[1])
+                        r = run(constants(n, 1, bp.label, R_range, max_points, ds, 0.005 * step, isw=-1, thu=thu,
+                                          norm_max=norm_max), saved, f"equilibria from the branch point at {bp.R:.6g}")
                         if r is not None:
                             runs.append(r)
             if not runs:
                 raise RuntimeError("AUTO-07p failed on every equilibrium branch"
                                    + (f": {errors[-1]}" if errors else ""))
             found = [q for b, _ in runs for q in b.points if q.type == 3]
-            for x_h, R_h in hopf:
+            for x_h, R_h, x_w in hopf:
                 if any(abs(q.R - R_h) <= 1e-4 * abs(R_h) and q.at_state(dict(enumerate(x_h))) for q in found):
                     continue
-                self._start(d, (x_h, R_h * (1 - WINDOW)), p, amplitude_max)
-                local = run(_window_constants(n, R_h, thu), None)
+                self._start(d, (x_w, R_h * (1 - WINDOW)), p, amplitude_max, period_max_factor)
+                local = run(_window_constants(n, R_h, thu), None, f"equilibria about {R_h:.6g}")
                 if local is not None:
                     runs.append(local)
             continued: list[AutoPoint] = []
+            cycle_runs = []  # (branch, its fort.8, its fort.2's settings)
             for branch, saved in runs:
                 pic.equilibria.append(branch)
                 for hb in [q for q in branch.points if q.type == 3]:
@@ -175,23 +163,52 @@ class AutoRunner:
                     if first is not None:
                         # The same Hopf point reached again from a branch point: its cycles are
                         # those continued from where it was first met.
-                        if first.R in pic.cycles:
-                            pic.cycles[hb.R] = pic.cycles[first.R]
+                        pic.cycles += [(hb, b) for q, b in pic.cycles if q is first]
                         continue
                     continued.append(hb)
                     near = min(meshes, key=lambda r_: abs(r_ - hb.R)) if meshes else None
                     mesh = meshes[near] if near is not None and abs(near - hb.R) <= 1e-4 * abs(hb.R) else {}
-                    thu_c = thu
+                    thu_c = thu_cycles
                     if "scale" in mesh:
                         thu_c = _arclength_weights(mesh["scale"])
                     # CYCLE_DSMAX is a step in the arclength weighted by the family's size; without
-                    # those weights the arclength is in the states' own units: 0.005.
-                    dsmax = mesh.get("dsmax", CYCLE_DSMAX if "scale" in mesh else 0.005)
-                    r = run(constants(n, 2, hb.label, R_range, 4 * max_points, 1e-3, dsmax, thu=thu_c,
-                                      stop_at_hopf=True, ntst=mesh.get("ntst", 50),
-                                      period_stop=mesh.get("period_stop")), saved)
+                    # those weights the arclength is in the states' own units (by their size at the
+                    # special points): UNSCALED_DSMAX.
+                    dsmax = mesh.get("dsmax", CYCLE_DSMAX if "scale" in mesh else UNSCALED_DSMAX)
+                    how = {"thu": thu_c, "stop_at_hopf": True, "ntst": mesh.get("ntst", 50),
+                           "period_stop": mesh.get("period_stop")}
+                    r = run(constants(n, 2, hb.label, R_range, CYCLE_POINTS * max_points, 1e-3, dsmax, **how), saved,
+                            f"cycles from the Hopf point at {hb.R:.6g}")
                     if r is not None:
-                        pic.cycles[hb.R] = r[0]
+                        pic.cycles.append((hb, r[0]))
+                        cycle_runs.append((r[0], r[1], {**how, "dsmax": dsmax}))
+            hopf_R = [q.R for b, _ in runs for q in b.points if q.type == 3]
+
+            def clean(b: AutoBranch) -> AutoBranch:
+                return demote_degenerate(cut_at_period(cut_at_hopf(b), period_max_factor), hopf_R)
+
+            done = {id(b): clean(b) for _, b in pic.cycles}  # shared branches stay shared
+            pic.cycles = [(hb, done[id(b)]) for hb, b in pic.cycles]
+            # The switches, breadth first: at each branch's first period doublings and branch
+            # points (not at its first point, where a switched run starts on its parent's).
+            queue = [(done[id(b)], saved, how) for b, saved, how in cycle_runs]
+            while queue and switches_per_branch:
+                parent, saved, how = queue.pop(0)
+                points = [q for q in parent.points[1:] if q.type in (6, 7)][:switches_per_branch]
+                for q in points:
+                    for ds in ((1e-3,) if q.type == 7 else (1e-3, -1e-3)):
+                        if len(pic.cycle_branches()) + len(pic.switched) >= max_branches:
+                            break
+                        # A period doubling's family has twice the period: twice the mesh.
+                        sw = {**how, "ntst": 2 * how["ntst"] if q.type == 7 else how["ntst"]}
+                        r = run(constants(n, 2, q.label, R_range, CYCLE_POINTS * max_points, ds, sw["dsmax"],
+                                          isw=-1, **{k: v for k, v in sw.items() if k != "dsmax"}), saved,
+                                f"cycles switched at the {'PD' if q.type == 7 else 'BPC'} at {q.R:.6g}")
+                        if r is not None:
+                            b = clean(r[0])
+                            pic.switched.append((q, b))
+                            queue.append((b, r[1], sw))
+            pic.errors = errors
             return pic
         finally:
             shutil.rmtree(d, ignore_errors=True)
@@ -302,82 +319,3 @@ class AutoRunner:
             # Another Hopf point's curve would be compared with this one's: no cross-check.
             raise RuntimeError(f"AUTO-07p found no Hopf point at R0 = {R0:.6g} (nearest {hb.R:.6g})")
         return n, hb
-
-    def _compile(self, model: StateModel, d: Path, fresh: bool = False) -> int:
-        """Put the model's AUTO executable in ``d`` as ``eqs.exe``; the state dimension.
-
-        The executable holds no parameter value, so it is compiled once per model and kept in
-        the kernel cache (:func:`cutterdyn.simulation.kernels.compiled.cache_dir`), named by the hash of its source
-        and of the compile and link commands: every later picture, gain, scenario and job of
-        the same model copies it, after checking it against its checksum sidecar (one that
-        does not match, or ``fresh``, is compiled again). The source stays in ``d`` beside it
-        (``eqs.f90``), from which :meth:`_exec` compiles a copy that cannot start."""
-        (d / "eqs.f90").write_text(_equations_source(model))
-        self._build(d, fresh)
-        return len(model.states)
-
-    def _build(self, d: Path, fresh: bool = False) -> None:
-        """``d/eqs.exe`` from ``d/eqs.f90``: the cached executable of that source, or compiled
-        and linked (and cached, with its checksum) where there is none, it is damaged, or ``fresh``."""
-        from ...simulation.kernels.compiled import cache_dir
-
-        source = (d / "eqs.f90").read_text()
-        compile_cmd = ["gfortran", "-O2", "-ffree-line-length-none", "-c", "eqs.f90"]
-        link_cmd = ["gfortran", "-fopenmp", "-o", "eqs.exe", "eqs.o"] + [str(AUTO_LIB / o) for o in _LINK_OBJECTS]
-        digest = hashlib.sha256("\n".join([source, *compile_cmd, *link_cmd]).encode()).hexdigest()[:20]
-        cached = cache_dir() / f"auto_{digest}.exe"
-        sidecar = cached.with_name(cached.name + ".sha256")
-        if cached.exists() and not fresh:
-            if sidecar.exists() and sidecar.read_text().strip() == _file_digest(cached):
-                shutil.copy2(cached, d / "eqs.exe")
-                return
-            print(f"warning: kernel cache: the AUTO-07p executable {cached.name} does not match its checksum "
-                  f"({'missing' if not sidecar.exists() else 'differs'}); compiling it afresh", file=sys.stderr)
-        self._run(compile_cmd, d)
-        self._run(link_cmd, d)
-        # Copied under a private name and renamed, the checksum first: two jobs compiling the
-        # same model at once both leave a whole executable, and a reader never sees one
-        # without its checksum.
-        for target, write in ((sidecar, lambda t: t.write_text(_file_digest(d / "eqs.exe") + "\n")),
-                              (cached, lambda t: shutil.copy2(d / "eqs.exe", t))):
-            tmp = target.with_name(f"{target.name}.{os.getpid()}.tmp")
-            write(tmp)
-            os.replace(tmp, target)
-
-    def _exec(self, d: Path) -> None:
-        """Run ``d/eqs.exe``; one that cannot even start (a damaged cached copy) is compiled
-        afresh, with a warning, and run again. A run that writes no ``fort.7`` and ``fort.8``
-        (a previous run's are removed first) is an error."""
-        for f in ("fort.7", "fort.8"):
-            (d / f).unlink(missing_ok=True)
-        try:
-            self._run(["./eqs.exe"], d)
-        except AutoExecError as exc:
-            print(f"warning: kernel cache: {exc}; compiling the AUTO-07p executable afresh", file=sys.stderr)
-            self._build(d, fresh=True)
-            self._run(["./eqs.exe"], d)
-        if not (d / "fort.7").exists() or not (d / "fort.8").exists():
-            raise RuntimeError("AUTO-07p exited without writing its output (fort.7, fort.8)")
-
-    @staticmethod
-    def _start(d: Path, start: tuple[np.ndarray, float], p: np.ndarray, amplitude_max: float = np.inf) -> None:
-        """``start.dat`` for STPNT: the parameters (in the model's order), the starting R, the
-        starting equilibrium and the cycles' amplitude bound (PAR(24))."""
-        x0, R0 = start
-        (d / "start.dat").write_text(" ".join(_fnum(v) for v in p) + "\n" + f"{float(R0)!r}\n"
-                                     + " ".join(repr(float(v)) for v in x0) + "\n"
-                                     + _fnum(min(float(amplitude_max), 1e300)) + "\n")
-
-    def _run(self, cmd: list[str], cwd: Path) -> None:
-        # One OpenMP thread: a job holds one of Snakemake's cores, and on a system this small
-        # AUTO's threads cost more CPU than they save (one scenario's cycle runs: 13.5
-        # CPU-seconds in 6.9 s on two threads, 11.0 s on one).
-        env = {**os.environ, "OMP_NUM_THREADS": "1"}
-        try:
-            r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout, env=env)
-        except subprocess.TimeoutExpired as e:
-            raise RuntimeError(f"{cmd[0]} timed out after {self.timeout:g} s") from e
-        except OSError as e:  # not an executable at all (a truncated file: "Exec format error")
-            raise AutoExecError(f"{cmd[0]} cannot be run: {e.strerror or e}") from e
-        if r.returncode != 0:
-            raise RuntimeError(f"{' '.join(cmd[:2])} failed: {(r.stderr or r.stdout).strip()[-400:]}")
