@@ -147,7 +147,8 @@ def _model(args: argparse.Namespace, system: str):
 
 
 def _crossings(args: argparse.Namespace):
-    from .linear.crossings import find_crossings
+    """The paper's model's crossings in R on every equilibrium branch the continuation reaches."""
+    from .bifurcation.branch_crossings import crossings_on_branches
     from .linear.numeric import LinearModel
     from .parameters import parameter_vector
 
@@ -155,8 +156,7 @@ def _crossings(args: argparse.Namespace):
     model = _model(args, args.system)
     gains = {"Kc": args.Kc, "Kn": getattr(args, "Kn", 0.0)} if args.system == "controlled" else {}
     p = parameter_vector(params, **gains)
-    crossings, _ = find_crossings(LinearModel(model), p, tuple(args.R_range), args.n_grid)
-    return model, p, crossings
+    return model, p, crossings_on_branches(LinearModel(model), p, tuple(args.R_range), args.n_grid)
 
 
 def _lyapunov(args: argparse.Namespace) -> dict:
@@ -308,7 +308,7 @@ def _hopf(args: argparse.Namespace) -> dict:
     return {"crossings": [
         {"R0": c.value, "omega0": c.omega0, "kind": c.kind, "dRe_dR": c.dRe, "dIm_dR": c.dIm,
          "loses_stability": c.loses_stability,
-         "others": [[e.real, e.imag] for e in c.others]}
+         "others": [[e.real, e.imag] for e in c.others], "equilibrium": list(c.equilibrium)}
         for c in crossings]}
 
 

@@ -80,11 +80,13 @@ def model_scenario(args: argparse.Namespace):
 
 
 def model_crossings(sc, p, value_range: tuple[float, float], n_grid: int) -> list:
-    """Every crossing of a configured model's equilibrium (from its seed) over the range."""
-    from .linear.crossings import find_crossings
+    """Every crossing over the range on every equilibrium branch of a configured model the
+    continuation reaches from its seed's (the branches switched onto at branch points too)."""
+    from .bifurcation.branch_crossings import crossings_on_branches
     from .linear.numeric import linear_model
 
-    return find_crossings(linear_model(sc.model), p, value_range, n_grid, x_start=sc.seed)[0]
+    return crossings_on_branches(linear_model(sc.model), p, value_range, n_grid, seed=sc.seed,
+                                 seeds=sc.equilibrium_seeds(p, value_range[0]))
 
 
 def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
@@ -144,4 +146,5 @@ def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[floa
 def crossing_json(c) -> dict:
     """A crossing as ``cutterdyn hopf`` prints it, its parameter's value under ``value``."""
     return {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
-            "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others]}
+            "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others],
+            "equilibrium": list(c.equilibrium)}

@@ -21,6 +21,8 @@ hopf_cycles, first_fold, large_cycle
     The cycles born at a Hopf point; the first fold located cheaply; whether a large cycle is stable.
 picture
     The whole one-parameter picture of one system.
+branch_crossings
+    Every crossing on every equilibrium branch the continuation reaches (``cutterdyn hopf``).
 codim2
     The Hopf curve in two parameters, l1 along it, Bautin points.
 chart, chart_study

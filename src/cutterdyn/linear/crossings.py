@@ -19,7 +19,7 @@ from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
 from .hurwitz import hurwitz_determinant, hurwitz_determinants
 from .numeric import LinearModel, linear_model
 
-__all__ = ["split_eigenvalues", "Crossing", "find_crossings", "find_crossings_in", "boundary_crossing"]
+__all__ = ["split_eigenvalues", "Crossing", "crossing_at", "find_crossings", "find_crossings_in", "boundary_crossing"]
 
 
 def _without_pair(eig: np.ndarray, k: int) -> np.ndarray:
@@ -193,6 +193,24 @@ def _unresolved(a: float, b: float, x: np.ndarray, n: int) -> Crossing:
     return Crossing(kind="unresolved", value=float(0.5 * (a + b)), omega0=nan, dRe=nan, dIm=nan,
                     loses_stability=False, others=(), p=(nan,) * n, delta=(nan,) * n, dDelta=nan,
                     equilibrium=tuple(float(v) for v in x))
+
+
+def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: str) -> Crossing | None:
+    """The crossing of the kind ("hopf" or "static") at the equilibrium ``x`` at R0, located by
+    another route (a continuation's Hopf or fold point): its eigenvalues, transversality and
+    Hurwitz data as :func:`find_crossings` gives them, the determinant's derivative along the
+    equilibrium through ``x``; None where the eigenvalues show no crossing there."""
+    n = lm.n
+
+    def fun(R: float) -> float:
+        q = with_parameters(p, R=R)
+        y = lm.newton(x, q)
+        if y is None:
+            raise EquilibriumError(f"the equilibrium is lost at R = {R:.6g}")
+        c = lm.charpoly(y, q)
+        return hurwitz_determinant(c, n - 1) if kind == "hopf" else float(c[-1])
+
+    return _make_crossing(lm, p, float(R0), np.asarray(x, dtype=float), kind, fun)
 
 
 def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: str, fun) -> Crossing | None:
