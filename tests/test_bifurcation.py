@@ -410,9 +410,32 @@ def test_a_closed_family_finds_its_counterparts_on_a_stored_auto_run(derivation)
     assert not [r for r in rows if r["verdict"] != "agree"]
 
 
+def test_shooting_is_the_second_route_to_the_same_folds_of_cycles(base_parameters, derivation):
+    """The printed controlled model at Kn = 0.5, by collocation (the default) and by single
+    shooting (``engine="shooting"``), two discretizations that share no code but the model: the
+    same families, ending at the same Hopf points, with the same two folds (R to 1e-8, the
+    amplitude to 1e-5, the period to 1e-9)."""
+    from dataclasses import replace
+
+    m = derivation.models[("printed", "controlled")]
+    P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
+             psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)
+    p = parameter_vector(P)
+    got = {e: bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.3),
+                                  replace(CycleSettings(), engine=e)) for e in ("collocation", "shooting")}
+    col, sho = got["collocation"], got["shooting"]
+    assert [b.end for b in col.cycles] == [b.end for b in sho.cycles]
+    a, b = ([s for s in pic.cycles[0].special if s.type == "LPC"] for pic in (col, sho))
+    assert len(a) == len(b) == 2
+    for x, y in zip(a, b):
+        assert_allclose(x.R, y.R, rtol=1e-8)
+        assert_allclose(x.amplitude_omega1, y.amplitude_omega1, rtol=1e-5)
+        assert_allclose(x.period, y.period, rtol=1e-9)
+
+
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
 def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
-    """The fold of cycles on Kn = 0.5 by shooting and by AUTO's collocation, to 1e-4 in R and 1e-3 in amplitude."""
+    """The fold of cycles on Kn = 0.5 by our collocation and by AUTO's, to 1e-4 in R and 1e-3 in amplitude."""
     m = derivation.models[("printed", "controlled")]
     P = dict(base_parameters, L=2.3e-3, H=6.2e-5, K=3975.291472887015, J1=198.47518558082447, J2=198.75574364782648,
              psi_f=3.8, C=-9.872109240793861, gamma=-261.99045013603154, chi=10.0, Kc=1.5, Kn=0.5)

@@ -83,3 +83,4 @@ def test_a_linear_centre_gets_no_special_points():
     assert [sp.type for sp in br.special] == ["END"]
     assert br.end.startswith("amplitude bound reached")
     assert_allclose([pt.R for pt in br.points], 1.0, atol=1e-9)
+
