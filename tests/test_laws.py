@@ -319,8 +319,11 @@ def test_a_hopf_search_over_a_gain_finds_the_gain_of_a_hopf_point_found_over_R(t
     base = ["hopf", "--config", str(path), "--scenario", "fitted", "--variant", "printed", "--system", "controlled"]
 
     def run(*extra):
+        # The Hopf point of the drive at rest (the search over Kc follows that equilibrium); the
+        # search in R also reports the one on the branch switched onto at its branch point.
         assert main(base + list(extra)) == 0, capsys.readouterr().err
-        return [c for c in json.loads(capsys.readouterr().out)["crossings"] if c["kind"] == "hopf"]
+        return [c for c in json.loads(capsys.readouterr().out)["crossings"] if c["kind"] == "hopf"
+                and not any(c.get("equilibrium", ()))]
 
     (h,) = run("--Kc", "1.5", "--R-range", "0.03", "0.1")
     (g,) = run("--Kc", "1.5", "--over", "Kc", "--over-range", "0.5", "2.5", "--set", f"R={h['R0']!r}")
