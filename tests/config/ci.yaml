@@ -20,7 +20,11 @@ stability:
 simulation:
   t_end: 100.0
   cases:
-    fig8: {t_end: 150.0}
+    # Fig. 8's printed model at eig_mechanical decays very slowly (R = 0.0566 against its R0 =
+    # 0.0565): over 150 s its swing shrinks 1.9 % a window, under cycle_tol (2 %), so the batched
+    # route of the uncertainty stage calls it a cycle while the stage's own calls it decaying (its
+    # deviation 3.3 % a window); over 200 s both see 4 %, and .ci/run checks that they agree.
+    fig8: {t_end: 200.0}
     fig9: {t_end: 150.0}
     fig10: {t_end: 150.0}
   chi_sweep: {range: [-50.0, 50.0], n: 5}
