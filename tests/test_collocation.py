@@ -75,6 +75,42 @@ def test_product_eigenvalues_are_relatively_accurate_across_sixty_decades():
     assert_allclose(w, [1e-30, 1.0, 1e30], rtol=1e-8)
 
 
+def test_a_complex_pair_keeps_its_conjugate_beside_multipliers_at_zero():
+    """A pair 1.82 exp(+/-2.46i) beside multipliers 0.2, 1e-400 and 1e-480: the roots of the two
+    below what the product's rounding resolves, at random angles, once dropped the pair's conjugate
+    (a torus point of a stiff family was missed)."""
+    rng = np.random.default_rng(2)
+    N, k = 40, 5
+    S = [np.linalg.qr(rng.normal(size=(k, k)))[0] @ np.diag(rng.uniform(0.5, 2.0, k)) for _ in range(N)]
+    S.append(S[0])
+    r, th = 1.82 ** (1 / N), -2.46 / N
+    D = np.zeros((k, k))
+    D[:2, :2] = r * np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+    D[2, 2], D[3, 3], D[4, 4] = 0.2 ** (1 / N), 1e-10, 1e-12
+    B = np.array([S[j + 1] @ D @ np.linalg.inv(S[j]) for j in range(N)])
+    mu = product_eigenvalues(B)
+    pair = 1.82 * np.exp(2.46j)
+    assert_allclose(np.sort_complex(mu[np.abs(mu) > 0.1]), np.sort_complex([pair.conjugate(), 0.2, pair]), rtol=1e-8)
+    assert np.sum(np.abs(mu) < 1e-300) == 2
+
+
+def test_a_multiplier_far_below_rounding_costs_the_others_no_accuracy():
+    """640 factors whose product has eigenvalues 0.97 exp(+/-1.1i), 0.15 and e^-5500 (a stiff
+    state over a long period): grouping by the full spread, 640 groups, gave 1e235 for 0.97."""
+    rng = np.random.default_rng(3)
+    N, k = 640, 4
+    S = [np.linalg.qr(rng.normal(size=(k, k)))[0] @ np.diag(rng.uniform(0.5, 2.0, k)) for _ in range(N)]
+    S.append(S[0])
+    r, th = 0.97 ** (1 / N), 1.1 / N
+    D = np.zeros((k, k))
+    D[:2, :2] = r * np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+    D[2, 2], D[3, 3] = 0.15 ** (1 / N), np.exp(-5500 / N)
+    B = np.array([S[j + 1] @ D @ np.linalg.inv(S[j]) for j in range(N)])
+    mu = product_eigenvalues(B)
+    assert_allclose(np.sort(np.abs(mu))[1:], [0.15, 0.97, 0.97], rtol=1e-8)
+    assert np.min(np.abs(mu)) < 1e-300
+
+
 def test_condensed_solve_equals_the_dense_bordered_solve():
     lm = _circle_model(-0.5)
     pr, orb, _ = _solve(lm, np.array([1.0, 1.0, -0.5]), N=7, m=3)

@@ -182,15 +182,17 @@ class Orbit:
         b = basis(self.m)
         return np.einsum("i,jin->jn", b.mth, self.local(X)) * (self.m / self.h[:, None]) ** self.m
 
-    def adapted(self, scale: np.ndarray, X_extra: tuple[np.ndarray, ...] = (), N: int | None = None
-                ) -> tuple["Orbit", tuple]:
+    def adapted(self, scale: np.ndarray, X_extra: tuple[np.ndarray, ...] = (), N: int | None = None,
+                floor: np.ndarray | None = None) -> tuple["Orbit", tuple]:
         """The orbit on a mesh of ``N`` intervals (default as many as now) that equidistributes AUTO's
         error estimate, and the node arrays ``X_extra`` (a tangent's states, say) moved onto it.
 
         The (m + 1)-th derivative at each mesh point is the jump of the m-th between the intervals on
         either side over their mean width; each state is measured in units of ``scale``; an
         interval's share of the error is its width times the mean of its ends' estimates to the
-        power 1 / (m + 1). The new mesh gives every interval an equal share."""
+        power 1 / (m + 1). The new mesh gives every interval an equal share; with ``floor`` (one per
+        current interval), that many intervals per unit τ are added to the orbit's own (the
+        linearization's resolution: ``N`` then counts both)."""
         m = self.m
         N = self.N if N is None else int(N)
         d = self.mth_derivatives() / scale
@@ -200,6 +202,8 @@ class Orbit:
         # A floor keeps every interval some width where the estimate vanishes (a sinusoid's near-zero
         # higher derivatives, rounding).
         e = np.maximum(e, 1e-3 * max(float(np.mean(e)), 1e-300))
+        if floor is not None:
+            e = e * self.N / float(np.sum(e * h)) + floor  # the orbit's density at its N, and the floor's
         cum = np.concatenate([[0.0], np.cumsum(e * h)])
         tau = np.interp(np.linspace(0.0, cum[-1], N + 1), cum, self.tau)
         tau[0], tau[-1] = 0.0, 1.0

@@ -28,7 +28,14 @@ import numpy as np
 
 from ..simulation.kernels.compiled import collocation_kernels
 
-__all__ = ["flow_bases", "floquet_multipliers", "product_eigenvalues"]
+__all__ = ["MAX_GROUPS", "flow_bases", "floquet_multipliers", "product_eigenvalues"]
+
+
+#: The most groups of the lifted form. The spread estimate counts multipliers far below rounding
+#: (a stiff state's e^-5000), which need no relative accuracy; past about a hundred groups the
+#: block-cyclic matrix's M-th roots, spaced 2π/M on their circles, mix under its rounding and the
+#: powers ν^M amplify it M-fold: 256 and 640 groups gave multipliers of 1e21 and 1e235 for 0.97.
+MAX_GROUPS = 64
 
 
 def flow_bases(flow: np.ndarray) -> np.ndarray:
@@ -66,9 +73,16 @@ def _lifted(B: np.ndarray, bounds: np.ndarray) -> np.ndarray:
     # roots at ±π/M, a period doubling's multiplier).
     delta = 0.1 * np.pi / M
     shifted = np.mod(np.angle(nu) + np.pi / M - delta, 2 * np.pi)
-    pick = nu[shifted < 2 * np.pi / M]
-    if pick.size != k:  # (rounding at the branch's edge)
-        pick = nu[np.argsort(shifted)[:k]]
+    inside = shifted < 2 * np.pi / M
+    pick = nu[inside]
+    if pick.size != k:
+        # A multiplier at the noise floor (0, or past what a double holds) has M roots of rounding
+        # size at random angles: the sector then holds more or fewer than one root of each. The
+        # largest in the sector are the multipliers' roots (the smallest dropped); missing ones are
+        # filled from the smallest outside it (dropping by angle lost a complex pair's conjugate).
+        pick = pick[np.argsort(-np.abs(pick))][:k]
+        rest = nu[~inside]
+        pick = np.concatenate([pick, rest[np.argsort(np.abs(rest))][:k - pick.size]])
     # ν^M scaled back, in logs: |μ| may pass what a double holds only where the orbit's growth does.
     return np.exp(M * np.log(pick.astype(complex)) + log_scale)
 
@@ -81,7 +95,8 @@ def product_eigenvalues(B: np.ndarray, per_group: float = np.log(1e3)) -> np.nda
     moderate size and computed to rounding by QR: the root of each on the principal branch, raised to
     the M-th power and scaled back, is the eigenvalue, relatively accurate however far the product's
     spread (1e-30 to 1e30: the lifted form of a periodic eigenproblem). M is as many as the spread
-    needs at ``per_group`` (e^per_group per group), the spread bounded from the largest eigenvalue
+    needs at ``per_group`` (e^per_group per group, at most :data:`MAX_GROUPS` groups), the spread
+    bounded from the largest eigenvalue
     and the determinant (Π det B_j, exact in logs); the groups' bounds at equal shares of the
     factors' summed conditions (bounded by their norms and determinants), so that a stretch of fast
     growth (a saddle's passage) is split finely.
@@ -96,12 +111,13 @@ def product_eigenvalues(B: np.ndarray, per_group: float = np.log(1e3)) -> np.nda
     share = np.cumsum(k * np.log(np.linalg.norm(B, axis=(1, 2))) - logdet) + np.arange(1, N + 1) * 1e-12
     M = min(N, 8)
     for _ in range(4):
+        M = min(M, MAX_GROUPS)
         bounds = np.unique(np.searchsorted(share, share[-1] * np.arange(M) / M, side="right").clip(0, N - 1))
         bounds[0] = 0
         mu = _lifted(B, bounds)
         big = float(np.max(np.log(np.abs(mu) + 1e-300)))
         need = int(np.ceil(max(k * big - float(np.sum(logdet)), 0.0) / per_group)) + 1
-        if need <= M or M == N:
+        if need <= M or M == min(N, MAX_GROUPS):
             return mu
         M = min(N, need)
     return mu

@@ -44,6 +44,11 @@ from .orbit_state import OrbitState, orbit_point, tests_of
 from .points import SpecialPoint
 from .shooting import OrbitPoint
 
+#: The mesh resolves the linearization's fastest rotation to about this angle per interval (the
+#: Gauss collocation's stability function, the (m, m) Padé approximant of exp, is exact to ~1e-8
+#: per interval there at m = 4).
+RADIANS_PER_INTERVAL = 1.0
+
 __all__ = ["OrbitContinuation"]
 
 
@@ -188,18 +193,39 @@ class OrbitContinuation(OrbitEnds, Continuation):
     # -- the steps ------------------------------------------------------------------------------
     def _resolved(self, st: OrbitState) -> OrbitState:
         """``st``, or where its trivial multiplier's error passes ``precision``, the same orbit on an
-        adapted mesh of twice as many intervals, corrected there: a special point is located on a
-        mesh that resolves it (the branch's own steps refine theirs at the next adaptation)."""
-        s = self.s
-        if abs(st.trivial - 1.0) <= s.precision or 2 * st.orbit.N > s.ntst_max:
+        adapted mesh of twice as many intervals, and where the mesh misses the linearization's floor
+        (:meth:`_linear_floor`) with the floor's intervals added, corrected there: a special point
+        is located on a mesh that resolves it (the branch's own steps refine theirs at the next
+        adaptation; their tests only detect the point)."""
+        s, N = self.s, st.orbit.N
+        floor = self._linear_floor(st.orbit)
+        coarse = abs(st.trivial - 1.0) > s.precision and 2 * N <= s.ntst_max
+        turning = np.max(floor * st.orbit.h) > 1.5 and N < s.ntst_max
+        if not (coarse or turning):
             return st
-        orb, (tX,) = st.orbit.adapted(self.S, (st.t[:-2].reshape(st.orbit.X.shape),), 2 * st.orbit.N)
+        extra = int(np.ceil(np.sum(floor * st.orbit.h))) if turning else 0
+        orb, (tX,) = st.orbit.adapted(self.S, (st.t[:-2].reshape(st.orbit.X.shape),),
+                                      min((2 if coarse else 1) * N + extra, s.ntst_max), floor if turning else None)
         moved = OrbitState(orb, self._normalize(orb, np.concatenate([tX.ravel(), st.t[-2:]])), None, None, 0)
         fine = self.correct(moved, 0.0)
         if fine is None:
             return st
         fine.t = moved.t
         return fine
+
+    def _linear_floor(self, orbit: Orbit) -> np.ndarray:
+        """(N,) the least mesh density (intervals per unit τ) on each interval that resolves the
+        linearization's fastest rotation, T max |Im λ(J(x))| / :data:`RADIANS_PER_INTERVAL`: the
+        multipliers come from it, and a mesh adapted to the orbit alone starves a slow stretch
+        (a saddle-focus passage) where the variational flow still turns fast (there a 320-interval
+        mesh gave a torus pair 0.9999 for 0.9727)."""
+        X = orbit.X[::orbit.m]
+        J = self.pr.lm.jacobian_batch(X, np.broadcast_to(self.pr.params(orbit.lam), (orbit.N, self.pr.p.size)))
+        with np.errstate(invalid="ignore"):
+            w = np.max(np.abs(np.linalg.eigvals(J).imag), axis=1)
+        w = np.nan_to_num(w, nan=0.0, posinf=0.0)
+        w = np.maximum(w, np.roll(w, -1))  # the faster of an interval's two ends
+        return orbit.T * w / RADIANS_PER_INTERVAL
 
     def _adapt(self) -> None:
         """Move the current orbit and its tangent onto an adapted mesh, twice as fine where the

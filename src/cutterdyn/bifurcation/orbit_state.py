@@ -53,16 +53,32 @@ class OrbitState:
         return float(np.max(np.abs(self.jac.solve(probe))))
 
 
+def _product(factors: np.ndarray, log_abs: np.ndarray, angle: np.ndarray) -> float:
+    """The real part of the product of ``factors`` (closed under conjugation); where it overflows
+    (a stiff family's multipliers reach 1e300), its sign and size from the factors' logs and angles."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        value = float(np.real(np.prod(factors)))
+    if np.isfinite(value):
+        return value
+    return float(np.cos(np.sum(angle)) * np.exp(min(float(np.sum(log_abs)), 700.0)))
+
+
 def tests_of(state: OrbitState) -> dict[str, float]:
-    """The test functions of LPC, PD, NS and BPC at a converged orbit."""
-    mu = state.multipliers
-    ns = 1.0 + 0j
-    for i in range(mu.size):
-        for j in range(i + 1, mu.size):
-            ns *= mu[i] * mu[j] - 1.0
+    """The test functions of LPC, PD, NS and BPC at a converged orbit (their sign and size kept
+    where the product overflows)."""
+    mu = np.nan_to_num(np.asarray(state.multipliers, dtype=complex))
+    i, j = np.triu_indices(mu.size, 1)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        pairs = mu[i] * mu[j] - 1.0
+        huge = ~np.isfinite(pairs)
+        log_mu = np.log(np.abs(mu))
+        pair_log = np.where(huge, log_mu[i] + log_mu[j], np.log(np.abs(pairs)))
+        pair_angle = np.where(huge, np.angle(mu[i]) + np.angle(mu[j]), np.angle(pairs))
+        ns = _product(pairs, pair_log, pair_angle)
+        pd = _product(mu + 1.0, np.log(np.abs(mu + 1.0)), np.angle(mu + 1.0))
+        bpc = _product(mu - 1.0, np.log(np.abs(mu - 1.0)), np.angle(mu - 1.0))
     t_lam = float(state.t[-1])
-    return {"LPC": t_lam, "PD": float(np.real(np.prod(mu + 1.0))), "NS": float(np.real(ns)),
-            "BPC": t_lam * float(np.real(np.prod(mu - 1.0)))}
+    return {"LPC": t_lam, "PD": pd, "NS": ns, "BPC": t_lam * bpc}
 
 
 def orbit_point(state: OrbitState, measured: int) -> OrbitPoint:
