@@ -329,7 +329,8 @@ class CycleContinuation(CycleEnds, Continuation):
                     q.special = False
             data.update(equilibrium=[float(v) for v in x_eq], distance=float(dist),
                         period_ratio=float(last.T / self.hopf_period))
-            note = (f"homoclinic orbit at R = {last.R:.10g}: the period {last.T:.6g} is "
+            name = self.pr.lm.model.parameter_names[0]
+            note = (f"homoclinic orbit at {name} = {last.R:.10g}: the period {last.T:.6g} is "
                     f"{last.T / self.hopf_period:.3g} Hopf periods and the orbit passes within {dist:.2g} of "
                     f"its size from an equilibrium")
         br.end, br.complete = note, complete and note != SHRANK_AT_START

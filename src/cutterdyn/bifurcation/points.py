@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["SpecialPoint", "SPECIAL_POINT_COLUMNS", "EQUILIBRIUM_TYPES", "CYCLE_TYPES"]
+__all__ = ["SpecialPoint", "SPECIAL_POINT_COLUMNS", "EQUILIBRIUM_TYPES", "CYCLE_TYPES", "named_columns"]
 
 #: Types of special points on equilibrium branches: Hopf, limit (fold) and branch points.
 EQUILIBRIUM_TYPES = ("HB", "LP", "BP")
@@ -19,6 +19,16 @@ CYCLE_TYPES = ("LPC", "PD", "NS", "BPC")
 
 SPECIAL_POINT_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "type", "R", "amplitude_omega1", "period",
                          "engine", "note")
+
+_FIXED = ("model", "branch", "type", "period", "note")
+
+
+def named_columns(parameter: str, measured: str) -> tuple[str, ...]:
+    """The columns of a configured model's ``special_points.csv``: the continued parameter and the
+    measured state's amplitude by their own names (``r``, ``amplitude_x``), no gains (a parameter
+    named like a fixed column is ``parameter_<name>``)."""
+    name = f"parameter_{parameter}" if parameter in _FIXED else parameter
+    return ("model", "branch", "type", name, f"amplitude_{measured}", "period", "note")
 
 
 @dataclass
@@ -56,3 +66,8 @@ class SpecialPoint:
         """The row of ``special_points.csv`` (``context``: variant, system, Kc, Kn, engine)."""
         return {**context, "branch": self.branch, "type": self.type, "R": self.R,
                 "amplitude_omega1": self.amplitude_omega1, "period": self.period, "note": self.note}
+
+    def named_row(self, columns: tuple[str, ...], model: str) -> dict:
+        """The row under :func:`named_columns` ``columns``, of the model named ``model``."""
+        return dict(zip(columns, (model, self.branch, self.type, self.R, self.amplitude_omega1, self.period,
+                                  self.note)))

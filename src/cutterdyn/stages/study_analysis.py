@@ -20,7 +20,7 @@ from ..bifurcation.auto.runner import AutoRunner
 from ..bifurcation.auto_drive import auto_step
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
-from ..bifurcation.points import SPECIAL_POINT_COLUMNS
+from ..bifurcation.points import named_columns
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
@@ -69,7 +69,8 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
             row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
                                                 with_parameters(p, R=c.value), c.omega0, pic.cycles)
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
-    special = [sp.row(**context) for sp in pic.special_points]
+    columns = named_columns(sc.continuation_parameter, model.measured_state)
+    special = [sp.named_row(columns, model.variant) for sp in pic.special_points]
     check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
                             step=auto_step((lo, hi)))
     analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
@@ -86,7 +87,7 @@ def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_run
     out_dir = Path(out_dir)
     analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner,
                                                 model=load_model_record(model_record))
-    write_csv(special, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
+    write_csv(special, named_columns(analysis["parameter"], analysis["measured_state"]), out_dir / "special_points.csv")
     write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(analysis, out_dir / "analysis.json")
     for b in analysis["branches"]:
