@@ -38,3 +38,23 @@ def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(base_parameters
     # Both cycles at R = 0.09 are found on the branch and overlaid; the small one unstable.
     assert info["cycles_overlaid"] == 2
     assert sorted(info["cycle_stability"]) == [False, True]
+
+
+def test_a_configured_models_basins_are_told_by_its_own_measured_state():
+    """The same bistable r-dynamics as a configured model with states u, v (no omega1): from
+    r = 0.1, inside the unstable cycle (r = 0.47 at mu = -0.1), it decays; from r = 0.8 it
+    settles on the stable cycle (r = 0.94)."""
+    from cutterdyn.model.configured import configured_model
+    from cutterdyn.simulation.basins import BasinSlice, basin_outcomes
+    from cutterdyn.simulation.trajectories import SimulationSettings
+
+    g = "(mu + (u**2 + v**2) - (u**2 + v**2)**2)"
+    spec = {"states": ["u", "v"], "parameters": {"mu": -0.1}, "measured_state": "v",
+            "equations": {"u": f"{g}*u - 2*v", "v": f"2*u + {g}*v"}}
+    model = configured_model("bistable", spec)
+    e1, e2 = np.eye(2)
+    sl = BasinSlice(x_eq=np.zeros(2), d1=e1, d2=e2, a=np.array([0.1, 0.8]), b=np.array([0.0]))
+    p = np.array([-0.1])
+    assert model.measured_index == 1
+    out = basin_outcomes(model, p, sl, 200.0, SimulationSettings(), 1e-8)
+    assert out == ["decays", "limit_cycle"]

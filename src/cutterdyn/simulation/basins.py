@@ -60,7 +60,7 @@ def basin_outcomes(model: StateModel, p: np.ndarray, slice_: BasinSlice, t_end: 
     """The classified outcome from every point of the slice (in the order of :meth:`BasinSlice.points`)."""
     X0 = slice_.points()
     N = X0.shape[0]
-    iw = model.state_names.index("omega1")
+    iw = model.measured_index
     st = integrate_batch(compiled_rhs(model), X0, np.tile(p, (N, 1)), np.tile(slice_.x_eq, (N, 1)), t_end,
                          settings.bound, settings.window, iw, rtol)
     return [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],

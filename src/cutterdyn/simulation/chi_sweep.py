@@ -44,7 +44,7 @@ def case_outcomes_at(models: Mapping[tuple[str, str], StateModel], points: Seque
         Xeq.append(x if x is not None else np.full(lm.n, np.nan))
     Xeq = np.array(Xeq)
     X0 = Xeq + np.asarray(case.x0)
-    iw = models[key].state_names.index("omega1")
+    iw = models[key].measured_index
     st = integrate_batch(compiled_rhs(models[key]), X0, P, Xeq, case.t_end, settings.bound, settings.window, iw, rtol)
     res = []
     for k in range(len(points)):
