@@ -10,7 +10,7 @@ rule study_model:
     output:
         "results/study/models/{model}.json",
     params:
-        config=CONFIG,
+        config=study_section,
     log:
         "logs/study/model_{model}.log",
     conda:
@@ -29,7 +29,7 @@ rule study_analysis:
         special_points="results/study/{scenario}/special_points.csv",
         crosscheck="results/study/{scenario}/crosscheck.csv",
     params:
-        config=CONFIG,
+        config=study_section,
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
     log:
         "logs/study/{scenario}.log",
@@ -48,7 +48,7 @@ rule study_chart:
         record="results/study/{scenario}/chart.json",
         figure="results/study/{scenario}/chart.png",
     params:
-        config=CONFIG,
+        config=study_section,
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
     log:
         "logs/study/chart_{scenario}.log",
@@ -68,7 +68,7 @@ rule study_case:
         trajectory="results/study/cases/{case}.csv",
         figure="results/study/cases/{case}.png",
     params:
-        config=CONFIG,
+        config=study_section,
         out_dir=lambda wildcards: "results/study/cases",
     log:
         "logs/study/case_{case}.log",

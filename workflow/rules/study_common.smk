@@ -55,3 +55,20 @@ def scenario_model_record(wildcards):
 def rule_sources(script):
     """The package sources behind a study rule's adapter (changing them reruns the rule)."""
     return script_sources(Path(workflow.basedir) / "workflow" / "scripts" / f"{script}.py")
+
+
+def study_section(wildcards):
+    """The part of the config a study job reads, and so reruns for (its params): the model, the
+    scenario (with a case, the case and the simulation settings), never the whole config."""
+    out = {}
+    if hasattr(wildcards, "case"):
+        out["cases"] = {wildcards.case: CONFIG["cases"][wildcards.case]}
+        out["simulation"] = CONFIG.get("simulation") or {}
+        scenario = CONFIG["cases"][wildcards.case]["scenario"]
+    else:
+        scenario = getattr(wildcards, "scenario", None)
+    if scenario is not None:
+        out["scenarios"] = {scenario: CONFIG["scenarios"][scenario]}
+    model = CONFIG["scenarios"][scenario]["model"] if scenario is not None else wildcards.model
+    out["models"] = {model: CONFIG["models"][model]}
+    return out
