@@ -173,6 +173,13 @@ def test_every_rule_lists_its_adapters_sources():
                 assert f'code=rule_sources("{script.group(1)}")' in block, (smk.name, block.split(":")[0])
 
 
+def test_every_rule_writes_a_benchmark_file():
+    """Each rule times its job (bench_pipeline.py reads results/benchmarks/), a study's too."""
+    for smk in sorted((ROOT / "workflow" / "rules").glob("*.smk")):
+        for block in re.split(r"(?m)^rule ", smk.read_text())[1:]:
+            assert re.search(r'benchmark:\s*\n\s*"results/benchmarks/', block), (smk.name, block.split(":")[0])
+
+
 def test_the_readme_maps_every_subject():
     readme = (ROOT / "README.md").read_text()
     for pkg in sorted(p.parent.name for p in PACKAGE_DIR.glob("*/__init__.py")):

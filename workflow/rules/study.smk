@@ -13,6 +13,8 @@ rule study_model:
         config=study_section,
     log:
         "logs/study/model_{model}.log",
+    benchmark:
+        "results/benchmarks/study/model_{model}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -33,6 +35,8 @@ rule study_analysis:
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
     log:
         "logs/study/{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/{scenario}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -52,6 +56,8 @@ rule study_chart:
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
     log:
         "logs/study/chart_{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/chart_{scenario}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -72,6 +78,8 @@ rule study_case:
         out_dir=lambda wildcards: "results/study/cases",
     log:
         "logs/study/case_{case}.log",
+    benchmark:
+        "results/benchmarks/study/case_{case}.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -90,6 +98,8 @@ rule study_claims:
         claims=STUDY_CLAIMS,
     log:
         "logs/study/claims.log",
+    benchmark:
+        "results/benchmarks/study/claims.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
@@ -117,6 +127,8 @@ rule study_report:
         template_dir=Path(workflow.basedir) / "report",
     log:
         "logs/study/report.log",
+    benchmark:
+        "results/benchmarks/study/report.tsv"
     conda:
         "../envs/cutterdyn.yaml"
     script:
