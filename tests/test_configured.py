@@ -286,12 +286,15 @@ def test_the_normal_form_of_a_configured_model_agrees_with_c1_transversality_and
     crossing's dRe, and its predicted cycle against the continued one near the Hopf point."""
     from cutterdyn.stages.study_analysis import analyse_scenario
 
-    analysis, special, _ = analyse_scenario(li2002, "nontrivial", [], None)
+    analysis, special, _, panel = analyse_scenario(li2002, "nontrivial", [], None)
     (hopf,) = [c for c in analysis["crossings"] if c["kind"] == "hopf"]
     # Its special points in the model's own names: no gains, no R, no omega1.
     name, amp = analysis["parameter"], f"amplitude_{analysis['measured_state']}"
     assert name != "R" and all(set(r) == {"model", "branch", "type", name, amp, "period", "note"} for r in special)
     assert_allclose([r[name] for r in special if r["type"] == "HB"], [hopf["value"]], rtol=1e-9)
+    assert (panel["xlabel"], panel["ylabel"]) == (name, f"amplitude of {analysis['measured_state']}")
+    assert [b["kind"] for b in panel["branches"]].count("cycle") == len(analysis["branches"]) - sum(
+        1 for b in analysis["branches"] if b["branch"].startswith("EQ"))
     nf = hopf["normal_form"]
     assert_allclose([nf["a"], nf["b"]], [nf["a_from_c1"], nf["b_from_c1"]], rtol=1e-10)
     sc = resolve_model_scenario(li2002, "nontrivial")

@@ -22,7 +22,8 @@ rule study_model:
 
 
 rule study_analysis:
-    """One scenario of a configured model: crossings, l1, the bifurcation picture, AUTO's cross-check."""
+    """One scenario of a configured model: crossings, l1, the bifurcation picture and its diagram, AUTO's
+    cross-check."""
     input:
         model=scenario_model_record,
         code=rule_sources("study_analysis"),
@@ -30,6 +31,8 @@ rule study_analysis:
         analysis="results/study/{scenario}/analysis.json",
         special_points="results/study/{scenario}/special_points.csv",
         crosscheck="results/study/{scenario}/crosscheck.csv",
+        diagram="results/study/{scenario}/diagram.png",
+        diagram_svg="results/study/{scenario}/diagram.svg",
     params:
         config=study_section,
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
@@ -113,6 +116,7 @@ rule study_report:
         models=expand("results/study/models/{model}.json", model=MODELS),
         analyses=expand("results/study/{scenario}/analysis.json", scenario=SCENARIOS),
         crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=SCENARIOS),
+        diagrams=expand("results/study/{scenario}/diagram.png", scenario=SCENARIOS),
         cases=expand("results/study/cases/{case}.json", case=CASES),
         figures=expand("results/study/cases/{case}.png", case=CASES),
         charts=expand("results/study/{scenario}/chart.json", scenario=CHARTS),

@@ -13,5 +13,7 @@ with one_line_errors():
     checks = {a: read_csv(p) for a, p in zip(analyses, snakemake.input.crosschecks)}
     cases = [(read_json(j), f) for j, f in zip(snakemake.input.cases, snakemake.input.figures)]
     charts = [(read_json(j), f) for j, f in zip(snakemake.input.charts, snakemake.input.chart_figures)]
+    diagrams = dict(zip(analyses, snakemake.input.diagrams))
     run_study_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
-                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases, charts)
+                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases, charts,
+                     diagrams)

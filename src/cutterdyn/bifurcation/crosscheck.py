@@ -69,6 +69,7 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
     """Cross-check rows for one system and gains (see the module docstring); ``settings``: those
     ``pic``'s cycle branches were continued with (their bounds); ``step``: :func:`auto_picture`'s."""
     # A study's rows are tagged by its model's name; the paper's by the system and gains.
+    pn = model.parameter_names[0]  # the continued parameter's name, in each row's quantity
     tag = context.get("tag") or f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
     if not pic.equilibria:
         return []
@@ -96,7 +97,7 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                 continue
             a = _nearest(auto.points(code), sp.R, 0.005, sp.x)
             key = "R0" if sp.type == "HB" else "R"
-            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} R at {sp.R:.6g}", sp.R, a.R if a else None, key))
+            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} {pn} at {sp.R:.6g}", sp.R, a.R if a else None, key))
             if sp.type == "HB":
                 ac = auto.cycles_from(a.R, x=a.state()) if a is not None else None
                 om = 2 * np.pi / ac.points[0].period if ac is not None and ac.points else None
@@ -113,7 +114,7 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
             same = [x for x in auto_special if AUTO_TYPES[x.type] == sp.type and abs(x.R - sp.R) < 0.05 * sp.R
                     and abs(x.amplitude_omega1 - sp.amplitude_omega1) < 0.2 * max(sp.amplitude_omega1, 1e-12)]
             x = min(same, key=lambda x: abs(x.R - sp.R)) if same else None
-            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} R at {sp.R:.6g}", sp.R, x.R if x else None, "R"))
+            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} {pn} at {sp.R:.6g}", sp.R, x.R if x else None, "R"))
             rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} amplitude at {sp.R:.6g}", sp.amplitude_omega1,
                              x.amplitude_omega1 if x else None, "amplitude"))
         R = np.array([pt.R for pt in b.points])
@@ -136,21 +137,21 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                 # R barely moves along the branch here: R at the amplitude is the well-posed comparison.
                 theirs = _on_curves(curves, 1, a_, 0, r)
                 if theirs[0] is not None:
-                    rows.append(_row(context, where, f"R at amplitude {a_:.6g}", r, theirs[0], "R"))
+                    rows.append(_row(context, where, f"{pn} at amplitude {a_:.6g}", r, theirs[0], "R"))
                     rows.append(_row(context, where, f"period at amplitude {a_:.6g}", t_, theirs[2], "period"))
                     continue
                 # AUTO's curve does not reach this amplitude (the amplitude wiggles where R has
                 # settled on a homoclinic orbit): R and the amplitude at the same period.
                 theirs = _on_curves(curves, 2, t_, 0, r)
                 if theirs[0] is not None:
-                    rows.append(_row(context, where, f"R at period {t_:.6g}", r, theirs[0], "R"))
+                    rows.append(_row(context, where, f"{pn} at period {t_:.6g}", r, theirs[0], "R"))
                     rows.append(_row(context, where, f"amplitude at period {t_:.6g}", a_, theirs[1], "amplitude"))
                     continue
                 if k == len(R) - 1 and curves:
                     # Both stop on the same bound, located each on its own mesh: the ends compared.
                     end = min((cv for cv in curves), key=lambda cv: ((cv[0][-1] - r) / r) ** 2
                               + ((cv[1][-1] - a_) / max(a_, 1e-300)) ** 2)
-                    rows.append(_row(context, where, "R at the end", r, float(end[0][-1]), "R"))
+                    rows.append(_row(context, where, f"{pn} at the end", r, float(end[0][-1]), "R"))
                     rows.append(_row(context, where, "amplitude at the end", a_, float(end[1][-1]), "amplitude"))
                     continue
                 # Else the amplitude at an R AUTO computed, below.
@@ -165,12 +166,12 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                 except RuntimeError:
                     mine = None
             if mine is None:
-                rows.append(_row(context, where, f"amplitude at R = {r:.6g}", a_, None, "amplitude"))
-                rows.append(_row(context, where, f"period at R = {r:.6g}", t_, None, "period"))
+                rows.append(_row(context, where, f"amplitude at {pn} = {r:.6g}", a_, None, "amplitude"))
+                rows.append(_row(context, where, f"period at {pn} = {r:.6g}", t_, None, "period"))
                 continue
-            rows.append(_row(context, where, f"amplitude at R = {near[0]:.6g}", float(mine.amplitude[iw]), near[1],
+            rows.append(_row(context, where, f"amplitude at {pn} = {near[0]:.6g}", float(mine.amplitude[iw]), near[1],
                              "amplitude"))
-            rows.append(_row(context, where, f"period at R = {near[0]:.6g}", mine.T, near[2], "period"))
+            rows.append(_row(context, where, f"period at {pn} = {near[0]:.6g}", mine.T, near[2], "period"))
     return rows
 
 

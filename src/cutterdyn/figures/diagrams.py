@@ -49,8 +49,8 @@ def _diagram_panel(ax, panel: Mapping) -> None:
             for k in ("stable throughout", "unstable throughout", "stable in part") if k in kinds))
         ax.set_yticks([0.0])
     ax.set_title(panel["label"], color=VARIANT_COLORS.get(panel.get("variant"), "k"))
-    ax.set_xlabel(r"$R$ [$\Omega$]")
-    ax.set_ylabel(r"amplitude of $\omega_1$ [rad/s]")
+    ax.set_xlabel(panel.get("xlabel", r"$R$ [$\Omega$]"))
+    ax.set_ylabel(panel.get("ylabel", r"amplitude of $\omega_1$ [rad/s]"))
 
 
 def _diagram_legend(fig) -> None:
@@ -71,7 +71,8 @@ def plot_bifurcation_diagram(panels: Sequence[dict], title: str, paths: Sequence
     ----------
     panels : sequence of dict
         ``{"label", "variant", "branches": [{"kind", "R", "amplitude", "stable"}], "special": [{"type", "R",
-        "amplitude"}], "normal_form": [(label, R, amplitude)], "simulated": [(label, R, amplitude)]}``.
+        "amplitude"}], "normal_form": [(label, R, amplitude)], "simulated": [(label, R, amplitude)]}``, and
+        optionally ``"xlabel"`` and ``"ylabel"`` (the paper's R and ω1 by default).
     cols : int
         Panels to a row.
     panel_height : float

@@ -21,6 +21,7 @@ from ..bifurcation.auto_drive import auto_step
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import named_columns
+from ..figures.diagrams import plot_bifurcation_diagram
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
@@ -33,7 +34,7 @@ from ..pipeline.scenarios import resolve_model_scenario
 __all__ = ["analyse_scenario", "run_study_analysis"]
 
 def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto_runner: AutoRunner | None,
-                     n_grid: int = 400, model: StateModel | None = None) -> tuple[dict, list[dict], list[dict]]:
+                     n_grid: int = 400, model: StateModel | None = None) -> tuple[dict, list[dict], list[dict], dict]:
     """One scenario's analysis, its special points and its AUTO cross-check rows.
 
     ``model``: the scenario's model already built (its study record), else built from the config.
@@ -45,6 +46,9 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
         ``omega0``, ``kind`` and, at a Hopf point, ``l1``, ``psi``, ``criticality``),
         ``branches`` (each branch's end).
     special_points, crosscheck : lists of rows
+    panel : dict
+        The bifurcation diagram's panel (:func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`),
+        labelled by the model's parameter and measured state.
     """
     sc = resolve_model_scenario(config, name, model=model)
     if "range" not in config["scenarios"][name]:
@@ -77,16 +81,21 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                 "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
                 + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles]}
-    return analysis, special, check
+    panel = {**pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant,
+                         model.system, 0.0),
+             "xlabel": sc.continuation_parameter, "ylabel": f"amplitude of {model.measured_state}"}
+    return analysis, special, check, panel
 
 
 def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
                        model_record: str | Path) -> dict:
     """:func:`analyse_scenario` of the model in its record (``study_model``'s), written:
-    ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``."""
+    ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``, ``diagram.png`` and ``.svg``."""
     out_dir = Path(out_dir)
-    analysis, special, check = analyse_scenario(config, name, config.get("claims", []), auto_runner,
-                                                model=load_model_record(model_record))
+    analysis, special, check, panel = analyse_scenario(config, name, config.get("claims", []), auto_runner,
+                                                       model=load_model_record(model_record))
+    plot_bifurcation_diagram([panel], f"{analysis['title']}: bifurcation diagram in {analysis['parameter']}",
+                             [out_dir / "diagram.png", out_dir / "diagram.svg"], cols=1, panel_height=3.0)
     write_csv(special, named_columns(analysis["parameter"], analysis["measured_state"]), out_dir / "special_points.csv")
     write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(analysis, out_dir / "analysis.json")

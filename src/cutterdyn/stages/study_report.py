@@ -28,11 +28,13 @@ def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                       claims: Sequence[Mapping], rows: Sequence[Mapping],
                       crosschecks: Mapping[str, Sequence[Mapping]],
                       cases: Sequence[tuple[Mapping, str | Path]] = (),
-                      charts: Sequence[tuple[Mapping, str | Path]] = ()) -> dict:
+                      charts: Sequence[tuple[Mapping, str | Path]] = (),
+                      diagrams: Mapping[str, str | Path] | None = None) -> dict:
     """What the study's report template shows: its title, models (equations in LaTeX, and by
     energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
     and its cross-check counts, its simulated cases and design charts. ``records`` are the models'
-    records (``study_model``), by name; ``cases`` and ``charts`` each record with its figure's path."""
+    records (``study_model``), by name; ``cases`` and ``charts`` each record with its figure's path;
+    ``diagrams`` each scenario's bifurcation diagram, by scenario."""
     models = []
     for mname, record in records.items():
         spec = config["models"][mname]
@@ -52,6 +54,7 @@ def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                         "claimed": _shown(r["claimed"]), "computed": _shown(r["computed"])} for r in rows],
             "analyses": list(analyses.values()), "crosscheck": counts,
             "cases": [{**c, "figure": figure(path, f"case {c['case']}: {c['outcome']}")} for c, path in cases],
+            "diagrams": {n: figure(path, f"bifurcation diagram of {n}") for n, path in (diagrams or {}).items()},
             "charts": {c["scenario"]: {**c, "figure": figure(path, f"design chart of {c['scenario']}")}
                        for c, path in charts},
             "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
@@ -61,8 +64,9 @@ def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
 def run_study_report(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path,
                      html: str | Path, pdf: str | Path, cases: Sequence[tuple[Mapping, str | Path]] = (),
-                     charts: Sequence[tuple[Mapping, str | Path]] = ()) -> None:
+                     charts: Sequence[tuple[Mapping, str | Path]] = (),
+                     diagrams: Mapping[str, str | Path] | None = None) -> None:
     """:func:`study_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
     data = study_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
-                             charts)
+                             charts, diagrams)
     write_report(data, template_dir, html, pdf, template="study.html.j2")
