@@ -304,3 +304,25 @@ def test_the_normal_form_of_a_configured_model_agrees_with_c1_transversality_and
     check = nf["cycle_check"]
     assert check is not None and check["R"] < hopf["value"]  # subcritical: the cycles lie below
     assert_allclose(check["predicted"], check["continued"], rtol=2e-2)
+
+
+def test_a_family_ending_homoclinic_is_cross_checked_to_its_end():
+    """Lorenz from C+ in r over [2, 30] (the issue's own study): the family from the Hopf point
+    24.7368 ends at the homoclinic orbit r = 13.92656, where single shooting cannot converge; its
+    end is compared with AUTO-07p's end instead of left not_run, and every row agrees."""
+    from cutterdyn.bifurcation.auto.runner import AutoRunner
+    from cutterdyn.stages.study_analysis import analyse_scenario
+
+    runner = AutoRunner()
+    if runner.reason:
+        pytest.skip(runner.reason)
+    config = {"models": {"lorenz": {"states": ["x", "y", "z"], "measured_state": "x",
+                                    "parameters": {"sigma": 10.0, "r": 2.0, "b": 8.0 / 3.0},
+                                    "equations": {"x": "sigma*(y - x)", "y": "r*x - y - x*z", "z": "x*y - b*z"}}},
+              "scenarios": {"cplus": {"model": "lorenz", "continuation_parameter": "r", "range": [2.0, 30.0],
+                                      "equilibrium_seed": [math.sqrt(8 / 3), math.sqrt(8 / 3), 1.0]}}}
+    analysis, _, rows, _ = analyse_scenario(config, "cplus", [], runner)
+    assert any("homoclinic orbit at r = 13.9265" in b["end"] for b in analysis["branches"])
+    ends = [r for r in rows if r["quantity"] == "r at the end"]
+    assert len(ends) == 1 and abs(ends[0]["cutterdyn"] - 13.92655744) < 1e-6
+    assert rows and all(r["verdict"] == "agree" for r in rows), [r for r in rows if r["verdict"] != "agree"]

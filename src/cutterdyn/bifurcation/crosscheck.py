@@ -148,11 +148,7 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                     rows.append(_row(context, where, f"amplitude at period {t_:.6g}", a_, theirs[1], "amplitude"))
                     continue
                 if k == len(R) - 1 and curves:
-                    # Both stop on the same bound, located each on its own mesh: the ends compared.
-                    end = min((cv for cv in curves), key=lambda cv: ((cv[0][-1] - r) / r) ** 2
-                              + ((cv[1][-1] - a_) / max(a_, 1e-300)) ** 2)
-                    rows.append(_row(context, where, f"{pn} at the end", r, float(end[0][-1]), "R"))
-                    rows.append(_row(context, where, "amplitude at the end", a_, float(end[1][-1]), "amplitude"))
+                    rows += _end_rows(context, where, pn, curves, r, a_)
                     continue
                 # Else the amplitude at an R AUTO computed, below.
             # AUTO's computed point nearest ours on the family, and our orbit at exactly its R: two
@@ -165,6 +161,10 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                     mine = orbit_at(problem, b.points[j], near[0])
                 except RuntimeError:
                     mine = None
+            if mine is None and k == len(R) - 1 and near is not None:
+                # Shooting does not converge at the branch's end (a homoclinic orbit's): the ends compared.
+                rows += _end_rows(context, where, pn, curves, r, a_)
+                continue
             if mine is None:
                 rows.append(_row(context, where, f"amplitude at {pn} = {r:.6g}", a_, None, "amplitude"))
                 rows.append(_row(context, where, f"period at {pn} = {r:.6g}", t_, None, "period"))
@@ -173,6 +173,14 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
                              "amplitude"))
             rows.append(_row(context, where, f"period at {pn} = {near[0]:.6g}", mine.T, near[2], "period"))
     return rows
+
+
+def _end_rows(context, where: str, pn: str, curves, r: float, a_: float) -> list[dict]:
+    """Our branch's end (``r``, ``a_``) against the end of AUTO's curve nearest it: both stop on the
+    same bound or limit, located each on its own mesh."""
+    end = min(curves, key=lambda cv: ((cv[0][-1] - r) / r) ** 2 + ((cv[1][-1] - a_) / max(a_, 1e-300)) ** 2)
+    return [_row(context, where, f"{pn} at the end", r, float(end[0][-1]), "R"),
+            _row(context, where, "amplitude at the end", a_, float(end[1][-1]), "amplitude")]
 
 
 def _family(auto: AutoPicture, origin: Mapping, x0: np.ndarray | None = None) -> list:
