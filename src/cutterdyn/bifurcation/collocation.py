@@ -211,12 +211,6 @@ class Orbit:
         new = Orbit(tau, self.at(nodes), self.T, self.lam)
         return new, tuple(self.at(nodes, Xe) for Xe in X_extra)
 
-    def refined(self, N: int) -> "Orbit":
-        """The orbit on a uniform mesh of ``N`` intervals (interpolated)."""
-        tau = np.linspace(0.0, 1.0, N + 1)
-        nodes = (tau[:-1, None] + np.diff(tau)[:, None] * (np.arange(self.m) / self.m)[None, :]).ravel()
-        return Orbit(tau, self.at(nodes), self.T, self.lam)
-
     def doubled(self) -> "Orbit":
         """The same orbit traversed twice, as an orbit of period 2T on a mesh of 2N intervals."""
         tau = np.concatenate([self.tau[:-1], 1.0 + self.tau]) / 2
@@ -253,13 +247,6 @@ class CollocationProblem:
 
     def rhs(self, x: np.ndarray, lam: float) -> np.ndarray:
         return self.lm.rhs(x, self.params(lam))
-
-    def _at_gauss(self, orbit: Orbit):
-        b = basis(orbit.m)
-        loc = orbit.local()
-        Xg = np.einsum("ki,jin->jkn", b.L, loc)
-        dX = np.einsum("ki,jin->jkn", b.D, loc) / orbit.h[:, None, None]
-        return loc, Xg, dX
 
     def system(self, orbit: Orbit, ref_derivative: np.ndarray, jacobian: bool = True):
         """The residual and (optionally) the Jacobian's parts at ``orbit``.

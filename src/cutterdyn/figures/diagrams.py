@@ -93,5 +93,3 @@ def plot_bifurcation_diagram(panels: Sequence[dict], title: str, paths: Sequence
     fig.suptitle(title)
     save_figure(fig, paths, rect=(0, 0.6 / (panel_height * rows + 0.6), 1, 1))
 
-
-__all__.append("plot_bifurcation_diagram")

@@ -101,10 +101,6 @@ class LinearModel:
         """f at each row of ``X`` (N, n) with the parameters of the same row of ``P`` (N, n_p)."""
         return self._batch(self._f, X, P, (self.n,))
 
-    def rhs_R_batch(self, X: np.ndarray, P: np.ndarray) -> np.ndarray:
-        """∂f/∂R (the continuation parameter, a model's first) at each row pair, shape (N, n)."""
-        return self._batch(self._fR, X, P, (self.n,))
-
     def jacobian_batch(self, X: np.ndarray, P: np.ndarray) -> np.ndarray:
         """∂f/∂x at each row pair, shape (N, n, n)."""
         return self._batch(self._J_rows, X, P, (self.n, self.n))
