@@ -96,8 +96,7 @@ def product_eigenvalues(B: np.ndarray, per_group: float = np.log(1e3)) -> np.nda
     the M-th power and scaled back, is the eigenvalue, relatively accurate however far the product's
     spread (1e-30 to 1e30: the lifted form of a periodic eigenproblem). M is as many as the spread
     needs at ``per_group`` (e^per_group per group, at most :data:`MAX_GROUPS` groups), the spread
-    bounded from the largest eigenvalue
-    and the determinant (Π det B_j, exact in logs); the groups' bounds at equal shares of the
+    bounded from the largest eigenvalue and the determinant (Π det B_j, exact in logs); the groups' bounds at equal shares of the
     factors' summed conditions (bounded by their norms and determinants), so that a stretch of fast
     growth (a saddle's passage) is split finely.
     """
@@ -111,7 +110,6 @@ def product_eigenvalues(B: np.ndarray, per_group: float = np.log(1e3)) -> np.nda
     share = np.cumsum(k * np.log(np.linalg.norm(B, axis=(1, 2))) - logdet) + np.arange(1, N + 1) * 1e-12
     M = min(N, 8)
     for _ in range(4):
-        M = min(M, MAX_GROUPS)
         bounds = np.unique(np.searchsorted(share, share[-1] * np.arange(M) / M, side="right").clip(0, N - 1))
         bounds[0] = 0
         mu = _lifted(B, bounds)
@@ -119,7 +117,7 @@ def product_eigenvalues(B: np.ndarray, per_group: float = np.log(1e3)) -> np.nda
         need = int(np.ceil(max(k * big - float(np.sum(logdet)), 0.0) / per_group)) + 1
         if need <= M or M == min(N, MAX_GROUPS):
             return mu
-        M = min(N, need)
+        M = min(N, need, MAX_GROUPS)
     return mu
 
 
