@@ -284,7 +284,7 @@ def test_the_normal_form_of_a_configured_model_agrees_with_c1_transversality_and
     """Li et al.'s Hopf point: the multiple-scales normal form (eqs (33)-(63), every number the
     model's) against Kuznetsov's c1 in the same normalization, its linear term against the
     crossing's dRe, and its predicted cycle against the continued one near the Hopf point."""
-    from cutterdyn.stages.study_analysis import analyse_scenario
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
 
     analysis, special, _, panel = analyse_scenario(li2002, "nontrivial", [], None)
     (hopf,) = [c for c in analysis["crossings"] if c["kind"] == "hopf"]
@@ -311,7 +311,7 @@ def test_a_family_ending_homoclinic_is_cross_checked_to_its_end():
     24.7368 ends at the homoclinic orbit r = 13.92656, where single shooting cannot converge; its
     end is compared with AUTO-07p's end instead of left not_run, and every row agrees."""
     from cutterdyn.bifurcation.auto.runner import AutoRunner
-    from cutterdyn.stages.study_analysis import analyse_scenario
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
 
     runner = AutoRunner()
     if runner.reason:

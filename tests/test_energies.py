@@ -190,7 +190,7 @@ def test_a_studys_model_record_holds_every_step_and_the_balance():
     import json
 
     from cutterdyn.model.state_model import StateModel
-    from cutterdyn.stages.study_model import model_record
+    from cutterdyn.stages.model_record import model_record
 
     cfg = load_config(GEAR)
     record = json.loads(json.dumps(model_record(cfg, "gear_drive_energies")))

@@ -13,7 +13,7 @@ import yaml
 
 from cutterdyn.claims.study import judge_study_claim
 from cutterdyn.pipeline.selection import study_scenarios
-from cutterdyn.stages.study_claims import run_study_claims
+from cutterdyn.stages.model_claims import run_model_claims
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
@@ -47,7 +47,7 @@ def test_a_claim_with_nothing_to_compare_is_not_checkable_and_says_why(tmp_path)
     none = {**ANALYSIS, "crossings": [c for c in ANALYSIS["crossings"] if c["kind"] != "hopf"]}
     row = judge_study_claim(_claim(measure="crossing", kind="hopf", value=14.9), none)
     assert row["verdict"] == "not_checkable" and "no hopf crossing" in row["note"]
-    rows = run_study_claims([_claim(scenario="other", measure="crossing", value=1.0)], {"s": ANALYSIS},
+    rows = run_model_claims([_claim(scenario="other", measure="crossing", value=1.0)], {"s": ANALYSIS},
                             tmp_path / "claims.csv")
     assert rows[0]["verdict"] == "not_checkable" and "not among run.scenarios" in rows[0]["note"]
 
@@ -99,7 +99,7 @@ def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):
     ("gear_drive", "gear", None), ("gear_drive", "gear_energies", None), ("gear_drive", "gear_energies", "K"),
     ("pmsm_li2002", "nontrivial", None)])
 def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp_path, study, scenario, continued):
-    """A study's later jobs take the model from its record (study_model) instead of parsing or
+    """A study's later jobs take the model from its record (model_record) instead of parsing or
     deriving it again: the same equations, characteristic coefficients, parameter order (the
     continued parameter first) and parameter vector as resolved from the config alone."""
     from numpy.testing import assert_array_equal
@@ -107,11 +107,11 @@ def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp
     from cutterdyn.model.state_model import load_model_record
     from cutterdyn.pipeline.config import load_config
     from cutterdyn.pipeline.scenarios import resolve_model_scenario
-    from cutterdyn.stages.study_model import run_study_model
+    from cutterdyn.stages.model_record import run_model_record
 
     cfg = load_config(ROOT / "workflow" / "examples" / study / "config.yaml")
     name = cfg["scenarios"][scenario]["model"]
-    run_study_model(cfg, name, tmp_path / f"{name}.json")
+    run_model_record(cfg, name, tmp_path / f"{name}.json")
     record = load_model_record(tmp_path / f"{name}.json")
     direct = resolve_model_scenario(cfg, scenario, continued)
     given = resolve_model_scenario(cfg, scenario, continued, model=record)

@@ -40,6 +40,35 @@ def test_lint_is_clean():
     assert "Congratulations, your workflow is in a good condition" in proc.stdout + proc.stderr, proc.stdout[-3000:]
 
 
+def _rules_listed(*config_args):
+    proc = _snakemake("--list", *config_args)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return [line.split()[0] for line in proc.stdout.splitlines() if line.strip()]
+
+
+def test_every_config_has_the_same_rules():
+    """One workflow: the paper's config and a study of configured models list the same rules
+    (the config selects the jobs, not the rules), none of them a study's own."""
+    paper = _rules_listed()
+    assert {"derive", "stability", "continuation", "report", "model_record", "scenario_analysis",
+            "model_report"} <= set(paper)
+    for example in ("pmsm_li2002", "gear_drive"):
+        config = ROOT / "workflow" / "examples" / example / "config.yaml"
+        assert _rules_listed("--configfile", str(config)) == paper, example
+    assert not [r for r in paper if r.startswith("study")]
+    assert "if " not in (ROOT / "Snakefile").read_text().split("rule all")[0]  # no fork in the Snakefile
+
+
+def test_a_study_dry_run_has_only_its_own_jobs(tmp_path):
+    """A study's config schedules its configured models' jobs and none of the paper's."""
+    config = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
+    proc = _snakemake("-s", str(ROOT / "Snakefile"), "-d", str(tmp_path), "--configfile", str(config), "-n")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    jobs = {line.split()[0] for line in proc.stdout.split("Job stats:")[1].split("total")[0].splitlines()[3:]
+            if line.strip()}
+    assert jobs == {"model_record", "scenario_analysis", "simulate_case", "model_claims", "model_report", "all"}
+
+
 @pytest.mark.parametrize("storage, partition, expect, refuse", [
     ("accounting_storage/none", "", ["--slurm-status-command squeue", "--slurm-no-account"], ["slurm_partition"]),
     ("accounting_storage/slurmdbd", "gpu2", ["--slurm-status-command sacct", "slurm_partition=gpu2"],

@@ -54,7 +54,7 @@ DOCUMENTS: dict[str, tuple[str, ...]] = {
     "normal_form": (),
     "claim_values": (),
     "model": ("variant", "system", "states", "parameters", "rhs"),
-    # A study's model record (cutterdyn.stages.study_model).
+    # A study's model record (cutterdyn.stages.model_record).
     "study_model": ("model", "form", "state_model", "steps", "balance_residual", "balanced"),
 }
 

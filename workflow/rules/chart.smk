@@ -37,3 +37,25 @@ rule chart:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/chart.py"
+
+
+rule scenario_chart:
+    """A scenario's design chart over (its continuation parameter, chart.y), chart.held at its value."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("scenario_chart"),
+    output:
+        record="results/study/{scenario}/chart.json",
+        figure="results/study/{scenario}/chart.png",
+    params:
+        config=model_section,
+        out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
+    priority: PRIORITY["chart"]
+    log:
+        "logs/study/chart_{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/chart_{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/scenario_chart.py"

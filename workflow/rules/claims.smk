@@ -19,3 +19,23 @@ rule claims:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/claims.py"
+
+
+rule model_claims:
+    """The study's claims, each judged against its scenario's analysis."""
+    input:
+        analyses=expand("results/study/{scenario}/analysis.json", scenario=MODEL_SCENARIOS),
+        cases=expand("results/study/cases/{case}.json", case=MODEL_CASES),
+        code=rule_sources("model_claims"),
+    output:
+        "results/study/claims.csv",
+    params:
+        claims=MODEL_CLAIMS,
+    log:
+        "logs/study/claims.log",
+    benchmark:
+        "results/benchmarks/study/claims.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/model_claims.py"

@@ -24,14 +24,17 @@ except (ConfigError, ClaimsError) as _err:  # a bad config value, or damaged cla
     sys.exit(1)
 
 VARIANTS = CONFIG["run"]["variants"]
-SCENARIOS = CONFIG["run"]["scenarios"]
-for _i, _name in enumerate(SCENARIOS):
-    if is_model_scenario(CONFIG, _name):
-        # The paper's stages run on the paper's model; a configured model's scenarios run as a study.
-        sys.stderr.write(f"config error: run.scenarios[{_i}] = {_name!r}: is a scenario of a configured model among "
-                         "the paper's: run the configured ones as a study of their own (a config whose run.scenarios "
-                         "are all of configured models)\n")
-        sys.exit(1)
+# The run's scenarios of the paper's built-in model (its stages: derivation to report), and those
+# of models the config gives by their equations or energies (models:, the model_* and scenario_*
+# rules). One run is of one kind: the two write separate reports.
+SCENARIOS = [_n for _n in CONFIG["run"]["scenarios"] if not is_model_scenario(CONFIG, _n)]
+MODEL_SCENARIOS = [_n for _n in CONFIG["run"]["scenarios"] if is_model_scenario(CONFIG, _n)]
+if SCENARIOS and MODEL_SCENARIOS:
+    _i, _name = next((_i, _n) for _i, _n in enumerate(CONFIG["run"]["scenarios"]) if _n in MODEL_SCENARIOS)
+    sys.stderr.write(f"config error: run.scenarios[{_i}] = {_name!r}: is a scenario of a configured model among "
+                     "the paper's: run the configured ones as a study of their own (a config whose run.scenarios "
+                     "are all of configured models)\n")
+    sys.exit(1)
 try:
     # A full disk is said before any job, not by two empty job logs.
     check_disk_space(Path.cwd(), run_size_mb(len(SCENARIOS)))
@@ -83,7 +86,7 @@ STAGE_CLAIM_VALUES = [
 
 
 wildcard_constraints:
-    scenario="|".join(SCENARIOS),
+    scenario="|".join(SCENARIOS + MODEL_SCENARIOS),
     lawset="|".join(LAW_SETS) or "no-laws",
     calibration="|".join(CALIBRATIONS) or "no-calibration",
     variant="|".join(MODEL_VARIANTS),
@@ -171,3 +174,55 @@ def uncertainty_fits(wildcards):
     spec = UNCERTAINTY["scenarios"][wildcards.scenario]
     cals = sorted({d["from_fit"] for d in spec["parameters"].values() if isinstance(d, dict) and "from_fit" in d})
     return [FIT_PATTERN.format(calibration=c, variant=CALIBRATIONS[c]["variant"]) for c in cals]
+
+
+# A study of configured models (models:): its claims (claims:), its cases (cases:) and charts
+# (a scenario's chart:), each checked against the run's scenarios before anything runs.
+MODELS = sorted({CONFIG["scenarios"][_name]["model"] for _name in MODEL_SCENARIOS})
+MODEL_CLAIMS = CONFIG.get("claims", [])
+MODEL_CASES = sorted(CONFIG.get("cases") or {})
+MODEL_CHARTS = [_name for _name in MODEL_SCENARIOS if "chart" in CONFIG["scenarios"][_name]]
+if MODEL_SCENARIOS:
+    for _case, _spec in (CONFIG.get("cases") or {}).items():
+        if _spec["scenario"] not in MODEL_SCENARIOS:
+            sys.stderr.write(f"config error: cases.{_case}.scenario = {_spec['scenario']!r}: is not one of run.scenarios "
+                             f"({', '.join(MODEL_SCENARIOS)})\n")
+            sys.exit(1)
+    for _i, _claim in enumerate(MODEL_CLAIMS):
+        if _claim["measure"] == "outcome" and _claim.get("case") not in MODEL_CASES:
+            sys.stderr.write(f"config error: claims[{_i}].case = {_claim.get('case')!r}: an outcome claim names one of "
+                             f"the cases ({', '.join(MODEL_CASES) or 'the config has none'})\n")
+            sys.exit(1)
+    for _i, _claim in enumerate(MODEL_CLAIMS):
+        if _claim["scenario"] not in MODEL_SCENARIOS:
+            sys.stderr.write(f"config error: claims[{_i}].scenario = {_claim['scenario']!r}: is not one of run.scenarios "
+                             f"({', '.join(MODEL_SCENARIOS)})\n")
+            sys.exit(1)
+    for _name in MODEL_SCENARIOS:
+        if "range" not in CONFIG["scenarios"][_name]:
+            sys.stderr.write(f"config error: scenarios.{_name}.range: required: the range of the scenario's "
+                             "continuation parameter that the study analyses\n")
+            sys.exit(1)
+
+
+def scenario_model_record(wildcards):
+    """The model record (model_record's) of a scenario's model, or of a case's scenario's."""
+    scenario = CONFIG["cases"][wildcards.case]["scenario"] if hasattr(wildcards, "case") else wildcards.scenario
+    return f"results/study/models/{CONFIG['scenarios'][scenario]['model']}.json"
+
+
+def model_section(wildcards):
+    """The part of the config a configured model's job reads, and so reruns for (its params): the model, the
+    scenario (with a case, the case and the simulation settings), never the whole config."""
+    out = {}
+    if hasattr(wildcards, "case"):
+        out["cases"] = {wildcards.case: CONFIG["cases"][wildcards.case]}
+        out["simulation"] = CONFIG.get("simulation") or {}
+        scenario = CONFIG["cases"][wildcards.case]["scenario"]
+    else:
+        scenario = getattr(wildcards, "scenario", None)
+    if scenario is not None:
+        out["scenarios"] = {scenario: CONFIG["scenarios"][scenario]}
+    model = CONFIG["scenarios"][scenario]["model"] if scenario is not None else wildcards.model
+    out["models"] = {model: CONFIG["models"][model]}
+    return out

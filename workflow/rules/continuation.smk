@@ -33,3 +33,29 @@ rule continuation:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/continuation.py"
+
+
+rule scenario_analysis:
+    """One scenario of a configured model: crossings, l1, the bifurcation picture and its diagram, AUTO's
+    cross-check."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("scenario_analysis"),
+    output:
+        analysis="results/study/{scenario}/analysis.json",
+        special_points="results/study/{scenario}/special_points.csv",
+        crosscheck="results/study/{scenario}/crosscheck.csv",
+        diagram="results/study/{scenario}/diagram.png",
+        diagram_svg="results/study/{scenario}/diagram.svg",
+    params:
+        config=model_section,
+        out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
+    priority: PRIORITY["scenario_analysis"]
+    log:
+        "logs/study/{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/scenario_analysis.py"

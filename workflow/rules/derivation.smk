@@ -17,3 +17,22 @@ rule derive:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/derive.py"
+
+
+rule model_record:
+    """One model of the study as the analysis uses it (the later jobs read it, none derives it again):
+    by energies, every step of its derivation."""
+    input:
+        code=rule_sources("model_record"),
+    output:
+        "results/study/models/{model}.json",
+    params:
+        config=model_section,
+    log:
+        "logs/study/model_{model}.log",
+    benchmark:
+        "results/benchmarks/study/model_{model}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/model_record.py"

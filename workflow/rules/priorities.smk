@@ -7,7 +7,8 @@
 # before the report.
 FOCUS = claims_scenario(CONFIG)
 PRIORITY = {"compile_kernels": 9, "calibrate": 9, "chain": (8, 6), "continuation": (7, 4), "chart": 5, "typeset": 5,
-            "uncertainty_chunk": 5, "uncertainty": 4, "basins": 3, "case_figures": 3, "chi_sweep": 2}
+            "uncertainty_chunk": 5, "uncertainty": 4, "basins": 3, "case_figures": 3, "chi_sweep": 2,
+            "scenario_analysis": 7, "simulate_case": 3}
 
 
 def scenario_priority(step):

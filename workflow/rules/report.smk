@@ -43,3 +43,54 @@ rule report:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/report.py"
+
+
+rule model_report:
+    """The study's report: its models, its claims with verdicts, each scenario's analysis."""
+    input:
+        claims="results/study/claims.csv",
+        models=expand("results/study/models/{model}.json", model=MODELS),
+        analyses=expand("results/study/{scenario}/analysis.json", scenario=MODEL_SCENARIOS),
+        crosschecks=expand("results/study/{scenario}/crosscheck.csv", scenario=MODEL_SCENARIOS),
+        diagrams=expand("results/study/{scenario}/diagram.png", scenario=MODEL_SCENARIOS),
+        cases=expand("results/study/cases/{case}.json", case=MODEL_CASES),
+        figures=expand("results/study/cases/{case}.png", case=MODEL_CASES),
+        charts=expand("results/study/{scenario}/chart.json", scenario=MODEL_CHARTS),
+        chart_figures=expand("results/study/{scenario}/chart.png", scenario=MODEL_CHARTS),
+        templates=Path(workflow.basedir) / "report" / "study.html.j2",
+        code=rule_sources("model_report"),
+    output:
+        html="results/study/report.html",
+        pdf="results/study/report.pdf",
+    params:
+        config=CONFIG,
+        template_dir=Path(workflow.basedir) / "report",
+    log:
+        "logs/study/report.log",
+    benchmark:
+        "results/benchmarks/study/report.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/model_report.py"
+
+
+# What a run makes (rule all's input): the paper's stages for its scenarios, a study's for configured models'.
+PAPER_TARGETS = [
+    "results/derivation/audit.csv",
+    "results/claims.csv",
+    "results/report/report.html",
+    "results/report/report.pdf",
+    *expand("results/stability/{scenario}/hopf_points.csv", scenario=SCENARIOS),
+    *expand("results/stability/{scenario}/critical_temperatures.csv", scenario=SCENARIOS),
+    *expand("results/nonlinear/{scenario}/normal_form.json", scenario=SCENARIOS),
+    *expand("results/simulations/{scenario}/summary.csv", scenario=SCENARIOS),
+    *expand(rules.case_figures.output, scenario=DETAIL_SCENARIOS),
+    *expand("results/continuation/{scenario}/folds.json", scenario=SCENARIOS),
+    *expand("results/charts/{scenario}/chart.json", scenario=DETAIL_SCENARIOS),
+    *expand("results/sweeps/{scenario}/chi_{variant}.json", scenario=DETAIL_SCENARIOS, variant=VARIANTS),
+    *expand("results/basins/{scenario}/basin_{variant}.json", scenario=DETAIL_SCENARIOS, variant=VARIANTS),
+    *(["results/calibration/comparison.csv"] if RUN_CALIBRATIONS else []),
+    *expand("results/uncertainty/{scenario}/summary.json", scenario=UNCERTAINTY_SCENARIOS),
+]
+STUDY_TARGETS = ["results/study/claims.csv", "results/study/report.html", "results/study/report.pdf"]

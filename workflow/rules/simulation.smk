@@ -70,3 +70,26 @@ rule compile_kernels:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/compile_kernels.py"
+
+
+rule simulate_case:
+    """One simulated case: a trajectory from the scenario's equilibrium, classified (chaos among the outcomes)."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("simulate_case"),
+    output:
+        summary="results/study/cases/{case}.json",
+        trajectory="results/study/cases/{case}.csv",
+        figure="results/study/cases/{case}.png",
+    params:
+        config=model_section,
+        out_dir=lambda wildcards: "results/study/cases",
+    priority: PRIORITY["simulate_case"]
+    log:
+        "logs/study/case_{case}.log",
+    benchmark:
+        "results/benchmarks/study/case_{case}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/simulate_case.py"

@@ -285,7 +285,7 @@ properties:
     description: >
       A study's simulated cases, by name: each a trajectory of a run scenario's model with its
       continuation parameter at at, from the deviation x0 of the scenario's equilibrium there,
-      classified (chaos among the outcomes) and drawn in the report (cutterdyn.stages.study_case).
+      classified (chaos among the outcomes) and drawn in the report (cutterdyn.stages.simulate_case).
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}
     additionalProperties:
       type: object

@@ -1,8 +1,8 @@
 """A study's claims, judged against its analysis: the claims of another paper of this kind,
 given in its config (``claims:``) and measured on its configured model's scenarios.
 
-Three measures, two on one scenario's analysis (:func:`cutterdyn.stages.study_analysis.analyse_scenario`)
-and one on a simulated case (:func:`cutterdyn.stages.study_case.simulate_study_case`):
+Three measures, two on one scenario's analysis (:func:`cutterdyn.stages.scenario_analysis.analyse_scenario`)
+and one on a simulated case (:func:`cutterdyn.stages.simulate_case.simulate_case`):
 
 - ``crossing``: the continuation parameter's value at the crossing of ``kind`` (static or hopf)
   nearest the claimed ``value``; reproduced within ``tolerance`` (absolute; default 1e-3 of the value);

@@ -224,7 +224,7 @@ def load_model(path: str | Path) -> StateModel:
 
 
 def load_model_record(path: str | Path) -> StateModel:
-    """The state model of a study's model record (rule ``study_model``: the model with its
+    """The state model of a study's model record (rule ``model_record``: the model with its
     derivation), which the study's later jobs analyse, so that none parses or derives the
     model again (by energies, seconds of sympy). Checked as :func:`load_model` is."""
     from ..intermediates import read_document

@@ -10,7 +10,7 @@ from ..report.equations import render_equation, state_equation
 from ..report.files import figure
 from ..report.render import write_report
 
-__all__ = ["study_report_data", "run_study_report"]
+__all__ = ["model_report_data", "run_model_report"]
 
 
 def _shown(value):
@@ -24,7 +24,7 @@ def _shown(value):
         return value
 
 
-def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
+def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
                       claims: Sequence[Mapping], rows: Sequence[Mapping],
                       crosschecks: Mapping[str, Sequence[Mapping]],
                       cases: Sequence[tuple[Mapping, str | Path]] = (),
@@ -33,7 +33,7 @@ def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
     """What the study's report template shows: its title, models (equations in LaTeX, and by
     energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
     and its cross-check counts, its simulated cases and design charts. ``records`` are the models'
-    records (``study_model``), by name; ``cases`` and ``charts`` each record with its figure's path;
+    records (``model_record``), by name; ``cases`` and ``charts`` each record with its figure's path;
     ``diagrams`` each scenario's bifurcation diagram, by scenario."""
     models = []
     for mname, record in records.items():
@@ -61,12 +61,12 @@ def study_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                                                                                 "not_checkable")}}
 
 
-def run_study_report(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
+def run_model_report(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path,
                      html: str | Path, pdf: str | Path, cases: Sequence[tuple[Mapping, str | Path]] = (),
                      charts: Sequence[tuple[Mapping, str | Path]] = (),
                      diagrams: Mapping[str, str | Path] | None = None) -> None:
-    """:func:`study_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
-    data = study_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
+    """:func:`model_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
+    data = model_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
                              charts, diagrams)
     write_report(data, template_dir, html, pdf, template="study.html.j2")

@@ -5,8 +5,8 @@ sys.stderr = open(snakemake.log[0], "w")
 sys.stdout = sys.stderr
 
 from cutterdyn.pipeline.adapters import auto_runner, one_line_errors
-from cutterdyn.stages.study_analysis import run_study_analysis
+from cutterdyn.stages.scenario_analysis import run_scenario_analysis
 
 with one_line_errors():
-    run_study_analysis(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir, auto_runner(),
+    run_scenario_analysis(snakemake.params.config, snakemake.wildcards.scenario, snakemake.params.out_dir, auto_runner(),
                        snakemake.input.model)

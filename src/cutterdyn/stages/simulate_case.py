@@ -23,10 +23,10 @@ from ..pipeline.scenarios import resolve_model_scenario
 from ..simulation.cases import run_case, trajectory_rows
 from ..simulation.trajectories import SimulationSettings
 
-__all__ = ["simulate_study_case", "run_study_case"]
+__all__ = ["simulate_case", "run_simulate_case"]
 
 
-def simulate_study_case(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, list[dict], dict]:
+def simulate_case(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, list[dict], dict]:
     """One case simulated: its summary, its trajectory's rows and what its figure needs.
 
     ``model``: the case's scenario's model already built (its study record), else built from the config.
@@ -71,11 +71,11 @@ def simulate_study_case(config: Mapping, name: str, model: StateModel | None = N
     return summary, trajectory_rows(traj, states, model.variant), plot
 
 
-def run_study_case(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path) -> dict:
-    """:func:`simulate_study_case` of the model in its record (``study_model``'s), written:
+def run_simulate_case(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path) -> dict:
+    """:func:`simulate_case` of the model in its record (``model_record``'s), written:
     ``<case>.json``, ``<case>.csv`` and ``<case>.png``."""
     out_dir = Path(out_dir)
-    summary, rows, plot = simulate_study_case(config, name, load_model_record(model_record))
+    summary, rows, plot = simulate_case(config, name, load_model_record(model_record))
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
     title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")
     plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], title,

@@ -5,7 +5,7 @@ sys.stderr = open(snakemake.log[0], "w")
 
 from cutterdyn.files import read_csv, read_json
 from cutterdyn.pipeline.adapters import one_line_errors
-from cutterdyn.stages.study_report import run_study_report
+from cutterdyn.stages.model_report import run_model_report
 
 with one_line_errors():
     records = {r["model"]: r for r in map(read_json, snakemake.input.models)}
@@ -14,6 +14,6 @@ with one_line_errors():
     cases = [(read_json(j), f) for j, f in zip(snakemake.input.cases, snakemake.input.figures)]
     charts = [(read_json(j), f) for j, f in zip(snakemake.input.charts, snakemake.input.chart_figures)]
     diagrams = dict(zip(analyses, snakemake.input.diagrams))
-    run_study_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
+    run_model_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
                      snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases, charts,
                      diagrams)

@@ -1,12 +1,12 @@
 """A study's analysis of one scenario (a config whose run scenarios are of configured models;
-``study_claims`` judges its claims, ``study_report`` writes its report).
+``model_claims`` judges its claims, ``model_report`` writes its report).
 
 The analysis of one scenario: every crossing of its equilibrium (from its seed) in the
 continuation parameter, with l1, Ψ and the criticality at each Hopf point (the paper's
 eqs (19)–(22) and (36), on the study's own model) and the third-order normal form there
 (eqs (33)–(63), checked against c1 and against the continued cycles); the bifurcation picture (equilibrium and
 cycle branches, special points located) and its AUTO-07p cross-check. Chaos is a simulated
-case's outcome (``study_case``).
+case's outcome (``simulate_case``).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ from ..nonlinear.normal_form import normal_form_at
 from ..parameters import with_parameters
 from ..pipeline.scenarios import resolve_model_scenario
 
-__all__ = ["analyse_scenario", "run_study_analysis"]
+__all__ = ["analyse_scenario", "run_scenario_analysis"]
 
 def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto_runner: AutoRunner | None,
                      n_grid: int = 400, model: StateModel | None = None) -> tuple[dict, list[dict], list[dict], dict]:
@@ -87,9 +87,9 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     return analysis, special, check, panel
 
 
-def run_study_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
+def run_scenario_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
                        model_record: str | Path) -> dict:
-    """:func:`analyse_scenario` of the model in its record (``study_model``'s), written:
+    """:func:`analyse_scenario` of the model in its record (``model_record``'s), written:
     ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``, ``diagram.png`` and ``.svg``."""
     out_dir = Path(out_dir)
     analysis, special, check, panel = analyse_scenario(config, name, config.get("claims", []), auto_runner,

@@ -9,10 +9,10 @@ from typing import Mapping, Sequence
 from ..claims.study import STUDY_CLAIM_COLUMNS, judge_study_claim
 from ..files import write_csv
 
-__all__ = ["run_study_claims"]
+__all__ = ["run_model_claims"]
 
 
-def run_study_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping], out_csv: str | Path,
+def run_model_claims(claims: Sequence[Mapping], analyses: Mapping[str, Mapping], out_csv: str | Path,
                      cases: Mapping[str, Mapping] | None = None) -> list[dict]:
     """Every study claim judged (:func:`judge_study_claim`) against the analyses and the simulated
     cases' summaries, written to ``claims.csv``."""

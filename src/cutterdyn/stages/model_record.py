@@ -1,4 +1,4 @@
-"""A study's model, as the analysis uses it, written with its derivation (``study_model``).
+"""A study's model, as the analysis uses it, written with its derivation (``model_record``).
 
 By equations, the record holds the parsed state equations; by energies, every step of the
 Lagrange–Maxwell derivation (:mod:`cutterdyn.model.derivation.energies`: the energies, the
@@ -18,7 +18,7 @@ from ..model.derivation.steps import export_steps
 from ..model.expressions import LawError
 from ..pipeline.loader import ConfigError
 
-__all__ = ["model_record", "run_study_model"]
+__all__ = ["model_record", "run_model_record"]
 
 
 def model_record(config: Mapping, name: str) -> dict:
@@ -43,7 +43,7 @@ def model_record(config: Mapping, name: str) -> dict:
             "balance_residual": None, "balanced": None}
 
 
-def run_study_model(config: Mapping, name: str, out: str | Path) -> dict:
+def run_model_record(config: Mapping, name: str, out: str | Path) -> dict:
     """:func:`model_record`, written as JSON (``results/study/models/<name>.json``)."""
     record = model_record(config, name)
     write_json(record, out)

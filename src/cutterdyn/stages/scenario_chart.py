@@ -17,10 +17,10 @@ from ..model.state_model import StateModel, load_model_record
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
 
-__all__ = ["study_chart", "run_study_chart"]
+__all__ = ["scenario_chart", "run_scenario_chart"]
 
 
-def study_chart(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, dict]:
+def scenario_chart(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, dict]:
     """The chart of scenario ``name``: its JSON record and what its figure draws.
 
     ``model``: the scenario's model already built (its study record), else built from the config."""
@@ -46,11 +46,11 @@ def study_chart(config: Mapping, name: str, model: StateModel | None = None) -> 
     return record, chart_plot_data(ch, x_range)
 
 
-def run_study_chart(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path) -> dict:
-    """:func:`study_chart` of the model in its record (``study_model``'s), written: ``chart.json``
+def run_scenario_chart(config: Mapping, name: str, out_dir: str | Path, model_record: str | Path) -> dict:
+    """:func:`scenario_chart` of the model in its record (``model_record``'s), written: ``chart.json``
     and ``chart.png``."""
     out_dir = Path(out_dir)
-    record, plot = study_chart(config, name, load_model_record(model_record))
+    record, plot = scenario_chart(config, name, load_model_record(model_record))
     title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
     plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
                       mark_label=None)

@@ -5,8 +5,8 @@ sys.stderr = open(snakemake.log[0], "w")
 sys.stdout = sys.stderr
 
 from cutterdyn.pipeline.adapters import one_line_errors
-from cutterdyn.stages.study_case import run_study_case
+from cutterdyn.stages.simulate_case import run_simulate_case
 
 with one_line_errors():
-    run_study_case(snakemake.params.config, snakemake.wildcards.case, snakemake.params.out_dir,
+    run_simulate_case(snakemake.params.config, snakemake.wildcards.case, snakemake.params.out_dir,
                    snakemake.input.model)

@@ -5,7 +5,7 @@ sys.stderr = open(snakemake.log[0], "w")
 sys.stdout = sys.stderr
 
 from cutterdyn.pipeline.adapters import one_line_errors
-from cutterdyn.stages.study_model import run_study_model
+from cutterdyn.stages.model_record import run_model_record
 
 with one_line_errors():
-    run_study_model(snakemake.params.config, snakemake.wildcards.model, snakemake.output[0])
+    run_model_record(snakemake.params.config, snakemake.wildcards.model, snakemake.output[0])
