@@ -226,3 +226,10 @@ def model_section(wildcards):
     model = CONFIG["scenarios"][scenario]["model"] if scenario is not None else wildcards.model
     out["models"] = {model: CONFIG["models"][model]}
     return out
+
+
+def study_report_section():
+    """The part of the config a study's report reads (its params): the title, the run's models and
+    the claims' texts; an edit elsewhere does not rerun it."""
+    out = {"models": {m: CONFIG["models"][m] for m in MODELS}, "claims": MODEL_CLAIMS}
+    return {**out, "title": CONFIG["title"]} if "title" in CONFIG else out

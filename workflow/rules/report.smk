@@ -63,7 +63,7 @@ rule model_report:
         html="results/study/report.html",
         pdf="results/study/report.pdf",
     params:
-        config=CONFIG,
+        config=study_report_section(),
         template_dir=Path(workflow.basedir) / "report",
     log:
         "logs/study/report.log",
