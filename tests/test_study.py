@@ -8,8 +8,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
+from numpy.testing import assert_allclose
 
 from cutterdyn.claims.study import judge_study_claim
 from cutterdyn.pipeline.selection import study_scenarios
@@ -81,6 +83,12 @@ def test_the_li2002_study_runs_end_to_end_with_every_claim_reproduced(tmp_path):
     case = yaml.safe_load((tmp_path / "results/study/cases/attractor_gamma20.json").read_text())
     assert case["outcome"] == "chaotic" and case["lyapunov_exponent"] > 3 * case["lyapunov_stderr"]
     assert "The simulated cases" in html and "attractor_gamma20" in html
+    # Sampled sigma: each sample's Hopf point is Li et al.'s closed form sigma (sigma + 4) / (sigma - 2).
+    samples = list(csv.DictReader((tmp_path / "results/study/nontrivial/uncertainty/samples.csv").open()))
+    sigma = np.array([float(r["sigma"]) for r in samples])
+    assert len(samples) == 64 * 3 and sigma.min() >= 5.455 and sigma.max() <= 5.465
+    assert_allclose([float(r["hopf:gamma"]) for r in samples], sigma * (sigma + 4) / (sigma - 2), rtol=1e-9)
+    assert "How robust are the verdicts" in html and "li2002.hopf_point" in html
 
 
 def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):

@@ -66,7 +66,8 @@ def test_a_study_dry_run_has_only_its_own_jobs(tmp_path):
     assert proc.returncode == 0, proc.stderr[-2000:]
     jobs = {line.split()[0] for line in proc.stdout.split("Job stats:")[1].split("total")[0].splitlines()[3:]
             if line.strip()}
-    assert jobs == {"model_record", "scenario_analysis", "simulate_case", "model_claims", "model_report", "all"}
+    assert jobs == {"model_record", "scenario_analysis", "simulate_case", "scenario_uncertainty", "model_claims",
+                    "model_report", "all"}
 
 
 @pytest.mark.parametrize("storage, partition, expect, refuse", [

@@ -233,3 +233,17 @@ def study_report_section():
     the claims' texts; an edit elsewhere does not rerun it."""
     out = {"models": {m: CONFIG["models"][m] for m in MODELS}, "claims": MODEL_CLAIMS}
     return {**out, "title": CONFIG["title"]} if "title" in CONFIG else out
+
+
+
+# The configured models' scenarios the uncertainty stage samples (uncertainty.scenarios).
+MODEL_UNCERTAINTY = [n for n in (UNCERTAINTY.get("scenarios") or {}) if n in MODEL_SCENARIOS]
+
+
+def model_uncertainty_section(wildcards):
+    """What a configured model's uncertainty job reads: its model and scenario, the design's size
+    and seed, its scenario's distributions and claims."""
+    u = {k: UNCERTAINTY[k] for k in ("n", "seed") if k in UNCERTAINTY}
+    claims = [c for c in MODEL_CLAIMS if c["scenario"] == wildcards.scenario]
+    return {**model_section(wildcards), "claims": claims,
+            "uncertainty": {**u, "scenarios": {wildcards.scenario: UNCERTAINTY["scenarios"][wildcards.scenario]}}}

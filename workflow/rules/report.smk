@@ -57,6 +57,9 @@ rule model_report:
         figures=expand("results/study/cases/{case}.png", case=MODEL_CASES),
         charts=expand("results/study/{scenario}/chart.json", scenario=MODEL_CHARTS),
         chart_figures=expand("results/study/{scenario}/chart.png", scenario=MODEL_CHARTS),
+        uncertainty=expand("results/study/{scenario}/uncertainty/summary.json", scenario=MODEL_UNCERTAINTY),
+        uncertainty_figures=expand("results/study/{scenario}/uncertainty/{figure}.png", scenario=MODEL_UNCERTAINTY,
+                                   figure=["verdicts", "tornado"]),
         templates=Path(workflow.basedir) / "report" / "study.html.j2",
         code=rule_sources("model_report"),
     output:

@@ -72,3 +72,30 @@ rule uncertainty:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/uncertainty.py"
+
+
+
+rule scenario_uncertainty:
+    """A configured model's scenario under its sampled parameters: each sample's crossings and l1,
+    its claims judged, their verdict probabilities and the Sobol' indices."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("scenario_uncertainty"),
+    output:
+        summary="results/study/{scenario}/uncertainty/summary.json",
+        samples="results/study/{scenario}/uncertainty/samples.csv",
+        verdicts="results/study/{scenario}/uncertainty/verdicts.csv",
+        sensitivity="results/study/{scenario}/uncertainty/sensitivity.csv",
+        figures=multiext("results/study/{scenario}/uncertainty/", "verdicts.png", "tornado.png"),
+    params:
+        config=model_uncertainty_section,
+        out_dir=lambda wildcards: f"results/study/{wildcards.scenario}/uncertainty",
+    priority: PRIORITY["uncertainty"]
+    log:
+        "logs/study/uncertainty_{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/uncertainty_{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/scenario_uncertainty.py"

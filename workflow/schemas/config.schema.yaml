@@ -230,7 +230,9 @@ properties:
     description: >
       Sampled parameters of run scenarios (cutterdyn.uncertainty): each sample's linear and l1
       claims judged, the verdict probabilities and Sobol' indices (SALib) over a scrambled
-      Sobol' design of n (D + 2) samples, in chunks jobs.
+      Sobol' design of n (D + 2) samples, in chunks jobs. A configured model's scenario (a
+      study's) is sampled in one job: each sample's crossings in its continuation parameter and
+      l1, its crossing and criticality claims judged (results/study/<scenario>/uncertainty/).
     properties:
       n: {type: integer, minimum: 8, maximum: 1048576, description: "the Sobol' base size (a power of 2)"}
       chunks: {type: integer, minimum: 1, maximum: 10000}

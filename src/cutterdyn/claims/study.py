@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim"]
+__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim", "claimed_crossing"]
 
 STUDY_CLAIM_COLUMNS = ("id", "scenario", "measure", "claimed", "computed", "tolerance", "verdict", "note")
 
@@ -27,6 +27,19 @@ STUDY_CLAIM_COLUMNS = ("id", "scenario", "measure", "claimed", "computed", "tole
 def _row(claim: Mapping, computed: Any, verdict: str, note: str, tolerance: Any = "") -> dict:
     return {"id": claim["id"], "scenario": claim["scenario"], "measure": claim["measure"], "claimed": claim["value"],
             "computed": computed, "tolerance": tolerance, "verdict": verdict, "note": note}
+
+
+def claimed_crossing(claim: Mapping, analysis: Mapping) -> Mapping | None:
+    """The crossing of the analysis that a ``crossing`` or ``criticality`` claim is judged on
+    (None where the range has none of its kind): of a crossing claim's ``kind``, the one nearest
+    its ``value``; of a criticality claim, the Hopf point nearest ``at`` (by default the first)."""
+    if claim["measure"] == "crossing":
+        found = [c for c in analysis["crossings"] if c["kind"] == claim.get("kind", "hopf")]
+        at = float(claim["value"]) if found else 0.0
+    else:
+        found = [c for c in analysis["crossings"] if c["kind"] == "hopf" and c.get("criticality")]
+        at = float(claim.get("at", found[0]["value"])) if found else 0.0
+    return min(found, key=lambda c: abs(c["value"] - at)) if found else None
 
 
 def judge_study_claim(claim: Mapping, analysis: Mapping, cases: Mapping[str, Mapping] | None = None) -> dict:
@@ -45,21 +58,18 @@ def judge_study_claim(claim: Mapping, analysis: Mapping, cases: Mapping[str, Map
     name = analysis["parameter"]
     if measure == "crossing":
         kind = claim.get("kind", "hopf")
-        found = [c for c in analysis["crossings"] if c["kind"] == kind]
-        if not found:
+        c = claimed_crossing(claim, analysis)
+        if c is None:
             return _row(claim, None, "not_checkable", f"no {kind} crossing in {name} = {analysis['range']}")
         target = float(claim["value"])
-        c = min(found, key=lambda c: abs(c["value"] - target))
         tol = float(claim.get("tolerance", 1e-3 * abs(target)))
         ok = abs(c["value"] - target) <= tol
         return _row(claim, c["value"], "reproduced" if ok else "not_reproduced",
                     f"the {kind} crossing nearest {target:g} is at {name} = {c['value']:.10g}", tol)
     if measure == "criticality":
-        found = [c for c in analysis["crossings"] if c["kind"] == "hopf" and c.get("criticality")]
-        if not found:
+        c = claimed_crossing(claim, analysis)
+        if c is None:
             return _row(claim, None, "not_checkable", f"no Hopf point in {name} = {analysis['range']}")
-        at = float(claim.get("at", found[0]["value"]))
-        c = min(found, key=lambda c: abs(c["value"] - at))
         ok = c["criticality"] == claim["value"]
         return _row(claim, c["criticality"], "reproduced" if ok else "not_reproduced",
                     f"l1 = {c['l1']:.6g} at {name} = {c['value']:.10g}")

@@ -22,6 +22,7 @@ paper's "Psi > 0 is supercritical" agrees with l1 < 0 supercritical.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 import scipy.linalg as sla
@@ -140,6 +141,25 @@ def hopf_coefficients(forms: MultilinearForms, x: np.ndarray, p: np.ndarray, ome
 
 
 __all__.append("hopf_coefficients")
+
+
+def crossing_records(crossings: Sequence, forms: MultilinearForms, p: np.ndarray) -> list[dict]:
+    """Each crossing of a scan in the model's first parameter (:func:`cutterdyn.linear.crossings.find_crossings`)
+    as a record: ``value``, ``omega0``, ``kind``, ``loses_stability`` and, at a Hopf point, ``l1``,
+    ``psi`` (eq 36) and the ``criticality``."""
+    rows = []
+    for c in crossings:
+        row = {"value": c.value, "omega0": c.omega0, "kind": c.kind, "loses_stability": c.loses_stability}
+        if c.kind == "hopf":
+            q = np.array(p, dtype=float)
+            q[0] = c.value  # the scanned parameter: the vector's first
+            hc = hopf_coefficients(forms, np.array(c.equilibrium), q, c.omega0)
+            row.update(l1=hc.l1, psi=hc.psi, criticality=criticality(hc.l1, abs(hc.c1)))
+        rows.append(row)
+    return rows
+
+
+__all__.append("crossing_records")
 
 
 def lyapunov_polynomial(model: StateModel, x0: np.ndarray, params: dict, omega0: float,

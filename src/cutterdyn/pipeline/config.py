@@ -208,11 +208,11 @@ def _default_bistable_Kn(config: dict) -> None:
 def _check_uncertainty(config: Mapping) -> None:
     """The uncertainty section: a power-of-2 base size and, for each run scenario it samples, its
     parameters and each distribution (a fitted parameter's ``from_fit`` naming a calibration
-    that fits it)."""
+    that fits it; a configured model's, parameters of its model other than the continued one)."""
     from ..uncertainty.sampling import SamplingError, parse_distribution
 
     u = config.get("uncertainty")
-    if not u or study_scenarios(config) is not None:  # a study's scenarios are not sampled (yet)
+    if not u:
         return
     n = int(u["n"])
     if n & (n - 1):
@@ -228,6 +228,15 @@ def _check_uncertainty(config: Mapping) -> None:
         key = f"uncertainty.scenarios.{name}"
         if name not in config["run"]["scenarios"]:
             continue  # sampled only when run
+        if is_model_scenario(config, name):
+            from ..uncertainty.model_samples import model_distributions
+
+            sc = resolve_model_scenario(config, name)
+            try:
+                model_distributions(spec, key, sc.model.parameter_names, sc.parameters)
+            except SamplingError as exc:
+                raise ConfigError(exc.key, exc.value, exc.problem) from None
+            continue
         params = resolve_scenario(config, calibrations[name]["base"] if name in calibrations else name).parameters
         for p, d in spec["parameters"].items():
             pkey = f"{key}.parameters.{p}"

@@ -29,12 +29,14 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                       crosschecks: Mapping[str, Sequence[Mapping]],
                       cases: Sequence[tuple[Mapping, str | Path]] = (),
                       charts: Sequence[tuple[Mapping, str | Path]] = (),
-                      diagrams: Mapping[str, str | Path] | None = None) -> dict:
+                      diagrams: Mapping[str, str | Path] | None = None,
+                      robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = ()) -> dict:
     """What the study's report template shows: its title, models (equations in LaTeX, and by
     energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
     and its cross-check counts, its simulated cases and design charts. ``records`` are the models'
     records (``model_record``), by name; ``cases`` and ``charts`` each record with its figure's path;
-    ``diagrams`` each scenario's bifurcation diagram, by scenario."""
+    ``diagrams`` each scenario's bifurcation diagram, by scenario; ``robustness`` each sampled
+    scenario's uncertainty summary with its two figures (verdict probabilities, Sobol' indices)."""
     models = []
     for mname, record in records.items():
         spec = config["models"][mname]
@@ -57,6 +59,8 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
             "diagrams": {n: figure(path, f"bifurcation diagram of {n}") for n, path in (diagrams or {}).items()},
             "charts": {c["scenario"]: {**c, "figure": figure(path, f"design chart of {c['scenario']}")}
                        for c, path in charts},
+            "robustness": [{**s, "verdicts_figure": figure(v, f"verdict probabilities of {s['scenario']}"),
+                            "tornado": figure(tn, f"Sobol' indices of {s['scenario']}")} for s, v, tn in robustness],
             "verdicts": {v: sum(1 for r in rows if r["verdict"] == v) for v in ("reproduced", "not_reproduced",
                                                                                 "not_checkable")}}
 
@@ -65,8 +69,9 @@ def run_model_report(config: Mapping, records: Mapping[str, Mapping], analyses: 
                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path,
                      html: str | Path, pdf: str | Path, cases: Sequence[tuple[Mapping, str | Path]] = (),
                      charts: Sequence[tuple[Mapping, str | Path]] = (),
-                     diagrams: Mapping[str, str | Path] | None = None) -> None:
+                     diagrams: Mapping[str, str | Path] | None = None,
+                     robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = ()) -> None:
     """:func:`model_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
     data = model_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
-                             charts, diagrams)
+                             charts, diagrams, robustness)
     write_report(data, template_dir, html, pdf, template="study.html.j2")

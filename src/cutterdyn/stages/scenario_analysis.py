@@ -26,7 +26,7 @@ from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
 from ..model.state_model import StateModel, load_model_record
-from ..nonlinear.lyapunov import criticality, hopf_coefficients, multilinear_forms
+from ..nonlinear.lyapunov import crossing_records, multilinear_forms
 from ..nonlinear.normal_form import normal_form_at
 from ..parameters import with_parameters
 from ..pipeline.scenarios import resolve_model_scenario
@@ -60,13 +60,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     model, p = sc.model, sc.parameters
     lm, forms = linear_model(model), multilinear_forms(model)
     crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
-    rows = []
-    for c in crossings:
-        row = {"value": c.value, "omega0": c.omega0, "kind": c.kind, "loses_stability": c.loses_stability}
-        if c.kind == "hopf":
-            hc = hopf_coefficients(forms, np.array(c.equilibrium), with_parameters(p, R=c.value), c.omega0)
-            row.update(l1=hc.l1, psi=hc.psi, criticality=criticality(hc.l1, abs(hc.c1)))
-        rows.append(row)
+    rows = crossing_records(crossings, forms, p)
     pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
     for c, row in zip(crossings, rows):
         if c.kind == "hopf":

@@ -11,8 +11,8 @@ from typing import Mapping, Sequence
 from ..files import write_csv, write_json
 from ..model.state_model import StateModel
 from ..pipeline.loader import ConfigError
-from ..uncertainty.analysis import (SENSITIVITY_COLUMNS, VERDICT_COLUMNS, figure_verdict_rows, sample_verdicts,
-                                    sensitivity_rows, verdict_rows)
+from ..uncertainty.analysis import (SENSITIVITY_COLUMNS, VERDICT_COLUMNS, figure_verdict_rows, most_sensitive,
+                                    sample_verdicts, sensitivity_rows, verdict_rows)
 from ..uncertainty.costly_measures import bistable_columns
 from .uncertainty_chunk import design_size, measured_columns, scenario_plan
 
@@ -69,7 +69,7 @@ def run_uncertainty(models: Mapping[str, StateModel], params: Mapping[str, float
     summary = {"scenario": name, "n": int(section["n"]), "n_samples": len(rows), "seed": int(section.get("seed", 0)),
                "parameters": [{"name": d.name, "distribution": d.describe()} for d in dists],
                "base": base_out, "verdicts": verdicts,
-               "most_sensitive": _most_sensitive(sens)}
+               "most_sensitive": most_sensitive(sens)}
     if bistable is not None:
         summary["bistable"] = bistable
     write_json(summary, out_dir / "summary.json")
@@ -128,15 +128,3 @@ def _gather_bistable(plan, section: Mapping, name: str, files: Sequence[str | Pa
         plot_bistability(T, curves, shaded, f"P(bistable) over the winding temperature, {len(rows)} samples ({name})",
                          [out_dir / "bistability.png"])
     return {"n": design_size(section, "bistable"), "n_samples": len(rows), "Kc": settings.Kc_nf, "per_Kn": per_Kn}
-
-
-def _most_sensitive(sens: Sequence[Mapping]) -> dict:
-    """Per measure, the parameter of the largest total index (where the indices exist)."""
-    out = {}
-    for r in sens:
-        if r["ST"] is None:
-            continue
-        if r["measure"] not in out or r["ST"] > out[r["measure"]]["ST"]:
-            out[r["measure"]] = {"parameter": r["parameter"], "ST": r["ST"]}
-    return out
-

@@ -23,7 +23,7 @@ from .sampling import Distribution
 
 __all__ = ["BLOCK", "UncertaintyClaim", "chunk_rows", "claim_value", "sample_verdicts", "verdict_rows", "sensitivity_rows",
            "wilson_interval", "VERDICT_COLUMNS", "SENSITIVITY_COLUMNS",
-           "bistable_summary", "bistable_probability", "figure_verdict_rows"]
+           "bistable_summary", "bistable_probability", "figure_verdict_rows", "most_sensitive"]
 
 #: Rows measured together. A row's numbers depend on its own parameters but in rare batch effects
 #: (a singular Jacobian ends a batched Newton step for the whole block); fixed blocks keep them
@@ -188,3 +188,14 @@ def figure_verdict_rows(claims: Sequence[Claim], rows: Sequence[Mapping], base: 
                          [verdict(r[f"holds:{c.id}"]) for r in rows], verdict(base[f"holds:{c.id}"]),
                          " of the figure-case design", " (its cases simulated by the chi sweep's batched route)")
             for c in claims]
+
+
+def most_sensitive(sens: Sequence[Mapping]) -> dict:
+    """Per measure, the parameter of the largest total index (where the indices exist)."""
+    out = {}
+    for r in sens:
+        if r["ST"] is None:
+            continue
+        if r["measure"] not in out or r["ST"] > out[r["measure"]]["ST"]:
+            out[r["measure"]] = {"parameter": r["parameter"], "ST": r["ST"]}
+    return out

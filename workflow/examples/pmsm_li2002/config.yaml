@@ -82,5 +82,15 @@ cases:
     x0: [1.0, 1.0, 1.0]
     t_end: 200.0
     phase: [i_q, omega]
+# How robust the verdicts are to sigma, which the paper gives to three digits: sigma is sampled
+# over its rounding interval and every sample analysed as the scenario is (its Hopf point and l1).
+uncertainty:
+  n: 64
+  chunks: 1
+  seed: 1
+  scenarios:
+    nontrivial:
+      parameters:
+        sigma: {uniform: [5.455, 5.465]}
 run:
   scenarios: [origin, nontrivial]
