@@ -12,6 +12,7 @@ scenarios:
     continuation_parameter: mu
     range: [0.5, 1.5]
     equilibrium_seed: [0.0, 0.0]
+    sweep: {parameter: s, range: [0.8, 1.2], n: 9}
 run:
   scenarios: [onset]
 claims:

@@ -182,6 +182,7 @@ MODELS = sorted({CONFIG["scenarios"][_name]["model"] for _name in MODEL_SCENARIO
 MODEL_CLAIMS = CONFIG.get("claims", [])
 MODEL_CASES = sorted(CONFIG.get("cases") or {})
 MODEL_CHARTS = [_name for _name in MODEL_SCENARIOS if "chart" in CONFIG["scenarios"][_name]]
+MODEL_SWEEPS = [_name for _name in MODEL_SCENARIOS if "sweep" in CONFIG["scenarios"][_name]]
 if MODEL_SCENARIOS:
     for _case, _spec in (CONFIG.get("cases") or {}).items():
         if _spec["scenario"] not in MODEL_SCENARIOS:

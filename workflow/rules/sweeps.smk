@@ -54,3 +54,27 @@ rule basins:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/basins.py"
+
+
+rule scenario_sweep:
+    """Where a configured model's scenario's claims hold as its sweep's parameter runs over its range."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("scenario_sweep"),
+    output:
+        record="results/study/{scenario}/sweep.json",
+        table="results/study/{scenario}/sweep.csv",
+        figure="results/study/{scenario}/sweep.png",
+    params:
+        config=lambda wildcards: {**model_section(wildcards),
+                                  "claims": [c for c in MODEL_CLAIMS if c["scenario"] == wildcards.scenario]},
+        out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
+    priority: PRIORITY["chi_sweep"]
+    log:
+        "logs/study/sweep_{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/sweep_{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/scenario_sweep.py"

@@ -142,6 +142,18 @@ properties:
             n_x: {type: integer, minimum: 10, maximum: 2000}
             check_n_y: {type: integer, minimum: 0, maximum: 50}
             t_end: {type: number, exclusiveMinimum: 0}
+        sweep:
+          type: object
+          additionalProperties: false
+          required: [parameter, range]
+          description: >
+            a study scenario's sweep of one parameter (one the paper leaves unstated, say): at each
+            of n values over range the scenario is analysed again and its crossing and criticality
+            claims judged, each change of verdict refined by bisection (cutterdyn.claims.model_sweep)
+          properties:
+            parameter: {type: string, description: "a parameter of the scenario's model other than the continued one"}
+            range: {$ref: "#/$defs/range"}
+            n: {type: integer, minimum: 2, maximum: 2000, description: "grid values (default 41)"}
         controller:
           type: object
           additionalProperties: false

@@ -14,17 +14,18 @@ __all__ = ["plot_chi_sweep", "plot_chi_claims"]
 
 
 def plot_chi_sweep(chi: np.ndarray, claims: Sequence[str], holds: np.ndarray, title: str,
-                   paths: Sequence[str | Path]) -> None:
-    """Which figure claims hold at which chi (black: holds), with the chi where all do."""
+                   paths: Sequence[str | Path], xlabel: str, swept: str) -> None:
+    """Which claims hold at which value of the swept parameter ``swept`` (black: holds; its axis
+    labelled ``xlabel``), with the values where all do."""
     fig, ax = plt.subplots(figsize=(PRINT_WIDTH_IN, 0.18 * len(claims) + 1.0))
     H = np.asarray(holds, dtype=float)
     ax.imshow(H, aspect="auto", cmap="Greys", vmin=0, vmax=1, interpolation="nearest",
               extent=(chi[0], chi[-1], len(claims) - 0.5, -0.5))
     ax.set_yticks(range(len(claims)), claims)
-    ax.set_xlabel(r"quadratic friction coefficient $\chi$ [N m s$^2$/rad$^2$]")
+    ax.set_xlabel(xlabel)
     all_hold = np.all(H > 0.5, axis=0)
-    ax.set_title(title + (": all hold at some chi (black: holds)" if all_hold.any()
-                          else ": no chi makes all hold (black: holds)"))
+    ax.set_title(title + (f": all hold at some {swept} (black: holds)" if all_hold.any()
+                          else f": no {swept} makes all hold (black: holds)"))
     save_figure(fig, paths)
 
 

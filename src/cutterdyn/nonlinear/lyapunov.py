@@ -28,6 +28,9 @@ import numpy as np
 import scipy.linalg as sla
 import sympy as sp
 
+from ..linear.crossings import find_crossings
+from ..linear.equilibria import EquilibriumError
+from ..linear.numeric import LinearModel
 from ..model.state_model import StateModel, per_model
 
 __all__ = ["MultilinearForms", "multilinear_forms", "HopfCoefficients", "critical_vectors", "first_lyapunov", "paper_psi",
@@ -211,3 +214,19 @@ def lyapunov_polynomial(model: StateModel, x0: np.ndarray, params: dict, omega0:
 
 
 __all__.append("lyapunov_polynomial")
+
+
+def analyse_crossings(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, window: tuple[float, float], parameter: str,
+                      seed: np.ndarray | None, n_grid: int = 400) -> dict:
+    """A parameter vector's crossings over ``window`` of its first parameter (``parameter``) with
+    their records (:func:`crossing_records`), as a scenario's analysis: ``parameter``, ``range``,
+    ``crossings``; ``failed`` says why where the equilibrium could not be followed (no crossings then)."""
+    out = {"parameter": parameter, "range": list(window), "crossings": [], "failed": ""}
+    try:
+        crossings, _ = find_crossings(lm, p, window, n_grid, x_start=seed)
+    except (EquilibriumError, np.linalg.LinAlgError, ArithmeticError) as exc:
+        return {**out, "failed": f"{type(exc).__name__}: {exc}"}
+    return {**out, "crossings": crossing_records(crossings, forms, p)}
+
+
+__all__.append("analyse_crossings")

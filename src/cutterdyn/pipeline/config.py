@@ -157,7 +157,7 @@ def validate_config(config: Mapping) -> dict:
                           + ", ".join(config["run"]["scenarios"]) + ")")
     for name in scenarios:
         if is_model_scenario(config, name):
-            resolve_model_scenario(config, name)  # the model's equations, its parameters and seed
+            _check_model_scenario(config, name, resolve_model_scenario(config, name))  # equations, parameters, seed
         else:
             resolve_scenario(config, name)  # inheritance cycles and L > H
     for name, case in config.get("simulation", {}).get("cases", {}).items():
@@ -337,6 +337,22 @@ def _check_calibrations(config: Mapping) -> None:
         overlap = set(cal["targets"]) & set(cal.get("held_out", []))
         if overlap:
             raise ConfigError(f"{key}.held_out", sorted(overlap), "a claim cannot be both fitted and held out")
+
+
+def _check_model_scenario(config: Mapping, name: str, sc) -> None:
+    """A configured model's scenario: its range ordered, its sweep's parameter one of its model's
+    other than the continued one, over an ordered range."""
+    spec = config["scenarios"][name]
+    if "range" in spec:
+        _check_range(f"scenarios.{name}.range", spec["range"])
+    sweep = spec.get("sweep")
+    if sweep:
+        names = list(sc.model.parameter_names)
+        if sweep["parameter"] not in names[1:]:
+            raise ConfigError(f"scenarios.{name}.sweep.parameter", sweep["parameter"],
+                              f"must be a parameter of model {spec['model']!r} other than the continued "
+                              f"{names[0]} (one of {', '.join(names[1:])})")
+        _check_range(f"scenarios.{name}.sweep.range", sweep["range"])
 
 
 def _check_range(key: str, value: list, positive: bool = False) -> None:

@@ -45,7 +45,8 @@ def run_chi_sweep(models: Mapping[tuple[str, str], StateModel], params: Mapping[
     write_json(summary, out["json"])
     ids = list(summary["claims"])
     holds = np.array([[r["holds"] for r in rows if r["claim"] == cid] for cid in ids])
-    plot_chi_sweep(chi, ids, holds, f"figure claims against chi, {variant} model", [out["png"], out["svg"]])
+    plot_chi_sweep(chi, ids, holds, f"figure claims against chi, {variant} model", [out["png"], out["svg"]],
+                   r"quadratic friction coefficient $\chi$ [N m s$^2$/rad$^2$]", "chi")
     if "claims" not in out:
         return
     steps = int(sw.get("bisect", 8))

@@ -10,12 +10,12 @@ from typing import Mapping
 from ..files import write_csv, write_json
 from ..linear.numeric import linear_model
 from ..model.state_model import load_model_record
-from ..nonlinear.lyapunov import multilinear_forms
+from ..nonlinear.lyapunov import analyse_crossings, multilinear_forms
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
 from ..uncertainty.analysis import SENSITIVITY_COLUMNS, VERDICT_COLUMNS, most_sensitive, sensitivity_rows
-from ..uncertainty.model_samples import (analyse_sample, measure_names, model_distributions, model_verdict_rows,
-                                         sample_rows, sampled_claims)
+from ..uncertainty.model_samples import (measure_names, model_distributions, model_verdict_rows, sample_rows,
+                                         sampled_claims)
 from ..uncertainty.sampling import SamplingError, sobol_design
 
 __all__ = ["run_scenario_uncertainty"]
@@ -47,7 +47,7 @@ def run_scenario_uncertainty(config: Mapping, name: str, out_dir: str | Path, mo
     measures = measure_names(claims, parameter)
     verdict_columns = [f"verdict:{c['id']}" for c in claims]
     write_csv(rows, ("sample", *names, *measures, *verdict_columns, "failed"), out_dir / "samples.csv")
-    base = analyse_sample(lm, forms, sc.parameters, (lo, hi), parameter, sc.seed)
+    base = analyse_crossings(lm, forms, sc.parameters, (lo, hi), parameter, sc.seed)
     verdicts = model_verdict_rows(claims, rows, base)
     write_csv(verdicts, VERDICT_COLUMNS, out_dir / "verdicts.csv")
     sens = sensitivity_rows(dists, rows, measures, seed)

@@ -18,14 +18,12 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..claims.study import claimed_crossing, judge_study_claim
-from ..linear.crossings import find_crossings
-from ..linear.equilibria import EquilibriumError
 from ..linear.numeric import LinearModel
-from ..nonlinear.lyapunov import MultilinearForms, crossing_records
+from ..nonlinear.lyapunov import MultilinearForms, analyse_crossings
 from .analysis import wilson_interval
 from .sampling import Distribution, SamplingError, parse_distribution
 
-__all__ = ["SAMPLED_MEASURES", "model_distributions", "sampled_claims", "analyse_sample", "sample_rows", "measure_names",
+__all__ = ["SAMPLED_MEASURES", "model_distributions", "sampled_claims", "sample_rows", "measure_names",
            "model_verdict_rows"]
 
 #: The study claims a sample can be judged on (an outcome claim needs its case simulated).
@@ -67,18 +65,6 @@ def sampled_claims(claims: Sequence[Mapping], scenario: str) -> list[Mapping]:
     return [c for c in claims if c["scenario"] == scenario and c["measure"] in SAMPLED_MEASURES]
 
 
-def analyse_sample(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, window: tuple[float, float],
-                   parameter: str, seed: np.ndarray | None, n_grid: int = 400) -> dict:
-    """One parameter vector's analysis, as a scenario's (``parameter``, ``range``, ``crossings``);
-    ``failed`` says why where its equilibrium could not be followed (no crossings then)."""
-    out = {"parameter": parameter, "range": list(window), "crossings": [], "failed": ""}
-    try:
-        crossings, _ = find_crossings(lm, p, window, n_grid, x_start=seed)
-    except (EquilibriumError, np.linalg.LinAlgError, ArithmeticError) as exc:
-        return {**out, "failed": f"{type(exc).__name__}: {exc}"}
-    return {**out, "crossings": crossing_records(crossings, forms, p)}
-
-
 def measure_names(claims: Sequence[Mapping], parameter: str) -> list[str]:
     """The numeric measures of a sample's row: the first Hopf point in ``parameter`` and its l1,
     each claim's computed number (its crossing's value, or l1 at its Hopf point), then each
@@ -118,7 +104,7 @@ def sample_rows(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, names: 
     for i, x in enumerate(design):
         q = np.array(p, dtype=float)
         q[index] = x
-        analysis = analyse_sample(lm, forms, q, window, parameter, seed, n_grid)
+        analysis = analyse_crossings(lm, forms, q, window, parameter, seed, n_grid)
         rows.append({"sample": i, **dict(zip(names, map(float, x))), **_row(analysis, claims)})
         if (i + 1) % step == 0 or i + 1 == len(design):
             print(f"{label}: {i + 1} of {len(design)} samples", file=sys.stderr, flush=True)
