@@ -48,7 +48,7 @@ def test_basins_are_framed_on_the_slice_not_on_the_cycle(tmp_path, monkeypatch):
     outcomes = np.full((5, 5), "decays", dtype=object)
     outcomes[0, 0] = "diverges"
     t = np.linspace(0, 2 * np.pi, 50)
-    plot_basins(a, b, outcomes, [{"stable": False, "a": 80 * np.cos(t), "b": 80 * np.sin(t)}], {}, "t", [])
+    plot_basins(a, b, outcomes, [{"stable": False, "a": 80 * np.cos(t), "b": 80 * np.sin(t)}], {}, "t", [], "a", "b")
     ax = captured["ax"]
     assert_allclose(ax.get_xlim(), (-2.5, 2.5))
     assert_allclose(ax.get_ylim(), (-2.5, 2.5))
@@ -60,7 +60,7 @@ def test_a_uniform_basin_map_and_a_quiet_diagram_say_so_in_words(tmp_path, monke
         monkeypatch.setattr(f"cutterdyn.figures.{module}.save_figure",
                             lambda fig, paths, rect=None: texts.extend(t.get_text() for ax in fig.axes for t in ax.texts))
     a = b = np.linspace(-1.0, 1.0, 3)
-    plot_basins(a, b, np.full((3, 3), "decays", dtype=object), [], {}, "t", [])
+    plot_basins(a, b, np.full((3, 3), "decays", dtype=object), [], {}, "t", [], "a", "b")
     assert any("every initial condition on the slice: decays" in t.replace("\n", " ") for t in texts)
     texts.clear()
     panel = {"label": "p", "variant": "derived", "special": [],

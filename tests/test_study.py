@@ -3,6 +3,7 @@ cases, and the whole study run by the workflow (Li et al. 2002: every claim repr
 cross-check row agreeing with AUTO-07p)."""
 
 import csv
+import re
 import shutil
 import subprocess
 import sys
@@ -78,7 +79,8 @@ def test_the_li2002_study_runs_end_to_end_with_every_claim_reproduced(tmp_path):
         if shutil.which("gfortran") and Path("/usr/lib/auto-07p").is_dir():
             assert rows and all(row["verdict"] == "agree" for row in rows)
     html = (tmp_path / "results/study/report.html").read_text()
-    assert "Li et al. (2002)" in html and "coal" not in html.lower() and "cutter " not in html.lower()
+    text = re.sub(r'src="data:[^"]*"', "", html).lower()  # the words, not the embedded figures' base64
+    assert "Li et al. (2002)" in html and "coal" not in text and "cutter " not in text
     assert (tmp_path / "results/study/report.pdf").read_bytes().startswith(b"%PDF")
     case = yaml.safe_load((tmp_path / "results/study/cases/attractor_gamma20.json").read_text())
     assert case["outcome"] == "chaotic" and case["lyapunov_exponent"] > 3 * case["lyapunov_stderr"]

@@ -183,6 +183,7 @@ MODEL_CLAIMS = CONFIG.get("claims", [])
 MODEL_CASES = sorted(CONFIG.get("cases") or {})
 MODEL_CHARTS = [_name for _name in MODEL_SCENARIOS if "chart" in CONFIG["scenarios"][_name]]
 MODEL_SWEEPS = [_name for _name in MODEL_SCENARIOS if "sweep" in CONFIG["scenarios"][_name]]
+MODEL_BASINS = [_case for _case in MODEL_CASES if "basins" in CONFIG["cases"][_case]]
 if MODEL_SCENARIOS:
     for _case, _spec in (CONFIG.get("cases") or {}).items():
         if _spec["scenario"] not in MODEL_SCENARIOS:
@@ -248,3 +249,8 @@ def model_uncertainty_section(wildcards):
     claims = [c for c in MODEL_CLAIMS if c["scenario"] == wildcards.scenario]
     return {**model_section(wildcards), "claims": claims,
             "uncertainty": {**u, "scenarios": {wildcards.scenario: UNCERTAINTY["scenarios"][wildcards.scenario]}}}
+
+
+wildcard_constraints:
+    case="|".join(MODEL_CASES) or "no-cases",
+    model="|".join(MODELS) or "no-models",

@@ -78,3 +78,26 @@ rule scenario_sweep:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/scenario_sweep.py"
+
+
+rule case_basins:
+    """A study case's basins of attraction over two of its states (the case's basins:)."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("case_basins"),
+    output:
+        record="results/study/cases/{case}_basins.json",
+        table="results/study/cases/{case}_basins.csv",
+        figure="results/study/cases/{case}_basins.png",
+    params:
+        config=model_section,
+        out_dir=lambda wildcards: "results/study/cases",
+    priority: PRIORITY["basins"]
+    log:
+        "logs/study/basins_{case}.log",
+    benchmark:
+        "results/benchmarks/study/basins_{case}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/case_basins.py"

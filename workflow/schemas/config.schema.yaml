@@ -141,7 +141,7 @@ properties:
             n_y: {type: integer, minimum: 2, maximum: 400}
             n_x: {type: integer, minimum: 10, maximum: 2000}
             check_n_y: {type: integer, minimum: 0, maximum: 50}
-            t_end: {type: number, exclusiveMinimum: 0}
+            t_end: {$ref: "#/$defs/span"}
         sweep:
           type: object
           additionalProperties: false
@@ -314,8 +314,19 @@ properties:
           type: [number, array]
           items: {type: number}
           description: the initial deviation from the scenario's equilibrium at at (a number for every state)
-        t_end: {type: number, exclusiveMinimum: 0}
+        t_end: {$ref: "#/$defs/span", description: "the case's time span (default 200)"}
         n_out: {type: integer, minimum: 100, maximum: 200000, description: samples of the trajectory (default simulation.n_out)}
+        basins:
+          type: object
+          additionalProperties: false
+          description: >
+            the case's basins of attraction: the outcome from every point of an n x n grid of
+            deviations of two states (default, the phase portrait's) over +-extent about the case's
+            equilibrium, the others at it, each integrated for the case's t_end (cutterdyn.stages.case_basins)
+          properties:
+            states: {type: array, minItems: 2, maxItems: 2, items: {type: string}}
+            extent: {type: number, exclusiveMinimum: 0, description: "the grid's half width (default 1)"}
+            n: {type: integer, minimum: 2, maximum: 201, description: "grid points a side (default 21)"}
         phase:
           type: array
           minItems: 2

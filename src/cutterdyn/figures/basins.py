@@ -14,8 +14,9 @@ __all__ = ["plot_basins"]
 
 
 def plot_basins(a: np.ndarray, b: np.ndarray, outcomes: np.ndarray, cycles: Sequence[dict], marks: dict,
-                title: str, paths: Sequence[str | Path]) -> None:
-    """Outcome of each initial condition on the slice, with cycles and marked points (half page width).
+                title: str, paths: Sequence[str | Path], xlabel: str, ylabel: str) -> None:
+    """Outcome of each initial condition on the slice (its axes ``xlabel`` and ``ylabel``), with
+    cycles and marked points (half page width).
 
     The axes are the slice's grid: a cycle whose projection reaches beyond it is clipped there.
     """
@@ -44,8 +45,8 @@ def plot_basins(a: np.ndarray, b: np.ndarray, outcomes: np.ndarray, cycles: Sequ
     ax.set_ylim(b[0] - db, b[-1] + db)
     if len(present) == 1:
         say(ax, f"every initial condition on the slice: {present[0].replace('_', ' ')}")
-    ax.set_xlabel(r"$a$ along $(1,\dots,1)/\sqrt{n}$ (paper's initial conditions)")
-    ax.set_ylabel(r"$b$ along the least stable eigenvector")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.set_title(wrap_title(title, HALF_WIDTH_IN))
     ax.legend(loc="upper right", framealpha=0.85)
     save_figure(fig, paths)

@@ -14,7 +14,8 @@ from ..parameters import with_parameters
 from .hurwitz import hurwitz_determinants_batch
 from .numeric import LinearModel
 
-__all__ = ["EquilibriumError", "DegenerateError", "MAX_CONDITION", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R"]
+__all__ = ["EquilibriumError", "DegenerateError", "MAX_CONDITION", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R",
+           "follow_equilibrium"]
 
 
 class EquilibriumError(RuntimeError):
@@ -86,14 +87,20 @@ class RScan:
 _SCAN_CHUNK = 16
 
 
-def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> RScan:
-    """Follow the equilibrium along R, a chunk of grid points at a time.
+def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> np.ndarray:
+    """The equilibrium followed along R from ``x_start`` (at ``R_values[0]``), a chunk of grid
+    points at a time: one row per value.
 
     Each chunk is solved by one batched Newton iteration from the tangent predictor at the
     last point found (dx/dR from the Jacobian), so the branch is followed as by stepping
     point to point; a point whose batched Newton fails, or whose step from its neighbour is
     far from the predictor's, is refined on its own from the previous point. A start where
     f is exactly zero at every R is the branch itself.
+
+    Raises
+    ------
+    EquilibriumError
+        Where the branch is lost.
     """
     R_values = np.asarray(R_values, dtype=float)
     N = R_values.size
@@ -125,6 +132,23 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
             Xc[k] = xn
         X[i:j] = Xc
         x, R_prev, i = Xc[-1], R_values[j - 1], j
+    return X
+
+
+def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.ndarray) -> RScan:
+    """Follow the equilibrium along R (:func:`follow_equilibrium`) and analyse it at every value:
+    the characteristic coefficients, the Hurwitz determinants and the eigenvalues.
+
+    Raises
+    ------
+    DegenerateError
+        Where the Jacobian or its coefficients overflow, or its condition number passes
+        :data:`MAX_CONDITION`.
+    """
+    R_values = np.asarray(R_values, dtype=float)
+    X = follow_equilibrium(lm, p, R_values, x_start)
+    P = np.tile(np.asarray(p, dtype=float), (R_values.size, 1))
+    P[:, PARAMETER_INDEX["R"]] = R_values
     with np.errstate(all="ignore"):  # an overflow is reported below, in one line
         C = lm.charpoly_batch(X, P)
         J = lm.jacobian_batch(X, P)

@@ -155,11 +155,14 @@ def validate_config(config: Mapping) -> dict:
     if cs is not None and not study and cs not in config["run"]["scenarios"]:
         raise ConfigError("run.claims_scenario", cs, "must be one of run.scenarios ("
                           + ", ".join(config["run"]["scenarios"]) + ")")
+    resolved = {}
     for name in scenarios:
         if is_model_scenario(config, name):
-            _check_model_scenario(config, name, resolve_model_scenario(config, name))  # equations, parameters, seed
+            resolved[name] = resolve_model_scenario(config, name)  # the model's equations, parameters, seed
+            _check_model_scenario(config, name, resolved[name])
         else:
             resolve_scenario(config, name)  # inheritance cycles and L > H
+    _check_model_cases(config, resolved)
     for name, case in config.get("simulation", {}).get("cases", {}).items():
         x0 = case["x0"]
         n = len(STATE_NAMES[case["system"]])
@@ -353,6 +356,30 @@ def _check_model_scenario(config: Mapping, name: str, sc) -> None:
                               f"must be a parameter of model {spec['model']!r} other than the continued "
                               f"{names[0]} (one of {', '.join(names[1:])})")
         _check_range(f"scenarios.{name}.sweep.range", sweep["range"])
+
+
+def _check_model_cases(config: Mapping, resolved: Mapping) -> None:
+    """A study's cases (``cases:``) of configured models' scenarios: ``x0`` one number or one per
+    state, the phase portrait's and the basins' two states the model's, two different ones."""
+    for name, case in (config.get("cases") or {}).items():
+        sc = resolved.get(case["scenario"])
+        if sc is None:
+            continue  # a scenario that is not a configured model's: the workflow says so
+        states = list(sc.model.state_names)
+        x0 = case["x0"]
+        if isinstance(x0, list) and len(x0) != len(states):
+            raise ConfigError(f"cases.{name}.x0", x0, f"the model of scenario {case['scenario']!r} has {len(states)} states ("
+                              + ", ".join(states) + ")")
+        pairs = [("phase", case.get("phase"))] + [("basins.states", (case.get("basins") or {}).get("states"))]
+        for key, pair in pairs:
+            if pair is None:
+                continue
+            for s in pair:
+                if s not in states:
+                    raise ConfigError(f"cases.{name}.{key}", pair, f"{s!r} is no state of the model ("
+                                      + ", ".join(states) + ")")
+            if pair[0] == pair[1]:
+                raise ConfigError(f"cases.{name}.{key}", pair, "names one state twice")
 
 
 def _check_range(key: str, value: list, positive: bool = False) -> None:

@@ -113,6 +113,33 @@ class ModelScenario:
         return [x]
 
 
+    def equilibrium_at(self, p, at: float, start: float):
+        """The scenario's equilibrium at ``at`` of its continuation parameter: from the seed at
+        ``start`` (the range's lower end, where the seed is given) followed along the parameter to
+        ``at``, so that a far ``at`` stays on the seed's branch (Newton from the seed there may
+        land on another). Without a seed, the equilibrium nearest the origin at ``at``.
+
+        Raises
+        ------
+        EquilibriumError
+            Where none is found, or the branch is lost on the way.
+        """
+        import numpy as np
+
+        from ..linear.equilibria import EquilibriumError, follow_equilibrium, nearest_equilibrium
+        from ..linear.numeric import linear_model
+        from ..parameters import with_parameters
+
+        lm = linear_model(self.model)
+        if self.seed is None:
+            x = nearest_equilibrium(lm, with_parameters(p, R=at))
+            if x is None:
+                raise EquilibriumError(f"no equilibrium at {self.continuation_parameter} = {at:g}")
+            return x
+        x = self.equilibrium_seeds(p, start)[0]
+        return x if at == start else follow_equilibrium(lm, p, np.linspace(start, at, 201), x)[-1]
+
+
 def is_model_scenario(config: Mapping, name: str) -> bool:
     """Whether the scenario ``name`` is of a model of ``models:`` (not the paper's)."""
     return "model" in (config.get("scenarios", {}).get(name) or {})

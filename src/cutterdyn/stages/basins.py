@@ -62,4 +62,6 @@ def run_basins(models: Mapping[tuple[str, str], StateModel], params: Mapping[str
                 "cycles_overlaid": len(cycles), "cycle_stability": [c["stable"] for c in cycles],
                 "paper_initial_conditions": paper}, out["json"])
     plot_basins(sl.a, sl.b, np.array(outcomes).reshape(k, k), cycles, paper,
-                f"{name}: basins on a slice, {variant} model, R = {case.R:g}", [out["png"], out["svg"]])
+                f"{name}: basins on a slice, {variant} model, R = {case.R:g}", [out["png"], out["svg"]],
+                r"$a$ along $(1,\dots,1)/\sqrt{n}$ (paper's initial conditions)",
+                r"$b$ along the least stable eigenvector")

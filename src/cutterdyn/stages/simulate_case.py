@@ -14,8 +14,7 @@ import numpy as np
 
 from ..figures.cases import plot_study_case
 from ..files import write_csv, write_json
-from ..linear.equilibria import nearest_equilibrium
-from ..linear.numeric import linear_model
+from ..linear.equilibria import EquilibriumError
 from ..model.state_model import StateModel, load_model_record
 from ..parameters import with_parameters
 from ..pipeline.loader import ConfigError
@@ -23,7 +22,25 @@ from ..pipeline.scenarios import resolve_model_scenario
 from ..simulation.cases import run_case, trajectory_rows
 from ..simulation.trajectories import SimulationSettings
 
-__all__ = ["simulate_case", "run_simulate_case"]
+__all__ = ["case_equilibrium", "simulate_case", "run_simulate_case"]
+
+
+def case_equilibrium(config: Mapping, name: str, sc, p: np.ndarray) -> np.ndarray:
+    """The equilibrium a case starts from: its scenario's, followed from the seed at the range's
+    lower end to the case's ``at`` (:meth:`cutterdyn.pipeline.scenarios.ModelScenario.equilibrium_at`).
+
+    Raises
+    ------
+    ConfigError
+        ``cases.<name>.at``, where there is none to start from.
+    """
+    case = config["cases"][name]
+    at = float(case["at"])
+    start = float(config["scenarios"][case["scenario"]].get("range", [at])[0])
+    try:
+        return sc.equilibrium_at(p, at, start)
+    except EquilibriumError as exc:
+        raise ConfigError(f"cases.{name}.at", at, f"the model has no equilibrium there to start from ({exc})") from None
 
 
 def simulate_case(config: Mapping, name: str, model: StateModel | None = None) -> tuple[dict, list[dict], dict]:
@@ -52,10 +69,7 @@ def simulate_case(config: Mapping, name: str, model: StateModel | None = None) -
     for i, s in enumerate(phase):
         if s not in states:
             raise ConfigError(f"{key}.phase[{i}]", s, "is no state of the model (" + ", ".join(states) + ")")
-    lm = linear_model(model)
-    x_eq = sc.equilibrium_seeds(p, at)[0] if sc.seed is not None else nearest_equilibrium(lm, p)
-    if x_eq is None:
-        raise ConfigError(f"{key}.at", at, "the model has no equilibrium there to start from")
+    x_eq = case_equilibrium(config, name, sc, p)
     settings = replace(SimulationSettings.from_config(config.get("simulation")), chaos_test=True)
     if "n_out" in case:
         settings = replace(settings, n_out=int(case["n_out"]))
