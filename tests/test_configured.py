@@ -41,6 +41,30 @@ def test_li2002_origin_has_its_branch_point_at_gamma_1(li2002):
     assert crossings[0].loses_stability
 
 
+@pytest.mark.parametrize("window, n_grid", [((0.5, 2.0), 400), ((0.5, 1.5), 3), ((1.0, 2.0), 50)])
+def test_a_static_crossing_exactly_on_the_grid_is_found_not_called_degenerate(li2002, window, n_grid):
+    """On grids that hit gamma = 1 exactly (inside, at the middle of three points, at an end) the
+    singular Jacobian there is the crossing itself, not lost precision (its neighbours are well
+    conditioned)."""
+    sc = resolve_model_scenario(li2002, "origin")
+    grid = np.linspace(*window, n_grid)
+    assert np.any(grid == 1.0)
+    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, window, n_grid, x_start=sc.seed)
+    assert [c.kind for c in crossings] == ["static"]
+    assert_allclose(crossings[0].value, 1.0, rtol=1e-12)
+
+
+@pytest.mark.parametrize("window", [(1.0, 1.5), (0.5, 1.0), (0.5, 1.5)])
+def test_a_hopf_point_at_an_end_of_the_range_is_in_the_range(window):
+    """The shifted normal form's Hopf point mu = s = 1 at the range's lower end, its upper end,
+    and inside (an end has no neighbour beyond it to bracket the root with)."""
+    cfg = load_config(ROOT / "tests" / "config" / "shifted_hopf_study.yaml")
+    sc = resolve_model_scenario(cfg, "onset")
+    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, window, 11, x_start=sc.seed)
+    assert [c.kind for c in crossings] == ["hopf"]
+    assert_allclose([crossings[0].value, crossings[0].omega0], [1.0, 2.0], rtol=1e-12)
+
+
 def test_li2002_hopf_point_and_frequency_are_the_analytic_ones_and_subcritical(li2002):
     """At omega = sqrt(gamma - 1) the characteristic polynomial is lambda^3 + (sigma + 2) lambda^2 +
     (sigma + gamma) lambda + 2 sigma (gamma - 1): a Hopf point where (sigma + 2)(sigma + gamma) =

@@ -52,7 +52,7 @@ def test_every_config_has_the_same_rules():
     paper = _rules_listed()
     assert {"derive", "stability", "continuation", "report", "model_record", "scenario_analysis",
             "model_report"} <= set(paper)
-    for example in ("pmsm_li2002", "gear_drive"):
+    for example in ("pmsm_li2002", "gear_drive", "lorenz"):
         config = ROOT / "workflow" / "examples" / example / "config.yaml"
         assert _rules_listed("--configfile", str(config)) == paper, example
     assert not [r for r in paper if r.startswith("study")]

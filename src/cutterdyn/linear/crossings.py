@@ -176,6 +176,12 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
                 continue
             if c is not None:
                 crossings.append(c)
+        # A root exactly at an end of the range (no neighbour beyond it to bracket with) is in it.
+        for end, inner in ((0, 1), (s.size - 1, s.size - 2)):
+            if s.size > 1 and s[end] == 0 and s[inner] != 0:
+                c = _make_crossing(lm, p, float(R_grid[end]), scan.equilibria[end], kind, fun)
+                if c is not None:
+                    crossings.append(c)
     return sorted(crossings, key=lambda c: c.value), scan
 
 

@@ -158,8 +158,12 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
             raise DegenerateError(f"the Jacobian or its characteristic polynomial overflows at R = "
                                   f"{R_values[k]:.6g} {_extreme(lm, p)}: no stability verdict is possible")
         cond = np.linalg.cond(J)
-        if np.any(cond > MAX_CONDITION):
-            k = int(np.argmax(cond))
+        bad = cond > MAX_CONDITION
+        # A singular Jacobian at a lone grid value is a zero eigenvalue there (a static crossing
+        # exactly on the grid), not precision lost: its neighbours are well conditioned.
+        bad &= np.r_[False, bad[:-1]] | np.r_[bad[1:], False] | (bad.size == 1)
+        if bad.any():
+            k = int(np.argmax(np.where(bad, cond, -np.inf)))
             raise DegenerateError(f"the Jacobian's condition number is {cond[k]:.3g} at R = {R_values[k]:.6g} "
                                   f"{_extreme(lm, p)}, past {MAX_CONDITION:g}: its eigenvalues are too "
                                   "inaccurate for a stability verdict")

@@ -9,6 +9,7 @@ from typing import Iterator
 from ..claims.claims import ClaimsError
 from ..files import DiskFullError
 from ..intermediates import IntermediateError
+from ..linear.equilibria import EquilibriumError
 from ..model.expressions import LawError
 from .loader import ConfigError
 
@@ -18,7 +19,8 @@ __all__ = ["one_line_errors", "auto_runner"]
 @contextmanager
 def one_line_errors() -> Iterator[None]:
     """Run a stage adapter so that a damaged input file or a bad value ends it with its one
-    line on stderr (the rule's log) and exit status 1, never a traceback; so does a full disk."""
+    line on stderr (the rule's log) and exit status 1, never a traceback; so does a full disk, and
+    a model whose equilibrium cannot be found or analysed (an :class:`EquilibriumError`, saying where)."""
     import numpy as np
 
     try:
@@ -26,7 +28,7 @@ def one_line_errors() -> Iterator[None]:
         # the check that finds it (a degenerate linearization, a diverging trajectory).
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
             yield
-    except (IntermediateError, ConfigError, LawError, ClaimsError, DiskFullError) as exc:
+    except (IntermediateError, ConfigError, LawError, ClaimsError, DiskFullError, EquilibriumError) as exc:
         print(str(exc), file=sys.stderr, flush=True)
         sys.exit(1)
 
