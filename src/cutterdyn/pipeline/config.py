@@ -20,6 +20,7 @@ from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
 from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
 from .selection import branch_tag, chart_axes, claims_scenario, study_scenarios
+from .study_checks import check_model_cases, check_model_scenario, check_range
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
 
@@ -159,10 +160,10 @@ def validate_config(config: Mapping) -> dict:
     for name in scenarios:
         if is_model_scenario(config, name):
             resolved[name] = resolve_model_scenario(config, name)  # the model's equations, parameters, seed
-            _check_model_scenario(config, name, resolved[name])
+            check_model_scenario(config, name, resolved[name])
         else:
             resolve_scenario(config, name)  # inheritance cycles and L > H
-    _check_model_cases(config, resolved)
+    check_model_cases(config, resolved)
     for name, case in config.get("simulation", {}).get("cases", {}).items():
         x0 = case["x0"]
         n = len(STATE_NAMES[case["system"]])
@@ -179,17 +180,17 @@ def validate_config(config: Mapping) -> dict:
                               "(the original system is Kc = Kn = 0)")
         seen[key] = i
     if "range" in config.get("simulation", {}).get("chi_sweep", {}):
-        _check_range("simulation.chi_sweep.range", config["simulation"]["chi_sweep"]["range"])
+        check_range("simulation.chi_sweep.range", config["simulation"]["chi_sweep"]["range"])
     stab = config.get("stability", {})
     if "R_range" in stab:
-        _check_range("stability.R_range", stab["R_range"], positive=True)
+        check_range("stability.R_range", stab["R_range"], positive=True)
         if stab["R_range"][1] > R_WINDOW[1]:
             raise ConfigError("stability.R_range", stab["R_range"],
                               f"upper bound must be <= {R_WINDOW[1]:g} ohm (a stator resistance)")
     if "equilibrium_omega_range" in stab:
-        _check_range("stability.equilibrium_omega_range", stab["equilibrium_omega_range"])
+        check_range("stability.equilibrium_omega_range", stab["equilibrium_omega_range"])
     if "Kc_range" in stab.get("map", {}):
-        _check_range("stability.map.Kc_range", stab["map"]["Kc_range"])
+        check_range("stability.map.Kc_range", stab["map"]["Kc_range"])
     _check_gain_search(config)
     _check_chart(config)
     _check_uncertainty(config)
@@ -276,7 +277,7 @@ def _check_gain_search(config: Mapping) -> None:
                               + (f" (did you mean {close[0]!r}?)" if close else ""))
         if gain == "R":
             raise ConfigError(key, _MISSING, "R is searched by stability.R_range; list the gains here")
-        _check_range(key, rng)
+        check_range(key, rng)
 
 
 def _check_chart(config: Mapping) -> None:
@@ -303,7 +304,7 @@ def _check_chart(config: Mapping) -> None:
                               f"parameter is {x if key == 'x_range' else at}, which has no default window")
     for key in ("x_range", "y_range", "at_range"):
         if key in chart:
-            _check_range(f"chart.{key}", chart[key], positive=key == "x_range" and x == "R")
+            check_range(f"chart.{key}", chart[key], positive=key == "x_range" and x == "R")
     if at == "R":
         lo, hi = StabilitySettings.from_config(config.get("stability")).R_range
         for i, r in enumerate(chart["at_values"]):
@@ -324,7 +325,7 @@ def _check_calibrations(config: Mapping) -> None:
         if cal["base"] not in config["scenarios"]:
             raise ConfigError(f"{key}.base", cal["base"], _unknown_scenario(cal["base"], config["scenarios"]))
         for pname, bounds in cal["free"].items():
-            _check_range(f"{key}.free.{pname}", bounds)
+            check_range(f"{key}.free.{pname}", bounds)
         for which in ("targets", "held_out"):
             for i, cid in enumerate(cal.get(which, [])):
                 c = claims.get(cid)
@@ -340,54 +341,6 @@ def _check_calibrations(config: Mapping) -> None:
         overlap = set(cal["targets"]) & set(cal.get("held_out", []))
         if overlap:
             raise ConfigError(f"{key}.held_out", sorted(overlap), "a claim cannot be both fitted and held out")
-
-
-def _check_model_scenario(config: Mapping, name: str, sc) -> None:
-    """A configured model's scenario: its range ordered, its sweep's parameter one of its model's
-    other than the continued one, over an ordered range."""
-    spec = config["scenarios"][name]
-    if "range" in spec:
-        _check_range(f"scenarios.{name}.range", spec["range"])
-    sweep = spec.get("sweep")
-    if sweep:
-        names = list(sc.model.parameter_names)
-        if sweep["parameter"] not in names[1:]:
-            raise ConfigError(f"scenarios.{name}.sweep.parameter", sweep["parameter"],
-                              f"must be a parameter of model {spec['model']!r} other than the continued "
-                              f"{names[0]} (one of {', '.join(names[1:])})")
-        _check_range(f"scenarios.{name}.sweep.range", sweep["range"])
-
-
-def _check_model_cases(config: Mapping, resolved: Mapping) -> None:
-    """A study's cases (``cases:``) of configured models' scenarios: ``x0`` one number or one per
-    state, the phase portrait's and the basins' two states the model's, two different ones."""
-    for name, case in (config.get("cases") or {}).items():
-        sc = resolved.get(case["scenario"])
-        if sc is None:
-            continue  # a scenario that is not a configured model's: the workflow says so
-        states = list(sc.model.state_names)
-        x0 = case["x0"]
-        if isinstance(x0, list) and len(x0) != len(states):
-            raise ConfigError(f"cases.{name}.x0", x0, f"the model of scenario {case['scenario']!r} has {len(states)} states ("
-                              + ", ".join(states) + ")")
-        pairs = [("phase", case.get("phase"))] + [("basins.states", (case.get("basins") or {}).get("states"))]
-        for key, pair in pairs:
-            if pair is None:
-                continue
-            for s in pair:
-                if s not in states:
-                    raise ConfigError(f"cases.{name}.{key}", pair, f"{s!r} is no state of the model ("
-                                      + ", ".join(states) + ")")
-            if pair[0] == pair[1]:
-                raise ConfigError(f"cases.{name}.{key}", pair, "names one state twice")
-
-
-def _check_range(key: str, value: list, positive: bool = False) -> None:
-    lo, hi = value
-    if lo >= hi:
-        raise ConfigError(key, value, f"lower bound {lo} must be below upper bound {hi}")
-    if positive and lo <= 0:
-        raise ConfigError(key, value, f"lower bound {lo} must be > 0")
 
 
 def apply_overrides(config: Mapping, scenario: str, overrides: Mapping[str, float]) -> dict:

@@ -1,0 +1,60 @@
+"""The config checks of a study's configured models (a config's ``models:`` scenarios and
+``cases:``), beside :mod:`cutterdyn.pipeline.config`'s: each bad value a :class:`ConfigError`
+naming its key."""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+from .loader import ConfigError
+
+__all__ = ["check_model_scenario", "check_model_cases", "check_range"]
+
+
+def check_model_scenario(config: Mapping, name: str, sc) -> None:
+    """A configured model's scenario: its range ordered, its sweep's parameter one of its model's
+    other than the continued one, over an ordered range."""
+    spec = config["scenarios"][name]
+    if "range" in spec:
+        check_range(f"scenarios.{name}.range", spec["range"])
+    sweep = spec.get("sweep")
+    if sweep:
+        names = list(sc.model.parameter_names)
+        if sweep["parameter"] not in names[1:]:
+            raise ConfigError(f"scenarios.{name}.sweep.parameter", sweep["parameter"],
+                              f"must be a parameter of model {spec['model']!r} other than the continued "
+                              f"{names[0]} (one of {', '.join(names[1:])})")
+        check_range(f"scenarios.{name}.sweep.range", sweep["range"])
+
+
+def check_model_cases(config: Mapping, resolved: Mapping) -> None:
+    """A study's cases (``cases:``) of configured models' scenarios: ``x0`` one number or one per
+    state, the phase portrait's and the basins' two states the model's, two different ones."""
+    for name, case in (config.get("cases") or {}).items():
+        sc = resolved.get(case["scenario"])
+        if sc is None:
+            continue  # a scenario that is not a configured model's: the workflow says so
+        states = list(sc.model.state_names)
+        x0 = case["x0"]
+        if isinstance(x0, list) and len(x0) != len(states):
+            raise ConfigError(f"cases.{name}.x0", x0, f"the model of scenario {case['scenario']!r} has {len(states)} states ("
+                              + ", ".join(states) + ")")
+        pairs = [("phase", case.get("phase"))] + [("basins.states", (case.get("basins") or {}).get("states"))]
+        for key, pair in pairs:
+            if pair is None:
+                continue
+            for s in pair:
+                if s not in states:
+                    raise ConfigError(f"cases.{name}.{key}", pair, f"{s!r} is no state of the model ("
+                                      + ", ".join(states) + ")")
+            if pair[0] == pair[1]:
+                raise ConfigError(f"cases.{name}.{key}", pair, "names one state twice")
+
+
+def check_range(key: str, value: list, positive: bool = False) -> None:
+    """A range ``[lo, hi]`` at ``key``: ordered, and with ``positive`` above zero."""
+    lo, hi = value
+    if lo >= hi:
+        raise ConfigError(key, value, f"lower bound {lo} must be below upper bound {hi}")
+    if positive and lo <= 0:
+        raise ConfigError(key, value, f"lower bound {lo} must be > 0")
