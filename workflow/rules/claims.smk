@@ -39,3 +39,31 @@ rule model_claims:
         "../envs/cutterdyn.yaml"
     script:
         "../scripts/model_claims.py"
+
+
+rule compare_models:
+    """Two configured models of one system side by side: the second's state equations audited
+    against the first's, every claim of their scenarios judged under both."""
+    input:
+        models=comparison_records,
+        analyses=comparison_analyses,
+        code=rule_sources("compare_models"),
+    output:
+        record="results/study/comparisons/{comparison}.json",
+        audit="results/study/comparisons/{comparison}_audit.csv",
+        claims="results/study/comparisons/{comparison}_claims.csv",
+    params:
+        config=lambda wildcards: {"comparisons": {wildcards.comparison: COMPARISONS[wildcards.comparison]},
+                                  "scenarios": {s: CONFIG["scenarios"][s]
+                                                for s in COMPARISONS[wildcards.comparison]["scenarios"]},
+                                  "claims": [c for c in MODEL_CLAIMS
+                                             if c["scenario"] in COMPARISONS[wildcards.comparison]["scenarios"]]},
+        out_dir=lambda wildcards: "results/study/comparisons",
+    log:
+        "logs/study/compare_{comparison}.log",
+    benchmark:
+        "results/benchmarks/study/compare_{comparison}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/compare_models.py"

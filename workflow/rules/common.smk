@@ -251,6 +251,22 @@ def model_uncertainty_section(wildcards):
             "uncertainty": {**u, "scenarios": {wildcards.scenario: UNCERTAINTY["scenarios"][wildcards.scenario]}}}
 
 
+# Two configured models of one system compared (comparisons:, each naming a scenario of each).
+COMPARISONS = (CONFIG.get("comparisons") or {}) if MODEL_SCENARIOS else {}
+
+
+def comparison_records(wildcards):
+    """The model records of a comparison's two scenarios' models, in its order."""
+    return [f"results/study/models/{CONFIG['scenarios'][s]['model']}.json"
+            for s in COMPARISONS[wildcards.comparison]["scenarios"]]
+
+
+def comparison_analyses(wildcards):
+    """The analyses of a comparison's two scenarios, in its order."""
+    return [f"results/study/{s}/analysis.json" for s in COMPARISONS[wildcards.comparison]["scenarios"]]
+
+
 wildcard_constraints:
+    comparison="|".join(COMPARISONS) or "no-comparisons",
     case="|".join(MODEL_CASES) or "no-cases",
     model="|".join(MODELS) or "no-models",

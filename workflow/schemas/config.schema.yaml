@@ -294,6 +294,25 @@ properties:
                 description: >
                   one of {uniform: [lo, hi]}, {normal: [mean, sd]}, {log_uniform: [lo, hi]},
                   {tolerance: r} (within ±r of the scenario's value) or {from_fit: calibration}
+  comparisons:
+    type: object
+    description: >
+      A study's comparisons of two models of one system, by name (the study's counterpart of the
+      paper's erratum): the second scenario's model's state equations audited against the first's,
+      and every crossing and criticality claim of either scenario judged under both (cutterdyn.stages.compare_models).
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*(?!\\n)$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [scenarios]
+      properties:
+        title: {type: string}
+        scenarios:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: string}
+          description: two run scenarios, of two models with the same states
   cases:
     type: object
     description: >

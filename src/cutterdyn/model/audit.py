@@ -30,6 +30,7 @@ __all__ = [
     "compare",
     "audit_printed_equations",
     "compare_variants",
+    "audit_models",
     "write_audit_csv",
     "read_audit_csv",
 ]
@@ -255,3 +256,27 @@ def compare_variants(derived: StateModel, printed: StateModel) -> list[dict]:
         if d != 0:
             out.append({"state": name, "derived": a, "printed": b, "difference": d})
     return out
+
+
+def _plain(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with every symbol replaced by a plain one of its name: two models' symbols of one
+    name are one quantity whatever assumptions each model's parser gave them."""
+    return expr.xreplace({s: sp.Symbol(s.name) for s in expr.free_symbols})
+
+
+def audit_models(reference: StateModel, other: StateModel, reference_label: str,
+                 rng: np.random.Generator) -> list[AuditRow]:
+    """Each state equation of ``other`` against ``reference``'s of the same state (two models of
+    one system, e.g. one as a paper prints it and one derived from its energies), as
+    :func:`compare` judges them: the difference (other minus reference) and what it is in words. A
+    state only one of them has is a row that says so."""
+    ref = dict(zip(reference.state_names, reference.rhs))
+    mine = dict(zip(other.state_names, other.rhs))
+    rows = []
+    for name in [*reference.state_names, *[n for n in other.state_names if n not in ref]]:
+        if name not in mine or name not in ref:
+            rows.append(AuditRow(name, "differs", "", f"a state of {'the reference' if name in ref else 'this model'}"
+                                                      " only"))
+            continue
+        rows.append(compare(name, _plain(mine[name]), _plain(ref[name]), reference_label, rng))
+    return rows

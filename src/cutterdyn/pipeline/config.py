@@ -20,7 +20,7 @@ from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
 from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
 from .selection import branch_tag, chart_axes, claims_scenario, study_scenarios
-from .study_checks import check_model_cases, check_model_scenario, check_range
+from .study_checks import check_comparisons, check_model_cases, check_model_scenario, check_range
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
 
@@ -164,6 +164,7 @@ def validate_config(config: Mapping) -> dict:
         else:
             resolve_scenario(config, name)  # inheritance cycles and L > H
     check_model_cases(config, resolved)
+    check_comparisons(config, resolved)
     for name, case in config.get("simulation", {}).get("cases", {}).items():
         x0 = case["x0"]
         n = len(STATE_NAMES[case["system"]])

@@ -8,7 +8,7 @@ from typing import Mapping
 
 from .loader import ConfigError
 
-__all__ = ["check_model_scenario", "check_model_cases", "check_range"]
+__all__ = ["check_model_scenario", "check_model_cases", "check_comparisons", "check_range"]
 
 
 def check_model_scenario(config: Mapping, name: str, sc) -> None:
@@ -49,6 +49,19 @@ def check_model_cases(config: Mapping, resolved: Mapping) -> None:
                                       + ", ".join(states) + ")")
             if pair[0] == pair[1]:
                 raise ConfigError(f"cases.{name}.{key}", pair, "names one state twice")
+
+
+def check_comparisons(config: Mapping, resolved: Mapping) -> None:
+    """Each comparison (``comparisons:``) names two different run scenarios of configured models."""
+    run = config["run"]["scenarios"]
+    for name, spec in (config.get("comparisons") or {}).items():
+        key = f"comparisons.{name}.scenarios"
+        for i, s in enumerate(spec["scenarios"]):
+            if s not in resolved or s not in run:
+                raise ConfigError(f"{key}[{i}]", s, "must be a run scenario of a configured model ("
+                                  + ", ".join(n for n in run if n in resolved) + ")")
+        if spec["scenarios"][0] == spec["scenarios"][1]:
+            raise ConfigError(key, spec["scenarios"], "names one scenario twice: a comparison sets two side by side")
 
 
 def check_range(key: str, value: list, positive: bool = False) -> None:

@@ -32,7 +32,8 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                       diagrams: Mapping[str, str | Path] | None = None,
                       robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = (),
                       sweeps: Sequence[tuple[Mapping, str | Path]] = (),
-                      basins: Sequence[tuple[Mapping, str | Path]] = ()) -> dict:
+                      basins: Sequence[tuple[Mapping, str | Path]] = (),
+                      comparisons: Sequence[Mapping] = ()) -> dict:
     """What the study's report template shows: its title, models (equations in LaTeX, and by
     energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
     and its cross-check counts, its simulated cases and design charts. ``records`` are the models'
@@ -40,7 +41,7 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
     ``diagrams`` each scenario's bifurcation diagram, by scenario; ``robustness`` each sampled
     scenario's uncertainty summary with its two figures (verdict probabilities, Sobol' indices);
     ``sweeps`` each swept scenario's record with its figure; ``basins`` each case's basins' record
-    with its figure."""
+    with its figure; ``comparisons`` each comparison of two models' record."""
     models = []
     for mname, record in records.items():
         spec = config["models"][mname]
@@ -63,6 +64,9 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
             "diagrams": {n: figure(path, f"bifurcation diagram of {n}") for n, path in (diagrams or {}).items()},
             "charts": {c["scenario"]: {**c, "figure": figure(path, f"design chart of {c['scenario']}")}
                        for c, path in charts},
+            "comparisons": [{**c, "claims": [{**j, "computed_first": _shown(j["computed_first"]),
+                                              "computed_second": _shown(j["computed_second"])} for j in c["claims"]]}
+                            for c in comparisons],
             "basins": {b["case"]: {**b, "figure": figure(path, f"basins of case {b['case']}")} for b, path in basins},
             "sweeps": {s["scenario"]: {**s, "figure": figure(path, f"claims of {s['scenario']} against {s['parameter']}")}
                        for s, path in sweeps},
@@ -79,8 +83,9 @@ def run_model_report(config: Mapping, records: Mapping[str, Mapping], analyses: 
                      diagrams: Mapping[str, str | Path] | None = None,
                      robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = (),
                      sweeps: Sequence[tuple[Mapping, str | Path]] = (),
-                     basins: Sequence[tuple[Mapping, str | Path]] = ()) -> None:
+                     basins: Sequence[tuple[Mapping, str | Path]] = (),
+                     comparisons: Sequence[Mapping] = ()) -> None:
     """:func:`model_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
     data = model_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
-                             charts, diagrams, robustness, sweeps, basins)
+                             charts, diagrams, robustness, sweeps, basins, comparisons)
     write_report(data, template_dir, html, pdf, template="study.html.j2")

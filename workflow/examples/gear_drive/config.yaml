@@ -115,6 +115,13 @@ scenarios:
     gains: [Kc, Kn]
     # The controller design chart in (R, Kn), Kc held: where the cubic gain makes the onset soft.
     chart: {y: Kn, y_range: [-0.2, 0.1], n_y: 9, held: Kc}
+# The same drive twice: its equations as printed (extended by the gear) against those its energies
+# give, equation by equation, and what each says of the study's claims (the paper's erratum, on
+# this drive).
+comparisons:
+  printed_vs_energies:
+    title: the gear drive, as printed and as derived from its energies
+    scenarios: [gear_energies, gear]
 cases:
   inside_unstable_cycle:
     title: the gear drive by its energies at R = 0.05, a speed deviation of 2 rad/s
