@@ -30,3 +30,24 @@ if RUN_CALIBRATIONS:
             "../envs/cutterdyn.yaml"
         script:
             "../scripts/calibrate.py"
+
+
+rule scenario_calibration:
+    """A configured model's scenario's unstated parameters fitted to the crossings it claims."""
+    input:
+        model=scenario_model_record,
+        code=rule_sources("scenario_calibration"),
+    output:
+        "results/study/{scenario}/calibration.json",
+    params:
+        config=lambda wildcards: {**model_section(wildcards),
+                                  "claims": [c for c in MODEL_CLAIMS if c["scenario"] == wildcards.scenario]},
+    priority: PRIORITY["calibrate"]
+    log:
+        "logs/study/calibration_{scenario}.log",
+    benchmark:
+        "results/benchmarks/study/calibration_{scenario}.tsv"
+    conda:
+        "../envs/cutterdyn.yaml"
+    script:
+        "../scripts/scenario_calibration.py"

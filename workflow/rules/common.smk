@@ -184,6 +184,7 @@ MODEL_CASES = sorted(CONFIG.get("cases") or {})
 MODEL_CHARTS = [_name for _name in MODEL_SCENARIOS if "chart" in CONFIG["scenarios"][_name]]
 MODEL_SWEEPS = [_name for _name in MODEL_SCENARIOS if "sweep" in CONFIG["scenarios"][_name]]
 MODEL_BASINS = [_case for _case in MODEL_CASES if "basins" in CONFIG["cases"][_case]]
+MODEL_CALIBRATIONS = [_name for _name in MODEL_SCENARIOS if "calibration" in CONFIG["scenarios"][_name]]
 if MODEL_SCENARIOS:
     for _case, _spec in (CONFIG.get("cases") or {}).items():
         if _spec["scenario"] not in MODEL_SCENARIOS:

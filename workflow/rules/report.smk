@@ -58,6 +58,7 @@ rule model_report:
         charts=expand("results/study/{scenario}/chart.json", scenario=MODEL_CHARTS),
         chart_figures=expand("results/study/{scenario}/chart.png", scenario=MODEL_CHARTS),
         comparisons=expand("results/study/comparisons/{comparison}.json", comparison=COMPARISONS),
+        calibrations=expand("results/study/{scenario}/calibration.json", scenario=MODEL_CALIBRATIONS),
         basins=expand("results/study/cases/{case}_basins.json", case=MODEL_BASINS),
         basin_figures=expand("results/study/cases/{case}_basins.png", case=MODEL_BASINS),
         sweeps=expand("results/study/{scenario}/sweep.json", scenario=MODEL_SWEEPS),

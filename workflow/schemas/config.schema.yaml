@@ -142,6 +142,23 @@ properties:
             n_x: {type: integer, minimum: 10, maximum: 2000}
             check_n_y: {type: integer, minimum: 0, maximum: 50}
             t_end: {$ref: "#/$defs/span"}
+        calibration:
+          type: object
+          additionalProperties: false
+          required: [free, targets]
+          description: >
+            a study scenario's parameters that its paper leaves unstated, fitted by bounded least
+            squares from several starts to its crossing claims (cutterdyn.claims.model_calibration);
+            the scenario's other claims are judged at the fit
+          properties:
+            free:
+              type: object
+              minProperties: 1
+              additionalProperties: {$ref: "#/$defs/range"}
+              description: "each fitted parameter's bounds [lo, hi]"
+            targets: {type: array, minItems: 1, items: {type: string}, description: "ids of the scenario's crossing claims fitted to"}
+            starts: {type: integer, minimum: 1, maximum: 1000, description: "starts: the scenario's values, then a Latin hypercube (default 4)"}
+            seed: {type: integer, minimum: 0}
         sweep:
           type: object
           additionalProperties: false

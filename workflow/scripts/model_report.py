@@ -17,8 +17,9 @@ with one_line_errors():
     sweeps = [(read_json(j), f) for j, f in zip(snakemake.input.sweeps, snakemake.input.sweep_figures)]
     basins = [(read_json(j), f) for j, f in zip(snakemake.input.basins, snakemake.input.basin_figures)]
     comparisons = [read_json(j) for j in snakemake.input.comparisons]
+    calibrations = {c["scenario"]: c for c in map(read_json, snakemake.input.calibrations)}
     figs = list(snakemake.input.uncertainty_figures)
     robustness = [(read_json(s), figs[2 * i], figs[2 * i + 1]) for i, s in enumerate(snakemake.input.uncertainty)]
     run_model_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
                      snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases, charts,
-                     diagrams, robustness, sweeps, basins, comparisons)
+                     diagrams, robustness, sweeps, basins, comparisons, calibrations)

@@ -14,12 +14,12 @@ from dataclasses import dataclass, field
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from ..linear.analysis import StabilityAnalysis
 from ..linear.settings import StabilitySettings
 from . import stability_measures  # noqa: F401 - registers the measures a calibration fits
 from .claims import Claim, judge_claim
+from .fitting import fit_conditioning, fit_multistart
 from .measures import evaluate_measure
 
 __all__ = ["CalibrationSpec", "CalibrationResult", "calibrate", "admissibility", "PENALTY", "default_analysis_factory",
@@ -177,17 +177,7 @@ def calibrate(spec: CalibrationSpec, base: Mapping[str, float],
     residuals, params_of = _residual_fn(analysis_for, base, spec, names, lo, hi)
 
     u_base = np.clip((np.array([base[n] for n in names]) - lo) / (hi - lo), 0.0, 1.0)
-    starts = [u_base]
-    if spec.starts > 1:
-        from scipy.stats import qmc  # only here: scipy.stats costs a quarter second to import
-
-        starts += list(qmc.LatinHypercube(d=len(names), seed=spec.seed).random(spec.starts - 1))
-    runs = []
-    for u0 in starts:
-        sol = least_squares(residuals, u0, bounds=(0.0, 1.0), method="trf", x_scale="jac",
-                            xtol=1e-10, ftol=1e-12, gtol=1e-12, max_nfev=200)
-        runs.append(sol)
-    best = min(runs, key=lambda s: (s.cost, tuple(s.x)))
+    best, starts, runs = fit_multistart(residuals, u_base, spec.starts, spec.seed)
     params = params_of(best.x)
     fitted = {n: float(params[n]) for n in names}
 
@@ -210,64 +200,11 @@ def calibrate(spec: CalibrationSpec, base: Mapping[str, float],
     return CalibrationResult(
         spec=spec, fitted=fitted, parameters=params, targets=targets, held_out=held,
         admissible=bool(all(checks.values())), admissibility={k: bool(v) for k, v in checks.items()},
-        conditioning=_conditioning(residuals, best.x, names, lo, hi, fitted),
+        conditioning=fit_conditioning(residuals, best.x, names, lo, hi, fitted),
         cost=float(best.cost),
         starts=[{"start": [float(v) for v in (lo + u0 * (hi - lo))], "cost": float(s.cost),
                  "fitted": [float(v) for v in (lo + s.x * (hi - lo))]} for u0, s in zip(starts, runs)],
     )
-
-
-def _conditioning(residuals, u: np.ndarray, names: list[str], lo: np.ndarray, hi: np.ndarray,
-                  fitted: Mapping[str, float], pinned_below: float = 0.01) -> dict:
-    """Local identifiability at the best fit.
-
-    The residual Jacobian is taken with respect to relative changes of each parameter
-    (d r / d ln p, or per unit of its bound range where p = 0). A parameter is
-    *pinned* when the targets determine it to better than ``pinned_below`` (1 %): its
-    linearized standard deviation, with one tolerance per residual, is below that. A
-    parameter on a direction of zero singular value is undetermined (sd None).
-    """
-    r0 = residuals(u)
-    k = len(names)
-    scale = np.array([abs(fitted[n]) if fitted[n] != 0 else (hi[i] - lo[i]) for i, n in enumerate(names)])
-    Jm = np.zeros((r0.size, k))
-    for i in range(k):
-        h = 1e-6
-        du = np.zeros(k)
-        du[i] = h * scale[i] / (hi[i] - lo[i])
-        up = np.clip(u + du, 0, 1)
-        dn = np.clip(u - du, 0, 1)
-        span = (up[i] - dn[i]) * (hi[i] - lo[i]) / scale[i]
-        Jm[:, i] = (residuals(up) - residuals(dn)) / span if span > 0 else 0.0
-    _, sv, vt = np.linalg.svd(Jm, full_matrices=True)
-    sv = np.concatenate([sv, np.zeros(k - sv.size)])  # fewer targets than free parameters
-    zero = sv <= (sv.max() if sv.size else 0.0) * 1e-12
-    sd = {}
-    for i, n in enumerate(names):
-        if np.any(zero & (np.abs(vt[:, i]) > 1e-6)):
-            sd[n] = None  # moves along a direction the targets do not see at all
-        else:
-            sd[n] = float(np.sqrt(np.sum(vt[:, i] ** 2 / sv**2)))
-    # A direction is weakly determined when a relative step of `pinned_below` along it
-    # changes the residuals by less than one tolerance.
-    weak = [{"singular_value": float(sval), "direction": dict(zip(names, np.round(v, 6).tolist()))}
-            for sval, v in zip(sv, vt) if sval * pinned_below < 1.0]
-    pinned = [n for n in names if sd[n] is not None and sd[n] < pinned_below]
-    # The linearized covariance of the relative parameter changes, one tolerance per residual
-    # (V^T S^-2 V); None where a direction is not seen at all. The uncertainty stage samples it.
-    cov = None if np.any(zero) else (vt.T / sv**2) @ vt
-    return {
-        "singular_values": [float(s) for s in sv],
-        "condition_number": float(sv[0] / sv[-1]) if sv[-1] > 0 else None,
-        "relative_sd": sd,
-        "pinned": pinned,
-        "not_pinned": [n for n in names if n not in pinned],
-        "weak_directions": weak,
-        "pinned_if_relative_sd_below": pinned_below,
-        "n_targets": int(r0.size),
-        "n_free": k,
-        "relative_covariance": None if cov is None else {"names": names, "matrix": cov.tolist()},
-    }
 
 
 def default_analysis_factory(linear_models, settings: StabilitySettings) -> Callable[[dict], StabilityAnalysis]:

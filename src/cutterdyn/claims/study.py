@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim", "claimed_crossing"]
+__all__ = ["STUDY_CLAIM_COLUMNS", "judge_study_claim", "claimed_crossing", "crossing_tolerance"]
 
 STUDY_CLAIM_COLUMNS = ("id", "scenario", "measure", "claimed", "computed", "tolerance", "verdict", "note")
 
@@ -27,6 +27,11 @@ STUDY_CLAIM_COLUMNS = ("id", "scenario", "measure", "claimed", "computed", "tole
 def _row(claim: Mapping, computed: Any, verdict: str, note: str, tolerance: Any = "") -> dict:
     return {"id": claim["id"], "scenario": claim["scenario"], "measure": claim["measure"], "claimed": claim["value"],
             "computed": computed, "tolerance": tolerance, "verdict": verdict, "note": note}
+
+
+def crossing_tolerance(claim: Mapping) -> float:
+    """A crossing claim's absolute tolerance: its ``tolerance``, by default 1e-3 of its value."""
+    return float(claim.get("tolerance", 1e-3 * abs(float(claim["value"]))))
 
 
 def claimed_crossing(claim: Mapping, analysis: Mapping) -> Mapping | None:
@@ -62,7 +67,7 @@ def judge_study_claim(claim: Mapping, analysis: Mapping, cases: Mapping[str, Map
         if c is None:
             return _row(claim, None, "not_checkable", f"no {kind} crossing in {name} = {analysis['range']}")
         target = float(claim["value"])
-        tol = float(claim.get("tolerance", 1e-3 * abs(target)))
+        tol = crossing_tolerance(claim)
         ok = abs(c["value"] - target) <= tol
         return _row(claim, c["value"], "reproduced" if ok else "not_reproduced",
                     f"the {kind} crossing nearest {target:g} is at {name} = {c['value']:.10g}", tol)

@@ -12,8 +12,9 @@ __all__ = ["check_model_scenario", "check_model_cases", "check_comparisons", "ch
 
 
 def check_model_scenario(config: Mapping, name: str, sc) -> None:
-    """A configured model's scenario: its range ordered, its sweep's parameter one of its model's
-    other than the continued one, over an ordered range."""
+    """A configured model's scenario: its range ordered, its sweep's parameter and its calibration's
+    free ones its model's other than the continued one, over ordered ranges, the calibration's
+    targets crossing claims of the scenario."""
     spec = config["scenarios"][name]
     if "range" in spec:
         check_range(f"scenarios.{name}.range", spec["range"])
@@ -25,6 +26,21 @@ def check_model_scenario(config: Mapping, name: str, sc) -> None:
                               f"must be a parameter of model {spec['model']!r} other than the continued "
                               f"{names[0]} (one of {', '.join(names[1:])})")
         check_range(f"scenarios.{name}.sweep.range", sweep["range"])
+    cal = spec.get("calibration")
+    if cal:
+        names = list(sc.model.parameter_names)
+        for p, bounds in cal["free"].items():
+            key = f"scenarios.{name}.calibration.free.{p}"
+            if p not in names[1:]:
+                raise ConfigError(key, bounds, f"must be a parameter of model {spec['model']!r} other than the "
+                                  f"continued {names[0]} (one of {', '.join(names[1:])})")
+            check_range(key, bounds)
+        claims = {c["id"]: c for c in config.get("claims") or [] if c["scenario"] == name}
+        for i, cid in enumerate(cal["targets"]):
+            if claims.get(cid, {}).get("measure") != "crossing":
+                raise ConfigError(f"scenarios.{name}.calibration.targets[{i}]", cid, "must be the id of a crossing "
+                                  "claim on this scenario (" + ", ".join(k for k, c in claims.items()
+                                                                          if c["measure"] == "crossing") + ")")
 
 
 def check_model_cases(config: Mapping, resolved: Mapping) -> None:

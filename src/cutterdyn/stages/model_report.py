@@ -33,7 +33,8 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
                       robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = (),
                       sweeps: Sequence[tuple[Mapping, str | Path]] = (),
                       basins: Sequence[tuple[Mapping, str | Path]] = (),
-                      comparisons: Sequence[Mapping] = ()) -> dict:
+                      comparisons: Sequence[Mapping] = (),
+                      calibrations: Mapping[str, Mapping] | None = None) -> dict:
     """What the study's report template shows: its title, models (equations in LaTeX, and by
     energies their derivation's steps), scenarios, claims with verdicts, each scenario's analysis
     and its cross-check counts, its simulated cases and design charts. ``records`` are the models'
@@ -41,7 +42,8 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
     ``diagrams`` each scenario's bifurcation diagram, by scenario; ``robustness`` each sampled
     scenario's uncertainty summary with its two figures (verdict probabilities, Sobol' indices);
     ``sweeps`` each swept scenario's record with its figure; ``basins`` each case's basins' record
-    with its figure; ``comparisons`` each comparison of two models' record."""
+    with its figure; ``comparisons`` each comparison of two models' record; ``calibrations`` each
+    calibrated scenario's fit, by scenario."""
     models = []
     for mname, record in records.items():
         spec = config["models"][mname]
@@ -64,6 +66,7 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
             "diagrams": {n: figure(path, f"bifurcation diagram of {n}") for n, path in (diagrams or {}).items()},
             "charts": {c["scenario"]: {**c, "figure": figure(path, f"design chart of {c['scenario']}")}
                        for c, path in charts},
+            "calibrations": dict(calibrations or {}),
             "comparisons": [{**c, "claims": [{**j, "computed_first": _shown(j["computed_first"]),
                                               "computed_second": _shown(j["computed_second"])} for j in c["claims"]]}
                             for c in comparisons],
@@ -84,8 +87,9 @@ def run_model_report(config: Mapping, records: Mapping[str, Mapping], analyses: 
                      robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = (),
                      sweeps: Sequence[tuple[Mapping, str | Path]] = (),
                      basins: Sequence[tuple[Mapping, str | Path]] = (),
-                     comparisons: Sequence[Mapping] = ()) -> None:
+                     comparisons: Sequence[Mapping] = (),
+                     calibrations: Mapping[str, Mapping] | None = None) -> None:
     """:func:`model_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
     data = model_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
-                             charts, diagrams, robustness, sweeps, basins, comparisons)
+                             charts, diagrams, robustness, sweeps, basins, comparisons, calibrations)
     write_report(data, template_dir, html, pdf, template="study.html.j2")

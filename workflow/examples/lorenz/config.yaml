@@ -30,6 +30,8 @@ scenarios:
     # Where the Hopf claim's four digits hold as sigma varies: r_H(sigma) leaves the range
     # [2, 30] below sigma = 6 and is within 1e-4 of 24.7368 only near sigma = 10.
     sweep: {parameter: sigma, range: [5.0, 15.0], n: 21}
+    # sigma inferred from the reported Hopf point alone, as if the paper had not stated it.
+    calibration: {free: {sigma: [5.0, 15.0]}, targets: [lorenz.hopf], starts: 3}
 claims:
   - id: lorenz.pitchfork
     text: "The origin loses stability at r = 1 (a real eigenvalue crosses zero)."
