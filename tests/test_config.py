@@ -311,3 +311,59 @@ def test_damaged_claims_data_stop_the_workflow_in_one_line(damage, says, tmp_pat
     lines = [l for l in proc.stderr.splitlines() if l.startswith("claims error:")]
     assert len(lines) == 1 and str(claims) in lines[0] and says in lines[0], proc.stderr[-2000:]
     assert "Traceback" not in proc.stderr + proc.stdout
+
+
+LI_STUDY = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
+
+
+@pytest.mark.parametrize("i, field, value, says", [
+    (1, "value", True, "not bool"),
+    (1, "value", "abc", "must be a number"),
+    (1, "value", '=HYPERLINK("x"&A1,"click")', "must be a number"),
+    (2, "value", "superduper", "must be one of subcritical, supercritical, degenerate"),
+    (3, "value", "wobbly", "must be one of decays, limit_cycle, diverges, chaotic, other"),
+    (1, "id", "li2002.origin_branch_point", "is claims[0]'s too"),
+])
+def test_a_study_claim_of_the_wrong_kind_or_a_second_id_is_a_config_error(i, field, value, says):
+    """A crossing claim's value is a number (true is not), a criticality's and an outcome's one
+    of theirs (a spreadsheet formula is none of them), and each id is one claim's."""
+    cfg = yaml.safe_load(LI_STUDY.read_text())
+    cfg["claims"][i][field] = value
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg)
+    assert err.value.key == f"claims[{i}].{field}" and says in str(err.value)
+
+
+@pytest.mark.parametrize("content, says", [
+    (b"a: \x80\x81\n", "is not UTF-8 text"),
+    (b"x: " + b"9" * 401 + b"\n", "401-digit integer"),
+    (b"x: " + b"9" * 5000 + b"\n", "cannot be read"),
+])
+def test_a_binary_or_huge_number_config_is_one_line(tmp_path, content, says):
+    bad = tmp_path / "bad.yaml"
+    bad.write_bytes(content)
+    with pytest.raises(ConfigError) as err:
+        check_finite(load_yaml(bad))
+    assert says in str(err.value)
+
+
+def test_an_endless_config_file_is_refused_after_its_limit():
+    with pytest.raises(ConfigError) as err:
+        load_yaml("/dev/zero")
+    assert "is larger than" in str(err.value)
+
+
+def test_a_step_that_makes_a_trajectory_endless_is_a_config_error():
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["simulation"]["h"] = 1e-12
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg)
+    assert err.value.key == "simulation.h" and "steps, more than" in str(err.value)
+
+
+@pytest.mark.parametrize("text", ["sigma=5_46", "sigma=0x10", "sigma=nan", "sigma=1e999"])
+def test_set_takes_a_decimal_number_only(text):
+    """Python's float() reads 5_46 as 546: --set takes the digits a config would hold."""
+    with pytest.raises(ConfigError):
+        parse_assignment(text, ["sigma"])
+    assert parse_assignment("sigma=5.46", ["sigma"]) == ("sigma", 5.46)

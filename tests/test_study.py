@@ -145,3 +145,16 @@ def test_a_damaged_study_model_record_is_one_line(tmp_path):
     bad.write_text('{"model": "m"}')
     with pytest.raises(IntermediateError, match="lacks the key"):
         load_model_record(bad)
+
+
+def test_a_case_title_that_would_crash_mathtext_is_drawn_verbatim(tmp_path):
+    from cutterdyn.pipeline.config import validate_config
+    from cutterdyn.stages.model_record import run_model_record
+    from cutterdyn.stages.simulate_case import run_simulate_case
+
+    cfg = yaml.safe_load(STUDY.read_text())
+    cfg["cases"]["attractor_gamma20"].update(title=r"$\def\x{\x}\x$", t_end=5.0)
+    cfg = validate_config(cfg)
+    run_model_record(cfg, "pmsm_li2002", tmp_path / "m.json")
+    summary = run_simulate_case(cfg, "attractor_gamma20", tmp_path, tmp_path / "m.json")
+    assert (tmp_path / "attractor_gamma20.png").stat().st_size > 0 and summary["title"] == r"$\def\x{\x}\x$"

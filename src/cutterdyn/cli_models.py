@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import difflib
 import math
+import re
 from typing import Iterable
 
 from .names import PARAMETER_NAMES
@@ -41,6 +42,9 @@ def parse_assignment(text: str, names: Iterable[str] = PARAMETER_NAMES) -> tuple
         value = float(raw)
     except ValueError:
         raise ConfigError(f"--set {name}", raw, "must be a number") from None
+    # A decimal number as a config writes it; Python's float() also takes 5_46 as 546.
+    if math.isfinite(value) and not re.fullmatch(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", raw):
+        raise ConfigError(f"--set {name}", raw, "must be a number (digits, a point, an exponent)")
     if not math.isfinite(value):
         raise ConfigError(f"--set {name}", raw, "must be a finite number")
     return name, value

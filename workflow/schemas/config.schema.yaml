@@ -249,9 +249,17 @@ properties:
             largest Lyapunov exponent, other)
         case: {type: string}
         kind: {enum: [static, hopf]}
-        value: {type: [number, string, boolean]}
+        value: {type: [number, string]}
         tolerance: {type: number, minimum: 0}
         at: {type: number}
+      # The claimed value is of the measure's kind: a number, a criticality, an outcome.
+      allOf:
+        - if: {properties: {measure: {const: crossing}}}
+          then: {properties: {value: {type: number}}}
+        - if: {properties: {measure: {const: criticality}}}
+          then: {properties: {value: {enum: [subcritical, supercritical, degenerate]}}}
+        - if: {properties: {measure: {const: outcome}}}
+          then: {properties: {value: {enum: [decays, limit_cycle, diverges, chaotic, other]}}}
   uncertainty:
     type: object
     additionalProperties: false

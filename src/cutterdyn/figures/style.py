@@ -23,7 +23,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from ..files import discard_partial, raise_disk_error, record_checksum  # noqa: E402
 
 __all__ = ["save_figure", "FigureLayoutError", "MIN_FONT_PT", "PRINT_WIDTH_IN", "HALF_WIDTH_IN", "DPI", "COLORS",
-           "VARIANT_COLORS", "STABILITY_STYLE", "OUTCOME_COLORS", "REGION_COLORS", "wrap_title", "say", "plt"]
+           "VARIANT_COLORS", "STABILITY_STYLE", "OUTCOME_COLORS", "REGION_COLORS", "wrap_title", "say", "plt",
+           "literal"]
 
 plt.rcParams["svg.hashsalt"] = "cutterdyn"
 plt.rcParams.update({"font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "xtick.labelsize": 7,
@@ -58,6 +59,12 @@ def _check_print_size(fig, name: str) -> None:
         if t.get_visible() and t.get_text().strip() and t.get_fontsize() < MIN_FONT_PT - 1e-9:
             raise FigureLayoutError(f"figure {name}: text {t.get_text()!r} at {t.get_fontsize():g} pt, "
                                     f"below {MIN_FONT_PT:g} pt at print size")
+
+
+def literal(text: str) -> str:
+    """A config's text (a title) as matplotlib draws it verbatim: its dollar signs escaped, so
+    that none opens mathtext (whose parser a hostile string can crash)."""
+    return text.replace("$", r"\$")
 
 
 def wrap_title(title: str, width_in: float, size_pt: float = 8.0) -> str:

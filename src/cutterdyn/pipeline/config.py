@@ -20,7 +20,7 @@ from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
 from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
 from .selection import branch_tag, chart_axes, claims_scenario, study_scenarios
-from .study_checks import check_comparisons, check_model_cases, check_model_scenario, check_range
+from .study_checks import check_comparisons, check_model_cases, check_model_claims, check_model_scenario, check_range
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
 
@@ -164,7 +164,9 @@ def validate_config(config: Mapping) -> dict:
         else:
             resolve_scenario(config, name)  # inheritance cycles and L > H
     check_model_cases(config, resolved)
+    _check_steps(config)
     check_comparisons(config, resolved)
+    check_model_claims(config)
     for name, case in config.get("simulation", {}).get("cases", {}).items():
         x0 = case["x0"]
         n = len(STATE_NAMES[case["system"]])
@@ -342,6 +344,25 @@ def _check_calibrations(config: Mapping) -> None:
         overlap = set(cal["targets"]) & set(cal.get("held_out", []))
         if overlap:
             raise ConfigError(f"{key}.held_out", sorted(overlap), "a claim cannot be both fitted and held out")
+
+
+#: The most fixed steps one trajectory may take (t_end / simulation.h): at 1e8 a case takes minutes.
+MAX_STEPS = 10**8
+
+
+def _check_steps(config: Mapping) -> None:
+    """Every trajectory's span over the fixed step ``simulation.h`` (default 0.002) is at most
+    :data:`MAX_STEPS` steps: a tiny step or a long span would run for hours unannounced."""
+    sim = config.get("simulation") or {}
+    h = float(sim.get("h", 0.002))
+    spans = [("simulation.t_end", sim.get("t_end", 200.0))]
+    spans += [(f"simulation.cases.{n}.t_end", c["t_end"]) for n, c in (sim.get("cases") or {}).items() if "t_end" in c]
+    spans += [(f"cases.{n}.t_end", c["t_end"]) for n, c in (config.get("cases") or {}).items() if "t_end" in c]
+    for key, span in spans:
+        if float(span) / h > MAX_STEPS:
+            raise ConfigError("simulation.h" if "h" in sim else key, sim.get("h", span),
+                              f"{key} = {span:g} over a step of {h:g} is {float(span) / h:.3g} steps, more than "
+                              f"{MAX_STEPS:.0e}: shorten the span or lengthen the step")
 
 
 def apply_overrides(config: Mapping, scenario: str, overrides: Mapping[str, float]) -> dict:

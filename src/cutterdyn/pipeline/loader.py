@@ -45,7 +45,16 @@ def check_finite(value: Any, key: str = "<config>", _seen: set | None = None) ->
             check_finite(v, f"{key}[{i}]", seen)
     elif isinstance(value, float) and not math.isfinite(value):
         raise ConfigError(key, value, "must be a finite number")
+    elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_INTEGER:
+        # Past a double's range no stage can compute with it (and Python refuses to print it).
+        raise ConfigError(key, f"<a {len(str(abs(value)))}-digit integer>", f"must be at most {MAX_INTEGER:.3g} in size")
 
+
+#: The largest integer a config may hold: the largest a double represents exactly.
+MAX_INTEGER = 2**53
+
+#: The largest config file read (a config is a few kilobytes; /dev/zero is endless).
+MAX_CONFIG_BYTES = 10 * 2**20
 
 #: The most values a config may hold once its YAML aliases are expanded.
 MAX_VALUES = 10**6
@@ -95,9 +104,16 @@ def load_yaml(path: str | Path) -> Any:
     one-line :class:`ConfigError` naming the file (and the key and its line)."""
     path = Path(path)
     try:
-        text = path.read_text()
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_CONFIG_BYTES + 1)
     except OSError as exc:
         raise ConfigError("config file", str(path), exc.strerror or "cannot be read") from None
+    if len(data) > MAX_CONFIG_BYTES:
+        raise ConfigError("config file", str(path), f"is larger than {MAX_CONFIG_BYTES // 2**20} MiB: no config is")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ConfigError("config file", str(path), f"is not UTF-8 text (byte {exc.start}): a config is YAML") from None
     try:
         loader = _StrictLoader(text)
         try:
@@ -108,7 +124,10 @@ def load_yaml(path: str | Path) -> Any:
             if size > MAX_VALUES:
                 raise ConfigError("config file", str(path), f"expands to {size:.3g} values through its YAML aliases "
                                   f"(more than {MAX_VALUES:g}): an alias bomb is refused before it is expanded")
-            return loader.construct_document(node)
+            try:
+                return loader.construct_document(node)
+            except ValueError as exc:  # an integer past Python's 4300 digits
+                raise ConfigError("config file", str(path), f"holds a value that cannot be read ({exc})") from None
         finally:
             loader.dispose()
     except ConfigError as exc:

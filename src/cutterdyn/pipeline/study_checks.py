@@ -8,7 +8,7 @@ from typing import Mapping
 
 from .loader import ConfigError
 
-__all__ = ["check_model_scenario", "check_model_cases", "check_comparisons", "check_range"]
+__all__ = ["check_model_scenario", "check_model_cases", "check_comparisons", "check_model_claims", "check_range"]
 
 
 def check_model_scenario(config: Mapping, name: str, sc) -> None:
@@ -78,6 +78,16 @@ def check_comparisons(config: Mapping, resolved: Mapping) -> None:
                                   + ", ".join(n for n in run if n in resolved) + ")")
         if spec["scenarios"][0] == spec["scenarios"][1]:
             raise ConfigError(key, spec["scenarios"], "names one scenario twice: a comparison sets two side by side")
+
+
+def check_model_claims(config: Mapping) -> None:
+    """A study's claims (``claims:``): each id once (a second would give two rows under one text)."""
+    seen = {}
+    for i, c in enumerate(config.get("claims") or []):
+        if c["id"] in seen:
+            raise ConfigError(f"claims[{i}].id", c["id"], f"is claims[{seen[c['id']]}]'s too: each claim needs an id "
+                                                          "of its own")
+        seen[c["id"]] = i
 
 
 def check_range(key: str, value: list, positive: bool = False) -> None:

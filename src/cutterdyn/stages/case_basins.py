@@ -16,6 +16,7 @@ from typing import Mapping
 import numpy as np
 
 from ..figures.basins import plot_basins
+from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..model.state_model import load_model_record
 from ..parameters import with_parameters
@@ -73,6 +74,6 @@ def run_case_basins(config: Mapping, name: str, out_dir: str | Path, model_recor
                "equilibrium": [float(v) for v in x_eq], "counts": counts}
     write_json(summary, out_dir / f"{name}_basins.json")
     plot_basins(sl.a, sl.b, np.array(outcomes).reshape(n, n), [], {},
-                f"{case.get('title', name)}: basins over ({pair[0]}, {pair[1]}), {sc.continuation_parameter} = {at:g}",
+                f"{literal(case.get('title', name))}: basins over ({pair[0]}, {pair[1]}), {sc.continuation_parameter} = {at:g}",
                 [out_dir / f"{name}_basins.png"], f"deviation of {pair[0]}", f"deviation of {pair[1]}")
     return summary

@@ -22,6 +22,7 @@ from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import named_columns
 from ..figures.diagrams import plot_bifurcation_diagram
+from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
@@ -88,7 +89,7 @@ def run_scenario_analysis(config: Mapping, name: str, out_dir: str | Path, auto_
     out_dir = Path(out_dir)
     analysis, special, check, panel = analyse_scenario(config, name, config.get("claims", []), auto_runner,
                                                        model=load_model_record(model_record))
-    plot_bifurcation_diagram([panel], f"{analysis['title']}: bifurcation diagram in {analysis['parameter']}",
+    plot_bifurcation_diagram([panel], f"{literal(analysis['title'])}: bifurcation diagram in {analysis['parameter']}",
                              [out_dir / "diagram.png", out_dir / "diagram.svg"], cols=1, panel_height=3.0)
     write_csv(special, named_columns(analysis["parameter"], analysis["measured_state"]), out_dir / "special_points.csv")
     write_csv(check, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")

@@ -12,6 +12,7 @@ from typing import Mapping
 from ..bifurcation.chart import ChartSettings
 from ..bifurcation.chart_study import axis_label, chart_over, chart_plot_data
 from ..figures.chart import plot_design_chart
+from ..figures.style import literal
 from ..files import write_json
 from ..model.state_model import StateModel, load_model_record
 from ..pipeline.loader import ConfigError
@@ -51,7 +52,7 @@ def run_scenario_chart(config: Mapping, name: str, out_dir: str | Path, model_re
     and ``chart.png``."""
     out_dir = Path(out_dir)
     record, plot = scenario_chart(config, name, load_model_record(model_record))
-    title = f"{config['scenarios'][name].get('title', name)}: design chart in ({record['x']}, {record['y']})"
+    title = f"{literal(config['scenarios'][name].get('title', name))}: design chart in ({record['x']}, {record['y']})"
     plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
                       mark_label=None)
     write_json(record, out_dir / "chart.json")

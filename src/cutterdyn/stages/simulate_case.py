@@ -13,6 +13,7 @@ from typing import Mapping
 import numpy as np
 
 from ..figures.cases import plot_study_case
+from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..linear.equilibria import EquilibriumError
 from ..model.state_model import StateModel, load_model_record
@@ -92,7 +93,7 @@ def run_simulate_case(config: Mapping, name: str, out_dir: str | Path, model_rec
     summary, rows, plot = simulate_case(config, name, load_model_record(model_record))
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
     title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")
-    plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], title,
+    plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], literal(title),
                     summary["outcome"], [out_dir / f"{name}.png"])
     write_json(summary, out_dir / f"{name}.json")
     print(f"{name}: {summary['outcome']} ({summary['note']})")
