@@ -350,3 +350,49 @@ def test_a_family_ending_homoclinic_is_cross_checked_to_its_end():
     ends = [r for r in rows if r["quantity"] == "r at the end"]
     assert len(ends) == 1 and abs(ends[0]["cutterdyn"] - 13.92655744) < 1e-6
     assert rows and all(r["verdict"] == "agree" for r in rows), [r for r in rows if r["verdict"] != "agree"]
+
+
+def _hopf_with_a_chain(n_chain: int) -> dict:
+    """The Hopf normal form in (u, v), onset at mu = 1, omega0 = 2, l1 = -1, beside a stable
+    chain x_i' = -(1 + 0.1 i) x_i + 0.1 x_{i-1} driven by u (issue 47's growing model)."""
+    eqs = {"u": "(mu - 1)*u - 2*v - u*(u**2 + v**2)", "v": "2*u + (mu - 1)*v - v*(u**2 + v**2)"}
+    prev = "u"
+    for i in range(1, n_chain + 1):
+        eqs[f"x{i}"] = f"-(1 + {0.1 * i:g})*x{i} + 0.1*{prev}"
+        prev = f"x{i}"
+    return {"models": {"m": {"states": list(eqs), "parameters": {"mu": 0.5}, "equations": eqs}},
+            "scenarios": {"s": {"model": "m", "continuation_parameter": "mu", "range": [0.5, 2.1],
+                                "equilibrium_seed": [0.0] * len(eqs)}},
+            "run": {"scenarios": ["s"]}}
+
+
+@pytest.mark.parametrize("n_chain", [8, 24])
+def test_a_hopf_point_is_found_to_1e_12_however_many_states_the_model_has(n_chain):
+    """Past 8 states the characteristic polynomial is not formed symbolically: the crossings come
+    from the numeric Jacobian's eigenvalues (24, 26, 32 and 40 states found none before)."""
+    from cutterdyn.pipeline.config import validate_config
+
+    cfg = validate_config(_hopf_with_a_chain(n_chain))
+    sc = resolve_model_scenario(cfg, "s")
+    assert len(sc.model.state_names) == n_chain + 2
+    assert (sc.model.charpoly is None) == (n_chain + 2 > 8)
+    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, (0.5, 2.1), 400, x_start=sc.seed)
+    (c,) = crossings
+    assert c.kind == "hopf"
+    assert_allclose([c.value, c.omega0], [1.0, 2.0], rtol=1e-12)
+    assert c.loses_stability and c.dRe > 0  # the pair leaves the left half plane as mu grows, the rest stable
+
+
+def test_the_eigenvalue_route_and_the_hurwitz_route_give_one_hopf_point():
+    """Two methods on one 10-state model: the numeric route (eigenvalue count, the crossing
+    eigenvalue's real part) and the symbolic characteristic polynomial's Hurwitz determinant."""
+    from cutterdyn.pipeline.config import validate_config
+
+    sc = resolve_model_scenario(validate_config(_hopf_with_a_chain(8)), "s")
+    numeric = LinearModel(sc.model)
+    symbolic = LinearModel(sc.model.with_charpoly())
+    assert numeric.numeric_charpoly and not symbolic.numeric_charpoly
+    (a,), _ = find_crossings(numeric, sc.parameters, (0.5, 2.1), 200, x_start=sc.seed)
+    (b,), _ = find_crossings(symbolic, sc.parameters, (0.5, 2.1), 200, x_start=sc.seed)
+    assert_allclose([a.value, a.omega0, a.dRe], [b.value, b.omega0, b.dRe], rtol=1e-10)
+    assert (a.kind, a.loses_stability) == (b.kind, b.loses_stability)

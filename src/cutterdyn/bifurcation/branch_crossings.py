@@ -52,6 +52,7 @@ def crossings_on_branches(lm: LinearModel, p: np.ndarray, value_range: tuple[flo
             if kind is None or any(_same(c, kind, sp.R, x) for c in out):
                 continue
             c = crossing_at(lm, p, sp.R, x, kind)
-            if c is not None:
+            # Located again (a large model's point is refined): the scan's own may be it.
+            if c is not None and not any(_same(o, kind, c.value, np.asarray(c.equilibrium)) for o in out):
                 out.append(c)
     return sorted(out, key=lambda c: c.value)

@@ -150,14 +150,22 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
             raise EquilibriumError(f"the equilibrium branch is lost at R = {R:.6g}")
         return x
 
+    if lm.numeric_charpoly:
+        # A large model: its Hurwitz determinants lose their digits and overflow; the crossings are
+        # where the count of eigenvalues right of the axis changes, each refined on the real part
+        # of the eigenvalue that crosses.
+        return _eigenvalue_crossings(lm, p, R_grid, scan, eq_at), scan
+
     def delta_crit(R: float) -> float:
         return hurwitz_determinant(lm.charpoly(eq_at(R), with_parameters(p, R=R)), n - 1)
 
     def p_last(R: float) -> float:
         return float(lm.charpoly(eq_at(R), with_parameters(p, R=R))[-1])
 
+    series_of = {"hopf": scan.delta[:, n - 2], "static": scan.p[:, -1]}
+
     crossings = []
-    for kind, fun, series in (("hopf", delta_crit, scan.delta[:, n - 2]), ("static", p_last, scan.p[:, -1])):
+    for kind, fun, series in (("hopf", delta_crit, series_of["hopf"]), ("static", p_last, series_of["static"])):
         if kind not in kinds:
             continue
         s = np.sign(series)
@@ -185,6 +193,38 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     return sorted(crossings, key=lambda c: c.value), scan
 
 
+def _eigenvalue_crossings(lm: LinearModel, p: np.ndarray, R_grid: np.ndarray, scan: RScan, eq_at) -> list[Crossing]:
+    """The crossings of a large model (:attr:`LinearModel.numeric_charpoly`): each grid cell where
+    the number of eigenvalues with a positive real part changes holds one, of the eigenvalue nearest
+    the axis there (a pair: Hopf, a real one: static), its root the zero of that eigenvalue's real
+    part (followed by its frequency), by Brent's method to 1e-12 relative."""
+    unstable = (scan.eig.real > 0).sum(axis=1)
+    out = []
+    for k in np.flatnonzero(np.diff(unstable)):
+        ends = [scan.eig[k], scan.eig[k + 1]]
+        scale = max(1.0, float(np.max(np.abs(ends[0]))))
+        # The eigenvalue that crossed: nearest the axis at both ends, upper half plane.
+        cand = [e[e.imag >= -1e-9 * scale] for e in ends]
+        i0 = int(np.argmin(np.abs(cand[0].real)))
+        omega = abs(float(cand[0][i0].imag))
+        kind = "hopf" if omega > 1e-9 * scale else "static"
+
+        def re_crossing(R: float, omega=omega) -> float:
+            e = np.linalg.eigvals(lm.jacobian(eq_at(R), with_parameters(p, R=R)))
+            e = e[e.imag >= -1e-9 * scale]
+            return float(e[int(np.argmin(np.abs(e.imag - omega) + np.abs(e.real)))].real)
+
+        try:
+            R0 = brentq(re_crossing, R_grid[k], R_grid[k + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
+            c = _make_crossing(lm, p, R0, eq_at(R0), kind, re_crossing)
+        except (RuntimeError, ValueError, EquilibriumError):
+            out.append(_unresolved(R_grid[k], R_grid[k + 1], scan.equilibria[k], lm.n))
+            continue
+        if c is not None:
+            out.append(c)
+    return sorted(out, key=lambda c: c.value)
+
+
 def boundary_crossing(crossings: Sequence[Crossing]) -> Crossing | None:
     """The Hopf point bounding the stable region from below, as in the paper: the largest R0 at
     which a pair crosses with every other eigenvalue stable and the equilibrium stable for
@@ -208,12 +248,40 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
     equilibrium through ``x``; None where the eigenvalues show no crossing there."""
     n = lm.n
 
-    def fun(R: float) -> float:
-        q = with_parameters(p, R=R)
-        y = lm.newton(x, q)
+    def equilibrium(R: float) -> np.ndarray:
+        y = lm.newton(x, with_parameters(p, R=R))
         if y is None:
             raise EquilibriumError(f"the equilibrium is lost at R = {R:.6g}")
-        c = lm.charpoly(y, q)
+        return y
+
+    if lm.numeric_charpoly:
+        # A large model: the point is refined on the real part of the eigenvalue nearest the axis,
+        # so that two routes to one crossing give one value (the continuation's test functions
+        # place it to about 1e-5 relative there).
+        q0 = with_parameters(p, R=R0)
+        e0 = np.linalg.eigvals(lm.jacobian(np.asarray(x, dtype=float), q0))
+        e0 = e0[e0.imag >= 0] if kind == "hopf" else e0[np.abs(e0.imag) <= 1e-9 * max(1.0, np.max(np.abs(e0)))]
+        if e0.size == 0:
+            return None
+        omega = float(e0[int(np.argmin(np.abs(e0.real)))].imag)
+
+        def fun(R: float) -> float:
+            e = np.linalg.eigvals(lm.jacobian(equilibrium(R), with_parameters(p, R=R)))
+            return float(e[int(np.argmin(np.abs(e.imag - omega) + np.abs(e.real)))].real)
+
+        h = 1e-7 * max(abs(R0), 1e-12)
+        try:
+            while fun(R0 - h) * fun(R0 + h) > 0 and h < 1e-2 * max(abs(R0), 1.0):
+                h *= 4
+            R0 = brentq(fun, R0 - h, R0 + h, xtol=1e-15, rtol=1e-13, maxiter=200)
+            x = equilibrium(R0)
+        except (ValueError, RuntimeError, EquilibriumError):
+            pass  # not bracketed: the continuation's own point stands
+        return _make_crossing(lm, p, float(R0), np.asarray(x, dtype=float), kind, fun)
+
+    def fun(R: float) -> float:
+        q = with_parameters(p, R=R)
+        c = lm.charpoly(equilibrium(R), q)
         return hurwitz_determinant(c, n - 1) if kind == "hopf" else float(c[-1])
 
     return _make_crossing(lm, p, float(R0), np.asarray(x, dtype=float), kind, fun)

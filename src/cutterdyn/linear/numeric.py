@@ -80,8 +80,17 @@ class LinearModel:
         """∂f/∂x at (x; p)."""
         return np.asarray(self._J(*_scalars(x, p)), dtype=float)
 
+    @property
+    def numeric_charpoly(self) -> bool:
+        """Whether the characteristic coefficients come from the numeric Jacobian's eigenvalues
+        (a model too large for its symbolic polynomial carries none), not from that polynomial."""
+        return self.model.charpoly is None and self.n > 8
+
     def charpoly(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
-        """p_1..p_n of det(λI - J) at (x; p), from the exact symbolic charpoly."""
+        """p_1..p_n of det(λI - J) at (x; p): from the exact symbolic charpoly, or for a large
+        model (:attr:`numeric_charpoly`) from the eigenvalues of the numeric Jacobian."""
+        if self.numeric_charpoly:
+            return np.real(np.poly(self.jacobian(x, p)))[1:]
         return np.asarray(self._charpoly(*_scalars(x, p)), dtype=float)
 
     # -- many points at once (rows of X and P) ----------------------------------------
@@ -107,6 +116,8 @@ class LinearModel:
 
     def charpoly_batch(self, X: np.ndarray, P: np.ndarray) -> np.ndarray:
         """p_1..p_n at each row pair, shape (N, n)."""
+        if self.numeric_charpoly:
+            return np.array([np.real(np.poly(J))[1:] for J in self.jacobian_batch(X, P)]).reshape(-1, self.n)
         return self._batch(self._charpoly, X, P, (self.n,))
 
     def newton_batch(self, X0: np.ndarray, P: np.ndarray, max_iter: int = 20) -> tuple[np.ndarray, np.ndarray]:

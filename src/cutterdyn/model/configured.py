@@ -22,6 +22,8 @@ parameter runs on it unchanged.
 
 from __future__ import annotations
 
+import json
+
 from typing import Mapping
 
 import numpy as np
@@ -57,6 +59,26 @@ def configured_model(name: str, spec: Mapping, continuation_parameter: str | Non
         used as both a state and a parameter.
     """
     key = key or f"models.{name}"
+    try:
+        # One process derives one model once (the config check, then the job's stage): by its
+        # energies that is seconds of sympy at 18 states.
+        memo = (name, json.dumps(spec, sort_keys=True, default=str), continuation_parameter, key)
+    except (TypeError, ValueError):
+        memo = None
+    if memo is not None and memo in _MODELS:
+        return _MODELS[memo]
+    model = _configured_model(name, spec, continuation_parameter, key)
+    if memo is not None:
+        _MODELS[memo] = model
+    return model
+
+
+#: The models built in this process, by (name, spec, continued parameter, key).
+_MODELS: dict = {}
+
+
+def _configured_model(name: str, spec: Mapping, continuation_parameter: str | None, key: str) -> StateModel:
+    """:func:`configured_model`, built."""
     if not isinstance(spec, Mapping):
         raise LawError(key, spec, "must be a mapping with states, parameters and equations")
     if ("energies" in spec) == ("equations" in spec):

@@ -38,8 +38,9 @@ def exchange_parameters(model: StateModel, p: np.ndarray, a: str, b: str) -> tup
     if (a, b) not in swaps:
         A, B = model.parameters[names.index(a)], model.parameters[names.index(b)]
         swap = {A: B, B: A}
-        cp = model.characteristic_coefficients()
-        swaps[(a, b)] = replace(model, rhs=model.rhs.xreplace(swap), charpoly=tuple(c.xreplace(swap) for c in cp))
+        cp = model.charpoly  # a model too large for its symbolic one has none (numeric coefficients)
+        swaps[(a, b)] = replace(model, rhs=model.rhs.xreplace(swap),
+                                charpoly=None if cp is None else tuple(c.xreplace(swap) for c in cp))
     swapped = swaps[(a, b)]
     q = np.array(p, dtype=float)
     ia, ib = names.index(a), names.index(b)
@@ -99,7 +100,7 @@ def place_parameters(model: StateModel, p: np.ndarray, places: Mapping[str, str]
     back = {v: k for k, v in places.items()}
     new = [back.get(n, "_" + n if n in places else n) for n in names]
     rename = {symbol(a): symbol(b) for a, b in zip(names, new) if a != b}
-    cp = model.characteristic_coefficients()
-    renamed = replace(model, rhs=model.rhs.xreplace(rename), charpoly=tuple(c.xreplace(rename) for c in cp),
-                      own_parameters=tuple(new))
+    cp = model.charpoly
+    renamed = replace(model, rhs=model.rhs.xreplace(rename),
+                      charpoly=None if cp is None else tuple(c.xreplace(rename) for c in cp), own_parameters=tuple(new))
     return renamed, np.array(p, dtype=float)

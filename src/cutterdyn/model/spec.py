@@ -12,7 +12,7 @@ import numpy as np
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
 from .state_model import CONFIGURED, StateModel
 
-__all__ = ["check_names", "check_parameters", "configured_state_model", "continued_first"]
+__all__ = ["check_names", "check_parameters", "configured_state_model", "continued_first", "SYMBOLIC_CHARPOLY_STATES"]
 
 
 def check_names(value: Any, key: str, what: str) -> list[str]:
@@ -44,6 +44,10 @@ def check_parameters(params: Any, key: str, taken: Mapping[str, str] | None = No
     return names
 
 
+#: The most states whose characteristic polynomial is formed symbolically (8 states: 0.1 s; 10: 5 s).
+SYMBOLIC_CHARPOLY_STATES = 8
+
+
 def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list[str], parameters: list[str],
                            continued: str) -> StateModel:
     """The :class:`StateModel` of a config's model: its continued parameter first, its
@@ -52,8 +56,11 @@ def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list
     if measured not in states:
         raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
                        + ", ".join(states) + ")")
-    return StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
-                      own_parameters=_continued_order(parameters, continued), own_measured=measured).with_charpoly()
+    model = StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
+                       own_parameters=_continued_order(parameters, continued), own_measured=measured)
+    # The symbolic characteristic polynomial grows exponentially with the states (Berkowitz on a
+    # dense symbolic Jacobian): past SYMBOLIC_CHARPOLY_STATES the analysis forms it numerically.
+    return model.with_charpoly() if len(states) <= SYMBOLIC_CHARPOLY_STATES else model
 
 
 def _continued_order(parameters, continued: str) -> tuple[str, ...]:
