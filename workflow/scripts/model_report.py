@@ -21,5 +21,6 @@ with one_line_errors():
     figs = list(snakemake.input.uncertainty_figures)
     robustness = [(read_json(s), figs[2 * i], figs[2 * i + 1]) for i, s in enumerate(snakemake.input.uncertainty)]
     run_model_report(snakemake.params.config, records, analyses, read_csv(snakemake.input.claims), checks,
-                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases, charts,
-                     diagrams, robustness, sweeps, basins, comparisons, calibrations)
+                     snakemake.params.template_dir, snakemake.output.html, snakemake.output.pdf, cases=cases,
+                     charts=charts, diagrams=diagrams, robustness=robustness, sweeps=sweeps, basins=basins,
+                     comparisons=comparisons, calibrations=calibrations)

@@ -81,15 +81,8 @@ def model_report_data(config: Mapping, records: Mapping[str, Mapping], analyses:
 
 def run_model_report(config: Mapping, records: Mapping[str, Mapping], analyses: Mapping[str, Mapping],
                      rows: Sequence[Mapping], crosschecks: Mapping[str, Sequence[Mapping]], template_dir: str | Path,
-                     html: str | Path, pdf: str | Path, cases: Sequence[tuple[Mapping, str | Path]] = (),
-                     charts: Sequence[tuple[Mapping, str | Path]] = (),
-                     diagrams: Mapping[str, str | Path] | None = None,
-                     robustness: Sequence[tuple[Mapping, str | Path, str | Path]] = (),
-                     sweeps: Sequence[tuple[Mapping, str | Path]] = (),
-                     basins: Sequence[tuple[Mapping, str | Path]] = (),
-                     comparisons: Sequence[Mapping] = (),
-                     calibrations: Mapping[str, Mapping] | None = None) -> None:
-    """:func:`model_report_data`, rendered and written (``report.html`` and ``report.pdf``)."""
-    data = model_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, cases,
-                             charts, diagrams, robustness, sweeps, basins, comparisons, calibrations)
+                     html: str | Path, pdf: str | Path, **stages) -> None:
+    """:func:`model_report_data`, rendered and written (``report.html`` and ``report.pdf``);
+    ``stages``: its optional stages' results (``cases``, ``charts``, ``diagrams``, ...) by name."""
+    data = model_report_data(config, records, analyses, config.get("claims", []), rows, crosschecks, **stages)
     write_report(data, template_dir, html, pdf, template="study.html.j2")
