@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..linear.hurwitz import hurwitz_determinant
+from ..linear.hurwitz import hurwitz_determinant, scaled_orlando
 from ..linear.numeric import LinearModel
 from ..parameters import with_parameters
 from .continuation import null_tangent
@@ -77,9 +77,15 @@ class _Curve:
         M = np.empty((self.n + 1, self.n + 1))
         M[:-1] = self.D(u) * sc
         M[-1] = t
-        return {"LP": float(t[-1]),
-                "BP": float(np.linalg.det(M)),
-                "HB": hurwitz_determinant(self.lm.charpoly(x, q), self.n - 1) if self.n >= 2 else 1.0}
+        if self.n < 2:
+            hb = 1.0
+        elif self.lm.numeric_charpoly:
+            # A large model: Δ_{n-1} by Orlando's formula from the Jacobian (its sign and scale),
+            # not from numeric coefficients that lose their digits.
+            hb = scaled_orlando(self.D(u)[:, :-1])
+        else:
+            hb = hurwitz_determinant(self.lm.charpoly(x, q), self.n - 1)
+        return {"LP": float(t[-1]), "BP": float(np.linalg.det(M)), "HB": hb}
 
     def stability(self, u: np.ndarray) -> tuple[int, float, np.ndarray]:
         key = u.tobytes()

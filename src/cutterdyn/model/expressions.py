@@ -215,7 +215,9 @@ def _check_smooth(expr: sp.Expr, text: str, key: str, xs: list[sp.Symbol]) -> No
     current = [expr]
     states = set(xs)
     for order in (1, 2, 3):
-        current = [sp.diff(e, x) for e in current for x in xs]
+        # Only in the states a derivative still holds (in any other it is 0, which holds nothing):
+        # at 18 states, 5832 third derivatives of each law become a few.
+        current = [d for e in current for x in xs if x in e.free_symbols for d in (sp.diff(e, x),) if d != 0]
         for d in current:
             # A kink in the parameters alone (Max(Kc, 0)) is no kink in the states.
             bad = next((a for a in sp.preorder_traversal(d)
