@@ -49,18 +49,39 @@ class MultilinearForms:
         n = len(x)
         f = model.rhs
         J = f.jacobian(x)
-        H2 = [[[J[i, j].diff(x[k]) for k in range(n)] for j in range(n)] for i in range(n)]
-        H3 = [[[[H2[i][j][k].diff(x[m]) for m in range(n)] for k in range(n)] for j in range(n)]
-              for i in range(n)]
+        # Only the nonzero derivatives are formed and lambdified (each in the states its parent
+        # holds): a drive's tensors are sparse, and at 34 states H3 has 1.3 million entries.
+        H2 = _derivatives({(i, j): J[i, j] for i in range(n) for j in range(n)}, x)
+        H3 = _derivatives(H2, x)
         self.n = n
         self._J = sp.lambdify([x, p], J)
-        self._H2 = sp.lambdify([x, p], H2)
-        self._H3 = sp.lambdify([x, p], H3)
+        self._H2 = _SparseTensor(H2, (n, n, n), x, p)
+        self._H3 = _SparseTensor(H3, (n, n, n, n), x, p)
 
     def at(self, x: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(A, H2, H3) as arrays at the point."""
-        return (np.asarray(self._J(x, p), dtype=float), np.asarray(self._H2(x, p), dtype=float),
-                np.asarray(self._H3(x, p), dtype=float))
+        return np.asarray(self._J(x, p), dtype=float), self._H2(x, p), self._H3(x, p)
+
+
+def _derivatives(entries: dict, x) -> dict:
+    """Each nonzero derivative of each entry in each state it holds, keyed by index + (state,)."""
+    return {(*key, k): d for key, e in entries.items() for k, xk in enumerate(x) if xk in e.free_symbols
+            for d in (e.diff(xk),) if d != 0}
+
+
+class _SparseTensor:
+    """A derivative tensor's nonzero entries lambdified, evaluated into a dense array."""
+
+    def __init__(self, entries: dict, shape: tuple[int, ...], x, p):
+        self.shape = shape
+        self.index = tuple(np.array([k[d] for k in entries], dtype=int) for d in range(len(shape)))
+        self.fn = sp.lambdify([x, p], list(entries.values())) if entries else None
+
+    def __call__(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        out = np.zeros(self.shape)
+        if self.fn is not None:
+            out[self.index] = np.asarray(self.fn(x, p), dtype=float)
+        return out
 
 
 #: The :class:`MultilinearForms` of a model, built once per model object.
