@@ -519,3 +519,12 @@ def test_bistable_interval_ends_at_the_fold_and_the_hopf_point(base_parameters):
     pic = bifurcation_picture(lm, MultilinearForms(lm.model), parameter_vector(base_parameters), (0.0, 0.2))
     (iv,) = bistable_intervals(pic)
     assert_allclose(iv, (0.075, 0.1), atol=1e-8)
+
+
+def test_a_cycle_family_without_points_gets_no_mesh_and_no_traceback():
+    """A family that took no step from its Hopf point (seen on an 18-state drive) is skipped:
+    AUTO-07p runs there on its own mesh."""
+    from types import SimpleNamespace
+
+    pic = SimpleNamespace(cycles=[SimpleNamespace(id="PO1", points=[], special=[])], origins={"PO1": {"R": 0.05}})
+    assert cycle_meshes(pic, problem=None) == {}

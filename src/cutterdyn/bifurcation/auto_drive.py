@@ -88,6 +88,8 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
     out = {}
     for b in pic.cycles:
         pts = b.points
+        if not pts:
+            continue  # a family that took no step from its Hopf point: AUTO runs on its own mesh there
         picks = sorted({int(k) for k in np.linspace(0, len(pts) - 1, samples)})
         worst, stiff = 0.0, 0.0
         for k in picks:
