@@ -396,3 +396,18 @@ def test_the_eigenvalue_route_and_the_hurwitz_route_give_one_hopf_point():
     (b,), _ = find_crossings(symbolic, sc.parameters, (0.5, 2.1), 200, x_start=sc.seed)
     assert_allclose([a.value, a.omega0, a.dRe], [b.value, b.omega0, b.dRe], rtol=1e-10)
     assert (a.kind, a.loses_stability) == (b.kind, b.loses_stability)
+
+
+def test_a_one_state_model_has_its_static_crossing_only():
+    """x' = (mu - 1) x - x^3: a pitchfork at mu = 1 and no Hopf point to look for (issue 47: an
+    extra unresolved crossing with NaN fields)."""
+    from cutterdyn.pipeline.config import validate_config
+
+    cfg = validate_config({"models": {"one": {"states": ["x"], "parameters": {"mu": 0.5},
+                                              "equations": {"x": "(mu - 1)*x - x**3"}}},
+                           "scenarios": {"s": {"model": "one", "continuation_parameter": "mu", "range": [0.5, 2.0],
+                                               "equilibrium_seed": [0.0]}},
+                           "run": {"scenarios": ["s"]}})
+    sc = resolve_model_scenario(cfg, "s")
+    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, (0.5, 2.0), 200, x_start=sc.seed)
+    assert [(c.kind, c.value) for c in crossings] == [("static", pytest.approx(1.0, rel=1e-12))]

@@ -166,7 +166,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
 
     crossings = []
     for kind, fun, series in (("hopf", delta_crit, series_of["hopf"]), ("static", p_last, series_of["static"])):
-        if kind not in kinds:
+        if kind not in kinds or (kind == "hopf" and n < 2):  # one state has no pair to cross
             continue
         s = np.sign(series)
         # Brackets between successive grid points with a sign: a root exactly on a grid point
