@@ -17,9 +17,9 @@ import numpy as np
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms, analyse_crossings
 from .chi_sets import refine_changes
-from .study import judge_study_claim
+from .study import claimed_crossing, judge_study_claim
 
-__all__ = ["SweepSettings", "sweep_claims", "intersect_intervals"]
+__all__ = ["SweepSettings", "sweep_claims", "intersect_intervals", "judged_row"]
 
 #: Bisections of each change of verdict: the grid step / 2**21 from the change.
 REFINE_STEPS = 20
@@ -43,6 +43,23 @@ def intersect_intervals(sets: Sequence[Sequence[tuple[float, float]]]) -> list[t
     for s in sets[1:]:
         out = [(max(a, c), min(b, d)) for a, b in out for c, d in s if max(a, c) <= min(b, d)]
     return out
+
+
+def judged_row(analysis: Mapping, claims: Sequence[Mapping]) -> dict:
+    """One analysis' row (a sweep's grid value, a sample): its first Hopf point and l1, each
+    claim's computed number (``value:``), verdict (``verdict:``) and indicator (``reproduced:``),
+    and why the analysis ``failed`` where it did."""
+    hopf = [c for c in analysis["crossings"] if c["kind"] == "hopf"]
+    row = {f"hopf:{analysis['parameter']}": hopf[0]["value"] if hopf else float("nan"),
+           "hopf:l1": hopf[0]["l1"] if hopf else float("nan")}
+    for c in claims:
+        found = claimed_crossing(c, analysis)
+        key = "value" if c["measure"] == "crossing" else "l1"
+        row[f"value:{c['id']}"] = float(found[key]) if found is not None else float("nan")
+        row[f"verdict:{c['id']}"] = judge_study_claim(c, analysis)["verdict"]
+        row[f"reproduced:{c['id']}"] = float(row[f"verdict:{c['id']}"] == "reproduced")
+    row["failed"] = analysis["failed"]
+    return row
 
 
 def sweep_claims(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, swept: SweepSettings,
@@ -79,13 +96,7 @@ def sweep_claims(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, swept:
 
     grid = swept.grid()
     analyses = [analysis_at(float(v)) for v in grid]
-    rows = []
-    for v, a in zip(grid, analyses):
-        hopf = [c for c in a["crossings"] if c["kind"] == "hopf"]
-        rows.append({swept.parameter: float(v), f"hopf:{parameter}": hopf[0]["value"] if hopf else float("nan"),
-                     "hopf:l1": hopf[0]["l1"] if hopf else float("nan"),
-                     **{f"verdict:{c['id']}": judge_study_claim(c, a)["verdict"] for c in claims},
-                     "failed": a["failed"]})
+    rows = [{swept.parameter: float(v), **judged_row(a, claims)} for v, a in zip(grid, analyses)]
     holds = []
     for c in claims:
         flags = np.array([r[f"verdict:{c['id']}"] == "reproduced" for r in rows])

@@ -18,7 +18,7 @@ from typing import Sequence
 import numpy as np
 
 __all__ = ["hurwitz_matrix", "hurwitz_determinant", "hurwitz_determinants", "hurwitz_determinants_batch",
-           "bialternate_product", "orlando_determinant", "scaled_orlando", "scaled_determinant"]
+           "bialternate_product", "orlando_determinant", "scaled_orlando"]
 
 
 def hurwitz_matrix(p: Sequence[float]) -> np.ndarray:
@@ -114,13 +114,4 @@ def scaled_orlando(A: np.ndarray) -> np.ndarray | float:
     n = A.shape[-1]
     sign, logabs = np.linalg.slogdet(bialternate_product(A))
     d = (-1.0) ** (n * (n - 1) // 2) * sign * np.exp(logabs / (n * (n - 1) // 2))
-    return float(d) if A.ndim == 2 else d
-
-
-def scaled_determinant(A: np.ndarray) -> np.ndarray | float:
-    """p_n = det(-A)'s sign times the geometric mean of |λ_i| (or of each of a stack): zero exactly
-    where an eigenvalue is, finite where the determinant overflows."""
-    A = np.asarray(A, dtype=float)
-    sign, logabs = np.linalg.slogdet(-A)
-    d = sign * np.exp(logabs / A.shape[-1])
     return float(d) if A.ndim == 2 else d

@@ -17,7 +17,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..claims.study import claimed_crossing, judge_study_claim
+from ..claims.model_sweep import judged_row
+from ..claims.study import judge_study_claim
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms, analyse_crossings
 from .analysis import wilson_interval
@@ -74,21 +75,6 @@ def measure_names(claims: Sequence[Mapping], parameter: str) -> list[str]:
             + [f"reproduced:{c['id']}" for c in claims])
 
 
-def _row(analysis: Mapping, claims: Sequence[Mapping]) -> dict:
-    """A sample's measures and verdicts from its analysis."""
-    hopf = [c for c in analysis["crossings"] if c["kind"] == "hopf"]
-    row = {f"hopf:{analysis['parameter']}": hopf[0]["value"] if hopf else float("nan"),
-           "hopf:l1": hopf[0]["l1"] if hopf else float("nan")}
-    for c in claims:
-        found = claimed_crossing(c, analysis)
-        key = "value" if c["measure"] == "crossing" else "l1"
-        row[f"value:{c['id']}"] = float(found[key]) if found is not None else float("nan")
-        row[f"verdict:{c['id']}"] = judge_study_claim(c, analysis)["verdict"]
-        row[f"reproduced:{c['id']}"] = float(row[f"verdict:{c['id']}"] == "reproduced")
-    row["failed"] = analysis["failed"]
-    return row
-
-
 def sample_rows(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, names: Sequence[str], design: np.ndarray,
                 window: tuple[float, float], seed: np.ndarray | None, claims: Sequence[Mapping],
                 n_grid: int = 400, label: str = "") -> list[dict]:
@@ -105,7 +91,7 @@ def sample_rows(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, names: 
         q = np.array(p, dtype=float)
         q[index] = x
         analysis = analyse_crossings(lm, forms, q, window, parameter, seed, n_grid)
-        rows.append({"sample": i, **dict(zip(names, map(float, x))), **_row(analysis, claims)})
+        rows.append({"sample": i, **dict(zip(names, map(float, x))), **judged_row(analysis, claims)})
         if (i + 1) % step == 0 or i + 1 == len(design):
             print(f"{label}: {i + 1} of {len(design)} samples", file=sys.stderr, flush=True)
     return rows
