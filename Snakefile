@@ -37,3 +37,7 @@ rule all:
     input:
         PAPER_TARGETS if SCENARIOS else [],
         STUDY_TARGETS if MODEL_SCENARIOS else [],
+
+
+onerror:
+    say_failed_jobs(log)

@@ -11,13 +11,15 @@ import sympy as sp
 
 from cutterdyn.linear.crossings import find_crossings
 from cutterdyn.linear.numeric import LinearModel
-from cutterdyn.model.configured import configured_model, configured_parameters
+from cutterdyn.model.configured import configured_model, configured_parameters, outline_model
 from cutterdyn.model.derivation.energies import derive_energies_model
 from cutterdyn.model.derivation.results import build_state_model
 from cutterdyn.model.expressions import LawError
 from cutterdyn.names import PARAMETER_NAMES
 from cutterdyn.parameters import parameter_vector
-from cutterdyn.pipeline.config import load_config
+from cutterdyn.pipeline.config import load_config, validate_config
+from cutterdyn.pipeline.loader import ConfigError
+from cutterdyn.pipeline.scenarios import resolve_model_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 GEAR = ROOT / "workflow" / "examples" / "gear_drive" / "config.yaml"
@@ -160,7 +162,7 @@ def _broken(change):
     return spec
 
 
-@pytest.mark.parametrize("change, key, words", [
+BAD_ENERGIES = [
     (lambda s: s["energies"].update(kinetic="m1*v1**2/2"), "models.m.energies", "v2 has no inertia"),
     (lambda s: s["energies"].update(kinetic="(m1*v1 + m2*v2)**2/2"), "models.m.energies", "singular mass matrix"),
     (lambda s: s.update(transform={"matrix": [[1, 1], [2, 2]], "rates": ["v1", "v2"], "to": ["a", "b"]}),
@@ -179,11 +181,50 @@ def _broken(change):
     (lambda s: s.update(equations={"d": "w1"}), "models.m", "one of the two"),
     (lambda s: s["coordinates"].update(x2="v1"), "models.m.coordinates", "twice"),
     (lambda s: s["energies"].update(heat="c"), "models.m.energies.heat", "no part of the energies"),
-])
+]
+
+
+@pytest.mark.parametrize("change, key, words", BAD_ENERGIES)
 def test_bad_energies_are_one_line_naming_the_key(change, key, words):
     with pytest.raises(LawError) as err:
         configured_model("m", _broken(change), "c")
     assert err.value.key == key and words in str(err.value) and "\n" not in str(err.value), str(err.value)
+
+
+#: What only the derivation finds: the outline (the config check's) lets these through.
+DERIVATION_ONLY = ("no inertia", "singular mass matrix", "do not determine")
+
+
+@pytest.mark.parametrize("change, key, words", BAD_ENERGIES)
+def test_the_outline_finds_every_error_but_the_derivations_the_same_way(change, key, words):
+    spec = _broken(change)
+    if any(w in words for w in DERIVATION_ONLY):
+        outline = outline_model("m", spec, "c")
+        assert outline.parameter_names[0] == "c"
+        return
+    with pytest.raises(LawError) as err:
+        outline_model("m", spec, "c")
+    assert err.value.key == key and words in str(err.value), str(err.value)
+
+
+@pytest.mark.parametrize("name, spec, cp", [("paper", PAPER, "R"), ("paper", PAPER, "gamma"), ("m", TWO_MASS, "c"),
+                                            *[(n, s, None) for n, s in load_config(GEAR)["models"].items()]])
+def test_the_outline_names_what_the_derived_model_has(name, spec, cp):
+    model, outline = configured_model(name, spec, cp), outline_model(name, spec, cp)
+    assert outline.variant == model.variant
+    assert outline.state_names == tuple(model.state_names)
+    assert outline.parameter_names == tuple(model.parameter_names)
+    assert outline.measured_state == model.measured_state
+
+
+def test_the_config_check_leaves_a_singular_mass_matrix_to_the_derivation():
+    spec = _broken(lambda s: s["energies"].update(kinetic="(m1*v1 + m2*v2)**2/2"))
+    cfg = validate_config({"models": {"m": spec}, "scenarios": {"s": {"model": "m", "continuation_parameter": "c",
+                                                                      "range": [0.5, 2.0]}},
+                           "run": {"scenarios": ["s"]}})
+    with pytest.raises(ConfigError) as err:
+        resolve_model_scenario(cfg, "s")
+    assert err.value.key == "models.m.energies" and "singular mass matrix" in str(err.value)
 
 
 def test_a_studys_model_record_holds_every_step_and_the_balance():

@@ -163,3 +163,23 @@ def test_the_main_process_checks_the_config_without_the_numeric_libraries():
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert proc.stdout.strip() == "", f"the main process loads {proc.stdout.strip()}"
+
+
+def test_a_failed_jobs_one_line_error_is_said_on_the_console(tmp_path):
+    """A model whose derivation fails passes the config check (which does not derive) and its
+    job's one-line error, left in the job's log, is said at the end of the run."""
+    config = tmp_path / "singular.yaml"
+    config.write_text(yaml.safe_dump({
+        "title": "a singular mass matrix",
+        "models": {"two": {"coordinates": {"x": "v", "y": "w"}, "parameters": {"c": 1.0, "k": 1.0, "m": 1.0},
+                           "energies": {"kinetic": "m*(v + w)**2/2", "potential": "k*x**2/2 + k*y**2/2",
+                                        "dissipation": "c*v**2/2"},
+                           "states": {"x": "x", "y": "y", "v": "v", "w": "w"}}},
+        "scenarios": {"s": {"model": "two", "continuation_parameter": "c", "range": [0.5, 2.0]}},
+        "run": {"scenarios": ["s"]}}))
+    proc = _snakemake("-s", str(ROOT / "Snakefile"), "-d", str(tmp_path), "--configfile", str(config), "--cores", "1")
+    assert proc.returncode != 0
+    said = [ln for ln in proc.stderr.splitlines() if ln.startswith("logs/study/model_two.log: ")]
+    assert said == ["logs/study/model_two.log: config error: models.two.energies = '...': give a singular mass "
+                    "matrix (det ∂²L/∂v² = 0 for the rates v, w)"], proc.stderr[-2000:]
+    assert "Traceback" not in proc.stderr

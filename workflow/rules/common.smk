@@ -271,3 +271,25 @@ wildcard_constraints:
     comparison="|".join(COMPARISONS) or "no-comparisons",
     case="|".join(MODEL_CASES) or "no-cases",
     model="|".join(MODELS) or "no-models",
+
+
+def say_failed_jobs(snakemake_log):
+    """Print the last line of each failed job's log: a stage's one-line error (a model whose
+    derivation fails, a bad value only its stage can see), which Snakemake leaves in the log."""
+    import re
+
+    logs, text = [], ""
+    for f in [snakemake_log] if isinstance(snakemake_log, (str, Path)) else list(snakemake_log or []):
+        try:
+            text += Path(f).read_text(errors="replace")
+        except OSError:
+            pass
+    for match in re.finditer(r"^\s*log: (.+?) \(check log file", text, re.M):
+        logs.extend(p.strip() for p in match.group(1).split(","))
+    for path in dict.fromkeys(logs):
+        try:
+            lines = [ln for ln in Path(path).read_text(errors="replace").splitlines() if ln.strip()]
+        except OSError:
+            continue
+        if lines:
+            sys.stderr.write(f"{path}: {lines[-1]}\n")

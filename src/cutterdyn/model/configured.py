@@ -30,10 +30,10 @@ import numpy as np
 import sympy as sp
 
 from .expressions import LawError, parse_law_expression
-from .spec import check_names, check_parameters, configured_state_model
+from .spec import ModelOutline, check_names, check_parameters, configured_state_model, outline_state_model
 from .state_model import StateModel
 
-__all__ = ["configured_model", "configured_parameters"]
+__all__ = ["configured_model", "outline_model", "configured_parameters"]
 
 
 def configured_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
@@ -77,17 +77,55 @@ def configured_model(name: str, spec: Mapping, continuation_parameter: str | Non
 _MODELS: dict = {}
 
 
-def _configured_model(name: str, spec: Mapping, continuation_parameter: str | None, key: str) -> StateModel:
-    """:func:`configured_model`, built."""
+def outline_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
+                  key: str | None = None) -> ModelOutline:
+    """The names of the model ``models.<name>``, its spec checked but the model not built.
+
+    Every name, every expression's symbols and smoothness are checked as
+    :func:`configured_model` checks them; what only the derivation finds (by energies: a
+    singular mass matrix, states that do not determine the coordinates) is left to it.
+
+    Parameters
+    ----------
+    name, spec, continuation_parameter, key
+        As :func:`configured_model`'s.
+
+    Raises
+    ------
+    LawError
+        One line naming the key, as :func:`configured_model`'s.
+    """
+    key = key or f"models.{name}"
+    _check_form(spec, key)
+    if "energies" in spec:
+        from .derivation.energies_spec import outline_energies_model
+
+        return outline_energies_model(name, spec, continuation_parameter, key)
+    _, states, pnames, cp = _parse_equations(spec, continuation_parameter, key)
+    return outline_state_model(name, spec, key, states, pnames, cp)
+
+
+def _check_form(spec: Mapping, key: str) -> None:
     if not isinstance(spec, Mapping):
         raise LawError(key, spec, "must be a mapping with states, parameters and equations")
     if ("energies" in spec) == ("equations" in spec):
         raise LawError(key, sorted(spec), "must give the model by its equations (equations:) or by its energies "
                                           "(energies:), one of the two")
+
+
+def _configured_model(name: str, spec: Mapping, continuation_parameter: str | None, key: str) -> StateModel:
+    """:func:`configured_model`, built."""
+    _check_form(spec, key)
     if "energies" in spec:
         from .derivation.energies import derive_energies_model
 
         return derive_energies_model(name, spec, continuation_parameter, key).model
+    rhs, states, pnames, cp = _parse_equations(spec, continuation_parameter, key)
+    return configured_state_model(name, spec, key, rhs, states, pnames, cp)
+
+
+def _parse_equations(spec: Mapping, continuation_parameter: str | None, key: str):
+    """A model by its equations: its right-hand sides parsed, its states, parameters and continued one."""
     states = check_names(spec.get("states"), f"{key}.states", "state")
     pnames = check_parameters(spec.get("parameters"), f"{key}.parameters", dict.fromkeys(states, "a state"))
     eqs = spec.get("equations")
@@ -105,7 +143,7 @@ def _configured_model(name: str, spec: Mapping, continuation_parameter: str | No
         raise LawError(f"{key}.parameters", pnames, f"has no parameter {cp!r} to continue in")
     known = set(states) | set(pnames)
     rhs = sp.Matrix([parse_law_expression(eqs[s], f"{key}.equations.{s}", known, tuple(states)) for s in states])
-    return configured_state_model(name, spec, key, rhs, states, pnames, cp)
+    return rhs, states, pnames, cp
 
 
 def configured_parameters(model: StateModel, defaults: Mapping[str, float], overrides: Mapping[str, float],

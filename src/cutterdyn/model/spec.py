@@ -4,7 +4,7 @@ models given by their equations and by their energies."""
 from __future__ import annotations
 
 import keyword
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any, Mapping
 
 import numpy as np
@@ -12,7 +12,8 @@ import numpy as np
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
 from .state_model import CONFIGURED, StateModel
 
-__all__ = ["check_names", "check_parameters", "configured_state_model", "continued_first", "SYMBOLIC_CHARPOLY_STATES"]
+__all__ = ["check_names", "check_parameters", "configured_state_model", "continued_first", "ModelOutline",
+           "outline_state_model", "SYMBOLIC_CHARPOLY_STATES"]
 
 
 def check_names(value: Any, key: str, what: str) -> list[str]:
@@ -48,14 +49,43 @@ def check_parameters(params: Any, key: str, taken: Mapping[str, str] | None = No
 SYMBOLIC_CHARPOLY_STATES = 8
 
 
-def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list[str], parameters: list[str],
-                           continued: str) -> StateModel:
-    """The :class:`StateModel` of a config's model: its continued parameter first, its
-    ``measured_state`` (default its first state) checked, its characteristic polynomial formed."""
+@dataclass(frozen=True)
+class ModelOutline:
+    """A config's model as its spec names it, checked but not built: what the config check
+    needs of it (a derivation by energies takes seconds of sympy at 18 states).
+
+    Attributes
+    ----------
+    variant : str
+        The model's name.
+    state_names, parameter_names : tuple of str
+        Its states, and its parameters with the continued one first (as the built model's).
+    measured_state : str
+    """
+
+    variant: str
+    state_names: tuple[str, ...]
+    parameter_names: tuple[str, ...]
+    measured_state: str
+
+
+def outline_state_model(name: str, spec: Mapping, key: str, states: list[str], parameters: list[str],
+                        continued: str) -> ModelOutline:
+    """The :class:`ModelOutline` of a config's model: its continued parameter first, its
+    ``measured_state`` (default its first state) checked."""
     measured = spec.get("measured_state", states[0])
     if measured not in states:
         raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
                        + ", ".join(states) + ")")
+    return ModelOutline(variant=name, state_names=tuple(states), parameter_names=_continued_order(parameters, continued),
+                        measured_state=measured)
+
+
+def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list[str], parameters: list[str],
+                           continued: str) -> StateModel:
+    """The :class:`StateModel` of a config's model: its continued parameter first, its
+    ``measured_state`` (default its first state) checked, its characteristic polynomial formed."""
+    measured = outline_state_model(name, spec, key, states, parameters, continued).measured_state
     model = StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
                        own_parameters=_continued_order(parameters, continued), own_measured=measured)
     # The symbolic characteristic polynomial grows exponentially with the states (Berkowitz on a

@@ -159,7 +159,8 @@ def validate_config(config: Mapping) -> dict:
     resolved = {}
     for name in scenarios:
         if is_model_scenario(config, name):
-            resolved[name] = resolve_model_scenario(config, name)  # the model's equations, parameters, seed
+            # The model's spec, parameters and seed; the model is derived by its stage, not here.
+            resolved[name] = resolve_model_scenario(config, name, derive=False)
             check_model_scenario(config, name, resolved[name])
         else:
             resolve_scenario(config, name)  # inheritance cycles and L > H
@@ -238,7 +239,7 @@ def _check_uncertainty(config: Mapping) -> None:
         if is_model_scenario(config, name):
             from ..uncertainty.model_samples import model_distributions
 
-            sc = resolve_model_scenario(config, name)
+            sc = resolve_model_scenario(config, name, derive=False)
             try:
                 model_distributions(spec, key, sc.model.parameter_names, sc.parameters)
             except SamplingError as exc:

@@ -146,7 +146,7 @@ def is_model_scenario(config: Mapping, name: str) -> bool:
 
 
 def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: str | None = None,
-                           model: StateModel | None = None) -> ModelScenario:
+                           model: StateModel | None = None, derive: bool = True) -> ModelScenario:
     """Resolve a scenario of a configured model: the model parsed with the scenario's
     continuation parameter (or ``continuation_parameter``) first, its parameter vector and
     equilibrium seed.
@@ -154,6 +154,10 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
     ``model``: the scenario's model already built from the config (a study's model record,
     :func:`cutterdyn.model.state_model.load_model_record`), which is then not parsed or
     derived again; the continuation parameter is put first in it.
+
+    ``derive=False``: the model's :class:`~cutterdyn.model.spec.ModelOutline` only, its spec
+    checked but not built (the config check's: a derivation by energies takes seconds at 18
+    states); what only the derivation finds is then the stage's error.
 
     Raises
     ------
@@ -164,7 +168,7 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
     """
     import numpy as np
 
-    from ..model.configured import configured_model, configured_parameters
+    from ..model.configured import configured_model, configured_parameters, outline_model
     from ..model.spec import continued_first
     from ..model.expressions import LawError
 
@@ -188,7 +192,7 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
                           + (f" (did you mean {hint[0]!r}?)" if hint else ""))
     try:
         if model is None:
-            model = configured_model(mname, spec, cp)
+            model = (configured_model if derive else outline_model)(mname, spec, cp)
         elif model.variant != mname:
             raise ValueError(f"the model given for scenario {name!r} is {model.variant!r}, not {mname!r}")
         elif cp is not None:  # else the record's own order: the config's, as configured_model gives

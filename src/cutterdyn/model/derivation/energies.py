@@ -26,21 +26,21 @@ is audited on the state equations (the residual must vanish identically).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Mapping, Sequence
 
 import sympy as sp
 
-from ..expressions import LawError, parse_law_expression
-from ..spec import check_names, check_parameters, configured_state_model
+from ..expressions import LawError
+from ..spec import configured_state_model
 from ..state_model import StateModel
 from ..symbols import symbol, t
+from .energies_spec import ENERGIES, parse_energies_spec
 from .lagrange_maxwell import apply_lagrange_maxwell
-from .rate_transform import cancel_angles, inverse_of, transform_matrix
+from .rate_transform import cancel_angles, inverse_of
 from .steps import DerivationStep
 
 __all__ = ["EnergiesModel", "derive_energies_model"]
 
-_ENERGIES = ("kinetic", "potential", "magnetic", "dissipation")
 _TITLES = {"kinetic": "Kinetic energy E", "potential": "Potential energy V", "magnetic": "Magnetic co-energy W",
            "dissipation": "Rayleigh dissipation function F"}
 
@@ -69,12 +69,6 @@ class EnergiesModel:
     balance_residual: sp.Expr
 
 
-def _mapping(value: Any, key: str, what: str) -> Mapping:
-    if not isinstance(value, Mapping) or not value:
-        raise LawError(key, value, f"must be a mapping {what}")
-    return value
-
-
 def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
                           key: str | None = None) -> EnergiesModel:
     """Derive the state model ``models.<name>`` from its energies, with every step.
@@ -99,70 +93,12 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         that do not determine the coordinates and rates the equations depend on.
     """
     key = key or f"models.{name}"
-    coords_spec = _mapping(spec.get("coordinates"), f"{key}.coordinates",
-                           "of each generalized coordinate to the name of its rate, e.g. {theta1: omega1}")
-    coords = check_names(list(coords_spec), f"{key}.coordinates", "coordinate")
-    rates = check_names([coords_spec[c] for c in coords], f"{key}.coordinates", "rate")
-    taken = {**dict.fromkeys(coords, "a coordinate"), **dict.fromkeys(rates, "a rate")}
-    both = next((r for r in rates if r in coords), None)
-    if both is not None:
-        raise LawError(f"{key}.coordinates", both, "names both a coordinate and a rate")
-    tr = spec.get("transform")
-    tr = {} if tr is None else _mapping(tr, f"{key}.transform", "with park: or matrix:, rates: and to:")
-    new_rates = check_names(tr.get("to"), f"{key}.transform.to", "rate") if tr else []
-    for i, r in enumerate(new_rates):
-        if r in taken:
-            raise LawError(f"{key}.transform.to[{i}]", r, f"is already {taken[r]}'s name")
-    taken.update(dict.fromkeys(new_rates, "a new rate"))
-    pnames = check_parameters(spec.get("parameters"), f"{key}.parameters", taken)
-    cp = pnames[0] if continuation_parameter is None else continuation_parameter
-    if cp not in pnames:
-        raise LawError(f"{key}.parameters", pnames, f"has no parameter {cp!r} to continue in")
-
-    # Coordinates and rates are dummies inside, so a state may share a rate's name (omega1: omega1).
-    dummy = {n: sp.Dummy(n, real=True) for n in (*coords, *rates, *new_rates)}
-    inside = {symbol(n): d for n, d in dummy.items()}
-    q_sym = {c: dummy[c] for c in coords}
-    v_sym = {c: dummy[r] for c, r in zip(coords, rates)}
-    rate_of = dict(zip(rates, coords))
-    base_names = set(coords) | set(rates) | set(pnames)
-    smooth_in = tuple(coords) + tuple(rates)
-
-    en = _mapping(spec.get("energies"), f"{key}.energies", "with kinetic, potential, magnetic, dissipation, forces")
-    for k in en:
-        if k not in (*_ENERGIES, "forces"):
-            raise LawError(f"{key}.energies.{k}", en[k], "is no part of the energies (kinetic, potential, magnetic, "
-                                                         "dissipation, forces)")
-    parts = {k: parse_law_expression(en[k], f"{key}.energies.{k}", base_names, smooth_in).xreplace(inside)
-             if k in en else sp.Integer(0) for k in _ENERGIES}
-    if parts["kinetic"] == 0 and parts["magnetic"] == 0:
-        raise LawError(f"{key}.energies", sorted(en), "needs a kinetic or a magnetic energy (no rate has inertia)")
-
-    # The transform: which old rates, the new ones, T and its inverse.
-    old = []
-    if tr:
-        old = check_names(tr.get("rates"), f"{key}.transform.rates", "rate")
-        for i, r in enumerate(old):
-            if r not in rate_of:
-                raise LawError(f"{key}.transform.rates[{i}]", r, "is no coordinate's rate (the rates: "
-                               + ", ".join(rates) + ")")
-        if len(new_rates) != len(old):
-            raise LawError(f"{key}.transform.to", new_rates, f"must name {len(old)} new rates, one per rate "
-                                                              "transformed")
-        T = transform_matrix(tr, f"{key}.transform", len(old), coords, spec["parameters"]).xreplace(inside)
-    forces_spec = en.get("forces") or {}
-    if not isinstance(forces_spec, Mapping):
-        raise LawError(f"{key}.energies.forces", forces_spec, "must map coordinates to their generalized forces")
-    transformed = {rate_of[r] for r in old}
-    for c in forces_spec:
-        if c not in coords:
-            raise LawError(f"{key}.energies.forces.{c}", forces_spec[c], "is a force on no coordinate (the "
-                           "coordinates: " + ", ".join(coords) + ")")
-        if c in transformed:
-            raise LawError(f"{key}.energies.forces.{c}", forces_spec[c], "acts on a transformed rate: give it in "
-                                                                         "transform.forces, by new rate")
-    forces = {c: parse_law_expression(v, f"{key}.energies.forces.{c}", base_names, smooth_in).xreplace(inside)
-              for c, v in forces_spec.items()}
+    P = parse_energies_spec(spec, continuation_parameter, key)
+    coords_spec, coords, new_rates, pnames, cp, tr = P.coords_spec, P.coords, P.new_rates, P.pnames, P.cp, P.tr
+    dummy, q_sym, v_sym, parts, old, T = P.dummy, P.q_sym, P.v_sym, P.parts, P.old, P.T
+    forces, transformed, held, new_forces, st_spec, states, phi = (P.forces, P.transformed, P.held, P.new_forces,
+                                                                   P.st_spec, P.states, P.phi)
+    rate_of = P.rate_of
 
     # Lagrange–Maxwell, eq (7), in the coordinates as functions of time.
     qf = {c: sp.Function(c, real=True)(t) for c in coords}
@@ -178,7 +114,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         expr = expr.subs({qf[c].diff(t): v_sym[c] for c in coords})
         return expr.subs({qf[c]: q_sym[c] for c in coords})
 
-    steps = [DerivationStep(f"energy.{k}", _TITLES[k], parts[k]) for k in _ENERGIES if parts[k] != 0]
+    steps = [DerivationStep(f"energy.{k}", _TITLES[k], parts[k]) for k in ENERGIES if parts[k] != 0]
     steps.append(DerivationStep("lagrangian", "Lagrangian L = E + W − V", lag))
     rows = {}
     for c, ce in zip(coords, lm):
@@ -190,14 +126,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     # The rates after the transform, and their derivatives.
     rate_syms = {c: v_sym[c] for c in coords if c not in transformed}
     acc_syms = {c: acc[c] for c in coords if c not in transformed}
-    held = []
     if tr:
-        held = tr.get("held") or []
-        held = check_names(held, f"{key}.transform.held", "rate") if held else []
-        for i, r in enumerate(held):
-            if r not in new_rates:
-                raise LawError(f"{key}.transform.held[{i}]", r, "is no new rate of the transform (the new rates: "
-                               + ", ".join(new_rates) + ")")
         new_v = sp.Matrix([dummy[r] for r in new_rates])
         new_a = sp.Matrix([_rate_of_change(r) for r in new_rates])
         Tinv = inverse_of(T)
@@ -208,19 +137,6 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         subs = {**{acc[c]: a for c, a in zip(old_c, a_old)}, **{v_sym[c]: v for c, v in zip(old_c, v_old)}}
         kept = [c for c in coords if c not in transformed]
         new_rows = Tinv.T * sp.Matrix([rows[c].subs(subs, simultaneous=True) for c in old_c])
-        tf = tr.get("forces") or {}
-        if not isinstance(tf, Mapping):
-            raise LawError(f"{key}.transform.forces", tf, "must map new rates to their generalized forces")
-        for r in tf:
-            if r not in new_rates:
-                raise LawError(f"{key}.transform.forces.{r}", tf[r], "is a force on no new rate (the new rates: "
-                               + ", ".join(new_rates) + ")")
-            if r in held:
-                raise LawError(f"{key}.transform.forces.{r}", tf[r], "acts on a held rate, whose force is whatever "
-                                                                     "holds it: leave it out")
-        names = base_names | set(new_rates)
-        new_forces = [parse_law_expression(tf[r], f"{key}.transform.forces.{r}", names, smooth_in + tuple(new_rates))
-                      .xreplace(inside) if r in tf else sp.Integer(0) for r in new_rates]
         hold = {**{dummy[r]: 0 for r in held}, **{a: 0 for a, r in zip(new_a, new_rates) if r in held}}
         rows = {c: cancel_angles(rows[c].subs(subs, simultaneous=True).subs(hold)) for c in kept}
         for j, r in enumerate(new_rates):
@@ -262,16 +178,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     dv = {c: sp.cancel(sp.together(cancel_angles(sol[j]))) for j, c in enumerate(order)}
 
     # States: their derivatives, rewritten in the states.
-    st_spec = _mapping(spec.get("states"), f"{key}.states", "of each state to its expression in the coordinates "
-                                                            "and rates, e.g. {alpha: theta1 - theta2, omega1: omega1}")
-    states = check_names(list(st_spec), f"{key}.states", "state")
-    for s in states:
-        if s in pnames:
-            raise LawError(f"{key}.states.{s}", st_spec[s], "is also a parameter's name")
     free = [q_sym[c] for c in coords] + list(rate_syms.values())
-    allowed = {s.name for s in free} | set(pnames)
-    phi = {s: parse_law_expression(str(st_spec[s]), f"{key}.states.{s}", allowed, ()).xreplace(inside)
-           for s in states}
     # A transformed coordinate's rate is its row of T^-1 v' (a charge's, if a state uses it).
     qdot = {q_sym[c]: (v_sym[c].subs(subs).subs(hold) if c in transformed else v_sym[c]) for c in coords}
     adot = {rate_syms[c]: dv[c] for c in order}
