@@ -18,7 +18,7 @@ SCRIPTS = ROOT / "workflow" / "scripts"
 
 #: The layers, lowest first: a module imports only from its own layer or lower ones.
 LAYERS = [
-    {"names", "parameters", "files", "intermediates"},
+    {"names", "parameters", "files", "intermediates", "progress"},
     {"figures"},          # draws plain arrays and mappings: it needs no analysis
     {"model"},
     {"linear"},

@@ -158,3 +158,25 @@ def test_a_case_title_that_would_crash_mathtext_is_drawn_verbatim(tmp_path):
     run_model_record(cfg, "pmsm_li2002", tmp_path / "m.json")
     summary = run_simulate_case(cfg, "attractor_gamma20", tmp_path, tmp_path / "m.json")
     assert (tmp_path / "attractor_gamma20.png").stat().st_size > 0 and summary["title"] == r"$\def\x{\x}\x$"
+
+
+def test_a_scenarios_analysis_says_each_stage_and_cycle_branch_as_it_goes(caplog):
+    """The progress lines (logger ``cutterdyn``): each stage started and done, each cycle branch
+    with where it starts, its points and its end, as the analysis returns them."""
+    import logging
+
+    from cutterdyn.pipeline.config import load_config
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
+
+    config = load_config(ROOT / "tests" / "config" / "shifted_hopf_study.yaml")
+    with caplog.at_level(logging.INFO, logger="cutterdyn"):
+        analysis, _, _, _ = analyse_scenario(config, "onset", [], None)
+    lines = [r.getMessage() for r in caplog.records if r.name.startswith("cutterdyn")]
+    for stage in ("crossings and l1", "continuation of equilibria and cycles", "normal forms",
+                  "cross-check by AUTO-07p"):
+        what = f"onset: mu over [0.5, 1.5]: {stage}"
+        assert f"{what} ..." in lines
+        assert any(ln.startswith(f"{what}: done in ") and ln.endswith(" s") for ln in lines), lines
+    po = next(b for b in analysis["branches"] if b["branch"] == "PO1")
+    assert any(ln.startswith("cycles PO1 from the Hopf point at 1") and f": {po['n_points']} points, {po['end']} ("
+               in ln for ln in lines), lines

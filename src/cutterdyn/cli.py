@@ -320,6 +320,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     import numpy as np
 
     commands = {"hopf": _hopf, "lyapunov": _lyapunov, "continue": _continue, "chart": _chart}
+    if sys.stderr.isatty():  # progress lines for a person watching; the JSON alone on stdout
+        from .progress import show_progress
+
+        show_progress()
     try:
         # numpy's raw overflow warnings stay off the terminal: what overflowed is reported, once,
         # by the check that finds it (a DegenerateError's line).

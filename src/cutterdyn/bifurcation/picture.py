@@ -7,6 +7,7 @@ would start: that point is then not continued again, so each family appears once
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
@@ -17,6 +18,7 @@ from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.normal_form import predicted_amplitude
 from ..parameters import with_parameters
+from ..progress import LOG
 from .collocation import CollocationProblem
 from .cycle_switching import bpc_direction, doubled_start, follow_switch
 from .cycles import CycleBranch, CycleSettings
@@ -262,7 +264,10 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
     the analysed equilibrium) from the largest R down, then the others. ``seeds``: as
     :func:`equilibrium_picture`'s (default, every equilibrium found at both ends).
     """
+    t = time.perf_counter()
     eqs = equilibrium_picture(lm, p, R_range, forms, equilibrium_settings, seeds)
+    LOG.info("equilibria: %d branches, %d points (%.1f s)", len(eqs), sum(len(b.R) for b in eqs),
+             time.perf_counter() - t)
     pic = Picture(equilibria=eqs, state_names=lm.model.state_names, measured_state=lm.model.measured_state)
     hopf = [sp for b in eqs for sp in b.special if sp.type == "HB"]
     order = sorted(hopf, key=lambda h: (h.branch != eqs[0].id if eqs else True, -h.R))
@@ -272,8 +277,11 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
             continue
         bid = f"PO{len(pic.cycles) + 1}"
         q = with_parameters(p, R=h.R)
+        t = time.perf_counter()
         br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
                                     settings=cycle_settings, branch_id=bid)
+        LOG.info("cycles %s from the Hopf point at %.8g: %d points, %s (%.1f s)", bid, h.R, len(br.points), br.end,
+                 time.perf_counter() - t)
         arrived = _arrival(br, [x for x in hopf if x is not h], R_range)
         if arrived is not None and id(arrived) in covered:
             # This family was followed already, from the point it arrives at: keep that one.
@@ -349,6 +357,8 @@ def switch_cycle_branches(pic: Picture, lm: LinearModel, p: np.ndarray, R_range:
             continue  # the switch found no family but the known ones
         pic.cycles.append(br)
         pic.origins[bid] = {"switch": sp.type, "from_branch": parent, "R": sp.R, "period": sp.period}
+        LOG.info("cycles %s switched at the %s of %s at %.8g: %d points, %s", bid, sp.type, parent, sp.R,
+                 len(br.points), br.end)
         for end in (x for x in br.special if x.type in ("END", "HOM")):
             if end.type == "HOM":
                 _name_saddle(br, eqs, lm, p, end)

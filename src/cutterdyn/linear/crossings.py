@@ -89,14 +89,16 @@ class Crossing:
     @property
     def conditions(self) -> dict[str, bool]:
         """The conditions of eq (22)/(32): p_i > 0, Δ_1..Δ_{n-2} > 0, the critical
-        determinant zero and its R-derivative nonzero."""
+        determinant zero and its R-derivative nonzero. The two on the Δ_k are None (not
+        evaluable) where a determinant overflows a float (a large model's)."""
         n = len(self.p)
         crit = self.delta[n - 2] if self.kind == "hopf" else self.p[-1]
         scale = max(1.0, max(abs(d) for d in self.delta[: n - 2] or (1.0,)))
+        finite = bool(np.all(np.isfinite(self.delta)))
         return {
             "p_positive": bool(all(x > 0 for x in self.p)),
-            "delta_positive": bool(all(d > 0 for d in self.delta[: n - 2])),
-            "delta_zero": bool(abs(crit) <= 1e-8 * scale),
+            "delta_positive": bool(all(d > 0 for d in self.delta[: n - 2])) if finite else None,
+            "delta_zero": bool(abs(crit) <= 1e-8 * scale) if finite else None,
             "transversal": bool(self.dDelta != 0 and np.isfinite(self.dDelta)),
         }
 

@@ -46,9 +46,11 @@ def hurwitz_determinant(p: Sequence[float], k: int) -> float:
 
 
 def hurwitz_determinants(p: Sequence[float]) -> np.ndarray:
-    """Leading principal minors Δ_1..Δ_n of the Hurwitz matrix."""
+    """Leading principal minors Δ_1..Δ_n of the Hurwitz matrix (±inf where one overflows a
+    float, as a drive train's of 30 states and more do)."""
     H = hurwitz_matrix(p)
-    return np.array([np.linalg.det(H[:k, :k]) for k in range(1, len(p) + 1)])
+    with np.errstate(over="ignore"):
+        return np.array([np.linalg.det(H[:k, :k]) for k in range(1, len(p) + 1)])
 
 
 def hurwitz_determinants_batch(P: np.ndarray) -> np.ndarray:

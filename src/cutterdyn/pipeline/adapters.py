@@ -20,9 +20,13 @@ __all__ = ["one_line_errors", "auto_runner"]
 def one_line_errors() -> Iterator[None]:
     """Run a stage adapter so that a damaged input file or a bad value ends it with its one
     line on stderr (the rule's log) and exit status 1, never a traceback; so does a full disk, and
-    a model whose equilibrium cannot be found or analysed (an :class:`EquilibriumError`, saying where)."""
+    a model whose equilibrium cannot be found or analysed (an :class:`EquilibriumError`, saying where).
+    The stage's progress lines (:mod:`cutterdyn.progress`) go to stderr too."""
     import numpy as np
 
+    from ..progress import show_progress
+
+    show_progress()  # a long stage's progress lines, in the rule's log
     try:
         # numpy's raw overflow warnings stay out of the logs: what overflowed is said, once, by
         # the check that finds it (a degenerate linearization, a diverging trajectory).

@@ -31,6 +31,7 @@ from ..nonlinear.lyapunov import crossing_records, multilinear_forms
 from ..nonlinear.normal_form import normal_form_at
 from ..parameters import with_parameters
 from ..pipeline.scenarios import resolve_model_scenario
+from ..progress import timed_stage
 
 __all__ = ["analyse_scenario", "run_scenario_analysis"]
 
@@ -60,18 +61,23 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     lo, hi = (float(v) for v in config["scenarios"][name]["range"])
     model, p = sc.model, sc.parameters
     lm, forms = linear_model(model), multilinear_forms(model)
-    crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
-    rows = crossing_records(crossings, forms, p)
-    pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
-    for c, row in zip(crossings, rows):
-        if c.kind == "hopf":
-            row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
-                                                with_parameters(p, R=c.value), c.omega0, pic.cycles)
+    where = f"{name}: {sc.continuation_parameter} over [{lo:g}, {hi:g}]"
+    with timed_stage(f"{where}: crossings and l1"):
+        crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
+        rows = crossing_records(crossings, forms, p)
+    with timed_stage(f"{where}: continuation of equilibria and cycles"):
+        pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
+    with timed_stage(f"{where}: normal forms"):
+        for c, row in zip(crossings, rows):
+            if c.kind == "hopf":
+                row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
+                                                    with_parameters(p, R=c.value), c.omega0, pic.cycles)
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     columns = named_columns(sc.continuation_parameter, model.measured_state)
     special = [sp.named_row(columns, model.variant) for sp in pic.special_points]
-    check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
-                            step=auto_step((lo, hi)))
+    with timed_stage(f"{where}: cross-check by AUTO-07p"):
+        check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
+                                step=auto_step((lo, hi)))
     analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
                 "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
