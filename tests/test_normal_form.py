@@ -75,6 +75,7 @@ def _simulated_amplitude(lm, p, R, x_start, t_end):
     return 0.5 * (w1.max() - w1.min())
 
 
+@pytest.mark.slow
 def test_amplitude_matches_simulation_with_error_shrinking_as_eta_goes_to_zero(setup):
     """Supercritical side (Kn = 0.5, R < R0*): relative error ~ O(eta)."""
     m, lm, h, p, nf = setup
@@ -108,3 +109,49 @@ def test_every_step_is_an_equation_that_holds(setup):
         assert "=" in sp.latex(steps[key]) and "False" not in sp.latex(steps[key]), key
     assert sp.Matrix(steps["order1"].rhs) == sp.Matrix([r * sp.cos(psi), -r * sp.sin(psi), 0, 0])
     assert sp.latex(steps["order2.rhs"].lhs) == r"\left(D_{0} - J\right) Y_{2}"
+
+
+def _hopf_of(model, p, value_range, seed=None):
+    lm = LinearModel(model)
+    (h,) = [c for c in find_crossings(lm, p, value_range, 200, x_start=seed)[0] if c.kind == "hopf"]
+    q = np.array(p, dtype=float)
+    q[0] = h.value
+    return lm, h, q
+
+
+def _numeric_models():
+    """Configured models of several sizes and kinds: Lorenz's C+ (3 states), Li et al.'s PMSM (3),
+    the gear drive by its energies (6)."""
+    from pathlib import Path
+
+    from cutterdyn.model.configured import configured_model, configured_parameters
+    from cutterdyn.pipeline.config import load_config
+
+    root = Path(__file__).resolve().parents[1]
+    out = []
+    for example, model, cp, rng, seed in (("lorenz", "lorenz", "r", (20.0, 30.0), [7.0, 7.0, 20.0]),
+                                          ("pmsm_li2002", "pmsm_li2002", "gamma", (10.0, 20.0), [3.0, 3.0, 3.0]),
+                                          ("gear_drive", "gear_drive_energies", "R", (0.01, 0.2), None)):
+        spec = load_config(root / "workflow" / "examples" / example / "config.yaml")["models"][model]
+        m = configured_model(model, spec, cp)
+        out.append((example, m, configured_parameters(m, spec["parameters"], {}, "t"), rng, seed))
+    return out
+
+
+def test_the_numeric_normal_form_is_the_symbolic_one(setup, derivation):
+    """Two routes to eq (59)'s coefficients: the symbolic procedure on the expanded h(Y) of eq (34),
+    and the numeric one on the multilinear forms, agree on models of several sizes."""
+    from cutterdyn.nonlinear.numeric_normal_form import numeric_normal_form
+
+    cases = [("paper printed", derivation.models[("printed", "controlled")], parameter_vector(P), (0.03, 0.1), None),
+             *_numeric_models()]
+    for name, m, p, rng, seed in cases:
+        lm, h, q = _hopf_of(m, p, rng, None if seed is None else np.array(seed, float))
+        x0 = np.array(h.equilibrium)
+        dA = lm.jacobian_derivative(x0, q)
+        sym = derive_normal_form(m, x0, dict(zip(m.parameter_names, map(float, q))), dA, h.omega0, keep=())
+        num = numeric_normal_form(*MultilinearForms(m).at(x0, q), dA, h.omega0)
+        assert_allclose([num.a, num.b], [float(sym.a), float(sym.b)], rtol=1e-8, atol=1e-12 * abs(float(sym.a)),
+                        err_msg=name)
+        assert_allclose([num.delta_r, num.delta_theta], [sym.delta_r, sym.delta_theta], rtol=1e-10, err_msg=name)
+        assert_allclose(num.T, sym.T, err_msg=name)

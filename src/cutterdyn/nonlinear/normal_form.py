@@ -33,7 +33,7 @@ from ..model.state_model import StateModel
 from ..model.symbols import param, symbol
 
 __all__ = ["NormalForm", "NormalFormError", "transformation_matrix", "block_form", "derive_normal_form",
-           "predicted_amplitude", "normal_form_at"]
+           "predicted_amplitude"]
 
 
 
@@ -308,41 +308,3 @@ def predicted_amplitude(summary: Mapping, R, Kn: float, chi: float):
     r2 = -summary["delta_r"] * (np.asarray(R, dtype=float) - summary["R0"]) / a
     amp = np.where(r2 > 0, np.sqrt(np.abs(r2)), np.nan) * summary["omega1_per_unit_r"]
     return float(amp) if amp.ndim == 0 else amp
-
-
-def normal_form_at(model: StateModel, lm, forms, x0: np.ndarray, p: np.ndarray, omega0: float,
-                   cycles: Sequence = ()) -> dict:
-    """A model's normal form at one Hopf point, all parameters numeric, with its two checks.
-
-    The cubic coefficients a, b against Kuznetsov's c1 in the normalization of T (a = Re(c1)/4,
-    b = Im(c1)/4, :func:`cutterdyn.nonlinear.lyapunov.first_lyapunov`); and, where a cycle branch
-    of ``cycles`` (:class:`cutterdyn.bifurcation.cycles.CycleBranch`) starts at this Hopf point,
-    the amplitude of the model's measured state that eq (63) predicts at the branch's first
-    point at least 1 % of its R span from the Hopf point, against the continued cycle's.
-    """
-    from .lyapunov import first_lyapunov
-
-    names = model.parameter_names
-    nf = derive_normal_form(model, x0, dict(zip(names, map(float, p))), lm.jacobian_derivative(x0, p), omega0,
-                            keep=())
-    q = nf.T[:, 0] + 1j * nf.T[:, 1]
-    Tinv = np.linalg.inv(nf.T)
-    pvec = np.conj((Tinv[0] - 1j * Tinv[1]) / 2)  # <p, q> = 1 with x = z q + c.c., z = (y1 - i y2) / 2
-    c1 = first_lyapunov(*forms.at(x0, p), omega0, q, pvec)
-    im = model.measured_index
-    out = {"delta_r": nf.delta_r, "delta_theta": nf.delta_theta, "a": float(nf.a), "b": float(nf.b),
-           "a_from_c1": c1.real / 4, "b_from_c1": c1.imag / 4, "measured_per_unit_r": nf.state_amplitude(im),
-           "block_deviation": nf.block_deviation, "cycle_check": None}
-    R0 = float(p[0])
-    # The branch born here: the one whose first orbit (the small seed cycle) is nearest R0.
-    born = [br for br in cycles if br.points]
-    br = min(born, key=lambda b: abs(b.points[0].R - R0), default=None)
-    if br is not None:
-        span = max(abs(pt.R - R0) for pt in br.points)
-        if abs(br.points[0].R - R0) <= 0.05 * span:
-            pt = next((pt for pt in br.points if abs(pt.R - R0) >= 0.01 * span), None)
-            r2 = -nf.delta_r * (pt.R - R0) / float(nf.a) if pt is not None else -1.0
-            out["cycle_check"] = None if pt is None else {
-                "branch": br.id, "R": pt.R, "continued": float(pt.amplitude[im]),
-                "predicted": float(np.sqrt(r2)) * out["measured_per_unit_r"] if r2 > 0 else None}
-    return out
