@@ -1,5 +1,5 @@
-# cutterdyn configuration. Validated against workflow/schemas/config.schema.yaml
-# before any rule runs. Parameter names are the paper's.
+# cutterdyn configuration. Validated against src/cutterdyn/schemas/config.schema.yaml (the one schema;
+# workflow/schemas/ links to it) before any rule runs; every key: workflow/docs/config.md. Parameter names are the paper's.
 title: "Audit of Sheng et al., Hopf bifurcation and nonlinear feedback control of a PMSM semidirect-drive coal-cutter transmission"
 
 run:
