@@ -11,27 +11,11 @@ from pathlib import Path
 
 import pytest
 
+from cutterdyn.pipeline.package_map import LAYERS, package_map
 from cutterdyn.pipeline.sources import PACKAGE_DIR, script_sources
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = ROOT / "workflow" / "scripts"
-
-#: The layers, lowest first: a module imports only from its own layer or lower ones.
-LAYERS = [
-    {"names", "parameters", "files", "intermediates", "progress"},
-    {"figures"},          # draws plain arrays and mappings: it needs no analysis
-    {"model"},
-    {"linear"},
-    {"nonlinear"},
-    {"simulation"},
-    {"bifurcation"},
-    {"claims"},
-    {"uncertainty"},      # samples the claims' measures
-    {"pipeline"},
-    {"report"},
-    {"stages", "cli", "cli_models"},
-]
-
 
 def _modules() -> list[Path]:
     return sorted(PACKAGE_DIR.rglob("*.py"))
@@ -138,6 +122,7 @@ def test_each_adapter_calls_one_thin_front_end_named_after_it(script):
 
 
 @pytest.mark.parametrize("script", sorted(SCRIPTS.glob("*.py")), ids=lambda p: p.stem)
+@pytest.mark.slow
 def test_a_rules_code_inputs_hold_everything_its_front_end_imports(script):
     """The rule's code inputs (the import scan of its adapter) against the transitive imports
     Python's parser finds: none missing."""
@@ -180,7 +165,12 @@ def test_every_rule_writes_a_benchmark_file():
             assert re.search(r'benchmark:\s*\n\s*"results/benchmarks/', block), (smk.name, block.split(":")[0])
 
 
-def test_the_readme_maps_every_subject():
-    readme = (ROOT / "README.md").read_text()
+def test_the_package_map_is_the_docstrings_and_maps_every_subject():
+    doc = (ROOT / "workflow" / "docs" / "package.md").read_text()
+    assert doc == package_map(), ("workflow/docs/package.md and the docstrings disagree: run "
+                                  "`python -m cutterdyn.pipeline.package_map > workflow/docs/package.md`")
     for pkg in sorted(p.parent.name for p in PACKAGE_DIR.glob("*/__init__.py")):
-        assert f"`{pkg}/`" in readme, f"the README's package map lacks {pkg}/"
+        assert f"## `{pkg}/`" in doc, f"the package map lacks {pkg}/"
+    for m in PACKAGE_DIR.glob("*.py"):
+        if m.name != "__init__.py":
+            assert f"## `{m.name}`" in doc, f"the package map lacks {m.name}"

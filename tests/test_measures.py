@@ -119,6 +119,7 @@ def test_the_normal_form_has_the_analytic_coefficients_and_amplitude(planar):
             assert_allclose(pred["r"], np.sqrt(r2), rtol=1e-10)
 
 
+@pytest.mark.slow
 def test_the_nonlinear_measures_read_the_same_coefficients(planar):
     na, a = planar
     m = lambda measure, **at: evaluate_measure(_claim(measure, "nonlinear", **at), na, "derived")  # noqa: E731
@@ -166,7 +167,7 @@ def test_the_schemas_list_of_measures_is_the_registry():
     assert {c.measure for c in load_claims() if c.measure} <= set(MEASURES)
 
 
-def test_the_readme_table_of_measures_is_current():
-    readme = (PACKAGE_DIR.parents[1] / "README.md").read_text()
-    block = readme.split(BEGIN, 1)[1].split(END, 1)[0]
-    assert block == "\n" + measure_table(load_claims()), "run: python -m cutterdyn.claims.table README.md"
+def test_the_stages_table_of_measures_is_current():
+    doc = (PACKAGE_DIR.parents[1] / "workflow" / "docs" / "stages.md").read_text()
+    block = doc.split(BEGIN, 1)[1].split(END, 1)[0]
+    assert block == "\n" + measure_table(load_claims()), "run: python -m cutterdyn.claims.table workflow/docs/stages.md"
