@@ -1,7 +1,17 @@
-"""Shared fixtures: the derivation, and one small pipeline run, computed once per session."""
+"""Shared fixtures: the derivation, and one small pipeline run, computed once per session.
 
+The tests that use the pipeline run are marked ``slow`` and grouped on one worker
+(``pytest -n 2 --dist loadgroup``), so the run is made once; so are the tests this module's
+``SLOW_MODULES`` names (pipeline runs, Snakemake invocations, compiles). The fast tier is
+``pytest -m "not slow"``. The pipeline runs on a copy of the package's sources made once per
+process (:func:`package_copy`), so a test that changes a source changes the copy, never the
+checkout's ``src/``.
+"""
+
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -10,14 +20,39 @@ import sympy as sp
 ROOT = Path(__file__).resolve().parents[1]
 PIPELINE_CONFIG = ROOT / "tests" / "config" / "report.yaml"
 
+#: The copy of ``src/`` this process's pipeline runs import (made by :func:`package_copy`).
+_PACKAGE_COPY: list[Path] = []
+
+
+def package_copy() -> Path:
+    """The ``src/`` folder of this process's copy of the package (made on first use), which
+    the pipeline runs import in place of the checkout's: a test may edit it."""
+    if not _PACKAGE_COPY:
+        dest = Path(tempfile.mkdtemp(prefix="cutterdyn_src_")) / "src"
+        shutil.copytree(ROOT / "src", dest, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+        _PACKAGE_COPY.append(dest)
+    return _PACKAGE_COPY[0]
+
 
 def snakemake(workdir: Path, *args: str, **popen) -> subprocess.CompletedProcess | subprocess.Popen:
-    """Run the workflow on the small test config in ``workdir`` (Popen if ``popen`` is given)."""
+    """Run the workflow on the small test config in ``workdir`` (Popen if ``popen`` is given),
+    importing the package from :func:`package_copy`."""
+    import os
+
     cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(workdir),
            "--configfile", str(PIPELINE_CONFIG), "--cores", "2", *args]
+    env = {**(popen.pop("env", None) or os.environ), "PYTHONPATH": str(package_copy())}
     if popen:
-        return subprocess.Popen(cmd, **popen)
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+        return subprocess.Popen(cmd, env=env, **popen)
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
+
+
+def pytest_collection_modifyitems(config, items):
+    """The pipeline run's users: marked slow and grouped on one worker, so it is made once."""
+    for item in items:
+        if "pipeline_run" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.slow)
+            item.add_marker(pytest.mark.xdist_group("pipeline_run"))
 
 
 @pytest.fixture(scope="session")

@@ -18,6 +18,7 @@ def rows(derivation):
 
 
 @pytest.mark.parametrize("system", ["original", "controlled"])
+@pytest.mark.slow
 def test_printed_charpoly_matches_sympy_charpoly_of_printed_jacobian(system):
     """Eqs (20) and (30) against sympy's charpoly of the printed (18) and (28)."""
     printed = paper.printed_charpoly_coefficients(system)
@@ -27,6 +28,7 @@ def test_printed_charpoly_matches_sympy_charpoly_of_printed_jacobian(system):
         assert sp.simplify(p - c) == 0
 
 
+@pytest.mark.slow
 def test_audit_covers_every_printed_equation(rows):
     for label in ("(9)", "(10)", "(11)", "(12)", "(13)", "(18)", "(28)"):
         assert label in rows

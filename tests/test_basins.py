@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import pytest
 import sympy as sp
 
 from cutterdyn.bifurcation.cycles import CycleSettings
@@ -16,6 +17,7 @@ from cutterdyn.model.symbols import param, state
 
 
 
+@pytest.mark.slow
 def test_bistable_slice_has_both_outcomes_and_the_unstable_cycle(base_parameters, tmp_path):
     """mu = 10 (R - 0.1), r' = mu r + r^3 - r^5: at R = 0.09 (mu = -0.1) the origin is stable,
     an unstable cycle at r^2 = (1 - sqrt(0.6))/2 separates it from a stable one at (1 + sqrt(0.6))/2."""

@@ -107,6 +107,7 @@ def test_figure_case_trajectory_matches_scipy_on_the_printed_model(base_paramete
     assert_allclose(rk4.dx[:, : ref_at.shape[1]], ref_at, atol=1e-6 * np.max(np.abs(ref.dx)))
 
 
+@pytest.mark.slow
 def test_compile_kernels_fills_the_cache_the_jobs_load_from(tmp_path):
     """The compile_kernels job's function: every model-independent kernel compiled into the
     cache folder, under the module name it reports (a later job loads that module)."""

@@ -201,6 +201,7 @@ def test_cycle_family_ends_on_a_saddle_loop_at_its_known_parameter(base_paramete
         assert_allclose(y**2 / 2 - x**2 / 2 + x**3 / 3, q.R - 0.3, atol=1e-9 if q.T < 3 * 2 * np.pi else 2e-7)
 
 
+@pytest.mark.slow
 def test_stable_branch_matches_direct_simulation(base_parameters, derivation):
     """The printed controlled model, Kn = 0.5: the continued orbit at R = 0.05 has the
     amplitude a long simulation settles to, within 1 %."""
@@ -291,6 +292,7 @@ def test_one_hopf_point_met_on_two_auto_runs_is_one_point():
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+@pytest.mark.slow
 def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_set(base_parameters, derivation, tmp_path,
                                                                                    monkeypatch):
     """The parameters reach AUTO at run time: one cached executable for two gains, and its
@@ -317,6 +319,7 @@ def test_auto_executable_is_compiled_once_per_model_and_serves_every_parameter_s
 
 
 @pytest.mark.parametrize("damage", ["truncate", "exit_zero", "no_checksum"])
+@pytest.mark.slow
 def test_a_damaged_cached_auto_executable_is_compiled_again(base_parameters, tmp_path, monkeypatch, capsys, damage):
     """A truncated cached executable ("Exec format error"), one that exits 0 at once (its
     checksum differs) or one without its checksum sidecar: one warning, compiled afresh, and
@@ -390,6 +393,7 @@ class StoredAuto:
         return self.pic
 
 
+@pytest.mark.slow
 def test_a_closed_family_finds_its_counterparts_on_a_stored_auto_run(derivation):
     """The printed controlled model at Kn = 0: the family born at R = 0.012527 closes on the
     Hopf point of EQ2 at R = 0.055831. AUTO runs it from both ends; compared as curves (R at an
@@ -410,6 +414,7 @@ def test_a_closed_family_finds_its_counterparts_on_a_stored_auto_run(derivation)
     assert not [r for r in rows if r["verdict"] != "agree"]
 
 
+@pytest.mark.slow
 def test_shooting_is_the_second_route_to_the_same_folds_of_cycles(base_parameters, derivation):
     """The printed controlled model at Kn = 0.5, by collocation (the default) and by single
     shooting (``engine="shooting"``), two discretizations that share no code but the model: the
@@ -434,6 +439,7 @@ def test_shooting_is_the_second_route_to_the_same_folds_of_cycles(base_parameter
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+@pytest.mark.slow
 def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
     """The fold of cycles on Kn = 0.5 by our collocation and by AUTO's, to 1e-4 in R and 1e-3 in amplitude."""
     m = derivation.models[("printed", "controlled")]
@@ -452,6 +458,7 @@ def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+@pytest.mark.slow
 def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(base_parameters, derivation):
     """The printed controlled model at Kn = 0.5: the cycles born at R0 = 0.0565 fold twice and
     shrink onto the Hopf point of the other equilibrium branch (R = 0.05597); AUTO's run stops
@@ -483,6 +490,7 @@ def eig_t35(base_parameters):
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
+@pytest.mark.slow
 def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation, eig_t35):
     """The derived controlled model at Kn = 0.5: the cycles born at R0 = 0.025918 (on an
     equilibrium of Iq = -195 A) grow away from it and fold at the R where AUTO's collocation

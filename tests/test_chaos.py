@@ -2,6 +2,7 @@
 equilibrium's (the largest real part of its eigenvalues), and the chaos Li et al. (2002) report."""
 
 import numpy as np
+import pytest
 from numpy.testing import assert_allclose
 
 from cutterdyn.linear.numeric import LinearModel
@@ -20,6 +21,7 @@ def _system(spec, **values):
     return LinearModel(m), configured_parameters(m, spec["parameters"], values, "test")
 
 
+@pytest.mark.slow
 def test_the_lorenz_attractors_exponent_is_its_known_value():
     """λ1 = 0.9056 at (10, 28, 8/3) (Sprott, Chaos and Time-Series Analysis, 2003)."""
     lm, p = _system(LORENZ)

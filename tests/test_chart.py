@@ -25,6 +25,7 @@ def bautin_model():
                                                           2 * x + g * y]))
 
 
+@pytest.mark.slow
 def test_chart_of_a_bautin_system(base_parameters):
     m = bautin_model()
     ch = design_chart(m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(base_parameters), 0.0,
@@ -81,6 +82,7 @@ def test_relabelled_parameters_give_the_same_field(base_parameters):
         relabel_parameters(m, p, {"R": "chi", "Kn": "chi"})
 
 
+@pytest.mark.slow
 def test_a_chart_over_other_parameters_follows_a_moving_hopf_line(base_parameters, tmp_path):
     from cutterdyn.files import read_csv, read_json
     from cutterdyn.stages.chart import run_chart

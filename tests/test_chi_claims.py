@@ -95,6 +95,7 @@ def test_consistency_finds_the_largest_subset_and_its_chi():
 
 
 @pytest.mark.parametrize("chi", [10.0, 3.0, 40.0])
+@pytest.mark.slow
 def test_the_exact_sets_agree_with_the_nonlinear_stage_at_a_chi(derivation, tmp_path, chi):
     """The nonlinear stage computes l1, Psi, a, b numerically at one χ; each exact χ-set read at
     that χ must give the verdict the claims table gives its value."""

@@ -23,6 +23,7 @@ def test_hopf_prints_crossings_as_json(capsys):
     assert set(c) >= {"R0", "omega0", "kind", "dRe_dR", "dIm_dR"}
 
 
+@pytest.mark.slow
 def test_hopf_controlled_system_uses_Kc(capsys):
     args = BASE + ["--system", "controlled", "--R-range", "0.01", "0.2", "--set", "C=-69", "--set", "gamma=-259.8"]
     main(args + ["--Kc", "0"])
@@ -54,6 +55,7 @@ def test_unknown_scenario_and_missing_fit(capsys, tmp_path):
     assert "does not exist" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_lyapunov_prints_l1_psi_and_criticality(capsys):
     args = ["lyapunov", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "derived",
             "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2",
@@ -75,6 +77,7 @@ CONTINUE = ["continue", "--config", str(ROOT / "config.yaml"), "--scenario", "st
             "--system", "controlled", "--Kc", "1.5", "--Kn", "0.5", "--R-range", "0.01", "0.3"] + EIG_T35
 
 
+@pytest.mark.slow
 def test_continue_prints_special_points_and_branches(capsys):
     assert main(CONTINUE) == 0
     out = json.loads(capsys.readouterr().out)
@@ -87,6 +90,7 @@ def test_continue_prints_special_points_and_branches(capsys):
     assert any(b["end"].startswith("arrival at the Hopf point") for b in cyc)
 
 
+@pytest.mark.slow
 def test_continue_engines_agree_on_the_fold(capsys):
     from cutterdyn.bifurcation.auto.fortran import auto_available
 
@@ -107,6 +111,7 @@ def test_continue_rejects_a_gain_on_the_original_system(capsys):
     assert rc == 2 and "--Kn" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_chart_prints_bautin_points_and_the_fold_curve(capsys):
     args = ["chart", "--config", str(ROOT / "config.yaml"), "--scenario", "stated", "--variant", "printed",
             "--system", "controlled", "--Kc", "1.5", "--R-range", "0.01", "0.2", "--y-range", "0", "2",
@@ -121,6 +126,7 @@ def test_chart_prints_bautin_points_and_the_fold_curve(capsys):
     assert main(args + ["--y", "Kc"]) == 2 and "config error: --y = 'Kc'" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_chart_over_another_parameter_names_it(capsys):
     # With Kn = 0.5, l1 = l1(Kn = 0.5, chi = 0) + c2 chi^2 (chi's friction enters l1 squared): the
     # Bautin points in chi sit at +-sqrt(-l1(0.5, 0) / c2), c2 = l1(Kn = 0, chi = 10) / 100.
@@ -153,6 +159,7 @@ def test_r_range_beyond_the_physical_window_exits_2(capsys):
     assert "--R-range" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_a_range_over_decades_still_finds_the_crossing(capsys):
     args = BASE + ["--system", "original", "--set", "C=-69", "--set", "gamma=-259.8"]
     main(args + ["--R-range", "0.01", "0.2"])

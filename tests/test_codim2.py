@@ -1,6 +1,7 @@
 """Codimension two: l2 against planar normal forms, the Hopf curve and its Bautin point."""
 
 import numpy as np
+import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
@@ -52,6 +53,7 @@ def test_l2_of_the_planar_normal_form(base_parameters):
     assert_allclose(c1, G21 / 2, rtol=1e-12)  # the same c1 as the l1 code
 
 
+@pytest.mark.slow
 def test_l2_is_invariant_under_a_nonlinear_change_of_coordinates(base_parameters):
     """The bent system has quadratic, cubic and quartic terms; l1 = 0 and l2 = 4 Re(c2) still."""
     c1, l2, _ = _l1_l2(base_parameters, planar(0, 0, sp.Rational(-3, 10) + sp.I / 5, bend=True))

@@ -21,6 +21,7 @@ def _analysis(value):
             "crossings": [{"value": value, "kind": "hopf", "omega0": 1.0, "l1": -1.0, "criticality": "supercritical"}]}
 
 
+@pytest.mark.slow
 def test_the_printed_gear_drive_differs_from_its_energies_in_the_torque_sign_only(tmp_path):
     from cutterdyn.stages.compare_models import run_compare_models
     from cutterdyn.stages.model_record import run_model_record

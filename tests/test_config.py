@@ -177,6 +177,7 @@ def test_an_alias_bomb_is_refused_before_it_is_expanded(tmp_path):
 @pytest.mark.parametrize("case", ["negative_resistance", "string_for_number", "missing_parameter_new_scenario",
                                   "unknown_key", "unknown_scenario", "range_reversed", "nan_parameter",
                                   "huge_sweep"])
+@pytest.mark.slow
 def test_workflow_reports_bad_config_in_one_line(case, tmp_path):
     mutate, key, shown = BAD_CASES[case]
     cfg = copy.deepcopy(BASE)
@@ -241,6 +242,7 @@ def test_calibration_is_a_scenario_with_fitted_values():
     assert params["L"] == BASE["scenarios"]["stated"]["parameters"]["L"]
 
 
+@pytest.mark.slow
 def test_a_duplicate_key_is_an_error_naming_it_and_its_line(tmp_path):
     text = (ROOT / "config.yaml").read_text().replace("  n_grid: 400\n", "  n_grid: 400\n  n_grid: 40\n")
     (tmp_path / "dup.yaml").write_text(text)
@@ -292,6 +294,7 @@ def test_a_chart_over_a_law_gain_is_accepted():
     (lambda d: d["claims"][3].__setitem__("measure", "no_such_measure"), "measure = 'no_such_measure'"),
     (lambda d: d["claims"].append(dict(d["claims"][0])), "is the id of an earlier claim too"),
 ])
+@pytest.mark.slow
 def test_damaged_claims_data_stop_the_workflow_in_one_line(damage, says, tmp_path):
     """The package's claims file damaged (a copy of the package on the path): ``snakemake -n``
     says so in one ``claims error:`` line naming the file, the claim and the field."""

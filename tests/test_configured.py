@@ -173,6 +173,7 @@ def test_the_cli_refuses_what_a_configured_model_cannot_take_in_one_line(capsys,
     assert words in err and "\n" not in err
 
 
+@pytest.mark.slow
 def test_the_workflow_refuses_configured_scenarios_among_the_papers_in_one_line(tmp_path):
     """A study runs on its own (tests/test_study.py); mixed with the paper's scenarios, a configured
     one is refused before any job."""
@@ -190,6 +191,7 @@ def test_the_workflow_refuses_configured_scenarios_among_the_papers_in_one_line(
     assert "Traceback" not in r.stderr
 
 
+@pytest.mark.slow
 def test_continue_follows_a_configured_model_and_auto_finds_the_same_hopf_point(capsys):
     """``cutterdyn continue`` on Li et al.'s model in gamma: the Hopf point of the nontrivial
     equilibrium by both engines (AUTO's located to its EPSS, 1e-8), the cycles' amplitude in the
@@ -219,6 +221,7 @@ def test_a_measured_state_that_is_no_state_is_one_line():
     assert err.value.key == "models.m.measured_state" and "no state" in str(err.value)
 
 
+@pytest.mark.slow
 def test_the_auto_cross_check_of_a_configured_model_agrees_at_its_hopf_point(li2002):
     """The continuation's cross-check rows on Li et al.'s model: the Hopf point, its frequency
     and the start of its cycle family agree with AUTO's (its steps scaled to the gamma range)."""
@@ -243,6 +246,7 @@ def test_the_auto_cross_check_of_a_configured_model_agrees_at_its_hopf_point(li2
     assert start and all(r["verdict"] == "agree" for r in start)
 
 
+@pytest.mark.slow
 def test_the_gear_drive_tends_to_the_papers_two_inertia_drive():
     """Worked example 2 by its equations: the paper's printed controlled drive with a gear wheel
     (Jg) and a second shaft (K2, C2) through a ratio n. As Jg -> 0 and K2 -> infinity with n = 1
@@ -280,6 +284,7 @@ def test_a_study_needs_no_model_variants_but_the_papers_run_does(tmp_path):
         load_config(path)
 
 
+@pytest.mark.slow
 def test_the_chart_of_a_configured_model_puts_its_bautin_point_where_l1_vanishes(capsys):
     """The design chart over a configured model's (R, Kn), Kc held: its Bautin point, located on
     the Hopf curve by the codimension-two continuation, against the root of l1(Kn) at the Hopf
@@ -330,6 +335,7 @@ def test_the_normal_form_of_a_configured_model_agrees_with_c1_transversality_and
     assert_allclose(check["predicted"], check["continued"], rtol=2e-2)
 
 
+@pytest.mark.slow
 def test_a_family_ending_homoclinic_is_cross_checked_to_its_end():
     """Lorenz from C+ in r over [2, 30] (the issue's own study): the family from the Hopf point
     24.7368 ends at the homoclinic orbit r = 13.92656, where single shooting cannot converge; its

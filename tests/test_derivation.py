@@ -35,6 +35,7 @@ def _energy_check(states, rhs, stored, power_in, power_diss, x0, t_end, extra_ar
     return e(xT) - e(x0), sol.y[-2, -1], sol.y[-1, -1]
 
 
+@pytest.mark.slow
 def test_abc_model_conserves_energy(derivation):
     """d/dt(stored energy) = input power - dissipated power along a three-phase trajectory."""
     abc = derivation.abc

@@ -52,6 +52,7 @@ def paper_by_energies():
     return derive_energies_model("paper", PAPER, "R")
 
 
+@pytest.mark.slow
 def test_the_papers_energies_give_the_built_in_derived_model_exactly(paper_by_energies):
     """The generic route against the paper's own (pmsm.py, park.py): the same five state equations."""
     ours = paper_by_energies.model
@@ -65,6 +66,7 @@ def test_the_papers_energies_give_the_built_in_derived_model_exactly(paper_by_en
             "energy_balance"} <= set(keys)
 
 
+@pytest.mark.slow
 def test_a_matrix_transform_written_out_gives_what_park_gives(paper_by_energies):
     spec = copy.deepcopy(PAPER)
     shifts = ("", " - 2*pi/3", " + 2*pi/3")
@@ -131,6 +133,7 @@ def test_the_gear_drive_by_energies_is_newtons_three_inertia_drive():
     assert all(sp.simplify(_by_name(a) - b) == 0 for a, b in zip(m.rhs, hand))
 
 
+@pytest.mark.slow
 def test_the_gear_drive_by_energies_tends_to_the_papers_derived_drive():
     """As Jg -> 0 and K2 -> infinity with n = 1 (the fast mode damped at a ratio of 0.5), the gear
     drive's Hopf point tends to the built-in derived controlled model's at the same parameters
@@ -209,6 +212,7 @@ def test_the_outline_finds_every_error_but_the_derivations_the_same_way(change, 
 
 @pytest.mark.parametrize("name, spec, cp", [("paper", PAPER, "R"), ("paper", PAPER, "gamma"), ("m", TWO_MASS, "c"),
                                             *[(n, s, None) for n, s in load_config(GEAR)["models"].items()]])
+@pytest.mark.slow
 def test_the_outline_names_what_the_derived_model_has(name, spec, cp):
     model, outline = configured_model(name, spec, cp), outline_model(name, spec, cp)
     assert outline.variant == model.variant
@@ -227,6 +231,7 @@ def test_the_config_check_leaves_a_singular_mass_matrix_to_the_derivation():
     assert err.value.key == "models.m.energies" and "singular mass matrix" in str(err.value)
 
 
+@pytest.mark.slow
 def test_a_studys_model_record_holds_every_step_and_the_balance():
     import json
 

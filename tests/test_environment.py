@@ -67,6 +67,7 @@ def test_the_running_environment_matches_the_lock():
     assert check_environment(ROOT / "requirements.lock") == []
 
 
+@pytest.mark.slow
 def test_the_workflow_warns_before_any_rule_and_strict_mode_stops_it(tmp_path):
     """A copy of the workflow whose lock pins another numpy: a dry run warns in one line,
     and with run.strict_environment it exits 1 naming the package."""

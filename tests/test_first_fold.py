@@ -28,6 +28,7 @@ def controlled():
 
 @pytest.mark.parametrize("Kn, changes", [(0.5, {}), (0.9, {}), (0.5, {"C": 1.3}), (0.5, {"K": 1.1}), (0.0, {}),
                                          (0.0, {"J1": 0.7}), (10.0, {})])
+@pytest.mark.slow
 def test_the_first_fold_is_the_engines_first_fold_of_cycles(controlled, Kn, changes):
     """On the same branch, the engine's (rtol 1e-10, every test function) and the fold search's
     (rtol 1e-8): the same first LPC to 1e-7 relative where the onset is subcritical, the same
@@ -57,6 +58,7 @@ def test_the_first_fold_is_the_engines_first_fold_of_cycles(controlled, Kn, chan
     assert got.R > h.R0
 
 
+@pytest.mark.slow
 def test_near_the_bautin_point_a_seed_past_the_fold_is_shrunk_and_the_fold_found(controlled):
     """Close to the Bautin point the fold sits at small amplitude, below the default seed: the
     search shrinks its seed and finds the fold the engine finds from a seed below it (R_LPC to

@@ -18,6 +18,7 @@ REFERENCE = gallery.reference()
 
 
 @pytest.mark.parametrize("demo", gallery.DEMOS)
+@pytest.mark.slow
 def test_the_demo_gives_autos_points_and_ends(demo):
     pic = gallery.picture(demo)
     result = gallery.compare(demo, pic, REFERENCE[demo], gallery.shooting_verifier(demo))
@@ -45,6 +46,7 @@ AUTO_REASON = auto_available()
 
 @pytest.mark.skipif(bool(AUTO_REASON), reason=AUTO_REASON or "AUTO available")
 @pytest.mark.parametrize("demo", ["abc", "lrz", "plp", "ppp", "pp3"])
+@pytest.mark.slow
 def test_autos_driver_gives_the_demos_points_and_ends(demo):
     """AUTO-07p through cutterdyn's driver (what ``--engine auto`` and the cross-check run) on the
     demos whose families end at Hopf points or a homoclinic orbit: every reference point, no point
@@ -60,6 +62,7 @@ def test_autos_driver_gives_the_demos_points_and_ends(demo):
 
 
 @pytest.mark.skipif(bool(AUTO_REASON), reason=AUTO_REASON or "AUTO available")
+@pytest.mark.slow
 def test_autos_driver_keeps_the_two_symmetric_hopf_points_of_lorenz_apart():
     """Lorenz's C+ and C- lose stability at the same rho: two Hopf points, two cycle branches, each
     found from its own equilibrium's state."""

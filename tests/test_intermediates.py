@@ -12,9 +12,6 @@ import pytest
 from cutterdyn.intermediates import IntermediateError, read_document, read_table
 from cutterdyn.files import read_json, verify_tree, write_csv, write_json
 
-# The session's one small pipeline run (conftest.pipeline_run) is made once per worker: its
-# users share one (pytest -n 2 --dist loadgroup).
-pytestmark = pytest.mark.xdist_group("pipeline_run")
 
 HOPF = ("variant", "system", "Kc", "R0", "omega0", "kind", "boundary")
 
@@ -84,6 +81,7 @@ def test_a_file_changed_behind_snakemakes_back_is_found(tmp_path):
 
 
 @pytest.mark.parametrize("value", ["", "FILE", "/proc/no/such/dir"])
+@pytest.mark.slow
 def test_an_unusable_kernel_cache_warns_and_compiles_elsewhere(tmp_path, value):
     if value == "FILE":
         value = str(tmp_path / "a-file")
@@ -105,6 +103,7 @@ def test_an_unusable_kernel_cache_warns_and_compiles_elsewhere(tmp_path, value):
 
 
 @pytest.mark.parametrize("damage", ["scramble", "truncate"])
+@pytest.mark.slow
 def test_a_damaged_numba_cache_entry_is_removed_and_recompiled(tmp_path, damage):
     """Scrambled or emptied *.nbi / *.nbc files: one warning line, the entries removed and the
     kernel compiled afresh, with the same values; the next process finds the cache whole."""
@@ -159,6 +158,7 @@ def test_the_default_cache_follows_xdg_cache_home(tmp_path):
     assert Path(proc.stdout.strip()) == tmp_path / "xdg" / "cutterdyn" / "kernels"
 
 
+@pytest.mark.slow
 def test_a_damaged_intermediate_stops_the_pipeline_with_one_line(pipeline_run, tmp_path):
     """An emptied hopf_points.csv in a finished run: the rules that read it rerun and fail,
     each log holding the one line that names the file, and no traceback anywhere."""

@@ -239,6 +239,7 @@ def test_law_error_is_one_line():
     assert err.value.key == "scenarios.x.controller.gain" and "\n" not in str(err.value)
 
 
+@pytest.mark.slow
 def test_the_normal_form_of_a_pi_loop_with_a_complex_non_critical_pair_equals_kuznetsov_c1():
     """The integrator gives the non-critical spectrum a complex pair: the multiple-scales
     procedure then works in the real block form, and its r^3 and r^2 coefficients are still
@@ -303,6 +304,7 @@ def test_the_command_line_runs_a_scenario_under_its_laws_and_sets_their_paramete
     assert main(args + ["--scenario", "fitted", "--set", "Kd=1"]) == 2
 
 
+@pytest.mark.slow
 def test_a_hopf_search_over_a_gain_finds_the_gain_of_a_hopf_point_found_over_R(tmp_path, capsys):
     """Scanning Kc at R = R0*(Kc = 1.5) must find Kc = 1.5, with the transversality numbers
     related by the chain rule: dRe/dKc = dRe/dR * dR0/dKc, dR0/dKc from two R searches."""

@@ -105,6 +105,7 @@ def fitted_printed():
     return lm, p
 
 
+@pytest.mark.slow
 def test_transversality_matches_finite_differences(fitted_printed):
     lm, p = fitted_printed
     crossings, _ = find_crossings(lm, parameter_vector(p), (0.03, 0.1), 200)

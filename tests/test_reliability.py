@@ -13,11 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from conftest import snakemake
+from conftest import package_copy, snakemake
 
-# The session's one small pipeline run (conftest.pipeline_run) is made once per worker: its
-# users share one (pytest -n 2 --dist loadgroup).
-pytestmark = pytest.mark.xdist_group("pipeline_run")
 
 # Timings differ run to run by nature; the report carries the render time (provenance).
 _VOLATILE = ("results/benchmarks/", "results/report/")
@@ -36,6 +33,7 @@ def _n_files(root: Path) -> int:
     return sum(1 for p in (root / "results").rglob("*") if p.is_file())
 
 
+@pytest.mark.slow
 def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
     reference = _result_files(pipeline_run)
     assert len(reference) > 30
@@ -92,6 +90,7 @@ def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
     assert differ == [], f"stopped by {stops}; differ from an uninterrupted run: {differ}"
 
 
+@pytest.mark.slow
 def test_no_change_rerun_does_nothing_quickly(pipeline_run):
     t = time.perf_counter()
     proc = snakemake(pipeline_run)
@@ -102,10 +101,13 @@ def test_no_change_rerun_does_nothing_quickly(pipeline_run):
     assert elapsed < 60, elapsed
 
 
+@pytest.mark.slow
 def test_code_change_reruns_the_rules_that_use_it(pipeline_run):
     # Changing a package source a rule lists as input reruns that rule and what depends
     # on it, and nothing else (Snakemake compares contents, so the edit must be real).
-    src = Path(__file__).resolve().parents[1] / "src" / "cutterdyn" / "linear" / "temperature.py"
+    # The pipeline runs import this worker's copy of src/ (conftest.package_copy): the edit
+    # changes the copy, never the checkout.
+    src = package_copy() / "cutterdyn" / "linear" / "temperature.py"
     original = src.read_bytes()
     try:
         src.write_bytes(original + b"\n# a change\n")

@@ -14,9 +14,6 @@ from conftest import PIPELINE_CONFIG, ROOT, snakemake
 from cutterdyn.report.collect import _equation_rows
 from cutterdyn.report.equations import EquationError, render_equation
 
-# The session's one small pipeline run (conftest.pipeline_run) is made once per worker: its
-# users share one (pytest -n 2 --dist loadgroup).
-pytestmark = pytest.mark.xdist_group("pipeline_run")
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -90,6 +87,7 @@ def test_html_is_self_contained(run_dir):
         s.startswith("data:image/png;base64,") for s in re.findall(r'<img src="([^"]*)"', html))
 
 
+@pytest.mark.slow
 def test_pdf_text_contains_the_claims_rows(run_dir):
     pypdf = pytest.importorskip("pypdf")
     from cutterdyn.report.collect import claim_sentence
@@ -108,6 +106,7 @@ def test_pdf_text_contains_the_claims_rows(run_dir):
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+@pytest.mark.slow
 def test_html_renders_in_headless_chromium_without_console_errors(run_dir, tmp_path):
     sync_api = pytest.importorskip("playwright.sync_api")
     page_file = run_dir / "results" / "report" / "report.html"
@@ -145,6 +144,7 @@ def _browser(sync_api, p):
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+@pytest.mark.slow
 def test_html_has_no_horizontal_overflow_at_1280_px(run_dir, tmp_path):
     sync_api = pytest.importorskip("playwright.sync_api")
     wide = tmp_path / "wide.html"
@@ -167,6 +167,7 @@ def test_html_has_no_horizontal_overflow_at_1280_px(run_dir, tmp_path):
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (Debian package 'chromium')")
+@pytest.mark.slow
 def test_the_claims_filter_shows_the_rows_asked_for(run_dir):
     """Playwright picks each filter and counts the visible rows against claims.csv."""
     sync_api = pytest.importorskip("playwright.sync_api")
@@ -210,6 +211,7 @@ def test_every_figure_is_shown_at_its_print_size(run_dir):
         assert all(w <= HALF_WIDTH_IN + 0.01 for w in widths), widths
 
 
+@pytest.mark.slow
 def test_the_main_body_fits_the_page_budget(run_dir):
     """At most 25 A4 pages before the appendices begin, and the contents list the appendices."""
     pypdf = pytest.importorskip("pypdf")
@@ -220,6 +222,7 @@ def test_the_main_body_fits_the_page_budget(run_dir):
     assert "Appendices" in flat[1] and "H.Provenance" in flat[1]
 
 
+@pytest.mark.slow
 def test_changing_a_caption_reruns_only_the_report(run_dir, tmp_path):
     # On a copy of the run, so that the shared run stays as the default config made it.
     run_dir = shutil.copytree(run_dir, tmp_path / "run", symlinks=True)
@@ -298,6 +301,7 @@ def test_the_provenance_lists_every_job_of_the_run(run_dir):
     assert written and written == listed, (written - listed, listed - written)
 
 
+@pytest.mark.slow
 def test_a_long_unbroken_word_wraps_and_stays_whole_in_the_pdf(tmp_path):
     """A 20,000-character word in a paragraph, under the report's stylesheet: every character of
     it is in the PDF's text (it ran off the page edge and was cut before), and the provenance's

@@ -67,6 +67,7 @@ def _snakemake(workdir, *extra):
                            "--configfile", str(STUDY), *extra], capture_output=True, text=True, timeout=900)
 
 
+@pytest.mark.slow
 def test_the_li2002_study_runs_end_to_end_with_every_claim_reproduced(tmp_path):
     r = _snakemake(tmp_path, "--cores", "2")
     assert r.returncode == 0, r.stderr[-2000:]
@@ -93,6 +94,7 @@ def test_the_li2002_study_runs_end_to_end_with_every_claim_reproduced(tmp_path):
     assert "How robust are the verdicts" in html and "li2002.hopf_point" in html
 
 
+@pytest.mark.slow
 def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):
     cfg = yaml.safe_load(STUDY.read_text())
     cfg["claims"][0]["scenario"] = "elsewhere"
@@ -108,6 +110,7 @@ def test_a_study_claim_of_no_run_scenario_is_one_line(tmp_path):
 @pytest.mark.parametrize("study, scenario, continued", [
     ("gear_drive", "gear", None), ("gear_drive", "gear_energies", None), ("gear_drive", "gear_energies", "K"),
     ("pmsm_li2002", "nontrivial", None)])
+@pytest.mark.slow
 def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp_path, study, scenario, continued):
     """A study's later jobs take the model from its record (model_record) instead of parsing or
     deriving it again: the same equations, characteristic coefficients, parameter order (the

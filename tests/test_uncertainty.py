@@ -75,6 +75,7 @@ PARAMS = dict(R=0.0565, L=2.3e-3, H=6.2e-5, K=6533.67, J1=200.921, J2=956.987, p
 
 
 @pytest.mark.parametrize("block", [4, 64])
+@pytest.mark.slow
 def test_the_samples_are_the_same_whatever_the_chunk_count(tmp_path, monkeypatch, block):
     """Byte-identical files for 1, 3 and 8 chunks, with blocks small enough (4 rows) that every
     chunk holds some, and as large as the pipeline's (64)."""
@@ -283,6 +284,7 @@ def test_the_batched_secant_finds_each_rows_boundary_hopf_point_as_the_bracketin
     assert_allclose([g.omega0 for g, _ in pairs], [w.omega0 for _, w in pairs], rtol=1e-10)
 
 
+@pytest.mark.slow
 def test_the_figure_case_design_judges_each_figure_claim_as_the_simulation_stage_does(tmp_path):
     """Opt-in figure claims: at the scenario's own values every case's outcome by the batched
     route the samples use equals the simulation stage's (fixed-step RK4 trajectories, CaseRunner),

@@ -24,6 +24,7 @@ def test_slurm_profile_parses():
     assert not {"slurm_partition", "slurm_account"} & set(prof["default-resources"])
 
 
+@pytest.mark.slow
 def test_slurm_profile_dry_run_builds_the_dag(tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm", reason="the SLURM executor plugin is not installed")
     proc = _snakemake("-s", str(ROOT / "Snakefile"), "-d", str(tmp_path), "--workflow-profile", str(PROFILE),
@@ -35,6 +36,7 @@ def test_slurm_profile_dry_run_builds_the_dag(tmp_path):
     assert "slurm" in out.lower()
 
 
+@pytest.mark.slow
 def test_lint_is_clean():
     proc = _snakemake("--lint")
     assert "Congratulations, your workflow is in a good condition" in proc.stdout + proc.stderr, proc.stdout[-3000:]
@@ -46,6 +48,7 @@ def _rules_listed(*config_args):
     return [line.split()[0] for line in proc.stdout.splitlines() if line.strip()]
 
 
+@pytest.mark.slow
 def test_every_config_has_the_same_rules():
     """One workflow: the paper's config and a study of configured models list the same rules
     (the config selects the jobs, not the rules), none of them a study's own."""
@@ -59,6 +62,7 @@ def test_every_config_has_the_same_rules():
     assert "if " not in (ROOT / "Snakefile").read_text().split("rule all")[0]  # no fork in the Snakefile
 
 
+@pytest.mark.slow
 def test_a_study_dry_run_has_only_its_own_jobs(tmp_path):
     """A study's config schedules its configured models' jobs and none of the paper's."""
     config = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
@@ -165,6 +169,7 @@ def test_the_main_process_checks_the_config_without_the_numeric_libraries():
     assert proc.stdout.strip() == "", f"the main process loads {proc.stdout.strip()}"
 
 
+@pytest.mark.slow
 def test_a_failed_jobs_one_line_error_is_said_on_the_console(tmp_path):
     """A model whose derivation fails passes the config check (which does not derive) and its
     job's one-line error, left in the job's log, is said at the end of the run."""
