@@ -195,3 +195,15 @@ def test_degenerate_numbers_give_one_line_naming_the_parameters(capfd, extra, na
     assert rc == 1 and len(err.strip().splitlines()) == 1, err
     assert names in err and ("no stability verdict" in err or "too inaccurate" in err)
     assert "Warning" not in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("content, says", [("{", "is not valid JSON"), ("[]", "not list"), ("null", "not NoneType"),
+                                           ('{"name": "eig_T35"}', "lacks the key(s)")])
+def test_a_damaged_fit_of_a_calibration_is_one_line_naming_it(capsys, tmp_path, content, says):
+    fit = tmp_path / "calibration" / "eig_T35" / "printed" / "fit.json"
+    fit.parent.mkdir(parents=True)
+    fit.write_text(content)
+    code = main(["hopf", "--config", str(ROOT / "config.yaml"), "--scenario", "eig_T35", "--variant", "printed",
+                 "--system", "controlled", "--R-range", "0.01", "0.2", "--results", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and str(fit) in err and says in err, err

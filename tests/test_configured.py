@@ -404,16 +404,19 @@ def test_the_eigenvalue_route_and_the_hurwitz_route_give_one_hopf_point():
     assert (a.kind, a.loses_stability) == (b.kind, b.loses_stability)
 
 
-def test_a_one_state_model_has_its_static_crossing_only():
-    """x' = (mu - 1) x - x^3: a pitchfork at mu = 1 and no Hopf point to look for (issue 47: an
-    extra unresolved crossing with NaN fields)."""
+@pytest.mark.parametrize("onset, window", [(1.0, (0.5, 2.0)), (0.0, (-1.0, 1.0))])
+def test_a_one_state_model_has_its_static_crossing_only(onset, window):
+    """x' = (mu - s) x - x^3: a pitchfork at mu = s, where the eigenvalue mu - s crosses with
+    d lambda / d mu = 1, and no Hopf point to look for (issue 47: an extra unresolved crossing with
+    NaN fields; a crossing at mu = 0 divided by a zero step)."""
     from cutterdyn.pipeline.config import validate_config
 
-    cfg = validate_config({"models": {"one": {"states": ["x"], "parameters": {"mu": 0.5},
-                                              "equations": {"x": "(mu - 1)*x - x**3"}}},
-                           "scenarios": {"s": {"model": "one", "continuation_parameter": "mu", "range": [0.5, 2.0],
+    cfg = validate_config({"models": {"one": {"states": ["x"], "parameters": {"mu": window[0], "s": onset},
+                                              "equations": {"x": "(mu - s)*x - x**3"}}},
+                           "scenarios": {"s": {"model": "one", "continuation_parameter": "mu", "range": list(window),
                                                "equilibrium_seed": [0.0]}},
                            "run": {"scenarios": ["s"]}})
     sc = resolve_model_scenario(cfg, "s")
-    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, (0.5, 2.0), 200, x_start=sc.seed)
-    assert [(c.kind, c.value) for c in crossings] == [("static", pytest.approx(1.0, rel=1e-12))]
+    crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, window, 200, x_start=sc.seed)
+    assert [(c.kind, c.value) for c in crossings] == [("static", pytest.approx(onset, rel=1e-12, abs=1e-12))]
+    assert_allclose(crossings[0].dRe, 1.0, rtol=1e-6)

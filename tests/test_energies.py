@@ -168,6 +168,11 @@ def _broken(change):
 BAD_ENERGIES = [
     (lambda s: s["energies"].update(kinetic="m1*v1**2/2"), "models.m.energies", "v2 has no inertia"),
     (lambda s: s["energies"].update(kinetic="(m1*v1 + m2*v2)**2/2"), "models.m.energies", "singular mass matrix"),
+    # Singular only at the defaults, and negative: what det ≢ 0 lets through.
+    (lambda s: s["energies"].update(kinetic="m1*v1**2/2 + (m2 - 2*m1)*v2**2/2"), "models.m.energies",
+     "not positive definite at the parameters' default values (eigenvalues 0, "),
+    (lambda s: s["energies"].update(kinetic="m1*v1**2/2 - m2*v2**2/2"), "models.m.energies",
+     "not positive definite at the parameters' default values (eigenvalues -"),
     (lambda s: s.update(transform={"matrix": [[1, 1], [2, 2]], "rates": ["v1", "v2"], "to": ["a", "b"]}),
      "models.m.transform.matrix", "not invertible"),
     (lambda s: s.update(transform={"matrix": [[1, "m1"], [1, 1]], "rates": ["v1", "v2"], "to": ["a", "b"]}),
@@ -195,7 +200,7 @@ def test_bad_energies_are_one_line_naming_the_key(change, key, words):
 
 
 #: What only the derivation finds: the outline (the config check's) lets these through.
-DERIVATION_ONLY = ("no inertia", "singular mass matrix", "do not determine")
+DERIVATION_ONLY = ("no inertia", "singular mass matrix", "not positive definite", "do not determine")
 
 
 @pytest.mark.parametrize("change, key, words", BAD_ENERGIES)

@@ -72,3 +72,16 @@ def test_case_initial_condition_expansion():
     assert c.x0 == (0.7,) * 4 and c.t_end == 10.0
     with pytest.raises(ValueError, match="x0 has 3 entries"):
         Case.from_config("f", {"system": "controlled", "R": 0.05, "x0": [1, 2, 3]}, 4, 10.0)
+
+
+def test_a_steady_cycle_too_slow_for_the_window_says_a_longer_span_decides():
+    """The cycle r = sqrt(mu) of period pi reached early, but a span whose last window holds
+    under two periods cannot time it: not a limit cycle yet, not 'growing' either; the span
+    that holds enough periods is the limit cycle of amplitude sqrt(mu)."""
+    mu = 0.5
+    short = classify(simulate(hopf(mu), np.zeros(4), [0.0, 0.0, 0.5, 0.5], 20.0, S), NAMES, S)
+    assert short.outcome == "other" and "longer t_end decides" in short.note and "growing" not in short.note
+    assert_allclose(short.amplitude["omega1"], np.sqrt(mu), rtol=1e-3)
+    long = classify(simulate(hopf(mu), np.zeros(4), [0.0, 0.0, 0.5, 0.5], 80.0, S), NAMES, S)
+    assert long.outcome == "limit_cycle"
+    assert_allclose(long.amplitude["omega1"], np.sqrt(mu), rtol=1e-3)

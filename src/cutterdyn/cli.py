@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
+from .intermediates import IntermediateError, read_document
 from .pipeline.config import R_WINDOW, apply_overrides, load_config
 from .pipeline.loader import ConfigError
 from .pipeline.scenarios import apply_fit, scenario_spec
@@ -96,7 +97,10 @@ def _parameters(args: argparse.Namespace) -> dict[str, float]:
         if not path.exists():
             raise ConfigError("--scenario", args.scenario,
                               f"is a calibration and {path} does not exist (run the pipeline first)")
-        fit = json.loads(path.read_text())
+        try:  # the stages' reader: a damaged fit.json is one line naming it
+            fit = read_document(path, "fit")
+        except IntermediateError as exc:
+            raise ConfigError("--scenario", args.scenario, f"is a calibration whose fit is unusable: {exc}") from None
     for flag in ("variant", "system"):
         if getattr(args, flag) is None:
             raise ConfigError(f"--{flag}", None, f"is required for the paper's model (scenario {args.scenario!r})")

@@ -280,13 +280,13 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         t = time.perf_counter()
         br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
                                     settings=cycle_settings, branch_id=bid)
-        LOG.info("cycles %s from the Hopf point at %.8g: %d points, %s (%.1f s)", bid, h.R, len(br.points), br.end,
-                 time.perf_counter() - t)
         arrived = _arrival(br, [x for x in hopf if x is not h], R_range)
         if arrived is not None and id(arrived) in covered:
             # This family was followed already, from the point it arrives at: keep that one.
             pic.origins[covered[id(arrived)]].setdefault("also_reaches", []).append({"hopf_branch": h.branch, "R": h.R})
             covered[id(h)] = covered[id(arrived)]
+            LOG.info("cycles from the Hopf point at %.8g: the family of %s, followed already (%.1f s)", h.R,
+                     covered[id(arrived)], time.perf_counter() - t)
             continue
         pic.cycles.append(br)
         pic.origins[bid] = {"hopf_branch": h.branch, "R": h.R, "omega0": h.data["omega0"], "seed": seed}
@@ -300,6 +300,8 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         elif br.special[-1].type == "HOM":
             _name_saddle(br, eqs, lm, p)
         br.special[-1].note = br.end
+        LOG.info("cycles %s from the Hopf point at %.8g: %d points, %s (%.1f s)", bid, h.R, len(br.points), br.end,
+                 time.perf_counter() - t)
     if cycle_settings.engine == "collocation":
         switch_cycle_branches(pic, lm, p, R_range, cycle_settings, eqs)
     return pic

@@ -314,7 +314,7 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
         others = others[np.argsort(others.real)]
         omega0 = 0.0
     dl = lm.eigenvalue_derivative(x, q, which)
-    h = 1e-6 * R0
+    h = 1e-6 * R0 if R0 != 0 else 1e-6  # relative, but at a crossing at 0 absolute
     dD = (fun(R0 + h) - fun(R0 - h)) / (2 * h)
     c = lm.charpoly(x, q)
     return Crossing(

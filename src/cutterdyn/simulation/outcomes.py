@@ -51,8 +51,9 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
     state in the last window; ``period`` from its crossings (None if too few).
     The deviation has decayed when it ends below ``decay_tol`` of its start or is still
     shrinking; a cycle when the oscillation is steady to ``cycle_tol``; anything else
-    (growing without reaching the bound, settling away from the equilibrium) is
-    ``other``, with a note saying which.
+    (growing without reaching the bound, settling away from the equilibrium, a steady
+    oscillation too slow for the window to time, neither) is ``other``, with a note saying
+    which and, where a longer span would decide it, that it would.
     """
     if t_diverge is not None and np.isfinite(t_diverge):
         return "diverges", f"|x - x_eq| passed the bound {settings.bound:g} at t = {t_diverge:.4g}"
@@ -67,7 +68,14 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
         return "decays", f"still decaying at the end (last/previous window {r2 / r1:.3g})"
     if not oscillating and amp2 <= 1e-3 * r2:
         return "other", "settles away from the equilibrium"
-    return "other", f"growing without reaching the bound (last/previous window {r2 / r1:.3g})"
+    if r2 > r1 * (1 + settings.cycle_tol):
+        return "other", f"growing without reaching the bound (last/previous window {r2 / r1:.3g})"
+    if steady and amp_w1 > 1e-6 * size0:
+        # A cycle, most likely, but its period is not timed: say what would decide it.
+        return "other", ("an oscillation of steady amplitude whose period the last window does not time (too few "
+                         "crossings): a longer t_end decides whether it is a limit cycle")
+    return "other", (f"neither decaying, growing nor steady (last/previous window {r2 / r1:.3g}, amplitude "
+                     f"{amp2 / max(amp1, 1e-300):.3g}): a longer t_end decides")
 
 
 def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings,

@@ -173,6 +173,8 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     if detM == 0:
         raise LawError(f"{key}.energies", "...", "give a singular mass matrix (det ∂²L/∂v² = 0 for the rates "
                                                  + ", ".join(rate_name[c] for c in order) + ")")
+    _check_positive_mass(M, spec["parameters"], [*q_sym.values(), *rate_syms.values()], f"{key}.energies",
+                         [rate_name[c] for c in order])
     steps.append(DerivationStep("mass_matrix", "Mass matrix ∂²L/∂v²", M))
     sol = M.LUsolve(-rest)
     dv = {c: sp.cancel(sp.together(cancel_angles(sol[j]))) for j, c in enumerate(order)}
@@ -211,6 +213,26 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
                                                   "equations", sp.Eq(residual, 0, evaluate=False)))
     model = configured_state_model(name, spec, key, rhs, states, pnames, cp)
     return EnergiesModel(model=model, steps=steps, balance_residual=residual)
+
+
+def _check_positive_mass(M: sp.Matrix, defaults: Mapping[str, float], at_zero: Sequence[sp.Symbol], key: str,
+                         rates: Sequence[str]) -> None:
+    """The mass matrix positive definite at the parameters' default values (coordinates at 0):
+    an energy quadratic in the rates is positive, and a singular or indefinite matrix there
+    would make every later stage divide by zero or run backwards in time."""
+    import numpy as np
+
+    at = {**{symbol(k): float(v) for k, v in defaults.items()}, **dict.fromkeys(at_zero, 0)}
+    try:
+        Mn = np.array(M.xreplace(at).evalf(), dtype=float)
+    except (TypeError, ValueError):
+        Mn = np.full(M.shape, np.nan)
+    w = np.linalg.eigvalsh((Mn + Mn.T) / 2) if np.all(np.isfinite(Mn)) else np.array([np.nan])
+    if not np.all(np.isfinite(w)) or w.min() <= 1e-12 * np.max(np.abs(w)):
+        shown = ", ".join(f"{x:.4g}" for x in w) if np.all(np.isfinite(w)) else "not finite"
+        raise LawError(key, "...", f"give a mass matrix ∂²L/∂v² for the rates {', '.join(rates)} that is not "
+                                   f"positive definite at the parameters' default values (eigenvalues {shown}): "
+                                   "the kinetic and magnetic energies must be positive in every rate")
 
 
 def _invert_states(phi: Mapping[str, sp.Expr], x_sym: Mapping[str, sp.Symbol], used: Sequence[sp.Symbol],
