@@ -174,20 +174,37 @@ def test_the_cli_refuses_what_a_configured_model_cannot_take_in_one_line(capsys,
 
 
 @pytest.mark.slow
-def test_the_workflow_refuses_configured_scenarios_among_the_papers_in_one_line(tmp_path):
-    """A study runs on its own (tests/test_study.py); mixed with the paper's scenarios, a configured
-    one is refused before any job."""
+def test_a_run_of_the_papers_scenarios_and_a_configured_ones_schedules_both(tmp_path):
+    """Mixed with the paper's scenarios, a configured one gets its study's jobs beside the paper's
+    (each kind its own report); the paper report's scenario is the first of the paper's."""
     import subprocess
     import sys
 
     cfg = yaml.safe_load(STUDY.read_text())
-    cfg["run"] = {"scenarios": ["stated", "origin"], "variants": ["derived"], "claims_scenario": "stated"}
+    cfg["run"] = {"scenarios": ["origin", "nontrivial", "stated"], "variants": ["derived"], "claims_scenario": "stated"}
     mixed = tmp_path / "mixed.yaml"
     mixed.write_text(yaml.safe_dump(cfg))
     r = subprocess.run([sys.executable, "-m", "snakemake", "-n", "-d", str(tmp_path), "-s", str(ROOT / "Snakefile"),
                         "--configfile", str(mixed)], capture_output=True, text=True, timeout=300)
-    assert r.returncode == 1
-    assert "run.scenarios[1] = 'origin': is a scenario of a configured model among the paper's" in r.stderr
+    assert r.returncode == 0, r.stderr[-2000:]
+    import re
+
+    jobs, rule, wild = set(), None, None
+    for ln in r.stdout.splitlines() + ["rule end:"]:
+        m = re.match(r"(?:local)?rule (\w+):", ln)
+        if m:
+            if rule:
+                jobs.add((rule, wild))
+            rule, wild = m.group(1), None
+        elif rule and "wildcards:" in ln and "scenario=" in ln:
+            wild = ln.split("scenario=")[1].split(",")[0].strip()
+    assert {("stability", "stated"), ("report", None), ("scenario_analysis", "origin"), ("model_report", None)} <= jobs
+    assert {w for j, w in jobs if j == "stability"} == {"stated"}
+    assert {w for j, w in jobs if j == "scenario_analysis"} == {"origin", "nontrivial"}
+    from cutterdyn.pipeline.selection import claims_scenario, detail_scenarios
+
+    assert claims_scenario({**cfg, "run": {"scenarios": ["origin", "stated"]}}) == "stated"
+    assert detail_scenarios({**cfg, "run": {"scenarios": ["origin", "stated"], "detail": "all"}}) == ["stated"]
     assert "Traceback" not in r.stderr
 
 

@@ -6,7 +6,8 @@ from pathlib import Path
 from cutterdyn.claims.claims import ClaimsError
 from cutterdyn.pipeline.loader import ConfigError, load_yaml
 from cutterdyn.linear.settings import StabilitySettings
-from cutterdyn.pipeline.selection import branch_tag, chart_axes, claims_scenario, detail_scenarios, run_calibrations
+from cutterdyn.pipeline.selection import branch_tag, chart_axes, claims_scenario, detail_scenarios
+from cutterdyn.pipeline.selection import paper_scenarios, run_calibrations
 from cutterdyn.pipeline.scenarios import is_model_scenario, scenario_laws, scenario_spec
 from cutterdyn.pipeline.config import validate_config
 from cutterdyn.pipeline.environment import check_disk_space, run_size_mb
@@ -26,15 +27,9 @@ except (ConfigError, ClaimsError) as _err:  # a bad config value, or damaged cla
 VARIANTS = CONFIG["run"]["variants"]
 # The run's scenarios of the paper's built-in model (its stages: derivation to report), and those
 # of models the config gives by their equations or energies (models:, the model_* and scenario_*
-# rules). One run is of one kind: the two write separate reports.
-SCENARIOS = [_n for _n in CONFIG["run"]["scenarios"] if not is_model_scenario(CONFIG, _n)]
+# rules). A run may hold both; each kind writes its own report.
+SCENARIOS = paper_scenarios(CONFIG)
 MODEL_SCENARIOS = [_n for _n in CONFIG["run"]["scenarios"] if is_model_scenario(CONFIG, _n)]
-if SCENARIOS and MODEL_SCENARIOS:
-    _i, _name = next((_i, _n) for _i, _n in enumerate(CONFIG["run"]["scenarios"]) if _n in MODEL_SCENARIOS)
-    sys.stderr.write(f"config error: run.scenarios[{_i}] = {_name!r}: is a scenario of a configured model among "
-                     "the paper's: run the configured ones as a study of their own (a config whose run.scenarios "
-                     "are all of configured models)\n")
-    sys.exit(1)
 try:
     # A full disk is said before any job, not by two empty job logs.
     check_disk_space(Path.cwd(), run_size_mb(len(SCENARIOS)))

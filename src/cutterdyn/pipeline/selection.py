@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from typing import Mapping
 
-__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "run_calibrations", "branch_gains", "branch_tag",
-           "study_scenarios"]
+__all__ = ["chart_axes", "claims_scenario", "detail_scenarios", "paper_scenarios", "run_calibrations", "branch_gains",
+           "branch_tag", "study_scenarios"]
 
 
 def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
@@ -21,17 +21,29 @@ def chart_axes(chart: Mapping) -> tuple[str, str, str, list[float]]:
     return chart.get("x", "R"), chart.get("y", "Kn"), at, None if values is None else [float(v) for v in values]
 
 
+def paper_scenarios(config: Mapping) -> list[str]:
+    """The run's scenarios of the paper's model, in order (one of a configured model names its
+    ``model:``)."""
+    scenarios = config.get("scenarios", {})
+    return [n for n in config["run"]["scenarios"] if "model" not in (scenarios.get(n) or {})]
+
+
 def claims_scenario(config: Mapping) -> str:
-    """The scenario of the report's detailed sections: ``run.claims_scenario``, by default the first run."""
-    return config["run"].get("claims_scenario", config["run"]["scenarios"][0])
+    """The scenario of the paper report's detailed sections: ``run.claims_scenario``, by default
+    the first run scenario of the paper's model (of a study, its first)."""
+    paper = paper_scenarios(config)
+    return config["run"].get("claims_scenario", (paper or config["run"]["scenarios"])[0])
 
 
 def detail_scenarios(config: Mapping) -> list[str]:
-    """The scenarios whose design chart, χ sweep, basins and case figures are computed
+    """The paper's scenarios whose design chart, χ sweep, basins and case figures are computed
     (``run.detail``): by default the report's scenario, the only one the report shows them for;
-    ``all``: every run one."""
+    ``all``: every run one (a configured model's scenario has its own stages)."""
+    paper = paper_scenarios(config)
+    if not paper:
+        return []
     if config["run"].get("detail", "report") == "all":
-        return list(config["run"]["scenarios"])
+        return paper
     return [claims_scenario(config)]
 
 

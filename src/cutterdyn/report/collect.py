@@ -17,6 +17,7 @@ from ..intermediates import read_document, read_table
 from ..linear.temperature import OPERATING_RANGE
 from ..model.state_model import VARIANTS
 from ..pipeline.scenarios import scenario_laws
+from ..pipeline.selection import paper_scenarios
 from ..pipeline.selection import chart_axes, claims_scenario, run_calibrations
 from .equations import render_equation, state_equation, typeset_equations
 from .erratum import collect_erratum, model_differences
@@ -303,7 +304,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
     """
     results = Path(results)
     run = config["run"]
-    scenarios, variants = list(run["scenarios"]), list(run["variants"])
+    scenarios, variants = paper_scenarios(config), list(run["variants"])  # a study's write their own report
     focus = claims_scenario(config)
     claims = read_csv(results / "claims.csv")
     calibrations = config.get("calibrations", {})
@@ -337,7 +338,7 @@ def collect_report(results: str | Path, config: Mapping, provenance: Mapping | N
     axes = data["charts"]["axes"]
     # The verdict's design sentences are the paper's chart's, (R, Kn) at its Kc.
     chart_Kc = axes["values"][0] if (axes["x"], axes["y"], axes["at"]) == ("R", "Kn", "Kc") else None
-    data["verdict"] = verdict_sentences(results, focus, list(config["run"]["scenarios"]), variants, chart_Kc)
+    data["verdict"] = verdict_sentences(results, focus, scenarios, variants, chart_Kc)
     data["findings"] = summarize_findings(data)
     return data
 
