@@ -437,3 +437,19 @@ def test_a_one_state_model_has_its_static_crossing_only(onset, window):
     crossings, _ = find_crossings(LinearModel(sc.model), sc.parameters, window, 200, x_start=sc.seed)
     assert [(c.kind, c.value) for c in crossings] == [("static", pytest.approx(onset, rel=1e-12, abs=1e-12))]
     assert_allclose(crossings[0].dRe, 1.0, rtol=1e-6)
+
+
+def test_a_model_undefined_at_its_seed_is_one_line_not_a_traceback(tmp_path, capsys):
+    """u' = ... + 0.01/u seeded at u = 0, where Python's float division raises: the seed is no
+    equilibrium, and the CLI says so in one line (issue 47)."""
+    cfg = {"models": {"b": {"states": ["u", "v"], "parameters": {"mu": 0.5, "w": 2.0},
+                            "equations": {"u": "(mu - 1)*u - w*v - u*(u**2 + v**2) + 0.01/u",
+                                          "v": "w*u + (mu - 1)*v - v*(u**2 + v**2)"}}},
+           "scenarios": {"s": {"model": "b", "continuation_parameter": "mu", "range": [0.5, 2.1],
+                               "equilibrium_seed": [0.0, 0.0]}},
+           "run": {"scenarios": ["s"]}}
+    path = tmp_path / "inv.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    assert main(["hopf", "--config", str(path), "--scenario", "s", "--over-range", "0.5", "2.1"]) == 1
+    err = capsys.readouterr().err
+    assert err == "no result: no equilibrium near scenarios.s.equilibrium_seed at mu = 0.5\n", err

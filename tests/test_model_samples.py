@@ -71,6 +71,8 @@ def test_the_sobol_indices_put_the_onset_on_s_and_l1_on_w(sampled):
     ({"q": {"uniform": [0.5, 1.0]}}, "uncertainty.scenarios.onset.parameters.q", "no parameter of the scenario's model"),
     ({"s": {"from_fit": "x"}}, "uncertainty.scenarios.onset.parameters.s.from_fit", "no calibration"),
     ({"s": {"uniform": [1.0, 0.5]}}, "uncertainty.scenarios.onset.parameters.s.uniform", "lo < hi"),
+    # Each bound finite, the width not: every sample would be infinite (issue 47).
+    ({"s": {"uniform": [-1.0e308, 1.0e308]}}, "uncertainty.scenarios.onset.parameters.s.uniform", "overflows"),
 ])
 def test_a_bad_sampled_parameter_of_a_configured_model_is_a_config_error_naming_it(parameters, key, says):
     cfg = yaml.safe_load(CONFIG.read_text())

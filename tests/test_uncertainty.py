@@ -284,6 +284,25 @@ def test_the_batched_secant_finds_each_rows_boundary_hopf_point_as_the_bracketin
     assert_allclose([g.omega0 for g, _ in pairs], [w.omega0 for _, w in pairs], rtol=1e-10)
 
 
+def test_a_sample_with_no_equilibrium_in_the_range_has_no_boundary_hopf_point_and_the_others_theirs():
+    """A row whose parameters leave no equilibrium to find (a NaN load) is None, not an error
+    that loses the chunk's other samples (issue 47)."""
+    from cutterdyn.linear.crossings import EquilibriumError, find_crossings
+    from cutterdyn.linear.numeric import LinearModel
+    from cutterdyn.model.derivation.results import build_state_model
+    from cutterdyn.parameters import parameter_vector
+    from cutterdyn.uncertainty.measures import boundary_hopf
+
+    lm = LinearModel(build_state_model("printed", "controlled"))
+    good, bad = parameter_vector(PARAMS, Kc=1.5, Kn=0.0), parameter_vector(PARAMS, Kc=1.5, Kn=0.0, gamma=float("nan"))
+    with pytest.raises(EquilibriumError):
+        find_crossings(lm, bad, (0.01, 0.2), 400, kinds=("hopf",))
+    (alone,) = boundary_hopf(lm, good[None], None, (0.01, 0.2))
+    got = boundary_hopf(lm, np.array([good, bad]), None, (0.01, 0.2))
+    assert got[1] is None and got[0] is not None
+    assert_allclose(got[0].R0, alone.R0, rtol=1e-10)
+
+
 @pytest.mark.slow
 def test_the_figure_case_design_judges_each_figure_claim_as_the_simulation_stage_does(tmp_path):
     """Opt-in figure claims: at the scenario's own values every case's outcome by the batched

@@ -70,15 +70,15 @@ class LinearModel:
     # -- evaluation -----------------------------------------------------------------
     def rhs(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """f(x; p)."""
-        return np.asarray(self._f(*_scalars(x, p)), dtype=float)
+        return _evaluated(self._f, x, p, (self.n,))
 
     def rhs_R(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """∂f/∂R at (x; p): in the continuation parameter, a model's first (R for the paper's)."""
-        return np.asarray(self._fR(*_scalars(x, p)), dtype=float)
+        return _evaluated(self._fR, x, p, (self.n,))
 
     def jacobian(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """∂f/∂x at (x; p)."""
-        return np.asarray(self._J(*_scalars(x, p)), dtype=float)
+        return _evaluated(self._J, x, p, (self.n, self.n))
 
     @property
     def numeric_charpoly(self) -> bool:
@@ -91,7 +91,7 @@ class LinearModel:
         model (:attr:`numeric_charpoly`) from the eigenvalues of the numeric Jacobian."""
         if self.numeric_charpoly:
             return np.real(np.poly(self.jacobian(x, p)))[1:]
-        return np.asarray(self._charpoly(*_scalars(x, p)), dtype=float)
+        return _evaluated(self._charpoly, x, p, (self.n,))
 
     # -- many points at once (rows of X and P) ----------------------------------------
     def _batch(self, fn, X: np.ndarray, P: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
@@ -179,6 +179,16 @@ class LinearModel:
         v, u = vr[:, k], vl[:, k]  # u^H J = λ u^H
         dJ = self.jacobian_derivative(x, p)
         return complex(u.conj() @ dJ @ v / (u.conj() @ v))
+
+
+def _evaluated(fn, x, p, shape: tuple[int, ...]) -> np.ndarray:
+    """``fn`` at (x; p) as a float array; NaN where the model is undefined there (a division by
+    zero, a logarithm of a negative number: Python's float arithmetic raises where numpy's gives
+    inf or NaN), so that the equilibrium's and the branch's checks say so, not a traceback."""
+    try:
+        return np.asarray(fn(*_scalars(x, p)), dtype=float)
+    except (ZeroDivisionError, OverflowError, ValueError):
+        return np.full(shape, np.nan)
 
 
 def _scalars(x, p) -> tuple:

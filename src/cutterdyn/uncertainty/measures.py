@@ -28,6 +28,7 @@ import numpy as np
 from ..bifurcation.cycles import CycleSettings
 from ..bifurcation.first_fold import FOLD_SETTINGS
 from ..linear.crossings import boundary_crossing, find_crossings
+from ..linear.equilibria import EquilibriumError
 from ..linear.hurwitz import orlando_determinant
 from ..linear.numeric import LinearModel
 from ..linear.temperature import CopperLaw
@@ -160,7 +161,10 @@ def boundary_hopf(lm: LinearModel, P: np.ndarray, guess: HopfPoint | None, R_ran
             out[i] = h
             if ok:
                 continue
-            c = boundary_crossing(find_crossings(lm, P[i], R_range, n_grid, kinds=("hopf",))[0])
+            try:
+                c = boundary_crossing(find_crossings(lm, P[i], R_range, n_grid, kinds=("hopf",))[0])
+            except EquilibriumError:
+                continue  # this sample has no equilibrium in the range (a parameter far out): no Hopf point
             if c is not None:
                 out[i] = HopfPoint(c.value, c.omega0, np.array(c.equilibrium),
                                    float(np.sign(c.dDelta) * np.sign(c.dRe)) or 1.0)

@@ -62,8 +62,8 @@ def parse_distribution(name: str, spec: Mapping, base: float, key: str) -> Distr
     Raises
     ------
     SamplingError
-        No known kind, a range with lo >= hi, a log-uniform range
-        that is not positive, a negative sd or tolerance.
+        No known kind, a range with lo >= hi or one whose width overflows, a log-uniform
+        range that is not positive, a negative sd or tolerance.
     """
     if not isinstance(spec, Mapping) or len(spec) != 1 or next(iter(spec)) not in KINDS:
         raise SamplingError(key, spec, "must be one of " + ", ".join(f"{{{k}: ...}}" for k in KINDS + ("from_fit",)))
@@ -85,6 +85,9 @@ def parse_distribution(name: str, spec: Mapping, base: float, key: str) -> Distr
         raise SamplingError(f"{key}.normal", v, "the standard deviation must be positive")
     if kind in ("uniform", "log_uniform") and not a < b:
         raise SamplingError(f"{key}.{kind}", v, "must satisfy lo < hi")
+    if kind == "uniform" and not np.isfinite(b - a):
+        raise SamplingError(f"{key}.uniform", v, "its width hi - lo overflows a float: every sample would be "
+                                                 "infinite (give a narrower range)")
     if kind == "log_uniform" and not a > 0:
         raise SamplingError(f"{key}.log_uniform", v, "a log-uniform range must be positive")
     return Distribution(name, kind, a, b)
