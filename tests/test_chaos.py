@@ -1,6 +1,8 @@
 """The largest Lyapunov exponent against known values: the Lorenz attractor's, a stable
 equilibrium's (the largest real part of its eigenvalues), and the chaos Li et al. (2002) report."""
 
+import math
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -75,3 +77,18 @@ def test_a_stable_limit_cycle_stays_a_limit_cycle_with_an_exponent_near_zero():
     assert out.outcome == "limit_cycle"
     assert_allclose(out.amplitude["x"], 2.0086, rtol=2e-3)
     assert abs(out.lyapunov) < max(3 * out.lyapunov_stderr, 1e-2)
+
+
+def test_a_span_too_short_to_decide_says_so_and_a_slow_decay_stays_a_decay():
+    """Lorenz from C+ over 40 s: its window maxima fluctuate, the last one smaller, and λ1 is
+    positive but not by three standard errors: neither 'decays' nor 'chaotic', but the span
+    cannot decide (issue 47). A focus decaying at rate 0.01 over the same span is still
+    decaying at its end, and keeps 'decays' with λ1 its rate."""
+    b = 8 / 3
+    c = math.sqrt(b * 27.0)
+    out = _case(LORENZ, [c, c, 27.0], [1.0, 1.0, 1.0], 40.0)
+    assert out.outcome == "other" and "a longer t_end decides" in out.note and out.lyapunov > 0, out
+    focus = {"states": ["x", "y"], "parameters": {"a": -0.01}, "equations": {"x": "a*x - y", "y": "x + a*y"}}
+    slow = _case(focus, [0.0, 0.0], [1.0, 0.0], 40.0)
+    assert slow.outcome == "decays" and slow.note.startswith("still decaying"), slow
+    assert_allclose(slow.lyapunov, -0.01, atol=3 * slow.lyapunov_stderr + 1e-3)

@@ -105,17 +105,29 @@ def classify_chaos(outcome: Outcome, lm: LinearModel, p: np.ndarray, x_end: np.n
                    n_intervals: int = 200) -> Outcome:
     """``chaotic`` where a bounded trajectory's largest Lyapunov exponent is positive beyond its error.
 
-    A decaying or diverging trajectory keeps its outcome. One that oscillates (``limit_cycle``
-    or ``other``: an amplitude steady between two windows does not tell a cycle from a strange
-    attractor) gets λ1 from its end state ``x_end`` over ``t_span`` in ``n_intervals``
-    renormalisation intervals, and becomes ``chaotic`` where :func:`largest_lyapunov_exponent`
-    says so; λ1 and its error go into the outcome either way.
+    A diverging trajectory, and one whose deviation fell below the decay threshold, keep their
+    outcome. One that oscillates (``limit_cycle`` or ``other``: an amplitude steady between two
+    windows does not tell a cycle from a strange attractor), or was called decaying only because
+    its last window's deviation was the smaller (a chaotic one's window maxima fluctuate so),
+    gets λ1 from its end state ``x_end`` over ``t_span`` in ``n_intervals`` renormalisation
+    intervals: it becomes ``chaotic`` where :func:`largest_lyapunov_exponent` says so, and
+    ``other`` where λ1 contradicts the outcome without saying chaos (positive for a decay; for a
+    cycle, positive by two standard errors but not three): the span cannot decide, a longer
+    t_end would. λ1 and its error go into the outcome either way.
     """
-    if outcome.outcome not in ("limit_cycle", "other"):
+    shrinking = outcome.outcome == "decays" and outcome.note.startswith("still decaying")
+    if outcome.outcome not in ("limit_cycle", "other") and not shrinking:
         return outcome
     le = largest_lyapunov_exponent(lm, p, x_end, 0.0, t_span, tau=t_span / n_intervals)
     note = f"largest Lyapunov exponent {le.value:.3g} ± {le.stderr:.2g}"
     if le.chaotic:
         return replace(outcome, outcome="chaotic", period=None, lyapunov=le.value,
                        lyapunov_stderr=le.stderr, note=note + ", positive: chaotic")
+    # A decay has λ1 < 0 (the equilibrium's slowest rate), a cycle λ1 = 0: an estimate that says
+    # otherwise without saying chaos leaves the outcome open.
+    if le.value > (0.0 if shrinking else 2 * le.stderr):
+        return replace(outcome, outcome="other", period=None, lyapunov=le.value, lyapunov_stderr=le.stderr,
+                       note=f"{note}: positive, but not beyond three standard errors, so the span cannot tell "
+                            f"chaos from {'a decay' if shrinking else 'a cycle'} ({outcome.note}): a longer t_end "
+                            "decides")
     return replace(outcome, lyapunov=le.value, lyapunov_stderr=le.stderr, note=f"{outcome.note}; {note}")
