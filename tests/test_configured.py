@@ -453,3 +453,30 @@ def test_a_model_undefined_at_its_seed_is_one_line_not_a_traceback(tmp_path, cap
     assert main(["hopf", "--config", str(path), "--scenario", "s", "--over-range", "0.5", "2.1"]) == 1
     err = capsys.readouterr().err
     assert err == "no result: no equilibrium near scenarios.s.equilibrium_seed at mu = 0.5\n", err
+
+
+def test_a_stiff_models_slow_hopf_pair_is_found_by_the_scan_and_the_continuation():
+    """B's Hopf point (mu = 1, omega0 = 2, l1 = -1) with time slowed by 1e6, beside a state
+    z' = -1e6 z + u^2 (cond J ~ 1e12): the pair 2e-6 i counts as a pair against its own modulus,
+    not the fastest eigenvalue's (issue 47: 'crossings: []'). Slowing time keeps l1 (c1 and
+    omega0 scale alike)."""
+    from cutterdyn.bifurcation.picture import equilibrium_picture
+    from cutterdyn.nonlinear.lyapunov import crossing_records, multilinear_forms
+    from cutterdyn.pipeline.config import validate_config
+
+    cfg = validate_config({"models": {"s3": {"states": ["u", "v", "z"], "parameters": {"mu": 0.5, "w": 2.0},
+                                             "equations": {"u": "1e-6*((mu - 1)*u - w*v - u*(u**2 + v**2))",
+                                                           "v": "1e-6*(w*u + (mu - 1)*v - v*(u**2 + v**2))",
+                                                           "z": "-1e6*z + u**2"}}},
+                           "scenarios": {"s": {"model": "s3", "continuation_parameter": "mu", "range": [0.5, 2.1],
+                                               "equilibrium_seed": [0.0, 0.0, 0.0]}},
+                           "run": {"scenarios": ["s"]}})
+    sc = resolve_model_scenario(cfg, "s")
+    lm = LinearModel(sc.model)
+    crossings, _ = find_crossings(lm, sc.parameters, (0.5, 2.1), 200, x_start=sc.seed)
+    (row,) = crossing_records(crossings, multilinear_forms(sc.model), sc.parameters)
+    assert row["kind"] == "hopf"
+    assert_allclose([row["value"], row["omega0"], row["l1"]], [1.0, 2e-6, -1.0], rtol=1e-8)
+    branches = equilibrium_picture(lm, sc.parameters, (0.5, 2.1), seeds=[sc.seed])
+    (hb,) = [p for b in branches for p in b.special if p.type == "HB"]
+    assert_allclose([hb.R, hb.data["omega0"]], [1.0, 2e-6], rtol=1e-6)

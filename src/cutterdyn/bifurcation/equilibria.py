@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..linear.crossings import critical_pair
 from ..linear.numeric import LinearModel
 from ..model.state_model import CONFIGURED
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
@@ -300,13 +301,10 @@ def _classify(curve: _Curve, w: np.ndarray, kind: str, bid: str, forms: Multilin
         return SpecialPoint("BP", bid, R, x=x, note="branch point: a real eigenvalue crosses zero")
     n_u, _, eig = curve.stability(w)
     scale = max(1.0, float(np.max(np.abs(eig))))
-    upper = eig[eig.imag > 1e-9 * scale]
-    if upper.size == 0:
+    k = critical_pair(eig)
+    if k is None:
         return None  # Δ_{n-1} = 0 from a real pair ±a (a neutral saddle): no Hopf point
-    pair = upper[int(np.argmin(np.abs(upper.real)))]  # the critical pair, not the fastest one
-    if abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
-        return None
-    omega0 = float(pair.imag)
+    omega0 = float(eig[k].imag)
     data = {"omega0": omega0, "n_unstable_other": int(np.sum(np.delete(eig.real, np.argsort(np.abs(eig.real))[:2])
                                                               > 1e-10 * scale))}
     note = f"omega0 = {omega0:.10g}"

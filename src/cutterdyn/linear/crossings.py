@@ -19,7 +19,8 @@ from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
 from .hurwitz import hurwitz_determinant, hurwitz_determinants
 from .numeric import LinearModel, linear_model
 
-__all__ = ["split_eigenvalues", "Crossing", "crossing_at", "find_crossings", "find_crossings_in", "boundary_crossing"]
+__all__ = ["split_eigenvalues", "Crossing", "crossing_at", "find_crossings", "find_crossings_in", "boundary_crossing",
+           "critical_pair", "tracked_real_part"]
 
 
 def _without_pair(eig: np.ndarray, k: int) -> np.ndarray:
@@ -211,11 +212,7 @@ def _eigenvalue_crossings(lm: LinearModel, p: np.ndarray, R_grid: np.ndarray, sc
         omega = abs(float(cand[0][i0].imag))
         kind = "hopf" if omega > 1e-9 * scale else "static"
 
-        def re_crossing(R: float, omega=omega) -> float:
-            e = np.linalg.eigvals(lm.jacobian(eq_at(R), with_parameters(p, R=R)))
-            e = e[e.imag >= -1e-9 * scale]
-            return float(e[int(np.argmin(np.abs(e.imag - omega) + np.abs(e.real)))].real)
-
+        re_crossing = tracked_real_part(lm, p, eq_at, omega)
         try:
             R0 = brentq(re_crossing, R_grid[k], R_grid[k + 1], xtol=1e-15, rtol=1e-13, maxiter=200)
             c = _make_crossing(lm, p, R0, eq_at(R0), kind, re_crossing)
@@ -225,6 +222,31 @@ def _eigenvalue_crossings(lm: LinearModel, p: np.ndarray, R_grid: np.ndarray, sc
         if c is not None:
             out.append(c)
     return sorted(out, key=lambda c: c.value)
+
+
+def tracked_real_part(lm: LinearModel, p: np.ndarray, eq_at, omega: float):
+    """R ↦ the real part of the eigenvalue nearest i·omega (of the upper half plane) at the
+    equilibrium ``eq_at(R)``: a large model's crossing function, continuous through the crossing
+    of a pair (omega > 0) or of a real eigenvalue (omega = 0)."""
+    def fun(R: float) -> float:
+        e = np.linalg.eigvals(lm.jacobian(eq_at(R), with_parameters(p, R=R)))
+        e = e[e.imag >= -1e-9 * max(1.0, float(np.max(np.abs(e))))]
+        return float(e[int(np.argmin(np.abs(e.imag - omega) + np.abs(e.real)))].real)
+    return fun
+
+
+def critical_pair(eig: np.ndarray) -> int | None:
+    """The index of the upper eigenvalue of a Hopf point's pair among ``eig``: of those in the
+    upper half plane (each imaginary part against its own modulus, so that a stiff model's slow
+    pair counts), the one nearest the imaginary axis, not the fastest (a slow controller mode can
+    cross while a shaft mode is off it); None where there is none, or it is off the axis (Δ_{n-1}
+    vanishes for a real pair ±a too)."""
+    scale = max(1.0, float(np.max(np.abs(eig))))
+    upper = np.flatnonzero(eig.imag > 1e-9 * np.abs(eig) + 1e-14 * scale)
+    if upper.size == 0:
+        return None
+    k = int(upper[int(np.argmin(np.abs(eig[upper].real)))])
+    return None if abs(eig[k].real) > 1e-6 * max(1.0, abs(eig[k])) else k
 
 
 def boundary_crossing(crossings: Sequence[Crossing]) -> Crossing | None:
@@ -266,11 +288,7 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
         if e0.size == 0:
             return None
         omega = float(e0[int(np.argmin(np.abs(e0.real)))].imag)
-
-        def fun(R: float) -> float:
-            e = np.linalg.eigvals(lm.jacobian(equilibrium(R), with_parameters(p, R=R)))
-            return float(e[int(np.argmin(np.abs(e.imag - omega) + np.abs(e.real)))].real)
-
+        fun = tracked_real_part(lm, p, equilibrium, omega)
         h = 1e-7 * max(abs(R0), 1e-12)
         try:
             while fun(R0 - h) * fun(R0 + h) > 0 and h < 1e-2 * max(abs(R0), 1.0):
@@ -295,15 +313,10 @@ def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kin
     eig = np.linalg.eigvals(J)
     scale = max(1.0, float(np.max(np.abs(eig))))
     if kind == "hopf":
-        upper = np.flatnonzero(eig.imag > 1e-9 * scale)
-        if upper.size == 0:
+        k = critical_pair(eig)
+        if k is None:
             return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
-        # The crossing pair is the one on the axis, not the fastest (a slow controller mode
-        # can cross while the shaft mode is off it).
-        k = upper[int(np.argmin(np.abs(eig[upper].real)))]
         pair = eig[k]
-        if abs(pair.real) > 1e-6 * max(1.0, abs(pair)):
-            return None  # Δ_{n-1} = 0 from a real pair ±a: no crossing
         others = _without_pair(eig, k)
         which = complex(0.0, pair.imag)
         omega0 = float(pair.imag)

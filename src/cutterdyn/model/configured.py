@@ -30,7 +30,8 @@ import numpy as np
 import sympy as sp
 
 from .expressions import LawError, parse_law_expression
-from .spec import ModelOutline, check_names, check_parameters, configured_state_model, outline_state_model
+from .spec import (ModelOutline, check_keys_among, check_names, check_parameters, configured_state_model,
+                   outline_state_model)
 from .state_model import StateModel
 
 __all__ = ["configured_model", "outline_model", "configured_parameters"]
@@ -131,10 +132,7 @@ def _parse_equations(spec: Mapping, continuation_parameter: str | None, key: str
     eqs = spec.get("equations")
     if not isinstance(eqs, Mapping):
         raise LawError(f"{key}.equations", eqs, "must map each state to its right-hand side")
-    for s in eqs:
-        if s not in states:
-            raise LawError(f"{key}.equations.{s}", eqs[s], "is an equation for no state (the states: "
-                                                           + ", ".join(states) + ")")
+    check_keys_among(eqs, states, f"{key}.equations", "an equation for no state", "states")
     for s in states:
         if s not in eqs:
             raise LawError(f"{key}.equations", sorted(eqs), f"the state {s!r} has no equation")

@@ -12,7 +12,7 @@ import numpy as np
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
 from .state_model import CONFIGURED, StateModel
 
-__all__ = ["check_names", "check_parameters", "configured_state_model", "continued_first", "ModelOutline",
+__all__ = ["check_names", "check_parameters", "check_keys_among", "configured_state_model", "continued_first", "ModelOutline",
            "outline_state_model", "SYMBOLIC_CHARPOLY_STATES"]
 
 
@@ -29,6 +29,14 @@ def check_names(value: Any, key: str, what: str) -> list[str]:
     if dup is not None:
         raise LawError(key, value, f"names {dup!r} twice")
     return list(value)
+
+
+def check_keys_among(mapping: Mapping, known: list[str], key: str, what: str, plural: str) -> None:
+    """Each key of ``mapping`` (at ``key``) one of ``known``, else one line: ``<key>.<k> = <value>:
+    is <what> (the <plural>: ...)``, e.g. an equation for no state."""
+    for k in mapping:
+        if k not in known:
+            raise LawError(f"{key}.{k}", mapping[k], f"is {what} (the {plural}: " + ", ".join(known) + ")")
 
 
 def check_parameters(params: Any, key: str, taken: Mapping[str, str] | None = None) -> list[str]:

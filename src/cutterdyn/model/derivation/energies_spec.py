@@ -12,7 +12,7 @@ from typing import Any, Mapping
 import sympy as sp
 
 from ..expressions import LawError, parse_law_expression
-from ..spec import ModelOutline, check_names, check_parameters, outline_state_model
+from ..spec import ModelOutline, check_keys_among, check_names, check_parameters, outline_state_model
 from ..symbols import symbol
 from .rate_transform import transform_matrix
 
@@ -131,10 +131,8 @@ def parse_energies_spec(spec: Mapping, continuation_parameter: str | None, key: 
     if not isinstance(forces_spec, Mapping):
         raise LawError(f"{key}.energies.forces", forces_spec, "must map coordinates to their generalized forces")
     transformed = {rate_of[r] for r in old}
+    check_keys_among(forces_spec, coords, f"{key}.energies.forces", "a force on no coordinate", "coordinates")
     for c in forces_spec:
-        if c not in coords:
-            raise LawError(f"{key}.energies.forces.{c}", forces_spec[c], "is a force on no coordinate (the "
-                           "coordinates: " + ", ".join(coords) + ")")
         if c in transformed:
             raise LawError(f"{key}.energies.forces.{c}", forces_spec[c], "acts on a transformed rate: give it in "
                                                                          "transform.forces, by new rate")
@@ -152,10 +150,8 @@ def parse_energies_spec(spec: Mapping, continuation_parameter: str | None, key: 
         tf = tr.get("forces") or {}
         if not isinstance(tf, Mapping):
             raise LawError(f"{key}.transform.forces", tf, "must map new rates to their generalized forces")
+        check_keys_among(tf, new_rates, f"{key}.transform.forces", "a force on no new rate", "new rates")
         for r in tf:
-            if r not in new_rates:
-                raise LawError(f"{key}.transform.forces.{r}", tf[r], "is a force on no new rate (the new rates: "
-                               + ", ".join(new_rates) + ")")
             if r in held:
                 raise LawError(f"{key}.transform.forces.{r}", tf[r], "acts on a held rate, whose force is whatever "
                                                                      "holds it: leave it out")
