@@ -480,3 +480,20 @@ def test_a_stiff_models_slow_hopf_pair_is_found_by_the_scan_and_the_continuation
     branches = equilibrium_picture(lm, sc.parameters, (0.5, 2.1), seeds=[sc.seed])
     (hb,) = [p for b in branches for p in b.special if p.type == "HB"]
     assert_allclose([hb.R, hb.data["omega0"]], [1.0, 2e-6], rtol=1e-6)
+
+
+def test_names_sympy_would_decorate_are_typeset_as_written():
+    """A state u__2 and a parameter uabs (issue 47: typeset as u² and |u|) are set as written, in
+    the model's record and its typeset state equation; the paper's names print as before."""
+    from cutterdyn.model.symbols import latex_name
+    from cutterdyn.report.equations import render_equation, state_equation
+
+    assert (latex_name("u__2"), latex_name("uabs"), latex_name("xhat")) == (
+        r"\mathrm{u\_\_2}", r"\mathrm{uabs}", r"\mathrm{xhat}")
+    assert (latex_name("omega1"), latex_name("psi_f"), latex_name("I_q")) == (r"\omega_{1}", r"\psi_{f}", "I_{q}")
+    model = configured_model("m", {"states": ["u__2", "v"], "parameters": {"uabs": 1.0},
+                                   "equations": {"u__2": "uabs*v", "v": "-u__2"}})
+    rec = model.to_dict()["latex"]
+    assert rec == [r"\mathrm{uabs} v", r"- \mathrm{u\_\_2}"], rec
+    svg = render_equation(state_equation("u__2", rec[0]))
+    assert svg.startswith("<svg") and "u\\_\\_2" in svg

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -39,13 +39,13 @@ def plot_case(t: np.ndarray, dx: np.ndarray, state_names: Sequence[str], title: 
 
 
 def plot_study_case(t: np.ndarray, x: np.ndarray, state_names: Sequence[str], measured: str,
-                    phase: Sequence[str], title: str, outcome: str, paths: Sequence[str | Path]) -> None:
+                    phase: Sequence[str], title: str, outcome: str, paths: Sequence[str | Path],
+                    labels: Mapping[str, str] | None = None) -> None:
     """A study's case, in its model's own states: (a) the time history of the measured state;
-    (b) the phase portrait of the two states ``phase`` over the second half of the time."""
-    import sympy as sp  # the states' names typeset as sympy prints them
-
+    (b) the phase portrait of the two states ``phase`` over the second half of the time.
+    ``labels``: each state's LaTeX name (default, the name as written)."""
     names = list(state_names)
-    tex = {s: "$" + sp.latex(sp.Symbol(s)) + "$" for s in names}
+    tex = {s: "$" + (labels or {}).get(s, r"\mathrm{%s}" % s.replace("_", r"\_")) + "$" for s in names}
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(PRINT_WIDTH_IN, 2.6))
     ax1.plot(t, x[names.index(measured)], lw=0.6)
     ax1.set_xlabel("time $t$")

@@ -19,7 +19,7 @@ import sympy as sp
 from ..names import SYSTEMS
 from .expressions import _NAME, _PARSE_GLOBALS, FUNCTIONS, LawError, parse_law_expression
 from .state_model import StateModel
-from .symbols import PARAMETER_NAMES, STATE_NAMES, param, state
+from .symbols import PARAMETER_NAMES, STATE_NAMES, latex, param, state
 from .symbols import symbol as _symbol
 
 __all__ = ["PAPER_U_Q", "PAPER_LOAD", "Laws", "parse_laws", "apply_laws", "models_under_laws"]
@@ -201,16 +201,16 @@ def models_under_laws(originals: Mapping[str, StateModel], laws: Laws) -> tuple[
         ``laws.json``: each law as written and in LaTeX, and for each model the change of every
         right-hand side from the paper's laws (zero where the law leaves it alone).
     """
-    summary = {"laws": laws.text, "latex": {k: sp.latex(v) for k, v in
+    summary = {"laws": laws.text, "latex": {k: latex(v) for k, v in
                                             (("u_q", laws.u_q), ("load", laws.load)) if v is not None},
-               "states": {n: sp.latex(e) for n, e in laws.states.items()}, "models": {}}
+               "states": {n: latex(e) for n, e in laws.states.items()}, "models": {}}
     models = {}
     for variant, original in sorted(originals.items()):
         for system in SYSTEMS:
             model = apply_laws(original, laws, system).with_charpoly()
             paper = apply_laws(original, Laws(), system)
-            change = [sp.latex(sp.simplify(a - b)) for a, b in zip(model.rhs, paper.rhs)]
-            change += [sp.latex(e) for e in model.rhs[len(paper.rhs):]]
+            change = [latex(sp.simplify(a - b)) for a, b in zip(model.rhs, paper.rhs)]
+            change += [latex(e) for e in model.rhs[len(paper.rhs):]]
             summary["models"][f"{variant}_{system}"] = {"states": list(model.state_names), "change": change}
             models[(variant, system)] = model
     return models, summary

@@ -17,7 +17,7 @@ import sympy as sp
 
 from ..files import write_text
 from ..names import SYSTEMS, VARIANTS
-from .symbols import PARAMETER_NAMES, STATE_NAMES, symbol
+from .symbols import PARAMETER_NAMES, STATE_NAMES, latex, symbol
 
 __all__ = [
     "VARIANTS",
@@ -140,7 +140,7 @@ class StateModel:
             "states": list(self.state_names),
             "parameters": list(self.parameter_names),
             "rhs": [sp.srepr(e) for e in self.rhs],
-            "latex": [sp.latex(e) for e in self.rhs],
+            "latex": [latex(e) for e in self.rhs],
             **({"charpoly": [sp.srepr(c) for c in self.charpoly]} if self.charpoly is not None else {}),
             **({"measured_state": self.own_measured} if self.own_measured else {}),
         }

@@ -23,6 +23,8 @@ __all__ = [
     "abc_functions",
     "current_functions",
     "SQRT6_2",
+    "latex",
+    "latex_name",
 ]
 
 t = sp.Symbol("t", real=True)
@@ -82,3 +84,26 @@ def current_functions() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """Return the phase currents i_a(t), i_b(t), i_c(t) as time functions (shared by the
     derivation and the paper's transcription, which must not depend on each other)."""
     return tuple(sp.Function(n, real=True)(t) for n in ("i_a", "i_b", "i_c"))
+
+
+def _decorated(name: str) -> bool:
+    """Whether sympy's printer would read more into the name than subscripts: a superscript
+    (``u__2`` as u²) or a modifier suffix (``uabs`` as |u|, ``xhat``, ``vbar``, ``aprime``)."""
+    from sympy.printing.conventions import split_super_sub
+    from sympy.printing.latex import modifier_dict
+
+    base, supers, _ = split_super_sub(name)
+    return bool(supers) or any(base.lower().endswith(k) and len(base) > len(k) for k in modifier_dict)
+
+
+def latex(expr) -> str:
+    """sympy's LaTeX of ``expr``, each symbol whose name sympy would decorate set as written
+    (``\\mathrm{uabs}``, not |u|); the paper's names print as sympy prints them."""
+    names = {sym: r"\mathrm{%s}" % sym.name.replace("_", r"\_") for sym in getattr(expr, "free_symbols", ())
+             if isinstance(sym, sp.Symbol) and _decorated(sym.name)}
+    return sp.latex(expr, symbol_names=names) if names else sp.latex(expr)
+
+
+def latex_name(name: str) -> str:
+    """The LaTeX of a state's or parameter's name, as :func:`latex` sets it in an expression."""
+    return latex(sp.Symbol(name))

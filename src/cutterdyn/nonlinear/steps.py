@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..model.symbols import latex
+
 __all__ = ["step_entry", "rounded"]
 
 #: A column entry longer than this (LaTeX characters) is set on lines of ``_TERMS_PER_LINE``
@@ -26,12 +28,12 @@ def _component_lines(expr: sp.Basic) -> list[list[list[str]]] | None:
     ``_LONG_ENTRY``."""
     rhs = expr.rhs if isinstance(expr, sp.Eq) else expr
     if not (isinstance(rhs, sp.MatrixBase) and rhs.shape[1] == 1
-            and max(len(sp.latex(e)) for e in rhs) > _LONG_ENTRY):
+            and max(len(latex(e)) for e in rhs) > _LONG_ENTRY):
         return None
     components = []
     for entry in rhs:
         # the printer's own order of the terms
-        terms = [sp.latex(t) for t in entry.as_ordered_terms()] if isinstance(entry, sp.Add) else [sp.latex(entry)]
+        terms = [latex(t) for t in entry.as_ordered_terms()] if isinstance(entry, sp.Add) else [latex(entry)]
         components.append([terms[j:j + _TERMS_PER_LINE] for j in range(0, len(terms), _TERMS_PER_LINE)])
     return components
 
@@ -57,8 +59,8 @@ def step_entry(key: str, expr: sp.Basic) -> dict:
     of the step's terms it shows."""
     components = _component_lines(expr)
     if components is None:
-        return {"key": key, "latex": sp.latex(expr)}
-    name = sp.latex(expr.lhs) if isinstance(expr, sp.Eq) else sp.latex(sp.Symbol(key))
+        return {"key": key, "latex": latex(expr)}
+    name = latex(expr.lhs) if isinstance(expr, sp.Eq) else latex(sp.Symbol(key))
     step = {"key": key, "latex": _aligned_latex(name, components)}
     if any(len(groups) > _SHOWN_LINES for groups in components):
         step["abridged"] = {"latex": _aligned_latex(name, components, _SHOWN_LINES),

@@ -18,9 +18,9 @@ _TYPESET: dict[str, str] = {}
 
 def state_equation(state: str, rhs_latex: str) -> str:
     """LaTeX of a state equation, ``\\dot{x} = rhs``, with the state named as sympy prints it."""
-    import sympy as sp  # only for the state's LaTeX name
+    from ..model.symbols import latex_name  # sympy, only for the state's LaTeX name
 
-    return r"\dot{%s} = %s" % (sp.latex(sp.Symbol(state)), rhs_latex)
+    return r"\dot{%s} = %s" % (latex_name(state), rhs_latex)
 
 
 class EquationError(ValueError):

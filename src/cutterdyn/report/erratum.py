@@ -10,10 +10,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Mapping, Sequence
 
-import sympy as sp
 
 from ..model.audit import compare_variants
 from ..model.state_model import load_model
+from ..model.symbols import latex
 from .equations import render_equation, state_equation
 from .files import figure
 
@@ -31,9 +31,9 @@ def model_differences(results: Path) -> list[dict]:
         for row in compare_variants(d, p):
             out.append({
                 "system": system, "equation": label, "state": row["state"],
-                "derived_svg": render_equation(state_equation(row["state"], sp.latex(row["derived"]))),
-                "printed_svg": render_equation(state_equation(row["state"], sp.latex(row["printed"]))),
-                "difference_svg": render_equation(sp.latex(row["difference"])),
+                "derived_svg": render_equation(state_equation(row["state"], latex(row["derived"]))),
+                "printed_svg": render_equation(state_equation(row["state"], latex(row["printed"]))),
+                "difference_svg": render_equation(latex(row["difference"])),
                 "difference": str(row["difference"]),
             })
     return out

@@ -17,6 +17,7 @@ from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..linear.equilibria import EquilibriumError
 from ..model.state_model import StateModel, load_model_record
+from ..model.symbols import latex_name
 from ..parameters import with_parameters
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
@@ -94,7 +95,7 @@ def run_simulate_case(config: Mapping, name: str, out_dir: str | Path, model_rec
     write_csv(rows, ("variant", "t", *plot["states"]), out_dir / f"{name}.csv")
     title = config["cases"][name].get("title", f"case {name}, {summary['parameter']} = {summary['at']:g}")
     plot_study_case(plot["t"], plot["x"], plot["states"], plot["measured"], plot["phase"], literal(title),
-                    summary["outcome"], [out_dir / f"{name}.png"])
+                    summary["outcome"], [out_dir / f"{name}.png"], {s: latex_name(s) for s in plot["states"]})
     write_json(summary, out_dir / f"{name}.json")
     print(f"{name}: {summary['outcome']} ({summary['note']})")
     return summary

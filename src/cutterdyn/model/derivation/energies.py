@@ -33,7 +33,7 @@ import sympy as sp
 from ..expressions import LawError
 from ..spec import configured_state_model
 from ..state_model import StateModel
-from ..symbols import symbol, t
+from ..symbols import latex, symbol, t
 from .energies_spec import ENERGIES, parse_energies_spec
 from .lagrange_maxwell import apply_lagrange_maxwell
 from .rate_transform import cancel_angles, inverse_of
@@ -47,7 +47,7 @@ _TITLES = {"kinetic": "Kinetic energy E", "potential": "Potential energy V", "ma
 
 def _rate_of_change(rate: str) -> sp.Dummy:
     # A dummy typeset as the rate with a dot, as the steps show it.
-    return sp.Dummy(r"\dot{%s}" % sp.latex(symbol(rate)), real=True)
+    return sp.Dummy(r"\dot{%s}" % latex(symbol(rate)), real=True)
 
 
 @dataclass
@@ -204,7 +204,7 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
         rhs.append(_collect(e, [x_sym[k] for k in states]))
     rhs = sp.Matrix(rhs)
     steps.append(DerivationStep("state_equations", "State equations in (" + ", ".join(states) + ")",
-                                sp.Eq(sp.Matrix([sp.Symbol(r"\dot{" + sp.latex(x_sym[s]) + "}") for s in states]),
+                                sp.Eq(sp.Matrix([sp.Symbol(r"\dot{" + latex(x_sym[s]) + "}") for s in states]),
                                       rhs, evaluate=False)))
 
     residual = _balance_residual(lag, parts["dissipation"], forces, coords, transformed, q_sym, v_sym, subs,

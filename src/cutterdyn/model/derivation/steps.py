@@ -7,6 +7,8 @@ from typing import Any
 
 import sympy as sp
 
+from ..symbols import latex
+
 __all__ = ["DerivationStep", "export_steps", "to_latex"]
 
 
@@ -38,10 +40,10 @@ def to_latex(expr: sp.Basic) -> str:
         if isinstance(base, sp.core.function.AppliedUndef):
             order = sum(count for _, count in d.variable_count)
             name = base.func.__name__
-            derivs[d] = sp.Symbol(r"\dot{" + sp.latex(sp.Symbol(name)) + "}" if order == 1
-                                  else r"\ddot{" + sp.latex(sp.Symbol(name)) + "}")
+            derivs[d] = sp.Symbol(r"\dot{" + latex(sp.Symbol(name)) + "}" if order == 1
+                                  else r"\ddot{" + latex(sp.Symbol(name)) + "}")
     cleaned = expr.xreplace(derivs).xreplace(funcs)
-    return sp.latex(cleaned)
+    return latex(cleaned)
 
 
 def export_steps(steps: list[DerivationStep]) -> list[dict[str, Any]]:
