@@ -174,9 +174,10 @@ def test_an_alias_bomb_is_refused_before_it_is_expanded(tmp_path):
         check_finite({"x": deep})
 
 
-@pytest.mark.parametrize("case", ["negative_resistance", "string_for_number", "missing_parameter_new_scenario",
-                                  "unknown_key", "unknown_scenario", "range_reversed", "nan_parameter",
-                                  "huge_sweep"])
+# Every case of BAD_CASES is checked through validate_config above; through the workflow (one
+# Snakemake start-up each), a schema error, a check after the schema, and a key Snakemake's merge of
+# --configfile into config.yaml cannot fill in.
+@pytest.mark.parametrize("case", ["negative_resistance", "missing_parameter_new_scenario", "range_reversed"])
 @pytest.mark.slow
 def test_workflow_reports_bad_config_in_one_line(case, tmp_path):
     mutate, key, shown = BAD_CASES[case]

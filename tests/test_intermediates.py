@@ -160,8 +160,9 @@ def test_the_default_cache_follows_xdg_cache_home(tmp_path):
 
 @pytest.mark.slow
 def test_a_damaged_intermediate_stops_the_pipeline_with_one_line(pipeline_run, tmp_path):
-    """An emptied hopf_points.csv in a finished run: the rules that read it rerun and fail,
-    each log holding the one line that names the file, and no traceback anywhere."""
+    """An emptied hopf_points.csv in a finished run: a rule that reads it (the nonlinear stage,
+    asked for alone so that the test costs one job, not the rerun of every stage after it) reruns
+    and fails, its log holding the one line that names the file, and no traceback anywhere."""
     import shutil
 
     from conftest import snakemake
@@ -171,7 +172,7 @@ def test_a_damaged_intermediate_stops_the_pipeline_with_one_line(pipeline_run, t
     hopf = next((work / "results" / "stability").glob("*/hopf_points.csv"))
     hopf.write_text("")
     (work / "results" / "stability" / hopf.parent.name / f".{hopf.name}.sha256").unlink()  # damage, not a change
-    proc = snakemake(work)
+    proc = snakemake(work, f"results/nonlinear/{hopf.parent.name}/normal_form.json")
     assert proc.returncode != 0
     logs = [p.read_text() for p in (work / "logs").rglob("*.log")]
     hits = [t for t in logs if "damaged intermediate file: results/stability/" in t and "is empty" in t]
