@@ -48,6 +48,19 @@ def test_a_claim_that_holds_on_half_a_box_is_reproduced_with_probability_one_hal
     assert_allclose([lo, hi], [0.4038, 0.5962], atol=1e-4)  # the textbook value for 50 of 100
 
 
+@pytest.mark.parametrize("n", [1, 7, 40, 192, 1024, 4096])
+def test_the_wilson_interval_holds_its_proportion_exactly_and_stays_in_0_1(n):
+    """lo <= k/n <= hi for every k, to the last bit (k = n used to give hi = 1 - 1e-16 < 1,
+    which the figure's error bars refused), and the closed forms at the ends: k = 0 gives
+    [0, z²/(n + z²)], k = n gives [n/(n + z²), 1]."""
+    z = 1.959963984540054
+    for k in range(n + 1):
+        lo, hi = wilson_interval(k, n)
+        assert 0.0 <= lo <= k / n <= hi <= 1.0, (k, n, lo, hi)
+    assert_allclose(wilson_interval(0, n), [0.0, z * z / (n + z * z)], rtol=1e-12, atol=1e-15)
+    assert_allclose(wilson_interval(n, n), [n / (n + z * z), 1.0], rtol=1e-12)
+
+
 def test_distributions_map_the_unit_interval_as_their_quantiles():
     u = np.array([0.0, 0.25, 0.5, 1.0])
     assert_allclose(parse_distribution("c", {"tolerance": 0.1}, 20.0, "k").quantile(u), [18.0, 19.0, 20.0, 22.0])
@@ -171,6 +184,9 @@ def _config(tmp_path, **change):
      "uncertainty.scenarios.eig_T35.parameters.chii"),
     ({"scenarios": {"eig_T35": {"parameters": {"chi": {"beta": [1, 2]}}}}},
      "uncertainty.scenarios.eig_T35.parameters.chi"),
+    # The continued parameter: every sample scans it (issue 47: the gather's figure failed).
+    ({"scenarios": {"eig_T35": {"parameters": {"R": {"uniform": [0.05, 0.1]}}}}},
+     "uncertainty.scenarios.eig_T35.parameters.R"),
 ])
 def test_bad_uncertainty_settings_are_one_line_config_errors(tmp_path, change, key):
     with pytest.raises(ConfigError) as err:

@@ -250,6 +250,9 @@ def _check_uncertainty(config: Mapping) -> None:
             pkey = f"{key}.parameters.{p}"
             if p not in params:
                 raise ConfigError(pkey, d, "is no parameter of the scenario")
+            if p == "R":
+                raise ConfigError(pkey, d, "is the continued parameter: every sample scans R over "
+                                           "stability.R_range, so a distribution on it would be ignored")
             if "from_fit" in d:
                 cal = d["from_fit"]
                 if cal not in calibrations:

@@ -73,7 +73,8 @@ def wilson_interval(k: int, n: int, z: float = 1.959963984540054) -> tuple[float
     d = 1 + z * z / n
     mid = (p + z * z / (2 * n)) / d
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return (max(0.0, mid - half), min(1.0, mid + half))
+    # The interval holds p exactly (k = n gave hi = 1 - 1e-16 < p by rounding).
+    return (min(p, max(0.0, mid - half)), max(p, min(1.0, mid + half)))
 
 
 def sample_verdicts(claims: Sequence[UncertaintyClaim], rows: Sequence[Mapping]) -> dict[str, list[str]]:
