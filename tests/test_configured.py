@@ -497,3 +497,19 @@ def test_names_sympy_would_decorate_are_typeset_as_written():
     assert rec == [r"\mathrm{uabs} v", r"- \mathrm{u\_\_2}"], rec
     svg = render_equation(state_equation("u__2", rec[0]))
     assert svg.startswith("<svg") and "u\\_\\_2" in svg
+
+
+def test_a_configured_models_notes_name_its_own_parameter():
+    """Li et al.'s model continued in gamma: the branches' origins and ends, and the lost
+    equilibrium's error, name gamma, not the paper's R (issue 45)."""
+    from cutterdyn.bifurcation.picture import equilibrium_picture
+    from cutterdyn.linear.equilibria import EquilibriumError, follow_equilibrium
+
+    sc = resolve_model_scenario(load_config(STUDY), "nontrivial")
+    lm = LinearModel(sc.model)
+    assert lm.continued == "gamma"
+    branches = equilibrium_picture(lm, sc.parameters, (8.0, 20.0))
+    assert branches and all(b.origin == "equilibrium found at gamma = 8" and b.end == "left the gamma range"
+                            for b in branches)
+    with pytest.raises(EquilibriumError, match=r"lost at gamma = "):
+        follow_equilibrium(lm, sc.parameters, np.array([8.0, float("nan")]), np.ones(3))

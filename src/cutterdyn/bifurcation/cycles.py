@@ -272,19 +272,19 @@ class CycleContinuation(CycleEnds, Continuation):
         if not self.R_range[0] <= pt.R <= self.R_range[1]:
             if self.locate_bounds:
                 self._end_on_bound(pt)
-            return f"left the {self.pr.lm.model.parameter_names[0]} range"  # (the continuation parameter's)
+            return f"left the {self.pr.lm.continued} range"
         if float(np.max(pt.amplitude)) > s.amplitude_max:
             if self.locate_bounds:
                 pt = self._end_on_amplitude(pt)
             k = int(np.argmax(pt.amplitude))
             name = self.pr.lm.model.state_names[k]
             unit = f" {STATE_UNITS[name]}" if name in STATE_UNITS else ""
-            return f"amplitude bound reached: the {name} amplitude {pt.amplitude[k]:.6g}{unit} at R = {pt.R:.6g}"
+            return f"amplitude bound reached: the {name} amplitude {pt.amplitude[k]:.6g}{unit} at {self.pr.lm.continued} = {pt.R:.6g}"
         if pt.T > s.homoclinic_factor * self.hopf_period and self._period_grows_at_settled_R(pt) \
                 and self._homoclinic(pt):
             return HOMOCLINIC
         if pt.T > self.period_max:
-            return f"period bound reached: T = {pt.T:.6g} > {self.period_max:.6g} at R = {pt.R:.6g}"
+            return f"period bound reached: T = {pt.T:.6g} > {self.period_max:.6g} at {self.pr.lm.continued} = {pt.R:.6g}"
         a = float(pt.amplitude[self.iw])
         if self.must_grow and self.peak <= self.first_peak and a < 0.5 * self.first_peak:
             return SHRANK_AT_START

@@ -232,7 +232,7 @@ class EquilibriumContinuation(Continuation):
             self.known_bp.append((w[-1], w[:-1].copy()))
             d = _switch_direction(c, w, c.tangent(w, sc, t), sc)
             if d is not None:
-                self.new_bps.append((w, d, f"BP of {self.branch.id} at R = {w[-1]:.10g}"))
+                self.new_bps.append((w, d, f"BP of {self.branch.id} at {self.curve.lm.continued} = {w[-1]:.10g}"))
         self.branch.special.append(pt)
         return theta, w
 

@@ -222,7 +222,7 @@ def equilibrium_picture(lm: LinearModel, p: np.ndarray, R_range: tuple[float, fl
     known_bp: list = []
     queue: list = []  # (u, direction, origin)
     for x, R in starts:
-        queue.append((np.concatenate([x, [R]]), None, f"equilibrium found at R = {R:.10g}"))
+        queue.append((np.concatenate([x, [R]]), None, f"equilibrium found at {lm.continued} = {R:.10g}"))
     while queue:
         u, d, origin = queue.pop(0)
         n_on = sum(b.contains(u[:-1], u[-1]) for b in branches)
@@ -293,7 +293,7 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         covered[id(h)] = bid
         if arrived is not None:
             covered[id(arrived)] = bid
-            br.end = f"arrival at the Hopf point of {arrived.branch} at R = {arrived.R:.10g}"
+            br.end = f"arrival at the Hopf point of {arrived.branch} at {lm.continued} = {arrived.R:.10g}"
             pic.origins[bid]["ends_at"] = {"hopf_branch": arrived.branch, "R": arrived.R}
         elif br.end.startswith("the cycle shrinks"):
             br.end, br.complete = "incomplete: the cycle shrank away from every Hopf point", False

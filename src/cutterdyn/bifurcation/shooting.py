@@ -178,11 +178,12 @@ def orbit_at(problem: ShootingProblem, start: OrbitPoint, R: float, newton_tol: 
         u = u + du
         u[n + 1] = R  # pinned: its Newton step is zero but for rounding
         if not u[n] > 0:
-            raise RuntimeError(f"no periodic orbit converged at R = {R:g}: the period fell to {u[n]:.3g}")
+            raise RuntimeError(f"no periodic orbit converged at {problem.lm.continued} = {R:g}: the period fell to "
+                               f"{u[n]:.3g}")
         if np.max(np.abs(du / sc)) < newton_tol or np.max(np.abs(F[:n] / sc[:n])) < 1e-10:
             break
     else:
-        raise RuntimeError(f"no periodic orbit converged at R = {R:g}")
+        raise RuntimeError(f"no periodic orbit converged at {problem.lm.continued} = {R:g}")
     F, D, Phi, ext = problem.residual(u, ref)
     return problem.orbit_point(u, Phi, ext)
 

@@ -142,7 +142,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
         # The one nearest the origin, as find_equilibria's first; the origin itself costs one step.
         x_start = nearest_equilibrium(lm, with_parameters(p, R=lo))
         if x_start is None:
-            raise EquilibriumError(f"no equilibrium found at R = {lo:.6g}")
+            raise EquilibriumError(f"no equilibrium found at {lm.continued} = {lo:.6g}")
     scan = scan_R(lm, p, R_grid, x_start)
     n = lm.n
 
@@ -150,7 +150,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
         k = int(np.argmin(np.abs(R_grid - R)))
         x = lm.newton(scan.equilibria[k], with_parameters(p, R=R))
         if x is None:
-            raise EquilibriumError(f"the equilibrium branch is lost at R = {R:.6g}")
+            raise EquilibriumError(f"the equilibrium branch is lost at {lm.continued} = {R:.6g}")
         return x
 
     if lm.numeric_charpoly:
@@ -275,7 +275,7 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
     def equilibrium(R: float) -> np.ndarray:
         y = lm.newton(x, with_parameters(p, R=R))
         if y is None:
-            raise EquilibriumError(f"the equilibrium is lost at R = {R:.6g}")
+            raise EquilibriumError(f"the equilibrium is lost at {lm.continued} = {R:.6g}")
         return y
 
     if lm.numeric_charpoly:

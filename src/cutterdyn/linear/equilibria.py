@@ -128,7 +128,7 @@ def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_s
         for k in range(bad[0] if bad.size else j - i, j - i):
             xn = lm.newton(x if k == 0 else Xc[k - 1], P[i + k])
             if xn is None:
-                raise EquilibriumError(f"the equilibrium branch is lost at R = {R_values[i + k]:.6g}")
+                raise EquilibriumError(f"the equilibrium branch is lost at {lm.continued} = {R_values[i + k]:.6g}")
             Xc[k] = xn
         X[i:j] = Xc
         x, R_prev, i = Xc[-1], R_values[j - 1], j
@@ -155,7 +155,7 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
         bad = ~(np.all(np.isfinite(J), axis=(1, 2)) & np.all(np.isfinite(C), axis=1))
         if bad.any():
             k = int(np.argmax(bad))
-            raise DegenerateError(f"the Jacobian or its characteristic polynomial overflows at R = "
+            raise DegenerateError(f"the Jacobian or its characteristic polynomial overflows at {lm.continued} = "
                                   f"{R_values[k]:.6g} {_extreme(lm, p)}: no stability verdict is possible")
         cond = np.linalg.cond(J)
         bad = cond > MAX_CONDITION
@@ -164,7 +164,7 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
         bad &= np.r_[False, bad[:-1]] | np.r_[bad[1:], False] | (bad.size == 1)
         if bad.any():
             k = int(np.argmax(np.where(bad, cond, -np.inf)))
-            raise DegenerateError(f"the Jacobian's condition number is {cond[k]:.3g} at R = {R_values[k]:.6g} "
+            raise DegenerateError(f"the Jacobian's condition number is {cond[k]:.3g} at {lm.continued} = {R_values[k]:.6g} "
                                   f"{_extreme(lm, p)}, past {MAX_CONDITION:g}: its eigenvalues are too "
                                   "inaccurate for a stability verdict")
         eig = np.linalg.eigvals(J)

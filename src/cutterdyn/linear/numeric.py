@@ -81,6 +81,12 @@ class LinearModel:
         return _evaluated(self._J, x, p, (self.n, self.n))
 
     @property
+    def continued(self) -> str:
+        """The name of the parameter every analysis continues in: the model's first (R for the
+        paper's), as the messages name it."""
+        return self.model.parameter_names[0]
+
+    @property
     def numeric_charpoly(self) -> bool:
         """Whether the characteristic coefficients come from the numeric Jacobian's eigenvalues
         (a model too large for its symbolic polynomial carries none), not from that polynomial."""
