@@ -207,3 +207,22 @@ def test_a_damaged_fit_of_a_calibration_is_one_line_naming_it(capsys, tmp_path, 
                  "--system", "controlled", "--R-range", "0.01", "0.2", "--results", str(tmp_path)])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and str(fit) in err and says in err, err
+
+
+def test_what_a_native_library_writes_to_stdout_goes_to_stderr(capfd, monkeypatch):
+    """LAPACK's DLASCL lines (issue 47) go to file descriptor 1 from Fortran: while a command
+    computes, that descriptor is stderr's, so stdout holds the JSON alone."""
+    import os
+
+    import cutterdyn.cli as cli
+
+    def noisy(args):
+        os.write(1, b" ** On entry to DLASCL parameter number  4 had an illegal value\n")
+        print("a Python print too")
+        return {"crossings": []}
+
+    monkeypatch.setattr(cli, "_hopf", noisy)
+    assert main(BASE + ["--system", "original"]) == 0
+    out, err = capfd.readouterr()
+    assert json.loads(out) == {"crossings": []}
+    assert "DLASCL" in err and "a Python print too" in err

@@ -14,9 +14,11 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Sequence
+from typing import Iterator, Sequence
 
 from .intermediates import IntermediateError, read_document
 from .pipeline.config import R_WINDOW, apply_overrides, load_config
@@ -316,6 +318,28 @@ def _hopf(args: argparse.Namespace) -> dict:
         for c in crossings]}
 
 
+@contextmanager
+def _stdout_to_stderr() -> Iterator[None]:
+    """Standard output pointed at standard error while the body runs: file descriptor 1 (what
+    native code writes) and ``sys.stdout`` (what Python prints)."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+    except OSError:  # no descriptor 1 to save
+        yield
+        return
+    stdout = sys.stdout
+    try:
+        os.dup2(2, 1)
+        sys.stdout = sys.stderr
+        yield
+    finally:
+        sys.stdout.flush()
+        sys.stdout = stdout
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script."""
     args = build_parser().parse_args(argv)
@@ -330,8 +354,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         show_progress()
     try:
         # numpy's raw overflow warnings stay off the terminal: what overflowed is reported, once,
-        # by the check that finds it (a DegenerateError's line).
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        # by the check that finds it (a DegenerateError's line); and what a native library writes
+        # to file descriptor 1 (LAPACK's DLASCL lines) goes to stderr, so stdout is the JSON alone.
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"), _stdout_to_stderr():
             out = commands[args.command](args)
     except ConfigError as exc:
         print(str(exc), file=sys.stderr)
