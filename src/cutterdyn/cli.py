@@ -169,7 +169,7 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from .nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
-    from .parameters import with_parameters
+    from .parameters import with_continued
 
     configured = model_scenario(args)
     if configured is not None:
@@ -184,7 +184,7 @@ def _lyapunov(args: argparse.Namespace) -> dict:
     for c in crossings:
         if c.kind != "hopf":
             continue
-        q = with_parameters(p, R=c.value)  # the continuation parameter: the model's first
+        q = with_continued(p, c.value)
         hc = hopf_coefficients(forms, np.array(c.equilibrium), q, c.omega0)
         row = {"value": c.value, "omega0": c.omega0, "l1": hc.l1, "psi": hc.psi,
                "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability}

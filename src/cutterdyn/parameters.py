@@ -14,7 +14,7 @@ import numpy as np
 
 from .names import PARAMETER_INDEX, PARAMETER_NAMES
 
-__all__ = ["parameter_vector", "with_parameters"]
+__all__ = ["parameter_vector", "with_parameters", "with_continued"]
 
 
 def parameter_vector(params: Mapping[str, float], **overrides: float) -> np.ndarray:
@@ -42,4 +42,13 @@ def with_parameters(p: np.ndarray, names: Sequence[str] | None = None, **values:
     q = np.array(p, dtype=float)
     for name, value in values.items():
         q[PARAMETER_INDEX[name] if names is None else list(names).index(name)] = value
+    return q
+
+
+def with_continued(p: np.ndarray, value: float) -> np.ndarray:
+    """A copy of the parameter vector ``p`` with the continued parameter set to ``value``: the
+    vector's first, which every analysis continues in (a model's first parameter; R for the
+    paper's)."""
+    q = np.array(p, dtype=float)
+    q[0] = value
     return q

@@ -27,7 +27,7 @@ from ..linear.crossings import critical_pair
 from ..linear.numeric import LinearModel
 from ..model.state_model import CONFIGURED
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from .continuation import Continuation, locate_zero
 from .equilibrium_curve import _Curve
 from .points import SpecialPoint
@@ -336,5 +336,5 @@ def equilibrium_at(lm: LinearModel, eq: EquilibriumBranch, p: np.ndarray, R: flo
     x = np.asarray(eq.x[int(np.argmin(np.abs(np.asarray(eq.R) - R)))], dtype=float)
     if not np.any(x):
         return np.zeros(lm.n)
-    found = lm.newton(x, with_parameters(p, R=R))
+    found = lm.newton(x, with_continued(p, R))
     return x if found is None else found

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..linear.hurwitz import hurwitz_determinant, scaled_orlando
 from ..linear.numeric import LinearModel
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from .continuation import null_tangent
 
 __all__ = ["equilibrium_curve"]
@@ -35,7 +35,7 @@ class _Curve:
         return value
 
     def q(self, R: float) -> np.ndarray:
-        return with_parameters(self.p, R=R)
+        return with_continued(self.p, R)
 
     def scale(self, u: np.ndarray) -> np.ndarray:
         return np.concatenate([1.0 + np.abs(u[:-1]), [self.R_scale]])

@@ -26,7 +26,7 @@ import numpy as np
 
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms, first_lyapunov
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from .cycles import CycleBranch, CycleContinuation, CycleSettings, continue_cycles
 from .hopf_cycles import first_cycle, start_direction
 from .shooting import ShootingProblem
@@ -105,7 +105,7 @@ def find_first_fold(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, R0:
         The branch ends without a fold where R leaves it.
     settings : CycleSettings
     """
-    if first_lyapunov(*forms.at(x_eq, with_parameters(p, R=R0)), omega0).real <= 0:
+    if first_lyapunov(*forms.at(x_eq, with_continued(p, R0)), omega0).real <= 0:
         return FirstFold("supercritical")
     problem = ShootingProblem(lm, p, rtol=settings.rtol, atol=settings.atol, bound=10 * settings.amplitude_max)
     amplitude = 1.0

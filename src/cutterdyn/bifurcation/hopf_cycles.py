@@ -12,7 +12,7 @@ import numpy as np
 
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import critical_vectors, first_lyapunov
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from .collocation import CollocationProblem, constant_orbit
 from .continuation import null_tangent
 from .cycles import SHRANK_AT_START, CycleBranch, CycleSettings, continue_cycles
@@ -94,7 +94,7 @@ def first_cycle(lm: LinearModel, forms, problem: ShootingProblem, R0: float, ome
     2|z| = ``seed_amplitude``, scaled down by 4 (up to 5 times) until Newton, with that
     amplitude pinned, converges close to it. Returns the cycle (None if none converged), the
     seed's numbers and the critical eigenvector q."""
-    q0 = with_parameters(problem.p, R=R0)
+    q0 = with_continued(problem.p, R0)
     A, H2, H3 = forms.at(x_eq, q0)
     qv, _ = critical_vectors(A, omega0)
     c1 = first_lyapunov(A, H2, H3, omega0)

@@ -17,7 +17,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..linear.numeric import LinearModel
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from ..simulation.batch import integrate_batch
 from ..simulation.kernels.compiled import compiled_rhs
 from ..simulation.outcomes import classify_statistics
@@ -66,7 +66,7 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
             # The largest computed cycle within 2 % of this R (else the nearest), continued to it.
             near = [q for q in b.points if abs(q.R - R) <= 0.02 * R] or [min(b.points, key=lambda q: abs(q.R - R))]
             src = max(near, key=lambda q: float(q.amplitude[iw]))
-            q = with_parameters(p, R=R)
+            q = with_continued(p, R)
             try:
                 x0 = orbit_at(ShootingProblem(lm, q), src, R).x0
                 start = f"the cycle of R = {src.R:.6g}, continued to this R"

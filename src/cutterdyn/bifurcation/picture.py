@@ -17,7 +17,7 @@ from ..linear.equilibria import find_equilibria
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.normal_form import predicted_amplitude
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from ..progress import LOG
 from .collocation import CollocationProblem
 from .cycle_switching import bpc_direction, doubled_start, follow_switch
@@ -176,7 +176,7 @@ def _name_saddle(br: CycleBranch, eqs: list[EquilibriumBranch], lm: LinearModel,
     end = br.special[-1] if end is None else end
     x_eq, R = np.array(end.data["equilibrium"]), end.R
     on = next((b.id for b in eqs if b.contains(x_eq, R, tol=1e-6)), None)
-    lam = np.linalg.eigvals(lm.jacobian(x_eq, with_parameters(p, R=R)))
+    lam = np.linalg.eigvals(lm.jacobian(x_eq, with_continued(p, R)))
     kind = f"{int(np.sum(lam.real > 0))} unstable of {lam.size} eigenvalues"
     end.data["equilibrium_branch"] = on
     where = f"the equilibrium on {on}" if on else "an equilibrium on no computed branch"
@@ -276,7 +276,7 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
         if id(h) in covered:
             continue
         bid = f"PO{len(pic.cycles) + 1}"
-        q = with_parameters(p, R=h.R)
+        q = with_continued(p, h.R)
         t = time.perf_counter()
         br, seed = branch_from_hopf(lm, forms, q, h.R, h.data["omega0"], h.x, R_range=R_range,
                                     settings=cycle_settings, branch_id=bid)

@@ -21,7 +21,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..linear.numeric import LinearModel
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from ..simulation.kernels.compiled import compiled_variational
 
 __all__ = ["nontrivial_multipliers", "OrbitPoint", "ShootingProblem", "orbit_at", "orbits_at", "approach_to_equilibrium"]
@@ -98,7 +98,7 @@ class ShootingProblem:
         self.n = lm.n
 
     def _p(self, R: float) -> np.ndarray:
-        return with_parameters(self.p, R=R)
+        return with_continued(self.p, R)
 
     def flow(self, x0: np.ndarray, T: float, R: float):
         """x(T), the monodromy Phi(T), dx(T)/dR and the extrema (lo, hi) of each state."""

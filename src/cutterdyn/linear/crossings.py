@@ -14,7 +14,7 @@ from scipy.optimize import brentq
 
 from ..model.relabel import exchange_parameters
 from ..model.state_model import StateModel
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
 from .hurwitz import hurwitz_determinant, hurwitz_determinants
 from .numeric import LinearModel, linear_model
@@ -140,7 +140,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
     R_grid = np.geomspace(lo, hi, n_grid) if 0 < lo and hi > 1e3 * lo else np.linspace(lo, hi, n_grid)
     if x_start is None:
         # The one nearest the origin, as find_equilibria's first; the origin itself costs one step.
-        x_start = nearest_equilibrium(lm, with_parameters(p, R=lo))
+        x_start = nearest_equilibrium(lm, with_continued(p, lo))
         if x_start is None:
             raise EquilibriumError(f"no equilibrium found at {lm.continued} = {lo:.6g}")
     scan = scan_R(lm, p, R_grid, x_start)
@@ -148,7 +148,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
 
     def eq_at(R: float) -> np.ndarray:
         k = int(np.argmin(np.abs(R_grid - R)))
-        x = lm.newton(scan.equilibria[k], with_parameters(p, R=R))
+        x = lm.newton(scan.equilibria[k], with_continued(p, R))
         if x is None:
             raise EquilibriumError(f"the equilibrium branch is lost at {lm.continued} = {R:.6g}")
         return x
@@ -160,10 +160,10 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
         return _eigenvalue_crossings(lm, p, R_grid, scan, eq_at), scan
 
     def delta_crit(R: float) -> float:
-        return hurwitz_determinant(lm.charpoly(eq_at(R), with_parameters(p, R=R)), n - 1)
+        return hurwitz_determinant(lm.charpoly(eq_at(R), with_continued(p, R)), n - 1)
 
     def p_last(R: float) -> float:
-        return float(lm.charpoly(eq_at(R), with_parameters(p, R=R))[-1])
+        return float(lm.charpoly(eq_at(R), with_continued(p, R))[-1])
 
     series_of = {"hopf": scan.delta[:, n - 2], "static": scan.p[:, -1]}
 
@@ -229,7 +229,7 @@ def tracked_real_part(lm: LinearModel, p: np.ndarray, eq_at, omega: float):
     equilibrium ``eq_at(R)``: a large model's crossing function, continuous through the crossing
     of a pair (omega > 0) or of a real eigenvalue (omega = 0)."""
     def fun(R: float) -> float:
-        e = np.linalg.eigvals(lm.jacobian(eq_at(R), with_parameters(p, R=R)))
+        e = np.linalg.eigvals(lm.jacobian(eq_at(R), with_continued(p, R)))
         e = e[e.imag >= -1e-9 * max(1.0, float(np.max(np.abs(e))))]
         return float(e[int(np.argmin(np.abs(e.imag - omega) + np.abs(e.real)))].real)
     return fun
@@ -273,7 +273,7 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
     n = lm.n
 
     def equilibrium(R: float) -> np.ndarray:
-        y = lm.newton(x, with_parameters(p, R=R))
+        y = lm.newton(x, with_continued(p, R))
         if y is None:
             raise EquilibriumError(f"the equilibrium is lost at {lm.continued} = {R:.6g}")
         return y
@@ -282,7 +282,7 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
         # A large model: the point is refined on the real part of the eigenvalue nearest the axis,
         # so that two routes to one crossing give one value (the continuation's test functions
         # place it to about 1e-5 relative there).
-        q0 = with_parameters(p, R=R0)
+        q0 = with_continued(p, R0)
         e0 = np.linalg.eigvals(lm.jacobian(np.asarray(x, dtype=float), q0))
         e0 = e0[e0.imag >= 0] if kind == "hopf" else e0[np.abs(e0.imag) <= 1e-9 * max(1.0, np.max(np.abs(e0)))]
         if e0.size == 0:
@@ -300,7 +300,7 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
         return _make_crossing(lm, p, float(R0), np.asarray(x, dtype=float), kind, fun)
 
     def fun(R: float) -> float:
-        q = with_parameters(p, R=R)
+        q = with_continued(p, R)
         c = lm.charpoly(equilibrium(R), q)
         return hurwitz_determinant(c, n - 1) if kind == "hopf" else float(c[-1])
 
@@ -308,7 +308,7 @@ def crossing_at(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: 
 
 
 def _make_crossing(lm: LinearModel, p: np.ndarray, R0: float, x: np.ndarray, kind: str, fun) -> Crossing | None:
-    q = with_parameters(p, R=R0)
+    q = with_continued(p, R0)
     J = lm.jacobian(x, q)
     eig = np.linalg.eigvals(J)
     scale = max(1.0, float(np.max(np.abs(eig))))

@@ -9,8 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..names import PARAMETER_INDEX
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from .hurwitz import hurwitz_determinants_batch
 from .numeric import LinearModel
 
@@ -105,7 +104,7 @@ def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_s
     R_values = np.asarray(R_values, dtype=float)
     N = R_values.size
     P = np.tile(np.asarray(p, dtype=float), (N, 1))
-    P[:, PARAMETER_INDEX["R"]] = R_values
+    P[:, 0] = R_values  # the continued parameter, the vector's first
     X = np.empty((N, lm.n))
     x = np.array(x_start, dtype=float)
     R_prev, i = None, 0
@@ -117,7 +116,7 @@ def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_s
     while i < N:
         j = min(N, i + _SCAN_CHUNK)
         dR = R_values[i:j] - (R_values[i] if R_prev is None else R_prev)
-        slope = lm.equilibrium_derivative(x, P[i] if R_prev is None else with_parameters(p, R=R_prev))
+        slope = lm.equilibrium_derivative(x, P[i] if R_prev is None else with_continued(p, R_prev))
         guess = x + dR[:, None] * slope[None, :]
         Xc, ok = lm.newton_batch(guess, P[i:j])
         # The batch may land on another branch where the predictor is poor: check each step.
@@ -148,7 +147,7 @@ def scan_R(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_start: np.nda
     R_values = np.asarray(R_values, dtype=float)
     X = follow_equilibrium(lm, p, R_values, x_start)
     P = np.tile(np.asarray(p, dtype=float), (R_values.size, 1))
-    P[:, PARAMETER_INDEX["R"]] = R_values
+    P[:, 0] = R_values  # the continued parameter, the vector's first
     with np.errstate(all="ignore"):  # an overflow is reported below, in one line
         C = lm.charpoly_batch(X, P)
         J = lm.jacobian_batch(X, P)

@@ -104,9 +104,9 @@ class ModelScenario:
             return None
         from ..linear.equilibria import EquilibriumError
         from ..linear.numeric import linear_model
-        from ..parameters import with_parameters
+        from ..parameters import with_continued
 
-        x = linear_model(self.model).newton(self.seed, with_parameters(p, R=at))
+        x = linear_model(self.model).newton(self.seed, with_continued(p, at))
         if x is None:
             raise EquilibriumError(f"no equilibrium near scenarios.{self.name}.equilibrium_seed at "
                                    f"{self.continuation_parameter} = {at:g}")
@@ -128,11 +128,11 @@ class ModelScenario:
 
         from ..linear.equilibria import EquilibriumError, follow_equilibrium, nearest_equilibrium
         from ..linear.numeric import linear_model
-        from ..parameters import with_parameters
+        from ..parameters import with_continued
 
         lm = linear_model(self.model)
         if self.seed is None:
-            x = nearest_equilibrium(lm, with_parameters(p, R=at))
+            x = nearest_equilibrium(lm, with_continued(p, at))
             if x is None:
                 raise EquilibriumError(f"no equilibrium at {self.continuation_parameter} = {at:g}")
             return x

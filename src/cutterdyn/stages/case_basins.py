@@ -19,7 +19,7 @@ from ..figures.basins import plot_basins
 from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..model.state_model import load_model_record
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
 from ..simulation.basins import BasinSlice, basin_outcomes
@@ -53,7 +53,7 @@ def run_case_basins(config: Mapping, name: str, out_dir: str | Path, model_recor
     if pair[0] == pair[1]:
         raise ConfigError(key, pair, "names one state twice: the grid is over two states")
     at = float(case["at"])
-    p = with_parameters(sc.parameters, R=at)
+    p = with_continued(sc.parameters, at)
     x_eq = case_equilibrium(config, name, sc, p)
     e = np.eye(len(states))
     ext, n = float(spec.get("extent", 1.0)), int(spec.get("n", 21))

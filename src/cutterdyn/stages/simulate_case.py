@@ -18,7 +18,7 @@ from ..files import write_csv, write_json
 from ..linear.equilibria import EquilibriumError
 from ..model.state_model import StateModel, load_model_record
 from ..model.symbols import latex_name
-from ..parameters import with_parameters
+from ..parameters import with_continued
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
 from ..simulation.cases import run_case, trajectory_rows
@@ -61,7 +61,7 @@ def simulate_case(config: Mapping, name: str, model: StateModel | None = None) -
     sc = resolve_model_scenario(config, case["scenario"], model=model)
     model, states = sc.model, sc.model.state_names
     at = float(case["at"])
-    p = with_parameters(sc.parameters, R=at)
+    p = with_continued(sc.parameters, at)
     x0 = case["x0"]
     dx0 = np.full(len(states), float(x0)) if isinstance(x0, (int, float)) else np.array(x0, dtype=float)
     if dx0.shape != (len(states),):
