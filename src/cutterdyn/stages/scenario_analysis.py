@@ -29,6 +29,7 @@ from ..linear.numeric import linear_model
 from ..model.state_model import StateModel, load_model_record
 from ..nonlinear.lyapunov import crossing_records, multilinear_forms
 from ..nonlinear.numeric_normal_form import normal_form_at
+from ..parameters import with_continued
 from ..pipeline.scenarios import resolve_model_scenario
 from ..progress import timed_stage
 
@@ -69,9 +70,8 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     with timed_stage(f"{where}: normal forms"):
         for c, row in zip(crossings, rows):
             if c.kind == "hopf":
-                at = np.concatenate([[c.value], p[1:]])  # the continued parameter is the model's first
-                row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium), at, c.omega0,
-                                                    pic.cycles)
+                row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
+                                                    with_continued(p, c.value), c.omega0, pic.cycles)
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     columns = named_columns(sc.continuation_parameter, model.measured_state)
     special = [sp.named_row(columns, model.variant) for sp in pic.special_points]
