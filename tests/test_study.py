@@ -138,13 +138,15 @@ def test_a_study_job_given_the_model_record_resolves_what_the_config_derives(tmp
 
 def test_a_damaged_study_model_record_is_one_line(tmp_path):
     from cutterdyn.intermediates import IntermediateError
-    from cutterdyn.model.state_model import load_model_record
+    from cutterdyn.model.state_model import load_model_record, load_singular_factors
 
     bad = tmp_path / "m.json"
     bad.write_text('{"model": "m", "form": "equations", "state_model": {"variant": "m"}, "steps": [], '
-                   '"balance_residual": null, "balanced": null}')
+                   '"balance_residual": null, "balanced": null, "singular_factors": [{"what": "T"}]}')
     with pytest.raises(IntermediateError, match="m.json: is not a state model"):
         load_model_record(bad)
+    with pytest.raises(IntermediateError, match="m.json: has no readable singular factors"):
+        load_singular_factors(bad)
     bad.write_text('{"model": "m"}')
     with pytest.raises(IntermediateError, match="lacks the key"):
         load_model_record(bad)

@@ -55,7 +55,7 @@ DOCUMENTS: dict[str, tuple[str, ...]] = {
     "claim_values": (),
     "model": ("variant", "system", "states", "parameters", "rhs"),
     # A study's model record (cutterdyn.stages.model_record).
-    "study_model": ("model", "form", "state_model", "steps", "balance_residual", "balanced"),
+    "study_model": ("model", "form", "state_model", "steps", "balance_residual", "balanced", "singular_factors"),
 }
 
 

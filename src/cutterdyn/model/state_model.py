@@ -28,6 +28,7 @@ __all__ = [
     "save_model",
     "load_model",
     "load_model_record",
+    "load_singular_factors",
     "per_model",
 ]
 
@@ -230,6 +231,18 @@ def load_model_record(path: str | Path) -> StateModel:
     from ..intermediates import read_document
 
     return _model_from_document(read_document(path, "study_model")["state_model"], path)
+
+
+def load_singular_factors(path: str | Path) -> list[tuple[str, sp.Expr]]:
+    """The singular factors of a study's model record (what, expression): where a model derived
+    from its energies is undefined (its mass matrix's and transform's determinants)."""
+    from ..intermediates import IntermediateError, read_document
+
+    try:
+        return [(str(f["what"]), _from_srepr(f["expression"]))
+                for f in read_document(path, "study_model")["singular_factors"]]
+    except (ValueError, TypeError, KeyError, SyntaxError, sp.SympifyError) as exc:
+        raise IntermediateError(path, f"has no readable singular factors ({exc})") from None
 
 
 def _model_from_document(data: dict, path: str | Path) -> StateModel:

@@ -15,38 +15,43 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
+import sympy as sp
 
 from ..bifurcation.auto.runner import AutoRunner
 from ..bifurcation.auto_drive import auto_step
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import named_columns
+from ..bifurcation.regularity import SingularFactor, denominator_factors, find_singular_places
 from ..figures.diagrams import plot_bifurcation_diagram
 from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
-from ..model.state_model import StateModel, load_model_record
+from ..model.state_model import StateModel, load_model_record, load_singular_factors
 from ..nonlinear.lyapunov import crossing_records, multilinear_forms
 from ..nonlinear.numeric_normal_form import normal_form_at
 from ..parameters import with_continued
 from ..pipeline.scenarios import resolve_model_scenario
-from ..progress import timed_stage
+from ..progress import LOG, timed_stage
 
 __all__ = ["analyse_scenario", "run_scenario_analysis"]
 
 def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto_runner: AutoRunner | None,
-                     n_grid: int = 400, model: StateModel | None = None) -> tuple[dict, list[dict], list[dict], dict]:
+                     n_grid: int = 400, model: StateModel | None = None,
+                     singular_factors: Sequence[tuple[str, sp.Expr]] = ()) -> tuple[dict, list[dict], list[dict], dict]:
     """One scenario's analysis, its special points and its AUTO cross-check rows.
 
-    ``model``: the scenario's model already built (its study record), else built from the config.
+    ``model``: the scenario's model already built (its study record), else built from the config;
+    ``singular_factors``: where it is undefined besides its equations' denominators (its record's).
 
     Returns
     -------
     analysis : dict
         ``parameter``, ``range``, ``measured_state``, ``crossings`` (each with ``value``,
         ``omega0``, ``kind`` and, at a Hopf point, ``l1``, ``psi``, ``criticality``),
-        ``branches`` (each branch's end).
+        ``branches`` (each branch's end), ``warnings`` (where the model is undefined on a
+        branch or in the range: :func:`cutterdyn.bifurcation.regularity.find_singular_places`).
     special_points, crosscheck : lists of rows
     panel : dict
         The bifurcation diagram's panel (:func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`),
@@ -72,6 +77,10 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
             if c.kind == "hopf":
                 row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
                                                     with_continued(p, c.value), c.omega0, pic.cycles)
+    factors = [SingularFactor(w, e) for w, e in singular_factors] + denominator_factors(model)
+    warnings = find_singular_places(factors, model, p, pic.equilibria, (lo, hi))
+    for w in warnings:
+        LOG.warning("%s: %s", name, w)
     context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     columns = named_columns(sc.continuation_parameter, model.measured_state)
     special = [sp.named_row(columns, model.variant) for sp in pic.special_points]
@@ -81,7 +90,8 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
                 "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
-                + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles]}
+                + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles],
+                "warnings": warnings}
     panel = {**pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant,
                          model.system, 0.0),
              "xlabel": sc.continuation_parameter, "ylabel": f"amplitude of {model.measured_state}"}
@@ -94,7 +104,8 @@ def run_scenario_analysis(config: Mapping, name: str, out_dir: str | Path, auto_
     ``analysis.json``, ``special_points.csv``, ``crosscheck.csv``, ``diagram.png`` and ``.svg``."""
     out_dir = Path(out_dir)
     analysis, special, check, panel = analyse_scenario(config, name, config.get("claims", []), auto_runner,
-                                                       model=load_model_record(model_record))
+                                                       model=load_model_record(model_record),
+                                                       singular_factors=load_singular_factors(model_record))
     plot_bifurcation_diagram([panel], f"{literal(analysis['title'])}: bifurcation diagram in {analysis['parameter']}",
                              [out_dir / "diagram.png", out_dir / "diagram.svg"], cols=1, panel_height=3.0)
     write_csv(special, named_columns(analysis["parameter"], analysis["measured_state"]), out_dir / "special_points.csv")

@@ -62,11 +62,17 @@ class EnergiesModel:
         Every intermediate result, from the energies to the state equations.
     balance_residual : sympy.Expr
         dh/dt − Σ (Q − ∂F/∂q̇) q̇ along the state equations: 0 when the derivation holds.
+    singular_factors : list of (str, sympy.Expr)
+        What may be singular, and its determinant: a ``matrix:`` transform's and the mass
+        matrix's, in the states and parameters, where they are not numbers (a determinant in a
+        coordinate no state determines is left out). Where one is zero or infinite the model
+        is undefined.
     """
 
     model: StateModel
     steps: list[DerivationStep]
     balance_residual: sp.Expr
+    singular_factors: list[tuple[str, sp.Expr]]
 
 
 def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str | None = None,
@@ -212,7 +218,13 @@ def derive_energies_model(name: str, spec: Mapping, continuation_parameter: str 
     steps.append(DerivationStep("energy_balance", "Energy balance: dh/dt − Σ (Q − ∂F/∂v) v along the state "
                                                   "equations", sp.Eq(residual, 0, evaluate=False)))
     model = configured_state_model(name, spec, key, rhs, states, pnames, cp)
-    return EnergiesModel(model=model, steps=steps, balance_residual=residual)
+    known = set(x_sym.values()) | {symbol(n) for n in pnames}
+    # The transform first: a T singular somewhere makes the transformed mass matrix so there too.
+    factors = [("the transform T", sp.factor(sp.cancel(T.det())))] if tr and "matrix" in tr else []
+    factors.append(("the mass matrix ∂²L/∂v²", detM))
+    singular = [(what, e) for what, e in ((w, d.subs(hold).xreplace(inverse)) for w, d in factors)
+                if not e.is_number and e.free_symbols <= known]
+    return EnergiesModel(model=model, steps=steps, balance_residual=residual, singular_factors=singular)
 
 
 def _check_positive_mass(M: sp.Matrix, defaults: Mapping[str, float], at_zero: Sequence[sp.Symbol], key: str,
