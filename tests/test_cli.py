@@ -226,3 +226,15 @@ def test_what_a_native_library_writes_to_stdout_goes_to_stderr(capfd, monkeypatc
     out, err = capfd.readouterr()
     assert json.loads(out) == {"crossings": []}
     assert "DLASCL" in err and "a Python print too" in err
+
+
+def test_chart_of_a_configured_scenario_follows_its_seeded_equilibrium(capsys):
+    """Li et al.'s nontrivial scenario is seeded at ω = +sqrt(γ − 1): the chart's Hopf point is
+    that branch's, γ_H = σ(σ + 4)/(σ − 2) (the multistart search alone found the origin's branch,
+    which has none, and gave ``"hopf": null``)."""
+    config = ROOT / "workflow" / "examples" / "pmsm_li2002" / "config.yaml"
+    assert main(["chart", "--config", str(config), "--scenario", "nontrivial", "--over-range", "8", "20",
+                 "--y", "sigma", "--y-range", "4", "8", "--n-y", "3"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    sigma = 5.46
+    assert out["hopf"]["value"] == pytest.approx(sigma * (sigma + 4) / (sigma - 2), rel=1e-9)

@@ -138,7 +138,8 @@ def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[floa
     from .bifurcation.chart_study import chart_over
 
     x, held = sc.chart_axes(y, held, "--y", "--held")
-    ch = chart_over(sc.model, p, x_range, y, held, ChartSettings(y_range=tuple(y_range), n_y=n_y, check_n_y=0))
+    ch = chart_over(sc.model, p, x_range, y, held, ChartSettings(y_range=tuple(y_range), n_y=n_y, check_n_y=0),
+                    seeds=sc.equilibrium_seeds(p, x_range[0]))
     return {"parameter": x, "y": y, "held": {held: float(p[sc.model.parameter_names.index(held)])},
             "measured_state": sc.model.measured_state,
             "hopf": {"value": ch.R0, "omega0": ch.omega0} if ch.R0 is not None else None,

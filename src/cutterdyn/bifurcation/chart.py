@@ -114,7 +114,8 @@ def _inside(r: float, spans) -> bool:
 def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, higher: HigherForms,
                  p: np.ndarray, Kc: float, R_range: tuple[float, float], settings: ChartSettings,
                  Kn_marks: Sequence[float] = (), cycle_settings: CycleSettings = CycleSettings(),
-                 simulation: SimulationSettings = SimulationSettings()) -> DesignChart:
+                 simulation: SimulationSettings = SimulationSettings(), seeds: Sequence | None = None
+                 ) -> DesignChart:
     """The design chart of one system at one Kc (see the module docstring).
 
     Parameters
@@ -122,6 +123,9 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     Kn_marks : sequence of float
         Kn values the grid must hold (the configured branches'), so the fold curve passes
         through their one-parameter folds.
+    seeds : sequence of ndarray, optional
+        The equilibria at the range's foot whose branch the chart is of (a scenario's, followed
+        from its seed); None: the multistart search's first branch.
     """
     chart = DesignChart(Kc=Kc)
     lo, hi = settings.y_range
@@ -132,7 +136,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     Kn0 = float(p[names.index("Kn")])
     chart.y_start = Kn0 if lo <= Kn0 <= hi else 0.0 if lo <= 0.0 <= hi else lo
     q = with_parameters(p, names, Kc=Kc, Kn=chart.y_start)
-    eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=None)
+    eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=seeds)
     if not eqs:
         return chart
     eq1 = eqs[0]

@@ -134,8 +134,10 @@ def axis_label(name: str) -> str:
 
 
 def chart_over(model: StateModel, p: np.ndarray, x_range: tuple[float, float], y: str, held: str,
-               settings: ChartSettings) -> DesignChart:
-    """The design chart of any model over (its first parameter, ``y``), ``held`` at its value in p.
+               settings: ChartSettings, seeds: Sequence | None = None) -> DesignChart:
+    """The design chart of any model over (its first parameter, ``y``), ``held`` at its value in p,
+    of the equilibrium branch through ``seeds`` (states at the range's foot; None: the multistart
+    search's first).
 
     The three parameters are put in the chart's places R, Kn and Kc
     (:func:`cutterdyn.model.relabel.place_parameters`); the chart's results stay in those places,
@@ -146,4 +148,4 @@ def chart_over(model: StateModel, p: np.ndarray, x_range: tuple[float, float], y
     names = model.parameter_names
     placed, q = place_parameters(model, p, {"R": names[0], "Kn": y, "Kc": held})
     return design_chart(placed, LinearModel(placed), MultilinearForms(placed), HigherForms(placed), q,
-                        float(p[list(names).index(held)]), tuple(x_range), settings)
+                        float(p[list(names).index(held)]), tuple(x_range), settings, seeds=seeds)

@@ -36,7 +36,8 @@ def scenario_chart(config: Mapping, name: str, model: StateModel | None = None) 
         raise ConfigError(f"{key}.y_range", section["y_range"], "must satisfy LO < HI")
     x_range = tuple(float(v) for v in spec["range"])
     settings = ChartSettings.from_config({"check_n_y": 0, **section})
-    ch = chart_over(sc.model, sc.parameters, x_range, y, held, settings)
+    ch = chart_over(sc.model, sc.parameters, x_range, y, held, settings,
+                    seeds=sc.equilibrium_seeds(sc.parameters, x_range[0]))
     names = {"R": x, "Kn": y, "Kc": held}
     rename = lambda rows: [{names.get(k, k): v for k, v in r.items()} for r in rows]  # noqa: E731
     value = float(sc.parameters[sc.model.parameter_names.index(held)])
