@@ -513,3 +513,19 @@ def test_a_configured_models_notes_name_its_own_parameter():
                             for b in branches)
     with pytest.raises(EquilibriumError, match=r"lost at gamma = "):
         follow_equilibrium(lm, sc.parameters, np.array([8.0, float("nan")]), np.ones(3))
+
+
+def test_an_equilibrium_where_the_model_is_undefined_is_one_line_naming_it():
+    """u'' = -(u + 1)(1 + mu)/u - u', its branch u = -1, started at the pole u = 0 of the
+    equation: the follower says where the model is undefined (it raised SVD's LinAlgError)."""
+    from cutterdyn.linear.equilibria import EquilibriumError, follow_equilibrium
+
+    model = configured_model("pole", {"states": ["u", "v"], "parameters": {"mu": 0.5},
+                                      "equations": {"u": "v", "v": "-(u + 1)*(1 + mu)/u - v"}})
+    lm = LinearModel(model)
+    with pytest.raises(EquilibriumError, match=r"undefined at the equilibrium \(0, 0\) at mu = 0\.5: its "
+                                               r"Jacobian is not finite"):
+        follow_equilibrium(lm, np.array([0.5]), np.linspace(0.5, 1.0, 5), np.zeros(2))
+    # Away from the pole the branch u = -1 is followed.
+    X = follow_equilibrium(lm, np.array([0.5]), np.linspace(0.5, 1.0, 5), np.array([-1.0, 0.0]))
+    assert_allclose(X, np.tile([-1.0, 0.0], (5, 1)), atol=1e-12)
