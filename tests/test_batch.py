@@ -54,9 +54,9 @@ def test_batch_statistics_match_the_analytic_cycle_and_scipy(base_parameters):
     st = integrate_batch(f, X0, P, np.zeros((3, 4)), 150.0, 1e3, 0.25, 2)
     settings = SimulationSettings()
     outcomes = [classify_statistics(st.t_diverge[k], st.size0[k], st.r1[k], st.r2[k], st.amp1[k], st.amp2[k],
-                                    st.amp_w1[k], st.period[k], settings)[0] for k in range(3)]
+                                    st.amp_measured[k], st.period[k], settings)[0] for k in range(3)]
     assert outcomes == ["decays", "limit_cycle", "limit_cycle"]
-    assert_allclose(st.amp_w1[1:], np.sqrt(Rs[1:] - 0.07), rtol=2e-3)  # the cycle has not quite settled
+    assert_allclose(st.amp_measured[1:], np.sqrt(Rs[1:] - 0.07), rtol=2e-3)  # the cycle has not quite settled
     assert_allclose(st.period[1:], np.pi, rtol=1e-4)
     # The largest deviation in the last window, against scipy at tight tolerance.
     def f_py(t, x):

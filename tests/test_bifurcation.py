@@ -64,7 +64,7 @@ def test_fold_of_cycles_located_exactly(base_parameters):
                           R_range=(0.0, 0.2), settings=CycleSettings(), seed_amplitude=0.1)[0]
     (lpc,) = [s for s in br.special if s.type == "LPC"]
     assert_allclose(lpc.R, 0.075, atol=1e-8)
-    assert_allclose(lpc.amplitude_omega1, np.sqrt(0.5), rtol=1e-5)
+    assert_allclose(lpc.amplitude, np.sqrt(0.5), rtol=1e-5)
     assert not br.points[1].stable and br.points[-1].stable
     for pt in br.points:  # every point lies on the analytic branch
         mu = 10 * (pt.R - 0.1)
@@ -266,13 +266,13 @@ def test_auto_fort7_parser_on_stored_output():
     eq = parse_fort7((DATA / "auto_fort7_equilibria.txt").read_text())
     types = [(p.type, round(p.R, 6)) for p in eq.points if p.type in (1, 3)]
     assert types == [(3, 0.012527), (1, 0.056029), (3, 0.0565)]
-    assert all(p.amplitude_omega1 == 0.0 for p in eq.points)
+    assert all(p.amplitude == 0.0 for p in eq.points)
     cyc = parse_fort7((DATA / "auto_fort7_cycles.txt").read_text())
     assert "PERIOD" in cyc.points[0].values and "MAX U(1)" in cyc.points[0].values
     # The first cycle sits at the Hopf point: its period is 2 pi / omega0 there.
     assert_allclose(cyc.points[0].R, 0.05649999172, rtol=1e-9)
     assert_allclose(2 * np.pi / cyc.points[0].period, 6.1267999, rtol=1e-6)
-    amp = [p.amplitude_omega1 for p in cyc.points]
+    amp = [p.amplitude for p in cyc.points]
     assert amp[0] == 0.0 and all(b >= a for a, b in zip(amp, amp[1:]))
     with pytest.raises(ValueError, match="fort.7"):
         parse_fort7((DATA / "auto_fort7_cycles.txt").read_text() + "   1    41   0    0  0.1  0.2\n")
@@ -366,8 +366,7 @@ def test_auto_installed_but_failing_is_auto_failed_not_not_run(base_parameters, 
     monkeypatch.setattr(auto_runner.AutoRunner, "_run", lambda self, cmd, cwd: (_ for _ in ()).throw(
         auto_runner.AutoExecError("./eqs.exe cannot be run: Exec format error")))
     monkeypatch.setattr(auto_runner.AutoRunner, "_build", lambda self, d, fresh=False: None)
-    rows = crosscheck_rows(pic, lm.model, p, (0.01, 0.3), {"variant": "derived", "system": "controlled", "Kc": 0.0,
-                                                          "Kn": 0.0}, broken)
+    rows = crosscheck_rows(pic, lm.model, p, (0.01, 0.3), {"variant": "derived", "tag": "controlled Kc=0 Kn=0"}, broken)
     assert rows and {r["verdict"] for r in rows} == {"auto_failed"}
     err = capsys.readouterr().err
     assert "AUTO-07p failed" in err and "Exec format error" in err
@@ -406,8 +405,7 @@ def test_a_closed_family_finds_its_counterparts_on_a_stored_auto_run(derivation)
     closed = next(b for b in pic.cycles if "ends_at" in pic.origins[b.id])
     assert_allclose([pic.origins[closed.id]["R"], pic.origins[closed.id]["ends_at"]["R"]], [0.012527, 0.055831],
                     rtol=1e-4)
-    rows = crosscheck_rows(pic, m, p, stored.R_range, {"variant": "printed", "system": "controlled", "Kc": 1.5,
-                                                       "Kn": 0.0}, stored)
+    rows = crosscheck_rows(pic, m, p, stored.R_range, {"variant": "printed", "tag": "controlled Kc=1.5 Kn=0"}, stored)
     mine = [r for r in rows if r["branch"].endswith(closed.id)]
     assert len(mine) >= 6
     assert all(r["auto"] is not None and r["verdict"] == "agree" for r in mine), mine
@@ -434,7 +432,7 @@ def test_shooting_is_the_second_route_to_the_same_folds_of_cycles(base_parameter
     assert len(a) == len(b) == 2
     for x, y in zip(a, b):
         assert_allclose(x.R, y.R, rtol=1e-8)
-        assert_allclose(x.amplitude_omega1, y.amplitude_omega1, rtol=1e-5)
+        assert_allclose(x.amplitude, y.amplitude, rtol=1e-5)
         assert_allclose(x.period, y.period, rtol=1e-9)
 
 
@@ -454,7 +452,7 @@ def test_fold_of_cycles_agrees_with_auto(base_parameters, derivation):
     theirs = [q for q in auto.cycles_from(hb.R).points if q.type == 5]
     assert ours and theirs
     assert_allclose(ours[0].R, theirs[0].R, rtol=1e-4)
-    assert_allclose(ours[0].amplitude_omega1, theirs[0].amplitude_omega1, rtol=1e-3)
+    assert_allclose(ours[0].amplitude, theirs[0].amplitude, rtol=1e-3)
 
 
 @pytest.mark.skipif(bool(auto_available()), reason=auto_available() or "AUTO available")
@@ -472,7 +470,7 @@ def test_auto_cycle_run_stops_where_its_cycle_shrinks_onto_an_equilibrium(base_p
     ours = bifurcation_picture(LinearModel(m), MultilinearForms(m), p, (0.01, 0.3))
     auto = auto_picture(AutoRunner(), m, p, ours.equilibria, (0.01, 0.3))
     pts = auto.cycles_from(0.0565, 1e-4).points
-    amp = np.array([q.amplitude_omega1 for q in pts])
+    amp = np.array([q.amplitude for q in pts])
     assert abs(pts[-1].type) == 4
     assert amp[-1] < DEGENERATE * amp.max()  # stopped at SHRUNK, or cut where it passes through
     assert_allclose(pts[-1].R, 0.055973, rtol=1e-5)  # at the Hopf point
@@ -505,8 +503,7 @@ def test_cycles_leave_a_hopf_point_where_the_seed_offset_misleads(derivation, ei
     assert max(float(q.amplitude[iw]) for q in br.points) > 100 * float(br.points[0].amplitude[iw])
     ours = [s_ for s_ in br.special if s_.type == "LPC"]
     assert len(ours) == 1
-    rows = crosscheck_rows(pic, m, p, (0.01, 0.2), {"variant": "derived", "system": "controlled", "Kc": 1.5,
-                                                    "Kn": 0.5}, AutoRunner())
+    rows = crosscheck_rows(pic, m, p, (0.01, 0.2), {"variant": "derived", "tag": "controlled Kc=1.5 Kn=0.5"}, AutoRunner())
     fold = next(r for r in rows if r["branch"].endswith(br.id) and r["quantity"].startswith("LPC R"))
     assert fold["verdict"] == "agree" and fold["tolerance"] <= 1e-4
     assert_allclose(fold["auto"], ours[0].R, rtol=1e-4)

@@ -41,7 +41,7 @@ def test_chart_of_a_bautin_system(base_parameters):
     for f in ch.lpc:
         c = 1.0 - f["Kn"]
         assert_allclose(f["R"], 0.1 - c**2 / 40, atol=1e-8)
-        assert_allclose(f["amplitude_omega1"], np.sqrt(c / 2), rtol=1e-4)
+        assert_allclose(f["amplitude"], np.sqrt(c / 2), rtol=1e-4)
     # Regions at Kn = 0.3: stable below the fold, bistable up to the Hopf line, a stable cycle only above.
     rows = [r for r in ch.regions if np.isclose(r["Kn"], 0.3)]
     assert [r["label"] for r in rows] == ["stable", "bistable", "soft"]

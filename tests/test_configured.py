@@ -255,8 +255,7 @@ def test_the_auto_cross_check_of_a_configured_model_agrees_at_its_hopf_point(li2
     lm = linear_model(sc.model)
     x = lm.newton(sc.seed, with_parameters(sc.parameters, R=2.0))
     pic = bifurcation_picture(lm, multilinear_forms(sc.model), sc.parameters, (2.0, 20.0), seeds=[x])
-    rows = crosscheck_rows(pic, sc.model, sc.parameters, (2.0, 20.0), {"variant": "li", "system": "configured",
-                                                                        "Kc": 0.0, "Kn": 0.0}, runner, step=18 / 0.19)
+    rows = crosscheck_rows(pic, sc.model, sc.parameters, (2.0, 20.0), {"variant": "li", "tag": "li"}, runner, step=18 / 0.19)
     hopf = [r for r in rows if r["quantity"].startswith("HB")]
     assert len(hopf) == 2 and all(r["verdict"] == "agree" and r["rel_diff"] < 1e-8 for r in hopf)
     start = [r for r in rows if r["branch"].endswith("PO1")][:2]

@@ -23,13 +23,13 @@ def hopf(mu, w=2.0, s=-1.0):
 
 def test_stable_focus_decays():
     traj = simulate(hopf(-0.5), np.zeros(4), [0.1] * 4, 40.0, S)
-    assert classify(traj, NAMES, S).outcome == "decays"
+    assert classify(traj, NAMES, S, "omega1").outcome == "decays"
 
 
 def test_limit_cycle_amplitude_and_period():
     mu, w = 0.25, 2.0
     traj = simulate(hopf(mu, w), np.zeros(4), [0.1] * 4, 120.0, S)
-    out = classify(traj, NAMES, S)
+    out = classify(traj, NAMES, S, "omega1")
     assert out.outcome == "limit_cycle"
     assert_allclose(out.amplitude["omega1"], np.sqrt(mu), rtol=1e-3)
     assert_allclose(out.period, 2 * np.pi / w, rtol=1e-4)
@@ -40,7 +40,7 @@ def test_divergence_stops_at_the_bound_by_an_event():
     settings = SimulationSettings(bound=50.0)
     f = lambda x: np.array([x[0], -x[1], -x[2], -x[3]])  # noqa: E731
     traj = simulate(f, np.zeros(4), [0.1, 0.0, 0.0, 0.0], 1e6, settings)
-    out = classify(traj, NAMES, settings)
+    out = classify(traj, NAMES, settings, "omega1")
     assert out.outcome == "diverges"
     assert_allclose(out.t_diverge, np.log(50.0 / 0.1), rtol=1e-6)
     assert traj.t[-1] == pytest.approx(out.t_diverge)
@@ -50,13 +50,13 @@ def test_finite_time_blow_up_is_caught():
     """x' = x^2 blows up at t = 1/x0: the event stops it first."""
     f = lambda x: np.array([x[0] ** 2, -x[1], -x[2], -x[3]])  # noqa: E731
     traj = simulate(f, np.zeros(4), [1.0, 0, 0, 0], 10.0, SimulationSettings(bound=1e3))
-    assert classify(traj, NAMES, S).outcome == "diverges"
+    assert classify(traj, NAMES, S, "omega1").outcome == "diverges"
     assert traj.t_diverge == pytest.approx(1.0 - 1e-3, rel=1e-4)
 
 
 def test_slow_growth_below_the_bound_is_other():
     traj = simulate(hopf(0.02, s=0.0), np.zeros(4), [0.0, 0.0, 0.1, 0.0], 100.0, S)
-    out = classify(traj, NAMES, S)
+    out = classify(traj, NAMES, S, "omega1")
     assert out.outcome == "other" and "growing" in out.note
 
 
@@ -79,9 +79,9 @@ def test_a_steady_cycle_too_slow_for_the_window_says_a_longer_span_decides():
     under two periods cannot time it: not a limit cycle yet, not 'growing' either; the span
     that holds enough periods is the limit cycle of amplitude sqrt(mu)."""
     mu = 0.5
-    short = classify(simulate(hopf(mu), np.zeros(4), [0.0, 0.0, 0.5, 0.5], 20.0, S), NAMES, S)
+    short = classify(simulate(hopf(mu), np.zeros(4), [0.0, 0.0, 0.5, 0.5], 20.0, S), NAMES, S, "omega1")
     assert short.outcome == "other" and "longer t_end decides" in short.note and "growing" not in short.note
     assert_allclose(short.amplitude["omega1"], np.sqrt(mu), rtol=1e-3)
-    long = classify(simulate(hopf(mu), np.zeros(4), [0.0, 0.0, 0.5, 0.5], 80.0, S), NAMES, S)
+    long = classify(simulate(hopf(mu), np.zeros(4), [0.0, 0.0, 0.5, 0.5], 80.0, S), NAMES, S, "omega1")
     assert long.outcome == "limit_cycle"
     assert_allclose(long.amplitude["omega1"], np.sqrt(mu), rtol=1e-3)

@@ -217,7 +217,8 @@ def _continue(args: argparse.Namespace) -> dict:
     lm, forms, R_range = LinearModel(model), MultilinearForms(model), tuple(args.R_range)
     if args.engine == "cutterdyn":
         pic = bifurcation_picture(lm, forms, p, R_range)
-        points = [{"type": sp.type, "R": sp.R, "amplitude_omega1": sp.amplitude_omega1, "period": sp.period,
+        amp = f"amplitude_{model.measured_state}"
+        points = [{"type": sp.type, "R": sp.R, amp: sp.amplitude, "period": sp.period,
                    "branch": sp.branch} for sp in pic.special_points if sp.type != "END"]
         branches = [{"branch": b.id, "from": None, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
         branches += [{"branch": b.id, "from": pic.origins[b.id]["R"], "end": b.end, "n_points": len(b.points)}
@@ -231,7 +232,7 @@ def _continue(args: argparse.Namespace) -> dict:
         raise EquilibriumError(f"no equilibrium found in R = [{R_range[0]:g}, {R_range[1]:g}]")
     auto = auto_picture(runner, model, p, eqs, R_range)
     auto_failures(auto)
-    points, branches = auto_rows(auto)
+    points, branches = auto_rows(auto, "R", f"amplitude_{model.measured_state}")
     return {"special_points": points, "branches": branches}
 
 
@@ -274,7 +275,8 @@ def _chart(args: argparse.Namespace) -> dict:
     y = args.y
     return {"bautin": [{"Kc": b["Kc"], "R": b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]}
                        for b in ch.bautin],
-            "lpc_curve": [{y: f["Kn"], "R": f["R"], "amplitude_omega1": f["amplitude_omega1"], "period": f["period"]}
+            "lpc_curve": [{y: f["Kn"], "R": f["R"], f"amplitude_{model.measured_state}": f["amplitude"],
+                           "period": f["period"]}
                           for f in ch.lpc]}
 
 

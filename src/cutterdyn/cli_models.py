@@ -111,7 +111,7 @@ def model_picture(engine: str, sc, p, value_range: tuple[float, float]) -> dict:
     head = {"parameter": sc.continuation_parameter, "measured_state": model.measured_state}
     if engine == "cutterdyn":
         pic = bifurcation_picture(lm, forms, p, value_range, seeds=seeds)
-        points = [{"type": s.type, "value": s.R, "amplitude": s.amplitude_omega1, "period": s.period,
+        points = [{"type": s.type, "value": s.R, "amplitude": s.amplitude, "period": s.period,
                    "branch": s.branch} for s in pic.special_points if s.type != "END"]
         branches = [{"branch": b.id, "from": None, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
         branches += [{"branch": b.id, "from": pic.origins[b.id]["R"], "end": b.end, "n_points": len(b.points)}
@@ -144,7 +144,7 @@ def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[floa
             "measured_state": sc.model.measured_state,
             "hopf": {"value": ch.R0, "omega0": ch.omega0} if ch.R0 is not None else None,
             "bautin": [{x: b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]} for b in ch.bautin],
-            "lpc_curve": [{y: f["Kn"], x: f["R"], "amplitude": f["amplitude_omega1"], "period": f["period"]}
+            "lpc_curve": [{y: f["Kn"], x: f["R"], "amplitude": f["amplitude"], "period": f["period"]}
                           for f in ch.lpc]}
 
 

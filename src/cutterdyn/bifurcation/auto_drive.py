@@ -134,14 +134,15 @@ def _end(branch) -> str:
         last.type, f"type {last.type}") + f" at {last.R:.10g}"
 
 
-def auto_rows(auto: AutoPicture, value: str = "R", amplitude: str = "amplitude_omega1") -> tuple[list, list]:
-    """(special points, branches) of AUTO-07p's picture as ``cutterdyn continue`` prints them: the
+def auto_rows(auto: AutoPicture, value: str, amplitude: str) -> tuple[list, list]:
+    """(special points, branches) of AUTO-07p's picture as ``cutterdyn continue`` prints them, the
+    continued parameter's value under the key ``value`` and the amplitude under ``amplitude``: the
     equilibria's BP, LP and HB, each cycle branch's LPC, BPC, PD and NS, numbered EQk and POk (the
     Hopf points' families by R, then the switched ones), with where each came from and ended."""
     from .auto.fort7 import AUTO_TYPES
 
     def pts(branch, bid, types, skip_first=False):
-        return [{"type": AUTO_TYPES[a.type], value: a.R, amplitude: a.amplitude_omega1, "period": a.period,
+        return [{"type": AUTO_TYPES[a.type], value: a.R, amplitude: a.amplitude, "period": a.period,
                  "branch": bid} for a in branch.points[1 if skip_first else 0:] if a.type in types]
 
     points, branches = [], []

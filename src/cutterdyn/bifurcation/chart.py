@@ -185,7 +185,7 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
                                      settings=cycle_settings, seed_amplitude=_seed(forms, h, qh, chart.bautin))
             cyc_stable += cycle_spans(br, h.R)
             starts.append(br)
-            folds += [{"Kc": Kc, "Kn": float(Kn), "R": s.R, "amplitude_omega1": s.amplitude_omega1,
+            folds += [{"Kc": Kc, "Kn": float(Kn), "R": s.R, "amplitude": s.amplitude,
                        "period": s.period} for s in br.special if s.type == "LPC"]
         folds_at[float(Kn)] = folds
         per_Kn[float(Kn)] = (eq_stable, eq_osc, cyc_stable, starts, qk, eqk)
@@ -219,14 +219,14 @@ def _track_bautin_folds(folds_at: dict, bautin: list, R0: float) -> tuple[list, 
     sides = {}
     for sign in (-1.0, 1.0):
         ks = sorted((k for k in folds_at if sign * (k - Kn_b) > 0), key=lambda k: abs(k - Kn_b))
-        prev = {"R": R0, "amplitude_omega1": 0.0}
+        prev = {"R": R0, "amplitude": 0.0}
         path = []
         for k in ks:
             cand = folds_at[k]
             if not cand:
                 break
             f = min(cand, key=lambda f: abs(f["R"] - prev["R"]) / max(R0, 1e-12)
-                    + abs(f["amplitude_omega1"] - prev["amplitude_omega1"]) / max(1.0, prev["amplitude_omega1"]))
+                    + abs(f["amplitude"] - prev["amplitude"]) / max(1.0, prev["amplitude"]))
             if path and (abs(f["R"] - prev["R"]) > 0.2 * R0):
                 break
             if not path and abs(f["R"] - R0) > 0.05 * R0:
@@ -308,14 +308,14 @@ def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, si
     st = integrate_batch(compiled_rhs(model), np.array(X0), np.array(P), np.array(Xeq), settings.t_end,
                          simulation.bound, simulation.window, iw)
     out = [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
-                               st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, simulation)[0]
+                               st.amp_measured[j], st.period[j] if np.isfinite(st.period[j]) else None, simulation)[0]
            for j in range(len(X0))]
     for k, row in enumerate(meta):
         small, large = out[2 * k], out[2 * k + 1]
         row.update(small_start=small, large_start=large)
         # Near the boundaries the equilibrium decays too slowly to finish in any span: a small
         # start that stays an order of magnitude below the large cycle has not left it.
-        a_small, a_large = float(st.amp_w1[2 * k]), float(st.amp_w1[2 * k + 1])
+        a_small, a_large = float(st.amp_measured[2 * k]), float(st.amp_measured[2 * k + 1])
         stays = small == "decays" or (np.isfinite(a_small) and a_small < 0.1 * max(a_large, 1e-3)
                                       and not np.isfinite(st.t_diverge[2 * k]))
         label = row["label"]

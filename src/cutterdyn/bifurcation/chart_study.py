@@ -37,6 +37,7 @@ class ChartAxes:
     at_values: tuple[float, ...]
     x_range: tuple[float, float]
     at_range: tuple[float, float]
+    measured: str  # the model's measured state, whose amplitude the folds give
 
     @property
     def places(self) -> dict[str, str]:
@@ -45,10 +46,11 @@ class ChartAxes:
 
     @property
     def names(self) -> dict[str, str]:
-        """The chart's result keys renamed after the axes (``R_from`` becomes ``<x>_from``, ...)."""
+        """The chart's result keys renamed after the axes (``R_from`` becomes ``<x>_from``, ...) and
+        the measured state (``amplitude`` becomes ``amplitude_<state>``)."""
         x = self.x
         return {"R": x, "Kn": self.y, "Kc": self.at, "R_from": f"{x}_from", "R_to": f"{x}_to",
-                "R_sample": f"{x}_sample"}
+                "R_sample": f"{x}_sample", "amplitude": f"amplitude_{self.measured}"}
 
     def rename(self, rows: Sequence[Mapping]) -> list[dict]:
         """Rows of the chart's results with their keys named after the axes."""

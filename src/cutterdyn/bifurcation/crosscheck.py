@@ -66,11 +66,12 @@ def _nearest(points, R: float, rel: float, x: np.ndarray | None = None):
 def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float, float], context: Mapping,
                     runner: AutoRunner | None, settings: CycleSettings = CycleSettings(),
                     step: float = 1.0) -> list[dict]:
-    """Cross-check rows for one system and gains (see the module docstring); ``settings``: those
-    ``pic``'s cycle branches were continued with (their bounds); ``step``: :func:`auto_picture`'s."""
-    # A study's rows are tagged by its model's name; the paper's by the system and gains.
+    """Cross-check rows for one system and gains (see the module docstring); ``context``: the rows'
+    ``variant`` and the ``tag`` their branches are named by (a study's model's name, the paper's
+    system and gains); ``settings``: those ``pic``'s cycle branches were continued with (their
+    bounds); ``step``: :func:`auto_picture`'s."""
     pn = model.parameter_names[0]  # the continued parameter's name, in each row's quantity
-    tag = context.get("tag") or f"{context['system']} Kc={context['Kc']:g} Kn={context['Kn']:g}"
+    tag = context["tag"]
     if not pic.equilibria:
         return []
     auto = AutoPicture()
@@ -112,17 +113,17 @@ def crosscheck_rows(pic, model: StateModel, p: np.ndarray, R_range: tuple[float,
             # The same kind of point, near in R and in amplitude (AUTO may flag a point at a
             # branch's start that is no bifurcation; that one is not this one).
             same = [x for x in auto_special if AUTO_TYPES[x.type] == sp.type and abs(x.R - sp.R) < 0.05 * sp.R
-                    and abs(x.amplitude_omega1 - sp.amplitude_omega1) < 0.2 * max(sp.amplitude_omega1, 1e-12)]
+                    and abs(x.amplitude - sp.amplitude) < 0.2 * max(sp.amplitude, 1e-12)]
             x = min(same, key=lambda x: abs(x.R - sp.R)) if same else None
             rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} {pn} at {sp.R:.6g}", sp.R, x.R if x else None, "R"))
-            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} amplitude at {sp.R:.6g}", sp.amplitude_omega1,
-                             x.amplitude_omega1 if x else None, "amplitude"))
+            rows.append(_row(context, f"{tag} {b.id}", f"{sp.type} amplitude at {sp.R:.6g}", sp.amplitude,
+                             x.amplitude if x else None, "amplitude"))
         R = np.array([pt.R for pt in b.points])
         A = np.array([float(pt.amplitude[iw]) for pt in b.points])
         T = np.array([pt.T for pt in b.points])
         if len(R) < 4:
             continue
-        curves = [(np.array([x.R for x in ab.points]), np.array([x.amplitude_omega1 for x in ab.points]),
+        curves = [(np.array([x.R for x in ab.points]), np.array([x.amplitude for x in ab.points]),
                    np.array([x.period for x in ab.points])) for ab in family if len(ab.points) > 3]
         # Away from the Hopf point, where both engines' points are sparse in R for the amplitude.
         # Not on a located point: a fold's own rows compare it, and at a fold the orbit at a

@@ -110,18 +110,18 @@ class CycleContinuation(CycleEnds, Continuation):
     locate_bounds = True
 
     def __init__(self, problem: ShootingProblem, first: OrbitPoint, t: np.ndarray, *, R_range: tuple[float, float],
-                 settings: CycleSettings, hopf_period: float, branch_id: str, floor: np.ndarray, i_omega1: int,
+                 settings: CycleSettings, hopf_period: float, branch_id: str, floor: np.ndarray, i_measured: int,
                  must_grow: bool):
         super().__init__(settings.ds, settings.ds_max, settings.ds_min, settings.max_steps)
         self.max_iter = settings.max_iter
         self.pr, self.s, self.n = problem, settings, problem.n
-        self.R_range, self.floor, self.iw, self.must_grow = R_range, floor, i_omega1, must_grow
+        self.R_range, self.floor, self.iw, self.must_grow = R_range, floor, i_measured, must_grow
         self.hopf_period, self.period_max = hopf_period, settings.period_max_factor * hopf_period
         self.br = CycleBranch(id=branch_id, points=[first])
         self.u = np.concatenate([first.x0, [first.T, first.R]])
         self.origin = first.center.copy() if first.center.size else first.x0.copy()
         self.t = t
-        self.peak = self.first_peak = float(first.amplitude[i_omega1])
+        self.peak = self.first_peak = float(first.amplitude[i_measured])
         self.ref: tuple | None = None
 
     def scale(self, pt: OrbitPoint) -> np.ndarray:
@@ -341,7 +341,7 @@ class CycleContinuation(CycleEnds, Continuation):
 
 def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray, *, R_range: tuple[float, float],
                     settings: CycleSettings, hopf_period: float, branch_id: str = "PO1",
-                    amplitude_floor: np.ndarray | None = None, i_omega1: int = 0,
+                    amplitude_floor: np.ndarray | None = None, i_measured: int = 0,
                     must_grow: bool = False, kind: type[CycleContinuation] | None = None) -> CycleBranch:
     """Follow a branch of periodic orbits from a converged orbit ``first`` along ``t0``.
 
@@ -358,7 +358,7 @@ def continue_cycles(problem: ShootingProblem, first: OrbitPoint, t0: np.ndarray,
     n = problem.n
     floor = amplitude_floor if amplitude_floor is not None else np.full(n, 1e-9)
     cont = (kind or CycleContinuation)(problem, first, t0, R_range=R_range, settings=settings, hopf_period=hopf_period,
-                                       branch_id=branch_id, floor=floor, i_omega1=i_omega1, must_grow=must_grow)
+                                       branch_id=branch_id, floor=floor, i_measured=i_measured, must_grow=must_grow)
     # The tangent depends on the phase condition's reference: take it with this
     # continuation's (the first orbit itself), oriented like t0.
     sc = cont.scale(first)

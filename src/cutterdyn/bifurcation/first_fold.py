@@ -122,7 +122,7 @@ def find_first_fold(lm: LinearModel, forms: MultilinearForms, p: np.ndarray, R0:
     else:
         return FirstFold("not converged", note="every seed lies past a fold")
     br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
-                         amplitude_floor=floor, i_omega1=lm.model.measured_index, kind=FirstFoldContinuation)
+                         amplitude_floor=floor, i_measured=lm.model.measured_index, kind=FirstFoldContinuation)
     return _outcome(br)
 
 

@@ -24,12 +24,12 @@ from .shooting import OrbitPoint, ShootingProblem, _newton_step
 __all__ = ["branch_from_hopf", "cycles_from_hopf", "hopf_eigenvector", "first_cycle", "start_direction"]
 
 
-def _drop_start_artefacts(br: CycleBranch, i_omega1: int) -> None:
+def _drop_start_artefacts(br: CycleBranch, i_measured: int) -> None:
     """Drop special points on cycles too small to tell from the equilibrium (below 1 % of
     the branch's largest amplitude), on a branch whose seed had to shrink to converge: there
     the shooting is nearly singular and a test function can change sign without a bifurcation."""
-    peak = max((float(p.amplitude[i_omega1]) for p in br.points), default=0.0)
-    br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude_omega1 >= 0.01 * peak]
+    peak = max((float(p.amplitude[i_measured]) for p in br.points), default=0.0)
+    br.special = [sp for sp in br.special if sp.type == "END" or sp.amplitude >= 0.01 * peak]
 
 
 def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: float, x_eq: np.ndarray, *,
@@ -64,12 +64,12 @@ def branch_from_hopf(lm: LinearModel, forms, p: np.ndarray, R0: float, omega0: f
         return br, seed
     floor, t = start_direction(first, x_eq, R0)
     br = continue_cycles(problem, first, t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
-                         branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+                         branch_id=branch_id, amplitude_floor=floor, i_measured=iw, must_grow=True)
     if br.end == SHRANK_AT_START:
         # The offset test misjudged the way up the branch (it did on the derived controlled
         # model, eig_T35, Kn = 0.5, at R0 = 0.025918: 400 steps crawling on vanishing cycles).
         br = continue_cycles(problem, first, -t, R_range=R_range, settings=settings, hopf_period=2 * np.pi / omega0,
-                             branch_id=branch_id, amplitude_floor=floor, i_omega1=iw, must_grow=True)
+                             branch_id=branch_id, amplitude_floor=floor, i_measured=iw, must_grow=True)
     if z < seed_amplitude / 2:
         _drop_start_artefacts(br, iw)  # the seed had to shrink: the start is nearly singular
     return br, seed

@@ -29,7 +29,7 @@ __all__ = ["probe_large_cycles"]
 
 #: The probes sit this fraction of R below and above the family's fold or end.
 OFFSET = 0.01
-#: A cycle the simulation settles on is "large" when its omega1 amplitude is at least this
+#: A cycle the simulation settles on is "large" when its measured state's amplitude is at least this
 #: fraction of the family's largest.
 LARGE = 0.5
 
@@ -38,17 +38,21 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
                        simulation: SimulationSettings = SimulationSettings(), t_end: float = 600.0,
                        periods: int = 40) -> dict[str, dict]:
     """For each cycle branch of ``pic`` (a :class:`cutterdyn.bifurcation.picture.Picture`): its
-    largest cycle, the R where the family turns or ends, and the outcome of a simulation started
-    on its largest cycle within 2 % of R, at R (1 -/+ :data:`OFFSET`) times that R, over
+    largest cycle, the value R of the continued parameter where the family turns or ends, and the
+    outcome of a simulation started on its largest cycle within 2 % of R, at (1 -/+ :data:`OFFSET`) R, over
     ``t_end`` or ``periods`` of the largest cycle, whichever is longer; deviations are from the
     equilibrium branch the family is born on, and diverge at the simulation's bound or ten times
     the cycle's reach from it, whichever is larger.
 
-    Returns ``{branch id: {"largest": {...}, "edge": {...}, "probes": [...], "stable_large_cycle"}}``,
+    Returns ``{branch id: {"largest": {...}, "edge": {...}, "probes": [...], "stable_large_cycle"}}``
+    (keyed by the continued parameter's and the measured state's names: ``<parameter>``,
+    ``amplitude_<state>``),
     where ``stable_large_cycle`` is whether any probe settles on a cycle of at least :data:`LARGE`
     of the largest amplitude.
     """
     iw = lm.model.measured_index
+    # Keys and notes in the model's names (R and omega1 for the paper's).
+    par, amp = lm.continued, f"amplitude_{lm.model.measured_state}"
     out: dict[str, dict] = {}
     for b in pic.cycles:
         born = pic.origins.get(b.id, {}).get("hopf_branch")
@@ -69,11 +73,11 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
             q = with_continued(p, R)
             try:
                 x0 = orbit_at(ShootingProblem(lm, q), src, R).x0
-                start = f"the cycle of R = {src.R:.6g}, continued to this R"
+                start = f"the cycle of {par} = {src.R:.6g}, continued to this {par}"
             except RuntimeError:
                 x0 = src.x0
-                start = f"the cycle of R = {src.R:.6g} (it does not continue to this R)"
-            probes.append({"R": R, "start": start, "start_amplitude_omega1": float(src.amplitude[iw])})
+                start = f"the cycle of {par} = {src.R:.6g} (it does not continue to this {par})"
+            probes.append({par: R, "start": start, f"start_{amp}": float(src.amplitude[iw])})
             sizes.append(src)
             X0.append(x0)
             P.append(q)
@@ -89,13 +93,14 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
             for j, pr in enumerate(probes):
                 period = st.period[j] if np.isfinite(st.period[j]) else None
                 outcome, note = classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j],
-                                                    st.amp2[j], st.amp_w1[j], period, sim)
-                pr.update(outcome=outcome, note=note, amplitude_omega1=float(st.amp_w1[j]),
-                          large=bool(outcome == "limit_cycle" and st.amp_w1[j] >= LARGE * float(big.amplitude[iw])
-                                     and st.amp_w1[j] >= LARGE * pr["start_amplitude_omega1"]))
-        out[b.id] = {"largest": {"R": big.R, "amplitude_omega1": float(big.amplitude[iw]), "period": big.T,
+                                                    st.amp2[j], st.amp_measured[j], period, sim)
+                pr.update({"outcome": outcome, "note": note, amp: float(st.amp_measured[j]),
+                           "large": bool(outcome == "limit_cycle"
+                                         and st.amp_measured[j] >= LARGE * float(big.amplitude[iw])
+                                         and st.amp_measured[j] >= LARGE * pr[f"start_{amp}"])})
+        out[b.id] = {"largest": {par: big.R, amp: float(big.amplitude[iw]), "period": big.T,
                                  "stable": big.stable},
-                     "edge": {"type": edge.type, "R": R_e, "note": edge.note},
+                     "edge": {"type": edge.type, par: R_e, "note": edge.note},
                      "probes": probes, "stable_anywhere": any(q.stable for q in b.points),
                      "stable_large_cycle": any(pr.get("large") for pr in probes)}
     return out

@@ -27,11 +27,16 @@ from .equilibria import POINT_FIELDS, EquilibriumBranch, EquilibriumContinuation
 from .equilibrium_curve import equilibrium_curve
 from .points import SpecialPoint
 
-__all__ = ["Picture", "equilibrium_picture", "bifurcation_picture", "BRANCH_COLUMNS", "bistable_intervals", "flag_spans", "union_spans",
-           "cycle_spans", "simulated_cycles", "normal_form_overlay"]
+__all__ = ["Picture", "equilibrium_picture", "bifurcation_picture", "branch_columns", "bistable_intervals", "flag_spans",
+           "union_spans", "cycle_spans", "simulated_cycles", "normal_form_overlay"]
 
-BRANCH_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "kind", "R", "amplitude_omega1", "period", "stable",
-                  "max_multiplier", "n_unstable")
+
+def branch_columns(context: Sequence[str], parameter: str, measured: str, state_names: Sequence[str]) -> list[str]:
+    """The columns of :meth:`Picture.branch_rows`: the ``context`` columns (a stage's), the
+    continued parameter and the measured state's amplitude by their names, and each point's
+    state (``x0_<state>``)."""
+    return [*context, "branch", "kind", parameter, f"amplitude_{measured}", "period", "stable", "max_multiplier",
+            "n_unstable", *(f"x0_{s}" for s in state_names)]
 
 
 @dataclass
@@ -42,7 +47,8 @@ class Picture:
     cycles: list[CycleBranch] = field(default_factory=list)
     origins: dict = field(default_factory=dict)     # cycle branch id -> the Hopf point it starts at
     state_names: tuple = ()
-    measured_state: str = "omega1"  # the state the amplitudes are of (the model's measured_state)
+    measured_state: str = ""  # the state the amplitudes are of (the model's measured_state)
+    parameter: str = ""       # the continued parameter's name
 
     @property
     def special_points(self) -> list[SpecialPoint]:
@@ -50,32 +56,35 @@ class Picture:
         return [sp for b in self.equilibria for sp in b.special] + [sp for b in self.cycles for sp in b.special]
 
     def branch_rows(self, **context) -> list[dict]:
-        """Rows of the branch file: equilibria (amplitude 0) and cycles, with each cycle's start."""
+        """Rows of the branch file (:func:`branch_columns`): equilibria (amplitude 0) and cycles,
+        with each cycle's start."""
         iw = self.state_names.index(self.measured_state)
+        par, amp = self.parameter, f"amplitude_{self.measured_state}"
         rows = []
         for b in self.equilibria:
             for R, x, nu in zip(b.R, b.x, b.n_unstable):
-                rows.append({**context, "branch": b.id, "kind": "equilibrium", "R": R, "amplitude_omega1": 0.0,
+                rows.append({**context, "branch": b.id, "kind": "equilibrium", par: R, amp: 0.0,
                              "period": None, "stable": nu == 0, "max_multiplier": None, "n_unstable": nu,
                              **{f"x0_{s}": float(v) for s, v in zip(self.state_names, x)}})
         for b in self.cycles:
             for pt in b.points:
-                rows.append({**context, "branch": b.id, "kind": "cycle", "R": pt.R,
-                             "amplitude_omega1": float(pt.amplitude[iw]), "period": pt.T, "stable": pt.stable,
+                rows.append({**context, "branch": b.id, "kind": "cycle", par: pt.R,
+                             amp: float(pt.amplitude[iw]), "period": pt.T, "stable": pt.stable,
                              "max_multiplier": pt.max_multiplier,
                              "n_unstable": int(np.sum(np.abs(pt.multipliers) > 1.0)),
                              **{f"x0_{s}": float(v) for s, v in zip(self.state_names, pt.x0)}})
         return rows
 
     def folds_summary(self, **context) -> dict:
-        """This picture's entry of ``folds.json``: each cycle branch's start, end and folds, and the R
-        intervals where a stable equilibrium and a stable cycle coexist (``context``: variant,
-        system, gains)."""
+        """This picture's entry of ``folds.json``: each cycle branch's start, end and folds, and the
+        intervals of the continued parameter where a stable equilibrium and a stable cycle coexist
+        (``bistable_<parameter>``; ``context``: the stage's, e.g. variant, system, gains)."""
+        par, amp = self.parameter, f"amplitude_{self.measured_state}"
         return {"cycles": {b.id: {"from_hopf": self.origins[b.id], "end": b.end, "complete": b.complete,
                                   "n_points": len(b.points),
-                                  "folds": [{"R": sp.R, "amplitude_omega1": sp.amplitude_omega1}
+                                  "folds": [{par: sp.R, amp: sp.amplitude}
                                             for sp in b.special if sp.type == "LPC"]} for b in self.cycles},
-                "bistable_R": [list(iv) for iv in bistable_intervals(self)], **context}
+                f"bistable_{par}": [list(iv) for iv in bistable_intervals(self)], **context}
 
     def panel(self, label: str, variant: str, system: str, Kn: float) -> dict:
         """This picture as a panel of :func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`:
@@ -87,16 +96,18 @@ class Picture:
                 + [{"kind": "cycle", "R": [pt.R for pt in b.points],
                     "amplitude": [float(pt.amplitude[iw]) for pt in b.points],
                     "stable": [pt.stable for pt in b.points]} for b in self.cycles],
-                "special": [{"type": sp.type, "R": sp.R, "amplitude": sp.amplitude_omega1}
+                "special": [{"type": sp.type, "R": sp.R, "amplitude": sp.amplitude}
                             for sp in self.special_points]}
 
 
-def simulated_cycles(summary: Sequence[Mapping], variant: str, system: str, Kc: float, Kn: float) -> list:
-    """(case, R, ω1 amplitude) of each simulated figure case that ends on a limit cycle at these
-    gains (``summary.csv`` rows), for a diagram's overlay."""
-    return [(s_["case"], float(s_["R"]), float(s_["amplitude_omega1"])) for s_ in summary
+def simulated_cycles(summary: Sequence[Mapping], variant: str, system: str, Kc: float, Kn: float,
+                     parameter: str, amplitude: str) -> list:
+    """(case, parameter, amplitude) of each simulated figure case that ends on a limit cycle at
+    these gains (``summary.csv`` rows, their continued parameter and amplitude under the keys
+    ``parameter`` and ``amplitude``), for a diagram's overlay."""
+    return [(s_["case"], float(s_[parameter]), float(s_[amplitude])) for s_ in summary
             if s_["variant"] == variant and s_["outcome"] == "limit_cycle" and s_.get("system") in (None, system)
-            and s_["amplitude_omega1"] not in ("", None)
+            and s_[amplitude] not in ("", None)
             and np.isclose(float(s_.get("Kc") or 0.0), Kc) and np.isclose(float(s_.get("Kn") or 0.0), Kn)]
 
 
@@ -268,7 +279,8 @@ def bifurcation_picture(lm: LinearModel, forms: MultilinearForms, p: np.ndarray,
     eqs = equilibrium_picture(lm, p, R_range, forms, equilibrium_settings, seeds)
     LOG.info("equilibria: %d branches, %d points (%.1f s)", len(eqs), sum(len(b.R) for b in eqs),
              time.perf_counter() - t)
-    pic = Picture(equilibria=eqs, state_names=lm.model.state_names, measured_state=lm.model.measured_state)
+    pic = Picture(equilibria=eqs, state_names=lm.model.state_names, measured_state=lm.model.measured_state,
+                  parameter=lm.continued)
     hopf = [sp for b in eqs for sp in b.special if sp.type == "HB"]
     order = sorted(hopf, key=lambda h: (h.branch != eqs[0].id if eqs else True, -h.R))
     covered: dict[int, str] = {}

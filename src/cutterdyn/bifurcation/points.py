@@ -10,17 +10,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["SpecialPoint", "SPECIAL_POINT_COLUMNS", "EQUILIBRIUM_TYPES", "CYCLE_TYPES", "named_columns"]
+__all__ = ["SpecialPoint", "special_point_columns", "EQUILIBRIUM_TYPES", "CYCLE_TYPES", "named_columns"]
 
 #: Types of special points on equilibrium branches: Hopf, limit (fold) and branch points.
 EQUILIBRIUM_TYPES = ("HB", "LP", "BP")
 #: On cycle branches: fold, period doubling, Neimark–Sacker (torus), branch point of cycles.
 CYCLE_TYPES = ("LPC", "PD", "NS", "BPC")
 
-SPECIAL_POINT_COLUMNS = ("variant", "system", "Kc", "Kn", "branch", "type", "R", "amplitude_omega1", "period",
-                         "engine", "note")
-
 _FIXED = ("model", "branch", "type", "period", "note")
+
+
+def special_point_columns(context: tuple[str, ...], parameter: str, measured: str) -> tuple[str, ...]:
+    """The columns of :meth:`SpecialPoint.row`: the ``context`` columns (a stage's: the model's
+    variant, system and gains), then the point's, the continued parameter and the measured
+    state's amplitude by their names, and the engine."""
+    return (*context, "branch", "type", parameter, f"amplitude_{measured}", "period", "engine", "note")
 
 
 def named_columns(parameter: str, measured: str) -> tuple[str, ...]:
@@ -42,8 +46,9 @@ class SpecialPoint:
     branch : str
         Id of the branch it lies on.
     R : float
-    amplitude_omega1 : float
-        0 on an equilibrium branch.
+        The continued parameter's value.
+    amplitude : float
+        The measured state's (half its peak-to-peak); 0 on an equilibrium branch.
     period : float
         The cycle's period; for a Hopf point 2π/ω0; nan for LP and BP.
     x : numpy.ndarray
@@ -56,18 +61,20 @@ class SpecialPoint:
     type: str
     branch: str
     R: float
-    amplitude_omega1: float = 0.0
+    amplitude: float = 0.0
     period: float = float("nan")
     x: np.ndarray = field(default_factory=lambda: np.zeros(0))
     note: str = ""
     data: dict = field(default_factory=dict)
 
-    def row(self, **context) -> dict:
-        """The row of ``special_points.csv`` (``context``: variant, system, Kc, Kn, engine)."""
-        return {**context, "branch": self.branch, "type": self.type, "R": self.R,
-                "amplitude_omega1": self.amplitude_omega1, "period": self.period, "note": self.note}
+    def row(self, parameter: str, measured: str, **context) -> dict:
+        """The row of ``special_points.csv`` under :func:`special_point_columns` (``context``: the
+        stage's columns and the engine), the continued ``parameter`` and the ``measured`` state's
+        amplitude by their names."""
+        return {**context, "branch": self.branch, "type": self.type, parameter: self.R,
+                f"amplitude_{measured}": self.amplitude, "period": self.period, "note": self.note}
 
     def named_row(self, columns: tuple[str, ...], model: str) -> dict:
         """The row under :func:`named_columns` ``columns``, of the model named ``model``."""
-        return dict(zip(columns, (model, self.branch, self.type, self.R, self.amplitude_omega1, self.period,
+        return dict(zip(columns, (model, self.branch, self.type, self.R, self.amplitude, self.period,
                                   self.note)))

@@ -64,7 +64,7 @@ def basin_outcomes(model: StateModel, p: np.ndarray, slice_: BasinSlice, t_end: 
     st = integrate_batch(compiled_rhs(model), X0, np.tile(p, (N, 1)), np.tile(slice_.x_eq, (N, 1)), t_end,
                          settings.bound, settings.window, iw, rtol)
     return [classify_statistics(st.t_diverge[j], st.size0[j], st.r1[j], st.r2[j], st.amp1[j], st.amp2[j],
-                                st.amp_w1[j], st.period[j] if np.isfinite(st.period[j]) else None, settings)[0]
+                                st.amp_measured[j], st.period[j] if np.isfinite(st.period[j]) else None, settings)[0]
             for j in range(N)]
 
 

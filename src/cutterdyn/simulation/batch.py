@@ -33,7 +33,7 @@ class BatchStats:
         return self.raw[:, self.names.index(name)]
 
 
-_FIELDS = ("t_diverge", "size0", "r1", "r2", "amp1", "amp2", "amp_w1", "period", "n_cross")
+_FIELDS = ("t_diverge", "size0", "r1", "r2", "amp1", "amp2", "amp_measured", "period", "n_cross")
 
 
 #: Relative tolerance of :func:`integrate_batch` on the deviation from the equilibrium.
@@ -41,7 +41,7 @@ BATCH_RTOL = 1e-7
 
 
 def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarray, t_end: float,
-                    bound: float, window: float, i_omega1: int, rtol: float = BATCH_RTOL) -> BatchStats:
+                    bound: float, window: float, i_measured: int, rtol: float = BATCH_RTOL) -> BatchStats:
     """Integrate N trajectories in parallel and return their classification statistics.
 
     The Dormand–Prince 5(4) pair with error control on the deviation from the equilibrium
@@ -55,8 +55,8 @@ def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarra
         Initial states and the equilibria deviations are taken from.
     P : array (N, n_params)
     t_end, bound, window : float
-    i_omega1 : int
-        Index of omega1 (for the amplitude and period).
+    i_measured : int
+        Index of the measured state (for the amplitude and period).
     rtol : float
         Relative tolerance on the deviation.
 
@@ -64,7 +64,7 @@ def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarra
     -------
     BatchStats
         ``t_diverge`` (nan where none), ``size0``, ``r1``/``r2`` (largest deviation in the
-        last two windows), ``amp1``/``amp2`` (largest half peak-to-peak), ``amp_w1``,
+        last two windows), ``amp1``/``amp2`` (largest half peak-to-peak), ``amp_measured``,
         ``period``, ``n_cross``.
     """
     if not (0.0 < rtol < 1.0):
@@ -73,7 +73,7 @@ def integrate_batch(rhs: Callable, X0: np.ndarray, P: np.ndarray, Xeq: np.ndarra
     P = np.ascontiguousarray(P, dtype=np.float64)
     Xeq = np.ascontiguousarray(Xeq, dtype=np.float64)
     out = np.empty((X0.shape[0], len(_FIELDS)))
-    rhs.integrate(X0, P, Xeq, float(t_end), float(rtol), float(bound), float(window), int(i_omega1), out)
+    rhs.integrate(X0, P, Xeq, float(t_end), float(rtol), float(bound), float(window), int(i_measured), out)
     return BatchStats(out, _FIELDS)
 
 

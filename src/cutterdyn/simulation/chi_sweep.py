@@ -26,13 +26,13 @@ __all__ = ["case_outcomes", "case_outcomes_at"]
 def case_outcomes(models: Mapping[tuple[str, str], StateModel], params: Mapping[str, float], case: Case,
                   variant: str, chi_values: Sequence[float], settings: SimulationSettings,
                   rtol: float) -> list[tuple[str, float, str]]:
-    """(outcome, omega1 amplitude or nan, note) of one case at each chi, integrated as one batch."""
+    """(outcome, the measured state's amplitude or nan, note) of one case at each chi, integrated as one batch."""
     return case_outcomes_at(models, [{**params, "chi": float(c)} for c in chi_values], case, variant, settings, rtol)
 
 
 def case_outcomes_at(models: Mapping[tuple[str, str], StateModel], points: Sequence[Mapping[str, float]], case: Case,
                      variant: str, settings: SimulationSettings, rtol: float) -> list[tuple[str, float, str]]:
-    """(outcome, omega1 amplitude or nan, note) of one case at each parameter point (the case's
+    """(outcome, the measured state's amplitude or nan, note) of one case at each parameter point (the case's
     R and gains set), integrated as one batch."""
     key = (variant, case.system)
     lm = linear_model(models[key])
@@ -53,6 +53,6 @@ def case_outcomes_at(models: Mapping[tuple[str, str], StateModel], points: Seque
             continue
         period = st.period[k] if np.isfinite(st.period[k]) else None
         outcome, note = classify_statistics(st.t_diverge[k], st.size0[k], st.r1[k], st.r2[k], st.amp1[k],
-                                            st.amp2[k], st.amp_w1[k], period, settings)
-        res.append((outcome, float(st.amp_w1[k]) if outcome == "limit_cycle" else float("nan"), note))
+                                            st.amp2[k], st.amp_measured[k], period, settings)
+        res.append((outcome, float(st.amp_measured[k]) if outcome == "limit_cycle" else float("nan"), note))
     return res

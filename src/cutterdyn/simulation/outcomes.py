@@ -43,11 +43,11 @@ def _period(t: np.ndarray, y: np.ndarray) -> float | None:
 
 
 def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: float, amp1: float, amp2: float,
-                        amp_w1: float, period: float | None, settings: SimulationSettings) -> tuple[str, str]:
+                        amp_measured: float, period: float | None, settings: SimulationSettings) -> tuple[str, str]:
     """The classification rule, on window statistics (shared by every integrator).
 
     ``r1``, ``r2``: largest deviation in the last-but-one and last window; ``amp1``,
-    ``amp2``: largest half peak-to-peak oscillation there; ``amp_w1``: that of the measured
+    ``amp2``: largest half peak-to-peak oscillation there; ``amp_measured``: that of the measured
     state in the last window; ``period`` from its crossings (None if too few).
     The deviation has decayed when it ends below ``decay_tol`` of its start or is still
     shrinking; a cycle when the oscillation is steady to ``cycle_tol``; anything else
@@ -61,7 +61,7 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
     if r2 <= settings.decay_tol * size0:
         return "decays", f"deviation fell to {r2 / size0:.3g} of its start"
     steady = abs(amp2 - amp1) <= settings.cycle_tol * max(amp1, 1e-300)
-    oscillating = period is not None and np.isfinite(period) and amp_w1 > 1e-6 * size0
+    oscillating = period is not None and np.isfinite(period) and amp_measured > 1e-6 * size0
     if steady and oscillating:
         return "limit_cycle", f"amplitude steady to {abs(amp2 / amp1 - 1):.2g} between the last two windows"
     if r2 < r1 * (1 - settings.cycle_tol):
@@ -70,7 +70,7 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
         return "other", "settles away from the equilibrium"
     if r2 > r1 * (1 + settings.cycle_tol):
         return "other", f"growing without reaching the bound (last/previous window {r2 / r1:.3g})"
-    if steady and amp_w1 > 1e-6 * size0:
+    if steady and amp_measured > 1e-6 * size0:
         # A cycle, most likely, but its period is not timed: say what would decide it.
         return "other", ("an oscillation of steady amplitude whose period the last window does not time (too few "
                          "crossings): a longer t_end decides whether it is a limit cycle")
@@ -79,7 +79,7 @@ def classify_statistics(t_diverge: float | None, size0: float, r1: float, r2: fl
 
 
 def classify(traj: Trajectory, state_names: Sequence[str], settings: SimulationSettings,
-             measured: str = "omega1") -> Outcome:
+             measured: str) -> Outcome:
     """Classify a trajectory: ``decays``, ``limit_cycle``, ``diverges`` or ``other``
     (see :func:`classify_statistics` for the rule); the period is that of ``measured``."""
     if traj.t_diverge is not None:

@@ -51,7 +51,8 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
     at_values = at_values if at_values is not None else [float(params[at])]  # the scenario's own value
     axes = ChartAxes(x, y, at, tuple(at_values),
                      tuple(R_range) if x == "R" else tuple(float(v) for v in chart["x_range"]),
-                     tuple(Kc_range) if at == "Kc" else tuple(float(v) for v in chart["at_range"]))
+                     tuple(Kc_range) if at == "Kc" else tuple(float(v) for v in chart["at_range"]),
+                     models[(variants[0], "controlled")].measured_state)
     names = axes.names
     summary, checks = {}, []
     for v in variants:
@@ -87,7 +88,7 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
         write_csv(axes.rename(hopf_rows), [names[k] for k in ("Kc", "R")] + ["omega0", "l1"],
                   out_dir / f"hopf_curve_{v}.csv")
         write_json(axes.rename(bautin), out_dir / f"bautin_{v}.json")
-        write_csv(axes.rename(lpc_rows), [names[k] for k in ("Kc", "Kn", "R")] + ["amplitude_omega1", "period"],
+        write_csv(axes.rename(lpc_rows), [names[k] for k in ("Kc", "Kn", "R", "amplitude")] + ["period"],
                   out_dir / f"lpc_curve_{v}.csv")
         write_csv(axes.rename(region_rows), [names.get(k, k) for k in REGION_COLUMNS], out_dir / f"regions_{v}.csv")
         summary[v] = per_Kc

@@ -10,8 +10,8 @@ from typing import Mapping, Sequence
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.cycles import CycleSettings
 from ..bifurcation.large_cycle import probe_large_cycles
-from ..bifurcation.picture import BRANCH_COLUMNS, bifurcation_picture, normal_form_overlay, simulated_cycles
-from ..bifurcation.points import SPECIAL_POINT_COLUMNS
+from ..bifurcation.picture import bifurcation_picture, branch_columns, normal_form_overlay, simulated_cycles
+from ..bifurcation.points import special_point_columns
 from ..figures.diagrams import plot_bifurcation_diagram
 from ..files import write_csv, write_json
 from ..linear.numeric import linear_model
@@ -44,6 +44,11 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
     settings = CycleSettings.from_config(continuation)
     sim = SimulationSettings.from_config(simulation)
     info, panels, special_rows, check_rows = {}, {v: [] for v in variants}, [], []
+    # The files' columns: the stage's context, then the continued parameter and the measured
+    # state by the models' names (R and omega1 for the paper's).
+    context_columns = ("variant", "system", "Kc", "Kn")
+    first = next(iter(models.values()))
+    parameter, measured = first.parameter_names[0], first.measured_state
     for spec in continuation.get("branches", []):
         system = spec["system"]
         Kc, Kn = branch_gains(spec)
@@ -58,17 +63,18 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             print(f"{label}: {len(pic.equilibria)} equilibrium and {len(pic.cycles)} cycle branches",
                   file=sys.stderr, flush=True)
             rows += pic.branch_rows(**context)
-            special_rows += [sp.row(**context, engine="cutterdyn") for sp in pic.special_points]
+            special_rows += [sp.row(parameter, measured, **context, engine="cutterdyn") for sp in pic.special_points]
             info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, sim)}
-            check_rows += crosscheck_rows(pic, m, pv, R_range, context, auto_runner, settings)
+            check_rows += crosscheck_rows(pic, m, pv, R_range, {**context, "tag": f"{system} Kc={Kc:g} Kn={Kn:g}"},
+                                          auto_runner, settings)
             panel = pic.panel(label, v, system, Kn)
-            panel["simulated"] = simulated_cycles(simulations, v, system, Kc, Kn)
+            panel["simulated"] = simulated_cycles(simulations, v, system, Kc, Kn, parameter, f"amplitude_{measured}")
             panel["normal_form"] = normal_form_overlay(normal_forms.get(v) or {}, params["chi"], system, Kc, Kn,
                                                        R_range)
             panels[v].append(panel)
-        x0_cols = [f"x0_{s_}" for s_ in models[(variants[0], system)].state_names]
-        write_csv(rows, list(BRANCH_COLUMNS) + x0_cols, out_dir / f"branch_{branch_tag(spec)}.csv")
-    write_csv(special_rows, SPECIAL_POINT_COLUMNS, out_dir / "special_points.csv")
+        write_csv(rows, branch_columns(context_columns, parameter, measured, models[(variants[0], system)].state_names),
+                  out_dir / f"branch_{branch_tag(spec)}.csv")
+    write_csv(special_rows, special_point_columns(context_columns, parameter, measured), out_dir / "special_points.csv")
     write_csv(check_rows, CROSSCHECK_COLUMNS, out_dir / "crosscheck.csv")
     write_json(info, out_dir / "folds.json")
     for v in variants:

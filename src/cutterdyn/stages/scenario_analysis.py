@@ -81,11 +81,10 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     warnings = find_singular_places(factors, model, p, pic.equilibria, (lo, hi))
     for w in warnings:
         LOG.warning("%s: %s", name, w)
-    context = {"variant": model.variant, "system": model.system, "Kc": 0.0, "Kn": 0.0}
     columns = named_columns(sc.continuation_parameter, model.measured_state)
     special = [sp.named_row(columns, model.variant) for sp in pic.special_points]
     with timed_stage(f"{where}: cross-check by AUTO-07p"):
-        check = crosscheck_rows(pic, model, p, (lo, hi), {**context, "tag": model.variant}, auto_runner,
+        check = crosscheck_rows(pic, model, p, (lo, hi), {"variant": model.variant, "tag": model.variant}, auto_runner,
                                 step=auto_step((lo, hi)))
     analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
                 "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,

@@ -30,8 +30,8 @@ class AutoPoint:
         return self.values["PAR(1)"]
 
     @property
-    def amplitude_omega1(self) -> float:
-        """Half the peak-to-peak of ω1 (PVLS's PAR(20) - PAR(21)); 0 on an equilibrium."""
+    def amplitude(self) -> float:
+        """Half the peak-to-peak of the measured state (PVLS's PAR(20) - PAR(21)); 0 on an equilibrium."""
         return 0.5 * (self.values["PAR(20)"] - self.values["PAR(21)"])
 
     @property

@@ -30,7 +30,7 @@ def demote_degenerate(branch: AutoBranch, hopf_R: Sequence[float]) -> AutoBranch
     fire on those cycles (plp: an LPC at 4.65045924 with amplitude 7e-4 of the family's, beside
     the Hopf point 4.6504578; a BPC at 3.4999538 beside the other), points no refinement of the
     cycles confirms. They are kept as points of the branch, their type cleared."""
-    amp = [abs(q.amplitude_omega1) for q in branch.points]
+    amp = [abs(q.amplitude) for q in branch.points]
     peak = max(amp, default=0.0)
     out = []
     for q, a in zip(branch.points, amp):
@@ -52,7 +52,7 @@ def cut_at_hopf(branch: AutoBranch) -> AutoBranch:
     pts = branch.points
     peak = 0.0
     for k, q in enumerate(pts):
-        a = abs(q.amplitude_omega1)
+        a = abs(q.amplitude)
         peak = max(peak, a)
         if k == 0 or "PAR(25)" not in q.values:
             continue

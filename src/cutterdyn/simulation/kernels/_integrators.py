@@ -89,7 +89,7 @@ def integrate_adaptive(rhs, X0, P, Xeq, t_end, rtol, bound, window, iw, out):
 
     ``out`` row k: time of divergence past ``bound`` (nan if none), initial deviation, the
     largest deviation in each of the last two windows (each ``window`` of the span), the
-    largest half peak-to-peak over the states in each, omega1's in the last, its period from
+    largest half peak-to-peak over the states in each, the measured state's in the last, its period from
     upward crossings in the last window, and their count.
 
     The error is measured on the deviation from the equilibrium, relative to itself
