@@ -30,27 +30,26 @@ def find_equilibria(lm: LinearModel, p: np.ndarray, omega_range: tuple[float, fl
                     n_starts: int = 41, box: float = 1e6) -> list[np.ndarray]:
     """Find the equilibria of a model in a searched region by multistart Newton.
 
-    Starts lie along the speed axis (omega1 = omega2 = w for w in ``omega_range``; the
-    other states 0), since at any equilibrium omega1 = omega2. Solutions are kept
-    inside the box ``|x_i| <= box`` and ``omega`` in range, and de-duplicated. A model
-    without the paper's speeds (one the config gives by its equations) is started on the
-    diagonal instead, every state w, and its solutions kept inside the box.
+    Starts lie along the model's search axes (:attr:`StateModel.search_axes`: each of those
+    states w for w in ``omega_range``, the others 0): for the paper's drive its two speeds,
+    equal at any equilibrium, and a solution's speed kept in range; for a model the config
+    gives, the diagonal, every state w. Solutions are kept inside the box ``|x_i| <= box``
+    and de-duplicated.
 
     Returns
     -------
     list of numpy.ndarray
         Sorted by distance from the origin; empty if none was found.
     """
-    names = lm.model.state_names
-    speeds = all(n in names for n in ("omega1", "omega2"))
-    iw = [names.index(n) for n in ("omega1", "omega2")] if speeds else list(range(lm.n))
+    axes, bounded = lm.model.search_axes
+    iw = list(axes)
     found: list[np.ndarray] = []
     lo, hi = omega_range
     for w in np.unique(np.concatenate([[0.0], np.linspace(lo, hi, n_starts)])):
         x0 = np.zeros(lm.n)
         x0[iw] = w
         x = lm.newton(x0, p)
-        if x is None or np.max(np.abs(x)) > box or (speeds and not lo - 1e-9 <= x[iw[0]] <= hi + 1e-9):
+        if x is None or np.max(np.abs(x)) > box or (bounded and not lo - 1e-9 <= x[iw[0]] <= hi + 1e-9):
             continue
         if all(np.max(np.abs(x - y)) > 1e-7 * (1 + np.max(np.abs(y))) for y in found):
             found.append(x)

@@ -92,6 +92,17 @@ class StateModel:
         return self.state_names.index(self.measured_state)
 
     @property
+    def search_axes(self) -> tuple[tuple[int, ...], bool]:
+        """The states a multistart equilibrium search sets to each start value w (the others
+        0), and whether a solution's first such state must lie in the searched range: the
+        paper's drive's two speeds, equal at every equilibrium of eq (17); every state of a
+        configured model, unbounded (its equilibria may lie anywhere on the diagonal's way)."""
+        if self.system == CONFIGURED:
+            return tuple(range(len(self.own_states))), False
+        names = self.state_names
+        return (names.index("omega1"), names.index("omega2")), True
+
+    @property
     def states(self) -> list[sp.Symbol]:
         """State symbols, in order."""
         return [symbol(n) for n in self.state_names]
