@@ -12,7 +12,7 @@ import numpy as np
 import yaml
 
 HERE = Path(__file__).parent
-DEMOS = ("ab", "abc", "fhn", "lrz", "plp", "pp2", "ppp", "pp3", "tor", "chu")
+DEMOS = ("ab", "abc", "fhn", "lrz", "phs", "plp", "pp2", "ppp", "pp3", "tor", "chu")
 #: Relative tolerances: a point's parameter and period; a homoclinic limit and the other ends.
 TOL = {"value": 1e-5, "period": 1e-4, "homoclinic": 1e-3, "end": 1e-4}
 CYCLE_TYPES = ("LPC", "PD", "NS", "BPC")

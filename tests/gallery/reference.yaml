@@ -1,4 +1,4 @@
-# AUTO-07p's answers on ten of its own demos (github auto-07p/auto-07p, demos/), the reference of the
+# AUTO-07p's answers on eleven of its own demos (github auto-07p/auto-07p, demos/), the reference of the
 # gallery tests (tests/test_gallery.py) and of benchmarks/bench_gallery.py.
 #
 # How they were made: AUTO-07p 0.9.2 (Debian) on each demo's own .f90 and c.* files, its equilibrium
@@ -94,6 +94,15 @@ pp3:
        end: {type: hopf, value: 0.1064150612}}
     - {hopf: 0.5038349652, points: [{type: BPC, value: 0.3012348964, period: 8.2762313}],
        end: {type: hopf, value: 0.2293569728}}
+phs:
+  equilibria: [{type: HB, value: 0.0, note: "AUTO at the demo's settings: -3.0e-9 (EPSS = 1e-4); exactly 0, where the trace -p vanishes"}]
+  cycles:
+    # c.phs.2 (ILP = 0): the family at p = 0 (|p| < 6e-9 at every point) up to period 1.02e8,
+    # max u1 -> 1, the saddle; the vertical family of a conservative system, so no folds. (The own
+    # engine reaches this end in 399 of its 400 steps: on a family that is not isolated its
+    # tangent turns from step to step, a third of the steps are refused and the median step is
+    # 1/400 of the largest.)
+    - {hopf: 0.0, points: [], end: {type: homoclinic, value: 0.0}}
 tor:
   equilibria: [{type: HB, value: -0.589336508}, {type: BP, value: -0.5000000001}]
   period_max: 42.66
