@@ -528,3 +528,16 @@ def test_an_equilibrium_where_the_model_is_undefined_is_one_line_naming_it():
     # Away from the pole the branch u = -1 is followed.
     X = follow_equilibrium(lm, np.array([0.5]), np.linspace(0.5, 1.0, 5), np.array([-1.0, 0.0]))
     assert_allclose(X, np.tile([-1.0, 0.0], (5, 1)), atol=1e-12)
+
+
+def test_a_configured_models_equilibria_are_searched_on_its_diagonal_whatever_its_states_are_named():
+    """States named like the paper's speeds do not make a model the paper's drive: its
+    equilibrium at omega1 = 600, beyond the paper's speed window of +-500, is found (the
+    paper's search axes and window dropped it)."""
+    from cutterdyn.linear.equilibria import find_equilibria
+
+    model = configured_model("speeds", {"states": ["I", "omega1", "omega2"], "parameters": {"mu": 600.0},
+                                        "equations": {"I": "-I", "omega1": "mu - omega1", "omega2": "omega1 - omega2"}})
+    assert model.search_axes == ((0, 1, 2), False)
+    (x,) = find_equilibria(LinearModel(model), np.array([600.0]))
+    assert_allclose(x, [0.0, 600.0, 600.0], atol=1e-9)
