@@ -84,3 +84,17 @@ def test_a_linear_centre_gets_no_special_points():
     assert br.end.startswith("amplitude bound reached")
     assert_allclose([pt.R for pt in br.points], 1.0, atol=1e-9)
 
+
+
+def test_a_conservative_familys_steps_are_not_split_by_its_rounding():
+    """AUTO-07p's demo phs at p = 0 is conservative, H = u1²/2 − u1³/3 + u2²/2: its family is
+    vertical and ends at the saddle (1, 0)'s homoclinic orbit. The branch-point test is rounding
+    there, as the fold's is; it split a third of the steps, and the family took 399 of its 400
+    (it now ends in a tenth of that)."""
+    pic = _picture(["u1", "u2"], ["-lam*u1 - u2", "u1*(1 - u1)"], (-1.0, 1.0))
+    (br,) = pic.cycles
+    assert [sp.type for sp in br.special] == ["HOM"] and abs(br.special[0].R) < 1e-12
+    assert len(br.points) <= 100
+    # On the way, each orbit is a level set of H: its period grows with its size toward the separatrix.
+    assert np.all(np.diff([pt.T for pt in br.points]) > -1e-9)
+

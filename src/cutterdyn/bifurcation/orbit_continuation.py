@@ -253,11 +253,12 @@ class OrbitContinuation(OrbitEnds, Continuation):
         if turn > self.s.max_turn and ds > self.s.ds_min:
             return None  # the tangent turned too far in one step: retry smaller
         b, a = tests_of(self.cur), tests_of(new)
-        if b["BPC"] * a["BPC"] < 0 and (ds > 0.01 or (b["LPC"] * a["LPC"] < 0 and ds > 16 * self.s.ds_min)):
+        if self.changes("BPC", b, a) and (ds > 0.01 or (self.changes("LPC", b, a) and ds > 16 * self.s.ds_min)):
             # A branch point inside a long step, where the arclength plane meets the other family too
             # and the corrector may land on it while the point is located; or a fold and a branch
             # point in one step (a multiplier through 1 twice): split the step until each is alone in
-            # a short one.
+            # a short one. Not on a vertical branch, whose sign changes are rounding (:meth:`changes`):
+            # split there, a conservative family crawled at a third of its steps refused.
             return None
         new.point = orbit_point(new, self.iw)
         self.last_ds = ds
