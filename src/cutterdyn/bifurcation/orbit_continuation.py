@@ -78,7 +78,12 @@ class OrbitContinuation(OrbitEnds, Continuation):
     def __init__(self, problem: CollocationProblem, first: OrbitState, *, lam_range: tuple[float, float],
                  settings, ref_period: float, branch_id: str, measured: int, start_center: np.ndarray,
                  hopf_start: bool = True):
-        super().__init__(settings.ds, settings.ds_max, settings.ds_min, settings.max_steps)
+        # The arclength spans every state, the period and λ: a step of ds_max changes each of n
+        # states' scaled values by about ds_max / sqrt(n + 2). The cap is set for up to five
+        # states (the paper's drive, AUTO's demos); a larger model keeps that relative change
+        # per state, or its families take steps sqrt(n/5) times shorter.
+        super().__init__(settings.ds, settings.ds_max * max(1.0, np.sqrt((problem.n + 2) / 7.0)), settings.ds_min,
+                         settings.max_steps)
         self.pr, self.s, self.n = problem, settings, problem.n
         self.lam_range, self.ref_period, self.iw = lam_range, ref_period, measured
         self.lam_scale = max(abs(lam_range[1] - lam_range[0]), 1e-12)
@@ -366,7 +371,7 @@ class OrbitContinuation(OrbitEnds, Continuation):
     # -- the ends --------------------------------------------------------------------------------
     def grow(self, step: float, new: OrbitState) -> float:
         if new.iterations <= 3:
-            return min(step * 1.5, self.s.ds_max)
+            return min(step * 1.5, self.ds_max)
         if new.iterations >= self.s.max_iter - 2:
             return max(step / 1.5, self.s.ds_min)
         return step
