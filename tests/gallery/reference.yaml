@@ -98,10 +98,7 @@ phs:
   equilibria: [{type: HB, value: 0.0, note: "AUTO at the demo's settings: -3.0e-9 (EPSS = 1e-4); exactly 0, where the trace -p vanishes"}]
   cycles:
     # c.phs.2 (ILP = 0): the family at p = 0 (|p| < 6e-9 at every point) up to period 1.02e8,
-    # max u1 -> 1, the saddle; the vertical family of a conservative system, so no folds. (The own
-    # engine reaches this end in 399 of its 400 steps: on a family that is not isolated its
-    # tangent turns from step to step, a third of the steps are refused and the median step is
-    # 1/400 of the largest.)
+    # max u1 -> 1, the saddle; the vertical family of a conservative system, so no folds.
     - {hopf: 0.0, points: [], end: {type: homoclinic, value: 0.0}}
 tor:
   equilibria: [{type: HB, value: -0.589336508}, {type: BP, value: -0.5000000001}]
