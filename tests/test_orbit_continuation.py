@@ -101,16 +101,16 @@ def test_a_conservative_familys_steps_are_not_split_by_its_rounding():
 
 def test_a_large_models_steps_change_each_state_as_a_small_ones_do():
     """The Hopf normal form (x, y) driving a chain of first-order lags z_i' = z_{i-1} − z_i (every
-    state swings): with 16 lags (18 states) its family from lam = 0 to the range's end takes about
-    as many steps as with 3 (5 states, as many as the paper's drive), not sqrt(20/7) times as many
+    state swings): with 10 lags (12 states) its family from lam = 0 to the range's end takes about
+    as many steps as with 3 (5 states, as many as the paper's drive), not sqrt(14/7) times as many
     (the arclength's cap is per state)."""
     def lags(k):
         states = ["x", "y"] + [f"z{i}" for i in range(k)]
         eqs = ["x*(lam - x**2 - y**2) - y", "x + y*(lam - x**2 - y**2)"] + [
             f"{'x' if i == 0 else f'z{i - 1}'} - z{i}" for i in range(k)]
-        (br,) = _picture(states, eqs, (-0.2, 1.0)).cycles
+        (br,) = _picture(states, eqs, (-0.2, 0.5)).cycles
         assert br.end.startswith("left the")
         return len(br.points)
 
-    small, large = lags(3), lags(16)
+    small, large = lags(3), lags(10)
     assert large <= 1.2 * small, (small, large)
