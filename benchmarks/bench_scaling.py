@@ -4,7 +4,9 @@ Each inertia is coupled to the next by K and C, the load's gamma and chi act on 
 states are I_q, m - 1 twist angles and m speeds (2m states). For each size the stages are timed
 in one process, each from a fresh model: the config check (``validate_config``), the derivation
 (``model_record``), the crossings over R on every equilibrium branch (what ``cutterdyn hopf``
-computes) and l1 at each Hopf point (``cutterdyn lyapunov``). The last line fits the growth
+computes), l1 at each Hopf point (``cutterdyn lyapunov``) and the continuation of equilibria and
+cycles (``cutterdyn continue``: the cycle families from every Hopf point, with how many reach
+their natural ends, not ``incomplete``). The last line fits the growth
 exponent of each stage's seconds in the number of states. With ``--auto`` AUTO-07p's Hopf
 points on the same model are set beside the own (``cutterdyn continue --engine auto``; minutes
 at 18 states).
@@ -58,6 +60,7 @@ def _timed(fn):
 def measure(m: int, work: Path) -> dict:
     """Seconds of each stage for ``m`` inertias, and the Hopf points found."""
     from cutterdyn.bifurcation.branch_crossings import crossings_on_branches
+    from cutterdyn.bifurcation.picture import bifurcation_picture
     from cutterdyn.linear.numeric import linear_model
     from cutterdyn.model import configured as configured_module
     from cutterdyn.nonlinear.lyapunov import crossing_records, multilinear_forms
@@ -74,8 +77,12 @@ def measure(m: int, work: Path) -> dict:
                                                               seeds=sc.equilibrium_seeds(sc.parameters, 0.01)))
     hopf = [c for c in crossings if c.kind == "hopf"]
     records, t_l1 = _timed(lambda: crossing_records(hopf, multilinear_forms(sc.model), sc.parameters))
+    pic, t_cont = _timed(lambda: bifurcation_picture(lm, multilinear_forms(sc.model), sc.parameters, (0.01, 0.2),
+                                                      seeds=sc.equilibrium_seeds(sc.parameters, 0.01)))
     del configured_module
     return {"inertias": m, "states": 2 * m, "check": t_check, "derive": t_derive, "crossings": t_cross, "l1": t_l1,
+            "continuation": t_cont, "families": len(pic.cycles),
+            "complete": sum(1 for b in pic.cycles if b.complete),
             "hopf": [r["value"] for r in records], "l1_values": [r["l1"] for r in records]}
 
 
@@ -102,12 +109,13 @@ def main(argv: list[str] | None = None) -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
-        print(f"{'inertias':>8} {'states':>6} {'check s':>8} {'derive s':>9} {'crossings s':>11} {'l1 s':>6} hopf")
+        print(f"{'inertias':>8} {'states':>6} {'check s':>8} {'derive s':>9} {'crossings s':>11} {'l1 s':>6} hopf "
+              f"{'continuation s':>14} families (complete)")
         for m in args.sizes:
             r = measure(m, work)
             rows.append(r)
             print(f"{m:8d} {2 * m:6d} {r['check']:8.2f} {r['derive']:9.2f} {r['crossings']:11.2f} {r['l1']:6.2f} "
-                  f"{len(r['hopf'])}", flush=True)
+                  f"{len(r['hopf']):4d} {r['continuation']:14.2f} {r['families']} ({r['complete']})", flush=True)
             if args.auto:
                 auto = _auto_hopf(m, work)
                 ours = sorted(r["hopf"])
@@ -116,8 +124,8 @@ def main(argv: list[str] | None = None) -> None:
                       f"not ours: {[f'{a:.9g}' for a in unmatched]}", flush=True)
     if len(rows) >= 2:
         n = np.log([r["states"] for r in rows])
-        fits = {k: np.polyfit(n, np.log([max(r[k], 1e-3) for r in rows]), 1)[0] for k in ("check", "derive", "crossings",
-                                                                                          "l1")}
+        fits = {k: np.polyfit(n, np.log([max(r[k], 1e-3) for r in rows]), 1)[0]
+                for k in ("check", "derive", "crossings", "l1", "continuation")}
         print("growth exponent in the states: " + ", ".join(f"{k} {v:.2f}" for k, v in fits.items()))
 
 
