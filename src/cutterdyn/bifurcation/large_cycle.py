@@ -51,7 +51,7 @@ def probe_large_cycles(pic, lm: LinearModel, p: np.ndarray,
     of the largest amplitude.
     """
     iw = lm.model.measured_index
-    # Keys and notes in the model's names (R and omega1 for the paper's).
+    # Keys and notes in the model's names (the continued parameter's and the measured state's).
     par, amp = lm.continued, f"amplitude_{lm.model.measured_state}"
     out: dict[str, dict] = {}
     for b in pic.cycles:

@@ -116,12 +116,17 @@ def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_s
         j = min(N, i + _SCAN_CHUNK)
         dR = R_values[i:j] - (R_values[i] if R_prev is None else R_prev)
         q = P[i] if R_prev is None else with_continued(p, R_prev)
-        if not np.all(np.isfinite(lm.jacobian(x, q))):
+        try:
+            slope = lm.equilibrium_derivative(x, q)
+        except np.linalg.LinAlgError:  # lstsq's SVD on a matrix that is not finite
+            slope = None
+        if slope is None or not np.all(np.isfinite(slope)):
             # A pole of f at the branch (a denominator, a singular mass matrix): no slope, no verdict.
+            what = ("its Jacobian" if not np.all(np.isfinite(lm.jacobian(x, q)))
+                    else f"its derivative in {lm.continued}")
             raise EquilibriumError(f"the model is undefined at the equilibrium ({', '.join(f'{v:.6g}' for v in x)}) "
-                                   f"at {lm.continued} = {q[0]:.6g}: its Jacobian is not finite there (a denominator "
+                                   f"at {lm.continued} = {q[0]:.6g}: {what} is not finite there (a denominator "
                                    "vanishes, or a mass matrix is singular)")
-        slope = lm.equilibrium_derivative(x, q)
         guess = x + dR[:, None] * slope[None, :]
         Xc, ok = lm.newton_batch(guess, P[i:j])
         # The batch may land on another branch where the predictor is poor: check each step.

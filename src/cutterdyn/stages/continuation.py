@@ -45,7 +45,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
     sim = SimulationSettings.from_config(simulation)
     info, panels, special_rows, check_rows = {}, {v: [] for v in variants}, [], []
     # The files' columns: the stage's context, then the continued parameter and the measured
-    # state by the models' names (R and omega1 for the paper's).
+    # state by the models' names (the paper's R and ω1).
     context_columns = ("variant", "system", "Kc", "Kn")
     first = next(iter(models.values()))
     parameter, measured = first.parameter_names[0], first.measured_state
