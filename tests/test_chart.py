@@ -28,27 +28,27 @@ def bautin_model():
 @pytest.mark.slow
 def test_chart_of_a_bautin_system(base_parameters):
     m = bautin_model()
-    ch = design_chart(m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(base_parameters), 0.0,
-                      (0.05, 0.15), ChartSettings(y_range=(0.0, 2.0), n_y=5, check_n_y=3, t_end=120.0),
-                      Kn_marks=[0.3])
+    ch = design_chart(m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(base_parameters),
+                      "Kn", "Kc", 0.0, (0.05, 0.15), ChartSettings(y_range=(0.0, 2.0), n_y=5, check_n_y=3, t_end=120.0),
+                      y_marks=[0.3])
     assert_allclose(ch.R0, 0.1, atol=1e-12)
     (b,) = ch.bautin
-    assert_allclose([b["Kn"], b["R"], b["omega0"]], [1.0, 0.1, 2.0], atol=1e-9)
+    assert_allclose([b["y"], b["R"], b["omega0"]], [1.0, 0.1, 2.0], atol=1e-9)
     assert_allclose(b["l2"], -4.0, rtol=1e-8)
     assert b["soft_side"] == "above"  # l1 = 2 (1 - Kn) / w < 0 for Kn > 1
     # The fold curve from the Bautin point, through the configured Kn = 0.3, on the analytic curve.
-    assert ch.lpc and any(np.isclose(f["Kn"], 0.3) for f in ch.lpc)
+    assert ch.lpc and any(np.isclose(f["y"], 0.3) for f in ch.lpc)
     for f in ch.lpc:
-        c = 1.0 - f["Kn"]
+        c = 1.0 - f["y"]
         assert_allclose(f["R"], 0.1 - c**2 / 40, atol=1e-8)
         assert_allclose(f["amplitude"], np.sqrt(c / 2), rtol=1e-4)
     # Regions at Kn = 0.3: stable below the fold, bistable up to the Hopf line, a stable cycle only above.
-    rows = [r for r in ch.regions if np.isclose(r["Kn"], 0.3)]
+    rows = [r for r in ch.regions if np.isclose(r["y"], 0.3)]
     assert [r["label"] for r in rows] == ["stable", "bistable", "soft"]
     assert_allclose(rows[1]["R_from"], 0.1 - 0.7**2 / 40, atol=1e-8)
     assert_allclose(rows[1]["R_to"], 0.1, atol=1e-10)
     # Above the Bautin point: no bistability, a soft onset.
-    rows = [r for r in ch.regions if np.isclose(r["Kn"], 2.0)]
+    rows = [r for r in ch.regions if np.isclose(r["y"], 2.0)]
     assert [r["label"] for r in rows] == ["stable", "soft"]
     counts = ch.check_counts()
     assert counts and all(c["agree"] == c["checked"] for c in counts.values()), counts
@@ -66,20 +66,28 @@ def moving_bautin_model():
                                                           2 * x + g * y]))
 
 
-def test_relabelled_parameters_give_the_same_field(base_parameters):
-    from cutterdyn.model.relabel import relabel_parameters
+def test_exchanged_parameters_give_the_same_field(base_parameters):
+    from cutterdyn.model.relabel import exchange_parameters
 
     m = moving_bautin_model()
-    p = parameter_vector({**base_parameters, "chi": 0.13, "kappa": 0.4, "gamma": 0.7})
-    rel, q = relabel_parameters(m, p, {"R": "chi", "Kn": "kappa", "Kc": "gamma"})
+    p = parameter_vector({**base_parameters, "chi": 0.13, "kappa": 0.4})
+    ex, q = exchange_parameters(m, p, "R", "chi")
     names = list(m.parameter_names)
-    assert (q[names.index("R")], q[names.index("Kn")], q[names.index("Kc")]) == (0.13, 0.4, 0.7)
-    assert (q[names.index("chi")], q[names.index("kappa")], q[names.index("gamma")]) == (0.1, 0.0, 0.0)
-    f, g = LinearModel(m), LinearModel(rel)
+    assert (q[names.index("R")], q[names.index("chi")], q[names.index("kappa")]) == (0.13, 0.1, 0.4)
+    f, g = LinearModel(m), LinearModel(ex)
     for x in np.random.default_rng(0).normal(size=(5, 4)):
         assert_allclose(g.rhs(x, q), f.rhs(x, p), rtol=1e-14)
-    with pytest.raises(ValueError, match="not distinct"):
-        relabel_parameters(m, p, {"R": "chi", "Kn": "chi"})
+    with pytest.raises(ValueError, match="not a parameter"):
+        exchange_parameters(m, p, "R", "nothing")
+
+
+def test_the_chart_refuses_its_continued_parameter_as_an_axis(base_parameters):
+    m = bautin_model()
+    args = (m, LinearModel(m), MultilinearForms(m), HigherForms(m), parameter_vector(base_parameters))
+    with pytest.raises(ValueError, match="y parameter 'R' must be a parameter of the model other than its continued"):
+        design_chart(*args, "R", "Kc", 0.0, (0.05, 0.15), ChartSettings())
+    with pytest.raises(ValueError, match="held parameter 'Kn' .* and y 'Kn'"):
+        design_chart(*args, "Kn", "Kn", 0.0, (0.05, 0.15), ChartSettings())
 
 
 @pytest.mark.slow

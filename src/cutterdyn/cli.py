@@ -240,7 +240,6 @@ def _chart(args: argparse.Namespace) -> dict:
     """The Bautin points and the fold-of-cycles curve of ``cutterdyn chart``."""
     from .bifurcation.chart import ChartSettings, design_chart
     from .linear.numeric import LinearModel
-    from .model.relabel import relabel_parameters
     from .nonlinear.lyapunov import MultilinearForms
     from .nonlinear.second_lyapunov import HigherForms
     from .parameters import parameter_vector
@@ -268,14 +267,13 @@ def _chart(args: argparse.Namespace) -> dict:
     if args.y in ("R", "Kc") or args.y not in model.parameter_names:
         raise ConfigError("--y", args.y, "must be a parameter of the controlled model other than R and Kc (one of "
                           + ", ".join(n for n in model.parameter_names if n not in ("R", "Kc")) + ")")
-    # The chart steps Kn: the chosen parameter is put in its place.
-    model, p = relabel_parameters(model, parameter_vector(params), {"Kn": args.y})
-    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model), p, args.Kc,
-                      tuple(args.R_range), ChartSettings(y_range=(lo, hi), n_y=args.n_y, check_n_y=0))
     y = args.y
-    return {"bautin": [{"Kc": b["Kc"], "R": b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]}
+    ch = design_chart(model, LinearModel(model), MultilinearForms(model), HigherForms(model),
+                      parameter_vector(params), y, "Kc", args.Kc, tuple(args.R_range),
+                      ChartSettings(y_range=(lo, hi), n_y=args.n_y, check_n_y=0))
+    return {"bautin": [{"Kc": b["held"], "R": b["R"], y: b["y"], "omega0": b["omega0"], "l2": b["l2"]}
                        for b in ch.bautin],
-            "lpc_curve": [{y: f["Kn"], "R": f["R"], f"amplitude_{model.measured_state}": f["amplitude"],
+            "lpc_curve": [{y: f["y"], "R": f["R"], f"amplitude_{model.measured_state}": f["amplitude"],
                            "period": f["period"]}
                           for f in ch.lpc]}
 

@@ -143,8 +143,8 @@ def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[floa
     return {"parameter": x, "y": y, "held": {held: float(p[sc.model.parameter_names.index(held)])},
             "measured_state": sc.model.measured_state,
             "hopf": {"value": ch.R0, "omega0": ch.omega0} if ch.R0 is not None else None,
-            "bautin": [{x: b["R"], y: b["Kn"], "omega0": b["omega0"], "l2": b["l2"]} for b in ch.bautin],
-            "lpc_curve": [{y: f["Kn"], x: f["R"], "amplitude": f["amplitude"], "period": f["period"]}
+            "bautin": [{x: b["R"], y: b["y"], "omega0": b["omega0"], "l2": b["l2"]} for b in ch.bautin],
+            "lpc_curve": [{y: f["y"], x: f["R"], "amplitude": f["amplitude"], "period": f["period"]}
                           for f in ch.lpc]}
 
 

@@ -1,21 +1,20 @@
-"""The controller design chart in (R, Kn): where the drive is safe, oscillates softly, or is bistable.
+"""The design chart in (x, y): where a system is safe, oscillates softly, or is bistable.
 
-The chart is written over the places R (continued), Kn (stepped) and Kc (held) of the
-parameter vector; any other pair of parameters is charted by putting them there
-(:func:`cutterdyn.model.relabel.relabel_parameters`). For one system and Kc:
+x is the model's continued parameter (its first; its values are the engine's ``R``), y a
+parameter stepped over a grid and ``held`` one held at a value, both by name. At one held
+value:
 
-- the Hopf curve of the operating equilibrium, by continuing its Hopf point in (R, Kn)
+- the Hopf curve of the operating equilibrium, by continuing its Hopf point in (x, y)
   (:func:`cutterdyn.bifurcation.codim2.continue_hopf_curve`), and the Bautin point on it,
-  with l2 there. At the paper's operating point Kn does not enter the linearization and
-  the curve is the line R = R0*(Kc); where the stepped parameter moves it, the Hopf points
-  are found anew at every step;
-- the fold-of-cycles (LPC) curve, by *dense one-parameter continuation*: at every Kn of
-  a grid (which holds the configured Kn values, so the curve passes through the folds of
-  their one-parameter branches), the cycle branches from the operating equilibrium's Hopf
-  points are continued in R and their folds located (:mod:`cutterdyn.bifurcation.cycles`);
-  the curve emanating from the Bautin point is followed from it by continuity in
-  (R, amplitude);
-- the regions, from the same branches: at each (R, Kn), whether the operating equilibrium
+  with l2 there. Where y does not enter the linearization (the paper's cubic gain at its
+  operating point) the curve is the line x = x0*; where y moves it, the Hopf points are
+  found anew at every step;
+- the fold-of-cycles (LPC) curve, by *dense one-parameter continuation*: at every y of a
+  grid (which holds the marked y values, so the curve passes through the folds of their
+  one-parameter branches), the cycle branches from the operating equilibrium's Hopf points
+  are continued in x and their folds located (:mod:`cutterdyn.bifurcation.cycles`); the
+  curve emanating from the Bautin point is followed from it by continuity in (x, amplitude);
+- the regions, from the same branches: at each (x, y), whether the operating equilibrium
   is stable and whether a stable cycle exists: ``stable`` (equilibrium stable and alone),
   ``bistable`` (stable equilibrium and a stable cycle), ``soft`` (a stable cycle only),
   ``unstable`` (neither);
@@ -34,7 +33,7 @@ from ..linear.numeric import LinearModel
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import MultilinearForms
 from ..nonlinear.second_lyapunov import HigherForms
-from ..parameters import with_parameters
+from ..parameters import with_continued, with_parameters
 from ..simulation.batch import integrate_batch
 from ..simulation.kernels.compiled import compiled_rhs
 from ..simulation.outcomes import classify_statistics
@@ -49,14 +48,14 @@ from .shooting import ShootingProblem, orbit_at
 __all__ = ["ChartSettings", "DesignChart", "design_chart", "REGION_LABELS", "REGION_COLUMNS"]
 
 REGION_LABELS = ("stable", "bistable", "soft", "unstable")
-REGION_COLUMNS = ("Kc", "Kn", "R_from", "R_to", "label", "equilibrium_stable", "stable_cycle", "R_sample",
+# The rows' keys: ``held`` and ``y`` the two parameters' values, ``R_*`` the continued one's.
+REGION_COLUMNS = ("held", "y", "R_from", "R_to", "label", "equilibrium_stable", "stable_cycle", "R_sample",
                   "small_start", "large_start", "agrees")
 
 
 @dataclass(frozen=True)
 class ChartSettings:
-    """The config's ``chart`` section, in the chart's places: x is continued where R is, y
-    stepped where Kn is (the stage relabels the model's parameters to put them there)."""
+    """The config's ``chart`` section: y's window and grid, x's grid, the simulated checks."""
 
     y_range: tuple[float, float] = (0.0, 12.0)
     n_y: int = 17
@@ -80,20 +79,21 @@ class ChartSettings:
 
 @dataclass
 class DesignChart:
-    """Everything the chart of one system, variant and Kc holds."""
+    """Everything the chart of one system at one held value holds (``R`` the continued
+    parameter's values, ``y`` and ``held`` the other two's)."""
 
-    Kc: float
-    R0: float | None = None                   # the boundary Hopf point R0*(Kc)
+    held: float
+    R0: float | None = None                   # the boundary Hopf point x0* at the held value
     omega0: float | None = None
     other_lines: list = field(default_factory=list)   # (type, R) of the other HB and the BP lines
-    bautin: list = field(default_factory=list)        # dicts Kc, R, Kn, omega0, l2
+    bautin: list = field(default_factory=list)        # dicts held, R, y, omega0, l2
     lpc: list = field(default_factory=list)           # the fold curve from the Bautin point
     other_folds: list = field(default_factory=list)   # every other fold found on the grid
     regions: list = field(default_factory=list)       # rows of REGION_COLUMNS
-    y_start: float = 0.0                              # the Kn at which the Hopf points are found first
-    hopf_line: list = field(default_factory=list)     # dicts R, Kn: the Hopf curve, where Kn moves it
-    special_at: list = field(default_factory=list)    # dicts type, R, Kn: other HB and BP points, where Kn moves them
-    Kn_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    y_start: float = 0.0                              # the y at which the Hopf points are found first
+    hopf_line: list = field(default_factory=list)     # dicts R, y: the Hopf curve, where y moves it
+    special_at: list = field(default_factory=list)    # dicts type, R, y: other HB and BP points, where y moves them
+    y_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
     R_grid: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def check_counts(self) -> dict:
@@ -112,30 +112,40 @@ def _inside(r: float, spans) -> bool:
 
 
 def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, higher: HigherForms,
-                 p: np.ndarray, Kc: float, R_range: tuple[float, float], settings: ChartSettings,
-                 Kn_marks: Sequence[float] = (), cycle_settings: CycleSettings = CycleSettings(),
+                 p: np.ndarray, y: str, held: str, held_value: float, R_range: tuple[float, float],
+                 settings: ChartSettings, y_marks: Sequence[float] = (),
+                 cycle_settings: CycleSettings = CycleSettings(),
                  simulation: SimulationSettings = SimulationSettings(), seeds: Sequence | None = None
                  ) -> DesignChart:
-    """The design chart of one system at one Kc (see the module docstring).
+    """The design chart of one system over (its continued parameter, ``y``) at ``held`` =
+    ``held_value`` (see the module docstring).
 
     Parameters
     ----------
-    Kn_marks : sequence of float
-        Kn values the grid must hold (the configured branches'), so the fold curve passes
+    y, held : str
+        The stepped and the held parameter, by name (neither the continued one).
+    R_range : (float, float)
+        The continued parameter's window.
+    y_marks : sequence of float
+        y values the grid must hold (the configured branches'), so the fold curve passes
         through their one-parameter folds.
     seeds : sequence of ndarray, optional
         The equilibria at the range's foot whose branch the chart is of (a scenario's, followed
         from its seed); None: the multistart search's first branch.
     """
-    chart = DesignChart(Kc=Kc)
+    names = model.parameter_names
+    for role, name in (("y", y), ("held", held)):
+        if name not in names or name == names[0] or (role == "held" and name == y):
+            raise ValueError(f"the chart's {role} parameter {name!r} must be a parameter of the model other than "
+                             f"its continued {names[0]!r}" + (f" and y {y!r}" if role == "held" else ""))
+    chart = DesignChart(held=held_value)
     lo, hi = settings.y_range
     pad = (hi - lo) / 12.0                # the Hopf curve is followed a little beyond the range
-    # The Hopf points are found first at the scenario's Kn (a law's gain at its value), else at
-    # Kn = 0, else at the range's foot.
-    names = model.parameter_names  # the places R, Kn and Kc (a relabelled model's axes)
-    Kn0 = float(p[names.index("Kn")])
-    chart.y_start = Kn0 if lo <= Kn0 <= hi else 0.0 if lo <= 0.0 <= hi else lo
-    q = with_parameters(p, names, Kc=Kc, Kn=chart.y_start)
+    # The Hopf points are found first at the vector's y (a law's gain at its value), else at
+    # y = 0, else at the range's foot.
+    y0 = float(p[names.index(y)])
+    chart.y_start = y0 if lo <= y0 <= hi else 0.0 if lo <= 0.0 <= hi else lo
+    q = with_parameters(p, names, **{held: held_value, y: chart.y_start})
     eqs = equilibrium_picture(lm, q, R_range, forms, EquilibriumSettings(), seeds=seeds)
     if not eqs:
         return chart
@@ -146,52 +156,52 @@ def design_chart(model: StateModel, lm: LinearModel, forms: MultilinearForms, hi
     h0 = hopf[0]
     chart.R0, chart.omega0 = h0.R, h0.data["omega0"]
     chart.other_lines = [("HB", s.R) for s in hopf[1:]] + [("BP", s.R) for s in eq1.special if s.type == "BP"]
-    # The Bautin point: the Hopf point continued in (R, Kn), l1 along it, its zero located.
-    q0 = with_parameters(q, names, R=h0.R)
-    curve = continue_hopf_curve(model, lm, forms, q0, "Kn", h0.x, h0.data["omega0"], R_range,
+    # The Bautin point: the Hopf point continued in (x, y), l1 along it, its zero located.
+    q0 = with_continued(q, h0.R)
+    curve = continue_hopf_curve(model, lm, forms, q0, y, h0.x, h0.data["omega0"], R_range,
                                 (lo - pad, hi + pad), higher=higher)
-    Kn_c, l1_c = np.array(curve.other), np.array(curve.l1)
-    # Kn enters no linearization at the paper's operating point (the Hopf line is vertical);
-    # another axis (a damping gain, say) moves the Hopf point, which is then found at every Kn.
+    y_c, l1_c = np.array(curve.other), np.array(curve.l1)
+    # y enters no linearization at the paper's operating point (the Hopf line is vertical);
+    # another axis (a damping gain, say) moves the Hopf point, which is then found at every y.
     moves = bool(curve.R) and np.ptp(curve.R) > 1e-8 * abs(h0.R)
     if moves:
-        chart.hopf_line = [{"R": r, "Kn": k} for r, k in zip(curve.R, curve.other) if lo <= k <= hi]
-    chart.bautin = [{"Kc": Kc, "R": b.R, "Kn": b.gains["Kn"], "omega0": b.omega0, "l2": b.l2,
+        chart.hopf_line = [{"R": r, "y": k} for r, k in zip(curve.R, curve.other) if lo <= k <= hi]
+    chart.bautin = [{"held": held_value, "R": b.R, "y": b.gains[y], "omega0": b.omega0, "l2": b.l2,
                      # l1 < 0 (a soft, supercritical onset) on this side of the Bautin point:
-                     "soft_side": "above" if np.mean(l1_c[Kn_c > b.gains["Kn"]]) < 0 else "below"}
-                    for b in curve.bautin if lo - pad <= b.gains["Kn"] <= hi + pad]
-    grid = set(np.linspace(lo, hi, settings.n_y).tolist()) | {float(k) for k in Kn_marks if lo <= k <= hi}
-    grid |= {b["Kn"] + d * pad for b in chart.bautin for d in (-0.05, -0.02, -0.005) if lo <= b["Kn"] + d * pad <= hi}
-    chart.Kn_grid = np.array(sorted(grid))
+                     "soft_side": "above" if np.mean(l1_c[y_c > b.gains[y]]) < 0 else "below"}
+                    for b in curve.bautin if lo - pad <= b.gains[y] <= hi + pad]
+    grid = set(np.linspace(lo, hi, settings.n_y).tolist()) | {float(k) for k in y_marks if lo <= k <= hi}
+    grid |= {b["y"] + d * pad for b in chart.bautin for d in (-0.05, -0.02, -0.005) if lo <= b["y"] + d * pad <= hi}
+    chart.y_grid = np.array(sorted(grid))
     chart.R_grid = np.linspace(R_range[0], R_range[1], settings.n_x)
     folds_at: dict[float, list] = {}
-    per_Kn = {}
+    per_y = {}
     iw = model.measured_index
     trivial = not np.any([np.any(x != 0) for x in eq1.x])
-    for Kn in chart.Kn_grid:
-        qk = with_parameters(q, names, Kn=Kn)
-        # Away from the origin Kn enters the linearization, and a moving Hopf line is found anew.
+    for yk in chart.y_grid:
+        qk = with_parameters(q, names, **{y: yk})
+        # Away from the origin y enters the linearization, and a moving Hopf line is found anew.
         eqk = eq1 if trivial and not moves else equilibrium_picture(lm, qk, R_range, forms, seeds=[eq1.x[0]])[0]
         hopf_k = sorted([s for s in eqk.special if s.type == "HB"], key=lambda s: -s.R) if moves else hopf
         if moves:  # the other crossings of this row (the boundary is on the Hopf curve)
-            chart.special_at += [{"type": s.type, "R": s.R, "Kn": float(Kn)} for s in eqk.special
+            chart.special_at += [{"type": s.type, "R": s.R, "y": float(yk)} for s in eqk.special
                                  if s.type in ("HB", "BP") and s is not (hopf_k[0] if hopf_k else None)]
         eq_stable = flag_spans(eqk.R, [nu == 0 for nu in eqk.n_unstable], eqk.at_special)
         eq_osc = []
         cyc_stable, starts, folds = [], [], []
         for h in hopf_k:
-            qh = with_parameters(qk, names, R=h.R)
+            qh = with_continued(qk, h.R)
             br, _ = branch_from_hopf(lm, forms, qh, h.R, h.data["omega0"], h.x, R_range=R_range,
                                      settings=cycle_settings, seed_amplitude=_seed(forms, h, qh, chart.bautin))
             cyc_stable += cycle_spans(br, h.R)
             starts.append(br)
-            folds += [{"Kc": Kc, "Kn": float(Kn), "R": s.R, "amplitude": s.amplitude,
+            folds += [{"held": held_value, "y": float(yk), "R": s.R, "amplitude": s.amplitude,
                        "period": s.period} for s in br.special if s.type == "LPC"]
-        folds_at[float(Kn)] = folds
-        per_Kn[float(Kn)] = (eq_stable, eq_osc, cyc_stable, starts, qk, eqk)
+        folds_at[float(yk)] = folds
+        per_y[float(yk)] = (eq_stable, eq_osc, cyc_stable, starts, qk, eqk)
     R_start = chart.bautin[0]["R"] if moves and chart.bautin else h0.R
     chart.lpc, chart.other_folds = _track_bautin_folds(folds_at, chart.bautin, R_start)
-    _regions(chart, per_Kn, lm, model, settings, simulation, iw)
+    _regions(chart, per_y, lm, model, settings, simulation, iw)
     return chart
 
 
@@ -214,11 +224,11 @@ def _track_bautin_folds(folds_at: dict, bautin: list, R0: float) -> tuple[list, 
     chosen: list = []
     if not bautin:
         return chosen, [f for fs in folds_at.values() for f in fs]
-    Kn_b = bautin[0]["Kn"]
-    # The fold curve leaves the Bautin point on one side of Kn*: the side where folds exist near R0*.
+    y_b = bautin[0]["y"]
+    # The fold curve leaves the Bautin point on one side of y*: the side where folds exist near x0*.
     sides = {}
     for sign in (-1.0, 1.0):
-        ks = sorted((k for k in folds_at if sign * (k - Kn_b) > 0), key=lambda k: abs(k - Kn_b))
+        ks = sorted((k for k in folds_at if sign * (k - y_b) > 0), key=lambda k: abs(k - y_b))
         prev = {"R": R0, "amplitude": 0.0}
         path = []
         for k in ks:
@@ -230,28 +240,28 @@ def _track_bautin_folds(folds_at: dict, bautin: list, R0: float) -> tuple[list, 
             if path and (abs(f["R"] - prev["R"]) > 0.2 * R0):
                 break
             if not path and abs(f["R"] - R0) > 0.05 * R0:
-                break  # the nearest Kn has no fold near R0*: not this side
+                break  # the nearest y has no fold near x0*: not this side
             path.append(f)
             prev = f
         sides[sign] = path
     chosen = max(sides.values(), key=len)
-    chosen = sorted(chosen, key=lambda f: f["Kn"])
+    chosen = sorted(chosen, key=lambda f: f["y"])
     ids = {id(f) for f in chosen}
     others = [f for fs in folds_at.values() for f in fs if id(f) not in ids]
     return chosen, others
 
 
-def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateModel, settings: ChartSettings,
+def _regions(chart: DesignChart, per_y: dict, lm: LinearModel, model: StateModel, settings: ChartSettings,
              simulation: SimulationSettings, iw: int) -> None:
-    """Label R intervals at each Kn of the grid, exactly between the branches' stability changes
+    """Label x intervals at each y of the grid, exactly between the branches' stability changes
     (a thin bistable sliver between a branch point and a fold is kept, not lost between grid
-    points); check one sample point per interval at a subset of the Kn values."""
-    Kns = sorted(per_Kn)
+    points); check one sample point per interval at a subset of the y values."""
+    ys = sorted(per_y)
     lo, hi = float(chart.R_grid[0]), float(chart.R_grid[-1])
-    ck_K = set(np.round(np.linspace(0, len(Kns) - 1, settings.check_n_y)).astype(int).tolist())
+    checked = set(np.round(np.linspace(0, len(ys) - 1, settings.check_n_y)).astype(int).tolist())
     todo = []
-    for j, Kn in enumerate(Kns):
-        eq_stable, eq_osc, cyc_stable, starts, qk, eqk = per_Kn[Kn]
+    for j, yk in enumerate(ys):
+        eq_stable, eq_osc, cyc_stable, starts, qk, eqk = per_y[yk]
         cuts = sorted({lo, hi} | {min(max(v, lo), hi) for span in eq_stable + eq_osc + cyc_stable for v in span})
         rows, start = [], None
         for a, b in zip(cuts[:-1], cuts[1:]):
@@ -270,11 +280,11 @@ def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateMode
             if rows and rows[-1]["label"] == label:
                 rows[-1]["R_to"] = b
                 continue
-            rows.append({"Kc": chart.Kc, "Kn": Kn, "R_from": a, "R_to": b, "label": label, "equilibrium_stable": e,
+            rows.append({"held": chart.held, "y": yk, "R_from": a, "R_to": b, "label": label, "equilibrium_stable": e,
                          "stable_cycle": c, "R_sample": None, "small_start": None, "large_start": None,
                          "agrees": None})
         chart.regions += rows
-        if j in ck_K:
+        if j in checked:
             for r in rows:
                 r["R_sample"] = 0.5 * (r["R_from"] + r["R_to"])
                 todo.append((r, starts, qk, equilibrium_at(lm, eqk, qk, r["R_sample"])))
@@ -285,10 +295,10 @@ def _regions(chart: DesignChart, per_Kn: dict, lm: LinearModel, model: StateMode
 def _check(todo, lm: LinearModel, model: StateModel, settings: ChartSettings, simulation: SimulationSettings,
            iw: int) -> None:
     """Simulate each sample point from a small deviation and from a large one (on a stable cycle
-    of the continuation where there is one, else the paper's 0.7 in every state)."""
+    of the continuation where there is one, else 0.7 in every state, the paper's large start)."""
     X0, P, Xeq, meta = [], [], [], []
     for row, starts, qk, x_eq in todo:
-        qp = with_parameters(qk, model.parameter_names, R=row["R_sample"])
+        qp = with_continued(qk, row["R_sample"])
         big = x_eq + 0.7
         for br in starts:
             pts = [pt for pt in br.points if pt.stable]

@@ -56,9 +56,9 @@ class HopfCurve:
 
 
 def _places(model: StateModel, other: str) -> tuple[int, int]:
-    """The places of R (the continued parameter) and ``other`` in the model's parameter vector."""
-    names = list(model.parameter_names)
-    return names.index("R"), names.index(other)
+    """The places of the continued parameter (the vector's first) and ``other`` in the model's
+    parameter vector."""
+    return 0, list(model.parameter_names).index(other)
 
 
 class _HopfSystem:

@@ -266,26 +266,27 @@ def _on_curves(curves: Sequence[tuple[np.ndarray, ...]], axis: int, value: float
     return best
 
 
-def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_range: tuple[float, float],
-                          Kc_range: tuple[float, float], Kn_range: tuple[float, float], context: Mapping,
-                          runner: AutoRunner | None, names: Mapping[str, str] | None = None) -> list[dict]:
-    """The design chart against AUTO-07p: the Hopf curve in (R, Kc) by AUTO's two-parameter Hopf
-    continuation, compared in R at common Kc; the fold-of-cycles curve in (R, Kn) by AUTO's
-    fold continuation, compared in R at our folds' Kn.
+def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, y: str, held: str,
+                          R_range: tuple[float, float], held_range: tuple[float, float], y_range: tuple[float, float],
+                          context: Mapping, runner: AutoRunner | None, names: Mapping[str, str]) -> list[dict]:
+    """The design chart (:mod:`cutterdyn.bifurcation.chart`, over (x, ``y``) at ``held``)
+    against AUTO-07p: the Hopf curve in (x, held) by AUTO's two-parameter Hopf continuation,
+    compared in x at common held values; the fold-of-cycles curve in (x, y) by AUTO's fold
+    continuation, compared in x at our folds' y.
 
-    ``names`` gives the parameters that stand in the places R, Kc and Kn (a relabelled chart,
-    :func:`cutterdyn.model.relabel.relabel_parameters`), for the rows' labels.
+    ``names``: the rows' labels for the chart's keys ``R``, ``y`` and ``held``
+    (:func:`cutterdyn.bifurcation.chart_study.chart_names`).
     """
-    nm = {"R": "R", "Kc": "Kc", "Kn": "Kn", **(names or {})}
-    tag = f"controlled {nm['Kc']}={chart.Kc:g}"
+    nm = names
+    tag = f"controlled {nm['held']}={chart.held:g}"
     pts, x_hopf = [], None
     if runner is not None and not runner.reason and chart.R0 is not None:
         x0 = curve.x[0]
         if len(curve.x):
-            x_hopf = np.asarray(curve.x[int(np.argmin(np.abs(np.asarray(curve.other) - chart.Kc)))], dtype=float)
+            x_hopf = np.asarray(curve.x[int(np.argmin(np.abs(np.asarray(curve.other) - chart.held)))], dtype=float)
         try:
             pts = runner.hopf_curve(model, np.array(p, dtype=float), (np.zeros_like(x0) if not np.any(x0) else x0,
-                                    R_range[0]), chart.R0, "Kc", Kc_range, R_range, x_hopf=x_hopf)
+                                    R_range[0]), chart.R0, held, held_range, R_range, x_hopf=x_hopf)
         except AutoExecError as exc:  # the executable itself: no AUTO result anywhere
             pts = []
             context = {**context, "auto_failed": str(exc)}
@@ -295,7 +296,7 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
     rows = []
     if not curve.R:
         return rows
-    # Our curve's own points (exact), AUTO's dense curve interpolated at their Kc.
+    # Our curve's own points (exact), AUTO's dense curve interpolated at their held values.
     for frac in (0.1, 0.3, 0.5, 0.7, 0.9):
         i = int(frac * (len(curve.R) - 1))
         k, r = float(curve.other[i]), float(curve.R[i])
@@ -304,34 +305,34 @@ def chart_crosscheck_rows(model: StateModel, p: np.ndarray, curve, chart, R_rang
             A = np.array(sorted(pts, key=lambda t: t[1]))
             if A[0, 1] <= k <= A[-1, 1]:
                 theirs = float(np.interp(k, A[:, 1], A[:, 0]))
-        rows.append(_row(context, f"{tag} Hopf curve", f"{nm['R']} on the Hopf curve at {nm['Kc']} = {k:.6g}", r,
+        rows.append(_row(context, f"{tag} Hopf curve", f"{nm['R']} on the Hopf curve at {nm['held']} = {k:.6g}", r,
                          theirs, "R0"))
-    # The fold-of-cycles curve: AUTO continues the fold found on its own branch at one Kn of ours
-    # in (R, Kn); compared in R at each of our folds' Kn inside its curve.
+    # The fold-of-cycles curve: AUTO continues the fold found on its own branch at one y of ours
+    # in (x, y); compared in x at each of our folds' y inside its curve.
     if chart.lpc:
         folds = []
         if runner is not None and not runner.reason:
             f0 = chart.lpc[0]
-            q = with_parameters(p, model.parameter_names, Kc=chart.Kc, Kn=f0["Kn"])
+            q = with_parameters(p, model.parameter_names, **{held: chart.held, y: f0["y"]})
             try:
-                folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, "Kn",
-                                          Kn_range, R_range, f0["R"], x_hopf=x_hopf)
+                folds = runner.fold_curve(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, y,
+                                          y_range, R_range, f0["R"], x_hopf=x_hopf)
             except RuntimeError:
                 folds = []
         A = np.array(sorted(folds, key=lambda t: t[1])) if len(folds) > 3 else None
         for f in chart.lpc:
             theirs = None
-            if A is not None and A[0, 1] <= f["Kn"] <= A[-1, 1]:
-                theirs = float(np.interp(f["Kn"], A[:, 1], A[:, 0]))
+            if A is not None and A[0, 1] <= f["y"] <= A[-1, 1]:
+                theirs = float(np.interp(f["y"], A[:, 1], A[:, 0]))
             elif runner is not None and not runner.reason:
                 # Beyond AUTO's curve (it creeps toward a Bautin point in small steps): AUTO
-                # restarted at this fold's Kn, its own fold of cycles there.
-                q = with_parameters(p, model.parameter_names, Kc=chart.Kc, Kn=f["Kn"])
+                # restarted at this fold's y, its own fold of cycles there.
+                q = with_parameters(p, model.parameter_names, **{held: chart.held, y: f["y"]})
                 try:
                     theirs = runner.fold_at(model, q, (np.zeros(len(model.states)), R_range[0]), chart.R0, R_range,
                                             f["R"], x_hopf=x_hopf).R
                 except RuntimeError:
                     theirs = None
-            rows.append(_row(context, f"{tag} fold-of-cycles curve", f"{nm['R']} of the fold at {nm['Kn']} = "
-                             f"{f['Kn']:.6g}", f["R"], theirs, "R"))
+            rows.append(_row(context, f"{tag} fold-of-cycles curve", f"{nm['R']} of the fold at {nm['y']} = "
+                             f"{f['y']:.6g}", f["R"], theirs, "R"))
     return rows

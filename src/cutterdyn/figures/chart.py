@@ -25,22 +25,28 @@ def stacked_offsets(where: Sequence[tuple[float, float]], near_x: float = 0.15, 
     return out
 
 
-def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x=None, xlabel: str | None = None,
-                      marks: Sequence[tuple[str, float, float]] = (), ylabel: str = r"$K_n$",
+def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, ylabel: str, to_x=None,
+                      xlabel: str | None = None, marks: Sequence[tuple[str, float, float]] = (),
                       mark_label: str | None = "paper's case") -> None:
-    """The controller design chart: regions over (R, Kn), or over (winding temperature, Kn)
-    with ``to_x`` mapping R to the temperature, in the whole window and zoomed on R0*.
+    """The design chart: regions over (x, y), or over (winding temperature, y) with ``to_x``
+    mapping x (the stator resistance) to the temperature, in the whole window and zoomed on
+    the Hopf point x0*.
 
     Parameters
     ----------
     chart : dict
-        ``regions`` (rows with Kn, R_from, R_to, label), ``Kn_grid``, ``R0``, ``other_lines``
-        [(type, R)], ``lpc`` (rows with Kn, R), ``bautin`` (rows with Kn, R), ``R_window``,
-        and ``hopf_line`` (rows with R, Kn) where the Hopf curve is not the line R = R0.
-        A relabelled chart (another pair of parameters in the places R and Kn) passes its
-        axis labels.
-    marks : sequence of (label, R, Kn)
-        The paper's cases.
+        :func:`cutterdyn.bifurcation.chart_study.chart_plot_data`'s: ``regions`` (rows with y,
+        R_from, R_to, label; R the continued parameter's values), ``y_grid``, ``R0``,
+        ``other_lines`` [(type, R)], ``lpc`` (rows with y, R), ``bautin`` (rows with y, R),
+        ``R_window``, and ``hopf_line`` (rows with R, y) where the Hopf curve is not the line
+        x = x0*.
+    ylabel : str
+        The y axis's label.
+    xlabel : str, optional
+        The x axis's label (None: the paper's R); given without ``to_x``, the zoom is titled
+        "on the Hopf point".
+    marks : sequence of (label, x, y)
+        The figure cases.
     mark_label : str or None
         The marks' legend entry (None: none, for a chart that marks no case).
     """
@@ -53,20 +59,20 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
         say(axes[0], "no Hopf point of the operating equilibrium in the R window: no chart")
         save_figure(fig, paths)
         return
-    Kn = np.asarray(chart["Kn_grid"], dtype=float)
-    edges = np.concatenate([[Kn[0]], 0.5 * (Kn[1:] + Kn[:-1]), [Kn[-1]]]) if Kn.size > 1 else np.array([Kn[0], Kn[0] + 1])
+    ys = np.asarray(chart["y_grid"], dtype=float)
+    edges = np.concatenate([[ys[0]], 0.5 * (ys[1:] + ys[:-1]), [ys[-1]]]) if ys.size > 1 else np.array([ys[0], ys[0] + 1])
     R0 = chart["R0"]
     lo, hi = chart["R_window"]
     near = [v for _, v in chart["other_lines"] if abs(v - R0) < 0.05 * R0] + [f["R"] for f in chart["lpc"]]
     zlo, zhi = min([R0] + near) - 0.004 * R0, max([R0] + near) + 0.004 * R0
     for ax, (a, b) in zip(axes, ((lo, hi), (zlo, zhi))):
         for r in chart["regions"]:
-            j = int(np.argmin(np.abs(Kn - r["Kn"])))
+            j = int(np.argmin(np.abs(ys - r["y"])))
             x0, x1 = to_x(max(r["R_from"], a)), to_x(min(r["R_to"], b))
             if x1 > x0:
                 ax.fill_between([x0, x1], edges[j], edges[j + 1], color=REGION_COLORS[r["label"]], lw=0)
         if chart.get("hopf_line"):
-            ax.plot([to_x(h["R"]) for h in chart["hopf_line"]], [h["Kn"] for h in chart["hopf_line"]], "-",
+            ax.plot([to_x(h["R"]) for h in chart["hopf_line"]], [h["y"] for h in chart["hopf_line"]], "-",
                     color=COLORS["hopf"], lw=1.2)
         else:
             ax.axvline(to_x(R0), color=COLORS["hopf"], lw=1.2)
@@ -75,13 +81,13 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], to_x
                 ax.axvline(to_x(v), color=COLORS["static"] if kind == "BP" else COLORS["hopf"], lw=1.0, ls="--")
         for sp_ in chart.get("special_at", []):  # where the stepped parameter moves them: one mark per row
             if a <= sp_["R"] <= b:
-                ax.plot(to_x(sp_["R"]), sp_["Kn"], "|", ms=9, mew=1.5,
+                ax.plot(to_x(sp_["R"]), sp_["y"], "|", ms=9, mew=1.5,
                         color=COLORS["static"] if sp_["type"] == "BP" else COLORS["hopf"])
         if chart["lpc"]:
-            ax.plot([to_x(f["R"]) for f in chart["lpc"]], [f["Kn"] for f in chart["lpc"]], "-",
+            ax.plot([to_x(f["R"]) for f in chart["lpc"]], [f["y"] for f in chart["lpc"]], "-",
                     color=COLORS["lpc"], lw=1.2)
         for bt in chart["bautin"]:
-            ax.plot(to_x(bt["R"]), bt["Kn"], "o", color="k", ms=5)
+            ax.plot(to_x(bt["R"]), bt["y"], "o", color="k", ms=5)
         shown = [(label, R, k) for label, R, k in marks if a <= R <= b]
         span_x, span_y = (to_x(b) - to_x(a)) or 1.0, (edges[-1] - edges[0]) or 1.0
         where = [((to_x(R) - to_x(a)) / span_x, (k - edges[0]) / span_y) for _, R, k in shown]

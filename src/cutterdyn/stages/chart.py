@@ -8,17 +8,18 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from ..bifurcation.chart import REGION_COLUMNS, ChartSettings, design_chart
-from ..bifurcation.chart_study import ChartAxes, axis_label, held_value_summary, chart_plot_data, held_hopf_curve
+from ..bifurcation.chart_study import axis_label, held_value_summary, chart_plot_data, held_hopf_curve
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, chart_crosscheck_rows
 from ..figures.chart import plot_design_chart
 from ..files import write_csv, write_json
 from ..linear.numeric import linear_model
 from ..linear.temperature import CopperLaw
-from ..model.relabel import relabel_parameters
+from ..model.relabel import exchange_parameters
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import multilinear_forms
 from ..nonlinear.second_lyapunov import higher_forms
 from ..parameters import parameter_vector
+from ..pipeline.chart_marks import ChartAxes
 from ..pipeline.selection import chart_axes
 from ..simulation.trajectories import SimulationSettings
 
@@ -56,22 +57,31 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
     names = axes.names
     summary, checks = {}, []
     for v in variants:
-        m, p = relabel_parameters(models[(v, "controlled")], parameter_vector(params), axes.places)
+        m, p = models[(v, "controlled")], parameter_vector(params)
+        # The chart continues the model's first parameter (R): another x is exchanged with it,
+        # and y and the held parameter are then found under each other's names.
+        first = m.parameter_names[0]
+        swap = {} if x == first else {x: first, first: x}
+        if swap:
+            m, p = exchange_parameters(m, p, first, x)
+        y_at, held_at = swap.get(y, y), swap.get(at, at)
         lm, forms, higher = linear_model(m), multilinear_forms(m), higher_forms(m)
         hopf_rows, bautin, lpc_rows, region_rows, per_Kc = [], [], [], [], {}
         for Kc in at_values:
             marks = axes.marks(continuation.get("branches", []), nonlinear.get("Kn", []), Kc, params)
-            ch = design_chart(m, lm, forms, higher, p, Kc, axes.x_range, settings, Kn_marks=marks, simulation=sim)
+            ch = design_chart(m, lm, forms, higher, p, y_at, held_at, Kc, axes.x_range, settings, y_marks=marks,
+                              simulation=sim)
             print(f"{v}, {at} = {Kc:g}: {x}0* = {ch.R0}, {len(ch.bautin)} Bautin point(s), {len(ch.lpc)} folds on "
                   f"the curve, checks {ch.check_counts()}", file=sys.stderr, flush=True)
             bautin += ch.bautin
             lpc_rows += ch.lpc
             region_rows += ch.regions
             if ch.R0 is not None and not hopf_rows:
-                curve, q, hopf_rows, curve_bautin = held_hopf_curve(m, lm, forms, higher, p, ch, Kc, axes)
+                curve, q, hopf_rows, curve_bautin = held_hopf_curve(m, lm, forms, higher, p, ch, y_at, held_at,
+                                                                    axes.x_range, axes.at_range)
                 bautin += curve_bautin
-                checks += chart_crosscheck_rows(m, q, curve, ch, axes.x_range, axes.at_range, settings.y_range,
-                                                {"variant": v}, auto_runner, names=names)
+                checks += chart_crosscheck_rows(m, q, curve, ch, y_at, held_at, axes.x_range, axes.at_range,
+                                                settings.y_range, {"variant": v}, auto_runner, names)
             per_Kc[f"{Kc:g}"] = held_value_summary(ch, marks, law if x == "R" else None, names)
             cases = axes.case_marks(simulation.get("cases", {}), Kc, params)
             data = chart_plot_data(ch, axes.x_range)
@@ -85,10 +95,10 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
                                   [out_dir / f"chart_T{tag}_{v}.png", out_dir / f"chart_T{tag}_{v}.svg"],
                                   to_x=law.temperature, xlabel="winding temperature [°C] (copper law)", marks=cases,
                                   ylabel=labels["ylabel"])
-        write_csv(axes.rename(hopf_rows), [names[k] for k in ("Kc", "R")] + ["omega0", "l1"],
+        write_csv(axes.rename(hopf_rows), [names[k] for k in ("held", "R")] + ["omega0", "l1"],
                   out_dir / f"hopf_curve_{v}.csv")
         write_json(axes.rename(bautin), out_dir / f"bautin_{v}.json")
-        write_csv(axes.rename(lpc_rows), [names[k] for k in ("Kc", "Kn", "R", "amplitude")] + ["period"],
+        write_csv(axes.rename(lpc_rows), [names[k] for k in ("held", "y", "R", "amplitude")] + ["period"],
                   out_dir / f"lpc_curve_{v}.csv")
         write_csv(axes.rename(region_rows), [names.get(k, k) for k in REGION_COLUMNS], out_dir / f"regions_{v}.csv")
         summary[v] = per_Kc

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Mapping
 
 from ..bifurcation.chart import ChartSettings
-from ..bifurcation.chart_study import axis_label, chart_over, chart_plot_data
+from ..bifurcation.chart_study import axis_label, chart_names, chart_over, chart_plot_data
 from ..figures.chart import plot_design_chart
 from ..figures.style import literal
 from ..files import write_json
@@ -38,13 +38,13 @@ def scenario_chart(config: Mapping, name: str, model: StateModel | None = None) 
     settings = ChartSettings.from_config({"check_n_y": 0, **section})
     ch = chart_over(sc.model, sc.parameters, x_range, y, held, settings,
                     seeds=sc.equilibrium_seeds(sc.parameters, x_range[0]))
-    names = {"R": x, "Kn": y, "Kc": held, "amplitude": f"amplitude_{sc.model.measured_state}"}
+    names = chart_names(x, y, held, sc.model.measured_state)
     rename = lambda rows: [{names.get(k, k): v for k, v in r.items()} for r in rows]  # noqa: E731
     value = float(sc.parameters[sc.model.parameter_names.index(held)])
     record = {"scenario": name, "x": x, "y": y, "held": {held: value},
               "hopf": None if ch.R0 is None else {x: ch.R0, "omega0": ch.omega0},
               "bautin": rename(ch.bautin), "fold_of_cycles": rename(ch.lpc), "regions": rename(ch.regions),
-              "y_grid": ch.Kn_grid.tolist()}
+              "y_grid": ch.y_grid.tolist()}
     return record, chart_plot_data(ch, x_range)
 
 
