@@ -185,3 +185,38 @@ def test_a_scenarios_analysis_says_each_stage_and_cycle_branch_as_it_goes(caplog
     po = next(b for b in analysis["branches"] if b["branch"] == "PO1")
     assert any(ln.startswith("cycles PO1 from the Hopf point at 1") and f": {po['n_points']} points, {po['end']} ("
                in ln for ln in lines), lines
+
+
+def test_a_scenarios_copper_law_gives_each_crossing_its_winding_temperature(tmp_path):
+    """Under ``temperature:`` each crossing's value (a winding's resistance) is also a winding
+    temperature, by the law inverted here independently; the diagram carries the axis."""
+    from cutterdyn.pipeline.config import validate_config
+    from cutterdyn.stages.model_record import run_model_record
+    from cutterdyn.stages.scenario_analysis import run_scenario_analysis
+
+    cfg = yaml.safe_load((ROOT / "tests" / "config" / "shifted_hopf_study.yaml").read_text())
+    cfg["scenarios"]["onset"]["temperature"] = {"R_ref": 0.8, "T_ref": 25.0, "alpha_Cu": 0.004}
+    cfg = validate_config(cfg)
+    run_model_record(cfg, "shifted", tmp_path / "m.json")
+    analysis = run_scenario_analysis(cfg, "onset", tmp_path, None, tmp_path / "m.json")
+    (h,) = [c for c in analysis["crossings"] if c["kind"] == "hopf"]
+    assert_allclose(h["value"], 1.0, rtol=1e-8)
+    # R(T) = R_ref (1 + alpha (T - T_ref)) solved for T at R = 1: 25 + (1/0.8 - 1)/0.004 = 87.5 deg C.
+    assert_allclose(h["T_crit"], 25.0 + (h["value"] / 0.8 - 1.0) / 0.004, rtol=1e-12)
+    assert_allclose(h["T_crit"], 87.5, rtol=1e-7)
+    assert h["physical"] is True
+    assert (tmp_path / "diagram.png").stat().st_size > 0
+    # Without the law, no temperature.
+    cfg["scenarios"]["onset"].pop("temperature")
+    plain = run_scenario_analysis(cfg, "onset", tmp_path, None, tmp_path / "m.json")
+    assert all("T_crit" not in c for c in plain["crossings"])
+
+
+def test_a_study_key_on_a_scenario_of_the_papers_model_is_refused_not_ignored():
+    from cutterdyn.pipeline.config import validate_config
+    from cutterdyn.pipeline.loader import ConfigError
+
+    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg["scenarios"]["stated"]["temperature"] = {"R_ref": 0.05}
+    with pytest.raises(ConfigError, match=r"scenarios\.stated\.temperature = .*is for a scenario of a configured model"):
+        validate_config(cfg)

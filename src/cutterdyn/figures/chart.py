@@ -9,7 +9,7 @@ from typing import Sequence
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from .style import COLORS, PRINT_WIDTH_IN, REGION_COLORS, plt, save_figure, say
+from .style import COLORS, PRINT_WIDTH_IN, REGION_COLORS, add_secondary_x_axis, plt, save_figure, say
 
 __all__ = ["stacked_offsets"]
 
@@ -27,7 +27,7 @@ def stacked_offsets(where: Sequence[tuple[float, float]], near_x: float = 0.15, 
 
 def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, ylabel: str, to_x=None,
                       xlabel: str | None = None, marks: Sequence[tuple[str, float, float]] = (),
-                      mark_label: str | None = "paper's case") -> None:
+                      mark_label: str | None = "paper's case", secondary_x: tuple | None = None) -> None:
     """The design chart: regions over (x, y), or over (winding temperature, y) with ``to_x``
     mapping x (the stator resistance) to the temperature, in the whole window and zoomed on
     the Hopf point x0*.
@@ -49,6 +49,8 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, y
         The figure cases.
     mark_label : str or None
         The marks' legend entry (None: none, for a chart that marks no case).
+    secondary_x : (forward, inverse, label), optional
+        A second x axis on top of each panel (:func:`cutterdyn.figures.style.add_secondary_x_axis`).
     """
     relabelled = xlabel is not None and to_x is None   # another parameter than R on the x axis
     to_x = to_x or (lambda r: r)
@@ -99,6 +101,8 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, y
         ax.set_ylim(edges[0], edges[-1])
         ax.set_xlabel(xlabel or r"$R$ [$\Omega$]")
         ax.set_ylabel(ylabel)
+        if secondary_x:
+            add_secondary_x_axis(ax, *secondary_x)
     axes[1].set_title("zoom on the Hopf point" if relabelled else r"zoom on $R_0^*$")
     handles = [plt.Rectangle((0, 0), 1, 1, color=c, label=lab) for lab, c in
                (("equilibrium stable, alone", REGION_COLORS["stable"]),

@@ -8,7 +8,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .style import COLORS, PRINT_WIDTH_IN, STABILITY_STYLE, VARIANT_COLORS, plt, save_figure, say
+from .style import COLORS, PRINT_WIDTH_IN, STABILITY_STYLE, VARIANT_COLORS, add_secondary_x_axis, plt, save_figure, say
 
 __all__ = ["plot_bifurcation_diagram"]
 
@@ -51,6 +51,8 @@ def _diagram_panel(ax, panel: Mapping) -> None:
     ax.set_title(panel["label"], color=VARIANT_COLORS.get(panel.get("variant"), "k"))
     ax.set_xlabel(panel.get("xlabel", r"$R$ [$\Omega$]"))
     ax.set_ylabel(panel.get("ylabel", r"amplitude of $\omega_1$ [rad/s]"))
+    if panel.get("secondary_x"):
+        add_secondary_x_axis(ax, *panel["secondary_x"])
 
 
 def _diagram_legend(fig) -> None:
@@ -72,7 +74,9 @@ def plot_bifurcation_diagram(panels: Sequence[dict], title: str, paths: Sequence
     panels : sequence of dict
         ``{"label", "variant", "branches": [{"kind", "R", "amplitude", "stable"}], "special": [{"type", "R",
         "amplitude"}], "normal_form": [(label, R, amplitude)], "simulated": [(label, R, amplitude)]}``, and
-        optionally ``"xlabel"`` and ``"ylabel"`` (the paper's R and ω1 by default).
+        optionally ``"xlabel"`` and ``"ylabel"`` (the paper's R and ω1 by default) and
+        ``"secondary_x"``, (forward, inverse, label) of a second x axis on top
+        (:func:`cutterdyn.figures.style.add_secondary_x_axis`).
     cols : int
         Panels to a row.
     panel_height : float

@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 import textwrap
 from pathlib import Path
-from typing import Sequence
+from typing import Callable, Sequence
 
 import matplotlib
 
@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from ..files import discard_partial, raise_disk_error, record_checksum  # noqa: E402
 
-__all__ = ["save_figure", "FigureLayoutError", "MIN_FONT_PT", "PRINT_WIDTH_IN", "HALF_WIDTH_IN", "DPI", "COLORS",
+__all__ = ["add_secondary_x_axis", "save_figure", "FigureLayoutError", "MIN_FONT_PT", "PRINT_WIDTH_IN", "HALF_WIDTH_IN", "DPI", "COLORS",
            "VARIANT_COLORS", "STABILITY_STYLE", "OUTCOME_COLORS", "REGION_COLORS", "wrap_title", "say", "plt",
            "literal"]
 
@@ -70,6 +70,14 @@ def literal(text: str) -> str:
 def wrap_title(title: str, width_in: float, size_pt: float = 8.0) -> str:
     """A title broken into lines that fit ``width_in`` at ``size_pt`` (about 0.55 em a character)."""
     return "\n".join(textwrap.wrap(title, max(20, int(width_in * 72 / (0.55 * size_pt)))))
+
+
+def add_secondary_x_axis(ax, forward: Callable, inverse: Callable, label: str) -> None:
+    """A second x axis on top of ``ax``: the same values mapped by a monotone law (``forward``,
+    undone by ``inverse``; a winding resistance as its temperature by the copper law)."""
+    top = ax.secondary_xaxis("top", functions=(forward, inverse))
+    top.set_xlabel(label, fontsize=8)
+    top.tick_params(labelsize=7)
 
 
 def say(ax, text: str) -> None:

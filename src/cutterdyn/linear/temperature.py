@@ -10,7 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
-__all__ = ["CopperLaw", "critical_temperatures", "TEMPERATURE_COLUMNS", "OPERATING_RANGE"]
+__all__ = ["CopperLaw", "critical_temperatures", "scenario_law", "temperature_axis", "TEMPERATURE_COLUMNS",
+           "OPERATING_RANGE"]
 
 TEMPERATURE_COLUMNS = ("variant", "system", "Kc", "kind", "R", "T_crit", "boundary", "loses_stability",
                        "physical")
@@ -46,6 +47,19 @@ class CopperLaw:
     def temperature(self, R: float) -> float:
         """The winding temperature [deg C] at which the resistance is ``R``."""
         return self.T_ref + (R / self.R_ref - 1.0) / self.alpha_Cu
+
+
+def scenario_law(spec: Mapping) -> CopperLaw | None:
+    """A study scenario's copper law (its ``temperature`` section), None without one."""
+    return CopperLaw.from_config(spec["temperature"]) if spec.get("temperature") else None
+
+
+def temperature_axis(law: CopperLaw | None) -> tuple | None:
+    """A figure's second x axis in winding temperature (the law's both ways and its label), None
+    without a law (:func:`cutterdyn.figures.style.add_secondary_x_axis`)."""
+    if law is None:
+        return None
+    return law.temperature, law.resistance, "winding temperature [°C] (copper law)"
 
 
 # The operating range of a mining motor winding: from a -40 deg C ambient (cold start)

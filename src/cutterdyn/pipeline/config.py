@@ -104,6 +104,11 @@ def _check_schema(config: Mapping) -> None:
     raise _schema_error(sorted(leafs, key=rank)[0])
 
 
+#: A scenario's keys that only a scenario of a configured model (``model:``) reads.
+_STUDY_SCENARIO_KEYS = ("continuation_parameter", "equilibrium_seed", "range", "gains", "temperature", "chart",
+                        "calibration", "sweep")
+
+
 def validate_config(config: Mapping) -> dict:
     """Validate a config, returning a deep copy with every scenario resolvable.
 
@@ -131,6 +136,13 @@ def validate_config(config: Mapping) -> dict:
         base = sc.get("base")
         if base is not None and base not in scenarios:
             raise ConfigError(f"scenarios.{name}.base", base, _unknown_scenario(base, scenarios))
+        # A scenario of the paper's model takes these from the top-level sections: here they would
+        # be ignored, silently.
+        ignored = [k for k in _STUDY_SCENARIO_KEYS if k in sc and "model" not in sc]
+        if ignored:
+            raise ConfigError(f"scenarios.{name}.{ignored[0]}", sc[ignored[0]], "is for a scenario of a configured "
+                              "model (one with model:); a scenario of the paper's model takes it from the top-level "
+                              "sections (stability, chart, temperature, calibrations)")
     calibrations = config.get("calibrations", {})
     known = {**scenarios, **calibrations}
     for name in calibrations:

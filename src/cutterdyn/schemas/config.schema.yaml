@@ -8,6 +8,21 @@ additionalProperties: false
 required: [run, scenarios]
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
+  copper_law:
+    type: object
+    additionalProperties: false
+    required: [R_ref]
+    properties:
+      R_ref:
+        $ref: '#/$defs/positive'
+        description: the winding's resistance [ohm] at T_ref
+      T_ref:
+        type: number
+        minimum: -273.15
+        description: reference temperature [deg C]
+      alpha_Cu:
+        $ref: '#/$defs/positive'
+        description: temperature coefficient of resistance [1/K]
   number: {type: number}
   span:
     type: number
@@ -158,6 +173,11 @@ properties:
           type: array
           items: {type: string}
           description: the parameters a controller design chart may step
+        temperature:
+          $ref: '#/$defs/copper_law'
+          description: where the continuation parameter is a winding's resistance, its copper law R(T) = R_ref (1 +
+            alpha_Cu (T - T_ref)), by which each crossing is also a critical winding temperature and the diagram and
+            design chart carry a temperature axis
         chart:
           type: object
           additionalProperties: false
@@ -974,22 +994,9 @@ properties:
         description: the paper's figure cases, by name
     description: simulation of the figure cases and the classification of their outcomes
   temperature:
-    type: object
-    additionalProperties: false
-    required: [R_ref]
+    $ref: '#/$defs/copper_law'
     description: copper law R(T) = R_ref (1 + alpha_Cu (T - T_ref)) mapping each stability boundary to a winding
       temperature
-    properties:
-      R_ref:
-        $ref: '#/$defs/positive'
-        description: stator resistance [ohm] at T_ref
-      T_ref:
-        type: number
-        minimum: -273.15
-        description: reference temperature [deg C]
-      alpha_Cu:
-        $ref: '#/$defs/positive'
-        description: temperature coefficient of resistance [1/K]
   stability:
     type: object
     additionalProperties: false

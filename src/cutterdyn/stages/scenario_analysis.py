@@ -28,6 +28,7 @@ from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
+from ..linear.temperature import OPERATING_RANGE, scenario_law, temperature_axis
 from ..model.state_model import StateModel, load_model_record, load_singular_factors
 from ..nonlinear.lyapunov import crossing_records, multilinear_forms
 from ..nonlinear.numeric_normal_form import normal_form_at
@@ -49,7 +50,9 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     -------
     analysis : dict
         ``parameter``, ``range``, ``measured_state``, ``crossings`` (each with ``value``,
-        ``omega0``, ``kind`` and, at a Hopf point, ``l1``, ``psi``, ``criticality``),
+        ``omega0``, ``kind`` and, at a Hopf point, ``l1``, ``psi``, ``criticality``; under the
+        scenario's ``temperature`` law also ``T_crit``, the winding temperature there, and
+        ``physical``, whether it lies in the winding's operating range),
         ``branches`` (each branch's end), ``warnings`` (where the model is undefined on a
         branch or in the range: :func:`cutterdyn.bifurcation.regularity.find_singular_places`).
     special_points, crosscheck : lists of rows
@@ -70,6 +73,11 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     with timed_stage(f"{where}: crossings and l1"):
         crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
         rows = crossing_records(crossings, forms, p)
+    law = scenario_law(config["scenarios"][name])
+    if law is not None:
+        for row in rows:
+            row["T_crit"] = law.temperature(row["value"])
+            row["physical"] = OPERATING_RANGE[0] <= row["T_crit"] <= OPERATING_RANGE[1]
     with timed_stage(f"{where}: continuation of equilibria and cycles"):
         pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
     with timed_stage(f"{where}: normal forms"):
@@ -93,7 +101,8 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                 "warnings": warnings}
     panel = {**pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant,
                          model.system, 0.0),
-             "xlabel": sc.continuation_parameter, "ylabel": f"amplitude of {model.measured_state}"}
+             "xlabel": sc.continuation_parameter, "ylabel": f"amplitude of {model.measured_state}",
+             "secondary_x": temperature_axis(law)}
     return analysis, special, check, panel
 
 

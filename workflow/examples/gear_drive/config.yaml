@@ -113,6 +113,9 @@ scenarios:
     range: [0.01, 0.2]
     equilibrium_seed: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     gains: [Kc, Kn]
+    # R is the stator winding's resistance: its copper law (the paper's, R = 0.05 ohm at 20 deg C)
+    # makes each crossing a critical winding temperature and puts a temperature axis on the figures.
+    temperature: {R_ref: 0.05, T_ref: 20.0, alpha_Cu: 0.00393}
     # The controller design chart in (R, Kn), Kc held: where the cubic gain makes the onset soft.
     chart: {y: Kn, y_range: [-0.2, 0.1], n_y: 9, held: Kc}
 # The same drive twice: its equations as printed (extended by the gear) against those its energies
