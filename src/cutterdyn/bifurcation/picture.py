@@ -9,14 +9,13 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Mapping, Sequence
+from typing import Sequence
 
 import numpy as np
 
 from ..linear.equilibria import find_equilibria
 from ..linear.numeric import LinearModel
 from ..nonlinear.lyapunov import MultilinearForms
-from ..nonlinear.normal_form import predicted_amplitude
 from ..parameters import with_continued
 from ..progress import LOG
 from .collocation import CollocationProblem
@@ -28,7 +27,7 @@ from .equilibrium_curve import equilibrium_curve
 from .points import SpecialPoint
 
 __all__ = ["Picture", "equilibrium_picture", "bifurcation_picture", "branch_columns", "bistable_intervals", "flag_spans",
-           "union_spans", "cycle_spans", "simulated_cycles", "normal_form_overlay"]
+           "union_spans", "cycle_spans"]
 
 
 def branch_columns(context: Sequence[str], parameter: str, measured: str, state_names: Sequence[str]) -> list[str]:
@@ -86,11 +85,13 @@ class Picture:
                                             for sp in b.special if sp.type == "LPC"]} for b in self.cycles},
                 f"bistable_{par}": [list(iv) for iv in bistable_intervals(self)], **context}
 
-    def panel(self, label: str, variant: str, system: str, Kn: float) -> dict:
+    def panel(self, label: str, variant: str, **context) -> dict:
         """This picture as a panel of :func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`:
-        every branch's R, ω1 amplitude and stability, and the special points (no overlays yet)."""
+        every branch's values of the continued parameter, its measured state's amplitude and
+        stability, and the special points (no overlays yet); ``context``: the stage's keys
+        (the system and gains, say)."""
         iw = self.state_names.index(self.measured_state)
-        return {"label": label, "variant": variant, "system": system, "Kn": Kn,
+        return {"label": label, "variant": variant, **context,
                 "branches": [{"kind": "equilibrium", "R": b.R, "amplitude": [0.0] * len(b.R),
                               "stable": [nu == 0 for nu in b.n_unstable]} for b in self.equilibria]
                 + [{"kind": "cycle", "R": [pt.R for pt in b.points],
@@ -98,27 +99,6 @@ class Picture:
                     "stable": [pt.stable for pt in b.points]} for b in self.cycles],
                 "special": [{"type": sp.type, "R": sp.R, "amplitude": sp.amplitude}
                             for sp in self.special_points]}
-
-
-def simulated_cycles(summary: Sequence[Mapping], variant: str, system: str, Kc: float, Kn: float,
-                     parameter: str, amplitude: str) -> list:
-    """(case, parameter, amplitude) of each simulated figure case that ends on a limit cycle at
-    these gains (``summary.csv`` rows, their continued parameter and amplitude under the keys
-    ``parameter`` and ``amplitude``), for a diagram's overlay."""
-    return [(s_["case"], float(s_[parameter]), float(s_[amplitude])) for s_ in summary
-            if s_["variant"] == variant and s_["outcome"] == "limit_cycle" and s_.get("system") in (None, system)
-            and s_[amplitude] not in ("", None)
-            and np.isclose(float(s_.get("Kc") or 0.0), Kc) and np.isclose(float(s_.get("Kn") or 0.0), Kn)]
-
-
-def normal_form_overlay(nf: Mapping, chi: float, system: str, Kc: float, Kn: float,
-                        R_range: tuple[float, float]) -> list:
-    """The normal form's cycle amplitude (eq 63) near R0*, for the controlled system at its Kc,
-    for a diagram's overlay (empty elsewhere)."""
-    if not nf or nf.get("absent") or system != "controlled" or not np.isclose(Kc, nf["Kc"]):
-        return []
-    R = np.linspace(max(R_range[0], 0.9 * nf["R0"]), min(R_range[1], 1.1 * nf["R0"]), 200)
-    return [(f"normal form, Kn={Kn:g}", R, predicted_amplitude(nf, R, Kn, chi))]
 
 
 def flag_spans(R: list, flag: list, special: list) -> list[tuple[float, float]]:

@@ -33,7 +33,7 @@ from ..model.state_model import StateModel
 from ..model.symbols import param, symbol
 
 __all__ = ["NormalForm", "NormalFormError", "transformation_matrix", "block_form", "derive_normal_form",
-           "predicted_amplitude"]
+           "predicted_amplitude", "normal_form_overlay"]
 
 
 
@@ -308,3 +308,13 @@ def predicted_amplitude(summary: Mapping, R, Kn: float, chi: float):
     r2 = -summary["delta_r"] * (np.asarray(R, dtype=float) - summary["R0"]) / a
     amp = np.where(r2 > 0, np.sqrt(np.abs(r2)), np.nan) * summary["omega1_per_unit_r"]
     return float(amp) if amp.ndim == 0 else amp
+
+
+def normal_form_overlay(nf: Mapping, chi: float, system: str, Kc: float, Kn: float,
+                        R_range: tuple[float, float]) -> list:
+    """The normal form's cycle amplitude (eq 63) near R0*, for the controlled system at its Kc,
+    for a diagram's overlay (empty elsewhere)."""
+    if not nf or nf.get("absent") or system != "controlled" or not np.isclose(Kc, nf["Kc"]):
+        return []
+    R = np.linspace(max(R_range[0], 0.9 * nf["R0"]), min(R_range[1], 1.1 * nf["R0"]), 200)
+    return [(f"normal form, Kn={Kn:g}", R, predicted_amplitude(nf, R, Kn, chi))]

@@ -20,7 +20,8 @@ from ..names import PARAMETER_NAMES, STATE_NAMES
 from .loader import _MISSING, ConfigError, _SafeLoader, check_finite, load_yaml
 from .scenarios import _unknown_scenario, is_model_scenario, resolve_model_scenario, resolve_scenario, scenario_laws
 from .selection import branch_tag, chart_axes, claims_scenario, study_scenarios
-from .study_checks import check_comparisons, check_model_cases, check_model_claims, check_model_scenario, check_range
+from .study_checks import (check_comparisons, check_model_cases, check_model_claims, check_model_scenario,
+                           check_range, check_study_keys)
 
 __all__ = ["R_WINDOW", "SCHEMA_PATH", "load_schema", "validate_config", "apply_overrides", "load_config"]
 
@@ -104,11 +105,6 @@ def _check_schema(config: Mapping) -> None:
     raise _schema_error(sorted(leafs, key=rank)[0])
 
 
-#: A scenario's keys that only a scenario of a configured model (``model:``) reads.
-_STUDY_SCENARIO_KEYS = ("continuation_parameter", "equilibrium_seed", "range", "gains", "temperature", "chart",
-                        "calibration", "sweep")
-
-
 def validate_config(config: Mapping) -> dict:
     """Validate a config, returning a deep copy with every scenario resolvable.
 
@@ -136,13 +132,7 @@ def validate_config(config: Mapping) -> dict:
         base = sc.get("base")
         if base is not None and base not in scenarios:
             raise ConfigError(f"scenarios.{name}.base", base, _unknown_scenario(base, scenarios))
-        # A scenario of the paper's model takes these from the top-level sections: here they would
-        # be ignored, silently.
-        ignored = [k for k in _STUDY_SCENARIO_KEYS if k in sc and "model" not in sc]
-        if ignored:
-            raise ConfigError(f"scenarios.{name}.{ignored[0]}", sc[ignored[0]], "is for a scenario of a configured "
-                              "model (one with model:); a scenario of the paper's model takes it from the top-level "
-                              "sections (stability, chart, temperature, calibrations)")
+        check_study_keys(name, sc)
     calibrations = config.get("calibrations", {})
     known = {**scenarios, **calibrations}
     for name in calibrations:

@@ -8,7 +8,22 @@ from typing import Mapping
 
 from .loader import ConfigError
 
-__all__ = ["check_model_scenario", "check_model_cases", "check_comparisons", "check_model_claims", "check_range"]
+__all__ = ["STUDY_SCENARIO_KEYS", "check_study_keys", "check_model_scenario", "check_model_cases", "check_comparisons", "check_model_claims", "check_range"]
+
+
+#: A scenario's keys that only a scenario of a configured model (``model:``) reads.
+STUDY_SCENARIO_KEYS = ("continuation_parameter", "equilibrium_seed", "range", "gains", "temperature", "chart",
+                       "calibration", "sweep")
+
+
+def check_study_keys(name: str, spec: Mapping) -> None:
+    """A scenario of the paper's model (no ``model:``) has none of :data:`STUDY_SCENARIO_KEYS`: it
+    takes them from the top-level sections, and would ignore them silently."""
+    ignored = [k for k in STUDY_SCENARIO_KEYS if k in spec and "model" not in spec]
+    if ignored:
+        raise ConfigError(f"scenarios.{name}.{ignored[0]}", spec[ignored[0]], "is for a scenario of a configured "
+                          "model (one with model:); a scenario of the paper's model takes it from the top-level "
+                          "sections (stability, chart, temperature, calibrations)")
 
 
 def check_model_scenario(config: Mapping, name: str, sc) -> None:

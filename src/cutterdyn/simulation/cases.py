@@ -19,7 +19,8 @@ from .chaos import classify_chaos
 from .outcomes import Outcome, classify, envelope_rate
 from .trajectories import SimulationSettings, Trajectory
 
-__all__ = ["Case", "build_cases", "CaseRunner", "SUMMARY_COLUMNS", "CHAOS_COLUMNS", "run_case", "trajectory_rows"]
+__all__ = ["Case", "build_cases", "CaseRunner", "SUMMARY_COLUMNS", "CHAOS_COLUMNS", "run_case", "trajectory_rows",
+           "simulated_cycles"]
 
 SUMMARY_COLUMNS = ("case", "figure", "variant", "system", "R", "Kc", "Kn", "outcome", "amplitude_omega1",
                    "period", "t_diverge", "envelope_rate", "amplitude_I_q", "amplitude_alpha", "amplitude_omega2",
@@ -144,3 +145,14 @@ def trajectory_rows(traj: Trajectory, state_names: Sequence[str], variant: str) 
     """The rows of a case's ``<case>.csv``: time and each state's deviation, under one variant."""
     return [{"variant": variant, "t": float(tt), **{s: float(x) for s, x in zip(state_names, traj.dx[:, k])}}
             for k, tt in enumerate(traj.t)]
+
+
+def simulated_cycles(summary: Sequence[Mapping], variant: str, system: str, Kc: float, Kn: float,
+                     parameter: str, amplitude: str) -> list:
+    """(case, parameter, amplitude) of each simulated figure case that ends on a limit cycle at
+    these gains (``summary.csv`` rows, their continued parameter and amplitude under the keys
+    ``parameter`` and ``amplitude``), for a diagram's overlay."""
+    return [(s_["case"], float(s_[parameter]), float(s_[amplitude])) for s_ in summary
+            if s_["variant"] == variant and s_["outcome"] == "limit_cycle" and s_.get("system") in (None, system)
+            and s_[amplitude] not in ("", None)
+            and np.isclose(float(s_.get("Kc") or 0.0), Kc) and np.isclose(float(s_.get("Kn") or 0.0), Kn)]

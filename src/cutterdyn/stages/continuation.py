@@ -10,15 +10,17 @@ from typing import Mapping, Sequence
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.cycles import CycleSettings
 from ..bifurcation.large_cycle import probe_large_cycles
-from ..bifurcation.picture import bifurcation_picture, branch_columns, normal_form_overlay, simulated_cycles
+from ..bifurcation.picture import bifurcation_picture, branch_columns
 from ..bifurcation.points import special_point_columns
 from ..figures.diagrams import plot_bifurcation_diagram
 from ..files import write_csv, write_json
 from ..linear.numeric import linear_model
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import multilinear_forms
+from ..nonlinear.normal_form import normal_form_overlay
 from ..parameters import parameter_vector
 from ..pipeline.selection import branch_gains, branch_tag
+from ..simulation.cases import simulated_cycles
 from ..simulation.trajectories import SimulationSettings
 
 __all__ = ["run_continuation"]
@@ -67,7 +69,7 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, sim)}
             check_rows += crosscheck_rows(pic, m, pv, R_range, {**context, "tag": f"{system} Kc={Kc:g} Kn={Kn:g}"},
                                           auto_runner, settings)
-            panel = pic.panel(label, v, system, Kn)
+            panel = pic.panel(label, v, system=system, Kn=Kn)
             panel["simulated"] = simulated_cycles(simulations, v, system, Kc, Kn, parameter, f"amplitude_{measured}")
             panel["normal_form"] = normal_form_overlay(normal_forms.get(v) or {}, params["chi"], system, Kc, Kn,
                                                        R_range)

@@ -99,8 +99,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
                 + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles],
                 "warnings": warnings}
-    panel = {**pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant,
-                         model.system, 0.0),
+    panel = {**pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant),
              "xlabel": sc.continuation_parameter, "ylabel": f"amplitude of {model.measured_state}",
              "secondary_x": temperature_axis(law)}
     return analysis, special, check, panel
