@@ -174,3 +174,34 @@ def test_the_package_map_is_the_docstrings_and_maps_every_subject():
     for m in PACKAGE_DIR.glob("*.py"):
         if m.name != "__init__.py":
             assert f"## `{m.name}`" in doc, f"the package map lacks {m.name}"
+
+
+#: The paper's states and parameters (its built-in model's own names). Not R: the engine still
+#: keys any continued parameter's values so inside (a point's ``R``, a row's ``R_from``), and the
+#: files it writes name them after the model's own parameter.
+PAPER_NAMES = {"I_q", "I_d", "alpha", "omega1", "omega2", "Kc", "Kn", "psi_f", "chi", "gamma", "kappa", "T_L"}
+#: The modules of the engine folders that compute the paper's own stages on its built-in model
+#: (its figure cases, its normal-form summary, its stability tables), which name its columns.
+PAPER_MODULES = {"linear/analysis.py", "linear/maps.py", "linear/settings.py", "linear/temperature.py",
+                 "nonlinear/analysis.py", "nonlinear/normal_form.py", "simulation/cases.py",
+                 "simulation/chi_sweep.py", "figures/cases.py"}
+
+
+def _named_strings(path: Path) -> set[str]:
+    """The string constants of a module that are exactly a paper name (docstrings aside)."""
+    tree = ast.parse(path.read_text())
+    docs = {id(n.body[0].value) for n in ast.walk(tree)
+            if isinstance(n, (ast.Module, ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) and n.body
+            and isinstance(n.body[0], ast.Expr) and isinstance(n.body[0].value, ast.Constant)}
+    return {n.value for n in ast.walk(tree) if isinstance(n, ast.Constant) and isinstance(n.value, str)
+            and id(n) not in docs and n.value in PAPER_NAMES}
+
+
+@pytest.mark.parametrize("folder", ["bifurcation", "linear", "nonlinear", "simulation", "figures"])
+def test_no_engine_module_names_the_papers_states_or_parameters(folder):
+    """The analysis engine works for any model: its modules (but the paper's own stages, named
+    above) hold no string that is one of the paper's state or parameter names."""
+    named = {m.relative_to(PACKAGE_DIR).as_posix(): sorted(_named_strings(m))
+             for m in sorted((PACKAGE_DIR / folder).rglob("*.py"))}
+    assert {m for m in named if m in PAPER_MODULES and not named[m]} == set(), "listed but clean: drop it"
+    assert {m: v for m, v in named.items() if v and m not in PAPER_MODULES} == {}

@@ -77,7 +77,7 @@ def test_l1_polynomial_structure_on_the_drive_model(base_parameters, derivation)
     (h,) = [c for c in find_crossings(LinearModel(m), parameter_vector(p), (0.03, 0.1), 200)[0]
             if c.kind == "hopf"]
     p["R"] = h.value
-    expr = lyapunov_polynomial(m, np.zeros(4), p, h.omega0)
+    expr = lyapunov_polynomial(m, np.zeros(4), p, h.omega0, ("Kn", "chi"))
     poly = sp.Poly(expr, param("Kn"), param("chi"))
     assert poly.degree(param("Kn")) == 1 and poly.degree(param("chi")) == 2
     assert {mono for mono, _ in poly.terms()} <= {(1, 0), (0, 2), (0, 0)}
@@ -86,4 +86,4 @@ def test_l1_polynomial_structure_on_the_drive_model(base_parameters, derivation)
         assert_allclose(float(expr.subs({param("Kn"): kn, param("chi"): chi})), num.l1, rtol=1e-9)
     # The nonlinear stage computes it once per Hopf point for every configured Kn: the
     # values given for the kept parameters do not enter it.
-    assert lyapunov_polynomial(m, np.zeros(4), dict(p, Kn=10.0, chi=-3.0), h.omega0) == expr
+    assert lyapunov_polynomial(m, np.zeros(4), dict(p, Kn=10.0, chi=-3.0), h.omega0, ("Kn", "chi")) == expr

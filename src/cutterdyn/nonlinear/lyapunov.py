@@ -187,7 +187,7 @@ __all__.append("crossing_records")
 
 
 def lyapunov_polynomial(model: StateModel, x0: np.ndarray, params: dict, omega0: float,
-                        keep: tuple[str, ...] = ("Kn", "chi")) -> sp.Expr:
+                        keep: tuple[str, ...]) -> sp.Expr:
     """l1 as an exact expression in the parameters ``keep`` (all others numeric).
 
     The critical vectors are numeric (the Jacobian at x0 must not depend on ``keep``);
