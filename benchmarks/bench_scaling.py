@@ -6,12 +6,14 @@ in one process, each from a fresh model: the config check (``validate_config``),
 (``model_record``), the crossings over R on every equilibrium branch (what ``cutterdyn hopf``
 computes), l1 at each Hopf point (``cutterdyn lyapunov``) and the continuation of equilibria and
 cycles (``cutterdyn continue``: the cycle families from every Hopf point, with how many reach
-their natural ends, not ``incomplete``). The last line fits the growth
-exponent of each stage's seconds in the number of states. With ``--auto`` AUTO-07p's Hopf
-points on the same model are set beside the own (``cutterdyn continue --engine auto``; minutes
-at 18 states).
+their natural ends, not ``incomplete``). With ``--study`` also the whole study of the scenario
+without cases (rule ``scenario_analysis`` from the model's record: crossings, l1, normal forms,
+the continuation and, where AUTO-07p is installed, its cross-check, with how many rows agree).
+The last line fits the growth exponent of each stage's seconds in the number of states. With
+``--auto`` AUTO-07p's Hopf points on the same model are set beside the own (``cutterdyn continue
+--engine auto``; minutes at 18 states).
 
-Usage: ``python benchmarks/bench_scaling.py [--sizes 2 3 5 9] [--auto]``.
+Usage: ``python benchmarks/bench_scaling.py [--sizes 2 3 5 9] [--study] [--auto]``.
 """
 
 from __future__ import annotations
@@ -57,8 +59,9 @@ def _timed(fn):
     return out, time.perf_counter() - t
 
 
-def measure(m: int, work: Path) -> dict:
-    """Seconds of each stage for ``m`` inertias, and the Hopf points found."""
+def measure(m: int, work: Path, study: bool = False) -> dict:
+    """Seconds of each stage for ``m`` inertias, and the Hopf points found (``study``: also the
+    whole scenario analysis, and its cross-check rows by verdict)."""
     from cutterdyn.bifurcation.branch_crossings import crossings_on_branches
     from cutterdyn.bifurcation.picture import bifurcation_picture
     from cutterdyn.linear.numeric import linear_model
@@ -80,8 +83,22 @@ def measure(m: int, work: Path) -> dict:
     pic, t_cont = _timed(lambda: bifurcation_picture(lm, multilinear_forms(sc.model), sc.parameters, (0.01, 0.2),
                                                       seeds=sc.equilibrium_seeds(sc.parameters, 0.01)))
     del configured_module
+    t_study, verdicts = None, {}
+    if study:
+        from collections import Counter
+
+        from cutterdyn.bifurcation.auto.fortran import auto_available
+        from cutterdyn.bifurcation.auto.runner import AutoRunner
+        from cutterdyn.files import read_csv
+        from cutterdyn.stages.scenario_analysis import run_scenario_analysis
+
+        out = work / f"study{m}"
+        out.mkdir(exist_ok=True)
+        runner = None if auto_available() else AutoRunner()
+        _, t_study = _timed(lambda: run_scenario_analysis(checked, "chain", out, runner, work / f"chain{m}.json"))
+        verdicts = dict(Counter(r["verdict"] for r in read_csv(out / "crosscheck.csv")))
     return {"inertias": m, "states": 2 * m, "check": t_check, "derive": t_derive, "crossings": t_cross, "l1": t_l1,
-            "continuation": t_cont, "families": len(pic.cycles),
+            "continuation": t_cont, "study": t_study, "verdicts": verdicts, "families": len(pic.cycles),
             "complete": sum(1 for b in pic.cycles if b.complete),
             "hopf": [r["value"] for r in records], "l1_values": [r["l1"] for r in records]}
 
@@ -104,6 +121,7 @@ def _auto_hopf(m: int, work: Path) -> list[float]:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", nargs="*", type=int, default=[2, 3, 5, 9], help="numbers of inertias")
+    parser.add_argument("--study", action="store_true", help="also time the whole study of the scenario")
     parser.add_argument("--auto", action="store_true", help="set AUTO-07p's Hopf points beside the own")
     args = parser.parse_args(argv)
     rows = []
@@ -112,10 +130,12 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{'inertias':>8} {'states':>6} {'check s':>8} {'derive s':>9} {'crossings s':>11} {'l1 s':>6} hopf "
               f"{'continuation s':>14} families (complete)")
         for m in args.sizes:
-            r = measure(m, work)
+            r = measure(m, work, args.study)
             rows.append(r)
             print(f"{m:8d} {2 * m:6d} {r['check']:8.2f} {r['derive']:9.2f} {r['crossings']:11.2f} {r['l1']:6.2f} "
                   f"{len(r['hopf']):4d} {r['continuation']:14.2f} {r['families']} ({r['complete']})", flush=True)
+            if args.study:
+                print(f"         study (scenario_analysis): {r['study']:.2f} s; cross-check {r['verdicts']}", flush=True)
             if args.auto:
                 auto = _auto_hopf(m, work)
                 ours = sorted(r["hopf"])
@@ -125,7 +145,7 @@ def main(argv: list[str] | None = None) -> None:
     if len(rows) >= 2:
         n = np.log([r["states"] for r in rows])
         fits = {k: np.polyfit(n, np.log([max(r[k], 1e-3) for r in rows]), 1)[0]
-                for k in ("check", "derive", "crossings", "l1", "continuation")}
+                for k in ("check", "derive", "crossings", "l1", "continuation") + (("study",) if args.study else ())}
         print("growth exponent in the states: " + ", ".join(f"{k} {v:.2f}" for k, v in fits.items()))
 
 

@@ -24,7 +24,18 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-__all__ = ["Continuation", "locate_zero", "null_tangent"]
+__all__ = ["Continuation", "locate_zero", "null_tangent", "step_cap_scale"]
+
+
+def step_cap_scale(n_states: int) -> float:
+    """The factor on a cycle family's largest arclength step for a model of ``n_states`` states.
+
+    The arclength spans every state, the period and the parameter: a step of ``ds_max`` changes
+    each of n states' scaled values by about ds_max / sqrt(n + 2). The caps are set for up to
+    five states (the paper's drive, AUTO's demos; factor 1); a larger model keeps that relative
+    change per state, or its families take steps sqrt(n / 5) times shorter (AUTO's too: its
+    arclength is the same sum over the states)."""
+    return max(1.0, float(np.sqrt((n_states + 2) / 7.0)))
 
 
 def null_tangent(M: np.ndarray, orient: np.ndarray | None = None, normalize: bool = True) -> np.ndarray:

@@ -38,7 +38,7 @@ import numpy as np
 
 from .collocation import CollocationProblem, Orbit
 from .condensation import CondensedJacobian, LocalCondensation
-from .continuation import Continuation, locate_zero
+from .continuation import Continuation, locate_zero, step_cap_scale
 from .orbit_ends import OrbitEnds
 from .orbit_state import OrbitState, orbit_point, tests_of
 from .points import SpecialPoint
@@ -78,12 +78,7 @@ class OrbitContinuation(OrbitEnds, Continuation):
     def __init__(self, problem: CollocationProblem, first: OrbitState, *, lam_range: tuple[float, float],
                  settings, ref_period: float, branch_id: str, measured: int, start_center: np.ndarray,
                  hopf_start: bool = True):
-        # The arclength spans every state, the period and λ: a step of ds_max changes each of n
-        # states' scaled values by about ds_max / sqrt(n + 2). The cap is set for up to five
-        # states (the paper's drive, AUTO's demos); a larger model keeps that relative change
-        # per state, or its families take steps sqrt(n/5) times shorter.
-        super().__init__(settings.ds, settings.ds_max * max(1.0, np.sqrt((problem.n + 2) / 7.0)), settings.ds_min,
-                         settings.max_steps)
+        super().__init__(settings.ds, settings.ds_max * step_cap_scale(problem.n), settings.ds_min, settings.max_steps)
         self.pr, self.s, self.n = problem, settings, problem.n
         self.lam_range, self.ref_period, self.iw = lam_range, ref_period, measured
         self.lam_scale = max(abs(lam_range[1] - lam_range[0]), 1e-12)

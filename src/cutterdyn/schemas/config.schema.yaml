@@ -828,7 +828,7 @@ properties:
         description: largest state amplitude at which a branch stops
       ds_max:
         $ref: '#/$defs/positive'
-        description: largest cycle step, in scaled arclength (by collocation, for up to five states; a larger model's cap is sqrt((n + 2)/7) times this, the same relative change per state)
+        description: largest cycle step, in scaled arclength (by collocation, for up to five states; a larger model's cap is sqrt((n + 2)/7) times this, the same relative change per state, as AUTO-07p's cross-check runs' caps are)
       period_max_factor:
         $ref: '#/$defs/positive'
         description: period bound in multiples of the Hopf period

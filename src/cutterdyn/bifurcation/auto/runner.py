@@ -18,6 +18,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 
 from ...model.state_model import StateModel
+from ..continuation import step_cap_scale
 from .executable import AutoExecError, AutoExecutable
 from .fort7 import AutoBranch, AutoPoint, _same_point, parse_fort7
 from .fortran import _par_index, constants
@@ -173,8 +174,10 @@ class AutoRunner(AutoExecutable):
                         thu_c = _arclength_weights(mesh["scale"])
                     # CYCLE_DSMAX is a step in the arclength weighted by the family's size; without
                     # those weights the arclength is in the states' own units (by their size at the
-                    # special points): UNSCALED_DSMAX.
-                    dsmax = mesh.get("dsmax", CYCLE_DSMAX if "scale" in mesh else UNSCALED_DSMAX)
+                    # special points): UNSCALED_DSMAX. Either is set for up to five states, and is
+                    # longer in a larger model as the own engine's is (at 18 states AUTO took 9600
+                    # steps, 300 s, on a family it ends in 155 steps so).
+                    dsmax = mesh.get("dsmax", CYCLE_DSMAX if "scale" in mesh else UNSCALED_DSMAX) * step_cap_scale(n)
                     how = {"thu": thu_c, "stop_at_hopf": True, "ntst": mesh.get("ntst", 50),
                            "period_stop": mesh.get("period_stop")}
                     r = run(constants(n, 2, hb.label, R_range, CYCLE_POINTS * max_points, 1e-3, dsmax, **how), saved,
