@@ -220,3 +220,25 @@ def test_a_study_key_on_a_scenario_of_the_papers_model_is_refused_not_ignored():
     cfg["scenarios"]["stated"]["temperature"] = {"R_ref": 0.05}
     with pytest.raises(ConfigError, match=r"scenarios\.stated\.temperature = .*is for a scenario of a configured model"):
         validate_config(cfg)
+
+
+def test_the_cli_gives_a_crossings_winding_temperature_only_in_the_configured_parameter(tmp_path, capsys):
+    import json
+
+    from cutterdyn.cli import main
+
+    cfg = yaml.safe_load((ROOT / "tests" / "config" / "shifted_hopf_study.yaml").read_text())
+    cfg["scenarios"]["onset"]["temperature"] = {"R_ref": 0.8, "T_ref": 25.0, "alpha_Cu": 0.004}
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    base = ["--config", str(path), "--scenario", "onset"]
+    assert main(["lyapunov", *base, "--over-range", "0.5", "1.5"]) == 0
+    (h,) = json.loads(capsys.readouterr().out)["hopf"]
+    assert_allclose(h["T_crit"], 25.0 + (h["value"] / 0.8 - 1.0) / 0.004, rtol=1e-12)
+    assert main(["hopf", *base, "--over-range", "0.5", "1.5"]) == 0
+    (c,) = json.loads(capsys.readouterr().out)["crossings"]
+    assert_allclose(c["T_crit"], h["T_crit"], rtol=1e-9) and c["physical"] is True
+    # Continued in s instead (--over), the law of mu does not apply.
+    assert main(["hopf", *base, "--over", "s", "--over-range", "-1", "1"]) == 0
+    crossings = json.loads(capsys.readouterr().out)["crossings"]
+    assert crossings and all("T_crit" not in c for c in crossings)

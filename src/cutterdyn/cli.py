@@ -168,6 +168,7 @@ def _crossings(args: argparse.Namespace):
 def _lyapunov(args: argparse.Namespace) -> dict:
     import numpy as np
 
+    from .linear.temperature import critical_temperature, scenario_law
     from .nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
     from .parameters import with_continued
 
@@ -190,6 +191,8 @@ def _lyapunov(args: argparse.Namespace) -> dict:
                "criticality": criticality(hc.l1, abs(hc.c1)), "loses_stability": c.loses_stability}
         if configured is None:
             row["R0"] = row.pop("value")  # the paper's model keeps its name for it
+        else:
+            row.update(critical_temperature(scenario_law(configured[0].temperature), c.value))
         out.append(row)
     return {"hopf": out} if configured is None else {"parameter": model.parameter_names[0], "hopf": out}
 
@@ -305,9 +308,12 @@ def _hopf_over(args: argparse.Namespace) -> dict:
 def _hopf(args: argparse.Namespace) -> dict:
     configured = model_scenario(args)
     if configured is not None:
+        from .linear.temperature import scenario_law
+
         sc, p, value_range = configured
+        law = scenario_law(sc.temperature)
         return {"parameter": sc.continuation_parameter,
-                "crossings": [crossing_json(c) for c in model_crossings(sc, p, value_range, args.n_grid)]}
+                "crossings": [crossing_json(c, law) for c in model_crossings(sc, p, value_range, args.n_grid)]}
     if args.over not in (None, "R"):
         return _hopf_over(args)
     _, _, crossings = _crossings(args)

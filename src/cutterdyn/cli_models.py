@@ -148,8 +148,11 @@ def model_chart(sc, p, x_range: tuple[float, float], y: str, y_range: tuple[floa
                           for f in ch.lpc]}
 
 
-def crossing_json(c) -> dict:
-    """A crossing as ``cutterdyn hopf`` prints it, its parameter's value under ``value``."""
+def crossing_json(c, law=None) -> dict:
+    """A crossing as ``cutterdyn hopf`` prints it, its parameter's value under ``value`` (and,
+    by the scenario's copper law ``law``, its winding temperature)."""
+    from .linear.temperature import critical_temperature
+
     return {"value": c.value, "omega0": c.omega0, "kind": c.kind, "dRe": c.dRe, "dIm": c.dIm,
             "loses_stability": c.loses_stability, "others": [[e.real, e.imag] for e in c.others],
-            "equilibrium": list(c.equilibrium)}
+            "equilibrium": list(c.equilibrium), **critical_temperature(law, c.value)}

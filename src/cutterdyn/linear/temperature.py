@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
-__all__ = ["CopperLaw", "critical_temperatures", "scenario_law", "temperature_axis", "TEMPERATURE_COLUMNS",
+__all__ = ["CopperLaw", "critical_temperatures", "critical_temperature", "scenario_law", "temperature_axis", "TEMPERATURE_COLUMNS",
            "OPERATING_RANGE"]
 
 TEMPERATURE_COLUMNS = ("variant", "system", "Kc", "kind", "R", "T_crit", "boundary", "loses_stability",
@@ -49,9 +49,18 @@ class CopperLaw:
         return self.T_ref + (R / self.R_ref - 1.0) / self.alpha_Cu
 
 
-def scenario_law(spec: Mapping) -> CopperLaw | None:
-    """A study scenario's copper law (its ``temperature`` section), None without one."""
-    return CopperLaw.from_config(spec["temperature"]) if spec.get("temperature") else None
+def scenario_law(section: Mapping | None) -> CopperLaw | None:
+    """A study scenario's copper law from its ``temperature`` section (None without one)."""
+    return CopperLaw.from_config(section) if section else None
+
+
+def critical_temperature(law: CopperLaw | None, R: float) -> dict:
+    """``T_crit``, the winding temperature at the resistance ``R`` by the law, and ``physical``,
+    whether it lies in :data:`OPERATING_RANGE`; empty without a law (the keys a crossing gains)."""
+    if law is None:
+        return {}
+    T = law.temperature(R)
+    return {"T_crit": T, "physical": OPERATING_RANGE[0] <= T <= OPERATING_RANGE[1]}
 
 
 def temperature_axis(law: CopperLaw | None) -> tuple | None:

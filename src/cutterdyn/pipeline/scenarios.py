@@ -61,6 +61,9 @@ class ModelScenario:
     seed : numpy.ndarray or None
         ``equilibrium_seed``: a state near the operating equilibrium.
     gains : tuple of str
+    temperature : mapping or None
+        The copper law of its continuation parameter (``temperature``), where it is continued in
+        the parameter the config names (not in another one ``--over`` picks).
     """
 
     name: str
@@ -69,6 +72,7 @@ class ModelScenario:
     parameters: Any
     seed: Any = None
     gains: tuple[str, ...] = ()
+    temperature: Any = None
 
     @property
     def continuation_parameter(self) -> str:
@@ -209,8 +213,9 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
             raise ConfigError(f"{key}.equilibrium_seed", seed, f"model {mname!r} has {len(model.state_names)} states ("
                               + ", ".join(model.state_names) + ")")
         seed = np.array(seed, dtype=float)
+    as_configured = continuation_parameter is None or continuation_parameter == sc.get("continuation_parameter")
     return ModelScenario(name=name, title=sc.get("title", name), model=model, parameters=p, seed=seed,
-                         gains=tuple(sc.get("gains") or ()))
+                         gains=tuple(sc.get("gains") or ()), temperature=sc.get("temperature") if as_configured else None)
 
 
 def _is_number(x: Any) -> bool:

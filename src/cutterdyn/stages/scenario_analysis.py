@@ -28,7 +28,7 @@ from ..figures.style import literal
 from ..files import write_csv, write_json
 from ..linear.crossings import find_crossings
 from ..linear.numeric import linear_model
-from ..linear.temperature import OPERATING_RANGE, scenario_law, temperature_axis
+from ..linear.temperature import critical_temperature, scenario_law, temperature_axis
 from ..model.state_model import StateModel, load_model_record, load_singular_factors
 from ..nonlinear.lyapunov import crossing_records, multilinear_forms
 from ..nonlinear.numeric_normal_form import normal_form_at
@@ -73,11 +73,9 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     with timed_stage(f"{where}: crossings and l1"):
         crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
         rows = crossing_records(crossings, forms, p)
-    law = scenario_law(config["scenarios"][name])
-    if law is not None:
-        for row in rows:
-            row["T_crit"] = law.temperature(row["value"])
-            row["physical"] = OPERATING_RANGE[0] <= row["T_crit"] <= OPERATING_RANGE[1]
+    law = scenario_law(sc.temperature)
+    for row in rows:
+        row.update(critical_temperature(law, row["value"]))
     with timed_stage(f"{where}: continuation of equilibria and cycles"):
         pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
     with timed_stage(f"{where}: normal forms"):

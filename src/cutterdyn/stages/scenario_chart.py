@@ -15,7 +15,7 @@ from ..bifurcation.chart_study import axis_label, chart_names, chart_over, chart
 from ..figures.chart import plot_design_chart
 from ..figures.style import literal
 from ..files import write_json
-from ..linear.temperature import scenario_law, temperature_axis
+from ..linear.temperature import critical_temperature, scenario_law, temperature_axis
 from ..model.state_model import StateModel, load_model_record
 from ..pipeline.loader import ConfigError
 from ..pipeline.scenarios import resolve_model_scenario
@@ -43,9 +43,8 @@ def scenario_chart(config: Mapping, name: str, model: StateModel | None = None) 
     names = chart_names(x, y, held, sc.model.measured_state)
     rename = lambda rows: [{names.get(k, k): v for k, v in r.items()} for r in rows]  # noqa: E731
     value = float(sc.parameters[sc.model.parameter_names.index(held)])
-    law = scenario_law(spec)
     hopf = None if ch.R0 is None else {x: ch.R0, "omega0": ch.omega0,
-                                       **({"T_crit": law.temperature(ch.R0)} if law else {})}
+                                       **critical_temperature(scenario_law(sc.temperature), ch.R0)}
     record = {"scenario": name, "x": x, "y": y, "held": {held: value}, "hopf": hopf,
               "bautin": rename(ch.bautin), "fold_of_cycles": rename(ch.lpc), "regions": rename(ch.regions),
               "y_grid": ch.y_grid.tolist()}
@@ -59,7 +58,7 @@ def run_scenario_chart(config: Mapping, name: str, out_dir: str | Path, model_re
     record, plot = scenario_chart(config, name, load_model_record(model_record))
     title = f"{literal(config['scenarios'][name].get('title', name))}: design chart in ({record['x']}, {record['y']})"
     plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
-                      mark_label=None, secondary_x=temperature_axis(scenario_law(config["scenarios"][name])))
+                      mark_label=None, secondary_x=temperature_axis(scenario_law(config["scenarios"][name].get("temperature"))))
     write_json(record, out_dir / "chart.json")
     for b in record["bautin"]:
         print(f"{name}: Bautin point at {record['x']} = {b[record['x']]:.10g}, {record['y']} = {b[record['y']]:.10g}")
