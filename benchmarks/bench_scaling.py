@@ -8,7 +8,8 @@ computes), l1 at each Hopf point (``cutterdyn lyapunov``) and the continuation o
 cycles (``cutterdyn continue``: the cycle families from every Hopf point, with how many reach
 their natural ends, not ``incomplete``). With ``--study`` also the whole study of the scenario
 without cases (rule ``scenario_analysis`` from the model's record: crossings, l1, normal forms,
-the continuation and, where AUTO-07p is installed, its cross-check, with how many rows agree).
+the continuation and, where AUTO-07p is installed, its cross-check on two threads, as the rule
+runs a study of one scenario on two cores, with how many rows agree).
 The last line fits the growth exponent of each stage's seconds in the number of states. With
 ``--auto`` AUTO-07p's Hopf points on the same model are set beside the own (``cutterdyn continue
 --engine auto``; minutes at 18 states).
@@ -94,7 +95,8 @@ def measure(m: int, work: Path, study: bool = False) -> dict:
 
         out = work / f"study{m}"
         out.mkdir(exist_ok=True)
-        runner = None if auto_available() else AutoRunner()
+        # The threads a study of one scenario gets on two cores (rule scenario_analysis).
+        runner = None if auto_available() else AutoRunner(threads=2)
         _, t_study = _timed(lambda: run_scenario_analysis(checked, "chain", out, runner, work / f"chain{m}.json"))
         verdicts = dict(Counter(r["verdict"] for r in read_csv(out / "crosscheck.csv")))
     return {"inertias": m, "states": 2 * m, "check": t_check, "derive": t_derive, "crossings": t_cross, "l1": t_l1,

@@ -533,3 +533,17 @@ def test_a_cycle_family_without_points_gets_no_mesh_and_no_traceback():
 
     pic = SimpleNamespace(cycles=[SimpleNamespace(id="PO1", points=[], special=[])], origins={"PO1": {"R": 0.05}})
     assert cycle_meshes(pic, problem=None) == {}
+
+
+def test_auto_runs_on_the_threads_its_job_holds(monkeypatch, tmp_path):
+    """AUTO-07p's OpenMP threads are the runner's (the job's cores), one by default."""
+    import subprocess
+
+    from cutterdyn.bifurcation.auto import executable
+
+    seen = []
+    monkeypatch.setattr(executable.subprocess, "run",
+                        lambda cmd, **kw: seen.append(kw["env"]["OMP_NUM_THREADS"]) or subprocess.CompletedProcess(cmd, 0))
+    executable.AutoExecutable(threads=2)._run(["./eqs.exe"], tmp_path)
+    executable.AutoExecutable()._run(["./eqs.exe"], tmp_path)
+    assert seen == ["2", "1"]

@@ -1,5 +1,6 @@
 """The workflow itself: lint-clean, and the SLURM profile builds the DAG without a code change."""
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -72,6 +73,22 @@ def test_a_study_dry_run_has_only_its_own_jobs(tmp_path):
             if line.strip()}
     assert jobs == {"model_record", "scenario_analysis", "simulate_case", "scenario_uncertainty", "model_claims",
                     "model_report", "all"}
+
+
+@pytest.mark.parametrize("config, cores, threads", [("tests/config/shifted_hopf_study.yaml", 2, 2),
+                                                    ("tests/config/shifted_hopf_study.yaml", 1, 1),
+                                                    ("workflow/examples/gear_drive/config.yaml", 2, 1)])
+def test_a_studys_analyses_share_the_cores(tmp_path, config, cores, threads):
+    """Rule scenario_analysis takes the run's cores shared among the study's scenarios (AUTO's
+    cross-check runs on them): one scenario on two cores both, two scenarios one each."""
+    proc = _snakemake("-s", str(ROOT / "Snakefile"), "-d", str(tmp_path), "--configfile", str(ROOT / config), "-n",
+                      "--cores", str(cores))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    blocks = [b for b in re.split(r"\n(?=rule )", proc.stdout) if b.startswith("rule scenario_analysis:")]
+    assert blocks
+    for block in blocks:
+        found = re.search(r"threads: (\d+)", block)
+        assert (int(found.group(1)) if found else 1) == threads, block
 
 
 @pytest.mark.parametrize("storage, partition, expect, refuse", [

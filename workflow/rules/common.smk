@@ -226,6 +226,12 @@ def model_section(wildcards):
     return out
 
 
+def analysis_threads():
+    """A study's scenario analysis's threads: the run's cores shared among its analyses (one study
+    of one scenario takes both of two; AUTO's cross-check runs on them, its results the same)."""
+    return max(1, workflow.cores // max(1, len(MODEL_SCENARIOS)))
+
+
 def study_report_section():
     """The part of the config a study's report reads (its params): the title, the run's models and
     the claims' texts; an edit elsewhere does not rerun it."""

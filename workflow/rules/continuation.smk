@@ -50,6 +50,8 @@ rule scenario_analysis:
     params:
         config=model_section,
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
+    # The cores shared among the study's analyses: AUTO's cross-check runs on them.
+    threads: analysis_threads()
     priority: PRIORITY["scenario_analysis"]
     log:
         "logs/study/{scenario}.log",

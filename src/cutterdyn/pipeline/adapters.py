@@ -37,11 +37,12 @@ def one_line_errors() -> Iterator[None]:
         sys.exit(1)
 
 
-def auto_runner():
-    """The AUTO-07p runner of a stage's cross-check; where AUTO cannot be used, the log says why."""
+def auto_runner(threads: int = 1):
+    """The AUTO-07p runner of a stage's cross-check, on the job's ``threads``; where AUTO cannot
+    be used, the log says why."""
     from ..bifurcation.auto.runner import AutoRunner
 
-    runner = AutoRunner()
+    runner = AutoRunner(threads=threads)
     if runner.reason:
         print(f"AUTO-07p cross-check skipped: {runner.reason}", file=sys.stderr)
     return runner

@@ -39,12 +39,15 @@ class AutoExecutable:
         Where the equations, executable and fort.* files go (default: a fresh temporary folder).
     timeout : float
         Seconds one AUTO run may take.
+    threads : int
+        AUTO's OpenMP threads: the cores the job holds (its results do not depend on them).
     """
 
-    def __init__(self, workdir: str | Path | None = None, timeout: float = 120.0):
+    def __init__(self, workdir: str | Path | None = None, timeout: float = 120.0, threads: int = 1):
         self.reason = auto_available()
         self.workdir = Path(workdir) if workdir else None
         self.timeout = timeout
+        self.threads = max(1, int(threads))
 
     def _folder(self) -> Path:
         return Path(tempfile.mkdtemp(prefix="cutterdyn-auto-", dir=self.workdir))
@@ -118,10 +121,11 @@ class AutoExecutable:
                                      + _fnum(min(float(period_max_factor), 1e300)) + "\n")
 
     def _run(self, cmd: list[str], cwd: Path) -> None:
-        # One OpenMP thread: a job holds one of Snakemake's cores, and on a system this small
-        # AUTO's threads cost more CPU than they save (one scenario's cycle runs: 13.5
-        # CPU-seconds in 6.9 s on two threads, 11.0 s on one).
-        env = {**os.environ, "OMP_NUM_THREADS": "1"}
+        # As many OpenMP threads as the job holds cores (one by default): a second costs CPU on
+        # the paper's drive (its cycle runs: 13.5 CPU-seconds in 6.9 s on two threads, 11.0 s on
+        # one) and saves wall time on a larger model (18 states: 32 s on two, 48 s on one, every
+        # number AUTO gives the same).
+        env = {**os.environ, "OMP_NUM_THREADS": str(self.threads)}
         try:
             r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=self.timeout, env=env)
         except subprocess.TimeoutExpired as e:
