@@ -91,6 +91,17 @@ def test_a_studys_analyses_share_the_cores(tmp_path, config, cores, threads):
         assert (int(found.group(1)) if found else 1) == threads, block
 
 
+def test_a_cluster_run_without_a_total_of_cores_builds_its_jobs(tmp_path):
+    """Under the SLURM executor no --cores is given: the threads of rule scenario_analysis do not
+    ask for a total (Snakemake would stop before any job). The job summary builds the jobs, as a
+    cluster run does, without submitting them."""
+    pytest.importorskip("snakemake_executor_plugin_slurm")
+    proc = _snakemake("-s", str(ROOT / "Snakefile"), "-d", str(tmp_path), "--configfile",
+                      str(ROOT / "tests" / "config" / "ci.yaml"), "--executor", "slurm", "--jobs", "1", "--summary")
+    assert proc.returncode == 0 and "requires a total number of cores" not in proc.stdout + proc.stderr, \
+        proc.stderr[-2000:]
+
+
 @pytest.mark.parametrize("storage, partition, expect, refuse", [
     ("accounting_storage/none", "", ["--slurm-status-command squeue", "--slurm-no-account"], ["slurm_partition"]),
     ("accounting_storage/slurmdbd", "gpu2", ["--slurm-status-command sacct", "slurm_partition=gpu2"],

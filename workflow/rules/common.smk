@@ -228,8 +228,15 @@ def model_section(wildcards):
 
 def analysis_threads():
     """A study's scenario analysis's threads: the run's cores shared among its analyses (one study
-    of one scenario takes both of two; AUTO's cross-check runs on them, its results the same)."""
-    return max(1, workflow.cores // max(1, len(MODEL_SCENARIOS)))
+    of one scenario takes both of two; AUTO's cross-check runs on them, its results the same). A
+    cluster run (the SLURM profile) sets no total of cores: one each, as every other job."""
+    from snakemake.exceptions import WorkflowError
+
+    try:
+        cores = workflow.cores
+    except WorkflowError:
+        return 1
+    return max(1, cores // max(1, len(MODEL_SCENARIOS)))
 
 
 def study_report_section():
