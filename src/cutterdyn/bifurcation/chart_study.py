@@ -21,7 +21,7 @@ from ..parameters import with_continued, with_parameters
 from .chart import ChartSettings, DesignChart, design_chart
 from .codim2 import HopfCurve, continue_hopf_curve
 
-__all__ = ["chart_names", "held_hopf_curve", "held_value_summary", "chart_plot_data", "axis_label", "chart_over"]
+__all__ = ["chart_names", "rename_rows", "held_hopf_curve", "held_value_summary", "chart_plot_data", "axis_label", "chart_over"]
 
 
 def chart_names(x: str, y: str, held: str, measured: str) -> dict[str, str]:
@@ -29,6 +29,11 @@ def chart_names(x: str, y: str, held: str, measured: str) -> dict[str, str]:
     parameters and the measured state."""
     return {"R": x, "y": y, "held": held, "R_from": f"{x}_from", "R_to": f"{x}_to", "R_sample": f"{x}_sample",
             "amplitude": f"amplitude_{measured}"}
+
+
+def rename_rows(rows: Sequence[Mapping], names: Mapping[str, str]) -> list[dict]:
+    """Rows of the chart's results with their keys renamed by ``names`` (:func:`chart_names`)."""
+    return [{names.get(k, k): v for k, v in r.items()} for r in rows]
 
 
 def held_hopf_curve(model: StateModel, lm: LinearModel, forms: MultilinearForms, higher: HigherForms,

@@ -10,7 +10,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..bifurcation.chart_study import chart_names
+from ..bifurcation.chart_study import chart_names, rename_rows
 
 __all__ = ["ChartAxes"]
 
@@ -37,8 +37,7 @@ class ChartAxes:
 
     def rename(self, rows: Sequence[Mapping]) -> list[dict]:
         """Rows of the chart's results with their keys named after the axes."""
-        names = self.names
-        return [{names.get(k, k): v for k, v in r.items()} for r in rows]
+        return rename_rows(rows, self.names)
 
     def value(self, entry: Mapping, name: str, params: Mapping[str, float]) -> float | None:
         """A branch's or case's value of a parameter: its own, else 0 for an absent gain, else the

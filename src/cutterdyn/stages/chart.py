@@ -13,7 +13,7 @@ from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, chart_crosscheck_rows
 from ..figures.chart import plot_design_chart
 from ..files import write_csv, write_json
 from ..linear.numeric import linear_model
-from ..linear.temperature import CopperLaw
+from ..linear.temperature import CopperLaw, temperature_axis
 from ..model.relabel import exchange_parameters
 from ..model.state_model import StateModel
 from ..nonlinear.lyapunov import multilinear_forms
@@ -93,7 +93,7 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
             if x == "R":
                 plot_design_chart(data, f"controller design chart in winding temperature, {v} model, {at} = {Kc:g}",
                                   [out_dir / f"chart_T{tag}_{v}.png", out_dir / f"chart_T{tag}_{v}.svg"],
-                                  to_x=law.temperature, xlabel="winding temperature [°C] (copper law)", marks=cases,
+                                  to_x=law.temperature, xlabel=temperature_axis(law)[2], marks=cases,
                                   ylabel=labels["ylabel"])
         write_csv(axes.rename(hopf_rows), [names[k] for k in ("held", "R")] + ["omega0", "l1"],
                   out_dir / f"hopf_curve_{v}.csv")

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Mapping
 
 from ..bifurcation.chart import ChartSettings
-from ..bifurcation.chart_study import axis_label, chart_names, chart_over, chart_plot_data
+from ..bifurcation.chart_study import axis_label, chart_names, chart_over, chart_plot_data, rename_rows
 from ..figures.chart import plot_design_chart
 from ..figures.style import literal
 from ..files import write_json
@@ -41,12 +41,12 @@ def scenario_chart(config: Mapping, name: str, model: StateModel | None = None) 
     ch = chart_over(sc.model, sc.parameters, x_range, y, held, settings,
                     seeds=sc.equilibrium_seeds(sc.parameters, x_range[0]))
     names = chart_names(x, y, held, sc.model.measured_state)
-    rename = lambda rows: [{names.get(k, k): v for k, v in r.items()} for r in rows]  # noqa: E731
     value = float(sc.parameters[sc.model.parameter_names.index(held)])
     hopf = None if ch.R0 is None else {x: ch.R0, "omega0": ch.omega0,
                                        **critical_temperature(scenario_law(sc.temperature), ch.R0)}
     record = {"scenario": name, "x": x, "y": y, "held": {held: value}, "hopf": hopf,
-              "bautin": rename(ch.bautin), "fold_of_cycles": rename(ch.lpc), "regions": rename(ch.regions),
+              "bautin": rename_rows(ch.bautin, names), "fold_of_cycles": rename_rows(ch.lpc, names),
+              "regions": rename_rows(ch.regions, names),
               "y_grid": ch.y_grid.tolist()}
     return record, chart_plot_data(ch, x_range)
 
