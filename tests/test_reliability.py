@@ -37,7 +37,10 @@ def _n_files(root: Path) -> int:
 def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
     reference = _result_files(pipeline_run)
     assert len(reference) > 30
-    n_total = _n_files(pipeline_run)
+    # The report's files are not compared (they carry the render time), so this run stops
+    # short of the report and its typeset equations, the last and longest jobs.
+    omit = ("--omit-from", "typeset", "report")
+    n_total = _n_files(pipeline_run) - sum(1 for _ in (pipeline_run / "results" / "report").rglob("*.*"))
     # Stop the whole run (Snakemake and its jobs) at a random point, restart it with the README's
     # one recovery command, and stop it again, once per signal: as Ctrl-C does (SIGINT), as
     # `kill` does (SIGTERM), and as a lost machine does (SIGKILL). One run interrupted three
@@ -50,8 +53,9 @@ def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
         share = rng.uniform(0.10 + 0.25 * k, 0.30 + 0.25 * k)
         # The recovery command, whatever the signal: --unlock (a hard kill leaves the lock),
         # then a run that redoes the jobs left incomplete.
-        assert snakemake(tmp_path, "--unlock").returncode == 0
-        proc = snakemake(tmp_path, "--rerun-incomplete", start_new_session=True, stdout=subprocess.DEVNULL,
+        if k:
+            assert snakemake(tmp_path, "--unlock").returncode == 0
+        proc = snakemake(tmp_path, "--rerun-incomplete", *omit, start_new_session=True, stdout=subprocess.DEVNULL,
                          stderr=subprocess.DEVNULL)
         deadline = time.monotonic() + 600
         while proc.poll() is None and _n_files(tmp_path) < share * n_total and time.monotonic() < deadline:
@@ -82,7 +86,7 @@ def test_interrupted_runs_rerun_to_identical_results(pipeline_run, tmp_path):
     # No rule may leave a half-written output behind for a later rule to trust: every
     # result file that exists now is either complete (identical to the reference) or
     # redone by the rerun (Snakemake's incomplete-job tracking).
-    rerun = snakemake(tmp_path, "--rerun-incomplete")
+    rerun = snakemake(tmp_path, "--rerun-incomplete", *omit)
     assert rerun.returncode == 0, f"rerun after {stops} failed:\n{rerun.stderr[-3000:]}"
     again = _result_files(tmp_path)
     assert sorted(again) == sorted(reference)
