@@ -167,6 +167,30 @@ def test_auto_mesh_from_the_period_and_the_fastest_rate(base_parameters):
     assert mesh_intervals(100.0) == 300 and mesh_intervals(1.0, 1e4) == 1000 and mesh_intervals(1e4) == 1600
 
 
+def test_auto_mesh_of_a_family_that_arrives_at_a_hopf_point_counts_no_rounding():
+    """r^2 = lam (1 - lam), theta' = 2, joins the Hopf points lam = 0 and 1: every orbit is a
+    circle, relative rate 2 over the period pi, 2 pi. Where a family's arrival is located on the
+    cycle of zero size, its last orbit has no size and its states' rates are rounding: they are
+    not counted (they gave NTST 838 to the 18-state chain's family arriving at R = 0.18288). That
+    orbit is stood in for here by the last one with its size recorded as 1e-8 of what it is."""
+    from dataclasses import replace
+
+    from cutterdyn.model.configured import configured_model
+
+    model = configured_model("t", {"states": ["x", "y"], "parameters": {"lam": -0.5}, "equations": {
+        "x": "x*(lam*(1 - lam) - x**2 - y**2) - 2*y", "y": "2*x + y*(lam*(1 - lam) - x**2 - y**2)"}})
+    lm = LinearModel(model)
+    pic = bifurcation_picture(lm, MultilinearForms(model), np.array([-0.5]), (-0.5, 1.5), seeds=[np.zeros(2)])
+    (br,) = pic.cycles
+    assert br.end.startswith("arrival at the Hopf point") and br.points[-1].amplitude[0] < 1e-3
+    br.points.append(replace(br.points[-1], amplitude=1e-8 * br.points[-1].amplitude))
+    meshes = cycle_meshes(pic, ShootingProblem(lm, np.array([-0.5])))
+    assert sorted(meshes) == sorted([pic.origins[br.id]["R"], pic.origins[br.id]["ends_at"]["R"]])
+    for mesh in meshes.values():
+        assert_allclose(mesh["rate_times_period"], 2 * np.pi, rtol=1e-3)
+        assert mesh["ntst"] == 50
+
+
 def saddle_loop():
     """x' = y, y' = x - x^2 + y (R - 0.3 - H), H = y^2/2 - x^2/2 + x^3/3 (in omega1, omega2; two
     decaying states). dH/dt = y^2 (R - 0.3 - H): the level set H = R - 0.3 is an attracting cycle

@@ -75,6 +75,24 @@ def test_a_family_joining_two_hopf_points_ends_on_the_second():
         assert_allclose(pt.amplitude[0] ** 2, pt.R * (1 - pt.R), atol=1e-8)
 
 
+def test_a_shrinking_cycle_arrives_in_steps_that_do_not_shrink_with_it():
+    """The family of r^2 = lam (1 - lam) about an equilibrium that drifts, x = 3 lam: below a tenth
+    of its largest size the cycle is stepped in units that stop shrinking (ARRIVAL_FLOOR), so it
+    arrives in a few steps (17 when sized by its own swing, which approaches the Hopf point
+    geometrically), and the drift does not carry a step past the arrival."""
+    pic = _picture(["x", "y"], ["(x - 3*lam)*(lam*(1 - lam) - (x - 3*lam)**2 - y**2) - 2*y",
+                                "2*(x - 3*lam) + y*(lam*(1 - lam) - (x - 3*lam)**2 - y**2)"], (-0.5, 1.5))
+    (br,) = pic.cycles
+    assert br.end.startswith("arrival at the Hopf point") and br.complete
+    assert_allclose(br.points[-1].R, pic.origins[br.id]["ends_at"]["R"], atol=1e-5)
+    a = np.array([pt.amplitude[0] for pt in br.points])
+    tail = a[int(np.argmax(a)):] < 0.1 * a.max()
+    assert np.sum(tail) <= 8, np.sum(tail)
+    for pt in br.points:
+        assert_allclose(pt.amplitude[0] ** 2, pt.R * (1 - pt.R), atol=1e-8)
+        assert_allclose(pt.center[0], 3 * pt.R, atol=1e-8)
+
+
 def test_a_linear_centre_gets_no_special_points():
     """At lam = 1 every circle is a cycle, lam fixed along the family: the tangent's lam component is
     rounding, which is no fold nor branch point (it gave 8 LPC and 2 BPC)."""

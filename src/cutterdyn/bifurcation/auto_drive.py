@@ -80,9 +80,11 @@ def auto_failures(auto: AutoPicture) -> None:
 def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float, dict]:
     """AUTO's mesh for the cycles from each of our Hopf points: ``ntst``
     (:func:`cutterdyn.bifurcation.auto.fortran.mesh_intervals`) from the largest period times
-    fastest relative rate, max |f_i| / A_i over the orbit, and period times largest |eigenvalue|
-    of the Jacobian on it, of ``samples`` orbits along the branch (its last among them); ``scale``, each state's largest amplitude (or drift) on the
-    branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period; for a
+    fastest relative rate, max |f_i| / A_i over the orbit of each state swinging by more than a
+    thousandth of its size on the family (below, its rate is rounding: the last orbit of a family
+    that arrives at a Hopf point has no size), and period times largest |eigenvalue| of the
+    Jacobian on it, of ``samples`` orbits along the branch (its last among them); ``scale``, each
+    state's largest amplitude (or drift) on the branch; on a branch that ends at a homoclinic orbit, ``period_stop``, its end's period; for a
     stiff family (NTST over 100), ``dsmax``, AUTO's shorter largest step. Keyed by
     the R of the family's Hopf point, and of the one it ends at."""
     out = {}
@@ -91,6 +93,10 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
         if not pts:
             continue  # a family that took no step from its Hopf point: AUTO runs on its own mesh there
         picks = sorted({int(k) for k in np.linspace(0, len(pts) - 1, samples)})
+        # A state's size on the family: its swing, or its drift from the first orbit where
+        # that is larger (an integrator's mean), as the shooting continuation scales its steps.
+        size = np.max([np.maximum(q.amplitude, np.abs(q.center - pts[0].center)) if q.center.size else q.amplitude
+                       for q in pts], axis=0)
         worst, stiff = 0.0, 0.0
         for k in picks:
             pt = pts[k]
@@ -100,15 +106,11 @@ def cycle_meshes(pic, problem: ShootingProblem, samples: int = 5) -> dict[float,
                 continue
             q = problem._p(pt.R)
             F = np.abs(np.array([problem.f(x, q) for x in X]))
-            live = pt.amplitude > 1e-12
+            live = pt.amplitude > 1e-3 * size
             if np.any(live):
                 worst = max(worst, pt.T * float(np.max(F[:, live] / pt.amplitude[live])))
             lam = max(float(np.max(np.abs(np.linalg.eigvals(problem.lm.jacobian(x, q))))) for x in X[::40])
             stiff = max(stiff, pt.T * lam)
-        # A state's size on the family: its swing, or its drift from the first orbit where
-        # that is larger (an integrator's mean), as the shooting continuation scales its steps.
-        size = np.max([np.maximum(q.amplitude, np.abs(q.center - pts[0].center)) if q.center.size else q.amplitude
-                       for q in pts], axis=0)
         mesh = {"ntst": mesh_intervals(worst, stiff), "scale": size, "rate_times_period": worst, "stiffness": stiff}
         if mesh["ntst"] > 100:
             # A stiff family's multipliers span hundreds of decades: AUTO's torus and fold tests

@@ -49,7 +49,12 @@ from .shooting import OrbitPoint
 #: per interval there at m = 4).
 RADIANS_PER_INTERVAL = 1.0
 
-__all__ = ["OrbitContinuation"]
+#: A cycle shrinking toward a Hopf point is stepped in units of no less than this fraction of each
+#: state's largest swing on the branch (the 18-state chain's family from R = 0.01328 arrives at
+#: 0.18288 in 159 steps; sized by its own swing, it stopped at 400 steps, 0.002 short of it).
+ARRIVAL_FLOOR = 0.1
+
+__all__ = ["ARRIVAL_FLOOR", "OrbitContinuation"]
 
 
 class OrbitContinuation(OrbitEnds, Continuation):
@@ -105,12 +110,15 @@ class OrbitContinuation(OrbitEnds, Continuation):
         """Each state's size on the branch: its amplitude, its mean's drift from the start, and
         1e-5 of its largest amplitude so far; a state that never swings (one held at 0 on an invariant
         plane, say) a millionth of the largest. A cycle shrinking toward a Hopf point (below a tenth
-        of the branch's peak) is sized by its own swing alone, or the steps, sized by the
-        equilibrium's drift, jump past its arrival."""
+        of the branch's peak) is sized by its swing, not the equilibrium's drift, or the steps jump
+        past its arrival; and by no less than :data:`ARRIVAL_FLOOR` of its largest swing, or the
+        steps shrink with the cycle and approach the arrival geometrically, in hundreds of steps."""
         size = pt.amplitude
         if float(pt.amplitude[self.iw]) >= 0.1 * getattr(self, "peak", 0.0):
             size = np.maximum(size, np.abs(pt.center - self.start_center))
-        size = np.maximum(size, 1e-5 * self.peak_all)
+            size = np.maximum(size, 1e-5 * self.peak_all)
+        else:
+            size = np.maximum(size, ARRIVAL_FLOOR * self.peak_all)
         return np.maximum(size, 1e-6 * float(np.max(size)) + 1e-300)
 
     def _row(self, orbit: Orbit, t: np.ndarray) -> np.ndarray:
