@@ -238,6 +238,19 @@ def test_a_measured_state_that_is_no_state_is_one_line():
     assert err.value.key == "models.m.measured_state" and "no state" in str(err.value)
 
 
+def test_a_unit_of_no_state_or_not_a_string_is_one_line_naming_it():
+    """The config check, as a user meets it: ``units`` naming no state, or an empty unit."""
+    from cutterdyn.pipeline.config import validate_config
+
+    config = load_config(ROOT / "workflow" / "examples" / "lorenz" / "config.yaml")
+    for units, key, why in (({"x": "m", "theta": "rad"}, "models.lorenz.units.theta", "a unit of no state"),
+                            ({"x": ""}, "models.lorenz.units.x", "")):
+        config["models"]["lorenz"]["units"] = units
+        with pytest.raises(ConfigError) as err:
+            validate_config(config)
+        assert key in str(err.value) and why in str(err.value) and "\n" not in str(err.value)
+
+
 @pytest.mark.slow
 def test_the_auto_cross_check_of_a_configured_model_agrees_at_its_hopf_point(li2002):
     """The continuation's cross-check rows on Li et al.'s model: the Hopf point, its frequency

@@ -104,6 +104,23 @@ def test_a_linear_centre_gets_no_special_points():
 
 
 
+def test_an_amplitude_bound_note_names_the_states_unit_from_the_models_config():
+    """The linear centre's family ends at the amplitude bound; the note names the state's unit
+    where the model's ``units`` give it, and none where they do not (a state named I_q, as the
+    paper's current is, is no current of this model's)."""
+    spec = {"states": ["I_q", "y"], "parameters": {"lam": 0.5},
+            "equations": {"I_q": "(lam - 1)*I_q - 2*y", "y": "2*I_q + (lam - 1)*y"}}
+    ends = []
+    for units in ({}, {"units": {"I_q": "kA"}}):
+        model = configured_model("t", {**spec, **units})
+        pic = bifurcation_picture(LinearModel(model), MultilinearForms(model), np.array([0.5]), (0.5, 2.1),
+                                  CycleSettings(amplitude_max=10.0), seeds=[np.zeros(2)])
+        ends.append(pic.cycles[0].end)
+    assert ends[0] == "amplitude bound reached: the I_q amplitude 10 at lam = 1", ends
+    assert ends[1] == "amplitude bound reached: the I_q amplitude 10 kA at lam = 1", ends
+    assert configured_model("t", {**spec, "units": {"I_q": "kA"}}).to_dict()["units"] == {"I_q": "kA"}
+
+
 def test_a_conservative_familys_steps_are_not_split_by_its_rounding():
     """AUTO-07p's demo phs at p = 0 is conservative, H = u1²/2 − u1³/3 + u2²/2: its family is
     vertical and ends at the saddle (1, 0)'s homoclinic orbit. The branch-point test is rounding

@@ -22,7 +22,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..names import STATE_UNITS
 from .continuation import Continuation, locate_zero, null_tangent
 from .cycle_ends import NEAR, PERIOD_GROWTH, SETTLED, CycleEnds
 from .points import SpecialPoint
@@ -278,7 +277,7 @@ class CycleContinuation(CycleEnds, Continuation):
                 pt = self._end_on_amplitude(pt)
             k = int(np.argmax(pt.amplitude))
             name = self.pr.lm.model.state_names[k]
-            unit = f" {STATE_UNITS[name]}" if name in STATE_UNITS else ""
+            unit = f" {units[name]}" if name in (units := self.pr.lm.model.state_units) else ""
             return f"amplitude bound reached: the {name} amplitude {pt.amplitude[k]:.6g}{unit} at {self.pr.lm.continued} = {pt.R:.6g}"
         if pt.T > s.homoclinic_factor * self.hopf_period and self._period_grows_at_settled_R(pt) \
                 and self._homoclinic(pt):

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..names import STATE_UNITS
 from .continuation import locate_zero
 from .points import SpecialPoint
 from .shooting import OrbitPoint
@@ -61,7 +60,7 @@ class OrbitEnds:
             self._end_on(lambda q: float(np.max(q.amplitude)) - s.amplitude_max)
             k = int(np.argmax(self.br.points[-1].amplitude))
             state = self.pr.lm.model.state_names[k]
-            unit = f" {STATE_UNITS[state]}" if state in STATE_UNITS else ""
+            unit = f" {units[state]}" if state in (units := self.pr.lm.model.state_units) else ""
             return (f"amplitude bound reached: the {state} amplitude {self.br.points[-1].amplitude[k]:.6g}{unit} "
                     f"at {name} = {self.br.points[-1].R:.6g}")
         if pt.T > s.homoclinic_factor * self.ref_period and self._settled(pt):

@@ -80,11 +80,12 @@ class ModelOutline:
 def outline_state_model(name: str, spec: Mapping, key: str, states: list[str], parameters: list[str],
                         continued: str) -> ModelOutline:
     """The :class:`ModelOutline` of a config's model: its continued parameter first, its
-    ``measured_state`` (default its first state) checked."""
+    ``measured_state`` (default its first state) and the states of its ``units`` checked."""
     measured = spec.get("measured_state", states[0])
     if measured not in states:
         raise LawError(f"{key}.measured_state", measured, "is no state of the model (the states: "
                        + ", ".join(states) + ")")
+    check_keys_among(spec.get("units", {}), states, f"{key}.units", "a unit of no state", "states")
     return ModelOutline(variant=name, state_names=tuple(states), parameter_names=_continued_order(parameters, continued),
                         measured_state=measured)
 
@@ -95,7 +96,8 @@ def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list
     ``measured_state`` (default its first state) checked, its characteristic polynomial formed."""
     measured = outline_state_model(name, spec, key, states, parameters, continued).measured_state
     model = StateModel(variant=name, system=CONFIGURED, rhs=rhs, own_states=tuple(states),
-                       own_parameters=_continued_order(parameters, continued), own_measured=measured)
+                       own_parameters=_continued_order(parameters, continued), own_measured=measured,
+                       own_units=tuple((s, str(spec["units"][s])) for s in states if s in spec.get("units", {})))
     # The symbolic characteristic polynomial grows exponentially with the states (Berkowitz on a
     # dense symbolic Jacobian): past SYMBOLIC_CHARPOLY_STATES the analysis forms it numerically.
     return model.with_charpoly() if len(states) <= SYMBOLIC_CHARPOLY_STATES else model

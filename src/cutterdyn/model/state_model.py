@@ -16,7 +16,7 @@ import numpy as np
 import sympy as sp
 
 from ..files import write_text
-from ..names import SYSTEMS, VARIANTS
+from ..names import STATE_UNITS, SYSTEMS, VARIANTS
 from .symbols import PARAMETER_NAMES, STATE_NAMES, latex, symbol
 
 __all__ = [
@@ -59,6 +59,8 @@ class StateModel:
         and parameters, in place of the paper's; its continuation parameter comes first.
     own_measured : str
         Its measured state (default: its first).
+    own_units : tuple of (str, str)
+        Its states' units, where its config gives them (see :attr:`state_units`).
     """
 
     variant: str
@@ -70,6 +72,14 @@ class StateModel:
     own_states: tuple[str, ...] = ()
     own_parameters: tuple[str, ...] = ()
     own_measured: str = ""
+    own_units: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def state_units(self) -> dict[str, str]:
+        """Each state's unit, where it has one: the paper's SI units, or those its config gives."""
+        if self.system == CONFIGURED:
+            return dict(self.own_units)
+        return {n: STATE_UNITS[n] for n in self.state_names if n in STATE_UNITS}
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -155,6 +165,7 @@ class StateModel:
             "latex": [latex(e) for e in self.rhs],
             **({"charpoly": [sp.srepr(c) for c in self.charpoly]} if self.charpoly is not None else {}),
             **({"measured_state": self.own_measured} if self.own_measured else {}),
+            **({"units": dict(self.own_units)} if self.own_units else {}),
         }
 
     @classmethod
@@ -167,7 +178,8 @@ class StateModel:
             cp = tuple(_from_srepr(s) for s in data["charpoly"]) if "charpoly" in data else None
             return cls(variant=data["variant"], system=CONFIGURED, rhs=rhs, charpoly=cp,
                        own_states=tuple(data["states"]), own_parameters=tuple(data["parameters"]),
-                       own_measured=data.get("measured_state", ""))
+                       own_measured=data.get("measured_state", ""),
+                       own_units=tuple((n, data["units"][n]) for n in data["states"] if n in data.get("units", {})))
         base = STATE_NAMES[data["system"]]
         if tuple(data["states"][:len(base)]) != base:
             raise ValueError(f"model file states {data['states']} do not match system {data['system']!r}")

@@ -646,6 +646,11 @@ properties:
         measured_state:
           type: string
           description: the state whose amplitude sizes a cycle (default, the first)
+        units:
+          type: object
+          additionalProperties: {type: string, minLength: 1, description: a state's unit (e.g. A, rad/s)}
+          description: 'each state to its unit, named with its amplitudes in the notes (e.g. {I_q: A, omega1:
+            rad/s}); a state not named has none'
       description: one model, by its equations or by its energies
   calibrations:
     type: object

@@ -29,6 +29,7 @@ models:
     title: controlled PMSM, gear stage, three-inertia shaft (printed equations of the paper, extended)
     states: [I_q, alpha1, alpha2, omega1, omega_g, omega2]
     measured_state: omega1
+    units: &gear_units {I_q: A, alpha1: rad, alpha2: rad, omega1: rad/s, omega_g: rad/s, omega2: rad/s}
     parameters:
       R: 0.09
       L: 0.0023
@@ -99,6 +100,7 @@ models:
       omega_g: omega_g
       omega2: omega2
     measured_state: omega1
+    units: *gear_units
 scenarios:
   gear:
     title: the gear drive, continued in R
