@@ -238,6 +238,20 @@ def test_a_measured_state_that_is_no_state_is_one_line():
     assert err.value.key == "models.m.measured_state" and "no state" in str(err.value)
 
 
+def test_a_studys_diagram_names_its_measured_states_unit_where_the_model_gives_it():
+    """The diagram's axes: the continued parameter, and the measured state's amplitude with its
+    unit from ``units`` (none without)."""
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
+
+    config = load_config(ROOT / "tests" / "config" / "shifted_hopf_study.yaml")
+    labels = []
+    for units in ({}, {"u": "m", "v": "m/s"}):
+        config["models"]["shifted"]["units"] = units
+        panel = analyse_scenario(config, "onset", [], None)[3]
+        labels.append((panel["parameter"], panel["xlabel"], panel["ylabel"]))
+    assert labels == [("mu", "mu", "amplitude of u"), ("mu", "mu", "amplitude of u [m]")]
+
+
 def test_a_unit_of_no_state_or_not_a_string_is_one_line_naming_it():
     """The config check, as a user meets it: ``units`` naming no state, or an empty unit."""
     from cutterdyn.pipeline.config import validate_config
@@ -350,7 +364,7 @@ def test_the_normal_form_of_a_configured_model_agrees_with_c1_transversality_and
     name, amp = analysis["parameter"], f"amplitude_{analysis['measured_state']}"
     assert name != "R" and all(set(r) == {"model", "branch", "type", name, amp, "period", "note"} for r in special)
     assert_allclose([r[name] for r in special if r["type"] == "HB"], [hopf["value"]], rtol=1e-9)
-    assert (panel["xlabel"], panel["ylabel"]) == (name, f"amplitude of {analysis['measured_state']}")
+    assert (panel["parameter"], panel["xlabel"], panel["ylabel"]) == (name, name, f"amplitude of {analysis['measured_state']}")
     assert [b["kind"] for b in panel["branches"]].count("cycle") == len(analysis["branches"]) - sum(
         1 for b in analysis["branches"] if b["branch"].startswith("EQ"))
     nf = hopf["normal_form"]

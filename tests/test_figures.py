@@ -63,10 +63,10 @@ def test_a_uniform_basin_map_and_a_quiet_diagram_say_so_in_words(tmp_path, monke
     plot_basins(a, b, np.full((3, 3), "decays", dtype=object), [], {}, "t", [], "a", "b")
     assert any("every initial condition on the slice: decays" in t.replace("\n", " ") for t in texts)
     texts.clear()
-    panel = {"label": "p", "variant": "derived", "special": [],
+    panel = {"label": "p", "variant": "derived", "special": [], "parameter": "mu", "xlabel": "mu", "ylabel": "amplitude of u",
              "branches": [{"kind": "equilibrium", "R": [0.1, 0.2], "amplitude": [0.0, 0.0], "stable": [True, True]}]}
     plot_bifurcation_diagram([panel], "t", [])
-    assert any("no bifurcation in the R range: 1 equilibrium branch stable throughout" in t.replace("\n", " ")
+    assert any("no bifurcation in the mu range: 1 equilibrium branch stable throughout" in t.replace("\n", " ")
                for t in texts)
 
 

@@ -89,9 +89,9 @@ class Picture:
         """This picture as a panel of :func:`cutterdyn.figures.diagrams.plot_bifurcation_diagram`:
         every branch's values of the continued parameter, its measured state's amplitude and
         stability, and the special points (no overlays yet); ``context``: the stage's keys
-        (the system and gains, say)."""
+        (the axes' labels, the system and gains, say)."""
         iw = self.state_names.index(self.measured_state)
-        return {"label": label, "variant": variant, **context,
+        return {"label": label, "variant": variant, "parameter": self.parameter, **context,
                 "branches": [{"kind": "equilibrium", "R": b.R, "amplitude": [0.0] * len(b.R),
                               "stable": [nu == 0 for nu in b.n_unstable]} for b in self.equilibria]
                 + [{"kind": "cycle", "R": [pt.R for pt in b.points],

@@ -40,17 +40,17 @@ def _diagram_panel(ax, panel: Mapping) -> None:
     for label, R, A in panel.get("simulated", []):
         ax.plot(R, A, "*", color=COLORS["simulation"], ms=7)
     if not drawn:
-        say(ax, "no branch in the R range")
+        say(ax, f"no branch in the {panel['parameter']} range")
     elif not bifurcates:
         kinds = [("stable throughout" if all(b["stable"]) else "unstable throughout" if not any(b["stable"])
                   else "stable in part") for b in panel["branches"]]
-        say(ax, "no bifurcation in the R range: " + ", ".join(
+        say(ax, f"no bifurcation in the {panel['parameter']} range: " + ", ".join(
             f"{kinds.count(k)} equilibrium branch{'es' if kinds.count(k) > 1 else ''} {k}"
             for k in ("stable throughout", "unstable throughout", "stable in part") if k in kinds))
         ax.set_yticks([0.0])
     ax.set_title(panel["label"], color=VARIANT_COLORS.get(panel.get("variant"), "k"))
-    ax.set_xlabel(panel.get("xlabel", r"$R$ [$\Omega$]"))
-    ax.set_ylabel(panel.get("ylabel", r"amplitude of $\omega_1$ [rad/s]"))
+    ax.set_xlabel(panel["xlabel"])
+    ax.set_ylabel(panel["ylabel"])
     if panel.get("secondary_x"):
         add_secondary_x_axis(ax, *panel["secondary_x"])
 
@@ -72,10 +72,10 @@ def plot_bifurcation_diagram(panels: Sequence[dict], title: str, paths: Sequence
     Parameters
     ----------
     panels : sequence of dict
-        ``{"label", "variant", "branches": [{"kind", "R", "amplitude", "stable"}], "special": [{"type", "R",
-        "amplitude"}], "normal_form": [(label, R, amplitude)], "simulated": [(label, R, amplitude)]}``, and
-        optionally ``"xlabel"`` and ``"ylabel"`` (the paper's R and ω1 by default) and
-        ``"secondary_x"``, (forward, inverse, label) of a second x axis on top
+        ``{"label", "variant", "parameter", "xlabel", "ylabel", "branches": [{"kind", "R", "amplitude",
+        "stable"}], "special": [{"type", "R", "amplitude"}], "normal_form": [(label, R, amplitude)],
+        "simulated": [(label, R, amplitude)]}`` (``R``: the continued parameter's values, named
+        ``parameter``), and optionally ``"secondary_x"``, (forward, inverse, label) of a second x axis on top
         (:func:`cutterdyn.figures.style.add_secondary_x_axis`).
     cols : int
         Panels to a row.

@@ -69,7 +69,8 @@ def run_continuation(models: Mapping[tuple[str, str], StateModel], params: Mappi
             info[label] = {**pic.folds_summary(**context), "large_cycle": probe_large_cycles(pic, lm, pv, sim)}
             check_rows += crosscheck_rows(pic, m, pv, R_range, {**context, "tag": f"{system} Kc={Kc:g} Kn={Kn:g}"},
                                           auto_runner, settings)
-            panel = pic.panel(label, v, system=system, Kn=Kn)
+            panel = pic.panel(label, v, system=system, Kn=Kn, xlabel=r"$R$ [$\Omega$]",
+                              ylabel=r"amplitude of $\omega_1$ [rad/s]")
             panel["simulated"] = simulated_cycles(simulations, v, system, Kc, Kn, parameter, f"amplitude_{measured}")
             panel["normal_form"] = normal_form_overlay(normal_forms.get(v) or {}, params["chi"], system, Kc, Kn,
                                                        R_range)

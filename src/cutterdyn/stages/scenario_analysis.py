@@ -97,9 +97,11 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
                 + [{"branch": b.id, "end": b.end, "n_points": len(b.points)} for b in pic.cycles],
                 "warnings": warnings}
-    panel = {**pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant),
-             "xlabel": sc.continuation_parameter, "ylabel": f"amplitude of {model.measured_state}",
-             "secondary_x": temperature_axis(law)}
+    unit = model.state_units.get(model.measured_state)
+    panel = pic.panel(f"{model.variant}, continued in {sc.continuation_parameter}", model.variant,
+                      xlabel=sc.continuation_parameter,
+                      ylabel=f"amplitude of {model.measured_state}" + (f" [{unit}]" if unit else ""),
+                      secondary_x=temperature_axis(law))
     return analysis, special, check, panel
 
 
