@@ -81,3 +81,20 @@ def test_hopf_curve_and_its_bautin_point(base_parameters):
     (b,) = curve.bautin
     assert_allclose([b.R, b.gains["Kc"], b.omega0], [0.3, 1.0, 2.0], atol=1e-10)
     assert_allclose(b.l2, -4.0, rtol=1e-9)
+
+
+def test_a_configured_models_hopf_curve_ends_naming_its_own_parameter():
+    """u' = (mu - a) u - w v - u r^2, v' = w u + (mu - a) v - v r^2: the Hopf curve is mu = a at
+    omega0 = w; from (0.5, 0.5) it leaves the mu range [0, 1] at both ends, before a leaves [-1, 2],
+    and says so in mu, not in the paper's R."""
+    from cutterdyn.model.configured import configured_model
+
+    m = configured_model("t", {"states": ["u", "v"], "parameters": {"mu": 0.5, "a": 0.5, "w": 2.0}, "equations": {
+        "u": "(mu - a)*u - w*v - u*(u**2 + v**2)", "v": "w*u + (mu - a)*v - v*(u**2 + v**2)"}})
+    lm, forms = LinearModel(m), MultilinearForms(m)
+    curve = continue_hopf_curve(m, lm, forms, np.array([0.5, 0.5, 2.0]), "a", np.zeros(2), 2.0, (0.0, 1.0),
+                                (-1.0, 2.0))
+    assert curve.end == "left the mu range; left the mu range"
+    assert_allclose(curve.R, curve.other, atol=1e-12)
+    assert_allclose(curve.omega0, 2.0, atol=1e-12)
+    assert min(curve.R) < 0.01 and max(curve.R) > 0.99

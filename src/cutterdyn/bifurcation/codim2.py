@@ -191,7 +191,7 @@ class HopfCurveContinuation(Continuation):
     def end(self, new) -> str:
         v = new[0]
         if not (self.R_range[0] <= v[-2] <= self.R_range[1]):
-            return "left the R range"
+            return f"left the {self.sysm.lm.continued} range"
         if not (self.other_range[0] <= v[-1] <= self.other_range[1]):
             return f"left the {self.other} range"
         if v[3 * self.sysm.n] <= 1e-9:
