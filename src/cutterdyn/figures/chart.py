@@ -25,12 +25,12 @@ def stacked_offsets(where: Sequence[tuple[float, float]], near_x: float = 0.15, 
     return out
 
 
-def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, ylabel: str, to_x=None,
-                      xlabel: str | None = None, marks: Sequence[tuple[str, float, float]] = (),
-                      mark_label: str | None = "paper's case", secondary_x: tuple | None = None) -> None:
-    """The design chart: regions over (x, y), or over (winding temperature, y) with ``to_x``
-    mapping x (the stator resistance) to the temperature, in the whole window and zoomed on
-    the Hopf point x0*.
+def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, parameter: str, xlabel: str,
+                      ylabel: str, zoom_title: str = "zoom on the Hopf point", to_x=None,
+                      marks: Sequence[tuple[str, float, float]] = (), mark_label: str | None = None,
+                      secondary_x: tuple | None = None) -> None:
+    """The design chart: regions over (x, y), or over another quantity with ``to_x`` mapping x
+    to it (a winding's temperature), in the whole window and zoomed on the Hopf point x0*.
 
     Parameters
     ----------
@@ -40,25 +40,25 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, y
         ``other_lines`` [(type, R)], ``lpc`` (rows with y, R), ``bautin`` (rows with y, R),
         ``R_window``, and ``hopf_line`` (rows with R, y) where the Hopf curve is not the line
         x = x0*.
-    ylabel : str
-        The y axis's label.
-    xlabel : str, optional
-        The x axis's label (None: the paper's R); given without ``to_x``, the zoom is titled
-        "on the Hopf point".
+    parameter : str
+        The continued parameter's name (x's), for the note of a chart with no Hopf point.
+    xlabel, ylabel : str
+        The axes' labels.
+    zoom_title : str
+        The zoomed panel's title.
     marks : sequence of (label, x, y)
-        The figure cases.
+        Cases marked on the chart.
     mark_label : str or None
         The marks' legend entry (None: none, for a chart that marks no case).
     secondary_x : (forward, inverse, label), optional
         A second x axis on top of each panel (:func:`cutterdyn.figures.style.add_secondary_x_axis`).
     """
-    relabelled = xlabel is not None and to_x is None   # another parameter than R on the x axis
     to_x = to_x or (lambda r: r)
     fig, axes = plt.subplots(1, 2, figsize=(PRINT_WIDTH_IN, 3.6))
     if chart.get("R0") is None:
         for ax in axes:
             ax.axis("off")
-        say(axes[0], "no Hopf point of the operating equilibrium in the R window: no chart")
+        say(axes[0], f"no Hopf point of the operating equilibrium in the {parameter} window: no chart")
         save_figure(fig, paths)
         return
     ys = np.asarray(chart["y_grid"], dtype=float)
@@ -99,11 +99,11 @@ def plot_design_chart(chart: dict, title: str, paths: Sequence[str | Path], *, y
         ax.set_xlim(to_x(a), to_x(b))
         ax.xaxis.set_major_locator(MaxNLocator(5))  # a narrow zoom's long tick labels would overlap
         ax.set_ylim(edges[0], edges[-1])
-        ax.set_xlabel(xlabel or r"$R$ [$\Omega$]")
+        ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         if secondary_x:
             add_secondary_x_axis(ax, *secondary_x)
-    axes[1].set_title("zoom on the Hopf point" if relabelled else r"zoom on $R_0^*$")
+    axes[1].set_title(zoom_title)
     handles = [plt.Rectangle((0, 0), 1, 1, color=c, label=lab) for lab, c in
                (("equilibrium stable, alone", REGION_COLORS["stable"]),
                 ("bistable: stable equilibrium and stable cycle", REGION_COLORS["bistable"]),

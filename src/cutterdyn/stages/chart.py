@@ -86,15 +86,16 @@ def run_chart(models: Mapping[tuple[str, str], StateModel], params: Mapping[str,
             cases = axes.case_marks(simulation.get("cases", {}), Kc, params)
             data = chart_plot_data(ch, axes.x_range)
             tag = "" if len(at_values) == 1 else f"_{at}{Kc:g}"
-            labels = {"xlabel": None if x == "R" else axis_label(x), "ylabel": axis_label(y)}
+            # The paper's R axis and its zoom on R0*; another x, its name and the Hopf point.
+            labels = {"parameter": x, "ylabel": axis_label(y), "marks": cases, "mark_label": "paper's case",
+                      **({"xlabel": r"$R$ [$\Omega$]", "zoom_title": r"zoom on $R_0^*$"} if x == "R"
+                         else {"xlabel": axis_label(x)})}
             plot_design_chart(data, f"controller design chart, {v} model, {at} = {Kc:g}",
-                              [out_dir / f"chart{tag}_{v}.png", out_dir / f"chart{tag}_{v}.svg"], marks=cases,
-                              **labels)
+                              [out_dir / f"chart{tag}_{v}.png", out_dir / f"chart{tag}_{v}.svg"], **labels)
             if x == "R":
                 plot_design_chart(data, f"controller design chart in winding temperature, {v} model, {at} = {Kc:g}",
                                   [out_dir / f"chart_T{tag}_{v}.png", out_dir / f"chart_T{tag}_{v}.svg"],
-                                  to_x=law.temperature, xlabel=temperature_axis(law)[2], marks=cases,
-                                  ylabel=labels["ylabel"])
+                                  **{**labels, "xlabel": temperature_axis(law)[2]}, to_x=law.temperature)
         write_csv(axes.rename(hopf_rows), [names[k] for k in ("held", "R")] + ["omega0", "l1"],
                   out_dir / f"hopf_curve_{v}.csv")
         write_json(axes.rename(bautin), out_dir / f"bautin_{v}.json")

@@ -57,8 +57,8 @@ def run_scenario_chart(config: Mapping, name: str, out_dir: str | Path, model_re
     out_dir = Path(out_dir)
     record, plot = scenario_chart(config, name, load_model_record(model_record))
     title = f"{literal(config['scenarios'][name].get('title', name))}: design chart in ({record['x']}, {record['y']})"
-    plot_design_chart(plot, title, [out_dir / "chart.png"], xlabel=record["x"], ylabel=axis_label(record["y"]),
-                      mark_label=None, secondary_x=temperature_axis(scenario_law(config["scenarios"][name].get("temperature"))))
+    plot_design_chart(plot, title, [out_dir / "chart.png"], parameter=record["x"], xlabel=record["x"],
+                      ylabel=axis_label(record["y"]), secondary_x=temperature_axis(scenario_law(config["scenarios"][name].get("temperature"))))
     write_json(record, out_dir / "chart.json")
     for b in record["bautin"]:
         print(f"{name}: Bautin point at {record['x']} = {b[record['x']]:.10g}, {record['y']} = {b[record['y']]:.10g}")
