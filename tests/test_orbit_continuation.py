@@ -93,6 +93,22 @@ def test_a_shrinking_cycle_arrives_in_steps_that_do_not_shrink_with_it():
         assert_allclose(pt.center[0], 3 * pt.R, atol=1e-8)
 
 
+def test_a_neutral_saddle_of_multipliers_is_no_torus_point():
+    """The circle r^2 = lam (period 2 pi) with decoupled transverse states: multipliers e^{-4 pi lam},
+    e^{0.6 pi}, e^{2 pi (lam - 0.8)} and e^{2 pi (-1e-5 +- 1.7 i)}. None crosses the unit circle in
+    (0, 0.7), but two products of two of them pass 1 (at lam = 0.15 and 0.5), where the NS test
+    vanishes, and a complex pair sits within 1e-3 of the circle, as a lightly damped drive
+    train's do: no Neimark-Sacker point (it gave two, as the 34-state chain's spurious ones)."""
+    pic = _picture(["x", "y", "w1", "w2", "u", "v"],
+                   ["x*(lam - x**2 - y**2) - y", "x + y*(lam - x**2 - y**2)", "0.3*w1", "(lam - 0.8)*w2",
+                    "-1e-5*u - 1.7*v", "1.7*u - 1e-5*v"], (-0.2, 0.7))
+    (br,) = pic.cycles
+    assert [sp.type for sp in br.special] == ["END"], [(sp.type, sp.R) for sp in br.special]
+    for pt in br.points[1:]:
+        assert_allclose(np.sort(np.abs(pt.multipliers)), np.sort(np.exp(2 * np.pi * np.array(
+            [-2 * pt.R, 0.3, pt.R - 0.8, -1e-5, -1e-5]))), rtol=1e-6, atol=1e-9)
+
+
 def test_a_linear_centre_gets_no_special_points():
     """At lam = 1 every circle is a cycle, lam fixed along the family: the tangent's lam component is
     rounding, which is no fold nor branch point (it gave 8 LPC and 2 BPC)."""

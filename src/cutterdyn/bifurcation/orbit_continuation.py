@@ -23,7 +23,8 @@ confirms it:
 
 - LPC: the λ component of the tangent (confirmed: λ inside the range, an extremum of λ);
 - PD: Re Π (μ_i + 1) (confirmed: a real multiplier at -1);
-- NS: Re Π_{i<j} (μ_i μ_j - 1) (confirmed: a complex pair on the unit circle);
+- NS: Re Π_{i<j} (μ_i μ_j - 1) (confirmed: a complex pair on the unit circle, and the count of
+  multipliers outside it changed across the step);
 - BPC: t_λ Re Π (μ_i - 1): at a fold both factors vanish together and the product keeps its sign,
   at a branch point only the second (confirmed: a multiplier at +1 where the bordered Jacobian is
   singular).
@@ -353,9 +354,13 @@ class OrbitContinuation(OrbitEnds, Continuation):
             at_one = mu.size and np.min(np.abs(mu - 1.0)) < tol
             return "branch point of cycles: a second multiplier at +1" if singular and at_one else ""
         pair = mu[(np.abs(mu.imag) > 1e-6) & (np.abs(np.abs(mu) - 1.0) < tol)]
-        if not pair.size:
-            return ""  # a real pair with mu_i mu_j = 1 (a neutral saddle cycle): no torus
-        m = pair[0]
+        # A torus: a complex pair crosses the unit circle within the step, so the count outside it
+        # changes. Where it does not, the test's zero is a neutral saddle (mu_i mu_j = 1, off the
+        # circle), which a pair within tol of the circle, as a lightly damped chain has, passed.
+        crossed = np.sum(np.abs(base.multipliers) > 1.0) != np.sum(np.abs(new.multipliers) > 1.0)
+        if not pair.size or not crossed:
+            return ""
+        m = pair[int(np.argmin(np.abs(np.abs(pair) - 1.0)))]
         return f"Neimark-Sacker (torus): multipliers {m.real:.6g} +/- {abs(m.imag):.6g}i"
 
     def accept(self, new: OrbitState, hits: list) -> None:
