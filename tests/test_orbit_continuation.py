@@ -2,6 +2,7 @@
 exactly, the branches switched at them, and the ends a branch reaches."""
 
 import numpy as np
+import pytest
 from numpy.testing import assert_allclose
 
 from cutterdyn.bifurcation.cycles import CycleSettings
@@ -91,6 +92,32 @@ def test_a_shrinking_cycle_arrives_in_steps_that_do_not_shrink_with_it():
     for pt in br.points:
         assert_allclose(pt.amplitude[0] ** 2, pt.R * (1 - pt.R), atol=1e-8)
         assert_allclose(pt.center[0], 3 * pt.R, atol=1e-8)
+
+
+@pytest.mark.parametrize("centre, c", [("c*lam", 300.0), ("c*lam", 1000.0), ("c*(1 - lam)", 1000.0)])
+def test_a_family_about_a_far_drifting_equilibrium_arrives_at_its_other_hopf_point(centre, c):
+    """r^2 = lam (1 - lam) about an equilibrium far larger than the cycle, x = c lam or c (1 - lam):
+    the family joins its Hopf points at lam = 0 and 1, once, with no special point. Three ways it
+    failed: seeded at a thousandth of x = 300 the first cycle has amplitude 0.3, and the branch,
+    not counted as grown from it, passed through the arrival (a spurious BPC and LPC, then a step
+    underflow); at x = 1000 the equilibrium branch stopped at the paper's speed bound of 500; and
+    shrinking onto x = 1000, the cycle is lost in the solve's rounding at 2e-3 of its peak."""
+    X = f"(x - {centre.replace('c', repr(c))})"
+    model = configured_model("t", {"states": ["x", "y"], "parameters": {"lam": -0.5}, "equations": {
+        "x": f"{X}*(lam*(1 - lam) - {X}**2 - y**2) - 2*y", "y": f"2*{X} + y*(lam*(1 - lam) - {X}**2 - y**2)"}})
+    at = lambda lam: c * lam if centre == "c*lam" else c * (1 - lam)  # noqa: E731
+    pic = bifurcation_picture(LinearModel(model), MultilinearForms(model), np.array([-0.5]), (-0.5, 1.5),
+                              seeds=[np.array([at(-0.5), 0.0])])
+    (eq,) = pic.equilibria
+    assert_allclose(sorted(sp.R for sp in eq.special if sp.type == "HB"), [0.0, 1.0], atol=1e-8)
+    (br,) = pic.cycles
+    assert br.end.startswith("arrival at the Hopf point") and br.complete, br.end
+    assert [sp.type for sp in br.special] == ["END"]
+    assert_allclose(sorted([pic.origins[br.id]["R"], pic.origins[br.id]["ends_at"]["R"]]), [0.0, 1.0], atol=1e-8)
+    assert_allclose(br.points[-1].R, pic.origins[br.id]["ends_at"]["R"], atol=1e-5)
+    for pt in br.points:
+        assert_allclose(pt.amplitude[0] ** 2, pt.R * (1 - pt.R), atol=1e-7)
+        assert_allclose(pt.center[0], at(pt.R), atol=1e-7 * c)
 
 
 def test_a_neutral_saddle_of_multipliers_is_no_torus_point():

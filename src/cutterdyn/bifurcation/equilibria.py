@@ -94,12 +94,14 @@ POINT_FIELDS = ("R", "x", "n_unstable", "n_real_unstable", "max_re", "at_special
 
 
 def _out_of_bounds(u: np.ndarray, R_range: tuple[float, float], iw: int, s: EquilibriumSettings,
-                   names: tuple[str, str] = ("R", "speed")) -> str:
+                   names: tuple[str, str] = ("R", "speed"), bounded: bool = True) -> str:
     """Why ``u`` is outside the searched region ('' if it is not); ``names``: the continuation
-    parameter's and the measured state's (the paper's: R and the speed)."""
+    parameter's and the measured state's (the paper's: R and the speed); ``bounded``: whether the
+    measured state is held to ``s.omega_range`` (the model's :attr:`StateModel.search_axes`' flag:
+    the paper's speeds are, a configured model's states only by the box)."""
     if not R_range[0] <= u[-1] <= R_range[1]:
         return f"left the {names[0]} range"
-    if not s.omega_range[0] <= u[iw] <= s.omega_range[1]:
+    if bounded and not s.omega_range[0] <= u[iw] <= s.omega_range[1]:
         return f"left the searched {names[1]} range"
     if np.max(np.abs(u[:-1])) > s.box:
         return "left the searched state box"
@@ -253,7 +255,7 @@ class EquilibriumContinuation(Continuation):
     def end(self, new) -> str:
         model = self.curve.lm.model
         names = ("R", "speed") if model.system != CONFIGURED else (model.parameter_names[0], model.measured_state)
-        why = _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s, names)
+        why = _out_of_bounds(self.u, self.R_range, self.iw, self.curve.s, names, bounded=model.search_axes[1])
         if not self.R_range[0] <= self.u[-1] <= self.R_range[1]:
             self._end_on_bound()
         return why

@@ -161,7 +161,7 @@ def cycles_from_hopf(problem: CollocationProblem, x_eq: np.ndarray, lam0: float,
     """The branch of cycles born at the Hopf point (x_eq, λ0) with frequency ω0, by collocation.
 
     The first cycle has ``amplitude`` (default a thousandth of the equilibrium's largest state, or
-    1e-3 at the origin) along the critical eigenvector; the branch is followed from there to its end
+    1e-3 at the origin or where that one does not converge) along the critical eigenvector; the branch is followed from there to its end
     (:class:`OrbitContinuation`). Returns a :class:`cutterdyn.bifurcation.cycles.CycleBranch`."""
     x_eq = np.asarray(x_eq, dtype=float)
     q = hopf_eigenvector(problem.lm.jacobian(x_eq, problem.params(lam0)), omega0)
@@ -172,7 +172,9 @@ def cycles_from_hopf(problem: CollocationProblem, x_eq: np.ndarray, lam0: float,
                              branch_id=branch_id, measured=measured, start_center=x_eq)
     size = float(np.max(np.abs(x_eq)))
     a0 = amplitude if amplitude is not None else 1e-3 * (size if size > 1e-12 else 1.0)  # (the origin in rounding)
-    if not _leave_hopf(cont, q, a0):
+    # An equilibrium near the origin by more than rounding (located on a branch drifting through
+    # it, at 1e-10) gives a first cycle too small to converge: then the origin's, 1e-3.
+    if not _leave_hopf(cont, q, a0) and not (amplitude is None and a0 < 1e-3 and _leave_hopf(cont, q, 1e-3)):
         br = CycleBranch(id=branch_id, end="incomplete: the first cycle did not converge", complete=False)
         br.special.append(SpecialPoint("END", branch_id, lam0, note=br.end))
         return br

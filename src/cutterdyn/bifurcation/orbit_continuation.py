@@ -30,7 +30,8 @@ confirms it:
   singular).
 
 Each branch ends in one of the kinds of :mod:`cutterdyn.bifurcation.orbit_ends`; ``incomplete`` only
-where the corrector fails at the smallest step or the step budget is spent, which the note says.
+where the corrector fails at the smallest step (but on a cycle all but arrived at a Hopf point) or the
+step budget is spent, which the note says.
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ import numpy as np
 from .collocation import CollocationProblem, Orbit
 from .condensation import CondensedJacobian, LocalCondensation
 from .continuation import Continuation, locate_zero, step_cap_scale
-from .orbit_ends import OrbitEnds
+from .orbit_ends import ARRIVAL, OrbitEnds
 from .orbit_state import OrbitState, orbit_point, tests_of
 from .points import SpecialPoint
 from .shooting import OrbitPoint
@@ -388,4 +389,6 @@ class OrbitContinuation(OrbitEnds, Continuation):
         return len(self.br.points) >= self.max_steps
 
     def underflow_note(self) -> str:
+        if self.arrived_at_rounding():
+            return ARRIVAL
         return "incomplete: step size underflow (the corrector failed at the smallest step)"

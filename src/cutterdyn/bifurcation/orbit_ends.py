@@ -8,7 +8,10 @@ arrival at a Hopf point, the period bound.
   within :data:`NEAR` of its size from an equilibrium with eigenvalues on both sides of the
   imaginary axis, named in the note with them.
 - Arrival at a Hopf point: the amplitude shrunk to :data:`SHRUNK` of the branch's largest, or a
-  step through a cycle of zero size (the swing's phase flips against the last orbit's), located there.
+  step through a cycle of zero size (the swing's phase flips against the last orbit's), located there;
+  or, where the corrector fails at the smallest step on a cycle shrinking below ten times that (a
+  small cycle about a large equilibrium, lost in the solve's rounding), there
+  (:meth:`OrbitEnds.arrived_at_rounding`).
 
 :class:`OrbitEnds` is a mixin of :class:`cutterdyn.bifurcation.orbit_continuation.OrbitContinuation`,
 whose state (``br``, ``pr``, ``s``, ``cur``, ``prev``, ``last_ds``) it reads.
@@ -72,9 +75,12 @@ class OrbitEnds:
             return f"period bound reached: T = {pt.T:.6g} > {s.period_max_factor * self.ref_period:.6g} at {name} = {pt.R:.6g}"
         a = float(pt.amplitude[self.iw])
         self.peak = max(self.peak, a)
-        if self.peak > 8 * self.first_peak and a < SHRUNK * self.peak:
+        # Away from its start: the cycle grew from a small first one, or (a first cycle seeded large,
+        # a thousandth of a far-drifted equilibrium's size) it has shrunk far below it.
+        away = self.peak > 8 * self.first_peak or a < SHRUNK * self.first_peak
+        if away and a < SHRUNK * self.peak:
             return ARRIVAL
-        if self.peak > 8 * self.first_peak and _overlap(pt, self.prev.point) < 0:
+        if away and _overlap(pt, self.prev.point) < 0:
             # The step passed through a cycle of zero size, onto the same family half a period on:
             # the branch arrived at a Hopf point inside it, located where the size changes sign.
             ref = self.prev.point
@@ -83,6 +89,17 @@ class OrbitEnds:
         if self.hopf_start and self.peak <= self.first_peak and a < 0.5 * self.first_peak:
             return "incomplete: the cycle shrank back toward its Hopf point"
         return ""
+
+    def arrived_at_rounding(self) -> bool:
+        """Whether a branch whose corrector failed at the smallest step had all but arrived: away
+        from its start, its cycle shrinking over the last three orbits to below ten times
+        :data:`SHRUNK` of its peak. A small cycle about a large equilibrium (a swing of 1e-6 of the
+        mean, whose drift weighs in the step) is lost in the solve's rounding before it passes
+        SHRUNK; the Hopf point it was shrinking onto is the arrival's (``bifurcation_picture``
+        checks that one lies there)."""
+        a = [float(q.amplitude[self.iw]) for q in self.br.points[-3:]]
+        away = self.peak > 8 * self.first_peak or a[-1] < SHRUNK * self.first_peak
+        return len(a) == 3 and away and a[-1] < 10 * SHRUNK * self.peak and a[0] > a[1] > a[2]
 
     def _settled(self, pt: OrbitPoint) -> bool:
         """Whether the period has doubled along the branch while, over the points since it was half
@@ -161,7 +178,8 @@ class OrbitEnds:
             note = (f"homoclinic orbit at {name} = {last.R:.10g}: the period {last.T:.6g} is "
                     f"{last.T / self.ref_period:.3g} reference periods and the orbit passes within {dist:.2g} of "
                     f"its size from an equilibrium, a {focus} with eigenvalues {eig}")
-        br.end, br.complete = note, complete and not note.startswith("incomplete")
+        # (an arrival located at the corrector's rounding, :meth:`arrived_at_rounding`, is an end too)
+        br.end, br.complete = note, (complete or note == ARRIVAL) and not note.startswith("incomplete")
         br.switches = self.switches
         br.special.append(SpecialPoint(kind, br.id, last.R, float(last.amplitude[self.iw]), last.T,
                                        x=last.x0.copy(), note=note, data=data))
