@@ -24,7 +24,7 @@ import numpy as np
 
 from .continuation import Continuation, locate_zero, null_tangent
 from .cycle_ends import NEAR, PERIOD_GROWTH, SETTLED, CycleEnds
-from .points import SpecialPoint
+from .points import SpecialPoint, amplitude_bound_note
 from .shooting import OrbitPoint, ShootingProblem
 
 __all__ = ["SHRANK_AT_START", "SHRUNK", "HOMOCLINIC", "NEAR", "SETTLED", "PERIOD_GROWTH", "CycleSettings", "CycleBranch", "CycleContinuation", "continue_cycles"]
@@ -275,10 +275,7 @@ class CycleContinuation(CycleEnds, Continuation):
         if float(np.max(pt.amplitude)) > s.amplitude_max:
             if self.locate_bounds:
                 pt = self._end_on_amplitude(pt)
-            k = int(np.argmax(pt.amplitude))
-            name = self.pr.lm.model.state_names[k]
-            unit = f" {units[name]}" if name in (units := self.pr.lm.model.state_units) else ""
-            return f"amplitude bound reached: the {name} amplitude {pt.amplitude[k]:.6g}{unit} at {self.pr.lm.continued} = {pt.R:.6g}"
+            return amplitude_bound_note(self.pr.lm.model, pt.amplitude, self.pr.lm.continued, pt.R)
         if pt.T > s.homoclinic_factor * self.hopf_period and self._period_grows_at_settled_R(pt) \
                 and self._homoclinic(pt):
             return HOMOCLINIC

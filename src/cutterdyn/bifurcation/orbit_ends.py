@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from .continuation import locate_zero
-from .points import SpecialPoint
+from .points import SpecialPoint, amplitude_bound_note
 from .shooting import OrbitPoint
 
 __all__ = ["OrbitEnds", "SHRUNK", "HOMOCLINIC", "ARRIVAL", "NEAR"]
@@ -61,11 +61,7 @@ class OrbitEnds:
             return f"left the {name} range"
         if float(np.max(pt.amplitude)) > s.amplitude_max:
             self._end_on(lambda q: float(np.max(q.amplitude)) - s.amplitude_max)
-            k = int(np.argmax(self.br.points[-1].amplitude))
-            state = self.pr.lm.model.state_names[k]
-            unit = f" {units[state]}" if state in (units := self.pr.lm.model.state_units) else ""
-            return (f"amplitude bound reached: the {state} amplitude {self.br.points[-1].amplitude[k]:.6g}{unit} "
-                    f"at {name} = {self.br.points[-1].R:.6g}")
+            return amplitude_bound_note(self.pr.lm.model, self.br.points[-1].amplitude, name, self.br.points[-1].R)
         if pt.T > s.homoclinic_factor * self.ref_period and self._settled(pt):
             saddle = self._saddle(new)
             if saddle is not None:

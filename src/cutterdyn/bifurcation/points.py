@@ -10,7 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["SpecialPoint", "special_point_columns", "EQUILIBRIUM_TYPES", "CYCLE_TYPES", "named_columns"]
+__all__ = ["SpecialPoint", "special_point_columns", "EQUILIBRIUM_TYPES", "CYCLE_TYPES", "named_columns",
+           "amplitude_bound_note"]
 
 #: Types of special points on equilibrium branches: Hopf, limit (fold) and branch points.
 EQUILIBRIUM_TYPES = ("HB", "LP", "BP")
@@ -25,6 +26,16 @@ def special_point_columns(context: tuple[str, ...], parameter: str, measured: st
     variant, system and gains), then the point's, the continued parameter and the measured
     state's amplitude by their names, and the engine."""
     return (*context, "branch", "type", parameter, f"amplitude_{measured}", "period", "engine", "note")
+
+
+def amplitude_bound_note(model, amplitude: np.ndarray, parameter: str, value: float) -> str:
+    """The end note of a cycle branch at the amplitude bound (either engine's): the state of the largest
+    amplitude, with its unit where ``model`` (a :class:`cutterdyn.model.state_model.StateModel`) has one."""
+    k = int(np.argmax(amplitude))
+    state = model.state_names[k]
+    unit = model.state_units.get(state)
+    return (f"amplitude bound reached: the {state} amplitude {amplitude[k]:.6g}{f' {unit}' if unit else ''} "
+            f"at {parameter} = {value:.6g}")
 
 
 def named_columns(parameter: str, measured: str) -> tuple[str, ...]:
