@@ -252,6 +252,24 @@ def test_a_studys_diagram_names_its_measured_states_unit_where_the_model_gives_i
     assert labels == [("mu", "mu", "amplitude of u"), ("mu", "mu", "amplitude of u [m]")]
 
 
+def test_a_model_of_large_equations_is_analysed_numerically_and_finds_its_hopf_point():
+    """The Hopf normal form times g = 2 + sum_k exp(sin(k x) cos(k y))/k (535 operations in its
+    Jacobian): no symbolic characteristic polynomial is formed (past SYMBOLIC_CHARPOLY_OPS its
+    expansion blows up: AUTO's demo pla had not finished in 10 min), and the crossing from the
+    numeric Jacobian is where the closed form puts it, mu = 0 with omega0 = g(0) w."""
+    from cutterdyn.model.spec import SYMBOLIC_CHARPOLY_OPS
+
+    g = "(2 + " + " + ".join(f"exp(sin({k}*x)*cos({k}*y))/{k}" for k in range(1, 7)) + ")"
+    model = configured_model("big", {"states": ["x", "y"], "parameters": {"mu": -0.5, "w": 1.5}, "equations": {
+        "x": f"{g}*(mu*x - w*y - x*(x**2 + y**2))", "y": f"{g}*(w*x + mu*y - y*(x**2 + y**2))"}})
+    assert sum(sp.count_ops(e) for e in model.jacobian()) > SYMBOLIC_CHARPOLY_OPS
+    lm = LinearModel(model)
+    assert model.charpoly is None and lm.numeric_charpoly
+    (c,) = find_crossings(lm, np.array([-0.5, 1.5]), (-0.5, 0.5), 100, x_start=np.zeros(2))[0]
+    assert c.kind == "hopf"
+    assert_allclose([c.value, c.omega0], [0.0, (2 + sum(1 / k for k in range(1, 7))) * 1.5], atol=1e-10)
+
+
 def test_a_unit_of_no_state_or_not_a_string_is_one_line_naming_it():
     """The config check, as a user meets it: ``units`` naming no state, or an empty unit."""
     from cutterdyn.pipeline.config import validate_config

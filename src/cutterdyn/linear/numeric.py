@@ -12,7 +12,8 @@ import scipy.linalg as sla
 import sympy as sp
 from scipy.optimize import root
 
-from ..model.state_model import StateModel, per_model
+from ..model.spec import SYMBOLIC_CHARPOLY_STATES
+from ..model.state_model import CONFIGURED, StateModel, per_model
 
 __all__ = ["LinearModel", "linear_model"]
 
@@ -88,9 +89,11 @@ class LinearModel:
 
     @property
     def numeric_charpoly(self) -> bool:
-        """Whether the characteristic coefficients come from the numeric Jacobian's eigenvalues
-        (a model too large for its symbolic polynomial carries none), not from that polynomial."""
-        return self.model.charpoly is None and self.n > 8
+        """Whether the characteristic coefficients come from the numeric Jacobian's eigenvalues,
+        not from the symbolic polynomial: a model too large for that one carries none (past
+        :data:`~cutterdyn.model.spec.SYMBOLIC_CHARPOLY_STATES` states, or a configured model past
+        :data:`~cutterdyn.model.spec.SYMBOLIC_CHARPOLY_OPS`)."""
+        return self.model.charpoly is None and (self.n > SYMBOLIC_CHARPOLY_STATES or self.model.system == CONFIGURED)
 
     def charpoly(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
         """p_1..p_n of det(λI - J) at (x; p): from the exact symbolic charpoly, or for a large

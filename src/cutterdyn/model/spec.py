@@ -8,12 +8,13 @@ from dataclasses import dataclass, replace
 from typing import Any, Mapping
 
 import numpy as np
+import sympy as sp
 
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
 from .state_model import CONFIGURED, StateModel
 
 __all__ = ["check_names", "check_parameters", "check_keys_among", "configured_state_model", "continued_first", "ModelOutline",
-           "outline_state_model", "SYMBOLIC_CHARPOLY_STATES"]
+           "outline_state_model", "SYMBOLIC_CHARPOLY_STATES", "SYMBOLIC_CHARPOLY_OPS"]
 
 
 def check_names(value: Any, key: str, what: str) -> list[str]:
@@ -55,6 +56,11 @@ def check_parameters(params: Any, key: str, taken: Mapping[str, str] | None = No
 
 #: The most states whose characteristic polynomial is formed symbolically (8 states: 0.1 s; 10: 5 s).
 SYMBOLIC_CHARPOLY_STATES = 8
+#: The most operations (sympy's ``count_ops``, summed over the Jacobian) whose characteristic
+#: polynomial is formed symbolically: its coefficients are expanded, which blows up on large
+#: entries whatever the states. AUTO-07p's demo pla (Plant's neuron, 5 states, rational functions
+#: of exponentials) has 778 and had not finished in 10 min; the examples and the gallery have 58 at most.
+SYMBOLIC_CHARPOLY_OPS = 300
 
 
 @dataclass(frozen=True)
@@ -99,8 +105,11 @@ def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list
                        own_parameters=_continued_order(parameters, continued), own_measured=measured,
                        own_units=tuple((s, str(spec["units"][s])) for s in states if s in spec.get("units", {})))
     # The symbolic characteristic polynomial grows exponentially with the states (Berkowitz on a
-    # dense symbolic Jacobian): past SYMBOLIC_CHARPOLY_STATES the analysis forms it numerically.
-    return model.with_charpoly() if len(states) <= SYMBOLIC_CHARPOLY_STATES else model
+    # dense symbolic Jacobian) and with its entries' size (expanded): past SYMBOLIC_CHARPOLY_STATES
+    # or SYMBOLIC_CHARPOLY_OPS the analysis forms it numerically.
+    if len(states) > SYMBOLIC_CHARPOLY_STATES:
+        return model
+    return model.with_charpoly() if sum(sp.count_ops(e) for e in model.jacobian()) <= SYMBOLIC_CHARPOLY_OPS else model
 
 
 def _continued_order(parameters, continued: str) -> tuple[str, ...]:
