@@ -270,6 +270,29 @@ def test_a_model_of_large_equations_is_analysed_numerically_and_finds_its_hopf_p
     assert_allclose([c.value, c.omega0], [0.0, (2 + sum(1 / k for k in range(1, 7))) * 1.5], atol=1e-10)
 
 
+def test_a_fold_of_the_equilibrium_in_the_range_leaves_the_crossings_below_it_and_the_picture_past_it():
+    """x' = x - x^3 - mu folds at mu = 2/(3 sqrt 3): the scan along mu from the seed's branch (x > 1/sqrt 3)
+    has nothing to follow past it (it raised, and the study's job failed); its crossings are those
+    below, a warning says where, and the picture's arclength branch turns at the fold, located where
+    the closed form puts it."""
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
+
+    config = {"models": {"s": {"states": ["x", "y"], "parameters": {"mu": -1.0},
+                               "equations": {"x": "x - x**3 - mu", "y": "-y"}}},
+              "scenarios": {"fold": {"model": "s", "continuation_parameter": "mu", "range": [-1.0, 1.0],
+                                     "equilibrium_seed": [1.3, 0.0]}},
+              "run": {"scenarios": ["fold"]}}
+    analysis, special, _, _ = analyse_scenario(config, "fold", [], None)
+    fold = 2 / (3 * np.sqrt(3))
+    (warning,) = [w for w in analysis["warnings"] if "lost" in w]
+    lost = float(warning.split("lost at mu = ")[1].split()[0])
+    assert fold < lost < fold + 0.01, warning
+    assert "its crossings are those in [-1, " in warning and "past it" in warning
+    assert [c["kind"] for c in analysis["crossings"]] == []
+    lp = [r for r in special if r["type"] == "LP"]
+    assert lp and all(abs(abs(r["mu"]) - fold) < 1e-8 for r in lp), lp
+
+
 def test_a_unit_of_no_state_or_not_a_string_is_one_line_naming_it():
     """The config check, as a user meets it: ``units`` naming no state, or an empty unit."""
     from cutterdyn.pipeline.config import validate_config

@@ -15,11 +15,12 @@ from scipy.optimize import brentq
 from ..model.relabel import exchange_parameters
 from ..model.state_model import StateModel
 from ..parameters import with_continued
-from .equilibria import EquilibriumError, RScan, nearest_equilibrium, scan_R
+from .equilibria import BranchLostError, EquilibriumError, RScan, nearest_equilibrium, scan_R
 from .hurwitz import hurwitz_determinant, hurwitz_determinants
 from .numeric import LinearModel, linear_model
 
-__all__ = ["split_eigenvalues", "Crossing", "crossing_at", "find_crossings", "find_crossings_in", "boundary_crossing",
+__all__ = ["split_eigenvalues", "Crossing", "crossing_at", "find_crossings", "find_crossings_before_loss",
+           "find_crossings_in", "boundary_crossing",
            "critical_pair", "tracked_real_part"]
 
 
@@ -150,7 +151,7 @@ def find_crossings(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float],
         k = int(np.argmin(np.abs(R_grid - R)))
         x = lm.newton(scan.equilibria[k], with_continued(p, R))
         if x is None:
-            raise EquilibriumError(f"the equilibrium branch is lost at {lm.continued} = {R:.6g}")
+            raise BranchLostError(f"the equilibrium branch is lost at {lm.continued} = {R:.6g}", float(R))
         return x
 
     if lm.numeric_charpoly:
@@ -350,3 +351,35 @@ def find_crossings_in(model: StateModel, p: np.ndarray, name: str, value_range: 
     """
     swapped, q = exchange_parameters(model, p, "R", name)
     return find_crossings(linear_model(swapped), q, value_range, n_grid)[0]
+
+
+def find_crossings_before_loss(lm: LinearModel, p: np.ndarray, R_range: tuple[float, float], n_grid: int = 400,
+                               x_start: np.ndarray | None = None) -> tuple[list[Crossing], float, float | None]:
+    """:func:`find_crossings` over ``R_range``, or, where the equilibrium followed from ``x_start`` is
+    lost inside it (a fold, where the branch turns back), over the range below the loss.
+
+    Returns
+    -------
+    crossings : list of Crossing
+    upper : float
+        The upper end of the range scanned: ``R_range[1]``, or 0.99 of the way to the loss (three
+        tries, each below the last loss).
+    lost : float or None
+        Where the branch was first lost (None where it was not).
+
+    Raises
+    ------
+    BranchLostError
+        Where it is lost at the range's lower end, or again in each try.
+    """
+    lo, hi = R_range
+    lost = None
+    for _ in range(3):
+        try:
+            return find_crossings(lm, p, (lo, hi), n_grid, x_start=x_start)[0], hi, lost
+        except BranchLostError as exc:
+            if not exc.at > lo:
+                raise
+            lost = exc.at if lost is None else lost
+            hi = lo + 0.99 * (exc.at - lo)
+    return find_crossings(lm, p, (lo, hi), n_grid, x_start=x_start)[0], hi, lost

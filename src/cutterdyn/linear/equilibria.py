@@ -13,12 +13,21 @@ from ..parameters import with_continued
 from .hurwitz import hurwitz_determinants_batch
 from .numeric import LinearModel
 
-__all__ = ["EquilibriumError", "DegenerateError", "MAX_CONDITION", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R",
+__all__ = ["EquilibriumError", "BranchLostError", "DegenerateError", "MAX_CONDITION", "find_equilibria", "nearest_equilibrium", "RScan", "scan_R",
            "follow_equilibrium"]
 
 
 class EquilibriumError(RuntimeError):
     """No equilibrium was found in the searched region."""
+
+
+class BranchLostError(EquilibriumError):
+    """The equilibrium followed along the parameter is lost at ``at`` (a fold, where the branch turns
+    back, or a jump): the scan covers the values below it only."""
+
+    def __init__(self, message: str, at: float):
+        super().__init__(message)
+        self.at = at
 
 
 class DegenerateError(EquilibriumError):
@@ -97,8 +106,10 @@ def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_s
 
     Raises
     ------
+    BranchLostError
+        Where the branch is lost (its ``at``).
     EquilibriumError
-        Where the branch is lost.
+        Where the model is undefined on it.
     """
     R_values = np.asarray(R_values, dtype=float)
     N = R_values.size
@@ -137,7 +148,8 @@ def follow_equilibrium(lm: LinearModel, p: np.ndarray, R_values: np.ndarray, x_s
         for k in range(bad[0] if bad.size else j - i, j - i):
             xn = lm.newton(x if k == 0 else Xc[k - 1], P[i + k])
             if xn is None:
-                raise EquilibriumError(f"the equilibrium branch is lost at {lm.continued} = {R_values[i + k]:.6g}")
+                raise BranchLostError(f"the equilibrium branch is lost at {lm.continued} = {R_values[i + k]:.6g}",
+                                      float(R_values[i + k]))
             Xc[k] = xn
         X[i:j] = Xc
         x, R_prev, i = Xc[-1], R_values[j - 1], j

@@ -26,7 +26,7 @@ from ..bifurcation.regularity import SingularFactor, denominator_factors, find_s
 from ..figures.diagrams import plot_bifurcation_diagram
 from ..figures.style import literal
 from ..files import write_csv, write_json
-from ..linear.crossings import find_crossings
+from ..linear.crossings import find_crossings_before_loss
 from ..linear.numeric import linear_model
 from ..linear.temperature import critical_temperature, scenario_law, temperature_axis
 from ..model.state_model import StateModel, load_model_record, load_singular_factors
@@ -71,8 +71,13 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     lm, forms = linear_model(model), multilinear_forms(model)
     where = f"{name}: {sc.continuation_parameter} over [{lo:g}, {hi:g}]"
     with timed_stage(f"{where}: crossings and l1"):
-        crossings, _ = find_crossings(lm, p, (lo, hi), n_grid, x_start=sc.seed)
+        crossings, upper, lost = find_crossings_before_loss(lm, p, (lo, hi), n_grid, x_start=sc.seed)
         rows = crossing_records(crossings, forms, p)
+    # (past a fold the scan along the parameter has no equilibrium to follow; the picture's branches do)
+    lost_note = [] if lost is None else [
+        f"the equilibrium through the seed is lost at {sc.continuation_parameter} = {lost:.6g} (a fold, where it "
+        f"turns back): its crossings are those in [{lo:g}, {upper:.6g}]; the bifurcation picture follows every "
+        "branch past it"]
     law = scenario_law(sc.temperature)
     for row in rows:
         row.update(critical_temperature(law, row["value"]))
@@ -84,7 +89,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                 row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
                                                     with_continued(p, c.value), c.omega0, pic.cycles)
     factors = [SingularFactor(w, e) for w, e in singular_factors] + denominator_factors(model)
-    warnings = find_singular_places(factors, model, p, pic.equilibria, (lo, hi))
+    warnings = lost_note + find_singular_places(factors, model, p, pic.equilibria, (lo, hi))
     for w in warnings:
         LOG.warning("%s: %s", name, w)
     columns = named_columns(sc.continuation_parameter, model.measured_state)
