@@ -571,3 +571,25 @@ def test_auto_runs_on_the_threads_its_job_holds(monkeypatch, tmp_path):
     executable.AutoExecutable(threads=2)._run(["./eqs.exe"], tmp_path)
     executable.AutoExecutable()._run(["./eqs.exe"], tmp_path)
     assert seen == ["2", "1"]
+
+
+def test_a_branch_points_corrector_thrown_where_the_model_overflows_finds_no_point_there():
+    """x' = exp(x) - mu at x = 800: f and its Jacobian overflow, and the located point's corrector
+    (``correct_between``) finds none there, as where Newton fails, so its caller bisects (on AUTO's
+    demo pla, Plant's neuron, the least squares' SVD did not converge on the overflowed matrix:
+    the study's job ended in a traceback)."""
+    from cutterdyn.bifurcation.equilibria import EquilibriumSettings
+    from cutterdyn.bifurcation.equilibrium_curve import equilibrium_curve
+    from cutterdyn.linear.numeric import LinearModel
+    from cutterdyn.model.configured import configured_model
+
+    model = configured_model("e", {"states": ["x", "y"], "parameters": {"mu": 1.0},
+                                   "equations": {"x": "exp(x) - mu", "y": "-y"}})
+    curve = equilibrium_curve(LinearModel(model), np.array([1.0]), (0.5, 2.0), EquilibriumSettings())
+    u, v = np.array([800.0, 0.0, 1.0]), np.array([801.0, 0.0, 1.1])
+    with np.errstate(all="ignore"):
+        assert curve.correct_between(u, v, curve.scale(u), 0.5) is None
+        # and where the model is finite, the point on the branch x = log(mu) between two of its points
+        a, b = np.array([0.0, 0.0, 1.0]), np.array([np.log(1.2), 0.0, 1.2])
+        w = curve.correct_between(a, b, curve.scale(a), 0.5)
+    assert_allclose(w[0], np.log(w[2]), atol=1e-10)

@@ -65,8 +65,10 @@ class _Curve:
         free = [i for i in range(u.size) if i != k]
         w = u + theta * (v - u)
         for _ in range(30):
-            F = self.lm.rhs(w[:-1], self.q(w[-1]))
-            dw = np.linalg.lstsq(self.D(w)[:, free], -F, rcond=None)[0]
+            F, D = self.lm.rhs(w[:-1], self.q(w[-1])), self.D(w)[:, free]
+            if not (np.all(np.isfinite(F)) and np.all(np.isfinite(D))):
+                return None  # thrown where the model overflows (an exponential's argument): no point there
+            dw = np.linalg.lstsq(D, -F, rcond=None)[0]
             w[free] += dw
             if np.max(np.abs(dw / sc[free])) < self.s.newton_tol:
                 return w if np.all(np.isfinite(w)) else None
