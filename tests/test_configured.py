@@ -288,6 +288,7 @@ def test_a_fold_of_the_equilibrium_in_the_range_leaves_the_crossings_below_it_an
     lost = float(warning.split("lost at mu = ")[1].split()[0])
     assert fold < lost < fold + 0.01, warning
     assert "its crossings are those in [-1, " in warning and "past it" in warning
+    assert_allclose(float(warning.split("folds back at mu = ")[1].split(")")[0]), fold, atol=1e-9)
     assert [c["kind"] for c in analysis["crossings"]] == []
     lp = [r for r in special if r["type"] == "LP"]
     assert lp and all(abs(abs(r["mu"]) - fold) < 1e-8 for r in lp), lp
