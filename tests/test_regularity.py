@@ -80,6 +80,24 @@ def test_a_denominator_in_the_states_is_found_on_the_branch_it_crosses():
                         "model is undefined there, and the analysis through it is not to be trusted"]
 
 
+def test_a_gating_denominator_in_exponentials_is_found_where_it_vanishes():
+    """u' = (mu - u) / ((u - 1)/(exp(a (u - 1)) - 1) - 4 exp(b u)), a = -127/1050, b = -127/1890, a
+    Hodgkin-Huxley rate as AUTO-07p's demo pla has them: its factor exp(a (u - 1)) - 1 vanishes at
+    u = 1 (0/0 there), which the branch u = mu passes at mu = 1. Cancelling it as a polynomial in
+    exp(u / lcm) had not finished in 60 s; it is said once, with the numerator's 0 beside it."""
+    model = configured_model("gate", {"states": ["u"], "parameters": {"mu": 0.0}, "equations": {
+        "u": "(mu - u)/((u - 1)/(exp(-127*(u - 1)/1050) - 1) - 4*exp(-127*u/1890))"}})
+    mus = np.linspace(0.0, 2.0, 21)
+    with np.errstate(all="ignore"):
+        warnings = find_singular_places(denominator_factors(model), model, np.array([0.0]),
+                                        [_line(model, mus, [np.array([m]) for m in mus])], (0.0, 2.0))
+    assert len(warnings) == 2 and all(" at mu = 1 " in w for w in warnings), warnings
+    u = sp.Symbol("u")
+    factors = [sp.sympify(w.split("(its factor ")[1].split(" vanishes")[0], locals={"u": u}) for w in warnings]
+    assert any(sp.simplify(f - (sp.exp(sp.Rational(-127, 1050) * (u - 1)) - 1)) == 0 for f in factors)
+    assert all(abs(float(f.subs(u, 1))) < 1e-12 for f in factors)
+
+
 def test_a_model_defined_everywhere_gets_no_warning():
     """The oscillator as given: its mass matrix is 1, and it has no denominator."""
     em = derive_energies_model("osc", OSCILLATOR, "mu")

@@ -124,7 +124,12 @@ def find_singular_places(factors: Sequence[SingularFactor], model: StateModel, p
 
 def _irreducible(expr: sp.Expr) -> list[sp.Expr]:
     """The irreducible factors of ``expr``'s numerator and denominator that are not numbers (the
-    whole numerator or denominator where it is no polynomial)."""
+    whole numerator or denominator where it is no polynomial: an expression in exponentials is
+    not cancelled nor factored, as exp(a V) at rational a are powers of exp(V / lcm), whose
+    polynomials blow up: AUTO-07p's demo pla's had not finished in 100 s)."""
+    if not expr.is_rational_function(*sorted(expr.free_symbols, key=str)):
+        num, den = sp.fraction(sp.together(expr))
+        return [f for part in (num, den) for f in sp.Mul.make_args(part) if not f.is_number]
     num, den = sp.fraction(sp.cancel(sp.together(expr)))
     out = []
     for part in (num, den):
