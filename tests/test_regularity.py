@@ -81,12 +81,13 @@ def test_a_denominator_in_the_states_is_found_on_the_branch_it_crosses():
 
 
 def test_a_gating_denominator_in_exponentials_is_found_where_it_vanishes():
-    """u' = (mu - u) / ((u - 1)/(exp(a (u - 1)) - 1) - 4 exp(b u)), a = -127/1050, b = -127/1890, a
-    Hodgkin-Huxley rate as AUTO-07p's demo pla has them: its factor exp(a (u - 1)) - 1 vanishes at
+    """u' = (mu - u) / ((u - 1)/(1050 exp(a (u - 1)) - 1050) - 4 exp(b u)), a = -127/1050, b = -127/1890,
+    a Hodgkin-Huxley rate as AUTO-07p's demo pla has them: its factor exp(a (u - 1)) - 1 vanishes at
     u = 1 (0/0 there), which the branch u = mu passes at mu = 1. Cancelling it as a polynomial in
-    exp(u / lcm) had not finished in 60 s; it is said once, with the numerator's 0 beside it."""
+    exp(u / lcm) had not finished in 60 s; it is said once (not again as 1050 exp(...) - 1050), with
+    the numerator's 0 beside it."""
     model = configured_model("gate", {"states": ["u"], "parameters": {"mu": 0.0}, "equations": {
-        "u": "(mu - u)/((u - 1)/(exp(-127*(u - 1)/1050) - 1) - 4*exp(-127*u/1890))"}})
+        "u": "(mu - u)/((u - 1)/(1050*exp(-127*(u - 1)/1050) - 1050) - 4*exp(-127*u/1890))"}})
     mus = np.linspace(0.0, 2.0, 21)
     with np.errstate(all="ignore"):
         warnings = find_singular_places(denominator_factors(model), model, np.array([0.0]),

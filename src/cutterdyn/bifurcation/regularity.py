@@ -129,7 +129,8 @@ def _irreducible(expr: sp.Expr) -> list[sp.Expr]:
     polynomials blow up: AUTO-07p's demo pla's had not finished in 100 s)."""
     if not expr.is_rational_function(*sorted(expr.free_symbols, key=str)):
         num, den = sp.fraction(sp.together(expr))
-        return [f for part in (num, den) for f in sp.Mul.make_args(part) if not f.is_number]
+        # (each up to its numeric content: 21000 exp(a V) - 21000 is exp(a V) - 1)
+        return [f.as_content_primitive()[1] for part in (num, den) for f in sp.Mul.make_args(part) if not f.is_number]
     num, den = sp.fraction(sp.cancel(sp.together(expr)))
     out = []
     for part in (num, den):
