@@ -71,9 +71,7 @@ class OrbitEnds:
             return f"period bound reached: T = {pt.T:.6g} > {s.period_max_factor * self.ref_period:.6g} at {name} = {pt.R:.6g}"
         a = float(pt.amplitude[self.iw])
         self.peak = max(self.peak, a)
-        # Away from its start: the cycle grew from a small first one, or (a first cycle seeded large,
-        # a thousandth of a far-drifted equilibrium's size) it has shrunk far below it.
-        away = self.peak > 8 * self.first_peak or a < SHRUNK * self.first_peak
+        away = self._away(a)
         if away and a < SHRUNK * self.peak:
             return ARRIVAL
         if away and _overlap(pt, self.prev.point) < 0:
@@ -94,8 +92,13 @@ class OrbitEnds:
         SHRUNK; the Hopf point it was shrinking onto is the arrival's (``bifurcation_picture``
         checks that one lies there)."""
         a = [float(q.amplitude[self.iw]) for q in self.br.points[-3:]]
-        away = self.peak > 8 * self.first_peak or a[-1] < SHRUNK * self.first_peak
-        return len(a) == 3 and away and a[-1] < 10 * SHRUNK * self.peak and a[0] > a[1] > a[2]
+        return len(a) == 3 and self._away(a[-1]) and a[-1] < 10 * SHRUNK * self.peak and a[0] > a[1] > a[2]
+
+    def _away(self, a: float) -> bool:
+        """Whether a cycle of amplitude ``a`` is away from the branch's start: it grew from a small
+        first one, or (a first cycle seeded large, a thousandth of a far-drifted equilibrium's size)
+        it has shrunk far below it."""
+        return self.peak > 8 * self.first_peak or a < SHRUNK * self.first_peak
 
     def _settled(self, pt: OrbitPoint) -> bool:
         """Whether the period has doubled along the branch while, over the points since it was half

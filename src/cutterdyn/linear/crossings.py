@@ -374,12 +374,11 @@ def find_crossings_before_loss(lm: LinearModel, p: np.ndarray, R_range: tuple[fl
     """
     lo, hi = R_range
     lost = None
-    for _ in range(3):
+    for tries_left in (3, 2, 1, 0):
         try:
             return find_crossings(lm, p, (lo, hi), n_grid, x_start=x_start)[0], hi, lost
         except BranchLostError as exc:
-            if not exc.at > lo:
+            if not (tries_left and exc.at > lo):
                 raise
             lost = exc.at if lost is None else lost
             hi = lo + 0.99 * (exc.at - lo)
-    return find_crossings(lm, p, (lo, hi), n_grid, x_start=x_start)[0], hi, lost

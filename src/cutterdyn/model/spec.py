@@ -11,7 +11,7 @@ import numpy as np
 import sympy as sp
 
 from .expressions import CONSTANTS, FUNCTIONS, LawError, _NAME
-from .state_model import CONFIGURED, StateModel
+from .state_model import CONFIGURED, StateModel, characteristic_coefficients
 
 __all__ = ["check_names", "check_parameters", "check_keys_among", "configured_state_model", "continued_first", "ModelOutline",
            "outline_state_model", "SYMBOLIC_CHARPOLY_STATES", "SYMBOLIC_CHARPOLY_OPS"]
@@ -109,7 +109,10 @@ def configured_state_model(name: str, spec: Mapping, key: str, rhs, states: list
     # or SYMBOLIC_CHARPOLY_OPS the analysis forms it numerically.
     if len(states) > SYMBOLIC_CHARPOLY_STATES:
         return model
-    return model.with_charpoly() if sum(sp.count_ops(e) for e in model.jacobian()) <= SYMBOLIC_CHARPOLY_OPS else model
+    J = model.jacobian()  # (once: its size decides, and the polynomial is formed from it)
+    if sum(sp.count_ops(e) for e in J) > SYMBOLIC_CHARPOLY_OPS:
+        return model
+    return replace(model, charpoly=characteristic_coefficients(J))
 
 
 def _continued_order(parameters, continued: str) -> tuple[str, ...]:
