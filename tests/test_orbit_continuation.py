@@ -4,8 +4,10 @@ exactly, the branches switched at them, and the ends a branch reaches."""
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
+from scipy.optimize import brentq
 
 from cutterdyn.bifurcation.cycles import CycleSettings
+from cutterdyn.bifurcation.orbit_ends import HALVED
 from cutterdyn.bifurcation.picture import bifurcation_picture
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.model.configured import configured_model
@@ -61,6 +63,34 @@ def test_a_period_doubling_is_located_and_the_doubled_family_followed():
     grown = [pt for pt in doubled.points if pt.R > -0.45]
     assert grown and all(pt.amplitude[2] > 0.05 and pt.stable for pt in grown)
     assert doubled.special[-1].note == "left the lam range"
+
+
+def test_a_doubled_family_joining_two_period_doublings_ends_on_the_second():
+    """The Möbius band of the test above with the transverse exponent c0 - lam^2 + sqrt(lam + 3/4)
+    positive between its two roots only (c0 = -0.6): the doubled family born at one period doubling
+    halves back onto the parent's cycle at the other, where it ends (followed on, it would run round
+    the loop of its two phases until the step budget). In the turning frame its orbit is a fixed
+    point of size u^2 + v^2 = the exponent."""
+    pic = _picture(["x", "y", "u", "v"],
+                   ["x*(lam + 1 - x**2 - y**2) - y", "x + y*(lam + 1 - x**2 - y**2)",
+                    "(c0 - lam**2 + x)*u + y*v - (u**2 + v**2)*u", "y*u + (c0 - lam**2 - x)*v - (u**2 + v**2)*v"],
+                   (-1.5, 1.5), c0=-0.6)
+
+    def exponent(lam):
+        return -0.6 - lam ** 2 + np.sqrt(lam + 0.75)
+
+    roots = [brentq(exponent, -0.7, 0.2), brentq(exponent, 0.2, 1.4)]
+    first, doubled = pic.cycles
+    assert_allclose([sp.R for sp in _points(first, "PD")], roots, rtol=1e-8)
+    assert pic.origins[doubled.id]["switch"] == "PD" and pic.origins[doubled.id]["ends_at"]["R"] == _points(first, "PD")[1].R
+    assert doubled.complete and [sp.type for sp in doubled.special] == ["END"]
+    assert doubled.end == f"{HALVED} of {first.id} at lam = {_points(first, 'PD')[1].R:.10g}"
+    assert_allclose(doubled.points[-1].R, roots[1], rtol=1e-8)
+    lam = np.array([pt.R for pt in doubled.points])
+    assert np.all((lam > roots[0] - 1e-9) & (lam < roots[1] + 1e-9)) and len(lam) < 200
+    for pt in doubled.points:
+        assert_allclose(pt.amplitude[2] ** 2, exponent(pt.R), atol=1e-7)
+        assert_allclose(pt.T, 4 * np.pi, rtol=1e-8)
 
 
 def test_a_family_joining_two_hopf_points_ends_on_the_second():

@@ -47,20 +47,23 @@ def doubled_start(st: OrbitState, ntst_max: int) -> OrbitState:
 
 
 def follow_switch(problem, start: OrbitState, direction: np.ndarray, *, both_ways: bool, lam_range, settings,
-                  branch_id: str, measured: int, ref_period: float, avoid: np.ndarray | None = None) -> CycleBranch:
+                  branch_id: str, measured: int, ref_period: float, avoid: np.ndarray | None = None,
+                  doubled: bool = False) -> CycleBranch:
     """The family through ``start`` followed along ``direction`` (and its opposite, ``both_ways``) as
     one branch, the opposite half's points reversed before the other's; ``avoid``, the tangent of the
     branch it crosses, is projected out of the direction in the new branch's metric, so that the
     arclength hyperplane of the first step is parallel to that branch and meets only the new one;
     ``ref_period``, the period the new branch's period and homoclinic bounds count in (that of the
-    Hopf point its family tree grew from, so that a cascade ends at the picture's period bound).
+    Hopf point its family tree grew from, so that a cascade ends at the picture's period bound);
+    ``doubled``, the family born at a period doubling (it ends where it halves onto its parent's).
     The branch points and period doublings located on it are in its ``switches``."""
     halves = []
     for sign in ((1.0, -1.0) if both_ways else (1.0,)):
         first = OrbitState(start.orbit, sign * direction, start.multipliers, start.trivial, 0)
         pt = orbit_point(first, measured)
         cont = OrbitContinuation(problem, first, lam_range=lam_range, settings=settings, ref_period=ref_period,
-                                 branch_id=branch_id, measured=measured, start_center=pt.center, hopf_start=False)
+                                 branch_id=branch_id, measured=measured, start_center=pt.center, hopf_start=False,
+                                 doubled=doubled)
         d = sign * direction
         if avoid is not None:
             a = cont._normalize(start.orbit, avoid)

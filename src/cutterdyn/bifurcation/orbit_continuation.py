@@ -78,19 +78,22 @@ class OrbitContinuation(OrbitEnds, Continuation):
         Where the branch starts (the Hopf point's equilibrium): a mean drifting from it sizes a state.
     hopf_start : bool
         The branch leaves a Hopf point (it must not end by shrinking back onto it).
+    doubled : bool
+        The branch is the doubled family leaving a period doubling (it ends where it halves back
+        onto its parent's family, :data:`~cutterdyn.bifurcation.orbit_ends.HALVED`).
     """
 
     tests = ("LPC", "PD", "NS", "BPC")
 
     def __init__(self, problem: CollocationProblem, first: OrbitState, *, lam_range: tuple[float, float],
                  settings, ref_period: float, branch_id: str, measured: int, start_center: np.ndarray,
-                 hopf_start: bool = True):
+                 hopf_start: bool = True, doubled: bool = False):
         super().__init__(settings.ds, settings.ds_max * step_cap_scale(problem.n), settings.ds_min, settings.max_steps)
         self.pr, self.s, self.n = problem, settings, problem.n
         self.lam_range, self.ref_period, self.iw = lam_range, ref_period, measured
         self.lam_scale = max(abs(lam_range[1] - lam_range[0]), 1e-12)
         self.start_center = np.asarray(start_center, dtype=float)
-        self.hopf_start = hopf_start
+        self.hopf_start, self.doubled, self.half_peak = hopf_start, doubled, 0.0
         from .cycles import CycleBranch
 
         self.br = CycleBranch(id=branch_id)

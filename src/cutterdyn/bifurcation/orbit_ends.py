@@ -12,6 +12,11 @@ arrival at a Hopf point, the period bound.
   or, where the corrector fails at the smallest step on a cycle shrinking below ten times that (a
   small cycle about a large equilibrium, lost in the solve's rounding), there
   (:meth:`OrbitEnds.arrived_at_rounding`).
+- Halved onto the parent family (a doubled family's, :data:`HALVED`): its orbit less itself half a
+  period on, zero on the parent's orbit traversed twice where the family was born, changes sign
+  along a step (the step passed through the parent's orbit at another period doubling, or the same,
+  onto the same family half a period on: the rest of a closed loop), or shrinks to :data:`SHRUNK`
+  of its largest; located there.
 
 :class:`OrbitEnds` is a mixin of :class:`cutterdyn.bifurcation.orbit_continuation.OrbitContinuation`,
 whose state (``br``, ``pr``, ``s``, ``cur``, ``prev``, ``last_ds``) it reads.
@@ -25,7 +30,7 @@ from .continuation import locate_zero
 from .points import SpecialPoint, amplitude_bound_note
 from .shooting import OrbitPoint
 
-__all__ = ["OrbitEnds", "SHRUNK", "HOMOCLINIC", "ARRIVAL", "NEAR"]
+__all__ = ["OrbitEnds", "SHRUNK", "HOMOCLINIC", "ARRIVAL", "HALVED", "NEAR"]
 
 #: A branch that grew ends where its cycle has shrunk to this fraction of its largest amplitude:
 #: it has arrived at a Hopf point.
@@ -34,6 +39,8 @@ SHRUNK = 1e-3
 HOMOCLINIC = "homoclinic orbit"
 #: The note's start of a branch that arrives at a Hopf point.
 ARRIVAL = "the cycle shrinks to an equilibrium: arrival at a Hopf point"
+#: The note's start of a doubled family that halves back onto its parent's family.
+HALVED = "the doubled cycle halves onto its parent family: arrival at a period doubling"
 #: An orbit within this fraction of its size from an equilibrium passes near it.
 NEAR = 0.05
 
@@ -47,6 +54,18 @@ def _overlap(a: OrbitPoint, b: OrbitPoint) -> float:
     size = np.maximum(b.amplitude, 1e-6 * float(np.max(b.amplitude)) + 1e-300)
     da, db = (da - da.mean(axis=0)) / size, (db - db.mean(axis=0)) / size
     return float(np.sum(da * db) / max(np.sqrt(np.sum(da * da) * np.sum(db * db)), 1e-300))
+
+
+def _half_difference(pt: OrbitPoint) -> np.ndarray:
+    """(64, n) the orbit less itself half a period on, in units of each state's amplitude: zero on a
+    cycle traversed twice, opposite on the two phases of a doubled one."""
+    t = np.linspace(0.0, 0.5, 64, endpoint=False)
+    size = np.maximum(pt.amplitude, 1e-6 * float(np.max(pt.amplitude)) + 1e-300)
+    return (pt.profile.at(t) - pt.profile.at(t + 0.5)) / size
+
+
+def _cosine(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.sum(a * b) / max(np.sqrt(np.sum(a * a) * np.sum(b * b)), 1e-300))
 
 
 class OrbitEnds:
@@ -69,6 +88,8 @@ class OrbitEnds:
                 return HOMOCLINIC
         if pt.T > s.period_max_factor * self.ref_period:
             return f"period bound reached: T = {pt.T:.6g} > {s.period_max_factor * self.ref_period:.6g} at {name} = {pt.R:.6g}"
+        if self.doubled and self._halved(pt):
+            return HALVED
         a = float(pt.amplitude[self.iw])
         self.peak = max(self.peak, a)
         away = self._away(a)
@@ -83,6 +104,22 @@ class OrbitEnds:
         if self.hopf_start and self.peak <= self.first_peak and a < 0.5 * self.first_peak:
             return "incomplete: the cycle shrank back toward its Hopf point"
         return ""
+
+    def _halved(self, pt: OrbitPoint) -> bool:
+        """Whether a doubled family has halved onto its parent's: the orbit less itself half a period
+        on changed sign along the step (located where it vanishes), or shrank to :data:`SHRUNK` of its
+        largest, once it grew eight times its first step's."""
+        d, d0 = _half_difference(pt), _half_difference(self.prev.point)
+        h, h0 = float(np.max(np.abs(d))), float(np.max(np.abs(d0)))
+        self.half_peak = max(self.half_peak, h)
+        if len(self.br.points) <= 2 or h0 == 0.0:
+            self.half_first = h  # the first step off the parent's orbit traversed twice
+            return False
+        if _cosine(d, d0) < 0:
+            ref = d0
+            self._end_on(lambda q: -_cosine(_half_difference(q), ref))
+            return True
+        return self.half_peak > 8 * self.half_first and h < SHRUNK * self.half_peak
 
     def arrived_at_rounding(self) -> bool:
         """Whether a branch whose corrector failed at the smallest step had all but arrived: away

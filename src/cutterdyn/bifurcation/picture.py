@@ -2,7 +2,8 @@
 branch, and the cycle branch born at every Hopf point on any of them.
 
 A cycle branch that ends by shrinking onto another Hopf point is the branch that point
-would start: that point is then not continued again, so each family appears once.
+would start: that point is then not continued again, so each family appears once; so is a
+doubled family that halves back onto its parent's at another period doubling, that point's.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from .cycles import CycleBranch, CycleSettings
 from .hopf_cycles import branch_from_hopf
 from .equilibria import POINT_FIELDS, EquilibriumBranch, EquilibriumContinuation, EquilibriumSettings
 from .equilibrium_curve import equilibrium_curve
+from .orbit_ends import HALVED
 from .points import SpecialPoint
 
 __all__ = ["Picture", "equilibrium_picture", "bifurcation_picture", "branch_columns", "bistable_intervals", "flag_spans",
@@ -344,19 +346,38 @@ def switch_cycle_branches(pic: Picture, lm: LinearModel, p: np.ndarray, R_range:
         else:
             start = doubled_start(st, settings.ntst_max)
             br = follow_switch(problem, start, start.t, both_ways=False, lam_range=R_range, settings=settings,
-                               branch_id=bid, measured=iw, ref_period=ref_period)
+                               branch_id=bid, measured=iw, ref_period=ref_period, doubled=True)
         # Where the new branch meets this point again (its own start) it is no new one.
         br.switches = [(q, s_) for q, s_ in br.switches if not known(q)]
         if len(br.points) < 3 or _retraces(br, pic.cycles):
             continue  # the switch found no family but the known ones
         pic.cycles.append(br)
         pic.origins[bid] = {"switch": sp.type, "from_branch": parent, "R": sp.R, "period": sp.period}
+        if br.end == HALVED:
+            _name_halving(br, next(b for b in pic.cycles if b.id == parent), pic.origins[bid], lm.model, seen)
         LOG.info("cycles %s switched at the %s of %s at %.8g: %d points, %s", bid, sp.type, parent, sp.R,
                  len(br.points), br.end)
         for end in (x for x in br.special if x.type in ("END", "HOM")):
             if end.type == "HOM":
                 _name_saddle(br, eqs, lm, p, end)
         queue += [(bid, q, s_) for q, s_ in br.switches[:settings.switches_per_branch]]
+
+
+def _name_halving(br: CycleBranch, parent: CycleBranch, origin: dict, model, seen: list) -> None:
+    """Name, in the end of a doubled family that halved onto its parent's (:data:`HALVED`), the
+    parent's period doubling there (the same parameter to 1e-6 of it, half the period to 1e-4), and
+    mark it seen, the same family's other end; without one the branch is incomplete."""
+    last = br.points[-1]
+    near = [q for q in parent.special if q.type == "PD" and abs(q.R - last.R) <= 1e-6 * max(abs(q.R), 1e-12)
+            and abs(2 * q.period - last.T) <= 1e-4 * last.T]
+    if near:
+        pd = min(near, key=lambda q: abs(q.R - last.R))
+        seen.append(("PD", pd.R, pd.period))
+        origin["ends_at"] = {"switch": "PD", "from_branch": parent.id, "R": pd.R}
+        br.end = f"{HALVED} of {parent.id} at {model.parameter_names[0]} = {pd.R:.10g}"
+    else:
+        br.end, br.complete = f"incomplete: the doubled cycle halved where {parent.id} has no period doubling", False
+    br.special[-1].note = br.end
 
 
 def _retraces(br: CycleBranch, others: list[CycleBranch], tol: float = 1e-6) -> bool:

@@ -10,6 +10,9 @@ factor is evaluated at every point of every equilibrium branch, and over the ran
 depends on the continued parameter alone; a change of sign, or a value that is zero to
 rounding, is a place where the model is undefined and the analysis through it is not to be
 trusted.
+
+Where a scan along the parameter loses the equilibrium it follows, :func:`explain_lost_branch` says
+why: a fold of the picture's branches there, or none (a jump or a pole).
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ import sympy as sp
 from ..model.state_model import StateModel
 from ..parameters import with_continued
 
-__all__ = ["SingularFactor", "denominator_factors", "find_singular_places"]
+__all__ = ["SingularFactor", "denominator_factors", "explain_lost_branch", "find_singular_places"]
 
 #: A factor is zero to rounding below this fraction of its largest magnitude on the branch.
 _ZERO = 1e-12
@@ -180,3 +183,19 @@ def _sign_change(at: np.ndarray, values) -> tuple[float, float] | None:
         if i and ok[i] and ok[i - 1] and np.sign(values[i]) != np.sign(values[i - 1]):
             return tuple(sorted((float(at[i - 1]), float(at[i]))))
     return None
+
+
+def explain_lost_branch(parameter: str, lost: float | None, scanned: tuple[float, float],
+                        branches: Sequence) -> list[str]:
+    """A warning of where a scan along ``parameter`` lost its equilibrium (none where ``lost`` is
+    None), and why: at a fold (LP) of the equilibrium ``branches`` within 2 % of the range
+    ``scanned``, where the branch turns back and the scan has nothing past it to follow (the
+    picture's arclength branches go on); else a jump or a pole."""
+    if lost is None:
+        return []
+    near = [sp for b in branches for sp in b.special
+            if sp.type == "LP" and abs(sp.R - lost) <= 0.02 * (scanned[1] - scanned[0])]
+    why = (f"the branch folds back at {parameter} = {min(near, key=lambda sp: abs(sp.R - lost)).R:.10g}" if near
+           else "no branch of the picture folds there: a jump or a pole")
+    return [f"the equilibrium through the seed is lost at {parameter} = {lost:.6g} ({why}): its crossings are "
+            f"those in [{scanned[0]:g}, {scanned[1]:.6g}]; the bifurcation picture follows every branch past it"]

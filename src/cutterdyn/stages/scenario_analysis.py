@@ -22,7 +22,7 @@ from ..bifurcation.auto_drive import auto_step
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import named_columns
-from ..bifurcation.regularity import SingularFactor, denominator_factors, find_singular_places
+from ..bifurcation.regularity import SingularFactor, denominator_factors, explain_lost_branch, find_singular_places
 from ..figures.diagrams import plot_bifurcation_diagram
 from ..figures.style import literal
 from ..files import write_csv, write_json
@@ -84,7 +84,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                 row["normal_form"] = normal_form_at(model, lm, forms, np.array(c.equilibrium),
                                                     with_continued(p, c.value), c.omega0, pic.cycles)
     factors = [SingularFactor(w, e) for w, e in singular_factors] + denominator_factors(model)
-    warnings = _lost_note(sc.continuation_parameter, lost, (lo, upper), pic) + find_singular_places(
+    warnings = explain_lost_branch(sc.continuation_parameter, lost, (lo, upper), pic.equilibria) + find_singular_places(
         factors, model, p, pic.equilibria, (lo, hi))
     for w in warnings:
         LOG.warning("%s: %s", name, w)
@@ -104,20 +104,6 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
                       ylabel=f"amplitude of {model.measured_state}" + (f" [{unit}]" if unit else ""),
                       secondary_x=temperature_axis(law))
     return analysis, special, check, panel
-
-
-def _lost_note(parameter: str, lost: float | None, scanned: tuple[float, float], pic) -> list[str]:
-    """Where the scan along the parameter lost the seed's equilibrium, and why: at a fold of the picture's
-    branches (within 2 % of the range scanned), where it turns back, past which the scan has nothing to
-    follow (the picture's arclength branches go on); else a jump or a pole."""
-    if lost is None:
-        return []
-    near = [sp for b in pic.equilibria for sp in b.special
-            if sp.type == "LP" and abs(sp.R - lost) <= 0.02 * (scanned[1] - scanned[0])]
-    why = (f"the branch folds back at {parameter} = {min(near, key=lambda sp: abs(sp.R - lost)).R:.10g}" if near
-           else "no branch of the picture folds there: a jump or a pole")
-    return [f"the equilibrium through the seed is lost at {parameter} = {lost:.6g} ({why}): its crossings are "
-            f"those in [{scanned[0]:g}, {scanned[1]:.6g}]; the bifurcation picture follows every branch past it"]
 
 
 def run_scenario_analysis(config: Mapping, name: str, out_dir: str | Path, auto_runner: AutoRunner | None,
