@@ -7,7 +7,7 @@ from numpy.testing import assert_allclose
 from scipy.optimize import brentq
 
 from cutterdyn.bifurcation.cycles import CycleSettings
-from cutterdyn.bifurcation.orbit_ends import HALVED
+from cutterdyn.bifurcation.orbit_ends import HALVED, LOOP
 from cutterdyn.bifurcation.picture import bifurcation_picture
 from cutterdyn.linear.numeric import LinearModel
 from cutterdyn.model.configured import configured_model
@@ -45,6 +45,21 @@ def test_a_pitchfork_of_cycles_is_located_and_the_other_family_followed():
     assert other.complete and all(sp.type == "END" for sp in other.special)
     assert all(pt.stable for pt in other.points if pt.R > 0.51)
     assert not any(pt.stable for pt in first.points if pt.R > 0.51)
+
+
+def test_a_family_through_two_branch_points_closes_on_itself():
+    """z' = z (1/4 - lam^2) - z^3 on the circle r^2 = lam + 1: the cycles with z^2 = 1/4 - lam^2 form
+    a closed loop through the branch points of cycles at lam = -1/2 and 1/2, followed once round
+    from the first and ended there (followed on, round and round until the step budget)."""
+    pic = _picture(["x", "y", "z"], ["x*(lam + 1 - x**2 - y**2) - y", "x + y*(lam + 1 - x**2 - y**2)",
+                                    "z*(0.25 - lam**2) - z**3"], (-1.2, 1.0))
+    first, loop = pic.cycles
+    assert_allclose([sp.R for sp in _points(first, "BPC")], [-0.5, 0.5], atol=1e-9)
+    assert loop.complete and loop.end.startswith(LOOP) and [sp.type for sp in loop.special] == ["END"]
+    assert_allclose(loop.points[-1].R, -0.5, atol=1e-9)
+    zs, lam = np.array([pt.center[2] for pt in loop.points]), np.array([pt.R for pt in loop.points])
+    assert_allclose(zs ** 2, 0.25 - lam ** 2, atol=1e-7)
+    assert zs.min() < -0.49 and zs.max() > 0.49 and lam.max() > 0.5 - 1e-6 and len(lam) < 400
 
 
 def test_a_period_doubling_is_located_and_the_doubled_family_followed():

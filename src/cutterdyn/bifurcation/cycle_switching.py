@@ -17,6 +17,7 @@ import numpy as np
 
 from .cycles import CycleBranch
 from .orbit_continuation import OrbitContinuation
+from .orbit_ends import LOOP
 from .orbit_state import OrbitState, orbit_point
 
 __all__ = ["bpc_direction", "doubled_start", "follow_switch"]
@@ -70,6 +71,8 @@ def follow_switch(problem, start: OrbitState, direction: np.ndarray, *, both_way
             d = d - (cont._row(start.orbit, a) @ d) * a
         cont.cur.t = cont._normalize(first.orbit, d)
         halves.append(cont.run())
+        if halves[0].end.startswith(LOOP):
+            break  # round a closed family and back: the other way is the same loop
     fwd = halves[0]
     if len(halves) == 1:
         return fwd

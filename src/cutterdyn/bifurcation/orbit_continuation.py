@@ -93,7 +93,8 @@ class OrbitContinuation(OrbitEnds, Continuation):
         self.lam_range, self.ref_period, self.iw = lam_range, ref_period, measured
         self.lam_scale = max(abs(lam_range[1] - lam_range[0]), 1e-12)
         self.start_center = np.asarray(start_center, dtype=float)
-        self.hopf_start, self.doubled, self.half_peak = hopf_start, doubled, 0.0
+        self.hopf_start, self.doubled = hopf_start, doubled
+        self.half_peak = self.farthest = self.excursion = 0.0  # (the ends' tests: orbit_ends)
         from .cycles import CycleBranch
 
         self.br = CycleBranch(id=branch_id)
@@ -199,6 +200,7 @@ class OrbitContinuation(OrbitEnds, Continuation):
         self.cur = first
         self.peak_all = first.point.amplitude.copy()
         self.peak = self.first_peak = float(first.point.amplitude[self.iw])
+        self.half_peak = self.farthest = self.excursion = 0.0
         self.br.points = [first.point]
         self.S = self.scale(first.point)
         first.t = self._normalize(first.orbit, first.t)

@@ -17,6 +17,9 @@ arrival at a Hopf point, the period bound.
   along a step (the step passed through the parent's orbit at another period doubling, or the same,
   onto the same family half a period on: the rest of a closed loop), or shrinks to :data:`SHRUNK`
   of its largest; located there.
+- A loop (:data:`LOOP`): the branch, once ten steps' length away, comes back to its first orbit
+  (the same parameter, period, and each state's amplitude and mid-range, to within the step),
+  as a family through two branch points of another does.
 
 :class:`OrbitEnds` is a mixin of :class:`cutterdyn.bifurcation.orbit_continuation.OrbitContinuation`,
 whose state (``br``, ``pr``, ``s``, ``cur``, ``prev``, ``last_ds``) it reads.
@@ -30,7 +33,7 @@ from .continuation import locate_zero
 from .points import SpecialPoint, amplitude_bound_note
 from .shooting import OrbitPoint
 
-__all__ = ["OrbitEnds", "SHRUNK", "HOMOCLINIC", "ARRIVAL", "HALVED", "NEAR"]
+__all__ = ["OrbitEnds", "SHRUNK", "HOMOCLINIC", "ARRIVAL", "HALVED", "LOOP", "NEAR"]
 
 #: A branch that grew ends where its cycle has shrunk to this fraction of its largest amplitude:
 #: it has arrived at a Hopf point.
@@ -41,6 +44,8 @@ HOMOCLINIC = "homoclinic orbit"
 ARRIVAL = "the cycle shrinks to an equilibrium: arrival at a Hopf point"
 #: The note's start of a doubled family that halves back onto its parent's family.
 HALVED = "the doubled cycle halves onto its parent family: arrival at a period doubling"
+#: The note's start of a branch that closes on itself.
+LOOP = "the family closes on itself: back at its first orbit"
 #: An orbit within this fraction of its size from an equilibrium passes near it.
 NEAR = 0.05
 
@@ -103,7 +108,28 @@ class OrbitEnds:
             return ARRIVAL
         if self.hopf_start and self.peak <= self.first_peak and a < 0.5 * self.first_peak:
             return "incomplete: the cycle shrank back toward its Hopf point"
+        if self._closed(pt):
+            return f"{LOOP} at {self.pr.lm.model.parameter_names[0]} = {pt.R:.10g}"
         return ""
+
+    def _apart(self, a: OrbitPoint, b: OrbitPoint, size: np.ndarray) -> float:
+        """How far apart two orbits are, phase aside: the largest difference of the parameter (in the
+        range), the period (in its own), and each state's amplitude and mid-range (in ``size``)."""
+        return float(max(abs(a.R - b.R) / self.lam_scale, abs(a.T - b.T) / b.T,
+                         np.max(np.abs(a.amplitude - b.amplitude) / size), np.max(np.abs(a.center - b.center) / size)))
+
+    def _closed(self, pt: OrbitPoint) -> bool:
+        """Whether the last step passed the branch's first orbit, ten steps' length or more after it
+        was that far from it: the start lies within the step (its distances from the step's two ends
+        add up to the step's, to half of it), each state sized by its largest swing or mid-range's
+        excursion on the branch (a state that does not swing, a mean drifting through 0 at a branch
+        point, is measured in its whole excursion, not its own small size there)."""
+        first, prev = self.br.points[0], self.prev.point
+        self.excursion = np.maximum(self.excursion, np.abs(pt.center - first.center))
+        size = np.maximum(np.maximum(self.peak_all, self.excursion), 1e-12 * float(np.max(self.peak_all)) + 1e-300)
+        step, gone, back = self._apart(pt, prev, size), self._apart(prev, first, size), self._apart(pt, first, size)
+        self.farthest = max(self.farthest, gone, back)
+        return self.farthest > 10 * step and gone + back <= 1.5 * step
 
     def _halved(self, pt: OrbitPoint) -> bool:
         """Whether a doubled family has halved onto its parent's: the orbit less itself half a period
