@@ -294,6 +294,36 @@ def test_a_fold_of_the_equilibrium_in_the_range_leaves_the_crossings_below_it_an
     assert lp and all(abs(abs(r["mu"]) - fold) < 1e-8 for r in lp), lp
 
 
+def test_a_seed_given_inside_the_range_is_followed_through_a_fold_to_its_lower_end():
+    """x' = x - x^3 - mu seeded at x = 0 given at mu = 0 (the branch's middle sheet): followed from
+    there, through the fold at mu = 2/(3 sqrt 3), to mu = -1 it is the root of x^3 - x - 1 = 0, and the
+    study is the one seeded there; a seed whose branch never reaches the lower end (x' = mu - x^2
+    folds at 0) or given outside the range is an error naming the key."""
+    from cutterdyn.linear.equilibria import EquilibriumError
+    from cutterdyn.pipeline.scenarios import resolve_model_scenario
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
+
+    def config(equation, seed, **at):
+        return {"models": {"s": {"states": ["x", "y"], "parameters": {"mu": -1.0},
+                                 "equations": {"x": equation, "y": "-y"}}},
+                "scenarios": {"s": {"model": "s", "continuation_parameter": "mu", "range": [-1.0, 1.0],
+                                    "equilibrium_seed": seed, **at}}, "run": {"scenarios": ["s"]}}
+
+    inside = config("x - x**3 - mu", [0.0, 0.0], equilibrium_seed_at=0.0)
+    sc = resolve_model_scenario(inside, "s")
+    (x,) = sc.equilibrium_seeds(sc.parameters, -1.0)
+    assert_allclose(x, [np.roots([1.0, 0.0, -1.0, -1.0]).real.max(), 0.0], atol=1e-12)
+    got = analyse_scenario(inside, "s", [], None)
+    want = analyse_scenario(config("x - x**3 - mu", [1.3, 0.0]), "s", [], None)
+    assert got[0]["warnings"] == want[0]["warnings"] and got[0]["crossings"] == want[0]["crossings"]
+    assert_allclose([r["mu"] for r in got[1]], [r["mu"] for r in want[1]], rtol=1e-12)
+    sc = resolve_model_scenario(config("mu - x**2", [0.7, 0.0], equilibrium_seed_at=0.5), "s")
+    with pytest.raises(EquilibriumError, match=r"scenarios.s.equilibrium_seed at mu = 0.5 does not reach mu = -1"):
+        sc.equilibrium_seeds(sc.parameters, -1.0)
+    with pytest.raises(ConfigError, match=r"scenarios.s.equilibrium_seed_at.*outside the scenario's range"):
+        resolve_model_scenario(config("mu - x**2", [0.7, 0.0], equilibrium_seed_at=2.0), "s")
+
+
 def test_a_unit_of_no_state_or_not_a_string_is_one_line_naming_it():
     """The config check, as a user meets it: ``units`` naming no state, or an empty unit."""
     from cutterdyn.pipeline.config import validate_config

@@ -14,7 +14,7 @@ Between two accepted points three test functions are watched:
 Each sign change is located by :func:`cutterdyn.bifurcation.continuation.locate_zero`. At a
 branch point the other branch is followed from the two-dimensional null space of
 ``f_u`` (branch switching), in both directions. A branch that leaves the R range ends on
-the bound it crosses.
+the bound it crosses. :func:`trace_equilibrium` follows one branch from a point to another value of R.
 """
 
 from __future__ import annotations
@@ -29,10 +29,11 @@ from ..model.state_model import CONFIGURED
 from ..nonlinear.lyapunov import MultilinearForms, criticality, hopf_coefficients
 from ..parameters import with_continued
 from .continuation import Continuation, locate_zero
-from .equilibrium_curve import _Curve
+from .equilibrium_curve import _Curve, equilibrium_curve
 from .points import SpecialPoint
 
-__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_at", "POINT_FIELDS"]
+__all__ = ["EquilibriumBranch", "EquilibriumSettings", "EquilibriumContinuation", "equilibrium_at", "trace_equilibrium",
+           "POINT_FIELDS"]
 
 
 @dataclass(frozen=True)
@@ -340,3 +341,24 @@ def equilibrium_at(lm: LinearModel, eq: EquilibriumBranch, p: np.ndarray, R: flo
         return np.zeros(lm.n)
     found = lm.newton(x, with_continued(p, R))
     return x if found is None else found
+
+
+def trace_equilibrium(lm: LinearModel, p: np.ndarray, x: np.ndarray, R_from: float, R_to: float,
+                      settings: EquilibriumSettings = EquilibriumSettings()) -> np.ndarray | None:
+    """The equilibrium at ``R_to`` on the branch through ``x`` at ``R_from``, followed by arclength
+    (through its folds) from there, heading toward ``R_to`` first and then the other way; None where
+    both ends of the branch stop short of it, or stray beyond ``R_from`` by the distance between the
+    two (the range it is followed in ends on ``R_to`` and as far the other side of ``R_from``)."""
+    w = abs(R_to - R_from)
+    R_range = (R_to, R_from + w) if R_to < R_from else (R_from - w, R_to)
+    curve = equilibrium_curve(lm, p, R_range, settings)
+    u = np.concatenate([np.asarray(x, dtype=float), [R_from]])
+    t = curve.tangent(u, curve.scale(u), None)
+    t = t if (R_to - R_from) * t[-1] >= 0 else -t
+    for d in (t, -t):
+        branch = EquilibriumBranch(id="trace")
+        EquilibriumContinuation(curve, u, d, branch, R_range=R_range, iw=lm.model.measured_index, forms=None,
+                                known_bp=[]).run()
+        if abs(branch.R[-1] - R_to) <= 1e-9 * max(abs(R_to), w):
+            return lm.newton(np.asarray(branch.x[-1], dtype=float), with_continued(p, R_to))
+    return None

@@ -60,6 +60,9 @@ class ModelScenario:
         Its parameter vector, in the model's order: the model's defaults, the scenario's values.
     seed : numpy.ndarray or None
         ``equilibrium_seed``: a state near the operating equilibrium.
+    seed_at : float or None
+        ``equilibrium_seed_at``: the continuation parameter's value the seed is given at (None:
+        the range's lower end, or wherever it is asked for).
     gains : tuple of str
     temperature : mapping or None
         The copper law of its continuation parameter (``temperature``), where it is continued in
@@ -71,6 +74,7 @@ class ModelScenario:
     model: Any
     parameters: Any
     seed: Any = None
+    seed_at: float | None = None
     gains: tuple[str, ...] = ()
     temperature: Any = None
 
@@ -97,25 +101,33 @@ class ModelScenario:
 
     def equilibrium_seeds(self, p, at: float) -> list | None:
         """The equilibrium at the continuation parameter ``at``, by Newton from the seed, as the
-        seeds of the bifurcation picture (None without a seed: the multistart search decides).
+        seeds of the bifurcation picture (None without a seed: the multistart search decides). A
+        seed given at another value (``seed_at``) is solved there and its branch followed to ``at``
+        by arclength, through its folds.
 
         Raises
         ------
         EquilibriumError
-            Where Newton from the seed finds none.
+            Where Newton from the seed finds none, or its branch does not reach ``at``.
         """
         if self.seed is None:
             return None
+        from ..bifurcation.equilibria import trace_equilibrium
         from ..linear.equilibria import EquilibriumError
         from ..linear.numeric import linear_model
         from ..parameters import with_continued
 
-        x = linear_model(self.model).newton(self.seed, with_continued(p, at))
+        lm, given = linear_model(self.model), at if self.seed_at is None else self.seed_at
+        x = lm.newton(self.seed, with_continued(p, given))
+        cp = self.continuation_parameter
         if x is None:
-            raise EquilibriumError(f"no equilibrium near scenarios.{self.name}.equilibrium_seed at "
-                                   f"{self.continuation_parameter} = {at:g}")
+            raise EquilibriumError(f"no equilibrium near scenarios.{self.name}.equilibrium_seed at {cp} = {given:g}")
+        if given != at:
+            x = trace_equilibrium(lm, p, x, given, at)
+            if x is None:
+                raise EquilibriumError(f"the branch of the equilibrium through scenarios.{self.name}.equilibrium_seed at "
+                                       f"{cp} = {given:g} does not reach {cp} = {at:g}")
         return [x]
-
 
     def equilibrium_at(self, p, at: float, start: float):
         """The scenario's equilibrium at ``at`` of its continuation parameter: from the seed at
@@ -213,8 +225,14 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
             raise ConfigError(f"{key}.equilibrium_seed", seed, f"model {mname!r} has {len(model.state_names)} states ("
                               + ", ".join(model.state_names) + ")")
         seed = np.array(seed, dtype=float)
+    seed_at = sc.get("equilibrium_seed_at")
+    if seed_at is not None and seed is None:
+        raise ConfigError(f"{key}.equilibrium_seed_at", seed_at, "gives where equilibrium_seed is given: set that too")
+    if seed_at is not None and "range" in sc and not min(sc["range"]) <= seed_at <= max(sc["range"]):
+        raise ConfigError(f"{key}.equilibrium_seed_at", seed_at, f"lies outside the scenario's range {list(sc['range'])}")
     as_configured = continuation_parameter is None or continuation_parameter == sc.get("continuation_parameter")
     return ModelScenario(name=name, title=sc.get("title", name), model=model, parameters=p, seed=seed,
+                         seed_at=None if seed_at is None else float(seed_at),
                          gains=tuple(sc.get("gains") or ()), temperature=sc.get("temperature") if as_configured else None)
 
 

@@ -12,7 +12,7 @@ __all__ = ["STUDY_SCENARIO_KEYS", "check_study_keys", "check_model_scenario", "c
 
 
 #: A scenario's keys that only a scenario of a configured model (``model:``) reads.
-STUDY_SCENARIO_KEYS = ("continuation_parameter", "equilibrium_seed", "range", "gains", "temperature", "chart",
+STUDY_SCENARIO_KEYS = ("continuation_parameter", "equilibrium_seed", "equilibrium_seed_at", "range", "gains", "temperature", "chart",
                        "calibration", "sweep")
 
 

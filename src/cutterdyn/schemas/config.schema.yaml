@@ -165,7 +165,12 @@ properties:
         equilibrium_seed:
           type: array
           items: {type: number}
-          description: a state near the operating equilibrium at the continuation range's lower end
+          description: a state near the operating equilibrium at the continuation range's lower end (or at
+            equilibrium_seed_at)
+        equilibrium_seed_at:
+          type: number
+          description: the continuation parameter's value equilibrium_seed is given at, inside the range (default
+            its lower end); its equilibrium's branch is followed from there to the lower end, through its folds
         range:
           $ref: '#/$defs/range'
           description: the range of the continuation parameter a study's stages analyse

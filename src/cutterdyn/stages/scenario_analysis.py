@@ -70,14 +70,16 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     model, p = sc.model, sc.parameters
     lm, forms = linear_model(model), multilinear_forms(model)
     where = f"{name}: {sc.continuation_parameter} over [{lo:g}, {hi:g}]"
+    seeds = sc.equilibrium_seeds(p, lo)  # (a seed given inside the range, followed to its lower end)
     with timed_stage(f"{where}: crossings and l1"):
-        crossings, upper, lost = find_crossings_before_loss(lm, p, (lo, hi), n_grid, x_start=sc.seed)
+        crossings, upper, lost = find_crossings_before_loss(lm, p, (lo, hi), n_grid,
+                                                            x_start=sc.seed if sc.seed_at is None else seeds[0])
         rows = crossing_records(crossings, forms, p)
     law = scenario_law(sc.temperature)
     for row in rows:
         row.update(critical_temperature(law, row["value"]))
     with timed_stage(f"{where}: continuation of equilibria and cycles"):
-        pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=sc.equilibrium_seeds(p, lo))
+        pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=seeds)
     with timed_stage(f"{where}: normal forms"):
         for c, row in zip(crossings, rows):
             if c.kind == "hopf":
