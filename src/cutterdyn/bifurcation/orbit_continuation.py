@@ -292,8 +292,9 @@ class OrbitContinuation(OrbitEnds, Continuation):
 
     def locate(self, kind: str, new: OrbitState, ds: float, before: float, after: float):
         """A confirmed special point inside the step: (the point, its state, its arclength), or None."""
-        if not self.hopf_start and len(self.br.points) == 1:
-            return None  # the first step from a branch point: its tests start at a zero
+        # The first step off a branch point, whose tests start at a zero (a doubled start's PD and NS: not zero).
+        if not self.hopf_start and len(self.br.points) == 1 and (kind in ("LPC", "BPC") or not self.doubled):
+            return None
         base = self._resolved(self.cur)
         cache: dict[float, OrbitState] = {}
 

@@ -136,10 +136,10 @@ class OrbitEnds:
         on changed sign along the step (located where it vanishes), or shrank to :data:`SHRUNK` of its
         largest, once it grew eight times its first step's."""
         d, d0 = _half_difference(pt), _half_difference(self.prev.point)
-        h, h0 = float(np.max(np.abs(d))), float(np.max(np.abs(d0)))
+        h = float(np.max(np.abs(d)))
         self.half_peak = max(self.half_peak, h)
-        if len(self.br.points) <= 2 or h0 == 0.0:
-            self.half_first = h  # the first step off the parent's orbit traversed twice
+        if self.prev.point is self.br.points[0]:
+            self.half_first = h  # the first step off the parent's orbit traversed twice (d0 is rounding)
             return False
         if _cosine(d, d0) < 0:
             ref = d0
