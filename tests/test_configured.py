@@ -324,6 +324,21 @@ def test_a_seed_given_inside_the_range_is_followed_through_a_fold_to_its_lower_e
         resolve_model_scenario(config("mu - x**2", [0.7, 0.0], equilibrium_seed_at=2.0), "s")
 
 
+def test_a_studys_continuation_section_sets_its_cycle_continuation():
+    """A study's picture takes the config's ``continuation`` settings, as the paper's does: a step
+    budget of 5 ends the Hopf normal form's family of r^2 = mu (it went on to the range's end)."""
+    from cutterdyn.stages.scenario_analysis import analyse_scenario
+
+    config = {"models": {"h": {"states": ["x", "y"], "parameters": {"mu": -0.5},
+                               "equations": {"x": "mu*x - y - x*(x**2 + y**2)", "y": "x + mu*y - y*(x**2 + y**2)"}}},
+              "scenarios": {"h": {"model": "h", "continuation_parameter": "mu", "range": [-0.5, 1.0],
+                                  "equilibrium_seed": [0.0, 0.0]}}, "run": {"scenarios": ["h"]}}
+    ends = {b["branch"]: b["end"] for b in analyse_scenario(config, "h", [], None)[0]["branches"]}
+    assert ends["PO1"] == "left the mu range"
+    ends = {b["branch"]: b for b in analyse_scenario({**config, "continuation": {"max_steps": 5}}, "h", [], None)[0]["branches"]}
+    assert ends["PO1"]["end"] == "incomplete: max_steps = 5 reached" and ends["PO1"]["n_points"] == 5
+
+
 def test_a_unit_of_no_state_or_not_a_string_is_one_line_naming_it():
     """The config check, as a user meets it: ``units`` naming no state, or an empty unit."""
     from cutterdyn.pipeline.config import validate_config

@@ -906,7 +906,7 @@ properties:
             Kn: {type: number, description: cubic feedback gain (controlled)}
           description: 'one picture: a system at its gains'
         description: the paper's systems and gains whose pictures are continued
-    description: continuation of equilibria and cycles, and the cycles' engine (collocation or shooting)
+    description: continuation of equilibria and cycles, and the cycles' engine (collocation or shooting), for the paper's stages and a study's alike
   simulation:
     type: object
     additionalProperties: false

@@ -20,6 +20,7 @@ import sympy as sp
 from ..bifurcation.auto.runner import AutoRunner
 from ..bifurcation.auto_drive import auto_step
 from ..bifurcation.crosscheck import CROSSCHECK_COLUMNS, crosscheck_rows
+from ..bifurcation.cycles import CycleSettings
 from ..bifurcation.picture import bifurcation_picture
 from ..bifurcation.points import named_columns
 from ..bifurcation.regularity import SingularFactor, denominator_factors, explain_lost_branch, find_singular_places
@@ -70,6 +71,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     model, p = sc.model, sc.parameters
     lm, forms = linear_model(model), multilinear_forms(model)
     where = f"{name}: {sc.continuation_parameter} over [{lo:g}, {hi:g}]"
+    settings = CycleSettings.from_config(config.get("continuation"))
     seeds = sc.equilibrium_seeds(p, lo)  # (a seed given inside the range, followed to its lower end)
     with timed_stage(f"{where}: crossings and l1"):
         crossings, upper, lost = find_crossings_before_loss(lm, p, (lo, hi), n_grid,
@@ -79,7 +81,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     for row in rows:
         row.update(critical_temperature(law, row["value"]))
     with timed_stage(f"{where}: continuation of equilibria and cycles"):
-        pic = bifurcation_picture(lm, forms, p, (lo, hi), seeds=seeds)
+        pic = bifurcation_picture(lm, forms, p, (lo, hi), settings, seeds=seeds)
     with timed_stage(f"{where}: normal forms"):
         for c, row in zip(crossings, rows):
             if c.kind == "hopf":
@@ -94,7 +96,7 @@ def analyse_scenario(config: Mapping, name: str, claims: Sequence[Mapping], auto
     special = [sp.named_row(columns, model.variant) for sp in pic.special_points]
     with timed_stage(f"{where}: cross-check by AUTO-07p"):
         check = crosscheck_rows(pic, model, p, (lo, hi), {"variant": model.variant, "tag": model.variant}, auto_runner,
-                                step=auto_step((lo, hi)))
+                                settings, step=auto_step((lo, hi)))
     analysis = {"scenario": name, "title": sc.title, "model": model.variant, "parameter": sc.continuation_parameter,
                 "range": [lo, hi], "measured_state": model.measured_state, "crossings": rows,
                 "branches": [{"branch": b.id, "end": b.end, "n_points": len(b.R)} for b in pic.equilibria]
