@@ -226,6 +226,12 @@ def model_section(wildcards):
     return out
 
 
+def analysis_section(wildcards):
+    """A scenario analysis's part of the config (its params): its model's and scenario's
+    (:func:`model_section`) and the continuation settings its picture and cross-check take."""
+    return {**model_section(wildcards), "continuation": CONFIG.get("continuation") or {}}
+
+
 def analysis_threads():
     """A study's scenario analysis's threads: the run's cores shared among its analyses (one study
     of one scenario takes both of two; AUTO's cross-check runs on them, its results the same). A

@@ -48,7 +48,7 @@ rule scenario_analysis:
         diagram="results/study/{scenario}/diagram.png",
         diagram_svg="results/study/{scenario}/diagram.svg",
     params:
-        config=model_section,
+        config=analysis_section,
         out_dir=lambda wildcards: f"results/study/{wildcards.scenario}",
     # The cores shared among the study's analyses: AUTO's cross-check runs on them.
     threads: analysis_threads()
