@@ -50,6 +50,11 @@ LOOP = "the family closes on itself: back at its first orbit"
 NEAR = 0.05
 
 
+def _cosine(a: np.ndarray, b: np.ndarray) -> float:
+    """The cosine between two arrays as vectors (0 where either is zero)."""
+    return float(np.sum(a * b) / max(np.sqrt(np.sum(a * a) * np.sum(b * b)), 1e-300))
+
+
 def _overlap(a: OrbitPoint, b: OrbitPoint) -> float:
     """The cosine between two orbits' swings about their means at the same phases (consecutive orbits
     of a branch are phase-aligned by the phase condition): negative once a step passes through a
@@ -57,8 +62,7 @@ def _overlap(a: OrbitPoint, b: OrbitPoint) -> float:
     t = np.linspace(0.0, 1.0, 64, endpoint=False)
     da, db = a.profile.at(t), b.profile.at(t)
     size = np.maximum(b.amplitude, 1e-6 * float(np.max(b.amplitude)) + 1e-300)
-    da, db = (da - da.mean(axis=0)) / size, (db - db.mean(axis=0)) / size
-    return float(np.sum(da * db) / max(np.sqrt(np.sum(da * da) * np.sum(db * db)), 1e-300))
+    return _cosine((da - da.mean(axis=0)) / size, (db - db.mean(axis=0)) / size)
 
 
 def _half_difference(pt: OrbitPoint) -> np.ndarray:
@@ -67,10 +71,6 @@ def _half_difference(pt: OrbitPoint) -> np.ndarray:
     t = np.linspace(0.0, 0.5, 64, endpoint=False)
     size = np.maximum(pt.amplitude, 1e-6 * float(np.max(pt.amplitude)) + 1e-300)
     return (pt.profile.at(t) - pt.profile.at(t + 0.5)) / size
-
-
-def _cosine(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.sum(a * b) / max(np.sqrt(np.sum(a * a) * np.sum(b * b)), 1e-300))
 
 
 class OrbitEnds:
