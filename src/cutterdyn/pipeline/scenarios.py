@@ -125,13 +125,13 @@ class ModelScenario:
         if given != at:
             x = trace_equilibrium(lm, p, x, given, at)
             if x is None:
-                raise EquilibriumError(f"the branch of the equilibrium through scenarios.{self.name}.equilibrium_seed at "
-                                       f"{cp} = {given:g} does not reach {cp} = {at:g}")
+                raise EquilibriumError(f"the branch of the equilibrium through scenarios.{self.name}.equilibrium_seed "
+                                       f"at {cp} = {given:g} does not reach {cp} = {at:g}")
         return [x]
 
     def equilibrium_at(self, p, at: float, start: float):
-        """The scenario's equilibrium at ``at`` of its continuation parameter: from the seed at
-        ``start`` (the range's lower end, where the seed is given) followed along the parameter to
+        """The scenario's equilibrium at ``at`` of its continuation parameter: from the seed's
+        equilibrium at ``start`` (the range's lower end, :meth:`equilibrium_seeds`) followed along the parameter to
         ``at``, so that a far ``at`` stays on the seed's branch (Newton from the seed there may
         land on another). Without a seed, the equilibrium nearest the origin at ``at``.
 
@@ -229,7 +229,8 @@ def resolve_model_scenario(config: Mapping, name: str, continuation_parameter: s
     if seed_at is not None and seed is None:
         raise ConfigError(f"{key}.equilibrium_seed_at", seed_at, "gives where equilibrium_seed is given: set that too")
     if seed_at is not None and "range" in sc and not min(sc["range"]) <= seed_at <= max(sc["range"]):
-        raise ConfigError(f"{key}.equilibrium_seed_at", seed_at, f"lies outside the scenario's range {list(sc['range'])}")
+        raise ConfigError(f"{key}.equilibrium_seed_at", seed_at,
+                          f"lies outside the scenario's range {list(sc['range'])}")
     as_configured = continuation_parameter is None or continuation_parameter == sc.get("continuation_parameter")
     return ModelScenario(name=name, title=sc.get("title", name), model=model, parameters=p, seed=seed,
                          seed_at=None if seed_at is None else float(seed_at),
